@@ -1,0 +1,197 @@
+"""The ``cosim`` command line: generate, sim, exact (more commands arrive with later layers).
+
+Bad input ends with exit code 2 and one line ``cosim: error: ...`` on stderr, never a traceback.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+import time
+from pathlib import Path
+
+import click
+import numpy as np
+from tqdm import tqdm
+
+from networks.generators import ENVIRONMENTS, generate
+from sap.exact import TooLargeError, exact_values
+from sap.graph import build_graph
+from sap.mcts import MCTSConfig
+from sap.planners import PLANNERS, make_planner
+from sap.scenario import Scenario, ScenarioError, load_scenario, save_scenario
+from sap.simulator import run_trial
+from sap.stats import mean_ci95
+from sap.worlds import UnsolvableError, trial_world
+
+
+class InputError(click.ClickException):
+    """Bad input detected by a command; printed as one line, exit code 2."""
+
+    exit_code = 2
+
+
+SIM_COLUMNS = [
+    "trial", "seed", "scenario", "planner", "n_ugvs", "n_uavs", "rollouts", "cost",
+    "cost_per_ugv", "mission_time_s", "steps", "plan_time_mean_s", "plan_time_max_s",
+    "ap_time_mean_s", "reached", "blocked_found",
+]
+
+
+@click.group()
+@click.version_option(package_name="sap-cosim")
+def cli() -> None:
+    """sap-cosim: scout-assisted planning and SUMO co-simulation for disaster response."""
+
+
+@cli.command("generate")
+@click.argument("env", type=click.Choice(ENVIRONMENTS))
+@click.option("--seed", type=int, default=0, show_default=True, help="Generator seed.")
+@click.option("--ugvs", type=click.IntRange(min=1), default=1, show_default=True)
+@click.option("--uavs", type=click.IntRange(min=0), default=1, show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), required=True, help="Scenario JSON.")
+def generate_cmd(env: str, seed: int, ugvs: int, uavs: int, out: str) -> None:
+    """Write one of the paper's environments as a scenario JSON file."""
+    scn = generate(env, seed, ugvs, uavs)
+    save_scenario(scn, out)
+    click.echo(f"{scn.name}: {len(scn.node_ids)} vertices, {len(scn.edges)} roads, "
+               f"{sum(e.p > 0 for e in scn.edges)} uncertain -> {out}", err=True)
+
+
+def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: int | None,
+                   uavs: int | None) -> Scenario:
+    if (scenario is None) == (env is None):
+        raise InputError("give exactly one of --scenario FILE or --env NAME")
+    if scenario is not None:
+        scn = load_scenario(scenario)
+        if ugvs is not None and ugvs != len(scn.ugvs):
+            if ugvs > len(scn.ugvs):
+                raise InputError(f"--ugvs {ugvs}: the scenario defines only {len(scn.ugvs)} UGVs")
+            scn = scn.with_team(ugvs=scn.ugvs[:ugvs])
+    else:
+        assert env is not None
+        scn = generate(env, env_seed, ugvs or 1, 1 if uavs is None else uavs)
+    if uavs is not None and uavs != len(scn.uavs):
+        starts = [scn.uavs[j] if j < len(scn.uavs) else scn.ugvs[j % len(scn.ugvs)][0]
+                  for j in range(uavs)]
+        scn = scn.with_team(uavs=starts)
+    return scn
+
+
+@cli.command("sim")
+@click.option("--scenario", type=str, default=None, help="Scenario JSON file.")
+@click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
+              help="Generate the scenario instead (seeded by --env-seed).")
+@click.option("--env-seed", type=int, default=0, show_default=True)
+@click.option("--planner", type=click.Choice(PLANNERS), default="ctp", show_default=True)
+@click.option("--trials", type=click.IntRange(min=1), default=10, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True,
+              help="World seed: trial t of seed S is the same world for every planner.")
+@click.option("--rollouts", type=click.IntRange(min=1), default=1000, show_default=True)
+@click.option("--ugvs", type=click.IntRange(min=1), default=None,
+              help="Use the first N UGVs of the scenario (or N UGVs with --env).")
+@click.option("--uavs", type=click.IntRange(min=0), default=None, help="Number of UAVs.")
+@click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
+              show_default=True, help="UAV speed as a multiple of the UGV speed.")
+@click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
+@click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True,
+              help="UCB constant as a fraction of the root cost-to-go.")
+@click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
+def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
+            seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
+            uav_speed_ratio: float, max_depth: int, exploration: float, out: str) -> None:
+    """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
+    scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
+    graph = build_graph(scn)
+    cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
+                     uav_speed_ratio=uav_speed_ratio)
+    try:
+        pl = make_planner(planner, graph, scn.ugvs, cfg)
+    except (ValueError, TooLargeError) as exc:
+        raise InputError(str(exc)) from None
+    out_path = Path(out)
+    if out_path.parent and not out_path.parent.exists():
+        out_path.parent.mkdir(parents=True, exist_ok=True)
+    config = {"command": "sim", "scenario": scn.to_dict(), "planner": planner, "trials": trials,
+              "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
+              "exploration": exploration, "uav_speed_ratio": uav_speed_ratio,
+              "scenario_file": scenario, "env": env, "env_seed": env_seed}
+    out_path.with_suffix(".config.json").write_text(json.dumps(config, indent=1) + "\n")
+    costs: list[float] = []
+    plan_times: list[float] = []
+    reached = 0
+    with out_path.open("w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=SIM_COLUMNS)
+        writer.writeheader()
+        fh.flush()
+        bar = tqdm(range(trials), desc=f"{planner} on {scn.name}", unit="trial", file=sys.stderr,
+                   disable=None)
+        for t in bar:
+            try:
+                world = trial_world(graph, scn.ugvs, seed, t)
+            except UnsolvableError as exc:
+                raise InputError(f"scenario {scn.name}: {exc}") from None
+            rng = np.random.default_rng([seed, t, 1])
+            res = run_trial(graph, pl, world, scn.ugvs, scn.uavs, rng,
+                            uav_speed_ratio=uav_speed_ratio)
+            writer.writerow({
+                "trial": t, "seed": seed, "scenario": scn.name, "planner": planner,
+                "n_ugvs": len(scn.ugvs), "n_uavs": len(scn.uavs), "rollouts": rollouts,
+                "cost": round(res.cost, 4),
+                "cost_per_ugv": ";".join(f"{c:.4f}" for c in res.cost_per_ugv),
+                "mission_time_s": round(res.mission_time_s, 4), "steps": res.steps,
+                "plan_time_mean_s": round(res.plan_time_mean_s, 6),
+                "plan_time_max_s": round(res.plan_time_max_s, 6),
+                "ap_time_mean_s": round(res.ap_time_mean_s, 6), "reached": res.reached,
+                "blocked_found": len(res.blocked_found),
+            })
+            fh.flush()
+            costs.append(res.cost)
+            plan_times += res.plan_times_s
+            reached += res.reached
+            m, _ = mean_ci95(costs)
+            bar.set_postfix(mean_cost=f"{m:.1f}")
+    m, ci = mean_ci95(costs)
+    med = float(np.median(plan_times)) if plan_times else 0.0
+    click.echo(f"{planner} on {scn.name}: mean cost {m:.1f} m ± {ci:.1f} (95% CI, n={trials}), "
+               f"reached {reached}/{trials}, median decision {med:.3f} s -> {out}")
+
+
+@cli.command("exact")
+@click.option("--scenario", type=str, required=True, help="Scenario JSON file (first UGV).")
+def exact_cmd(scenario: str) -> None:
+    """Print the exact CTP optimum and the clairvoyant bound of the first UGV as JSON."""
+    scn = load_scenario(scenario)
+    graph = build_graph(scn)
+    t0 = time.perf_counter()
+    try:
+        vals = exact_values(graph, *scn.ugvs[0])
+    except TooLargeError as exc:
+        raise InputError(str(exc)) from None
+    out = {"scenario": scn.name, "exact_ctp": round(vals["exact_ctp"], 6),
+           "clairvoyant": round(vals["clairvoyant"], 6),
+           "seconds": round(time.perf_counter() - t0, 3)}
+    click.echo(json.dumps(out))
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``cosim`` console script."""
+    try:
+        rv = cli.main(args=argv, prog_name="cosim", standalone_mode=False)
+    except click.exceptions.Exit as exc:
+        return int(exc.exit_code)
+    except click.exceptions.Abort:
+        click.echo("cosim: aborted", err=True)
+        return 1
+    except click.ClickException as exc:
+        click.echo(f"cosim: error: {exc.format_message()}".replace("\n", " "), err=True)
+        return 2
+    except (ScenarioError, FileNotFoundError, UnsolvableError) as exc:
+        click.echo(f"cosim: error: {exc}".replace("\n", " "), err=True)
+        return 2
+    return int(rv) if isinstance(rv, int) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

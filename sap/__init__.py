@@ -1,0 +1,19 @@
+"""sap: the planning core of sap-cosim (graph, belief, simulator, CTP/SAP planners, exact solver).
+
+A plain library: it imports nothing of SUMO nor of the other packages of the project.
+"""
+
+from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, initial_state
+from sap.graph import RoadGraph, build_graph
+from sap.mcts import MCTSConfig, TeamMCTS
+from sap.planners import CTPPlanner, Decision, OptimisticPlanner, Planner
+from sap.scenario import Scenario, ScenarioError, load_scenario, scenario_from_dict
+from sap.simulator import TrialResult, run_trial
+from sap.worlds import trial_world
+
+__all__ = [
+    "BLOCKED", "OPEN", "UNKNOWN", "CTPPlanner", "Decision", "MCTSConfig", "OptimisticPlanner",
+    "Planner", "RoadGraph", "Scenario", "ScenarioError", "TeamMCTS", "TeamState", "TrialResult",
+    "build_graph", "initial_state", "load_scenario", "run_trial", "scenario_from_dict",
+    "trial_world",
+]

@@ -1,0 +1,97 @@
+"""High-level UGV actions: drive from the current position to a vertex or a PBP.
+
+A UGV's action starts where it is (possibly inside an edge) and ends at a vertex or a PBP (paper,
+"Defining Abstract Action").  Between observations nothing new is learnt, so the only targets that
+matter are the UNKNOWN PBPs at the frontier of the roads known to be open, approached from either
+end of their road, and the goal; the UGV drives there by the shortest known-open route.  Any other
+target is a prefix of one of these routes.  Lengths in metres.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos
+from sap.graph import RoadGraph
+from sap.paths import dijkstra, path_to
+
+
+@dataclass(frozen=True)
+class UgvAction:
+    """Drive along ``route`` (augmented vertices; ``route[0]`` is the vertex the UGV is on or the end
+    of its edge it heads to) to ``route[-1]``; ``length`` metres in all."""
+
+    route: tuple[int, ...]
+    length: float
+
+    @property
+    def target(self) -> int:
+        return self.route[-1]
+
+
+def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: np.ndarray,
+                      goal: int) -> list[UgvAction]:
+    """The UGV's candidate actions in belief ``status``: the goal and each frontier PBP side."""
+    n = graph.n_vertices
+    a, b, d = pos
+    ends = [(a, d)] if b < 0 else [(a, d), (b, graph.length(a, b) - d)]
+    acts: list[UgvAction] = []
+    sources: dict[int, float] = {}
+    for x, off in ends:
+        if x >= n and status[x - n] == UNKNOWN:
+            acts.append(UgvAction((x,), off))
+        elif not (x >= n and status[x - n] == BLOCKED):
+            sources[x] = off
+    if not sources:
+        return acts
+    closed = status != OPEN
+    dist, prev = dijkstra(graph, sources, closed)
+    if math.isfinite(dist[goal]):
+        acts.append(UgvAction(tuple(path_to(prev, sources, goal)), dist[goal]))
+    for k in np.flatnonzero(status == UNKNOWN):
+        node = n + int(k)
+        if any(act.route == (node,) for act in acts):
+            continue
+        for w in graph.pbp_ends[k]:
+            w = int(w)
+            if not math.isfinite(dist[w]):
+                continue
+            route = path_to(prev, sources, w)
+            if goal in route:
+                continue  # it would stop at its goal on the way
+            acts.append(UgvAction((*route, node), dist[w] + float(graph.pbp_half[k])))
+    return acts
+
+
+def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...],
+                status: np.ndarray) -> str | None:
+    """Why ``route`` is not a legal action from ``pos`` under ``status`` (``None`` if it is).
+
+    A legal route leaves along the UGV's current edge (or from its vertex), follows augmented
+    edges, and passes only PBPs known to be open; only its last vertex may be an unknown PBP.
+    """
+    if not route:
+        return "empty route"
+    n = graph.n_vertices
+    a, b, _ = pos
+    if b < 0:
+        if route[0] != a:
+            return f"route starts at {route[0]}, not at the UGV's vertex {a}"
+    elif route[0] not in (a, b):
+        return f"route starts at {route[0]}, not at an end of the UGV's edge"
+    elif route[0] == b and b >= n and status[b - n] == BLOCKED:
+        return "route passes a blocked PBP"
+    for i, (x, y) in enumerate(zip(route[:-1], route[1:], strict=True)):
+        if not graph.has_edge(x, y):
+            return f"route jumps from {x} to {y}"
+        if x >= n and status[x - n] != OPEN and not (i == 0 and b < 0):
+            return f"route passes PBP {x - n}, which is not known to be open"
+    last = route[-1]
+    if last >= n and status[last - n] == BLOCKED:
+        return "route ends on a blocked PBP"
+    if len(route) == 1 and b < 0:
+        return "route goes nowhere"
+    return None

@@ -1,0 +1,202 @@
+"""Exact values on small graphs: the optimal single-UGV CTP policy and the clairvoyant bound.
+
+Both condition on solvable worlds, as the simulator does: every world in which the goal is
+unreachable is discarded and the rest are reweighted.
+
+The CTP value is a dynamic programme over beliefs.  A UGV that stands on a vertex (or an open PBP)
+with belief ``b`` either drives to the goal over roads known to be open, or drives over known roads
+to an endpoint ``w`` of a road with an UNKNOWN PBP ``k`` and on to ``k`` (``h_k`` = half the road):
+
+    V(x, b) = min( d_b(x, goal),
+                   min_{k, w} d_b(x, w) + h_k + q * (h_k + V(w, b + k blocked))
+                                              + (1 - q) * V(k, b + k open) )
+
+with ``q = P(k blocked | b, solvable)``.  Every policy of the midpoint model is of this form, so the
+minimum is the optimum.  Distances in metres.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import shortest_path
+
+from sap.graph import RoadGraph
+from sap.paths import BatchedPaths
+
+MAX_EXACT_UNCERTAIN = 12
+MAX_CLAIRVOYANT_UNCERTAIN = 18
+
+
+class TooLargeError(ValueError):
+    """The graph has too many uncertain roads for exact enumeration."""
+
+
+def _uncertain(graph: RoadGraph) -> list[int]:
+    return [k for k in range(graph.n_pbps) if 0.0 < graph.pbp_p[k] < 1.0]
+
+
+def _enumerate_worlds(graph: RoadGraph, unc: list[int]) -> tuple[np.ndarray, np.ndarray]:
+    """All ``2^U`` worlds over the uncertain PBPs: ``(blocked (2^U, K), prior weight)``."""
+    u = len(unc)
+    codes = np.arange(1 << u, dtype=np.int64)
+    bits = ((codes[:, None] >> np.arange(u)) & 1).astype(bool)
+    blocked = np.zeros((1 << u, graph.n_pbps), dtype=bool)
+    blocked[:, graph.pbp_p >= 1.0] = True
+    blocked[:, unc] = bits
+    p = graph.pbp_p[unc]
+    weight = np.prod(np.where(bits, p, 1.0 - p), axis=1) if u else np.ones(1)
+    return blocked, weight
+
+
+def clairvoyant_cost(graph: RoadGraph, start: int, goal: int) -> float:
+    """Expected shortest-path cost (metres) when every PBP status is known in advance."""
+    unc = _uncertain(graph)
+    if len(unc) > MAX_CLAIRVOYANT_UNCERTAIN:
+        raise TooLargeError(f"{len(unc)} uncertain roads; clairvoyant enumeration is limited to "
+                            f"{MAX_CLAIRVOYANT_UNCERTAIN}")
+    blocked, weight = _enumerate_worlds(graph, unc)
+    dist = BatchedPaths(graph).to_targets(blocked, [goal])[0][:, start]
+    ok = np.isfinite(dist)
+    if not ok.any():
+        raise ValueError("the goal is unreachable in every world")
+    return float((weight[ok] * dist[ok]).sum() / weight[ok].sum())
+
+
+class ExactCTP:
+    """Optimal expected cost of one UGV without drones, by DP over (location, belief)."""
+
+    def __init__(self, graph: RoadGraph, goal: int) -> None:
+        unc = _uncertain(graph)
+        if len(unc) > MAX_EXACT_UNCERTAIN:
+            raise TooLargeError(f"{len(unc)} uncertain roads; the exact CTP solver is limited to "
+                                f"{MAX_EXACT_UNCERTAIN}")
+        self.graph = graph
+        self.goal = goal
+        self.unc = unc
+        self.bit = {k: 1 << i for i, k in enumerate(unc)}
+        blocked, weight = _enumerate_worlds(graph, unc)
+        dist = BatchedPaths(graph).to_targets(blocked, [goal])[0]
+        # A world is solvable when the goal is reachable from every regular vertex we may start at;
+        # conditioning uses reachability from the start (set in value()).
+        self._world_dist = dist
+        codes = np.zeros(len(weight), dtype=np.int64)
+        for i, k in enumerate(unc):
+            codes |= blocked[:, k].astype(np.int64) << i
+        self.codes = codes
+        self.weight = weight
+        self._mass: dict[tuple[int, int], float] = {}
+        self._dist: dict[int, np.ndarray] = {}
+        self._memo: dict[tuple[int, int, int], float] = {}
+        self._choice: dict[tuple[int, int, int], tuple[int, int]] = {}
+        # static parts of the known-open graph
+        n = graph.n
+        self._rows, self._cols, self._lens, self._pbp = [], [], [], []
+        for a in range(n):
+            for b, length in graph.adj[a]:
+                self._rows.append(a)
+                self._cols.append(b)
+                self._lens.append(length)
+                pa, pb = graph.pbp_index(a), graph.pbp_index(b)
+                self._pbp.append(pa if pa >= 0 else pb)
+        self._rows_a = np.asarray(self._rows)
+        self._cols_a = np.asarray(self._cols)
+        self._lens_a = np.asarray(self._lens, dtype=float)
+        self._pbp_a = np.asarray(self._pbp)
+
+    def _known_dist(self, open_mask: int) -> np.ndarray:
+        """All-pairs distances over roads known open (certain roads and opened PBPs)."""
+        d = self._dist.get(open_mask)
+        if d is None:
+            g = self.graph
+            usable = np.ones(self._pbp_a.size, dtype=bool)
+            for idx, k in enumerate(self._pbp_a):
+                if k >= 0:
+                    b = self.bit.get(int(k))
+                    usable[idx] = b is not None and bool(open_mask & b)
+            mat = csr_matrix((self._lens_a[usable] + 1e-300,
+                              (self._rows_a[usable], self._cols_a[usable])), shape=(g.n, g.n))
+            d = shortest_path(mat, directed=True)
+            self._dist[open_mask] = d
+        return d
+
+    def _prob_mass(self, open_mask: int, blocked_mask: int) -> float:
+        key = (open_mask, blocked_mask)
+        m = self._mass.get(key)
+        if m is None:
+            known = open_mask | blocked_mask
+            ok = ((self.codes & known) == blocked_mask) & self._solvable
+            m = float(self.weight[ok].sum())
+            self._mass[key] = m
+        return m
+
+    def value(self, start: int) -> float:
+        """Optimal expected cost (metres) from vertex ``start`` with nothing known."""
+        self._solvable = np.isfinite(self._world_dist[:, start])
+        if not self._solvable.any():
+            raise ValueError("the goal is unreachable in every world")
+        self._mass.clear()
+        self._memo.clear()
+        self._choice.clear()
+        limit = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(limit, 10_000))
+        try:
+            return self._v(start, 0, 0)
+        finally:
+            sys.setrecursionlimit(limit)
+
+    def _v(self, x: int, open_mask: int, blocked_mask: int) -> float:
+        key = (x, open_mask, blocked_mask)
+        got = self._memo.get(key)
+        if got is not None:
+            return got
+        g = self.graph
+        d = self._known_dist(open_mask)
+        best = d[x, self.goal]
+        choice = (self.goal, -1)
+        mass = self._prob_mass(open_mask, blocked_mask)
+        for k in self.unc:
+            bit = self.bit[k]
+            if (open_mask | blocked_mask) & bit:
+                continue
+            m_blk = self._prob_mass(open_mask, blocked_mask | bit)
+            q = m_blk / mass
+            h = float(g.pbp_half[k])
+            node = g.pbp_node(k)
+            for w in g.pbp_ends[k]:
+                w = int(w)
+                reach = d[x, w]
+                if not math.isfinite(reach) or reach + h >= best:
+                    continue
+                c = reach + h
+                if q > 0.0:
+                    c += q * (h + self._v(w, open_mask, blocked_mask | bit))
+                if q < 1.0 and c < best:
+                    c += (1.0 - q) * self._v(node, open_mask | bit, blocked_mask)
+                if c < best:
+                    best = c
+                    choice = (node, w)
+        self._memo[key] = best
+        self._choice[key] = choice
+        return best
+
+    def best_action(self, x: int, status: np.ndarray) -> tuple[int, int]:
+        """Optimal next target at vertex ``x`` under ``status``: ``(goal, -1)`` or ``(pbp, via)``.
+
+        ``status`` is a belief array over all PBPs (see :mod:`sap.belief`).
+        """
+        from sap.belief import BLOCKED, OPEN
+
+        open_mask = sum(b for k, b in self.bit.items() if status[k] == OPEN)
+        blocked_mask = sum(b for k, b in self.bit.items() if status[k] == BLOCKED)
+        self._v(x, open_mask, blocked_mask)
+        return self._choice[(x, open_mask, blocked_mask)]
+
+
+def exact_values(graph: RoadGraph, start: int, goal: int) -> dict[str, float]:
+    """``{"exact_ctp": ..., "clairvoyant": ...}`` in metres for one UGV from ``start`` to ``goal``."""
+    return {"exact_ctp": ExactCTP(graph, goal).value(start),
+            "clairvoyant": clairvoyant_cost(graph, start, goal)}

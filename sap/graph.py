@@ -1,0 +1,137 @@
+"""The planning graph: roads as an undirected graph with one PBP per uncertain road.
+
+Every road ``e = (u, v)`` with blocking probability ``p_e > 0`` gets a possible blocking point (PBP)
+at its midpoint.  The PBP becomes a vertex of the *augmented* graph, and the road is split into two
+halves of length ``L_e / 2`` around it.  Regular vertices are numbered ``0 .. n-1`` and PBP vertices
+``n .. n+K-1``, so PBP ``k`` is augmented vertex ``n + k``.
+
+All lengths are in metres, coordinates in metres in a planar frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sap.scenario import Scenario
+
+
+@dataclass
+class RoadGraph:
+    """The augmented road graph a planner reasons over.
+
+    Attributes:
+        n_vertices: number of regular vertices (intersections).
+        n_pbps: number of PBPs ``K``.
+        xy: ``(n + K, 2)`` coordinates in metres; a PBP sits at its road's geometric midpoint.
+        adj: for every augmented vertex, a list of ``(neighbour, length_m)``.
+        pbp_ends: ``(K, 2)`` the regular endpoints ``(u, v)`` of each PBP's road.
+        pbp_p: ``(K,)`` blocking probability of each PBP.
+        pbp_half: ``(K,)`` half the road length (metres): the distance from an endpoint to the PBP.
+        hsrc, hdst, hlen, hpbp: the directed half-edges (both directions of every augmented edge),
+            sorted by destination; ``hpbp`` is the PBP index an edge touches, or -1.
+    """
+
+    n_vertices: int
+    n_pbps: int
+    xy: np.ndarray
+    adj: list[list[tuple[int, float]]]
+    pbp_ends: np.ndarray
+    pbp_p: np.ndarray
+    pbp_half: np.ndarray
+    hsrc: np.ndarray
+    hdst: np.ndarray
+    hlen: np.ndarray
+    hpbp: np.ndarray
+    road_of_pbp: list[int] = field(default_factory=list)
+    _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
+
+    @property
+    def n(self) -> int:
+        """Number of augmented vertices (regular vertices plus PBPs)."""
+        return self.n_vertices + self.n_pbps
+
+    def is_pbp(self, node: int) -> bool:
+        return node >= self.n_vertices
+
+    def pbp_index(self, node: int) -> int:
+        """PBP index ``k`` of augmented vertex ``node`` (or -1 for a regular vertex)."""
+        return node - self.n_vertices if node >= self.n_vertices else -1
+
+    def pbp_node(self, k: int) -> int:
+        return self.n_vertices + k
+
+    def length(self, a: int, b: int) -> float:
+        """Length in metres of the augmented edge ``a``-``b``."""
+        return self._elen[(a, b)]
+
+    def has_edge(self, a: int, b: int) -> bool:
+        return (a, b) in self._elen
+
+    def initial_status(self) -> np.ndarray:
+        """Belief at the start: p = 1 roads are known blocked, all other PBPs unknown."""
+        from sap.belief import BLOCKED, UNKNOWN
+
+        status = np.full(self.n_pbps, UNKNOWN, dtype=np.int8)
+        status[self.pbp_p >= 1.0] = BLOCKED
+        return status
+
+
+def build_graph(scn: Scenario) -> RoadGraph:
+    """Build the augmented planning graph of a validated scenario."""
+    n = len(scn.node_ids)
+    pbp_roads = [i for i, e in enumerate(scn.edges) if e.p > 0.0]
+    k_count = len(pbp_roads)
+    xy = np.zeros((n + k_count, 2))
+    xy[:n] = scn.xy
+    adj: list[list[tuple[int, float]]] = [[] for _ in range(n + k_count)]
+    elen: dict[tuple[int, int], float] = {}
+    pbp_ends = np.zeros((k_count, 2), dtype=np.int64)
+    pbp_p = np.zeros(k_count)
+    pbp_half = np.zeros(k_count)
+
+    def link(a: int, b: int, length: float) -> None:
+        adj[a].append((b, length))
+        adj[b].append((a, length))
+        elen[(a, b)] = length
+        elen[(b, a)] = length
+
+    k = 0
+    for e in scn.edges:
+        if e.p > 0.0:
+            node = n + k
+            xy[node] = 0.5 * (scn.xy[e.u] + scn.xy[e.v])
+            pbp_ends[k] = (e.u, e.v)
+            pbp_p[k] = e.p
+            pbp_half[k] = 0.5 * e.length
+            link(e.u, node, 0.5 * e.length)
+            link(node, e.v, 0.5 * e.length)
+            k += 1
+        else:
+            link(e.u, e.v, e.length)
+
+    src, dst, hl, hp = [], [], [], []
+    for a in range(n + k_count):
+        for b, length in adj[a]:
+            src.append(a)
+            dst.append(b)
+            hl.append(length)
+            touch = a if a >= n else (b if b >= n else -1)
+            hp.append(touch - n if touch >= 0 else -1)
+    order = np.argsort(np.asarray(dst, dtype=np.int64), kind="stable")
+    return RoadGraph(
+        n_vertices=n,
+        n_pbps=k_count,
+        xy=xy,
+        adj=adj,
+        pbp_ends=pbp_ends,
+        pbp_p=pbp_p,
+        pbp_half=pbp_half,
+        hsrc=np.asarray(src, dtype=np.int64)[order],
+        hdst=np.asarray(dst, dtype=np.int64)[order],
+        hlen=np.asarray(hl, dtype=float)[order],
+        hpbp=np.asarray(hp, dtype=np.int64)[order],
+        road_of_pbp=pbp_roads,
+        _elen=elen,
+    )

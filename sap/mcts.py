@@ -1,0 +1,337 @@
+"""POMCP over high-level joint actions of UGVs and UAVs (paper Eq. 2-6).
+
+The tree alternates belief nodes and joint actions.  A joint action is chosen robot by robot inside
+the tree (UAVs first, as zero-cost choices, then UGVs), which keeps the policy space of the full
+outer product while letting UCB share statistics between joint actions with the same prefix.  After
+the last robot, the transition runs to the first finisher (:func:`sap.transition.joint_step`); the
+PBPs it reveals branch the tree by their status in the simulation's particle world.
+
+Particles are the worlds of a :class:`sap.worlds.WorldPool` drawn from the root belief.  A belief
+node keeps the mask of particles consistent with its observations; its leaf value is the mean
+shortest-path cost-to-go over those particles (hindsight estimate, the paper's "sampled shortest
+paths"), summed over the UGVs that have not arrived.  UCT minimises cost; the root action is the most
+visited one.  Costs are metres driven by the UGVs.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from sap.actions import UgvAction, ugv_macro_actions
+from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, UgvPos
+from sap.graph import RoadGraph
+from sap.paths import BatchedPaths
+from sap.transition import XY, Route, joint_step, settle_team
+from sap.worlds import UNREACHABLE_PENALTY, WorldPool
+
+#: A robot's choice in the tree: a UGV route, a UAV's PBP index, or no action.
+Action = UgvAction | int | None
+
+#: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
+DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
+
+
+@dataclass
+class MCTSConfig:
+    """Tree-search settings.
+
+    Attributes:
+        rollouts: simulations per decision.
+        max_depth: transitions below the root before the leaf estimate is used.
+        exploration: UCB constant as a fraction of the root's estimated cost-to-go (metres).
+        ugv_speed: metres per second.
+        uav_speed_ratio: UAV speed as a multiple of the UGV speed.
+        particles: worlds in the pool (default: one per rollout, at most 2000).
+        prior_visits: weight, in visits, of the hindsight estimate that UGV actions start from
+            (0: plain UCT, every action tried once first).
+    """
+
+    rollouts: int = 1000
+    max_depth: int = 25
+    exploration: float = 0.5
+    ugv_speed: float = 1.0
+    uav_speed_ratio: float = 3.0
+    particles: int | None = None
+    prior_visits: int = 3
+
+
+class _Node:
+    """A belief node: the team state after a history, and the particles consistent with it."""
+
+    __slots__ = ("state", "match", "visits", "root", "terminal", "terminal_cost", "_leaf")
+
+    def __init__(self, state: TeamState, match: np.ndarray) -> None:
+        self.state = state
+        self.match = match
+        self.visits = 0
+        self.root: _Decision | None = None
+        self.terminal = state.all_done
+        self.terminal_cost = 0.0
+        self._leaf: float | None = None
+
+
+class _Decision:
+    """One robot's choice inside a joint action: UCB statistics over its candidate actions."""
+
+    __slots__ = ("level", "actions", "n", "q", "children", "visits", "untried")
+
+    def __init__(self, level: int, actions: list[Action], rng: np.random.Generator,
+                 prior: list[float] | None = None, prior_visits: int = 1) -> None:
+        self.level = level
+        self.actions = actions
+        self.children: list[_Decision | _Transition | None] = [None] * len(actions)
+        if prior is None:
+            self.n = [0] * len(actions)
+            self.q = [0.0] * len(actions)
+            self.visits = 0
+            order = list(range(len(actions)))
+            rng.shuffle(order)
+            self.untried = order
+        else:  # start from the hindsight estimate as if it had been visited prior_visits times
+            self.n = [prior_visits] * len(actions)
+            self.q = [prior_visits * v for v in prior]
+            self.visits = prior_visits * len(actions)
+            self.untried = []
+
+
+class _Transition:
+    """A complete joint action from a belief node: its duration, cost and successors."""
+
+    __slots__ = ("cost", "ugv_pos", "uav_xy", "reveal", "children")
+
+    def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY], reveal: list[int]):
+        self.cost = cost
+        self.ugv_pos = ugv_pos
+        self.uav_xy = uav_xy
+        self.reveal = reveal
+        self.children: dict[tuple[bool, ...], _Node] = {}
+
+
+@dataclass
+class PlanResult:
+    """The chosen joint action and diagnostics of one decision."""
+
+    ugv_routes: list[Route | None]
+    uav_targets: list[int | None]
+    value: float
+    tree_nodes: int
+
+
+class TeamMCTS:
+    """POMCP planner for a team of UGVs and UAVs on a :class:`RoadGraph`."""
+
+    def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None,
+                 drone_candidates: DroneCandidates | None = None) -> None:
+        self.graph = graph
+        self.cfg = config or MCTSConfig()
+        self.paths = BatchedPaths(graph)
+        self.drone_candidates = drone_candidates
+
+    # -- tree construction -------------------------------------------------------------------
+    def _ugv_actions(self, st: TeamState, i: int) -> list[UgvAction]:
+        return ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
+
+    def _robots(self, state: TeamState) -> list[tuple[str, int]]:
+        robots: list[tuple[str, int]] = []
+        if self.drone_candidates is not None:
+            robots += [("uav", j) for j in range(len(state.uav_xy))]
+        robots += [("ugv", i) for i, d in enumerate(state.ugv_done) if not d]
+        return robots
+
+    def _actions(self, node: _Node, robots: list[tuple[str, int]], level: int,
+                 prefix: list[Action]) -> list[Action]:
+        kind, idx = robots[level]
+        st = node.state
+        if kind == "ugv":
+            acts: list[Action] = list(self._ugv_actions(st, idx))
+            return acts or [None]
+        assert self.drone_candidates is not None
+        taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
+                          if k == "uav" and a is not None)
+        cands: list[Action] = list(self.drone_candidates(st, idx, taken))
+        return cands or [None]
+
+    def _decision(self, node: _Node, robots: list[tuple[str, int]], level: int,
+                  prefix: list[Action]) -> _Decision:
+        acts = self._actions(node, robots, level, prefix)
+        kind, idx = robots[level]
+        prior = None
+        if kind == "ugv" and self.cfg.prior_visits > 0 and acts[0] is not None:
+            prior = self._ugv_prior(node, idx, acts)
+        return _Decision(level, acts, self.rng, prior, self.cfg.prior_visits)
+
+    def _ugv_prior(self, node: _Node, i: int, acts: list[Action]) -> list[float]:
+        """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
+        st = node.state
+        m = node.match
+        if not m.any():
+            return [0.0] * len(acts)
+        g = self.graph
+        nv = g.n_vertices
+        dist = self.pool.dist[self.pool.goal_index[i]][m]
+        blk = self.pool.blocked[m]
+        others = self._leaf(node) - float(self.pool.cost_to_go(i, st.ugv_pos[i])[m].mean())
+        out = []
+        for act in acts:
+            assert isinstance(act, UgvAction)
+            t = act.target
+            if t >= nv and st.status[t - nv] == UNKNOWN:
+                via = act.route[-2] if len(act.route) >= 2 else st.ugv_pos[i][0]
+                back = g.length(via, t)
+                c = np.where(blk[:, t - nv], back + dist[:, via], dist[:, t])
+            else:
+                c = dist[:, t]
+            c = np.where(np.isfinite(c), c, UNREACHABLE_PENALTY)
+            out.append(act.length + float(c.mean()) + others)
+        return out
+
+    def _transition(self, node: _Node, robots: list[tuple[str, int]],
+                    chosen: list[Action]) -> _Transition:
+        st = node.state
+        ugv_t: list[Route | None] = [None] * len(st.ugv_pos)
+        uav_t: list[int | None] = [None] * len(st.uav_xy)
+        for (kind, idx), a in zip(robots, chosen, strict=True):
+            if kind == "ugv":
+                ugv_t[idx] = a.route if isinstance(a, UgvAction) else None
+            else:
+                uav_t[idx] = a if isinstance(a, int) else None
+        step = joint_step(self.graph, st.status, st.ugv_pos, ugv_t, st.uav_xy, uav_t,
+                          self.cfg.ugv_speed, self.cfg.ugv_speed * self.cfg.uav_speed_ratio)
+        return _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
+
+    def _child(self, node: _Node, tr: _Transition, obs: tuple[bool, ...]) -> _Node:
+        st = node.state
+        status = st.status.copy()
+        match = node.match
+        for k, blk in zip(tr.reveal, obs, strict=True):
+            status[k] = BLOCKED if blk else OPEN
+            match = match & (self.pool.blocked[:, k] == blk)
+        pos, done = settle_team(self.graph, status, tr.ugv_pos, st.ugv_goal, st.ugv_done)
+        return _Node(TeamState(status, pos, list(st.ugv_goal), done, list(tr.uav_xy)), match)
+
+    def _leaf(self, node: _Node) -> float:
+        if node._leaf is None:
+            st = node.state
+            total = 0.0
+            m = node.match
+            count = int(m.sum())
+            for i, (pos, d) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
+                if d:
+                    continue
+                c = self.pool.cost_to_go(i, pos)
+                total += float(c[m].mean()) if count else UNREACHABLE_PENALTY
+            node._leaf = total
+        return node._leaf
+
+    # -- search -------------------------------------------------------------------------------
+    def _simulate(self, node: _Node, world: int, depth: int) -> float:
+        if node.terminal:
+            node.visits += 1
+            return node.terminal_cost
+        if node.visits == 0 or depth >= self.cfg.max_depth:
+            node.visits += 1
+            return self._leaf(node)
+        robots = self._robots(node.state)
+        if node.root is None:
+            st = node.state
+            stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(st, i)]
+            if stuck:  # a UGV boxed in by blocked roads: only unsolvable particles lead here
+                node.terminal = True
+                node.terminal_cost = UNREACHABLE_PENALTY * len(stuck)
+                node.visits += 1
+                return node.terminal_cost
+            node.root = self._decision(node, robots, 0, [])
+        dec = node.root
+        trail: list[tuple[_Decision, int]] = []
+        chosen: list[Action] = []
+        c = self.c_ucb
+        while True:
+            if dec.untried:
+                i = dec.untried.pop()
+            else:
+                log_n = math.log(dec.visits)
+                best = math.inf
+                i = 0
+                q, n = dec.q, dec.n
+                for j in range(len(n)):
+                    s = q[j] / n[j] - c * math.sqrt(log_n / n[j])
+                    if s < best:
+                        best, i = s, j
+            trail.append((dec, i))
+            chosen.append(dec.actions[i])
+            child = dec.children[i]
+            if child is None:
+                lvl = dec.level + 1
+                if lvl < len(robots):
+                    child = self._decision(node, robots, lvl, chosen)
+                else:
+                    child = self._transition(node, robots, chosen)
+                dec.children[i] = child
+            if isinstance(child, _Transition):
+                break
+            dec = child
+        tr = child
+        blocked = self.pool.blocked
+        obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
+        nxt = tr.children.get(obs)
+        if nxt is None:
+            nxt = self._child(node, tr, obs)
+            tr.children[obs] = nxt
+            self.n_nodes += 1
+        cost = tr.cost + self._simulate(nxt, world, depth + 1)
+        for d, i in trail:
+            d.visits += 1
+            d.n[i] += 1
+            d.q[i] += cost
+        node.visits += 1
+        return cost
+
+    def plan(self, state: TeamState, rng: np.random.Generator) -> PlanResult:
+        """Search from ``state`` and return the most visited joint action."""
+        cfg = self.cfg
+        self.rng = rng
+        count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
+        active = [i for i, d in enumerate(state.ugv_done) if not d]
+        self.pool = WorldPool(self.graph, self.paths, state.status,
+                              [state.ugv_pos[i] for i in active],
+                              [state.ugv_goal[i] for i in active], count, rng)
+        self.pool.goal_index = self._full_goal_index(state)
+        root = _Node(state.copy(), np.ones(self.pool.size, dtype=bool))
+        self.last_root = root
+        self.n_nodes = 1
+        self.c_ucb = cfg.exploration * max(self._leaf(root), 1.0)
+        root.visits = 1
+        for sim in range(cfg.rollouts):
+            self._simulate(root, sim % self.pool.size, 0)
+        robots = self._robots(state)
+        ugv_t: list[Route | None] = [None] * len(state.ugv_pos)
+        uav_t: list[int | None] = [None] * len(state.uav_xy)
+        dec = root.root
+        value = self._leaf(root)
+        level = 0
+        while isinstance(dec, _Decision):
+            i = max(range(len(dec.n)), key=lambda j: (dec.n[j], -dec.q[j]))
+            if level == 0 and dec.n[i]:
+                value = dec.q[i] / dec.n[i]
+            kind, idx = robots[dec.level]
+            act = dec.actions[i]
+            if kind == "ugv":
+                ugv_t[idx] = list(act.route) if isinstance(act, UgvAction) else None
+            else:
+                uav_t[idx] = act if isinstance(act, int) else None
+            nxt = dec.children[i]
+            dec = nxt if isinstance(nxt, _Decision) else None
+            level += 1
+        return PlanResult(ugv_t, uav_t, value, self.n_nodes)
+
+    def _full_goal_index(self, state: TeamState) -> list[int]:
+        gidx = {g: i for i, g in enumerate(self.pool.goals)}
+        return [gidx.get(g, 0) for g in state.ugv_goal]
+
+
+def unknown_pbps(state: TeamState) -> list[int]:
+    return [int(k) for k in np.flatnonzero(state.status == UNKNOWN)]

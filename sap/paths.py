@@ -1,0 +1,140 @@
+"""Shortest paths on the augmented graph: one world at a time, or many sampled worlds at once.
+
+A blocked PBP cuts its road: both of its half-edges are unusable, so no path passes through it.
+Distances are in metres.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+
+import numpy as np
+
+from sap.belief import UgvPos
+from sap.graph import RoadGraph
+
+INF = math.inf
+
+
+def position_sources(graph: RoadGraph, pos: UgvPos, blocked: np.ndarray) -> dict[int, float]:
+    """Initial distances (metres) from a UGV position to the vertices it can reach directly."""
+    a, b, d = pos
+    if b < 0:
+        return {a: 0.0}
+    n = graph.n_vertices
+    out = {}
+    if not (a >= n and blocked[a - n]):
+        out[a] = d
+    if not (b >= n and blocked[b - n]):
+        out[b] = graph.length(a, b) - d
+    return out
+
+
+def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: np.ndarray,
+             target: int | None = None) -> tuple[list[float], list[int]]:
+    """Single-world Dijkstra from several sources; ``blocked`` is a ``(K,)`` bool mask.
+
+    Returns ``(dist, prev)`` over augmented vertices; stops early once ``target`` is settled.
+    """
+    n = graph.n_vertices
+    dist = [INF] * graph.n
+    prev = [-1] * graph.n
+    heap: list[tuple[float, int]] = []
+    for s, d0 in sources.items():
+        if d0 < dist[s]:
+            dist[s] = d0
+            heap.append((d0, s))
+    heapq.heapify(heap)
+    adj = graph.adj
+    while heap:
+        d, x = heapq.heappop(heap)
+        if d > dist[x]:
+            continue
+        if x == target:
+            break
+        if x >= n and blocked[x - n]:
+            continue  # a blocked PBP can be reached but not passed
+        for y, length in adj[x]:
+            nd = d + length
+            if nd < dist[y] and not (y >= n and blocked[y - n]):
+                dist[y] = nd
+                prev[y] = x
+                heapq.heappush(heap, (nd, y))
+    return dist, prev
+
+
+def path_to(prev: list[int], sources: dict[int, float], target: int) -> list[int]:
+    """Vertex sequence from a source of :func:`dijkstra` to ``target`` (empty if unreachable)."""
+    path = [target]
+    while prev[path[-1]] >= 0:
+        path.append(prev[path[-1]])
+    return path[::-1] if path[-1] in sources else []
+
+
+def halfedge_weights(graph: RoadGraph, blocked: np.ndarray) -> np.ndarray:
+    """``(W, H)`` half-edge lengths per world, ``inf`` where the half-edge touches a blocked PBP."""
+    blocked = np.atleast_2d(blocked)
+    w = np.broadcast_to(graph.hlen, (blocked.shape[0], graph.hlen.size)).copy()
+    touch = graph.hpbp >= 0
+    if touch.any():
+        cut = blocked[:, graph.hpbp[touch]]
+        sub = w[:, touch]
+        sub[cut] = INF
+        w[:, touch] = sub
+    return w
+
+
+class BatchedPaths:
+    """Distances to fixed targets in many worlds at once (vectorised Bellman-Ford).
+
+    The half-edge structure of the graph is prepared once; :meth:`to_targets` then takes a ``(W, K)``
+    boolean matrix of blocked PBPs and returns ``(T, W, n)`` distances to each target vertex.
+    """
+
+    def __init__(self, graph: RoadGraph) -> None:
+        self.graph = graph
+        dst = graph.hdst
+        starts = np.flatnonzero(np.r_[True, dst[1:] != dst[:-1]]) if dst.size else np.zeros(0, int)
+        self.starts = starts
+        self.dst_nodes = dst[starts] if dst.size else np.zeros(0, int)
+
+    def relax(self, dist: np.ndarray, weights: np.ndarray) -> np.ndarray:
+        """Iterate ``dist[v] = min(dist[v], dist[u] + w(u, v))`` to the fixed point, in place."""
+        g = self.graph
+        if g.hsrc.size == 0:
+            return dist
+        cols = self.dst_nodes
+        for _ in range(g.n + 1):
+            cand = dist[:, g.hsrc] + weights
+            best = np.minimum.reduceat(cand, self.starts, axis=1)
+            cur = dist[:, cols]
+            improved = best < cur
+            if not improved.any():
+                break
+            dist[:, cols] = np.where(improved, best, cur)
+        return dist
+
+    def to_targets(self, blocked: np.ndarray, targets: list[int]) -> np.ndarray:
+        blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
+        n_w = blocked.shape[0]
+        w = halfedge_weights(self.graph, blocked)
+        n_t = len(targets)
+        dist = np.full((n_t * n_w, self.graph.n), INF)
+        for i, t in enumerate(targets):
+            dist[i * n_w:(i + 1) * n_w, t] = 0.0
+        self.relax(dist, np.tile(w, (n_t, 1)) if n_t > 1 else w)
+        return dist.reshape(n_t, n_w, self.graph.n)
+
+
+def distance_from_position(graph: RoadGraph, dist_to_goal: np.ndarray, pos: UgvPos) -> np.ndarray:
+    """Distance (metres) from a UGV position given distances-to-goal of its edge ends.
+
+    ``dist_to_goal`` has the vertex axis last (any leading world axes); a blocked PBP end has
+    distance ``inf`` in the worlds that block it, so only the way back remains there.
+    """
+    a, b, d = pos
+    if b < 0:
+        return dist_to_goal[..., a]
+    length = graph.length(a, b)
+    return np.minimum(d + dist_to_goal[..., a], (length - d) + dist_to_goal[..., b])

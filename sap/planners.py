@@ -1,0 +1,135 @@
+"""Team planners: the interface the simulators call, the CTP baseline and the optimistic reference.
+
+A planner sees only the shared belief (:class:`sap.belief.TeamState`), never the hidden world.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState
+from sap.graph import RoadGraph
+from sap.mcts import MCTSConfig, TeamMCTS
+from sap.paths import dijkstra, path_to, position_sources
+
+
+@dataclass
+class Decision:
+    """A joint action: one route per UGV (see :mod:`sap.actions`) and one PBP index per UAV.
+
+    ``None`` means no action (a UGV at its goal, an idle UAV).  Times are wall-clock seconds.
+    """
+
+    ugv_routes: list[list[int] | None]
+    uav_targets: list[int | None]
+    plan_time_s: float = 0.0
+    ap_time_s: float = 0.0
+    info: dict[str, float] = field(default_factory=dict)
+
+
+class Planner(Protocol):
+    name: str
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision: ...
+
+
+class OptimisticPlanner:
+    """Free-space assumption: every unknown road is taken to be open; replan on every event.
+
+    Each UGV drives its optimistic shortest path up to the first unknown PBP on it (or the goal).
+
+    UAVs stay where they are.
+    """
+
+    name = "optimistic"
+
+    def __init__(self, graph: RoadGraph) -> None:
+        self.graph = graph
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        t0 = time.perf_counter()
+        blocked = state.status == BLOCKED
+        n = self.graph.n_vertices
+        routes: list[list[int] | None] = []
+        for pos, goal, done in zip(state.ugv_pos, state.ugv_goal, state.ugv_done, strict=True):
+            if done:
+                routes.append(None)
+                continue
+            src = position_sources(self.graph, pos, blocked)
+            _, prev = dijkstra(self.graph, src, blocked, target=goal)
+            path = path_to(prev, src, goal)
+            if not path:
+                raise RuntimeError("goal unreachable under the free-space assumption")
+            for i, x in enumerate(path):
+                if x >= n and state.status[x - n] == UNKNOWN and not (i == 0 and pos[1] < 0):
+                    path = path[:i + 1]
+                    break
+            routes.append(path)
+        return Decision(routes, [None] * len(state.uav_xy), time.perf_counter() - t0)
+
+
+class CTPPlanner:
+    """The CTP baseline: POMCP over the UGVs' high-level actions, no drones (UAVs stay idle)."""
+
+    name = "ctp"
+
+    def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None) -> None:
+        self.mcts = TeamMCTS(graph, config)
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        t0 = time.perf_counter()
+        res = self.mcts.plan(state, rng)
+        return Decision(res.ugv_routes, [None] * len(state.uav_xy), time.perf_counter() - t0,
+                        info={"value": res.value, "tree_nodes": res.tree_nodes})
+
+
+class ExactPlanner:
+    """The optimal single-UGV CTP policy of :class:`sap.exact.ExactCTP` (small graphs only)."""
+
+    name = "exact"
+
+    def __init__(self, graph: RoadGraph, start: int, goal: int) -> None:
+        from sap.exact import ExactCTP
+
+        self.graph = graph
+        self.solver = ExactCTP(graph, goal)
+        self.value = self.solver.value(start)
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        t0 = time.perf_counter()
+        if len(state.ugv_pos) != 1:
+            raise ValueError("the exact planner handles one UGV")
+        a, b, _ = state.ugv_pos[0]
+        n = self.graph.n_vertices
+        if b >= 0 and not (b >= n and state.status[b - n] == BLOCKED):
+            raise ValueError("the exact planner decides only on vertices and at blocked PBPs")
+        # at a blocked PBP the DP state is the vertex it came from (the way back is paid there)
+        target, via = self.solver.best_action(a, state.status)
+        blocked = state.status != OPEN
+        src = {a: 0.0}
+        _, prev = dijkstra(self.graph, src, blocked)
+        route = path_to(prev, src, target if via < 0 else via)
+        if via >= 0:
+            route = [*route, target]
+        return Decision([route], [None] * len(state.uav_xy), time.perf_counter() - t0)
+
+
+PLANNERS = ("ctp", "optimistic", "exact")
+
+
+def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
+                 config: MCTSConfig | None = None) -> Planner:
+    """Build a planner by its CLI name (see :data:`PLANNERS`)."""
+    if name == "ctp":
+        return CTPPlanner(graph, config)
+    if name == "optimistic":
+        return OptimisticPlanner(graph)
+    if name == "exact":
+        if len(ugvs) != 1:
+            raise ValueError("the exact planner handles exactly one UGV")
+        return ExactPlanner(graph, *ugvs[0])
+    raise ValueError(f"unknown planner {name!r} (choose from {', '.join(PLANNERS)})")

@@ -1,0 +1,211 @@
+"""Scenario model and the scenario JSON contract of DESIGN.md.
+
+```json
+{"name": "optional",
+ "nodes": [{"id": "a", "x": 0.0, "y": 0.0}],
+ "edges": [{"u": "a", "v": "b", "p": 0.3, "length": 42.0}],
+ "ugvs":  [{"start": "a", "goal": "d"}],
+ "uavs":  [{"start": "a"}]}
+```
+``length`` (metres) defaults to the Euclidean distance, ``p`` to 0, ``uavs`` to none; unknown keys
+are an error.  Every problem raises :class:`ScenarioError` with a one-line message.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+class ScenarioError(ValueError):
+    """Bad scenario input; the message is one line naming the problem."""
+
+
+@dataclass(frozen=True)
+class Edge:
+    """An undirected road between vertex indices ``u`` and ``v``; ``length`` in metres."""
+
+    u: int
+    v: int
+    length: float
+    p: float
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A validated scenario: vertices, roads, the UGV team (start, goal) and the UAV starts."""
+
+    name: str
+    node_ids: list[str]
+    xy: np.ndarray
+    edges: list[Edge]
+    ugvs: list[tuple[int, int]]
+    uavs: list[int]
+
+    def index(self, node_id: str) -> int:
+        try:
+            return self.node_ids.index(node_id)
+        except ValueError:
+            raise ScenarioError(f"unknown node {node_id!r}") from None
+
+    def to_dict(self) -> dict[str, Any]:
+        ids = self.node_ids
+        return {
+            "name": self.name,
+            "nodes": [
+                {"id": i, "x": round(float(x), 4), "y": round(float(y), 4)}
+                for i, (x, y) in zip(ids, self.xy, strict=True)
+            ],
+            "edges": [
+                {"u": ids[e.u], "v": ids[e.v], "p": round(e.p, 6), "length": round(e.length, 4)}
+                for e in self.edges
+            ],
+            "ugvs": [{"start": ids[s], "goal": ids[g]} for s, g in self.ugvs],
+            "uavs": [{"start": ids[s]} for s in self.uavs],
+        }
+
+    def with_team(self, ugvs: list[tuple[int, int]] | None = None,
+                  uavs: list[int] | None = None) -> Scenario:
+        """A copy with another team (vertex indices)."""
+        return Scenario(self.name, self.node_ids, self.xy, self.edges,
+                        list(self.ugvs if ugvs is None else ugvs),
+                        list(self.uavs if uavs is None else uavs))
+
+
+_TOP = {"name", "nodes", "edges", "ugvs", "uavs"}
+_NODE = {"id", "x", "y"}
+_EDGE = {"u", "v", "p", "length"}
+
+
+def _number(value: Any, what: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise ScenarioError(f"{what} must be a finite number, got {value!r}")
+    return float(value)
+
+
+def _check_keys(obj: Any, allowed: set[str], required: set[str], what: str) -> None:
+    if not isinstance(obj, dict):
+        raise ScenarioError(f"{what} must be an object")
+    extra = sorted(set(obj) - allowed)
+    if extra:
+        raise ScenarioError(f"unknown key {extra[0]!r} in {what}")
+    missing = sorted(required - set(obj))
+    if missing:
+        raise ScenarioError(f"missing key {missing[0]!r} in {what}")
+
+
+def scenario_from_dict(data: Any) -> Scenario:
+    """Validate a parsed scenario JSON document."""
+    _check_keys(data, _TOP, {"nodes", "edges", "ugvs"}, "scenario")
+    nodes = data["nodes"]
+    if not isinstance(nodes, list) or not nodes:
+        raise ScenarioError("'nodes' must be a non-empty list")
+    ids: list[str] = []
+    xy = np.zeros((len(nodes), 2))
+    for i, nd in enumerate(nodes):
+        _check_keys(nd, _NODE, _NODE, f"node #{i}")
+        nid = nd["id"]
+        if not isinstance(nid, (str, int)) or isinstance(nid, bool):
+            raise ScenarioError(f"node #{i} id must be a string")
+        nid = str(nid)
+        if nid in ids:
+            raise ScenarioError(f"duplicate node id {nid!r}")
+        ids.append(nid)
+        xy[i] = (_number(nd["x"], f"node {nid!r} x"), _number(nd["y"], f"node {nid!r} y"))
+    pos = {nid: i for i, nid in enumerate(ids)}
+
+    def ref(value: Any, what: str) -> int:
+        key = str(value) if isinstance(value, (str, int)) and not isinstance(value, bool) else None
+        if key is None or key not in pos:
+            raise ScenarioError(f"{what} refers to unknown node {value!r}")
+        return pos[key]
+
+    edges_in = data["edges"]
+    if not isinstance(edges_in, list):
+        raise ScenarioError("'edges' must be a list")
+    edges: list[Edge] = []
+    seen: set[tuple[int, int]] = set()
+    for i, ed in enumerate(edges_in):
+        _check_keys(ed, _EDGE, {"u", "v"}, f"edge #{i}")
+        u = ref(ed["u"], f"edge #{i}")
+        v = ref(ed["v"], f"edge #{i}")
+        if u == v:
+            raise ScenarioError(f"edge #{i} is a loop on node {ids[u]!r}")
+        key = (min(u, v), max(u, v))
+        if key in seen:
+            raise ScenarioError(f"duplicate edge {ids[u]!r}-{ids[v]!r}")
+        seen.add(key)
+        p = _number(ed.get("p", 0.0), f"edge #{i} p")
+        if not 0.0 <= p <= 1.0:
+            raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: p={p} is outside [0, 1]")
+        if "length" in ed:
+            length = _number(ed["length"], f"edge #{i} length")
+        else:
+            length = float(np.hypot(*(xy[u] - xy[v])))
+        if length <= 0.0:
+            raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: length must be positive")
+        edges.append(Edge(u, v, length, p))
+
+    ugvs_in = data["ugvs"]
+    if not isinstance(ugvs_in, list) or not ugvs_in:
+        raise ScenarioError("'ugvs' must be a non-empty list")
+    ugvs: list[tuple[int, int]] = []
+    for i, ug in enumerate(ugvs_in):
+        _check_keys(ug, {"start", "goal"}, {"start", "goal"}, f"ugv #{i}")
+        ugvs.append((ref(ug["start"], f"ugv #{i} start"), ref(ug["goal"], f"ugv #{i} goal")))
+    uavs_in = data.get("uavs", [])
+    if not isinstance(uavs_in, list):
+        raise ScenarioError("'uavs' must be a list")
+    uavs: list[int] = []
+    for i, ua in enumerate(uavs_in):
+        _check_keys(ua, {"start"}, {"start"}, f"uav #{i}")
+        uavs.append(ref(ua["start"], f"uav #{i} start"))
+    name = data.get("name", "scenario")
+    if not isinstance(name, str):
+        raise ScenarioError("'name' must be a string")
+    scn = Scenario(name, ids, xy, edges, ugvs, uavs)
+    check_solvable(scn)
+    return scn
+
+
+def check_solvable(scn: Scenario) -> None:
+    """Raise unless every UGV's goal is reachable when every road with p < 1 is open."""
+    n = len(scn.node_ids)
+    parent = list(range(n))
+
+    def find(a: int) -> int:
+        while parent[a] != a:
+            parent[a] = parent[parent[a]]
+            a = parent[a]
+        return a
+
+    for e in scn.edges:
+        if e.p < 1.0:
+            parent[find(e.u)] = find(e.v)
+    for i, (s, g) in enumerate(scn.ugvs):
+        if find(s) != find(g):
+            raise ScenarioError(
+                f"ugv #{i}: goal {scn.node_ids[g]!r} is unreachable from {scn.node_ids[s]!r}")
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Read and validate a scenario JSON file."""
+    p = Path(path)
+    if not p.is_file():
+        raise ScenarioError(f"scenario file not found: {p}")
+    try:
+        data = json.loads(p.read_text())
+    except json.JSONDecodeError as exc:
+        raise ScenarioError(f"{p}: malformed JSON ({exc.msg} at line {exc.lineno})") from None
+    except UnicodeDecodeError:
+        raise ScenarioError(f"{p}: not a text file") from None
+    return scenario_from_dict(data)
+
+
+def save_scenario(scn: Scenario, path: str | Path) -> None:
+    Path(path).write_text(json.dumps(scn.to_dict(), indent=1) + "\n")

@@ -1,0 +1,117 @@
+"""Event-driven graph simulator: runs a team policy in one hidden world.
+
+Robots move at constant speed along their high-level actions; time jumps to the first robot that
+finishes (:func:`sap.transition.joint_step`).  A finisher on an UNKNOWN PBP reads its status from the
+hidden world and the shared belief is updated.  The policy is asked again at every event; a new
+observation thus interrupts every robot's action (paper Fig. 4).  Costs in metres, times in seconds.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sap.actions import check_route
+from sap.belief import BLOCKED, OPEN, TeamState, UgvPos, initial_state
+from sap.graph import RoadGraph
+from sap.planners import Planner
+from sap.transition import XY, joint_step, settle_team
+
+
+@dataclass
+class Event:
+    """One simulator event: time (s), the robots' positions after it, PBPs revealed with status."""
+
+    time_s: float
+    ugv_pos: list[UgvPos]
+    uav_xy: list[XY]
+    revealed: list[tuple[int, bool]]
+
+
+@dataclass
+class TrialResult:
+    """Outcome of one mission (metres, seconds)."""
+
+    cost: float
+    cost_per_ugv: list[float]
+    mission_time_s: float
+    steps: int
+    reached: bool
+    plan_times_s: list[float] = field(default_factory=list)
+    ap_times_s: list[float] = field(default_factory=list)
+    events: list[Event] = field(default_factory=list)
+    blocked_found: list[int] = field(default_factory=list)
+
+    @property
+    def plan_time_mean_s(self) -> float:
+        return float(np.mean(self.plan_times_s)) if self.plan_times_s else 0.0
+
+    @property
+    def plan_time_max_s(self) -> float:
+        return float(np.max(self.plan_times_s)) if self.plan_times_s else 0.0
+
+    @property
+    def ap_time_mean_s(self) -> float:
+        return float(np.mean(self.ap_times_s)) if self.ap_times_s else 0.0
+
+
+def _check_decision(graph: RoadGraph, state: TeamState, ugv_t: list[list[int] | None],
+                    uav_t: list[int | None]) -> None:
+    for i, (pos, done, route) in enumerate(zip(state.ugv_pos, state.ugv_done, ugv_t, strict=True)):
+        if done:
+            continue
+        why = "no action" if route is None else check_route(graph, pos, route, state.status)
+        if why:
+            raise ValueError(f"UGV {i} at {pos}: illegal action ({why})")
+    seen: set[int] = set()
+    for j, tgt in enumerate(uav_t):
+        if tgt is None:
+            continue
+        if not 0 <= tgt < graph.n_pbps:
+            raise ValueError(f"UAV {j} was given an invalid PBP {tgt}")
+        if tgt in seen:
+            raise ValueError(f"two UAVs were sent to PBP {tgt}")
+        seen.add(tgt)
+
+
+def run_trial(graph: RoadGraph, planner: Planner, world: np.ndarray,
+              ugvs: list[tuple[int, int]], uav_starts: list[int], rng: np.random.Generator,
+              ugv_speed: float = 1.0, uav_speed_ratio: float = 3.0, max_steps: int = 2000,
+              record_events: bool = False) -> TrialResult:
+    """Run ``planner`` in the hidden ``world`` ((K,) bool, True = blocked) until all UGVs arrive."""
+    state = initial_state(graph, ugvs, uav_starts)
+    cost = [0.0] * len(ugvs)
+    t = 0.0
+    steps = 0
+    plan_times: list[float] = []
+    ap_times: list[float] = []
+    events: list[Event] = []
+    found: list[int] = []
+    uav_speed = ugv_speed * uav_speed_ratio
+    while not state.all_done and steps < max_steps:
+        dec = planner.decide(state, rng)
+        steps += 1
+        plan_times.append(dec.plan_time_s)
+        ap_times.append(dec.ap_time_s)
+        ugv_t = [None if d else r for r, d in zip(dec.ugv_routes, state.ugv_done, strict=True)]
+        _check_decision(graph, state, ugv_t, dec.uav_targets)
+        step = joint_step(graph, state.status, state.ugv_pos, ugv_t, state.uav_xy,
+                          dec.uav_targets, ugv_speed, uav_speed)
+        t += step.dt
+        for i, m in enumerate(step.moved):
+            cost[i] += m
+        revealed = []
+        for k in step.reveal:
+            blk = bool(world[k])
+            state.status[k] = BLOCKED if blk else OPEN
+            revealed.append((k, blk))
+            if blk:
+                found.append(k)
+        state.ugv_pos, state.ugv_done = settle_team(graph, state.status, step.ugv_pos,
+                                                    state.ugv_goal, state.ugv_done)
+        state.uav_xy = step.uav_xy
+        if record_events:
+            events.append(Event(t, list(state.ugv_pos), list(state.uav_xy), revealed))
+    return TrialResult(sum(cost), cost, t, steps, state.all_done, plan_times, ap_times, events,
+                       found)

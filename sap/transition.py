@@ -1,0 +1,118 @@
+"""The SAP transition model (paper Eq. 2-5), shared by the tree search and the graph simulator.
+
+Every robot starts its high-level action from where it is.  The joint action lasts until the first
+robot finishes (``T' = min_sigma T(b, sigma)``); all others are advanced by ``T'`` along their
+actions.  A finisher that reaches an UNKNOWN PBP makes a new observation; the caller then branches
+(tree) or reads the true world (simulator) and every robot is re-planned.
+
+Units: metres, seconds, metres per second.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sap.belief import EPS, UNKNOWN, UgvPos, advance_route, at_node, route_length, settle
+from sap.graph import RoadGraph
+
+XY = tuple[float, float]
+Route = list[int] | tuple[int, ...]
+
+
+@dataclass
+class Step:
+    """Outcome of running one joint action to its first finisher.
+
+    Attributes:
+        dt: duration ``T'`` in seconds.
+        ugv_pos: UGV positions after ``dt`` (finishers exactly at their targets, not yet settled).
+        uav_xy: UAV positions after ``dt``.
+        moved: metres driven by each UGV during the step.
+        reveal: PBPs that finishers reached while UNKNOWN, in increasing order.
+        uav_arrived: for each UAV, the PBP it reached at the end of the step, or -1.
+    """
+
+    dt: float
+    ugv_pos: list[UgvPos]
+    uav_xy: list[XY]
+    moved: list[float]
+    reveal: list[int]
+    uav_arrived: list[int]
+
+
+def joint_step(graph: RoadGraph, status: np.ndarray, ugv_pos: list[UgvPos],
+               ugv_routes: list[Route | None], uav_xy: list[XY], uav_targets: list[int | None],
+               ugv_speed: float, uav_speed: float) -> Step:
+    """Advance every robot until the first one completes its action (``None``: no action).
+
+    A UGV's action is a route (see :mod:`sap.actions`), a UAV's the index of the PBP it flies to.
+    """
+    times: list[float] = []
+    rem_ugv: list[float] = []
+    for pos, route in zip(ugv_pos, ugv_routes, strict=True):
+        r = route_length(graph, pos, route) if route is not None else math.inf
+        rem_ugv.append(r)
+        times.append(r / ugv_speed)
+    rem_uav: list[float] = []
+    pxy = graph.xy
+    nv = graph.n_vertices
+    for (x, y), tgt in zip(uav_xy, uav_targets, strict=True):
+        if tgt is None:
+            r = math.inf
+        else:
+            tx, ty = pxy[nv + tgt]
+            r = math.hypot(tx - x, ty - y)
+        rem_uav.append(r)
+        times.append(r / uav_speed)
+    dt = min(times) if times else math.inf
+    if not math.isfinite(dt):
+        raise ValueError("no robot has an action")
+    reveal: set[int] = set()
+    new_ugv: list[UgvPos] = []
+    moved: list[float] = []
+    for pos, route, r in zip(ugv_pos, ugv_routes, rem_ugv, strict=True):
+        if route is None:
+            new_ugv.append(pos)
+            moved.append(0.0)
+            continue
+        step = ugv_speed * dt
+        if r / ugv_speed <= dt + EPS:
+            step = r
+            tgt = route[-1]
+            if tgt >= nv and status[tgt - nv] == UNKNOWN:
+                reveal.add(tgt - nv)
+        new_ugv.append(advance_route(graph, pos, route, step))
+        moved.append(step)
+    new_uav: list[XY] = []
+    arrived: list[int] = []
+    for (x, y), tgt, r in zip(uav_xy, uav_targets, rem_uav, strict=True):
+        if tgt is None:
+            new_uav.append((x, y))
+            arrived.append(-1)
+            continue
+        tx, ty = pxy[nv + tgt]
+        if r / uav_speed <= dt + EPS:
+            new_uav.append((float(tx), float(ty)))
+            arrived.append(tgt)
+            if status[tgt] == UNKNOWN:
+                reveal.add(tgt)
+        else:
+            f = uav_speed * dt / r
+            new_uav.append((x + f * (tx - x), y + f * (ty - y)))
+            arrived.append(-1)
+    return Step(dt, new_ugv, new_uav, moved, sorted(reveal), arrived)
+
+
+def settle_team(graph: RoadGraph, status: np.ndarray, ugv_pos: list[UgvPos],
+                goals: list[int], done: list[bool]) -> tuple[list[UgvPos], list[bool]]:
+    """Settle positions after the observations are applied; a UGV on its goal is done."""
+    out_pos: list[UgvPos] = []
+    out_done: list[bool] = []
+    for pos, goal, was in zip(ugv_pos, goals, done, strict=True):
+        p = settle(graph, pos, status)
+        out_pos.append(p)
+        out_done.append(was or p == at_node(goal))
+    return out_pos, out_done

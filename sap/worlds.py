@@ -1,0 +1,112 @@
+"""Sampling hidden worlds: the true world of a trial, and a planner's particles.
+
+A world is a ``(K,)`` boolean vector, ``True`` where a PBP is blocked.  Each PBP is blocked
+independently with its probability ``p``, and any world in which some UGV cannot reach its goal is
+resampled (DESIGN.md).  The world of trial ``t`` depends only on ``(seed, t)``, so every planner is
+compared on the same worlds (common random numbers).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
+from sap.graph import RoadGraph
+from sap.paths import BatchedPaths, dijkstra, distance_from_position, position_sources
+
+#: Cost in metres charged to a sampled world in which a UGV cannot reach its goal at all.  Worlds
+#: are resampled until solvable, so this only applies when rejection sampling gives up.
+UNREACHABLE_PENALTY = 500.0
+
+
+class UnsolvableError(RuntimeError):
+    """No solvable world could be drawn."""
+
+
+def sample_blocked(graph: RoadGraph, status: np.ndarray, rng: np.random.Generator,
+                   count: int) -> np.ndarray:
+    """``(count, K)`` worlds drawn from the belief: known PBPs fixed, unknown ones Bernoulli(p)."""
+    blocked = rng.random((count, graph.n_pbps)) < graph.pbp_p
+    blocked[:, status == BLOCKED] = True
+    blocked[:, status == OPEN] = False
+    return blocked
+
+
+def reachable(graph: RoadGraph, blocked: np.ndarray, pos: UgvPos, goal: int) -> bool:
+    dist, _ = dijkstra(graph, position_sources(graph, pos, blocked), blocked, target=goal)
+    return dist[goal] < np.inf
+
+
+def trial_world(graph: RoadGraph, ugvs: list[tuple[int, int]], seed: int, trial: int,
+                max_tries: int = 100_000) -> np.ndarray:
+    """The hidden world of trial ``trial`` under ``seed``: same for every planner."""
+    rng = np.random.default_rng([seed, trial, 7919])
+    status = graph.initial_status()
+    for _ in range(max_tries):
+        world = sample_blocked(graph, status, rng, 1)[0]
+        if all(reachable(graph, world, at_node(s), g) for s, g in ugvs):
+            return world
+    raise UnsolvableError(f"no solvable world in {max_tries} draws")
+
+
+class WorldPool:
+    """A planner's particles: sampled worlds consistent with the belief, with distances to goals.
+
+    Attributes:
+        blocked: ``(W, K)`` bool, the sampled worlds.
+        goals: the distinct goal vertices.
+        dist: ``(G, W, n)`` metres from every augmented vertex to each goal in each world.
+    """
+
+    def __init__(self, graph: RoadGraph, paths: BatchedPaths, status: np.ndarray,
+                 ugv_pos: list[UgvPos], ugv_goal: list[int], count: int,
+                 rng: np.random.Generator, max_draws: int = 50) -> None:
+        self.graph = graph
+        self.goals = sorted(set(ugv_goal))
+        gidx = {g: i for i, g in enumerate(self.goals)}
+        self.goal_index = [gidx[g] for g in ugv_goal]
+        kept_b: list[np.ndarray] = []
+        kept_d: list[np.ndarray] = []
+        have = 0
+        drawn = 0
+        batch = count
+        while have < count and drawn < max_draws * count:
+            fresh = sample_blocked(graph, status, rng, batch)
+            drawn += batch
+            dist = paths.to_targets(fresh, self.goals)
+            ok = ~self._unsolvable(dist, ugv_pos)
+            kept_b.append(fresh[ok])
+            kept_d.append(dist[:, ok])
+            have += int(ok.sum())
+            # draw more at once when solvable worlds are rare
+            rate = max(have / drawn, 1.0 / (4 * count))
+            batch = int(min(max((count - have) / rate * 1.2, 16), 8 * count))
+        if have == 0:
+            # no solvable world found: keep unsolvable ones, charged UNREACHABLE_PENALTY
+            blocked, dist = fresh, dist
+        else:
+            blocked = np.concatenate(kept_b)
+            dist = np.concatenate(kept_d, axis=1)
+            if have < count:  # i.i.d. from the same conditional law: resample with replacement
+                idx = rng.integers(0, have, size=count)
+                blocked, dist = blocked[idx], dist[:, idx]
+            blocked, dist = blocked[:count], dist[:, :count]
+        self.solvable_rate = have / max(drawn, 1)
+        self.blocked = blocked
+        self.dist = dist
+        self.unknown = status == UNKNOWN
+
+    def _unsolvable(self, dist: np.ndarray, ugv_pos: list[UgvPos]) -> np.ndarray:
+        bad = np.zeros(dist.shape[1], dtype=bool)
+        for pos, gi in zip(ugv_pos, self.goal_index, strict=True):
+            bad |= ~np.isfinite(distance_from_position(self.graph, dist[gi], pos))
+        return bad
+
+    @property
+    def size(self) -> int:
+        return self.blocked.shape[0]
+
+    def cost_to_go(self, ugv: int, pos: UgvPos) -> np.ndarray:
+        """``(W,)`` shortest distance (metres) from ``pos`` to UGV ``ugv``'s goal in every world."""
+        d = distance_from_position(self.graph, self.dist[self.goal_index[ugv]], pos)
+        return np.where(np.isfinite(d), d, UNREACHABLE_PENALTY)

@@ -1,0 +1,75 @@
+import pytest
+
+from sap.exact import ExactCTP, TooLargeError, clairvoyant_cost, exact_values
+from sap.graph import build_graph
+from sap.scenario import scenario_from_dict
+from tests.conftest import load, two_routes
+
+
+def test_two_routes_closed_form():
+    scn, g = two_routes()
+    vals = exact_values(g, *scn.ugvs[0])
+    assert vals["exact_ctp"] == pytest.approx(25.0)
+    assert vals["clairvoyant"] == pytest.approx(20.0)
+
+
+@pytest.mark.parametrize("p, detour, exact, clair", [
+    # try the direct road: (1-p)*10 + p*(5 + 5 + detour)
+    (0.2, 30.0, 0.8 * 10 + 0.2 * 40, 0.8 * 10 + 0.2 * 30),
+    # a short detour beats gambling: 12 < 0.5*10 + 0.5*22
+    (0.5, 12.0, 12.0, 0.5 * 10 + 0.5 * 12),
+    # always open: the direct road
+    (0.0, 30.0, 10.0, 10.0),
+    (0.9, 30.0, 30.0, 0.1 * 10 + 0.9 * 30),
+])
+def test_two_routes_family(p, detour, exact, clair):
+    scn, g = two_routes(p, detour)
+    vals = exact_values(g, *scn.ugvs[0])
+    assert vals["exact_ctp"] == pytest.approx(exact)
+    assert vals["clairvoyant"] == pytest.approx(clair)
+
+
+def test_series_of_two_uncertain_roads():
+    # s -(10, p=.5)- a -(10, p=.5)- g, and a certain detour s-g of 50.
+    # Optimal: try; if the first PBP is blocked, back (10) + 50; at a, try the second:
+    # second blocked -> back 5 to a, then a->s 10 and detour 50.
+    scn = scenario_from_dict({
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "a", "x": 10, "y": 0},
+                  {"id": "g", "x": 20, "y": 0}, {"id": "m", "x": 10, "y": 40}],
+        "edges": [{"u": "s", "v": "a", "p": 0.5}, {"u": "a", "v": "g", "p": 0.5},
+                  {"u": "s", "v": "m", "length": 25}, {"u": "m", "v": "g", "length": 25}],
+        "ugvs": [{"start": "s", "goal": "g"}],
+    })
+    g = build_graph(scn)
+    # V(a) = 5 + .5*5 + .5*(5 + 10 + 50) = 40 >? going back 10+50 = 60: try -> 40
+    v_a = 5 + 0.5 * 5 + 0.5 * (5 + 10 + 50)
+    v_s = 5 + 0.5 * (5 + 50) + 0.5 * (5 + v_a)
+    assert ExactCTP(g, 2).value(0) == pytest.approx(min(v_s, 50.0))
+    assert clairvoyant_cost(g, 0, 2) == pytest.approx(0.25 * 20 + 0.75 * 50)
+
+
+def test_matches_independent_solver(reference_values):
+    for name, ref in reference_values.items():
+        scn, g = load(name)
+        vals = exact_values(g, *scn.ugvs[0])
+        assert vals["exact_ctp"] == pytest.approx(ref["exact_ctp"], abs=1e-5), name
+        assert vals["clairvoyant"] == pytest.approx(ref["clairvoyant"], abs=1e-5), name
+
+
+def test_conditioning_on_solvable_worlds():
+    # the only route is uncertain: every solvable world has it open
+    scn = scenario_from_dict({
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 10, "y": 0}],
+        "edges": [{"u": "s", "v": "g", "p": 0.7}],
+        "ugvs": [{"start": "s", "goal": "g"}],
+    })
+    vals = exact_values(build_graph(scn), 0, 1)
+    assert vals == pytest.approx({"exact_ctp": 10.0, "clairvoyant": 10.0})
+
+
+def test_too_large_is_refused():
+    from networks.generators import generate
+
+    scn = generate("random", 0)
+    with pytest.raises(TooLargeError):
+        ExactCTP(build_graph(scn), scn.ugvs[0][1])
