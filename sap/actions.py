@@ -9,6 +9,7 @@ target is a prefix of one of these routes.  Lengths in metres.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -84,7 +85,7 @@ def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...
         return f"route starts at {route[0]}, not at an end of the UGV's edge"
     elif route[0] == b and b >= n and status[b - n] == BLOCKED:
         return "route passes a blocked PBP"
-    for i, (x, y) in enumerate(zip(route[:-1], route[1:], strict=True)):
+    for i, (x, y) in enumerate(itertools.pairwise(route)):
         if not graph.has_edge(x, y):
             return f"route jumps from {x} to {y}"
         if x >= n and status[x - n] != OPEN and not (i == 0 and b < 0):

@@ -8,6 +8,7 @@ side it came from: it can only go back to ``a``.  A UAV position is a point ``(x
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -70,11 +71,8 @@ def route_length(graph: RoadGraph, pos: UgvPos, route: list[int]) -> float:
     ``route[0]`` is the vertex the UGV stands on, or the end of its current edge it heads to.
     """
     a, b, d = pos
-    if b < 0:
-        total = 0.0
-    else:
-        total = d if route[0] == a else graph.length(a, b) - d
-    for x, y in zip(route[:-1], route[1:], strict=True):
+    total = 0.0 if b < 0 else d if route[0] == a else graph.length(a, b) - d
+    for x, y in itertools.pairwise(route):
         total += graph.length(x, y)
     return total
 
@@ -92,7 +90,7 @@ def advance_route(graph: RoadGraph, pos: UgvPos, route: list[int], dist: float) 
             if dist < rest - EPS:
                 return (a, b, d + dist)
             dist -= rest
-    for x, y in zip(route[:-1], route[1:], strict=True):
+    for x, y in itertools.pairwise(route):
         length = graph.length(x, y)
         if dist < length - EPS:
             return (x, y, max(dist, 0.0))

@@ -62,7 +62,7 @@ class MCTSConfig:
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("state", "match", "visits", "root", "terminal", "terminal_cost", "_leaf")
+    __slots__ = ("_leaf", "match", "root", "state", "terminal", "terminal_cost", "visits")
 
     def __init__(self, state: TeamState, match: np.ndarray) -> None:
         self.state = state
@@ -77,7 +77,7 @@ class _Node:
 class _Decision:
     """One robot's choice inside a joint action: UCB statistics over its candidate actions."""
 
-    __slots__ = ("level", "actions", "n", "q", "children", "visits", "untried")
+    __slots__ = ("actions", "children", "level", "n", "q", "untried", "visits")
 
     def __init__(self, level: int, actions: list[Action], rng: np.random.Generator,
                  prior: list[float] | None = None, prior_visits: int = 1) -> None:
@@ -101,7 +101,7 @@ class _Decision:
 class _Transition:
     """A complete joint action from a belief node: its duration, cost and successors."""
 
-    __slots__ = ("cost", "ugv_pos", "uav_xy", "reveal", "children")
+    __slots__ = ("children", "cost", "counts", "outcomes", "reveal", "uav_xy", "ugv_pos")
 
     def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY], reveal: list[int]):
         self.cost = cost
@@ -109,6 +109,9 @@ class _Transition:
         self.uav_xy = uav_xy
         self.reveal = reveal
         self.children: dict[tuple[bool, ...], _Node] = {}
+        #: observation outcomes among the node's particles: (obs, probability, particle indices)
+        self.outcomes: list[tuple[tuple[bool, ...], float, np.ndarray]] = []
+        self.counts: list[int] = []
 
 
 @dataclass
@@ -201,7 +204,20 @@ class TeamMCTS:
                 uav_t[idx] = a if isinstance(a, int) else None
         step = joint_step(self.graph, st.status, st.ugv_pos, ugv_t, st.uav_xy, uav_t,
                           self.cfg.ugv_speed, self.cfg.ugv_speed * self.cfg.uav_speed_ratio)
-        return _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
+        tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
+        if tr.reveal:
+            idx = np.flatnonzero(node.match)
+            if idx.size:
+                pats = self.pool.blocked[np.ix_(idx, tr.reveal)]
+                uniq, inv = np.unique(pats, axis=0, return_inverse=True)
+                inv = inv.reshape(-1)
+                for j, row in enumerate(uniq):
+                    members = idx[inv == j]
+                    self.rng.shuffle(members)
+                    tr.outcomes.append((tuple(bool(v) for v in row), members.size / idx.size,
+                                        members))
+                tr.counts = [0] * len(tr.outcomes)
+        return tr
 
     def _child(self, node: _Node, tr: _Transition, obs: tuple[bool, ...]) -> _Node:
         st = node.state
@@ -276,7 +292,17 @@ class TeamMCTS:
             dec = child
         tr = child
         blocked = self.pool.blocked
-        obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
+        if tr.outcomes:
+            # low-discrepancy chance node: follow the outcome furthest below its probability,
+            # with a particle of that outcome
+            total = sum(tr.counts) + 1
+            j = max(range(len(tr.outcomes)),
+                    key=lambda o: tr.outcomes[o][1] * total - tr.counts[o])
+            obs, _, members = tr.outcomes[j]
+            world = int(members[tr.counts[j] % members.size])
+            tr.counts[j] += 1
+        else:
+            obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
         nxt = tr.children.get(obs)
         if nxt is None:
             nxt = self._child(node, tr, obs)

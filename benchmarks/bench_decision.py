@@ -1,0 +1,72 @@
+"""Decision-time benchmark: median wall-clock seconds per decision, one core.
+
+    python benchmarks/bench_decision.py [--env random] [--planners ctp] [--rollouts 1000]
+        [--scenarios 5] [--trials 2]
+
+Decisions are collected over whole missions (graph simulator) on ``--scenarios`` generated
+environments x ``--trials`` worlds each, so early (large-tree) and late decisions both count.
+"""
+
+from __future__ import annotations
+
+import os
+
+for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(var, "1")
+
+import argparse  # noqa: E402
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from networks.generators import generate  # noqa: E402
+from sap.graph import build_graph  # noqa: E402
+from sap.mcts import MCTSConfig  # noqa: E402
+from sap.planners import make_planner  # noqa: E402
+from sap.simulator import run_trial  # noqa: E402
+from sap.worlds import trial_world  # noqa: E402
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--env", default="random")
+    ap.add_argument("--planners", default="ctp", help="comma-separated planner names")
+    ap.add_argument("--rollouts", type=int, default=1000)
+    ap.add_argument("--scenarios", type=int, default=5)
+    ap.add_argument("--trials", type=int, default=2)
+    ap.add_argument("--ugvs", type=int, default=1)
+    ap.add_argument("--uavs", type=int, default=1)
+    args = ap.parse_args()
+    try:
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    except (AttributeError, OSError):
+        pass
+    medians: dict[str, float] = {}
+    for name in args.planners.split(","):
+        times: list[float] = []
+        ap_times: list[float] = []
+        t0 = time.perf_counter()
+        for s in range(args.scenarios):
+            scn = generate(args.env, s, args.ugvs, args.uavs)
+            g = build_graph(scn)
+            pl = make_planner(name, g, scn.ugvs, MCTSConfig(rollouts=args.rollouts))
+            uavs = scn.uavs if name != "ctp" else []
+            for t in range(args.trials):
+                res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, t), scn.ugvs, uavs,
+                                np.random.default_rng([s, t]))
+                times += res.plan_times_s
+                ap_times += res.ap_times_s
+        x = np.asarray(times)
+        medians[name] = float(np.median(x))
+        print(f"{name:>10} on {args.env} ({args.ugvs} UGV, {args.uavs} UAV, {args.rollouts} rollouts): "
+              f"median {np.median(x):.3f} s, p90 {np.percentile(x, 90):.3f} s, "
+              f"mean {x.mean():.3f} s, max {x.max():.3f} s over {x.size} decisions; "
+              f"median AP {np.median(ap_times):.4f} s; wall {time.perf_counter() - t0:.1f} s")
+    if "ctp" in medians:
+        for name, m in medians.items():
+            if name != "ctp":
+                print(f"ratio {name}/ctp median decision time: {m / medians['ctp']:.2f}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,90 @@
+"""The POMCP CTP planner held to account by the exact solver on the same worlds."""
+
+import numpy as np
+import pytest
+
+from networks.generators import generate
+from sap.exact import clairvoyant_cost
+from sap.graph import build_graph
+from sap.mcts import MCTSConfig
+from sap.planners import CTPPlanner, ExactPlanner, OptimisticPlanner
+from sap.scenario import Edge
+from sap.simulator import run_trial
+from sap.stats import mean_ci95
+from sap.worlds import trial_world
+from tests.conftest import load, two_routes
+
+
+def paired_costs(scn, g, planner, trials, seed=0):
+    exact = ExactPlanner(g, *scn.ugvs[0])
+    a, b = [], []
+    for t in range(trials):
+        world = trial_world(g, scn.ugvs, seed, t)
+        a.append(run_trial(g, exact, world, scn.ugvs, [], np.random.default_rng([seed, t])).cost)
+        b.append(run_trial(g, planner, world, scn.ugvs, [],
+                           np.random.default_rng([seed, t, 1])).cost)
+    return exact.value, np.array(a), np.array(b)
+
+
+def test_two_routes_ctp_tries_the_gamble():
+    scn, g = two_routes()
+    value, ex, ctp = paired_costs(scn, g, CTPPlanner(g, MCTSConfig(rollouts=300)), 60)
+    assert value == pytest.approx(25.0)
+    assert np.allclose(ex, ctp)  # same decisions as the optimum, world by world
+
+
+def small_town(seed: int, uncertain: int):
+    """A dense town with only ``uncertain`` roads left uncertain (exact solver size)."""
+    scn = generate("random", seed)
+    keep = set(np.random.default_rng(seed).choice(len(scn.edges), uncertain, replace=False))
+    edges = [e if i in keep else Edge(e.u, e.v, e.length, 0.0) for i, e in enumerate(scn.edges)]
+    scn2 = type(scn)(scn.name, scn.node_ids, scn.xy, edges, scn.ugvs, [])
+    return scn2, build_graph(scn2)
+
+
+CASES = [("small-14.json", None), ("small-23.json", None), ("small-24.json", None),
+         ("small-28.json", None), ("town", (4, 9)), ("town", (7, 10))]
+
+
+@pytest.mark.parametrize("name, town", CASES)
+def test_ctp_within_3_percent_of_exact(name, town):
+    scn, g = load(name) if town is None else small_town(*town)
+    n_unc = int(((g.pbp_p > 0) & (g.pbp_p < 1)).sum())
+    assert 6 <= n_unc <= 10
+    value, ex, ctp = paired_costs(scn, g, CTPPlanner(g, MCTSConfig(rollouts=1000)), 120)
+    gap, ci = mean_ci95(ctp - ex)
+    # the exact policy's mean on these worlds agrees with its expectation
+    m, ci_ex = mean_ci95(ex)
+    assert abs(m - value) <= 2.5 * ci_ex + 1e-9
+    assert gap <= 0.03 * value, f"CTP {ctp.mean():.1f} vs exact {ex.mean():.1f} (+-{ci:.1f})"
+
+
+@pytest.mark.parametrize("name", ["small-14.json", "small-24.json"])
+def test_no_planner_beats_the_clairvoyant_bound(name):
+    scn, g = load(name)
+    bound = clairvoyant_cost(g, *scn.ugvs[0])
+    for planner in (CTPPlanner(g, MCTSConfig(rollouts=300)), OptimisticPlanner(g)):
+        costs = [run_trial(g, planner, trial_world(g, scn.ugvs, 5, t), scn.ugvs, [],
+                           np.random.default_rng(t)).cost for t in range(80)]
+        m, ci = mean_ci95(costs)
+        assert m >= bound - ci, planner.name
+
+
+def test_ctp_beats_optimistic_on_average():
+    scn, g = load("small-24.json")
+    ctp, opt = CTPPlanner(g, MCTSConfig(rollouts=500)), OptimisticPlanner(g)
+    worlds = [trial_world(g, scn.ugvs, 2, t) for t in range(60)]
+    c = [run_trial(g, ctp, w, scn.ugvs, [], np.random.default_rng(i)).cost
+         for i, w in enumerate(worlds)]
+    o = [run_trial(g, opt, w, scn.ugvs, [], np.random.default_rng(i)).cost
+         for i, w in enumerate(worlds)]
+    assert np.mean(c) < np.mean(o)
+
+
+@pytest.mark.parametrize("env", ["bridges", "islands", "random"])
+def test_several_ugvs_complete(env):
+    scn = generate(env, 1, n_ugvs=3, n_uavs=0)
+    g = build_graph(scn)
+    res = run_trial(g, CTPPlanner(g, MCTSConfig(rollouts=150)), trial_world(g, scn.ugvs, 0, 0),
+                    scn.ugvs, [], np.random.default_rng(0))
+    assert res.reached and len(res.cost_per_ugv) == 3 and all(c > 0 for c in res.cost_per_ugv)
