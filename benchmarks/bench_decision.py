@@ -15,6 +15,7 @@ for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(var, "1")
 
 import argparse  # noqa: E402
+import contextlib  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
@@ -37,10 +38,8 @@ def main() -> None:
     ap.add_argument("--ugvs", type=int, default=1)
     ap.add_argument("--uavs", type=int, default=1)
     args = ap.parse_args()
-    try:
+    with contextlib.suppress(AttributeError, OSError):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
-    except (AttributeError, OSError):
-        pass
     medians: dict[str, float] = {}
     for name in args.planners.split(","):
         times: list[float] = []
