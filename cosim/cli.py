@@ -94,20 +94,23 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 @click.option("--uavs", type=click.IntRange(min=0), default=None, help="Number of UAVs.")
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed as a multiple of the UGV speed.")
+@click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True,
+              help="UAV candidates kept per UAV by SAP-DAP / SAP-IAP.")
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True,
               help="UCB constant as a fraction of the root cost-to-go.")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
-            uav_speed_ratio: float, max_depth: int, exploration: float, out: str) -> None:
+            uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
+            out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
                      uav_speed_ratio=uav_speed_ratio)
     try:
-        pl = make_planner(planner, graph, scn.ugvs, cfg)
+        pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k)
     except (ValueError, TooLargeError) as exc:
         raise InputError(str(exc)) from None
     out_path = Path(out)
@@ -115,7 +118,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
         out_path.parent.mkdir(parents=True, exist_ok=True)
     config = {"command": "sim", "scenario": scn.to_dict(), "planner": planner, "trials": trials,
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
-              "exploration": exploration, "uav_speed_ratio": uav_speed_ratio,
+              "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     out_path.with_suffix(".config.json").write_text(json.dumps(config, indent=1) + "\n")
     costs: list[float] = []
@@ -133,11 +136,12 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
             except UnsolvableError as exc:
                 raise InputError(f"scenario {scn.name}: {exc}") from None
             rng = np.random.default_rng([seed, t, 1])
-            res = run_trial(graph, pl, world, scn.ugvs, scn.uavs, rng,
+            uav_starts = [] if planner in ("ctp", "optimistic", "exact") else scn.uavs
+            res = run_trial(graph, pl, world, scn.ugvs, uav_starts, rng,
                             uav_speed_ratio=uav_speed_ratio)
             writer.writerow({
                 "trial": t, "seed": seed, "scenario": scn.name, "planner": planner,
-                "n_ugvs": len(scn.ugvs), "n_uavs": len(scn.uavs), "rollouts": rollouts,
+                "n_ugvs": len(scn.ugvs), "n_uavs": len(uav_starts), "rollouts": rollouts,
                 "cost": round(res.cost, 4),
                 "cost_per_ugv": ";".join(f"{c:.4f}" for c in res.cost_per_ugv),
                 "mission_time_s": round(res.mission_time_s, 4), "steps": res.steps,

@@ -127,6 +127,23 @@ class BatchedPaths:
         return dist.reshape(n_t, n_w, self.graph.n)
 
 
+def from_position(paths: BatchedPaths, blocked: np.ndarray, pos: UgvPos) -> np.ndarray:
+    """``(W, n)`` metres from a UGV position to every augmented vertex in each world."""
+    graph = paths.graph
+    blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
+    dist = np.full((blocked.shape[0], graph.n), INF)
+    a, b, d = pos
+    n = graph.n_vertices
+    if b < 0:
+        dist[:, a] = 0.0
+    else:
+        ok_a = ~blocked[:, a - n] if a >= n else np.ones(blocked.shape[0], dtype=bool)
+        ok_b = ~blocked[:, b - n] if b >= n else np.ones(blocked.shape[0], dtype=bool)
+        dist[ok_a, a] = d
+        dist[ok_b, b] = graph.length(a, b) - d
+    return paths.relax(dist, halfedge_weights(graph, blocked))
+
+
 def distance_from_position(graph: RoadGraph, dist_to_goal: np.ndarray, pos: UgvPos) -> np.ndarray:
     """Distance (metres) from a UGV position given distances-to-goal of its edge ends.
 

@@ -118,16 +118,72 @@ class ExactPlanner:
         return Decision([route], [None] * len(state.uav_xy), time.perf_counter() - t0)
 
 
-PLANNERS = ("ctp", "optimistic", "exact")
+class SAPPlanner:
+    """Scout-Assisted Planning: POMCP over joint UGV + UAV actions with interruption.
+
+    ``pruning``: ``"none"`` (SAP, every unknown PBP is a UAV candidate), ``"dap"`` (SAP-DAP) or
+    ``"iap"`` (SAP-IAP); the pruned variants keep the ``top_k`` best PBPs per UAV in every tree
+    node.  For IAP the team value change is estimated once per decision at the root belief
+    (``iap_samples`` realisations); inside the tree it is re-ranked with each node's UAV position and
+    the PBPs still unknown there.  ``ap_time_s`` is the time spent scoring drone actions.
+    """
+
+    def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
+                 top_k: int = 1, iap_samples: int = 1000) -> None:
+        if pruning not in ("none", "dap", "iap"):
+            raise ValueError(f"unknown pruning {pruning!r}")
+        self.graph = graph
+        self.cfg = config or MCTSConfig()
+        self.pruning = pruning
+        self.top_k = top_k
+        self.iap_samples = iap_samples
+        self.name = {"none": "sap", "dap": "sap-dap", "iap": "sap-iap"}[pruning]
+        self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
+        self._ap = 0.0
+        self._vc: np.ndarray | None = None
+
+    def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
+        from sap.pruning import dap_scores, iap_scores, top_k
+
+        t0 = time.perf_counter()
+        if self.pruning == "none":
+            out = [int(k) for k in np.flatnonzero(state.status == UNKNOWN) if int(k) not in taken]
+        elif self.pruning == "dap":
+            out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
+        else:
+            assert self._vc is not None
+            speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
+            out = top_k(iap_scores(self.graph, state, uav, self._vc, speed), state.status, taken,
+                        self.top_k)
+        self._ap += time.perf_counter() - t0
+        return out
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        from sap.pruning import team_value_change
+
+        t0 = time.perf_counter()
+        self._ap = 0.0
+        if self.pruning == "iap":
+            self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
+            self._ap = time.perf_counter() - t0
+        res = self.mcts.plan(state, rng)
+        return Decision(res.ugv_routes, res.uav_targets, time.perf_counter() - t0, self._ap,
+                        info={"value": res.value, "tree_nodes": res.tree_nodes})
+
+
+PLANNERS = ("ctp", "sap", "sap-dap", "sap-iap", "optimistic", "exact")
 
 
 def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
-                 config: MCTSConfig | None = None) -> Planner:
+                 config: MCTSConfig | None = None, top_k: int = 1) -> Planner:
     """Build a planner by its CLI name (see :data:`PLANNERS`)."""
     if name == "ctp":
         return CTPPlanner(graph, config)
     if name == "optimistic":
         return OptimisticPlanner(graph)
+    if name in ("sap", "sap-dap", "sap-iap"):
+        pruning = {"sap": "none", "sap-dap": "dap", "sap-iap": "iap"}[name]
+        return SAPPlanner(graph, config, pruning, top_k)
     if name == "exact":
         if len(ugvs) != 1:
             raise ValueError("the exact planner handles exactly one UGV")

@@ -1,0 +1,125 @@
+"""Drone-action pruning: distance-based (DAP, paper Eq. 7) and information-gain-based (IAP, Eq. 11).
+
+- DAP score of PBP ``e`` for any UAV: ``1 / sum_i dist(q_ugv_i, q_e)`` (Euclidean, metres).
+- IAP score of PBP ``e`` for UAV ``j``: ``v_I = (1 / t_uav) * p_e (1 - p_e) * sum_i v_c^i`` with
+  ``t_uav`` the UAV's straight-line flight time (s) and ``v_c^i = V(b | e blocked) - V(b | e open)``,
+  the value change of UGV ``i`` (metres), estimated by :func:`value_change`.
+
+The pruned planners keep the top-K PBPs per UAV (default K = 1).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sap.belief import UNKNOWN, TeamState, UgvPos, ugv_xy
+from sap.graph import RoadGraph
+from sap.paths import BatchedPaths, distance_from_position, from_position
+from sap.worlds import UNREACHABLE_PENALTY, sample_blocked
+
+
+def value_change(graph: RoadGraph, status: np.ndarray, pos: UgvPos, goal: int,
+                 rng: np.random.Generator, samples: int = 1000,
+                 paths: BatchedPaths | None = None,
+                 penalty: float = UNREACHABLE_PENALTY) -> np.ndarray:
+    """``(K,)`` value change ``v_c`` (metres) of every PBP for one UGV at ``pos`` heading to ``goal``.
+
+    ``V(b | e blocked)`` and ``V(b | e open)`` are means over ``samples`` realisations of the other
+    unknown PBPs of the shortest-path cost from ``pos`` to ``goal`` (``penalty`` where unreachable).
+    Both values are evaluated on the same realisations (paired), all edges and samples at once:
+    from the distances to the goal and from the robot in each sampled world, forcing ``e`` open is a
+    minimum over the paths through ``e``; forcing it blocked needs a new shortest path only in the
+    worlds where ``e`` is open and on a shortest path, and those are batched together.  Clipped at
+    0; exactly 0 for PBPs whose status is known (p in {0, 1} or observed).  This is also the label
+    generator of the learned predictor.
+    """
+    paths = paths or BatchedPaths(graph)
+    out = np.zeros(graph.n_pbps)
+    unknown = np.flatnonzero(status == UNKNOWN)
+    if unknown.size == 0 or samples <= 0:
+        return out
+    n = graph.n_vertices
+    worlds = sample_blocked(graph, status, rng, samples)
+    to_goal = paths.to_targets(worlds, [goal])[0]
+    from_pos = from_position(paths, worlds, pos)
+    sp = distance_from_position(graph, to_goal, pos)
+    a, b, d = pos
+    recompute: list[tuple[int, np.ndarray]] = []
+    sp_open_all = {}
+    sp_blk_all = {}
+    for k in unknown:
+        u, v = (int(x) for x in graph.pbp_ends[k])
+        node = n + int(k)
+        h = float(graph.pbp_half[k])
+        via = np.minimum(from_pos[:, u] + 2 * h + to_goal[:, v], from_pos[:, v] + 2 * h + to_goal[:, u])
+        if b >= 0 and node in (a, b):  # the UGV is on this road, next to the PBP
+            other_end = b if node == a else a
+            to_pbp = d if node == a else graph.length(a, b) - d
+            far = v if other_end == u else u
+            via = np.minimum(via, to_pbp + h + to_goal[:, far])
+        blk = worlds[:, k]
+        sp_open = np.where(blk, np.minimum(sp, via), sp)
+        sp_blk = sp.copy()
+        on_path = ~blk & (via <= sp + 1e-9) & np.isfinite(sp)
+        if on_path.any():
+            recompute.append((int(k), np.flatnonzero(on_path)))
+        sp_open_all[int(k)] = sp_open
+        sp_blk_all[int(k)] = sp_blk
+    if recompute:
+        rows = np.concatenate([w for _, w in recompute])
+        forced = worlds[rows].copy()
+        col = np.concatenate([np.full(w.size, k) for k, w in recompute])
+        forced[np.arange(rows.size), col] = True
+        again = distance_from_position(graph, paths.to_targets(forced, [goal])[0], pos)
+        start = 0
+        for k, w in recompute:
+            sp_blk_all[k][w] = again[start:start + w.size]
+            start += w.size
+    for k in unknown:
+        hi = np.minimum(sp_blk_all[int(k)], penalty)
+        lo = np.minimum(sp_open_all[int(k)], penalty)
+        out[k] = max(0.0, float(hi.mean() - lo.mean()))
+    return out
+
+
+def team_value_change(graph: RoadGraph, state: TeamState, rng: np.random.Generator,
+                      samples: int = 1000, paths: BatchedPaths | None = None) -> np.ndarray:
+    """``sum_i v_c^i`` over the UGVs that have not arrived (paper Eq. 9), metres."""
+    paths = paths or BatchedPaths(graph)
+    total = np.zeros(graph.n_pbps)
+    for pos, goal, done in zip(state.ugv_pos, state.ugv_goal, state.ugv_done, strict=True):
+        if not done:
+            total += value_change(graph, state.status, pos, goal, rng, samples, paths)
+    return total
+
+
+def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: np.ndarray,
+               uav_speed: float) -> np.ndarray:
+    """``(K,)`` IAP priority of each PBP for UAV ``uav`` (Eq. 11); 0 for known PBPs."""
+    x, y = state.uav_xy[uav]
+    pxy = graph.xy[graph.n_vertices:]
+    t = np.hypot(pxy[:, 0] - x, pxy[:, 1] - y) / uav_speed
+    p = graph.pbp_p
+    score = p * (1.0 - p) * team_vc / np.maximum(t, 1e-6)
+    score[state.status != UNKNOWN] = 0.0
+    return score
+
+
+def dap_scores(graph: RoadGraph, state: TeamState) -> np.ndarray:
+    """``(K,)`` DAP priority of each PBP (Eq. 7): inverse summed distance to the active UGVs."""
+    pxy = graph.xy[graph.n_vertices:]
+    total = np.zeros(graph.n_pbps)
+    for pos, done in zip(state.ugv_pos, state.ugv_done, strict=True):
+        if not done:
+            qx, qy = ugv_xy(graph, pos)
+            total += np.hypot(pxy[:, 0] - qx, pxy[:, 1] - qy)
+    return 1.0 / np.maximum(total, 1e-9)
+
+
+def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int) -> list[int]:
+    """Indices of the ``k`` best-scoring unknown PBPs not already taken by another UAV."""
+    cand = [int(i) for i in np.flatnonzero(status == UNKNOWN) if int(i) not in taken]
+    cand.sort(key=lambda i: (-scores[i], i))
+    return cand[:k] if math.isfinite(k) else cand

@@ -1,0 +1,130 @@
+import numpy as np
+import pytest
+
+from networks.generators import generate
+from sap.belief import initial_state
+from sap.graph import build_graph
+from sap.mcts import MCTSConfig, TeamMCTS
+from sap.planners import SAPPlanner
+from sap.pruning import dap_scores, iap_scores, team_value_change, top_k, value_change
+from sap.scenario import scenario_from_dict
+from sap.simulator import run_trial
+from sap.transition import joint_step
+from sap.worlds import trial_world
+from tests.conftest import two_routes
+
+
+def test_value_change_two_routes_closed_form():
+    _, g = two_routes()
+    vc = value_change(g, g.initial_status(), (0, -1, 0.0), 1, np.random.default_rng(0), 200)
+    assert vc == pytest.approx([30.0 - 10.0])
+
+
+def three_routes():
+    scn = scenario_from_dict({
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 10, "y": 0},
+                  {"id": "m", "x": 5, "y": -10}, {"id": "f", "x": 5, "y": 25}],
+        "edges": [{"u": "s", "v": "g", "p": 0.5},
+                  {"u": "s", "v": "m", "length": 15, "p": 0.3}, {"u": "m", "v": "g", "length": 15},
+                  {"u": "s", "v": "f", "length": 30}, {"u": "f", "v": "g", "length": 30}],
+        "ugvs": [{"start": "s", "goal": "g"}], "uavs": [{"start": "s"}],
+    })
+    return scn, build_graph(scn)
+
+
+def test_value_change_matches_closed_form_within_mc_error():
+    _, g = three_routes()
+    vc = value_change(g, g.initial_status(), (0, -1, 0.0), 1, np.random.default_rng(1), 4000)
+    # direct road: V(blocked) = .7*30 + .3*60 = 39, V(open) = 10
+    # detour road: V(blocked) = .5*10 + .5*60 = 35, V(open) = .5*10 + .5*30 = 20
+    assert vc[0] == pytest.approx(29.0, abs=1.5)
+    assert vc[1] == pytest.approx(15.0, abs=1.5)
+
+
+def test_value_change_nonnegative_and_zero_when_known():
+    scn = generate("random", 3)
+    g = build_graph(scn)
+    status = g.initial_status()
+    status[:5] = 1  # some observed open
+    vc = value_change(g, status, (scn.ugvs[0][0], -1, 0.0), scn.ugvs[0][1],
+                      np.random.default_rng(2), 500)
+    assert (vc >= 0).all() and (vc[:5] == 0).all() and vc.max() > 0
+
+
+def test_value_change_inside_an_edge():
+    _, g = two_routes()
+    # 2 m from s toward the PBP (3): blocked -> back 2 + 30; open -> 8
+    vc = value_change(g, g.initial_status(), (0, 3, 2.0), 1, np.random.default_rng(0), 100)
+    assert vc == pytest.approx([32.0 - 8.0])
+
+
+def test_dap_and_iap_scores_by_hand():
+    scn, g = three_routes()
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    pbp = g.xy[g.n_vertices:]
+    d = np.hypot(pbp[:, 0], pbp[:, 1])  # UGV and UAV at s = (0, 0)
+    assert dap_scores(g, st) == pytest.approx(1.0 / d)
+    vc = np.array([29.0, 15.0])
+    speed = 3.0
+    expect = (speed / d) * g.pbp_p * (1 - g.pbp_p) * vc
+    assert iap_scores(g, st, 0, vc, speed) == pytest.approx(expect)
+    assert top_k(expect, st.status, frozenset(), 1) == [int(np.argmax(expect))]
+    assert top_k(expect, st.status, frozenset({int(np.argmax(expect))}), 1) == \
+        [int(np.argmin(expect))]
+
+
+def fig4_graph():
+    # S-G-U-V with five roads, each with a PBP (B1..B5)
+    scn = scenario_from_dict({
+        "nodes": [{"id": "S", "x": 0, "y": 0}, {"id": "G", "x": 40, "y": 0},
+                  {"id": "U", "x": 20, "y": 15}, {"id": "V", "x": 20, "y": -15}],
+        "edges": [{"u": "S", "v": "U", "p": 0.4}, {"u": "S", "v": "G", "p": 0.6},
+                  {"u": "S", "v": "V", "p": 0.3}, {"u": "U", "v": "G", "p": 0.2},
+                  {"u": "V", "v": "G", "p": 0.2}],
+        "ugvs": [{"start": "S", "goal": "G"}], "uavs": [{"start": "S"}],
+    })
+    return scn, build_graph(scn)
+
+
+def test_fig4_transition_uav_observation_interrupts_and_branches():
+    scn, g = fig4_graph()
+    b2 = 1  # PBP of S-G
+    node = g.pbp_node(b2)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    step = joint_step(g, st.status, st.ugv_pos, [[0, node]], st.uav_xy, [b2], 1.0, 3.0)
+    assert step.dt == pytest.approx(20.0 / 3.0)  # the UAV finishes first
+    assert step.reveal == [b2] and step.uav_arrived == [b2]
+    assert step.ugv_pos[0] == (0, node, pytest.approx(20.0 / 3.0))  # the UGV is interrupted
+    # in the tree the belief branches: blocked with p2, open with 1 - p2 (among solvable worlds)
+    m = TeamMCTS(g, MCTSConfig(rollouts=50), lambda s, j, t: [b2])
+    m.plan(st, np.random.default_rng(0))
+    root = m.last_root
+    dec = root.root
+    assert dec.actions == [b2]
+    tr = next(c for c in dec.children[0].children if c is not None)
+    probs = {obs: p for obs, p, _ in tr.outcomes}
+    assert set(probs) == {(True,), (False,)}
+    blocked_share = m.pool.blocked[:, b2].mean()
+    assert probs[(True,)] == pytest.approx(blocked_share)
+    for obs, child in tr.children.items():
+        assert child.state.status[b2] == (2 if obs[0] else 1)
+
+
+@pytest.mark.parametrize("env", ["bridges", "islands", "random"])
+@pytest.mark.parametrize("pruning", ["dap", "iap"])
+def test_three_ugvs_two_uavs_complete(env, pruning):
+    scn = generate(env, 2, n_ugvs=3, n_uavs=2)
+    g = build_graph(scn)
+    pl = SAPPlanner(g, MCTSConfig(rollouts=80), pruning, iap_samples=200)
+    res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, 1), scn.ugvs, scn.uavs,
+                    np.random.default_rng(0))
+    assert res.reached and len(res.cost_per_ugv) == 3
+
+
+def test_team_value_change_sums_robots():
+    scn, g = three_routes()
+    st = initial_state(g, scn.ugvs + scn.ugvs, [])
+    st.ugv_goal = [1, 1]
+    one = team_value_change(g, initial_state(g, scn.ugvs, []), np.random.default_rng(3), 2000)
+    two = team_value_change(g, st, np.random.default_rng(3), 2000)
+    assert two == pytest.approx(2 * one, rel=0.15)
