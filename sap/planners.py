@@ -143,7 +143,7 @@ class SAPPlanner:
         self._vc: np.ndarray | None = None
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
-        from sap.pruning import dap_scores, iap_scores, top_k
+        from sap.pruning import dap_scores, flight_distance, iap_scores, top_k
 
         t0 = time.perf_counter()
         if self.pruning == "none":
@@ -154,7 +154,7 @@ class SAPPlanner:
             assert self._vc is not None
             speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
             out = top_k(iap_scores(self.graph, state, uav, self._vc, speed), state.status, taken,
-                        self.top_k)
+                        self.top_k, flight_distance(self.graph, state, uav))
         self._ap += time.perf_counter() - t0
         return out
 

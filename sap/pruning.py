@@ -98,9 +98,7 @@ def team_value_change(graph: RoadGraph, state: TeamState, rng: np.random.Generat
 def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: np.ndarray,
                uav_speed: float) -> np.ndarray:
     """``(K,)`` IAP priority of each PBP for UAV ``uav`` (Eq. 11); 0 for known PBPs."""
-    x, y = state.uav_xy[uav]
-    pxy = graph.xy[graph.n_vertices:]
-    t = np.hypot(pxy[:, 0] - x, pxy[:, 1] - y) / uav_speed
+    t = flight_distance(graph, state, uav) / uav_speed
     p = graph.pbp_p
     score = p * (1.0 - p) * team_vc / np.maximum(t, 1e-6)
     score[state.status != UNKNOWN] = 0.0
@@ -118,8 +116,21 @@ def dap_scores(graph: RoadGraph, state: TeamState) -> np.ndarray:
     return 1.0 / np.maximum(total, 1e-9)
 
 
-def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int) -> list[int]:
-    """Indices of the ``k`` best-scoring unknown PBPs not already taken by another UAV."""
+def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int,
+          tie_break: np.ndarray | None = None) -> list[int]:
+    """Indices of the ``k`` best-scoring unknown PBPs not already taken by another UAV.
+
+    Equal scores (typically all zero once no PBP can change a UGV's plan) are ordered by
+    ``tie_break`` ascending (e.g. the UAV's flight distance), then by index.
+    """
     cand = [int(i) for i in np.flatnonzero(status == UNKNOWN) if int(i) not in taken]
-    cand.sort(key=lambda i: (-scores[i], i))
+    tb = tie_break if tie_break is not None else np.zeros(len(scores))
+    cand.sort(key=lambda i: (-scores[i], tb[i], i))
     return cand[:k] if math.isfinite(k) else cand
+
+
+def flight_distance(graph: RoadGraph, state: TeamState, uav: int) -> np.ndarray:
+    """``(K,)`` straight-line metres from UAV ``uav`` to every PBP."""
+    x, y = state.uav_xy[uav]
+    pxy = graph.xy[graph.n_vertices:]
+    return np.hypot(pxy[:, 0] - x, pxy[:, 1] - y)
