@@ -117,7 +117,7 @@ class ExactCTP:
                 if k >= 0:
                     b = self.bit.get(int(k))
                     usable[idx] = b is not None and bool(open_mask & b)
-            mat = csr_matrix((self._lens_a[usable] + 1e-300,
+            mat = csr_matrix((self._lens_a[usable],
                               (self._rows_a[usable], self._cols_a[usable])), shape=(g.n, g.n))
             d = shortest_path(mat, directed=True)
             self._dist[open_mask] = d

@@ -321,13 +321,10 @@ class TeamMCTS:
         cfg = self.cfg
         self.rng = rng
         count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
-        active = [i for i, d in enumerate(state.ugv_done) if not d]
-        self.pool = WorldPool(self.graph, self.paths, state.status,
-                              [state.ugv_pos[i] for i in active],
-                              [state.ugv_goal[i] for i in active], count, rng)
-        self.pool.goal_index = self._full_goal_index(state)
+        self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
+                              state.ugv_goal, [not d for d in state.ugv_done], count, rng)
         root = _Node(state.copy(), np.ones(self.pool.size, dtype=bool))
-        self.last_root = root
+        self.last_root = root  # kept for inspection (tests, diagnostics)
         self.n_nodes = 1
         self.c_ucb = cfg.exploration * max(self._leaf(root), 1.0)
         root.visits = 1
@@ -353,11 +350,3 @@ class TeamMCTS:
             dec = nxt if isinstance(nxt, _Decision) else None
             level += 1
         return PlanResult(ugv_t, uav_t, value, self.n_nodes)
-
-    def _full_goal_index(self, state: TeamState) -> list[int]:
-        gidx = {g: i for i, g in enumerate(self.pool.goals)}
-        return [gidx.get(g, 0) for g in state.ugv_goal]
-
-
-def unknown_pbps(state: TeamState) -> list[int]:
-    return [int(k) for k in np.flatnonzero(state.status == UNKNOWN)]

@@ -59,12 +59,21 @@ class WorldPool:
     """
 
     def __init__(self, graph: RoadGraph, paths: BatchedPaths, status: np.ndarray,
-                 ugv_pos: list[UgvPos], ugv_goal: list[int], count: int,
+                 ugv_pos: list[UgvPos], ugv_goal: list[int], active: list[bool], count: int,
                  rng: np.random.Generator, max_draws: int = 50) -> None:
+        """Draw ``count`` worlds in which every ``active`` UGV can reach its goal.
+
+        Worlds are drawn in growing batches until ``count`` solvable ones are found or
+        ``max_draws * count`` have been tried; if some were found they are resampled with
+        replacement to fill the pool, otherwise unsolvable worlds are kept (and cost
+        :data:`UNREACHABLE_PENALTY`).
+        """
         self.graph = graph
-        self.goals = sorted(set(ugv_goal))
+        self.goals = sorted({g for g, a in zip(ugv_goal, active, strict=True) if a}) or [ugv_goal[0]]
         gidx = {g: i for i, g in enumerate(self.goals)}
-        self.goal_index = [gidx[g] for g in ugv_goal]
+        self.goal_index = [gidx.get(g, 0) for g in ugv_goal]
+        self._check = [(p, self.goal_index[i]) for i, (p, a) in enumerate(zip(ugv_pos, active,
+                                                                             strict=True)) if a]
         kept_b: list[np.ndarray] = []
         kept_d: list[np.ndarray] = []
         have = 0
@@ -74,7 +83,7 @@ class WorldPool:
             fresh = sample_blocked(graph, status, rng, batch)
             drawn += batch
             dist = paths.to_targets(fresh, self.goals)
-            ok = ~self._unsolvable(dist, ugv_pos)
+            ok = ~self._unsolvable(dist)
             kept_b.append(fresh[ok])
             kept_d.append(dist[:, ok])
             have += int(ok.sum())
@@ -96,9 +105,9 @@ class WorldPool:
         self.dist = dist
         self.unknown = status == UNKNOWN
 
-    def _unsolvable(self, dist: np.ndarray, ugv_pos: list[UgvPos]) -> np.ndarray:
+    def _unsolvable(self, dist: np.ndarray) -> np.ndarray:
         bad = np.zeros(dist.shape[1], dtype=bool)
-        for pos, gi in zip(ugv_pos, self.goal_index, strict=True):
+        for pos, gi in self._check:
             bad |= ~np.isfinite(distance_from_position(self.graph, dist[gi], pos))
         return bad
 
