@@ -62,7 +62,7 @@ class MCTSConfig:
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "match", "root", "state", "terminal", "terminal_cost", "visits")
+    __slots__ = ("_leaf", "match", "root", "state", "terminal", "terminal_cost", "ugv_acts", "visits")
 
     def __init__(self, state: TeamState, match: np.ndarray) -> None:
         self.state = state
@@ -72,6 +72,7 @@ class _Node:
         self.terminal = state.all_done
         self.terminal_cost = 0.0
         self._leaf: float | None = None
+        self.ugv_acts: dict[int, list[UgvAction]] = {}
 
 
 class _Decision:
@@ -135,8 +136,13 @@ class TeamMCTS:
         self.drone_candidates = drone_candidates
 
     # -- tree construction -------------------------------------------------------------------
-    def _ugv_actions(self, st: TeamState, i: int) -> list[UgvAction]:
-        return ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
+    def _ugv_actions(self, node: _Node, i: int) -> list[UgvAction]:
+        acts = node.ugv_acts.get(i)
+        if acts is None:
+            st = node.state
+            acts = ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
+            node.ugv_acts[i] = acts
+        return acts
 
     def _robots(self, state: TeamState) -> list[tuple[str, int]]:
         robots: list[tuple[str, int]] = []
@@ -150,7 +156,7 @@ class TeamMCTS:
         kind, idx = robots[level]
         st = node.state
         if kind == "ugv":
-            acts: list[Action] = list(self._ugv_actions(st, idx))
+            acts: list[Action] = list(self._ugv_actions(node, idx))
             return acts or [None]
         assert self.drone_candidates is not None
         taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
@@ -254,7 +260,7 @@ class TeamMCTS:
         robots = self._robots(node.state)
         if node.root is None:
             st = node.state
-            stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(st, i)]
+            stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(node, i)]
             if stuck:  # a UGV boxed in by blocked roads: only unsolvable particles lead here
                 node.terminal = True
                 node.terminal_cost = UNREACHABLE_PENALTY * len(stuck)
