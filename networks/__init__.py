@@ -1,0 +1,1 @@
+"""networks: scenario generators for the paper's environments (bridges, islands, random)."""

@@ -1,0 +1,1 @@
+"""osm_import: OpenStreetMap extract -> netconvert -> hazard model -> SUMO network with PBP parameters."""
