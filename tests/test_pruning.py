@@ -128,3 +128,40 @@ def test_team_value_change_sums_robots():
     one = team_value_change(g, initial_state(g, scn.ugvs, []), np.random.default_rng(3), 2000)
     two = team_value_change(g, st, np.random.default_rng(3), 2000)
     assert two == pytest.approx(2 * one, rel=0.15)
+
+
+def _mean_cost(g, scn, planner, trials, seed=0):
+    return np.array([run_trial(g, planner, trial_world(g, scn.ugvs, seed, t), scn.ugvs, scn.uavs,
+                               np.random.default_rng([seed, t, 1])).cost for t in range(trials)])
+
+
+@pytest.mark.parametrize("pruning", ["none", "dap", "iap"])
+def test_scouting_beats_the_exact_ctp_optimum_on_two_routes(pruning):
+    # The UAV reaches the PBP after 5/3 s; the UGV heads there meanwhile and turns back early if it
+    # is blocked: 0.5 * 10 + 0.5 * (2 * 5/3 + 30) = 21.67 < 25 (exact CTP) and >= 20 (clairvoyant).
+    # Starting on the detour and turning back if the UAV finds the road open costs the same
+    # (0.5 * 30 + 0.5 * (2 * 5/3 + 10)), so either first move is optimal.
+    scn, g = two_routes()
+    costs = _mean_cost(g, scn, SAPPlanner(g, MCTSConfig(rollouts=300), pruning), 40)
+    from sap.stats import mean_ci95
+
+    m, ci = mean_ci95(costs)
+    assert m < 25.0 - ci
+    assert m >= 20.0 - ci
+    assert m == pytest.approx(0.5 * 10 + 0.5 * (2 * 5 / 3 + 30), abs=ci + 1e-6)
+    assert set(np.round(costs, 6)) <= {10.0, 30.0, round(2 * 5 / 3 + 30, 6),
+                                       round(2 * 5 / 3 + 10, 6)}
+
+
+def test_sap_iap_beats_exact_ctp_and_respects_clairvoyant_bound(data_dir, reference_values):
+    from tests.conftest import load
+
+    scn, g = load("small-14.json")
+    ref = reference_values["small-14.json"]
+    costs = _mean_cost(g, scn, SAPPlanner(g, MCTSConfig(rollouts=500), "iap", iap_samples=500),
+                       50)
+    from sap.stats import mean_ci95
+
+    m, ci = mean_ci95(costs)
+    assert m < ref["exact_ctp"] - ci
+    assert m >= ref["clairvoyant"] - ci
