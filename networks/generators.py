@@ -23,7 +23,7 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import Delaunay
 
-from sap.scenario import Edge, Scenario, ScenarioError, check_solvable
+from sap.scenario import Edge, Scenario, ScenarioError, check_solvable, components
 
 ENVIRONMENTS = ("bridges", "islands", "random")
 
@@ -39,17 +39,7 @@ def _scenario(name: str, xy: np.ndarray, pairs: list[tuple[int, int, float]],
 
 
 def _connected(n: int, pairs: list[tuple[int, int]]) -> bool:
-    parent = list(range(n))
-
-    def find(a: int) -> int:
-        while parent[a] != a:
-            parent[a] = parent[parent[a]]
-            a = parent[a]
-        return a
-
-    for u, v in pairs:
-        parent[find(u)] = find(v)
-    return len({find(i) for i in range(n)}) == 1
+    return len(set(components(n, pairs))) == 1
 
 
 def _route_length(n: int, xy: np.ndarray, pairs: list[tuple[int, int]], s: int, g: int,

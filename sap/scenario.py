@@ -173,9 +173,8 @@ def scenario_from_dict(data: Any) -> Scenario:
     return scn
 
 
-def check_solvable(scn: Scenario) -> None:
-    """Raise unless every UGV's goal is reachable when every road with p < 1 is open."""
-    n = len(scn.node_ids)
+def components(n: int, pairs: list[tuple[int, int]]) -> list[int]:
+    """Connected-component label of each of ``n`` vertices joined by undirected ``pairs``."""
     parent = list(range(n))
 
     def find(a: int) -> int:
@@ -184,11 +183,16 @@ def check_solvable(scn: Scenario) -> None:
             a = parent[a]
         return a
 
-    for e in scn.edges:
-        if e.p < 1.0:
-            parent[find(e.u)] = find(e.v)
+    for u, v in pairs:
+        parent[find(u)] = find(v)
+    return [find(i) for i in range(n)]
+
+
+def check_solvable(scn: Scenario) -> None:
+    """Raise unless every UGV's goal is reachable when every road with p < 1 is open."""
+    label = components(len(scn.node_ids), [(e.u, e.v) for e in scn.edges if e.p < 1.0])
     for i, (s, g) in enumerate(scn.ugvs):
-        if find(s) != find(g):
+        if label[s] != label[g]:
             raise ScenarioError(
                 f"ugv #{i}: goal {scn.node_ids[g]!r} is unreachable from {scn.node_ids[s]!r}")
 
