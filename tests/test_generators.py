@@ -4,22 +4,13 @@ import numpy as np
 import pytest
 
 from networks.generators import ENVIRONMENTS, generate
-from sap.scenario import ScenarioError, check_solvable
+from sap.scenario import ScenarioError, check_solvable, components
 
 SEEDS = range(6)
 
 
 def _components(scn):
-    parent = list(range(len(scn.node_ids)))
-
-    def find(a):
-        while parent[a] != a:
-            a = parent[a]
-        return a
-
-    for e in scn.edges:
-        parent[find(e.u)] = find(e.v)
-    return len({find(i) for i in range(len(parent))})
+    return len(set(components(len(scn.node_ids), [(e.u, e.v) for e in scn.edges])))
 
 
 @pytest.mark.parametrize("env", ENVIRONMENTS)
