@@ -162,6 +162,28 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
                f"reached {reached}/{trials}, median decision {med:.3f} s -> {out}")
 
 
+@cli.command("train-gnn")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--examples", type=click.IntRange(min=10), default=6000, show_default=True)
+@click.option("--epochs", type=click.IntRange(min=1), default=60, show_default=True)
+@click.option("--minutes", type=click.FloatRange(min=0.1), default=20.0, show_default=True,
+              help="Wall-time cap of the training loop.")
+@click.option("--workers", type=click.IntRange(min=1), default=2, show_default=True)
+@click.option("--data-dir", type=click.Path(file_okay=False), default="runs/gnn-data",
+              show_default=True)
+@click.option("--out", type=click.Path(dir_okay=False), default=None,
+              help="Weights file (default: the package's shipped weights).")
+def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers: int,
+                  data_dir: str, out: str | None) -> None:
+    """Regenerate SAP-LIAP's training data and GNN weights from a seed."""
+    from cosim.gnn_pipeline import train_gnn
+    from sap.gnn_train import TrainConfig
+
+    meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
+                     TrainConfig(epochs=epochs, seconds=60.0 * minutes))
+    click.echo(json.dumps(meta))
+
+
 @cli.command("exact")
 @click.option("--scenario", type=str, required=True, help="Scenario JSON file (first UGV).")
 def exact_cmd(scenario: str) -> None:

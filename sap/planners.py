@@ -121,23 +121,30 @@ class ExactPlanner:
 class SAPPlanner:
     """Scout-Assisted Planning: POMCP over joint UGV + UAV actions with interruption.
 
-    ``pruning``: ``"none"`` (SAP, every unknown PBP is a UAV candidate), ``"dap"`` (SAP-DAP) or
-    ``"iap"`` (SAP-IAP); the pruned variants keep the ``top_k`` best PBPs per UAV in every tree
-    node.  For IAP the team value change is estimated once per decision at the root belief
-    (``iap_samples`` realisations); inside the tree it is re-ranked with each node's UAV position and
-    the PBPs still unknown there.  ``ap_time_s`` is the time spent scoring drone actions.
+    ``pruning``: ``"none"`` (SAP, every unknown PBP is a UAV candidate), ``"dap"`` (SAP-DAP),
+    ``"iap"`` (SAP-IAP) or ``"liap"`` (SAP-LIAP: the GNN's predicted value change replaces the
+    sampled one); the pruned variants keep the ``top_k`` best PBPs per UAV in every tree node.
+    For IAP / LIAP the team value change is estimated once per decision at the root belief
+    (``iap_samples`` realisations, or one GNN pass); inside the tree it is re-ranked with each
+    node's UAV position and the PBPs still unknown there.  ``ap_time_s`` is the time spent
+    scoring drone actions.
     """
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
-                 top_k: int = 1, iap_samples: int = 1000) -> None:
-        if pruning not in ("none", "dap", "iap"):
+                 top_k: int = 1, iap_samples: int = 1000, weights: str | None = None) -> None:
+        if pruning not in ("none", "dap", "iap", "liap"):
             raise ValueError(f"unknown pruning {pruning!r}")
         self.graph = graph
         self.cfg = config or MCTSConfig()
         self.pruning = pruning
         self.top_k = top_k
         self.iap_samples = iap_samples
-        self.name = {"none": "sap", "dap": "sap-dap", "iap": "sap-iap"}[pruning]
+        self.name = {"none": "sap", "dap": "sap-dap", "iap": "sap-iap", "liap": "sap-liap"}[pruning]
+        self.predictor = None
+        if pruning == "liap":
+            from sap.gnn import LIAPPredictor
+
+            self.predictor = LIAPPredictor(weights)
         self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
         self._ap = 0.0
         self._vc: np.ndarray | None = None
@@ -150,7 +157,7 @@ class SAPPlanner:
             out = [int(k) for k in np.flatnonzero(state.status == UNKNOWN) if int(k) not in taken]
         elif self.pruning == "dap":
             out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
-        else:
+        else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
             speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
             out = top_k(iap_scores(self.graph, state, uav, self._vc, speed), state.status, taken,
@@ -166,12 +173,17 @@ class SAPPlanner:
         if self.pruning == "iap":
             self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
             self._ap = time.perf_counter() - t0
+        elif self.predictor is not None:
+            robots = [(p, g) for p, g, d in zip(state.ugv_pos, state.ugv_goal, state.ugv_done,
+                                                 strict=True) if not d]
+            self._vc = self.predictor.team_value_change(self.graph, state.status, robots)
+            self._ap = time.perf_counter() - t0
         res = self.mcts.plan(state, rng)
         return Decision(res.ugv_routes, res.uav_targets, time.perf_counter() - t0, self._ap,
                         info={"value": res.value, "tree_nodes": res.tree_nodes})
 
 
-PLANNERS = ("ctp", "sap", "sap-dap", "sap-iap", "optimistic", "exact")
+PLANNERS = ("ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact")
 
 
 def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
@@ -181,8 +193,8 @@ def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
         return CTPPlanner(graph, config)
     if name == "optimistic":
         return OptimisticPlanner(graph)
-    if name in ("sap", "sap-dap", "sap-iap"):
-        pruning = {"sap": "none", "sap-dap": "dap", "sap-iap": "iap"}[name]
+    if name in ("sap", "sap-dap", "sap-iap", "sap-liap"):
+        pruning = {"sap": "none", "sap-dap": "dap", "sap-iap": "iap", "sap-liap": "liap"}[name]
         return SAPPlanner(graph, config, pruning, top_k)
     if name == "exact":
         if len(ugvs) != 1:

@@ -1,0 +1,125 @@
+"""Training data for the value-change GNN (paper Sec. "Data Generation").
+
+Each example is one UGV's start and goal on one graph in one belief: graphs from a *graph sampler*
+(random Delaunay graphs of 10-60 vertices here; ``cosim train-gnn`` mixes in the three environment
+families), beliefs in which a random share of the PBPs is already known, and labels from
+:func:`sap.pruning.value_change` with M = 1000 samples, clipped at 0.  Generation is seeded per
+shard and runs in parallel processes; shards are saved with ``torch.save``.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import torch
+from scipy.spatial import Delaunay
+
+from sap.belief import BLOCKED, OPEN, at_node
+from sap.gnn import graph_tensors, node_features
+from sap.graph import RoadGraph, build_graph
+from sap.paths import BatchedPaths, dijkstra
+from sap.pruning import value_change
+from sap.scenario import Edge, Scenario, components
+
+Example = dict[str, torch.Tensor]
+
+
+def delaunay_graph(rng: np.random.Generator, n: int, side: float | None = None) -> Scenario:
+    """A random planar road graph: ``n`` points, Delaunay edges with the longest ones dropped."""
+    side = side or 25.0 * np.sqrt(n)
+    for _ in range(1000):
+        xy = rng.uniform(0, side, size=(n, 2))
+        tri = Delaunay(xy)
+        pairs = sorted({(min(a, b), max(a, b)) for s in tri.simplices
+                        for a, b in itertools.combinations((int(i) for i in s), 2)})
+        lengths = np.array([np.hypot(*(xy[a] - xy[b])) for a, b in pairs])
+        keep = [p for p, length in zip(pairs, lengths, strict=True)
+                if length <= np.quantile(lengths, rng.uniform(0.75, 1.0))]
+        if len(set(components(n, keep))) != 1:
+            continue
+        certain = rng.uniform(0.2, 0.6)
+        edges = []
+        for a, b in keep:
+            p = 0.0 if rng.random() < certain else float(rng.uniform(0.05, 0.85))
+            edges.append(Edge(a, b, float(np.hypot(*(xy[a] - xy[b]))), p))
+        return Scenario(f"delaunay-{n}", [f"v{i}" for i in range(n)], xy, edges, [(0, 1)], [])
+    raise RuntimeError("could not build a connected random graph")
+
+
+GraphSampler = Callable[[np.random.Generator], Scenario]
+
+
+def sample_delaunay(rng: np.random.Generator) -> Scenario:
+    """The default graph sampler: a random Delaunay road graph of 10-60 vertices."""
+    return delaunay_graph(rng, int(rng.integers(10, 61)))
+
+
+def sample_example(rng: np.random.Generator, scn: Scenario, g: RoadGraph, paths: BatchedPaths,
+                   samples: int = 1000) -> Example | None:
+    """One labelled example on graph ``g``: a random partly known belief and a start/goal pair."""
+    n = g.n_vertices
+    world = rng.random(g.n_pbps) < g.pbp_p
+    status = g.initial_status()
+    known = rng.random(g.n_pbps) < rng.uniform(0.0, 0.5)
+    status[known] = np.where(world[known], BLOCKED, OPEN)
+    start, goal = (int(v) for v in rng.choice(n, size=2, replace=False))
+    dist, _ = dijkstra(g, {start: 0.0}, status == BLOCKED, target=goal)
+    if not np.isfinite(dist[goal]):
+        return None
+    vc = value_change(g, status, at_node(start), goal, rng, samples, paths)
+    gt = graph_tensors(g, status)
+    y = np.zeros(gt.road_pbp.size)
+    has = gt.road_pbp >= 0
+    y[has] = vc[gt.road_pbp[has]] / gt.scale
+    return {"x": node_features(n, start, goal), "edge_index": gt.edge_index,
+            "edge_attr": gt.edge_attr, "y": torch.tensor(y, dtype=torch.float32)}
+
+
+def make_shard(seed: int, count: int, sampler: GraphSampler = sample_delaunay, per_graph: int = 4,
+               samples: int = 1000) -> list[Example]:
+    """``count`` examples, ``per_graph`` beliefs/robots per sampled graph, seeded by ``seed``."""
+    rng = np.random.default_rng([seed, 4242])
+    out: list[Example] = []
+    while len(out) < count:
+        scn = sampler(rng)
+        g = build_graph(scn)
+        paths = BatchedPaths(g)
+        for _ in range(per_graph):
+            ex = sample_example(rng, scn, g, paths, samples)
+            if ex is not None:
+                out.append(ex)
+    return out[:count]
+
+
+def _write_shard(args: tuple[int, int, str, int, GraphSampler]) -> str:
+    seed, count, path, samples, sampler = args
+    torch.save(make_shard(seed, count, sampler, samples=samples), path)
+    return path
+
+
+def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int = 2,
+                     shard_size: int = 250, samples: int = 1000,
+                     sampler: GraphSampler = sample_delaunay) -> list[Path]:
+    """Write ``examples`` examples as shards ``shard-XXXX.pt`` under ``out_dir``."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    jobs = []
+    for i in range(0, examples, shard_size):
+        count = min(shard_size, examples - i)
+        jobs.append((seed * 100_003 + i // shard_size, count,
+                     str(out / f"shard-{i // shard_size:04d}.pt"), samples, sampler))
+    if workers <= 1:
+        return [Path(_write_shard(j)) for j in jobs]
+    with ProcessPoolExecutor(workers) as pool:
+        return [Path(p) for p in pool.map(_write_shard, jobs)]
+
+
+def load_dataset(paths: list[Path]) -> list[Example]:
+    data: list[Example] = []
+    for p in paths:
+        data += torch.load(p, weights_only=False)
+    return data

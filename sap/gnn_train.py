@@ -1,0 +1,119 @@
+"""Training the value-change GNN: weighted Huber loss, validation split, early stopping.
+
+Loss (paper Eq. 13-14): ``(1/|E|) sum_e w_e * Huber_delta(v_hat_e, v_e)`` with ``w_e = 1`` on
+uncertain roads and ``lambda`` on certain ones (labels in units of the mean road length).
+"""
+
+from __future__ import annotations
+
+import copy
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from sap.gnn import GNNConfig, ValueChangeGNN
+from sap.gnn_data import Example
+
+
+@dataclass
+class TrainConfig:
+    """Optimiser settings; ``seconds`` caps the wall time of the whole fit."""
+
+    epochs: int = 60
+    batch_size: int = 32
+    lr: float = 2e-3
+    weight_decay: float = 1e-5
+    delta: float = 1.0
+    certain_weight: float = 0.05
+    val_fraction: float = 0.1
+    patience: int = 8
+    seed: int = 0
+    seconds: float = 1200.0
+    model: GNNConfig = field(default_factory=GNNConfig)
+
+
+def collate(batch: list[Example]) -> tuple[torch.Tensor, ...]:
+    """Concatenate graphs into one disconnected graph (node indices offset)."""
+    xs, eis, eas, ys = [], [], [], []
+    offset = 0
+    for ex in batch:
+        xs.append(ex["x"])
+        eis.append(ex["edge_index"] + offset)
+        eas.append(ex["edge_attr"])
+        ys.append(ex["y"])
+        offset += ex["x"].size(0)
+    return torch.cat(xs), torch.cat(eis, dim=1), torch.cat(eas), torch.cat(ys)
+
+
+def weighted_huber(pred: torch.Tensor, y: torch.Tensor, p: torch.Tensor, delta: float,
+                   certain_weight: float) -> torch.Tensor:
+    w = torch.where((p > 0) & (p < 1), torch.ones_like(p), torch.full_like(p, certain_weight))
+    loss = torch.nn.functional.huber_loss(pred, y, reduction="none", delta=delta)
+    return (w * loss).mean()
+
+
+def evaluate(model: ValueChangeGNN, data: list[Example], cfg: TrainConfig) -> float:
+    model.eval()
+    total, count = 0.0, 0
+    with torch.no_grad():
+        for i in range(0, len(data), cfg.batch_size):
+            x, ei, ea, y = collate(data[i:i + cfg.batch_size])
+            total += float(weighted_huber(model(x, ei, ea), y, ea[:, 1], cfg.delta,
+                                          cfg.certain_weight)) * y.numel()
+            count += y.numel()
+    return total / max(count, 1)
+
+
+def train(data: list[Example], cfg: TrainConfig | None = None,
+          log: bool = False) -> tuple[ValueChangeGNN, dict]:
+    """Fit a model; returns the best-on-validation model and a history dict."""
+    cfg = cfg or TrainConfig()
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(1)
+    rng = np.random.default_rng(cfg.seed)
+    order = rng.permutation(len(data))
+    n_val = max(1, round(cfg.val_fraction * len(data))) if len(data) > 1 else 0
+    val = [data[i] for i in order[:n_val]]
+    tr = [data[i] for i in order[n_val:]] or val
+    model = ValueChangeGNN(cfg.model)
+    opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=cfg.epochs)
+    best, best_state, bad = float("inf"), copy.deepcopy(model.state_dict()), 0
+    hist: dict = {"train": [], "val": [], "epochs": 0}
+    t0 = time.perf_counter()
+    for epoch in range(cfg.epochs):
+        model.train()
+        perm = rng.permutation(len(tr))
+        run, cnt = 0.0, 0
+        for i in range(0, len(tr), cfg.batch_size):
+            x, ei, ea, y = collate([tr[j] for j in perm[i:i + cfg.batch_size]])
+            loss = weighted_huber(model(x, ei, ea), y, ea[:, 1], cfg.delta, cfg.certain_weight)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            opt.step()
+            run += float(loss.detach()) * y.numel()
+            cnt += y.numel()
+        sched.step()
+        v = evaluate(model, val, cfg) if val else run / cnt
+        hist["train"].append(run / max(cnt, 1))
+        hist["val"].append(v)
+        hist["epochs"] = epoch + 1
+        if log:
+            print(f"epoch {epoch + 1:3d}  train {run / max(cnt, 1):.4f}  val {v:.4f}  "
+                  f"{time.perf_counter() - t0:6.1f} s", flush=True)
+        if v < best - 1e-5:
+            best, best_state, bad = v, copy.deepcopy(model.state_dict()), 0
+        else:
+            bad += 1
+            if bad >= cfg.patience:
+                break
+        if time.perf_counter() - t0 > cfg.seconds:
+            break
+    model.load_state_dict(best_state)
+    model.eval()
+    hist["best_val"] = best
+    hist["seconds"] = time.perf_counter() - t0
+    return model, hist
