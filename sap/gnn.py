@@ -143,6 +143,8 @@ class LIAPPredictor:
 
     def __init__(self, path: Path | str | None = None) -> None:
         path = Path(path) if path else WEIGHTS
+        if not path.is_file():
+            raise FileNotFoundError(f"GNN weights not found: {path} (cosim train-gnn makes them)")
         blob = torch.load(path, map_location="cpu", weights_only=False)
         self.model = ValueChangeGNN(GNNConfig(**blob["config"]))
         self.model.load_state_dict(blob["state_dict"])
