@@ -35,7 +35,7 @@ class GNNConfig:
     """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer."""
 
     hidden: int = 64
-    layers: int = 4
+    layers: int = 8
     heads: int = 4
 
 

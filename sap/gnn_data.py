@@ -104,18 +104,41 @@ def _write_shard(args: tuple[int, int, str, int, GraphSampler]) -> str:
 def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int = 2,
                      shard_size: int = 250, samples: int = 1000,
                      sampler: GraphSampler = sample_delaunay) -> list[Path]:
-    """Write ``examples`` examples as shards ``shard-XXXX.pt`` under ``out_dir``."""
+    """Write ``examples`` examples as shards ``shard-XXXX.pt`` under ``out_dir``.
+
+    A shard depends only on ``(seed, index, size, samples)``; shards already present under that
+    name (listed in ``out_dir/shards.json`` with the same parameters) are reused, so an interrupted
+    generation resumes.  Delete ``out_dir`` to regenerate everything.
+    """
+    import json
+
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
+    index_file = out / "shards.json"
+    index = json.loads(index_file.read_text()) if index_file.exists() else {}
     jobs = []
+    paths = []
     for i in range(0, examples, shard_size):
         count = min(shard_size, examples - i)
-        jobs.append((seed * 100_003 + i // shard_size, count,
-                     str(out / f"shard-{i // shard_size:04d}.pt"), samples, sampler))
+        path = out / f"shard-{i // shard_size:04d}.pt"
+        key = [seed * 100_003 + i // shard_size, count, samples]
+        paths.append(path)
+        if path.exists() and index.get(path.name) == key:
+            continue
+        jobs.append((key[0], count, str(path), samples, sampler))
+    def done(job: tuple) -> None:
+        index[Path(job[2]).name] = [job[0], job[1], job[3]]
+        index_file.write_text(json.dumps(index, indent=1) + "\n")
+
     if workers <= 1:
-        return [Path(_write_shard(j)) for j in jobs]
-    with ProcessPoolExecutor(workers) as pool:
-        return [Path(p) for p in pool.map(_write_shard, jobs)]
+        for j in jobs:
+            _write_shard(j)
+            done(j)
+    else:
+        with ProcessPoolExecutor(workers) as pool:
+            for j, _ in zip(jobs, pool.map(_write_shard, jobs), strict=True):
+                done(j)
+    return paths
 
 
 def load_dataset(paths: list[Path]) -> list[Example]:

@@ -28,7 +28,7 @@ class TrainConfig:
     delta: float = 1.0
     certain_weight: float = 0.05
     val_fraction: float = 0.1
-    patience: int = 8
+    patience: int = 10
     seed: int = 0
     seconds: float = 1200.0
     model: GNNConfig = field(default_factory=GNNConfig)
