@@ -160,8 +160,9 @@ class SAPPlanner:
         else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
             speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
-            out = top_k(iap_scores(self.graph, state, uav, self._vc, speed), state.status, taken,
-                        self.top_k, flight_distance(self.graph, state, uav))
+            dist = flight_distance(self.graph, state, uav)
+            out = top_k(iap_scores(self.graph, state, uav, self._vc, speed, dist), state.status,
+                        taken, self.top_k, dist)
         self._ap += time.perf_counter() - t0
         return out
 

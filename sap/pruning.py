@@ -10,8 +10,6 @@ The pruned planners keep the top-K PBPs per UAV (default K = 1).
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from sap.belief import UNKNOWN, TeamState, UgvPos, ugv_xy
@@ -96,9 +94,14 @@ def team_value_change(graph: RoadGraph, state: TeamState, rng: np.random.Generat
 
 
 def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: np.ndarray,
-               uav_speed: float) -> np.ndarray:
-    """``(K,)`` IAP priority of each PBP for UAV ``uav`` (Eq. 11); 0 for known PBPs."""
-    t = flight_distance(graph, state, uav) / uav_speed
+               uav_speed: float, dist: np.ndarray | None = None) -> np.ndarray:
+    """``(K,)`` IAP priority of each PBP for UAV ``uav`` (Eq. 11); 0 for known PBPs.
+
+    ``dist``: the UAV's flight distances (metres) when already computed.
+    """
+    if dist is None:
+        dist = flight_distance(graph, state, uav)
+    t = dist / uav_speed
     p = graph.pbp_p
     score = p * (1.0 - p) * team_vc / np.maximum(t, 1e-6)
     score[state.status != UNKNOWN] = 0.0
@@ -123,10 +126,15 @@ def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int,
     Equal scores (typically all zero once no PBP can change a UGV's plan) are ordered by
     ``tie_break`` ascending (e.g. the UAV's flight distance), then by index.
     """
-    cand = [int(i) for i in np.flatnonzero(status == UNKNOWN) if int(i) not in taken]
-    tb = tie_break if tie_break is not None else np.zeros(len(scores))
-    cand.sort(key=lambda i: (-scores[i], tb[i], i))
-    return cand[:k] if math.isfinite(k) else cand
+    valid = status == UNKNOWN
+    if taken:
+        valid[list(taken)] = False
+    cand = np.flatnonzero(valid)
+    if cand.size == 0:
+        return []
+    tb = tie_break[cand] if tie_break is not None else np.zeros(cand.size)
+    order = np.lexsort((cand, tb, -scores[cand]))
+    return [int(c) for c in cand[order[:k]]]
 
 
 def flight_distance(graph: RoadGraph, state: TeamState, uav: int) -> np.ndarray:
