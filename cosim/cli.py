@@ -158,7 +158,8 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
             bar.set_postfix(mean_cost=f"{m:.1f}")
     m, ci = mean_ci95(costs)
     med = float(np.median(plan_times)) if plan_times else 0.0
-    click.echo(f"{planner} on {scn.name}: mean cost {m:.1f} m ± {ci:.1f} (95% CI, n={trials}), "
+    ci_text = f"{ci:.1f}" if np.isfinite(ci) else "n/a"
+    click.echo(f"{planner} on {scn.name}: mean cost {m:.1f} m ± {ci_text} (95% CI, n={trials}), "
                f"reached {reached}/{trials}, median decision {med:.3f} s -> {out}")
 
 
