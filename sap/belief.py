@@ -124,13 +124,3 @@ def ugv_xy(graph: RoadGraph, pos: UgvPos) -> tuple[float, float]:
     f = d / graph.length(a, b)
     p = (1.0 - f) * graph.xy[a] + f * graph.xy[b]
     return float(p[0]), float(p[1])
-
-
-def pbp_at(graph: RoadGraph, pos: UgvPos) -> int:
-    """Index of the PBP a UGV stands on, or -1."""
-    a, b, d = pos
-    if b < 0:
-        return graph.pbp_index(a)
-    if b >= graph.n_vertices and d >= graph.length(a, b) - EPS:
-        return b - graph.n_vertices
-    return -1

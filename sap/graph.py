@@ -31,6 +31,7 @@ class RoadGraph:
         pbp_half: ``(K,)`` half the road length (metres): the distance from an endpoint to the PBP.
         hsrc, hdst, hlen, hpbp: the directed half-edges (both directions of every augmented edge),
             sorted by destination; ``hpbp`` is the PBP index an edge touches, or -1.
+        road_of_pbp: index in ``Scenario.edges`` of each PBP's road.
     """
 
     n_vertices: int
@@ -51,9 +52,6 @@ class RoadGraph:
     def n(self) -> int:
         """Number of augmented vertices (regular vertices plus PBPs)."""
         return self.n_vertices + self.n_pbps
-
-    def is_pbp(self, node: int) -> bool:
-        return node >= self.n_vertices
 
     def pbp_index(self, node: int) -> int:
         """PBP index ``k`` of augmented vertex ``node`` (or -1 for a regular vertex)."""
