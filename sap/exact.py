@@ -92,33 +92,18 @@ class ExactCTP:
         self._dist: dict[int, np.ndarray] = {}
         self._memo: dict[tuple[int, int, int], float] = {}
         self._choice: dict[tuple[int, int, int], tuple[int, int]] = {}
-        # static parts of the known-open graph
-        n = graph.n
-        self._rows, self._cols, self._lens, self._pbp = [], [], [], []
-        for a in range(n):
-            for b, length in graph.adj[a]:
-                self._rows.append(a)
-                self._cols.append(b)
-                self._lens.append(length)
-                pa, pb = graph.pbp_index(a), graph.pbp_index(b)
-                self._pbp.append(pa if pa >= 0 else pb)
-        self._rows_a = np.asarray(self._rows)
-        self._cols_a = np.asarray(self._cols)
-        self._lens_a = np.asarray(self._lens, dtype=float)
-        self._pbp_a = np.asarray(self._pbp)
+        # bit of each PBP's road in a belief mask (0 for roads that are never open: p = 1)
+        self._pbp_bit = np.array([self.bit.get(k, 0) for k in range(graph.n_pbps)], dtype=np.int64)
 
     def _known_dist(self, open_mask: int) -> np.ndarray:
         """All-pairs distances over roads known open (certain roads and opened PBPs)."""
         d = self._dist.get(open_mask)
         if d is None:
-            g = self.graph
-            usable = np.ones(self._pbp_a.size, dtype=bool)
-            for idx, k in enumerate(self._pbp_a):
-                if k >= 0:
-                    b = self.bit.get(int(k))
-                    usable[idx] = b is not None and bool(open_mask & b)
-            mat = csr_matrix((self._lens_a[usable],
-                              (self._rows_a[usable], self._cols_a[usable])), shape=(g.n, g.n))
+            g = self.graph  # its half-edges: certain roads, and PBP halves usable once open
+            touch = g.hpbp >= 0
+            usable = ~touch
+            usable[touch] = (self._pbp_bit[g.hpbp[touch]] & open_mask) != 0
+            mat = csr_matrix((g.hlen[usable], (g.hsrc[usable], g.hdst[usable])), shape=(g.n, g.n))
             d = shortest_path(mat, directed=True)
             self._dist[open_mask] = d
         return d
