@@ -1,0 +1,658 @@
+"""The SUMO co-simulation of one mission (libsumo; one SUMO instance per process).
+
+SUMO is the world; the planner sees only the team's belief.
+
+- UGVs are SUMO passenger vehicles that follow the planner's routes (``vehicle.setRoute``); SUMO's
+  router is never asked for a UGV route, so closures cannot leak into the plan.
+- A blocked PBP is a closed road: a stopped barrier (vClass ``ignoring``) stands on every lane of
+  both directions just past the midpoint, so no vehicle can pass it.  A UGV learns a PBP's status only
+  when it drives over the lane's midpoint; every route that ends at a PBP has a stop there.  At a
+  blocked PBP the UGV turns back: it is moved to the opposite lane at the mirrored point.
+- Teleports are off (``--time-to-teleport -1``); a teleport of a UGV would still be detected and ends
+  the mission as failed.
+- UAVs fly straight lines at ``uav_speed_ratio`` times the UGVs' maximum speed (drawn as POIs) and
+  observe a PBP on arrival.
+- Any new observation (and any robot finishing its action) interrupts every robot: the belief is
+  updated, the planner decides again, every UGV is rerouted and every UAV retargeted.  Decisions wait
+  until no UGV is inside a junction (a few tenths of a second) so that every UGV is on a road.
+
+Travel cost per UGV is SUMO's driven distance (``vehicle.getDistance``, metres) without the jumps of
+the turn-backs; mission time is SUMO time (seconds) until the last UGV reaches its goal.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from networks.sumo_net import NetGraph, sumo_binary
+from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, UgvPos, at_node, settle
+from sap.planners import Decision, Planner
+
+UGV_TYPE = "sap_ugv"
+BARRIER_TYPE = "sap_barrier"
+BACKGROUND_TYPE = "sap_background"
+POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
+TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the midpoint
+
+
+def default_config() -> dict[str, Any]:
+    """Co-simulation settings (units in the keys' comments)."""
+    return {
+        "step_length_s": 0.25,      # s, SUMO step
+        "ugv_max_speed": 10.0,      # m/s, UGV vType maxSpeed
+        "uav_speed_ratio": 3.0,     # UAV speed / UGV max speed
+        "max_sim_time_s": 4 * 3600.0,  # s, a mission still running then has failed
+        "barrier_offset_m": 4.0,    # m past the midpoint where a closed road's barrier stands
+        "decision_wait_steps": 40,  # steps a decision may wait for UGVs to leave junctions
+        "background_vehicles": 0,   # number of seeded random background trips
+        "background_window_s": 600.0,  # s, their departures are spread over this window
+    }
+
+
+class MissionError(RuntimeError):
+    """The co-simulation cannot go on (no SUMO connection for a planned move, a teleport...)."""
+
+
+@dataclass
+class CosimEvent:
+    """One line of ``events.csv``: time (s), robot, what happened, where, which PBP and its status."""
+
+    time_s: float
+    robot: str
+    event: str
+    x: float
+    y: float
+    pbp: str = ""
+    status: str = ""
+
+
+@dataclass
+class MissionResult:
+    """Outcome of one co-simulated mission (metres, seconds)."""
+
+    cost_per_ugv: list[float]
+    mission_time_s: float
+    reached: bool
+    decisions: int
+    plan_times_s: list[float]
+    ap_times_s: list[float]
+    blocked_found: list[str]
+    observations: int
+    events: list[CosimEvent]
+    ugv_tracks: list[list[tuple[float, float, float]]]
+    uav_tracks: list[list[tuple[float, float, float]]]
+    pbp_status: dict[str, str]
+    wall_s: float
+    sim_steps: int
+    teleports: int = 0
+    error: str = ""
+
+    @property
+    def cost(self) -> float:
+        return float(sum(self.cost_per_ugv))
+
+    @property
+    def plan_time_s(self) -> float:
+        return float(sum(self.plan_times_s))
+
+
+@dataclass
+class _Ugv:
+    vid: str
+    start: int
+    goal: int
+    inserted: bool = False
+    done: bool = False
+    edge: str = ""
+    lane: str = ""
+    s: float = 0.0
+    distance: float = 0.0  # raw vehicle.getDistance, metres
+    jump_artifact: float = 0.0  # metres of getDistance that come from turn-back jumps
+    final_edge: str = ""
+    final_pos: float = 0.0
+    final_is_goal: bool = False
+    final_pbp: int = -1
+    phase2: list[str] | None = None  # route to set after a turn-back jump
+    jump_pos: float | None = None
+    jump_dist0: float = 0.0
+    stop_pending: bool = False
+    in_junction: bool = False
+    track: list[tuple[float, float, float]] = field(default_factory=list)
+
+    @property
+    def cost(self) -> float:
+        return self.distance - self.jump_artifact
+
+
+class Mission:
+    """One mission of ``planner`` in the hidden ``world`` on the SUMO network ``ng``.
+
+    ``ugvs`` are ``(start, goal)`` vertex pairs and ``uav_starts`` vertices of ``ng.graph``;
+    ``world`` is ``(K,)`` bool (True = blocked).  ``on_event`` receives every :class:`CosimEvent`
+    as it happens (the live status of ``cosim run``).
+    """
+
+    def __init__(self, ng: NetGraph, planner: Planner, world: np.ndarray,
+                 ugvs: list[tuple[int, int]], uav_starts: list[int], rng: np.random.Generator,
+                 config: dict[str, Any] | None = None, seed: int = 0, fcd_path: Path | None = None,
+                 on_event: Callable[[CosimEvent], None] | None = None) -> None:
+        self.ng = ng
+        self.g = ng.graph
+        self.planner = planner
+        self.world = np.asarray(world, dtype=bool)
+        self.rng = rng
+        self.cfg = {**default_config(), **(config or {})}
+        self.seed = seed
+        self.fcd_path = fcd_path
+        self.on_event = on_event
+        self.ugvs = [_Ugv(f"ugv{i}", s, g) for i, (s, g) in enumerate(ugvs)]
+        from cosim.uav import Uav
+
+        speed = self.cfg["uav_speed_ratio"] * self.cfg["ugv_max_speed"]
+        self.uavs = [Uav(float(self.g.xy[s, 0]), float(self.g.xy[s, 1]), speed) for s in uav_starts]
+        self.status = self.g.initial_status()
+        self.events: list[CosimEvent] = []
+        self.lane_len: dict[str, float] = {}
+        self.t = 0.0
+        self.blocked_found: list[str] = []
+        self.observations = 0
+
+    # ------------------------------------------------------------------ helpers
+
+    def _pbp_name(self, k: int) -> str:
+        return self.ng.roads[self.g.road_of_pbp[k]].fwd
+
+    def _emit(self, robot: str, event: str, xy: tuple[float, float], k: int = -1,
+              status: str = "") -> None:
+        ev = CosimEvent(round(self.t, 3), robot, event, round(xy[0], 2), round(xy[1], 2),
+                        self._pbp_name(k) if k >= 0 else "", status)
+        self.events.append(ev)
+        if self.on_event is not None:
+            self.on_event(ev)
+
+    def _lane(self, edge: str) -> str:
+        return self.ng.passenger_lane.get(edge, f"{edge}_0")
+
+    def _lane_index(self, edge: str) -> int:
+        return int(self._lane(edge).rsplit("_", 1)[1])
+
+    def _length(self, lane: str) -> float:
+        if lane not in self.lane_len:
+            import libsumo
+
+            self.lane_len[lane] = float(libsumo.lane.getLength(lane))
+        return self.lane_len[lane]
+
+    def _ugv_pos(self, u: _Ugv) -> UgvPos:
+        """The UGV's position in the planning graph, from its SUMO edge and lane position."""
+        if not u.inserted:
+            return at_node(u.start)
+        road_i, fwd = self.ng.edge_road[u.edge]
+        e = self.ng.scenario.edges[road_i]
+        x, y = (e.u, e.v) if fwd else (e.v, e.u)
+        length = e.length
+        d = min(max(u.s / self._length(u.lane), 0.0), 1.0) * length
+        k = self._pbp_of_road(road_i)
+        if k < 0:
+            pos: UgvPos = (x, y, d)
+        else:
+            node = self.g.n_vertices + k
+            half = self.g.pbp_half[k]
+            pos = (x, node, min(d, half)) if d <= half + POS_TOL else (node, y, d - half)
+        return settle(self.g, pos, self.status)
+
+    def _pbp_of_road(self, road_i: int) -> int:
+        if not hasattr(self, "_road_pbp"):
+            self._road_pbp = {r: k for k, r in enumerate(self.g.road_of_pbp)}
+        return self._road_pbp.get(road_i, -1)
+
+    def _edge_of(self, p: int, q: int) -> str:
+        """SUMO edge that realises the augmented move ``p -> q``."""
+        n = self.g.n_vertices
+        if p < n and q < n:
+            return self.ng.road_edge(p, q)
+        if q >= n:
+            return self.ng.pbp_edge(q - n, p)
+        u, v = self.g.pbp_ends[p - n]
+        return self.ng.pbp_edge(p - n, int(u) if q == v else int(v))
+
+    def _opposite(self, edge: str) -> str:
+        road_i, fwd = self.ng.edge_road[edge]
+        r = self.ng.roads[road_i]
+        return r.rev if fwd else r.fwd
+
+    def _legs(self, pos: UgvPos, route: list[int]) -> tuple[list[str], int]:
+        """SUMO edges of a planner route from ``pos`` and the PBP it ends at (-1: a vertex)."""
+        a, b, _ = pos
+        full = list(route)
+        if b >= 0:
+            full = [b if route[0] == a else a, *route]
+        legs: list[str] = []
+        for p, q in itertools.pairwise(full):
+            e = self._edge_of(p, q)
+            if not legs or legs[-1] != e:
+                legs.append(e)
+        last = full[-1]
+        return legs, (last - self.g.n_vertices if last >= self.g.n_vertices else -1)
+
+    def _connect(self, legs: list[str]) -> list[str]:
+        """Fill any gap between consecutive legs with the shortest connected detour over roads that
+        are known to be safe (no unknown or blocked PBP)."""
+        out = [legs[0]]
+        for nxt in legs[1:]:
+            cur = out[-1]
+            if nxt in self.ng.successors.get(cur, ()):
+                out.append(nxt)
+                continue
+            detour = self._detour(cur, nxt)
+            if detour is None:
+                raise MissionError(f"no SUMO connection from edge {cur} to edge {nxt}")
+            out += detour[1:]
+        return out
+
+    def _safe(self, edge: str) -> bool:
+        hit = self.ng.edge_road.get(edge)
+        if hit is None:
+            return True
+        k = self._pbp_of_road(hit[0])
+        return k < 0 or self.status[k] == OPEN
+
+    def _detour(self, src: str, dst: str) -> list[str] | None:
+
+        dist = {src: 0.0}
+        prev: dict[str, str] = {}
+        heap = [(0.0, src)]
+        while heap:
+            d, e = heapq.heappop(heap)
+            if e == dst:
+                path = [e]
+                while path[-1] != src:
+                    path.append(prev[path[-1]])
+                return path[::-1]
+            if d > dist[e]:
+                continue
+            for f in self.ng.successors.get(e, ()):
+                if f != dst and not self._safe(f):
+                    continue
+                nd = d + self._length(self._lane(f))
+                if nd < dist.get(f, math.inf):
+                    dist[f] = nd
+                    prev[f] = e
+                    heapq.heappush(heap, (nd, f))
+        return None
+
+    # ------------------------------------------------------------------ SUMO set-up
+
+    def _start_sumo(self) -> None:
+        import libsumo
+
+        cmd = [sumo_binary("sumo"), "-n", str(self.ng.path), "--step-length",
+               str(self.cfg["step_length_s"]), "--time-to-teleport", "-1", "--no-step-log", "true",
+               "--no-warnings", "true", "--collision.action", "warn", "--seed", str(self.seed),
+               "--default.speeddev", "0"]
+        if self.fcd_path is not None:
+            cmd += ["--fcd-output", str(self.fcd_path), "--device.fcd.explicit",
+                    ",".join(u.vid for u in self.ugvs)]
+        libsumo.start(cmd)
+        vt = libsumo.vehicletype
+        vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
+        vt.setVehicleClass(UGV_TYPE, "passenger")
+        vt.setMaxSpeed(UGV_TYPE, self.cfg["ugv_max_speed"])
+        vt.setLength(UGV_TYPE, 3.0)
+        vt.setMinGap(UGV_TYPE, 1.0)
+        vt.setDecel(UGV_TYPE, 6.0)
+        vt.setEmergencyDecel(UGV_TYPE, 9.0)
+        vt.setColor(UGV_TYPE, (20, 90, 220, 255))
+        vt.copy("DEFAULT_VEHTYPE", BARRIER_TYPE)
+        vt.setVehicleClass(BARRIER_TYPE, "ignoring")
+        vt.setLength(BARRIER_TYPE, 1.0)
+        vt.setMinGap(BARRIER_TYPE, 0.0)
+        vt.setColor(BARRIER_TYPE, (220, 30, 30, 255))
+        vt.copy("DEFAULT_VEHTYPE", BACKGROUND_TYPE)
+        vt.setColor(BACKGROUND_TYPE, (150, 150, 150, 255))
+
+    def _place_barriers(self) -> None:
+        """Close every blocked road of the hidden world with barriers past its midpoint."""
+        import libsumo
+
+        for k in np.flatnonzero(self.world):
+            road = self.ng.roads[self.g.road_of_pbp[int(k)]]
+            for edge in (road.fwd, road.rev):
+                rid = f"barrier_route_{edge}"
+                libsumo.route.add(rid, [edge])
+                for li in range(libsumo.edge.getLaneNumber(edge)):
+                    lane_len = self._length(f"{edge}_{li}")
+                    pos = round(min(0.5 * lane_len + self.cfg["barrier_offset_m"], lane_len - 0.1), 2)
+                    vid = f"barrier_{edge}_{li}"
+                    libsumo.vehicle.add(vid, rid, typeID=BARRIER_TYPE, departPos=f"{pos:.2f}",
+                                        departSpeed="0", departLane=str(li))
+                    libsumo.vehicle.setStop(vid, edge, pos=pos, laneIndex=li, duration=1e9)
+
+    def _add_pois(self) -> None:
+        import libsumo
+
+        for k in range(self.g.n_pbps):
+            x, y = self.g.xy[self.g.n_vertices + k]
+            color = (220, 30, 30, 255) if self.status[k] == BLOCKED else (160, 160, 160, 255)
+            libsumo.poi.add(f"pbp_{self._pbp_name(k)}", float(x), float(y), color, "pbp", 50,
+                            width=4.0, height=4.0)
+        for j, uav in enumerate(self.uavs):
+            libsumo.poi.add(f"uav{j}", uav.x, uav.y, (250, 170, 0, 255), "uav", 100,
+                            width=6.0, height=6.0)
+            uav.track.append((0.0, uav.x, uav.y))
+
+    def _add_background(self) -> None:
+        """Seeded random trips that know the closures (locals avoid the blocked roads)."""
+        import libsumo
+
+        count = int(self.cfg["background_vehicles"])
+        if count <= 0:
+            return
+        rng = np.random.default_rng([self.seed, 31337])
+        blocked_edges = set()
+        for k in np.flatnonzero(self.world):
+            road = self.ng.roads[self.g.road_of_pbp[int(k)]]
+            blocked_edges |= {road.fwd, road.rev}
+        for e in blocked_edges:
+            libsumo.edge.adaptTraveltime(e, 1e7)
+        edges = sorted(self.ng.successors)
+        added = 0
+        for i in range(count * 5):
+            if added >= count:
+                break
+            a, b = rng.choice(len(edges), size=2, replace=False)
+            rt = libsumo.simulation.findRoute(edges[a], edges[b], vType=BACKGROUND_TYPE)
+            if not rt.edges or rt.travelTime >= 1e6 or blocked_edges & set(rt.edges):
+                continue
+            rid = f"bg_route_{i}"
+            libsumo.route.add(rid, list(rt.edges))
+            depart = float(rng.uniform(0.0, self.cfg["background_window_s"]))
+            libsumo.vehicle.add(f"bg{i}", rid, typeID=BACKGROUND_TYPE, depart=f"{depart:.2f}",
+                                departLane="best", departSpeed="max")
+            added += 1
+        for e in blocked_edges:
+            libsumo.edge.adaptTraveltime(e, -1.0)  # back to the default travel time
+        self.background_added = added
+
+    # ------------------------------------------------------------------ decisions
+
+    def _state(self) -> TeamState:
+        return TeamState(self.status.copy(), [self._ugv_pos(u) for u in self.ugvs],
+                         [u.goal for u in self.ugvs], [u.done for u in self.ugvs],
+                         [(uav.x, uav.y) for uav in self.uavs])
+
+    def _decide(self) -> Decision:
+        dec = self.planner.decide(self._state(), self.rng)
+        self.plan_times.append(dec.plan_time_s)
+        self.ap_times.append(dec.ap_time_s)
+        return dec
+
+    def _apply(self, dec: Decision) -> None:
+        import libsumo
+
+        state_pos = [self._ugv_pos(u) for u in self.ugvs]
+        for u, pos, route in zip(self.ugvs, state_pos, dec.ugv_routes, strict=True):
+            if u.done or route is None:
+                continue
+            legs, pbp = self._legs(pos, route)
+            if not legs:
+                continue
+            last_lane = self._lane(legs[-1])
+            final_pos = 0.5 * self._length(last_lane) if pbp >= 0 else self._length(last_lane)
+            u.final_pbp = pbp
+            u.final_is_goal = pbp < 0 and route[-1] == u.goal
+            if not u.inserted:
+                legs = self._connect(legs)
+                rid = f"route_{u.vid}_{len(self.plan_times)}"
+                libsumo.route.add(rid, legs)
+                if u.vid in libsumo.vehicle.getIDList():
+                    libsumo.vehicle.remove(u.vid)
+                libsumo.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
+                                    departLane="best")
+                u.inserted = True
+                u.edge, u.lane, u.s = legs[0], self._lane(legs[0]), 0.0
+                self._set_final(u, legs[-1], final_pos)
+                self._emit(u.vid, "depart", self._xy_of_vertex(u.start))
+                continue
+            if libsumo.vehicle.isStopped(u.vid):
+                libsumo.vehicle.resume(u.vid)
+            if legs[0] == u.edge:
+                self._reroute(u, self._connect(legs), legs[-1], final_pos)
+            elif legs[0] == self._opposite(u.edge):
+                self._turn_back(u, self._connect(legs), legs[-1], final_pos)
+            else:
+                self._reroute(u, self._connect([u.edge, *legs]), legs[-1], final_pos)
+        n = self.g.n_vertices
+        for uav, tgt in zip(self.uavs, dec.uav_targets, strict=True):
+            if tgt is None or self.status[tgt] != UNKNOWN:
+                uav.fly_to(None, None)
+            else:
+                uav.fly_to(tgt, (float(self.g.xy[n + tgt, 0]), float(self.g.xy[n + tgt, 1])))
+
+    def _xy_of_vertex(self, v: int) -> tuple[float, float]:
+        return float(self.g.xy[v, 0]), float(self.g.xy[v, 1])
+
+    def _clear_stops(self, u: _Ugv) -> None:
+        import libsumo
+
+        for _ in range(len(libsumo.vehicle.getStops(u.vid, 0)) + 1):
+            if not libsumo.vehicle.getStops(u.vid, 0):
+                break
+            libsumo.vehicle.replaceStop(u.vid, 0, "")
+
+    def _set_final(self, u: _Ugv, edge: str, pos: float) -> None:
+        import libsumo
+
+        u.final_edge, u.final_pos = edge, pos
+        try:
+            libsumo.vehicle.setStop(u.vid, edge, pos=pos, laneIndex=self._lane_index(edge),
+                                    duration=1e7)
+            u.stop_pending = False
+        except libsumo.TraCIException:
+            u.stop_pending = True  # too close to brake now: retried every step
+
+    def _reroute(self, u: _Ugv, legs: list[str], edge: str, pos: float) -> None:
+        import libsumo
+
+        same = (u.final_edge == edge and abs(u.final_pos - pos) < 1e-6 and not u.stop_pending
+                and libsumo.vehicle.getStops(u.vid, 1))
+        if not same:
+            self._clear_stops(u)
+        libsumo.vehicle.setRoute(u.vid, legs)
+        if not same:
+            self._set_final(u, edge, pos)
+
+    def _turn_back(self, u: _Ugv, legs: list[str], edge: str, pos: float) -> None:
+        """Turn the UGV around on its road: onto the opposite lane at the mirrored point."""
+        import libsumo
+
+        self._clear_stops(u)
+        new = legs[0]
+        lane = self._lane(new)
+        frac = u.s / self._length(u.lane)
+        target = min((1.0 - frac) * self._length(lane) + TURN_SHIFT, self._length(lane) - 0.05)
+        li = self._lane_index(new)
+        x, y = libsumo.simulation.convert2D(new, target, li)
+        libsumo.vehicle.moveToXY(u.vid, new, li, x, y, keepRoute=2)
+        u.phase2 = legs
+        u.jump_pos = target
+        u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
+        u.final_edge, u.final_pos = edge, pos
+        self._emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y))
+
+    # ------------------------------------------------------------------ main loop
+
+    def run(self) -> MissionResult:
+        import libsumo
+
+        wall0 = time.perf_counter()
+        self.plan_times: list[float] = []
+        self.ap_times: list[float] = []
+        error = ""
+        teleports = 0
+        steps = 0
+        self._start_sumo()
+        try:
+            self._place_barriers()
+            self._add_pois()
+            self._add_background()
+            for u in self.ugvs:
+                if u.start == u.goal:
+                    u.done = True
+            if not all(u.done for u in self.ugvs):
+                self._apply(self._decide())
+            dt = float(self.cfg["step_length_s"])
+            wait = 0
+            pending = False
+            while not all(u.done for u in self.ugvs):
+                if self.t >= self.cfg["max_sim_time_s"]:
+                    error = f"mission not finished after {self.cfg['max_sim_time_s']:.0f} s"
+                    break
+                libsumo.simulationStep()
+                steps += 1
+                self.t = float(libsumo.simulation.getTime())
+                tele = set(libsumo.simulation.getStartingTeleportIDList())
+                if tele & {u.vid for u in self.ugvs}:
+                    teleports += 1
+                    error = "a UGV was teleported (a teleport could pass a closed road)"
+                    break
+                new_event = self._observe(dt)
+                pending = pending or new_event
+                if pending:
+                    in_junction = any(u.inserted and not u.done and u.in_junction for u in self.ugvs)
+                    if in_junction and wait < self.cfg["decision_wait_steps"]:
+                        wait += 1
+                        continue
+                    pending, wait = False, 0
+                    if not all(u.done for u in self.ugvs):
+                        self._apply(self._decide())
+        except MissionError as exc:
+            error = str(exc)
+        finally:
+            libsumo.close()
+        reached = all(u.done for u in self.ugvs) and not error
+        status_names = {UNKNOWN: "unknown", OPEN: "open", BLOCKED: "blocked"}
+        return MissionResult(
+            cost_per_ugv=[u.cost for u in self.ugvs],
+            mission_time_s=self.t,
+            reached=reached,
+            decisions=len(self.plan_times),
+            plan_times_s=self.plan_times,
+            ap_times_s=self.ap_times,
+            blocked_found=self.blocked_found,
+            observations=self.observations,
+            events=self.events,
+            ugv_tracks=[u.track for u in self.ugvs],
+            uav_tracks=[uav.track for uav in self.uavs],
+            pbp_status={self._pbp_name(k): status_names[int(s)] for k, s in enumerate(self.status)},
+            wall_s=time.perf_counter() - wall0,
+            sim_steps=steps,
+            teleports=teleports,
+            error=error,
+        )
+
+    def _reveal(self, k: int, robot: str, xy: tuple[float, float]) -> bool:
+        """Record an observation of PBP ``k``; True if it was new."""
+        import libsumo
+
+        if self.status[k] != UNKNOWN:
+            return False
+        blocked = bool(self.world[k])
+        self.status[k] = BLOCKED if blocked else OPEN
+        self.observations += 1
+        name = self._pbp_name(k)
+        if blocked:
+            self.blocked_found.append(name)
+        libsumo.poi.setColor(f"pbp_{name}", (220, 30, 30, 255) if blocked else (40, 170, 60, 255))
+        self._emit(robot, "observe", xy, k, "blocked" if blocked else "open")
+        return True
+
+    def _observe(self, dt: float) -> bool:
+        """Read positions after a step; True if an event asks for a new decision."""
+        import libsumo
+
+        event = False
+        arrived = set(libsumo.simulation.getArrivedIDList())
+        for u in self.ugvs:
+            if not u.inserted or u.done:
+                continue
+            if u.vid in arrived:  # left the network at the end of its route
+                if u.edge == u.final_edge:
+                    u.distance += max(self._length(self._lane(u.final_edge)) - u.s, 0.0)
+                if u.final_is_goal:
+                    self._finish(u)
+                    event = True
+                    continue
+                raise MissionError(f"{u.vid} left the network before its goal")
+            if u.vid not in libsumo.vehicle.getIDList():
+                continue  # still waiting for insertion
+            prev_edge, prev_s = u.edge, u.s
+            u.distance = libsumo.vehicle.getDistance(u.vid)
+            x, y = libsumo.vehicle.getPosition(u.vid)
+            u.track.append((self.t, float(x), float(y)))
+            road_id = libsumo.vehicle.getRoadID(u.vid)
+            u.in_junction = road_id.startswith(":")
+            if u.in_junction:
+                continue  # u.edge / u.s keep the last road position
+            u.edge = road_id
+            u.lane = libsumo.vehicle.getLaneID(u.vid)
+            u.s = libsumo.vehicle.getLanePosition(u.vid)
+            if u.phase2 is not None:
+                driven = max(u.s - (u.jump_pos or 0.0), 0.0) if u.edge == u.phase2[0] else 0.0
+                u.jump_artifact += max(u.distance - u.jump_dist0 - driven, 0.0)
+                prev_edge, prev_s = u.edge, u.jump_pos or 0.0
+                legs, u.phase2 = u.phase2, None
+                if u.edge == legs[0]:
+                    libsumo.vehicle.setRoute(u.vid, legs)
+                    self._set_final(u, u.final_edge, u.final_pos)
+                else:
+                    raise MissionError(f"{u.vid}: the turn-back onto {legs[0]} failed "
+                                       f"(it is on {u.edge})")
+            if u.stop_pending and u.edge == u.final_edge:
+                self._set_final(u, u.final_edge, u.final_pos)
+            road = self.ng.edge_road.get(u.edge)
+            if road is not None:
+                k = self._pbp_of_road(road[0])
+                if k >= 0 and self.status[k] == UNKNOWN:
+                    half = 0.5 * self._length(u.lane)
+                    before = prev_s if prev_edge == u.edge else 0.0
+                    if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL
+                                                         and prev_edge != u.edge):
+                        event |= self._reveal(k, u.vid, (float(x), float(y)))
+            if u.edge == u.final_edge and u.s >= u.final_pos - POS_TOL:
+                if u.final_is_goal:
+                    self._finish(u)
+                    event = True
+                elif libsumo.vehicle.isStopped(u.vid) and u.final_pbp < 0:
+                    event = True  # finished an action that ends on a vertex
+        for j, uav in enumerate(self.uavs):
+            if uav.advance(dt, self.t):
+                libsumo.poi.setPosition(f"uav{j}", uav.x, uav.y)
+                k = uav.target
+                uav.fly_to(None, None)
+                if k is not None:
+                    event |= self._reveal(k, f"uav{j}", (uav.x, uav.y))
+                event = True
+            elif uav.goal_xy is not None:
+                libsumo.poi.setPosition(f"uav{j}", uav.x, uav.y)
+                if uav.target is not None and self.status[uav.target] != UNKNOWN:
+                    uav.fly_to(None, None)  # someone else saw it first
+                    event = True
+        return event
+
+    def _finish(self, u: _Ugv) -> None:
+        import libsumo
+
+        u.done = True
+        self._emit(u.vid, "goal", self._xy_of_vertex(u.goal))
+        if u.vid in libsumo.vehicle.getIDList():
+            libsumo.vehicle.remove(u.vid)
