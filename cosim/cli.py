@@ -202,6 +202,96 @@ def exact_cmd(scenario: str) -> None:
     click.echo(json.dumps(out))
 
 
+@cli.command("net")
+@click.option("--scenario", type=str, default=None, help="Scenario JSON file.")
+@click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
+              help="Generate the scenario instead (seeded by --env-seed).")
+@click.option("--env-seed", type=int, default=0, show_default=True)
+@click.option("--ugvs", type=click.IntRange(min=1), default=None,
+              help="UGVs whose starts and goals are kept as junction parameters.")
+@click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=13.89,
+              show_default=True, help="Lane speed limit (m/s).")
+@click.option("--out", type=click.Path(dir_okay=False), required=True, help="Output .net.xml.")
+def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | None, speed: float,
+            out: str) -> None:
+    """Convert a scenario (or a generated environment) into a SUMO network with netconvert."""
+    from networks.sumo_net import scenario_to_net
+
+    scn = _scenario_from(scenario, env, env_seed, ugvs, None)
+    path = scenario_to_net(scn, out, speed=speed)
+    click.echo(f"{scn.name}: {len(scn.node_ids)} junctions, {len(scn.edges)} roads, "
+               f"{sum(e.p > 0 for e in scn.edges)} with pbp.p -> {path}", err=True)
+
+
+@cli.command("run")
+@click.option("--net", "net", type=str, default=None,
+              help="SUMO network (.net.xml); default: the bundled river city (bridges).")
+@click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
+              help="Use the bundled network of this environment instead of --net.")
+@click.option("--planner", type=click.Choice(PLANNERS), default="sap-liap", show_default=True)
+@click.option("--ugvs", type=click.IntRange(min=1), default=1, show_default=True)
+@click.option("--uavs", type=click.IntRange(min=0), default=1, show_default=True)
+@click.option("--seed", type=int, default=0, show_default=True,
+              help="Seeds the hidden world, the team choice, the planner and SUMO.")
+@click.option("--trial", type=click.IntRange(min=0), default=0, show_default=True,
+              help="World index under the seed (trial t of `cosim sim` is the same world).")
+@click.option("--starts", type=str, default=None, help="Comma-separated start junction ids.")
+@click.option("--goals", type=str, default=None, help="Comma-separated goal junction ids.")
+@click.option("--rollouts", type=click.IntRange(min=1), default=1000, show_default=True)
+@click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True)
+@click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
+@click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True)
+@click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
+              show_default=True, help="UAV speed / UGV maximum speed.")
+@click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
+              show_default=True, help="UGV maximum speed (m/s).")
+@click.option("--step-length", type=click.FloatRange(min=0.01, max=5.0), default=0.25,
+              show_default=True, help="SUMO step (s).")
+@click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
+              help="Seeded random background trips (they avoid the closed roads).")
+@click.option("--out", type=click.Path(file_okay=False), default=None,
+              help="Run folder (default runs/<net>-<planner>-s<seed>).")
+@click.option("--quiet", is_flag=True, help="No live status lines.")
+def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int, seed: int,
+            trial: int, starts: str | None, goals: str | None, rollouts: int, top_k: int,
+            max_depth: int, exploration: float, uav_speed_ratio: float, ugv_speed: float,
+            step_length: float, background_vehicles: int, out: str | None, quiet: bool) -> None:
+    """Run one SUMO co-simulated mission and write its run folder."""
+    from cosim.mission import default_config
+    from cosim.runner import MissionSpec, format_event, prepare, run_mission
+    from networks.sumo_net import bundled_net
+
+    if net is not None and env is not None:
+        raise InputError("give at most one of --net FILE or --env NAME")
+    net_path = net if net is not None else str(bundled_net(env or "bridges"))
+    cosim_cfg = {**default_config(), "uav_speed_ratio": uav_speed_ratio, "ugv_max_speed": ugv_speed,
+                 "step_length_s": step_length, "background_vehicles": background_vehicles}
+    spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
+                       max_depth, exploration, cosim_cfg)
+    prep = prepare(spec)
+    stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
+    out_dir = Path(out) if out else Path("runs") / f"{stem}-{planner}-s{seed}"
+    ids = prep.ng.scenario.node_ids
+    team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)
+    click.echo(f"{stem}: {len(ids)} junctions, {len(prep.ng.roads)} roads, "
+               f"{prep.ng.graph.n_pbps} uncertain; {planner} with {len(prep.team)} UGV(s) "
+               f"[{team}] and {len(prep.uav_starts)} UAV(s); seed {seed}", err=True)
+
+    def live(ev: object) -> None:
+        if not quiet:
+            click.echo(format_event(ev), err=True)  # type: ignore[arg-type]
+
+    res, summary = run_mission(spec, out_dir, prep, on_event=live)
+    state = "reached" if res.reached else f"FAILED ({res.error})"
+    click.echo(f"{planner} on {stem}: {state}; cost {summary['cost']:.1f} m "
+               f"(per UGV {', '.join(f'{c:.1f}' for c in summary['cost_per_ugv'])}), mission "
+               f"{summary['mission_time_s']:.1f} s, {summary['decisions']} decisions, plan "
+               f"{summary['plan_time_total_s']:.2f} s, wall {summary['wall_s']:.2f} s, "
+               f"{len(summary['blocked_found'])} blocked found -> {out_dir}")
+    if not res.reached:
+        raise click.exceptions.Exit(1)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``cosim`` console script."""
     try:

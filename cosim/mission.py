@@ -54,7 +54,7 @@ def default_config() -> dict[str, Any]:
         "barrier_offset_m": 4.0,    # m past the midpoint where a closed road's barrier stands
         "decision_wait_steps": 40,  # steps a decision may wait for UGVs to leave junctions
         "background_vehicles": 0,   # number of seeded random background trips
-        "background_window_s": 600.0,  # s, their departures are spread over this window
+        "background_window_s": 60.0,  # s, their departures are spread over this window
     }
 
 
@@ -94,6 +94,7 @@ class MissionResult:
     wall_s: float
     sim_steps: int
     teleports: int = 0
+    background_vehicles: int = 0
     error: str = ""
 
     @property
@@ -165,6 +166,7 @@ class Mission:
         self.t = 0.0
         self.blocked_found: list[str] = []
         self.observations = 0
+        self.background_added = 0
 
     # ------------------------------------------------------------------ helpers
 
@@ -557,6 +559,7 @@ class Mission:
             wall_s=time.perf_counter() - wall0,
             sim_steps=steps,
             teleports=teleports,
+            background_vehicles=self.background_added,
             error=error,
         )
 

@@ -103,15 +103,16 @@ def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED
         edg = Path(tmp) / "plain.edg.xml"
         ET.ElementTree(_node_xml(scn)).write(nod, encoding="utf-8", xml_declaration=True)
         ET.ElementTree(_edge_xml(scn, speed)).write(edg, encoding="utf-8", xml_declaration=True)
-        cmd = [sumo_binary("netconvert"), "--node-files", str(nod), "--edge-files", str(edg),
-               "--output-file", str(out), "--offset.disable-normalization", "true",
+        cmd = [sumo_binary("netconvert"), "--node-files", nod.name, "--edge-files", edg.name,
+               "--output-file", out.name, "--offset.disable-normalization", "true",
                "--no-turnarounds", "false", "--no-turnarounds.geometry", "false",
                "--junctions.corner-detail", "0", "--no-warnings", "true",
                "--default.junctions.radius", "1", "--no-internal-links", "true"]
-        proc = subprocess.run(cmd, capture_output=True, text=True)
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
         if proc.returncode != 0:
             msg = (proc.stderr.strip().splitlines() or ["unknown failure"])[-1]
             raise NetworkError(f"netconvert failed on scenario {scn.name}: {msg}")
+        shutil.move(str(Path(tmp) / out.name), out)
     return out
 
 
@@ -153,6 +154,8 @@ class NetGraph:
         successors: for every passenger edge, the edges a passenger car may enter next.
         edge_to: SUMO edge id -> its end junction id (all passenger edges, one-way ones included).
         designated: ``{"starts": {ugv: junction}, "goals": {ugv: junction}}`` from junction params.
+        passenger_lane: SUMO edge id -> the lane a UGV drives on it.
+        shapes: SUMO edge id -> its polyline (metres, network frame).
         skipped: counts of passenger edges left out of the graph (``one_way``, ``parallel``, ``loop``).
         hazard: ``"net"`` (the network's ``pbp.p``) or the default rule's description.
     """
@@ -166,6 +169,7 @@ class NetGraph:
     edge_to: dict[str, str]
     designated: dict[str, dict[int, str]]
     passenger_lane: dict[str, str] = field(default_factory=dict)
+    shapes: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
     skipped: dict[str, int] = field(default_factory=dict)
     hazard: str = "net"
     _pair: dict[tuple[int, int], str] = field(default_factory=dict, repr=False)
@@ -324,8 +328,9 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
                 if tok.strip().isdigit():
                     designated[name][int(tok)] = jid
     lanes = {e.getID(): _passenger_lane(e).getID() for e in edges}
+    shapes = {e.getID(): [(float(p[0]), float(p[1])) for p in e.getShape()] for e in edges}
     ng = NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, designated, lanes,
-                  skipped, hazard)
+                  shapes, skipped, hazard)
     for i, e in enumerate(sedges):
         ng._pair[(e.u, e.v)] = roads[i].fwd
         ng._pair[(e.v, e.u)] = roads[i].rev

@@ -1,0 +1,274 @@
+"""One co-simulated mission from its specification to a complete run folder.
+
+Run folder (``--out DIR``):
+
+- ``config.json``: everything needed to rerun the mission exactly (written first);
+- ``events.csv``: ``time_s, robot, event, x, y, pbp, status`` (one row per event);
+- ``summary.json``: costs (m), times (s), decisions, plan / AP times, blocked PBPs found;
+- ``trajectory.png``: the map with the UGV and UAV paths and the PBPs by status;
+- ``fcd.xml``: SUMO's floating-car data of the UGVs, with ``replay.sumocfg``, ``replay.add.xml``
+  (PBPs by status, UAV flights) and ``gui-settings.xml`` to replay the mission in sumo-gui:
+  ``sumo-gui -c DIR/replay.sumocfg``.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import json
+import shutil
+import xml.etree.ElementTree as ET
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cosim.mission import UGV_TYPE, CosimEvent, Mission, MissionResult, default_config
+from networks.sumo_net import NetGraph, NetworkError, read_net
+from networks.team import choose_team, parse_junctions
+from sap.mcts import MCTSConfig
+from sap.planners import make_planner
+from sap.scenario import check_solvable
+from sap.worlds import UnsolvableError, trial_world
+
+SCOUTING = ("sap", "sap-dap", "sap-iap", "sap-liap")
+EVENT_COLUMNS = ["time_s", "robot", "event", "x", "y", "pbp", "status"]
+
+
+@dataclass
+class MissionSpec:
+    """A mission as ``cosim run`` takes it (units: m, s, m/s)."""
+
+    net: str
+    planner: str = "sap-liap"
+    ugvs: int = 1
+    uavs: int = 1
+    seed: int = 0
+    trial: int = 0
+    starts: str | None = None
+    goals: str | None = None
+    rollouts: int = 1000
+    top_k: int = 1
+    max_depth: int = 25
+    exploration: float = 0.5
+    cosim: dict[str, Any] = field(default_factory=default_config)
+
+
+@dataclass
+class Prepared:
+    """A mission ready to run: the network, the team (vertices) and the hidden world."""
+
+    ng: NetGraph
+    team: list[tuple[int, int]]
+    uav_starts: list[int]
+    world: np.ndarray
+
+
+def prepare(spec: MissionSpec) -> Prepared:
+    """Read the network, resolve the team and draw the hidden world (bad input: NetworkError)."""
+    ng = read_net(spec.net, hazard_seed=spec.seed)
+    starts = parse_junctions(ng, spec.starts, spec.ugvs, "starts")
+    goals = parse_junctions(ng, spec.goals, spec.ugvs, "goals")
+    team = choose_team(ng, spec.ugvs, spec.seed)
+    if starts is not None:
+        team = [(s, g) for s, (_, g) in zip(starts, team, strict=True)]
+    if goals is not None:
+        team = [(s, g) for (s, _), g in zip(team, goals, strict=True)]
+    ids = ng.scenario.node_ids
+    for s, g in team:
+        if s == g:
+            raise NetworkError(f"start and goal are the same junction {ids[s]!r}")
+    try:
+        check_solvable(ng.scenario.with_team(ugvs=team, uavs=[]))
+    except Exception as exc:
+        raise NetworkError(f"{ng.path.name}: {exc}") from None
+    n_uavs = spec.uavs if spec.planner in SCOUTING else 0
+    uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
+    try:
+        world = trial_world(ng.graph, team, spec.seed, spec.trial)
+    except UnsolvableError as exc:
+        raise NetworkError(f"{ng.path.name}: {exc}") from None
+    return Prepared(ng, team, uav_starts, world)
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
+    """The exact configuration of a mission (``config.json``)."""
+    import importlib.metadata as md
+
+    ids = prep.ng.scenario.node_ids
+
+    def version(dist: str) -> str:
+        try:
+            return md.version(dist)
+        except md.PackageNotFoundError:
+            return "unknown"
+
+    rec = asdict(spec)
+    rec["net"] = str(Path(spec.net).resolve())
+    rec.update({
+        "command": "run",
+        "net_sha256": _sha256(Path(spec.net)),
+        "starts_resolved": [ids[s] for s, _ in prep.team],
+        "goals_resolved": [ids[g] for _, g in prep.team],
+        "uav_starts": [ids[s] for s in prep.uav_starts],
+        "hazard": prep.ng.hazard,
+        "uncertain_roads": int(prep.ng.graph.n_pbps),
+        "skipped_edges": prep.ng.skipped,
+        "rerun": _rerun_command(spec),
+        "versions": {d: version(d) for d in ("sap-cosim", "eclipse-sumo", "libsumo", "torch")},
+    })
+    return rec
+
+
+def _rerun_command(spec: MissionSpec) -> str:
+    c = spec.cosim
+    parts = ["cosim", "run", "--net", str(Path(spec.net).resolve()), "--planner", spec.planner,
+             "--ugvs", str(spec.ugvs), "--uavs", str(spec.uavs), "--seed", str(spec.seed),
+             "--trial", str(spec.trial), "--rollouts", str(spec.rollouts), "--top-k",
+             str(spec.top_k), "--max-depth", str(spec.max_depth), "--exploration",
+             str(spec.exploration), "--uav-speed-ratio", str(c["uav_speed_ratio"]),
+             "--ugv-speed", str(c["ugv_max_speed"]), "--step-length", str(c["step_length_s"]),
+             "--background-vehicles", str(c["background_vehicles"])]
+    if spec.starts:
+        parts += ["--starts", spec.starts]
+    if spec.goals:
+        parts += ["--goals", spec.goals]
+    return " ".join(parts)
+
+
+def run_mission(spec: MissionSpec, out: Path | None = None, prep: Prepared | None = None,
+                on_event: Any = None) -> tuple[MissionResult, dict[str, Any]]:
+    """Run one mission; with ``out`` write the complete run folder.  Returns (result, summary)."""
+    prep = prep or prepare(spec)
+    cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
+                     exploration=spec.exploration,
+                     uav_speed_ratio=spec.cosim["uav_speed_ratio"])
+    try:
+        planner = make_planner(spec.planner, prep.ng.graph, prep.team, cfg, top_k=spec.top_k)
+    except ValueError as exc:
+        raise NetworkError(str(exc)) from None
+    fcd = None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "config.json").write_text(json.dumps(config_record(spec, prep), indent=1) + "\n")
+        fcd = out / "fcd.xml"
+    mission = Mission(prep.ng, planner, prep.world, prep.team, prep.uav_starts,
+                      np.random.default_rng([spec.seed, spec.trial, 1]), spec.cosim,
+                      seed=spec.seed, fcd_path=fcd, on_event=on_event)
+    res = mission.run()
+    summary = summarise(spec, prep, res)
+    if out is not None:
+        write_outputs(out, spec, prep, res, summary)
+    return res, summary
+
+
+def summarise(spec: MissionSpec, prep: Prepared, res: MissionResult) -> dict[str, Any]:
+    """``summary.json``: metres, seconds."""
+    plan = np.asarray(res.plan_times_s) if res.plan_times_s else np.zeros(1)
+    ap = np.asarray(res.ap_times_s) if res.ap_times_s else np.zeros(1)
+    overhead = max(res.wall_s - res.plan_time_s, 0.0)
+    return {
+        "net": Path(spec.net).name, "planner": spec.planner, "seed": spec.seed,
+        "trial": spec.trial, "n_ugvs": len(prep.team), "n_uavs": len(prep.uav_starts),
+        "reached": res.reached, "error": res.error,
+        "cost_per_ugv": [round(c, 3) for c in res.cost_per_ugv], "cost": round(res.cost, 3),
+        "mission_time_s": round(res.mission_time_s, 3), "decisions": res.decisions,
+        "plan_time_total_s": round(res.plan_time_s, 4),
+        "plan_time_mean_s": round(float(plan.mean()), 5),
+        "plan_time_max_s": round(float(plan.max()), 5),
+        "ap_time_mean_s": round(float(ap.mean()), 6),
+        "observations": res.observations, "blocked_found": res.blocked_found,
+        "blocked_in_world": int(prep.world.sum()), "uncertain_roads": int(prep.ng.graph.n_pbps),
+        "wall_s": round(res.wall_s, 3), "overhead_s": round(overhead, 3),
+        "overhead_fraction": round(overhead / res.wall_s, 4) if res.wall_s > 0 else 0.0,
+        "sim_steps": res.sim_steps, "teleports": res.teleports,
+        "background_vehicles": res.background_vehicles,
+    }
+
+
+def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResult,
+                  summary: dict[str, Any]) -> None:
+    """``events.csv``, ``summary.json``, ``trajectory.png`` and the sumo-gui replay files."""
+    from cosim.plots import trajectory_png
+
+    with (out / "events.csv").open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=EVENT_COLUMNS)
+        w.writeheader()
+        for ev in res.events:
+            w.writerow(asdict(ev))
+    (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    title = (f"{spec.planner} on {Path(spec.net).name}: cost {res.cost:.0f} m, "
+             f"{res.mission_time_s:.0f} s, {res.decisions} decisions")
+    trajectory_png(prep.ng, res.ugv_tracks, res.uav_tracks, res.pbp_status, prep.team,
+                   out / "trajectory.png", title, attribution=_attribution(Path(spec.net)))
+    write_replay(out, prep.ng, res, spec.cosim["step_length_s"])
+
+
+def _attribution(net: Path) -> str:
+    """ODbL attribution for networks imported from OpenStreetMap."""
+    try:
+        with net.open("r", encoding="utf-8", errors="replace") as fh:
+            head = fh.read(4000)
+    except OSError:
+        return ""
+    return "© OpenStreetMap contributors" if "osm" in head.lower() else ""
+
+
+def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float) -> None:
+    """sumo-gui replay: ``replay.sumocfg`` + ``replay.add.xml`` + ``gui-settings.xml``."""
+    add = ET.Element("additional")
+    ET.SubElement(add, "vType", id=UGV_TYPE, vClass="passenger", length="3.0", minGap="1.0",
+                  color="20,90,220")
+    colors = {"open": "0,170,60", "blocked": "220,30,30", "unknown": "150,150,150"}
+    g = ng.graph
+    for k in range(g.n_pbps):
+        name = ng.roads[g.road_of_pbp[k]].fwd
+        x, y = g.xy[g.n_vertices + k]
+        ET.SubElement(add, "poi", id=f"pbp_{name}", x=f"{x:.2f}", y=f"{y:.2f}",
+                      color=colors[res.pbp_status.get(name, "unknown")], layer="50",
+                      type=f"pbp {res.pbp_status.get(name, 'unknown')}", width="4", height="4")
+    for j, track in enumerate(res.uav_tracks):
+        if len(track) < 2:
+            continue
+        shape = " ".join(f"{x:.2f},{y:.2f}" for _, x, y in track[:: max(1, len(track) // 400)])
+        ET.SubElement(add, "poly", id=f"uav{j}_flight", shape=shape, color="240,160,0",
+                      fill="0", lineWidth="1", layer="90", type="uav flight")
+    if ng.path.resolve() != (out / ng.path.name).resolve():
+        shutil.copyfile(ng.path, out / ng.path.name)  # the run folder replays on its own
+    ET.ElementTree(add).write(out / "replay.add.xml", encoding="utf-8", xml_declaration=True)
+    xs = [p[0] for s in ng.shapes.values() for p in s]
+    ys = [p[1] for s in ng.shapes.values() for p in s]
+    gui = ET.Element("viewsettings")
+    ET.SubElement(gui, "scheme", name="real world")
+    ET.SubElement(gui, "delay", value="50")
+    ET.SubElement(gui, "viewport", x=f"{(min(xs) + max(xs)) / 2:.1f}",
+                  y=f"{(min(ys) + max(ys)) / 2:.1f}", zoom="100")
+    ET.ElementTree(gui).write(out / "gui-settings.xml", encoding="utf-8", xml_declaration=True)
+    cfg = ET.Element("configuration")
+    inp = ET.SubElement(cfg, "input")
+    ET.SubElement(inp, "net-file", value=ng.path.name)
+    ET.SubElement(inp, "additional-files", value="replay.add.xml")
+    tm = ET.SubElement(cfg, "time")
+    ET.SubElement(tm, "begin", value="0")
+    ET.SubElement(tm, "end", value=f"{res.mission_time_s + 1:.2f}")
+    ET.SubElement(tm, "step-length", value=str(step_length))
+    dev = ET.SubElement(cfg, "device")
+    ET.SubElement(dev, "device.fcd-replay.file", value="fcd.xml")
+    gui_el = ET.SubElement(cfg, "gui_only")
+    ET.SubElement(gui_el, "gui-settings-file", value="gui-settings.xml")
+    ET.ElementTree(cfg).write(out / "replay.sumocfg", encoding="utf-8", xml_declaration=True)
+
+
+def format_event(ev: CosimEvent, decisions: int | None = None) -> str:
+    """One live status line of ``cosim run``."""
+    what = f"{ev.event} {ev.pbp} {ev.status}".strip()
+    return f"[{ev.time_s:8.2f} s] {ev.robot:<6} {what}"

@@ -1,0 +1,66 @@
+"""Choosing UGV starts and goals on a SUMO network (junction ids)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from networks.sumo_net import NetGraph, NetworkError
+from sap.paths import dijkstra
+from sap.scenario import components
+
+
+def largest_component(ng: NetGraph) -> list[int]:
+    """Regular vertices of the largest connected part of the road graph (roads are two-way, so this
+    is also the largest strongly connected part), in vertex order."""
+    scn = ng.scenario
+    roots = components(len(scn.node_ids), [(e.u, e.v) for e in scn.edges if e.p < 1.0])
+    counts: dict[int, int] = {}
+    for r in roots:
+        counts[r] = counts.get(r, 0) + 1
+    best = max(counts, key=lambda r: (counts[r], -r))
+    return [i for i, r in enumerate(roots) if r == best]
+
+
+def choose_team(ng: NetGraph, n_ugvs: int, seed: int) -> list[tuple[int, int]]:
+    """``n_ugvs`` distinct (start, goal) vertex pairs, deterministic in ``seed``.
+
+    UGV ``i`` uses the network's designated junctions (``sap.starts`` / ``sap.goals``) when it has
+    both; otherwise its start is drawn from the largest connected part and its goal among the 20% of
+    that part farthest from the start by road (metres), never a junction already used.
+    """
+    comp = largest_component(ng)
+    if len(comp) < 2:
+        raise NetworkError(f"{ng.path.name}: no two connected junctions to start and end a mission")
+    rng = np.random.default_rng([seed, 1709])
+    used: set[int] = set()
+    team: list[tuple[int, int]] = []
+    g = ng.graph
+    blocked = np.zeros(g.n_pbps, dtype=bool)
+    for i in range(n_ugvs):
+        s_id, g_id = ng.designated["starts"].get(i), ng.designated["goals"].get(i)
+        if s_id is not None and g_id is not None:
+            pair = (ng.vertex(s_id), ng.vertex(g_id))
+            team.append(pair)
+            used |= set(pair)
+            continue
+        free = [v for v in comp if v not in used]
+        if len(free) < 2:
+            raise NetworkError(f"{ng.path.name}: too few junctions for {n_ugvs} UGVs")
+        start = int(free[rng.integers(len(free))])
+        dist, _ = dijkstra(g, {start: 0.0}, blocked)
+        cands = sorted((v for v in free if v != start), key=lambda v: -dist[v])
+        top = cands[:max(1, len(cands) // 5)]
+        goal = int(top[rng.integers(len(top))])
+        team.append((start, goal))
+        used |= {start, goal}
+    return team
+
+
+def parse_junctions(ng: NetGraph, text: str | None, n: int, what: str) -> list[int] | None:
+    """Vertices of a comma-separated list of junction ids (``None`` if not given)."""
+    if text is None:
+        return None
+    ids = [t.strip() for t in text.split(",") if t.strip()]
+    if len(ids) != n:
+        raise NetworkError(f"--{what} lists {len(ids)} junctions for {n} UGVs")
+    return [ng.vertex(j) for j in ids]
