@@ -41,7 +41,8 @@ UGV_TYPE = "sap_ugv"
 BARRIER_TYPE = "sap_barrier"
 BACKGROUND_TYPE = "sap_background"
 POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
-TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the midpoint
+TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
+UGV_LENGTH = 3.0  # m
 
 
 def default_config() -> dict[str, Any]:
@@ -51,7 +52,7 @@ def default_config() -> dict[str, Any]:
         "ugv_max_speed": 10.0,      # m/s, UGV vType maxSpeed
         "uav_speed_ratio": 3.0,     # UAV speed / UGV max speed
         "max_sim_time_s": 4 * 3600.0,  # s, a mission still running then has failed
-        "barrier_offset_m": 4.0,    # m past the midpoint where a closed road's barrier stands
+        "barrier_offset_m": 2.5,    # m past the midpoint where a closed road's barrier's front is
         "decision_wait_steps": 40,  # steps a decision may wait for UGVs to leave junctions
         "background_vehicles": 0,   # number of seeded random background trips
         "background_window_s": 60.0,  # s, their departures are spread over this window
@@ -309,7 +310,7 @@ class Mission:
         vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
         vt.setVehicleClass(UGV_TYPE, "passenger")
         vt.setMaxSpeed(UGV_TYPE, self.cfg["ugv_max_speed"])
-        vt.setLength(UGV_TYPE, 3.0)
+        vt.setLength(UGV_TYPE, UGV_LENGTH)
         vt.setMinGap(UGV_TYPE, 1.0)
         vt.setDecel(UGV_TYPE, 6.0)
         vt.setEmergencyDecel(UGV_TYPE, 9.0)
@@ -481,7 +482,13 @@ class Mission:
         new = legs[0]
         lane = self._lane(new)
         frac = u.s / self._length(u.lane)
-        target = min((1.0 - frac) * self._length(lane) + TURN_SHIFT, self._length(lane) - 0.05)
+        shift = TURN_SHIFT
+        k = self._pbp_of_road(self.ng.edge_road[new][0])
+        if k >= 0 and self.status[k] == BLOCKED:
+            # the opposite lane's barrier stands just past the midpoint: start beyond it
+            shift = self.cfg["barrier_offset_m"] + UGV_LENGTH + 0.5
+        target = min((1.0 - frac) * self._length(lane) + shift, self._length(lane) - 0.05)
+        u.jump_artifact -= target - (1.0 - frac) * self._length(lane)  # counted as driven
         li = self._lane_index(new)
         x, y = libsumo.simulation.convert2D(new, target, li)
         libsumo.vehicle.moveToXY(u.vid, new, li, x, y, keepRoute=2)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -71,7 +72,7 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
     for i, track in enumerate(ugv_tracks):
         color = UGV_COLORS[i % len(UGV_COLORS)]
         pts = _thin(track, spacing)
-        for p, q in zip(pts[:-1], pts[1:], strict=True):
+        for p, q in itertools.pairwise(pts):
             ax.annotate("", xy=q, xytext=p, zorder=5,
                         arrowprops={"arrowstyle": "-|>", "color": color, "lw": 2.0,
                                     "shrinkA": 0, "shrinkB": 0, "mutation_scale": 12})
@@ -81,7 +82,7 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
     for j, track in enumerate(uav_tracks):
         color = UAV_COLORS[j % len(UAV_COLORS)]
         pts = _turns(track)
-        for p, q in zip(pts[:-1], pts[1:], strict=True):
+        for p, q in itertools.pairwise(pts):
             ax.annotate("", xy=q, xytext=p, zorder=3,
                         arrowprops={"arrowstyle": "-|>", "facecolor": "white", "edgecolor": color,
                                     "lw": 1.3, "ls": "--", "shrinkA": 0, "shrinkB": 0,

@@ -203,10 +203,11 @@ def _check_net_file(path: Path) -> None:
     if path.is_dir():
         raise NetworkError(f"network path is a directory, not a .net.xml file: {path}")
     try:
+        root_seen = False
         for _, elem in ET.iterparse(path, events=("start",)):
-            if elem.tag != "net":
+            if not root_seen and elem.tag != "net":
                 raise NetworkError(f"{path.name} is not a SUMO network (root element <{elem.tag}>)")
-            break
+            root_seen = True
     except ET.ParseError as exc:
         raise NetworkError(f"{path.name} is not valid XML ({exc})") from None
 

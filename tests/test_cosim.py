@@ -1,0 +1,230 @@
+"""The SUMO co-simulation with real libsumo on tiny networks (no mocks)."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from cosim.cli import main
+from cosim.mission import Mission, default_config
+from cosim.runner import MissionSpec, prepare, run_mission
+from networks.sumo_net import read_net, scenario_to_net, sumo_binary
+from sap.mcts import MCTSConfig
+from sap.planners import make_planner
+from sap.scenario import scenario_from_dict
+from sap.simulator import run_trial
+
+DIRECT = 200.0  # m, the uncertain road s-g
+DETOUR = 2 * math.hypot(100.0, 150.0)  # m, the certain road s-m-g
+
+
+def two_route_net(tmp_path: Path, p: float) -> Path:
+    """s-g direct (200 m, blocking probability p) beside a certain detour s-m-g (360.6 m)."""
+    scn = scenario_from_dict({
+        "name": "two-routes",
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 200, "y": 0},
+                  {"id": "m", "x": 100, "y": -150}],
+        "edges": [{"u": "s", "v": "g", "p": p}, {"u": "s", "v": "m"}, {"u": "m", "v": "g"}],
+        "ugvs": [{"start": "s", "goal": "g"}],
+    })
+    return scenario_to_net(scn, tmp_path / "two.net.xml")
+
+
+def mission(net: Path, planner: str, blocked: bool, uavs: int = 0, fcd: Path | None = None):
+    ng = read_net(net)
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    pl = make_planner(planner, ng.graph, team, MCTSConfig(rollouts=200))
+    world = np.array([blocked])
+    m = Mission(ng, pl, world, team, [team[0][0]] * uavs, np.random.default_rng(0), seed=0,
+                fcd_path=fcd)
+    return ng, m.run()
+
+
+def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
+    net = two_route_net(tmp_path, 0.2)
+    fcd = tmp_path / "fcd.xml"
+    ng, res = mission(net, "optimistic", blocked=True, fcd=fcd)
+    assert res.reached and not res.error
+    obs = [e for e in res.events if e.event == "observe"]
+    assert len(obs) == 1 and obs[0].robot == "ugv0" and obs[0].status == "blocked"
+    # the UGV learned the status exactly at the lane's midpoint ...
+    pbp_xy = ng.graph.xy[ng.graph.n_vertices]
+    assert math.hypot(obs[0].x - pbp_xy[0], obs[0].y - pbp_xy[1]) < 1.0
+    # ... then turned back and took the detour: 100 m there, 100 m back, 360.6 m around
+    assert [e.event for e in res.events] == ["depart", "observe", "turn_back", "goal"]
+    assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
+    # no teleport: the recorded trajectory moves continuously except for the U-turn itself
+    pts = [(float(t.get("time")), float(v.get("x")), float(v.get("y")))
+           for t in ET.parse(fcd).getroot() for v in t if v.get("id") == "ugv0"]
+    jumps = [math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(pts, pts[1:], strict=False)]
+    speed_step = default_config()["ugv_max_speed"] * default_config()["step_length_s"]
+    # beyond one step of driving: the two junctions (the net has no internal lanes) and the U-turn
+    assert sum(j > speed_step + 0.5 for j in jumps) <= 3
+    assert max(jumps) < 12.0  # the U-turn starts beyond the opposite lane's barrier (6 m)
+    assert res.teleports == 0
+
+
+def test_open_road_is_driven_through(tmp_path: Path) -> None:
+    net = two_route_net(tmp_path, 0.2)
+    _, res = mission(net, "optimistic", blocked=False)
+    assert res.reached
+    assert [(e.event, e.status) for e in res.events if e.event == "observe"] == [("observe", "open")]
+    assert res.cost_per_ugv[0] == pytest.approx(DIRECT, abs=0.5)
+
+
+def test_no_leak_ctp_drives_to_an_unlearned_blocked_pbp(tmp_path: Path) -> None:
+    """With p = 0.2 the direct road is worth trying; a planner that knew the closure would not."""
+    net = two_route_net(tmp_path, 0.2)
+    _, res = mission(net, "ctp", blocked=True)
+    assert res.reached
+    assert any(e.robot == "ugv0" and e.status == "blocked" for e in res.events)
+    assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
+
+
+def test_uav_observation_interrupts_the_ugv(tmp_path: Path) -> None:
+    net = two_route_net(tmp_path, 0.5)
+    _, res = mission(net, "sap-dap", blocked=True, uavs=1)
+    assert res.reached
+    uav_obs = [e for e in res.events if e.robot == "uav0" and e.event == "observe"]
+    assert len(uav_obs) == 1 and uav_obs[0].status == "blocked"
+    assert not any(e.robot == "ugv0" and e.event == "observe" for e in res.events)
+    assert res.decisions >= 2  # the UAV's observation made the team replan
+    assert DETOUR - 1.0 < res.cost_per_ugv[0] < DIRECT + DETOUR - 10.0
+
+
+def test_matches_the_graph_simulator(tmp_path: Path) -> None:
+    net = two_route_net(tmp_path, 0.2)
+    for blocked in (True, False):
+        ng, res = mission(net, "optimistic", blocked=blocked)
+        team = [(ng.vertex("s"), ng.vertex("g"))]
+        pl = make_planner("optimistic", ng.graph, team)
+        ref = run_trial(ng.graph, pl, np.array([blocked]), team, [], np.random.default_rng(0))
+        assert res.cost == pytest.approx(ref.cost, abs=0.5)
+
+
+def test_closed_road_cannot_be_passed(tmp_path: Path) -> None:
+    """A vehicle that ignores the co-simulation's stop is held by the barrier at the midpoint."""
+    import libsumo
+
+    net = two_route_net(tmp_path, 0.5)
+    ng = read_net(net)
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    m = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                np.random.default_rng(0))
+    m._start_sumo()
+    try:
+        m._place_barriers()
+        edge = ng.roads[ng.graph.road_of_pbp[0]].fwd
+        libsumo.route.add("probe_route", [edge])
+        libsumo.vehicle.add("probe", "probe_route", departPos="0", departSpeed="0")
+        furthest = 0.0
+        for _ in range(400):
+            libsumo.simulationStep()
+            assert "probe" in libsumo.vehicle.getIDList()  # it never arrives
+            furthest = max(furthest, libsumo.vehicle.getLanePosition("probe"))
+        assert DIRECT / 2 - 5 < furthest < DIRECT / 2 + default_config()["barrier_offset_m"]
+    finally:
+        libsumo.close()
+
+
+def test_cli_run_writes_a_complete_run_folder(tmp_path: Path) -> None:
+    out = tmp_path / "run"
+    rc = main(["run", "--planner", "sap-liap", "--rollouts", "100", "--out", str(out), "--quiet"])
+    assert rc == 0
+    for name in ("config.json", "events.csv", "summary.json", "trajectory.png", "fcd.xml",
+                 "replay.sumocfg", "replay.add.xml", "gui-settings.xml"):
+        assert (out / name).exists(), name
+    summary = json.loads((out / "summary.json").read_text())
+    config = json.loads((out / "config.json").read_text())
+    assert summary["reached"] and summary["cost"] > 0 and summary["decisions"] >= 1
+    assert config["rerun"].startswith("cosim run --net ")
+    # the same configuration gives the same mission
+    rc = main(["run", "--planner", "sap-liap", "--rollouts", "100", "--out", str(tmp_path / "b"),
+               "--quiet"])
+    assert rc == 0
+    assert (tmp_path / "b" / "events.csv").read_text() == (out / "events.csv").read_text()
+    # the replay loads in SUMO and replays the UGV
+    proc = subprocess.run([sumo_binary("sumo"), "-c", "replay.sumocfg", "--no-step-log"],
+                          cwd=out, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+
+
+def test_unprepared_netgenerate_grid(tmp_path: Path) -> None:
+    net = tmp_path / "grid.net.xml"
+    subprocess.run([sumo_binary("netgenerate"), "--grid", "--grid.number", "4", "--grid.length",
+                    "70", "-o", str(net)], check=True, capture_output=True)
+    spec = MissionSpec(str(net), planner="sap-dap", ugvs=2, uavs=1, seed=3, rollouts=100)
+    prep = prepare(spec)
+    assert prep.ng.hazard.startswith("default")
+    res, summary = run_mission(spec, None, prep)
+    assert res.reached, res.error
+    assert summary["teleports"] == 0 and len(res.cost_per_ugv) == 2
+
+
+def test_bundled_nets_are_the_environments() -> None:
+    from networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
+    from networks.generators import ENVIRONMENTS, generate
+    from networks.sumo_net import bundled_net
+
+    for env in ENVIRONMENTS:
+        scn = generate(env, BUNDLE_SEED, BUNDLE_UGVS, 1)
+        ng = read_net(bundled_net(env))
+        assert len(ng.roads) == len(scn.edges)
+        for a, b in zip(scn.edges, ng.scenario.edges, strict=True):
+            assert a.p == pytest.approx(b.p) and a.length == pytest.approx(b.length, abs=0.01)
+        assert len(ng.designated["starts"]) == BUNDLE_UGVS
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda d: d / "missing.net.xml", "not found"),
+    (lambda d: _write(d / "a.net.xml", "<routes/>"), "not a SUMO network"),
+    (lambda d: _write(d / "b.net.xml", "<net><edge"), "not valid XML"),
+])
+def test_bad_network_files(tmp_path: Path, capsys: pytest.CaptureFixture[str], make,
+                           message: str) -> None:
+    path = make(tmp_path)
+    assert main(["run", "--net", str(path), "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0]
+    assert not (tmp_path / "r").exists()
+
+
+def _write(path: Path, text: str) -> Path:
+    path.write_text(text)
+    return path
+
+
+def _plain_net(tmp_path: Path, allow: str, edges: list[tuple[str, str]]) -> Path:
+    nod = tmp_path / "n.nod.xml"
+    edg = tmp_path / "n.edg.xml"
+    pts = {"a": (0, 0), "b": (100, 0), "c": (300, 0), "d": (400, 0)}
+    nod.write_text("<nodes>" + "".join(f'<node id="{k}" x="{x}" y="{y}"/>'
+                                       for k, (x, y) in pts.items()) + "</nodes>")
+    body = "".join(f'<edge id="{u}{v}" from="{u}" to="{v}" allow="{allow}"/>'
+                   f'<edge id="{v}{u}" from="{v}" to="{u}" allow="{allow}"/>' for u, v in edges)
+    edg.write_text(f"<edges>{body}</edges>")
+    out = tmp_path / "plain.net.xml"
+    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-o", str(out)],
+                   check=True, capture_output=True)
+    return out
+
+
+def test_bad_team_inputs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    foot = _plain_net(tmp_path, "pedestrian", [("a", "b")])
+    assert main(["run", "--net", str(foot), "--out", str(tmp_path / "r")]) == 2
+    assert "no roads a passenger car may use" in capsys.readouterr().err
+    split = _plain_net(tmp_path, "passenger", [("a", "b"), ("c", "d")])
+    assert main(["run", "--net", str(split), "--starts", "a", "--goals", "d", "--out",
+                 str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unreachable" in err[0] or "not connected" in err[0]
+    assert main(["run", "--net", str(split), "--starts", "zz", "--out", str(tmp_path / "r")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "unknown junction 'zz'" in err[0]
+    assert not (tmp_path / "r").exists()
