@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import json
 import math
 import subprocess
@@ -62,7 +63,7 @@ def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     # no teleport: the recorded trajectory moves continuously except for the U-turn itself
     pts = [(float(t.get("time")), float(v.get("x")), float(v.get("y")))
            for t in ET.parse(fcd).getroot() for v in t if v.get("id") == "ugv0"]
-    jumps = [math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in zip(pts, pts[1:], strict=False)]
+    jumps = [math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in itertools.pairwise(pts)]
     speed_step = default_config()["ugv_max_speed"] * default_config()["step_length_s"]
     # beyond one step of driving: the two junctions (the net has no internal lanes) and the U-turn
     assert sum(j > speed_step + 0.5 for j in jumps) <= 3
@@ -223,7 +224,7 @@ def test_bad_team_inputs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> 
     assert main(["run", "--net", str(split), "--starts", "a", "--goals", "d", "--out",
                  str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "unreachable" in err[0] or "not connected" in err[0]
+    assert len(err) == 1 and ("unreachable" in err[0] or "not connected" in err[0]), err
     assert main(["run", "--net", str(split), "--starts", "zz", "--out", str(tmp_path / "r")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "unknown junction 'zz'" in err[0]
