@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
-# The main job: a seeded demo mission set on a generated river-city environment.
+# The main job: one SUMO co-simulated mission (SAP-LIAP, 1 UGV + 1 UAV) on the bundled river city.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-venv.sh
-.venv/bin/cosim sim --env bridges --env-seed 0 --planner ctp --trials 5 --seed 0 \
-    --out runs/demo/results.csv
+.venv/bin/cosim run --planner sap-liap --ugvs 1 --uavs 1 --seed 0 --out runs/demo "$@"
