@@ -1,16 +1,18 @@
 """Scenario <-> SUMO network: netconvert out, sumolib in.
 
 A scenario becomes a SUMO network through netconvert (plain node/edge XML in, ``.net.xml`` out): every
-road is a pair of opposite one-lane edges ``e<i>`` / ``-e<i>`` with the road's length, and an
+road is a pair of opposite one-lane edges ``e<i>`` / ``-e<i>`` (a one-way road only ``e<i>``) with the
+road's length, and an
 uncertain road carries its blocking probability as the edge parameter ``pbp.p`` on both edges.  The
 scenario's UGV starts and goals are kept as junction parameters ``sap.starts`` / ``sap.goals`` (the
 indices of the UGVs that start / end there, ``;``-separated).
 
 Reading any ``.net.xml`` gives the planning graph (:class:`NetGraph`): junctions are vertices, every
-*road* (a SUMO edge that a passenger car may use, together with its opposite edge) is a graph edge whose
-length is the lane length (metres) and whose PBP sits at the lane's midpoint.  The planning graph is
-undirected, so one-way edges are left out of it (they are counted in :attr:`NetGraph.skipped`);
-parallel roads between the same two junctions keep only the shortest.  A network in which no edge
+*road* (a SUMO edge that a passenger car may use, together with its opposite edge if there is one) is a
+graph edge whose length is the lane length (metres) and whose PBP sits at the lane's midpoint.  An edge
+without an opposite is a one-way road; it is always certain (a UGV turned back at a blocked PBP must
+drive back the way it came), so its ``pbp.p`` is ignored and counted.  Parallel edges between the same
+two junctions keep only the shortest.  A network in which no edge
 has ``pbp.p`` gets the default hazard of :func:`default_hazard`.
 """
 
@@ -81,7 +83,8 @@ def _node_xml(scn: Scenario) -> ET.Element:
 def _edge_xml(scn: Scenario, speed: float) -> ET.Element:
     root = ET.Element("edges")
     for i, e in enumerate(scn.edges):
-        for eid, u, v in ((f"e{i}", e.u, e.v), (f"-e{i}", e.v, e.u)):
+        pairs = [(f"e{i}", e.u, e.v)] + ([] if e.oneway else [(f"-e{i}", e.v, e.u)])
+        for eid, u, v in pairs:
             edge = ET.SubElement(root, "edge", id=eid, attrib={"from": scn.node_ids[u]},
                                  to=scn.node_ids[v], numLanes="1", speed=f"{speed:.2f}",
                                  length=f"{e.length:.3f}", allow=VCLASS)
@@ -125,7 +128,7 @@ class Road:
     """One planning-graph road: a SUMO edge ``fwd`` (junction u -> v) and its opposite ``rev``.
 
     Attributes:
-        fwd, rev: SUMO edge ids.
+        fwd, rev: SUMO edge ids (``rev`` is empty for a one-way road).
         lane_fwd, lane_rev: the lane a UGV uses on each (the right-most lane a passenger car may use).
         len_fwd, len_rev: those lanes' lengths (metres).
         p: blocking probability of the road's PBP (0 = certain).
@@ -156,7 +159,8 @@ class NetGraph:
         designated: ``{"starts": {ugv: junction}, "goals": {ugv: junction}}`` from junction params.
         passenger_lane: SUMO edge id -> the lane a UGV drives on it.
         shapes: SUMO edge id -> its polyline (metres, network frame).
-        skipped: counts of passenger edges left out of the graph (``one_way``, ``parallel``, ``loop``).
+        skipped: counts of passenger edges left out of the graph (``parallel``, ``loop``) and of
+            one-way roads whose ``pbp.p`` was ignored (``one_way_hazard_ignored``).
         hazard: ``"net"`` (the network's ``pbp.p``) or the default rule's description.
     """
 
@@ -180,7 +184,7 @@ class NetGraph:
         try:
             return self._index[junction]
         except KeyError:
-            raise NetworkError(f"unknown junction {junction!r} (not on a two-way passenger road of "
+            raise NetworkError(f"unknown junction {junction!r} (not on a passenger road of "
                                f"{self.path.name})") from None
 
     def __post_init__(self) -> None:
@@ -261,10 +265,10 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
     by_ends: dict[tuple[str, str], list] = {}
     for e in edges:
         by_ends.setdefault((e.getFromNode().getID(), e.getToNode().getID()), []).append(e)
-    skipped = {"one_way": 0, "parallel": 0, "loop": 0}
+    skipped = {"parallel": 0, "loop": 0, "one_way_hazard_ignored": 0}
     junctions: dict[str, int] = {}
     coords: list[tuple[float, float]] = []
-    raw_roads: list[tuple[object, object, float | None]] = []
+    raw_roads: list[tuple[object, object | None, float | None]] = []
     seen: set[tuple[str, str]] = set()
     for e in edges:
         a, b = e.getFromNode().getID(), e.getToNode().getID()
@@ -273,21 +277,21 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
             continue
         if (a, b) in seen:
             continue
-        opposite = by_ends.get((b, a))
-        if not opposite:
-            skipped["one_way"] += 1
-            continue
         seen.add((a, b))
-        seen.add((b, a))
         fwd = min(by_ends[(a, b)], key=lambda x: _passenger_lane(x).getLength())
-        rev = min(opposite, key=lambda x: _passenger_lane(x).getLength())
-        if fwd.getID().startswith("-") and not rev.getID().startswith("-"):
-            fwd, rev = rev, fwd
-        skipped["parallel"] += len(by_ends[(a, b)]) + len(opposite) - 2
-        ps = [p for p in (_p_of(fwd), _p_of(rev)) if p is not None]
+        opposite = by_ends.get((b, a))
+        rev = None
+        if opposite:
+            seen.add((b, a))
+            rev = min(opposite, key=lambda x: _passenger_lane(x).getLength())
+            if fwd.getID().startswith("-") and not rev.getID().startswith("-"):
+                fwd, rev = rev, fwd
+        skipped["parallel"] += len(by_ends[(a, b)]) + len(opposite or []) - 1 - (rev is not None)
+        ps = [p for p in (_p_of(fwd), _p_of(rev) if rev is not None else None) if p is not None]
+        if rev is None and any(p > 0 for p in ps):
+            skipped["one_way_hazard_ignored"] += 1  # a PBP needs a way back: one-way roads are certain
+            ps = [0.0]
         raw_roads.append((fwd, rev, max(ps) if ps else None))
-    if not raw_roads:
-        raise NetworkError(f"{path.name} has no two-way roads a passenger car may use")
     raw_roads.sort(key=lambda r: _natural_key(r[0].getID()))
     for fwd, _, _ in raw_roads:
         for node in (fwd.getFromNode(), fwd.getToNode()):
@@ -295,23 +299,28 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
                 junctions[node.getID()] = len(coords)
                 x, y = node.getCoord()[:2]
                 coords.append((float(x), float(y)))
-    has_p = any(p is not None for _, _, p in raw_roads)
-    if has_p:
+    two_way = np.array([rev is not None for _, rev, _ in raw_roads])
+    if any(p is not None and p > 0 for _, _, p in raw_roads):
         probs = np.array([p or 0.0 for _, _, p in raw_roads])
         hazard = "net"
     else:
-        probs, hazard = default_hazard(len(raw_roads), hazard_seed)
+        probs = np.zeros(len(raw_roads))
+        sub, hazard = default_hazard(int(two_way.sum()), hazard_seed)
+        probs[two_way] = sub
     roads: list[Road] = []
     sedges: list[Edge] = []
     edge_road: dict[str, tuple[int, bool]] = {}
     for i, ((fwd, rev, _), p) in enumerate(zip(raw_roads, probs, strict=True)):
-        lf, lr = _passenger_lane(fwd), _passenger_lane(rev)
-        roads.append(Road(fwd.getID(), rev.getID(), lf.getID(), lr.getID(), float(lf.getLength()),
-                          float(lr.getLength()), float(p)))
+        lf = _passenger_lane(fwd)
+        lr = _passenger_lane(rev) if rev is not None else None
+        roads.append(Road(fwd.getID(), rev.getID() if rev is not None else "", lf.getID(),
+                          lr.getID() if lr is not None else "", float(lf.getLength()),
+                          float(lr.getLength()) if lr is not None else 0.0, float(p)))
         sedges.append(Edge(junctions[fwd.getFromNode().getID()], junctions[fwd.getToNode().getID()],
-                           max(float(lf.getLength()), 0.01), float(p)))
+                           max(float(lf.getLength()), 0.01), float(p), oneway=rev is None))
         edge_road[fwd.getID()] = (i, True)
-        edge_road[rev.getID()] = (i, False)
+        if rev is not None:
+            edge_road[rev.getID()] = (i, False)
     ids = list(junctions)
     scn = Scenario(path.stem.removesuffix(".net"), ids, np.array(coords, dtype=float), sedges, [], [])
     graph = build_graph(scn)
@@ -334,7 +343,8 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
                   shapes, skipped, hazard)
     for i, e in enumerate(sedges):
         ng._pair[(e.u, e.v)] = roads[i].fwd
-        ng._pair[(e.v, e.u)] = roads[i].rev
+        if not e.oneway:
+            ng._pair[(e.v, e.u)] = roads[i].rev
     return ng
 
 

@@ -6,19 +6,23 @@ import numpy as np
 
 from networks.sumo_net import NetGraph, NetworkError
 from sap.paths import dijkstra
-from sap.scenario import components
 
 
 def largest_component(ng: NetGraph) -> list[int]:
-    """Regular vertices of the largest connected part of the road graph (roads are two-way, so this
-    is also the largest strongly connected part), in vertex order."""
+    """Regular vertices of the largest strongly connected part of the road graph (one-way roads
+    count in their direction only; roads that are always blocked are left out), in vertex order."""
+    import networkx as nx
+
     scn = ng.scenario
-    roots = components(len(scn.node_ids), [(e.u, e.v) for e in scn.edges if e.p < 1.0])
-    counts: dict[int, int] = {}
-    for r in roots:
-        counts[r] = counts.get(r, 0) + 1
-    best = max(counts, key=lambda r: (counts[r], -r))
-    return [i for i, r in enumerate(roots) if r == best]
+    dg = nx.DiGraph()
+    dg.add_nodes_from(range(len(scn.node_ids)))
+    for e in scn.edges:
+        if e.p < 1.0:
+            dg.add_edge(e.u, e.v)
+            if not e.oneway:
+                dg.add_edge(e.v, e.u)
+    best = max(nx.strongly_connected_components(dg), key=lambda c: (len(c), -min(c)))
+    return sorted(best)
 
 
 def choose_team(ng: NetGraph, n_ugvs: int, seed: int) -> list[tuple[int, int]]:

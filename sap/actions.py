@@ -38,7 +38,11 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: np.ndarray,
     """The UGV's candidate actions in belief ``status``: the goal and each frontier PBP side."""
     n = graph.n_vertices
     a, b, d = pos
-    ends = [(a, d)] if b < 0 else [(a, d), (b, graph.length(a, b) - d)]
+    if b < 0:
+        ends = [(a, d)]
+    else:  # the ends of its road it may drive to (both, unless the road is one-way)
+        ends = [(x, off) for x, off, ok in ((a, d, graph.has_edge(b, a)),
+                                            (b, graph.length(a, b) - d, graph.has_edge(a, b))) if ok]
     acts: list[UgvAction] = []
     sources: dict[int, float] = {}
     for x, off in ends:
@@ -83,6 +87,8 @@ def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...
             return f"route starts at {route[0]}, not at the UGV's vertex {a}"
     elif route[0] not in (a, b):
         return f"route starts at {route[0]}, not at an end of the UGV's edge"
+    elif not graph.has_edge(b if route[0] == a else a, route[0]):
+        return f"route drives the wrong way along one-way road {a}-{b}"
     elif route[0] == b and b >= n and status[b - n] == BLOCKED:
         return "route passes a blocked PBP"
     for i, (x, y) in enumerate(itertools.pairwise(route)):

@@ -90,7 +90,7 @@ def graph_tensors(graph: RoadGraph, status: np.ndarray) -> GraphTensors:
     roads: list[tuple[int, int, float, float, int]] = []
     for a in range(n):
         for b, length in graph.adj[a]:
-            if b < n and a < b:
+            if b < n and (a < b or not graph.has_edge(b, a)):  # each road once
                 roads.append((a, b, length, 0.0, -1))
     for k in range(graph.n_pbps):
         u, v = (int(x) for x in graph.pbp_ends[k])

@@ -32,6 +32,8 @@ class RoadGraph:
         hsrc, hdst, hlen, hpbp: the directed half-edges (both directions of every augmented edge),
             sorted by destination; ``hpbp`` is the PBP index an edge touches, or -1.
         road_of_pbp: index in ``Scenario.edges`` of each PBP's road.
+        directed: True if some road is one-way; ``adj`` and the half-edges then hold only the
+            directions that may be driven (PBPs are on two-way roads only).
     """
 
     n_vertices: int
@@ -46,7 +48,9 @@ class RoadGraph:
     hlen: np.ndarray
     hpbp: np.ndarray
     road_of_pbp: list[int] = field(default_factory=list)
+    directed: bool = False
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
+    _arcs: set[tuple[int, int]] = field(default_factory=set, repr=False)
 
     @property
     def n(self) -> int:
@@ -61,11 +65,12 @@ class RoadGraph:
         return self.n_vertices + k
 
     def length(self, a: int, b: int) -> float:
-        """Length in metres of the augmented edge ``a``-``b``."""
+        """Length in metres of the augmented edge ``a``-``b`` (either direction)."""
         return self._elen[(a, b)]
 
     def has_edge(self, a: int, b: int) -> bool:
-        return (a, b) in self._elen
+        """Whether ``a -> b`` may be driven."""
+        return (a, b) in self._arcs
 
     def initial_status(self) -> np.ndarray:
         """Belief at the start: p = 1 roads are known blocked, all other PBPs unknown."""
@@ -80,18 +85,27 @@ def build_graph(scn: Scenario) -> RoadGraph:
     """Build the augmented planning graph of a validated scenario."""
     n = len(scn.node_ids)
     pbp_roads = [i for i, e in enumerate(scn.edges) if e.p > 0.0]
+    for i in pbp_roads:
+        if scn.edges[i].oneway:
+            from sap.scenario import ScenarioError
+
+            raise ScenarioError(f"edge #{i}: a one-way road cannot have p > 0")
     k_count = len(pbp_roads)
     xy = np.zeros((n + k_count, 2))
     xy[:n] = scn.xy
     adj: list[list[tuple[int, float]]] = [[] for _ in range(n + k_count)]
     elen: dict[tuple[int, int], float] = {}
+    arcs: set[tuple[int, int]] = set()
     pbp_ends = np.zeros((k_count, 2), dtype=np.int64)
     pbp_p = np.zeros(k_count)
     pbp_half = np.zeros(k_count)
 
-    def link(a: int, b: int, length: float) -> None:
+    def link(a: int, b: int, length: float, oneway: bool = False) -> None:
         adj[a].append((b, length))
-        adj[b].append((a, length))
+        arcs.add((a, b))
+        if not oneway:
+            adj[b].append((a, length))
+            arcs.add((b, a))
         elen[(a, b)] = length
         elen[(b, a)] = length
 
@@ -107,7 +121,7 @@ def build_graph(scn: Scenario) -> RoadGraph:
             link(node, e.v, 0.5 * e.length)
             k += 1
         else:
-            link(e.u, e.v, e.length)
+            link(e.u, e.v, e.length, e.oneway)
 
     src, dst, hl, hp = [], [], [], []
     for a in range(n + k_count):
@@ -131,5 +145,7 @@ def build_graph(scn: Scenario) -> RoadGraph:
         hlen=np.asarray(hl, dtype=float)[order],
         hpbp=np.asarray(hp, dtype=np.int64)[order],
         road_of_pbp=pbp_roads,
+        directed=any(e.oneway for e in scn.edges),
         _elen=elen,
+        _arcs=arcs,
     )

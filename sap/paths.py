@@ -24,9 +24,9 @@ def position_sources(graph: RoadGraph, pos: UgvPos, blocked: np.ndarray) -> dict
         return {a: 0.0}
     n = graph.n_vertices
     out = {}
-    if not (a >= n and blocked[a - n]):
+    if not (a >= n and blocked[a - n]) and graph.has_edge(b, a):
         out[a] = d
-    if not (b >= n and blocked[b - n]):
+    if not (b >= n and blocked[b - n]) and graph.has_edge(a, b):
         out[b] = graph.length(a, b) - d
     return out
 
@@ -85,29 +85,54 @@ def halfedge_weights(graph: RoadGraph, blocked: np.ndarray) -> np.ndarray:
     return w
 
 
+def _segments(dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Start offsets and vertices of the runs of equal values in a sorted destination array."""
+    if dst.size == 0:
+        return np.zeros(0, int), np.zeros(0, int)
+    starts = np.flatnonzero(np.r_[True, dst[1:] != dst[:-1]])
+    return starts, dst[starts]
+
+
 class BatchedPaths:
-    """Distances to fixed targets in many worlds at once (vectorised Bellman-Ford).
+    """Distances from a position and to fixed targets in many worlds at once (vectorised
+    Bellman-Ford).
 
     The half-edge structure of the graph is prepared once; :meth:`to_targets` then takes a ``(W, K)``
-    boolean matrix of blocked PBPs and returns ``(T, W, n)`` distances to each target vertex.
+    boolean matrix of blocked PBPs and returns ``(T, W, n)`` distances (metres) from every vertex to
+    each target.  On a graph with one-way roads the distances to a target run over the reversed
+    half-edges.
     """
 
     def __init__(self, graph: RoadGraph) -> None:
         self.graph = graph
-        dst = graph.hdst
-        starts = np.flatnonzero(np.r_[True, dst[1:] != dst[:-1]]) if dst.size else np.zeros(0, int)
-        self.starts = starts
-        self.dst_nodes = dst[starts] if dst.size else np.zeros(0, int)
+        self.starts, self.dst_nodes = _segments(graph.hdst)
+        if graph.directed:  # reversed half-edges, sorted by their new destination
+            order = np.argsort(graph.hsrc, kind="stable")
+            self.rev_perm = order
+            self.rev_src = graph.hdst[order]
+            self.rev_starts, self.rev_dst_nodes = _segments(graph.hsrc[order])
+        else:
+            self.rev_perm = None
+            self.rev_src = graph.hsrc
+            self.rev_starts, self.rev_dst_nodes = self.starts, self.dst_nodes
 
-    def relax(self, dist: np.ndarray, weights: np.ndarray) -> np.ndarray:
-        """Iterate ``dist[v] = min(dist[v], dist[u] + w(u, v))`` to the fixed point, in place."""
+    def relax(self, dist: np.ndarray, weights: np.ndarray, reverse: bool = False) -> np.ndarray:
+        """Iterate ``dist[v] = min(dist[v], dist[u] + w(u, v))`` to the fixed point, in place.
+
+        With ``reverse`` the half-edges are followed backwards (distances *to* the seeds).
+        """
         g = self.graph
         if g.hsrc.size == 0:
             return dist
-        cols = self.dst_nodes
+        if reverse:
+            src, starts, cols = self.rev_src, self.rev_starts, self.rev_dst_nodes
+            if self.rev_perm is not None:
+                weights = weights[:, self.rev_perm]
+        else:
+            src, starts, cols = g.hsrc, self.starts, self.dst_nodes
         for _ in range(g.n + 1):
-            cand = dist[:, g.hsrc] + weights
-            best = np.minimum.reduceat(cand, self.starts, axis=1)
+            cand = dist[:, src] + weights
+            best = np.minimum.reduceat(cand, starts, axis=1)
             cur = dist[:, cols]
             improved = best < cur
             if not improved.any():
@@ -123,7 +148,7 @@ class BatchedPaths:
         dist = np.full((n_t * n_w, self.graph.n), INF)
         for i, t in enumerate(targets):
             dist[i * n_w:(i + 1) * n_w, t] = 0.0
-        self.relax(dist, np.tile(w, (n_t, 1)) if n_t > 1 else w)
+        self.relax(dist, np.tile(w, (n_t, 1)) if n_t > 1 else w, reverse=True)
         return dist.reshape(n_t, n_w, self.graph.n)
 
 
@@ -139,6 +164,8 @@ def from_position(paths: BatchedPaths, blocked: np.ndarray, pos: UgvPos) -> np.n
     else:
         ok_a = ~blocked[:, a - n] if a >= n else np.ones(blocked.shape[0], dtype=bool)
         ok_b = ~blocked[:, b - n] if b >= n else np.ones(blocked.shape[0], dtype=bool)
+        ok_a &= graph.has_edge(b, a)
+        ok_b &= graph.has_edge(a, b)
         dist[ok_a, a] = d
         dist[ok_b, b] = graph.length(a, b) - d
     return paths.relax(dist, halfedge_weights(graph, blocked))
@@ -154,4 +181,6 @@ def distance_from_position(graph: RoadGraph, dist_to_goal: np.ndarray, pos: UgvP
     if b < 0:
         return dist_to_goal[..., a]
     length = graph.length(a, b)
-    return np.minimum(d + dist_to_goal[..., a], (length - d) + dist_to_goal[..., b])
+    back = d + dist_to_goal[..., a] if graph.has_edge(b, a) else np.full_like(dist_to_goal[..., a], INF)
+    ahead = (length - d) + dist_to_goal[..., b] if graph.has_edge(a, b) else np.full_like(back, INF)
+    return np.minimum(back, ahead)

@@ -8,7 +8,10 @@
  "uavs":  [{"start": "a"}]}
 ```
 ``length`` (metres) defaults to the Euclidean distance, ``p`` to 0, ``uavs`` to none; unknown keys
-are an error.  Every problem raises :class:`ScenarioError` with a one-line message.
+are an error.  An edge may also say ``"oneway": true`` (a compatible extension): it can then only be
+driven from ``u`` to ``v``, and it cannot carry a PBP (``p`` must be 0), since a UGV turned back at a
+blocked PBP must drive back the way it came.  Every problem raises :class:`ScenarioError` with a
+one-line message.
 """
 
 from __future__ import annotations
@@ -28,12 +31,16 @@ class ScenarioError(ValueError):
 
 @dataclass(frozen=True)
 class Edge:
-    """An undirected road between vertex indices ``u`` and ``v``; ``length`` in metres."""
+    """A road between vertex indices ``u`` and ``v``; ``length`` in metres.
+
+    Roads are two-way unless ``oneway``: then only ``u -> v`` may be driven.
+    """
 
     u: int
     v: int
     length: float
     p: float
+    oneway: bool = False
 
 
 @dataclass(frozen=True)
@@ -63,6 +70,7 @@ class Scenario:
             ],
             "edges": [
                 {"u": ids[e.u], "v": ids[e.v], "p": round(e.p, 6), "length": round(e.length, 4)}
+                | ({"oneway": True} if e.oneway else {})
                 for e in self.edges
             ],
             "ugvs": [{"start": ids[s], "goal": ids[g]} for s, g in self.ugvs],
@@ -79,7 +87,7 @@ class Scenario:
 
 _TOP = {"name", "nodes", "edges", "ugvs", "uavs"}
 _NODE = {"id", "x", "y"}
-_EDGE = {"u", "v", "p", "length"}
+_EDGE = {"u", "v", "p", "length", "oneway"}
 
 
 def _number(value: Any, what: str) -> float:
@@ -149,7 +157,12 @@ def scenario_from_dict(data: Any) -> Scenario:
             length = float(np.hypot(*(xy[u] - xy[v])))
         if length <= 0.0:
             raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: length must be positive")
-        edges.append(Edge(u, v, length, p))
+        oneway = ed.get("oneway", False)
+        if not isinstance(oneway, bool):
+            raise ScenarioError(f"edge #{i} oneway must be true or false")
+        if oneway and p > 0.0:
+            raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: a one-way road cannot have p > 0")
+        edges.append(Edge(u, v, length, p, oneway))
 
     ugvs_in = data["ugvs"]
     if not isinstance(ugvs_in, list) or not ugvs_in:
@@ -188,11 +201,29 @@ def components(n: int, pairs: list[tuple[int, int]]) -> list[int]:
     return [find(i) for i in range(n)]
 
 
+def reachable_from(n: int, edges: list[Edge], start: int) -> set[int]:
+    """Vertices reachable from ``start`` over roads with p < 1 (one-way roads only forward)."""
+    out: list[list[int]] = [[] for _ in range(n)]
+    for e in edges:
+        if e.p < 1.0:
+            out[e.u].append(e.v)
+            if not e.oneway:
+                out[e.v].append(e.u)
+    seen = {start}
+    stack = [start]
+    while stack:
+        x = stack.pop()
+        for y in out[x]:
+            if y not in seen:
+                seen.add(y)
+                stack.append(y)
+    return seen
+
+
 def check_solvable(scn: Scenario) -> None:
     """Raise unless every UGV's goal is reachable when every road with p < 1 is open."""
-    label = components(len(scn.node_ids), [(e.u, e.v) for e in scn.edges if e.p < 1.0])
     for i, (s, g) in enumerate(scn.ugvs):
-        if label[s] != label[g]:
+        if g not in reachable_from(len(scn.node_ids), scn.edges, s):
             raise ScenarioError(
                 f"ugv #{i}: goal {scn.node_ids[g]!r} is unreachable from {scn.node_ids[s]!r}")
 
