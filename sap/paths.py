@@ -141,6 +141,74 @@ class BatchedPaths:
         return dist
 
     def to_targets(self, blocked: np.ndarray, targets: list[int]) -> np.ndarray:
+        """``(T, W, n)`` metres from every augmented vertex to each target in each world."""
+        blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
+        if all(t < self.graph.n_vertices for t in targets):
+            return np.stack([self._core_to_target(blocked, t) for t in targets])
+        return self.to_targets_bf(blocked, targets)
+
+    # -- distances through the certain core ----------------------------------------------------
+    #
+    # Worlds differ only in which PBP roads are open.  With c(x, y) the distance over certain roads
+    # alone (computed once per graph), the distance from x to a target t in world w is
+    #     min( c(x, t),  min over open PBPs j of  h_j + c(x, end of j) + D_w(j) ),
+    # where D_w(j), the distance from PBP j's node to t, solves a K-vertex shortest-path problem
+    # with arc costs M[k, j] = h_k + c(end of k, end of j) + h_j.  That is exactly what the
+    # Bellman-Ford over the whole augmented graph computes, at O(W K^2 + W n K) per target.
+
+    def _core(self) -> dict[str, np.ndarray]:
+        if getattr(self, "_core_cache", None) is None:
+            from scipy.sparse import csr_matrix
+            from scipy.sparse.csgraph import dijkstra as sp_dijkstra
+
+            g = self.graph
+            cert = g.hpbp < 0
+            # reversed certain half-edges: Dijkstra from y on them gives c(x, y) for all x
+            mat = csr_matrix((g.hlen[cert], (g.hdst[cert], g.hsrc[cert])), shape=(g.n, g.n))
+            ends = np.asarray(g.pbp_ends, dtype=np.int64).reshape(-1, 2)
+            to_end = (sp_dijkstra(mat, directed=True, indices=ends.ravel()).reshape(
+                g.n_pbps, 2, g.n) if g.n_pbps else np.zeros((0, 2, g.n)))
+            h = np.asarray(g.pbp_half, dtype=float)
+            # cx[x, j] = h_j + min(c(x, u_j), c(x, v_j)); M[k, j] = h_k + min over ends of k of cx
+            cx = (h[:, None] + to_end.min(axis=1)).T  # (n, K)
+            m = h[:, None] + np.minimum(cx[ends[:, 0]], cx[ends[:, 1]]) if g.n_pbps else \
+                np.zeros((0, 0))
+            self._core_cache = {"mat": mat, "cx": cx, "m": m, "ends": ends, "h": h}
+            self._core_t: dict[int, np.ndarray] = {}
+            self._sp = sp_dijkstra
+        return self._core_cache
+
+    def _core_to_target(self, blocked: np.ndarray, target: int) -> np.ndarray:
+        core = self._core()
+        g = self.graph
+        nv, k = g.n_vertices, g.n_pbps
+        to_t = self._core_t.get(target)
+        if to_t is None:
+            to_t = self._sp(core["mat"], directed=True, indices=[target])[0]
+            self._core_t[target] = to_t
+        n_w = blocked.shape[0]
+        out = np.empty((n_w, g.n))
+        out[:, :nv] = to_t[:nv]
+        if k == 0:
+            return out
+        ends, h, m, cx = core["ends"], core["h"], core["m"], core["cx"]
+        open_ = ~blocked
+        base = h + np.minimum(to_t[ends[:, 0]], to_t[ends[:, 1]])
+        d = np.where(open_, base[None, :], INF)
+        for _ in range(k):
+            cand = (m[None, :, :] + d[:, None, :]).min(axis=2)
+            new = np.where(open_, np.minimum(d, cand), INF)
+            if np.array_equal(new, d):
+                break
+            d = new
+        reg = out[:, :nv]
+        for j in range(k):
+            np.minimum(reg, cx[None, :nv, j] + d[:, j, None], out=reg)
+        out[:, nv:] = d
+        return out
+
+    def to_targets_bf(self, blocked: np.ndarray, targets: list[int]) -> np.ndarray:
+        """:meth:`to_targets` by Bellman-Ford over the whole augmented graph (the reference)."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         n_w = blocked.shape[0]
         w = halfedge_weights(self.graph, blocked)

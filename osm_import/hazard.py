@@ -1,0 +1,102 @@
+"""Hazard model: blocking probabilities of roads from what OpenStreetMap says about them.
+
+Each road gets ``p = 1 - prod(1 - p_i)`` over the reasons that apply to it: its road class (OSM
+``highway``), ``bridge=*``, ``tunnel=*``, ``ford=*``, and closeness to a waterway or water body.  The
+``max_uncertain`` most hazardous two-way roads with ``p >= min_p`` keep their p; every other road is
+certain (one-way roads always are: a UGV turned back at a blocked point must drive back the way it
+came).  All defaults can be overridden by a TOML file with the same tables as :func:`default_hazard`.
+"""
+
+from __future__ import annotations
+
+import tomllib
+from copy import deepcopy
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from networks.sumo_net import NetworkError
+
+
+def default_hazard() -> dict[str, Any]:
+    """The default hazard tables (probabilities in [0, 1], distances in metres)."""
+    return {
+        "road_class": {  # base p by OSM highway class (netconvert type ``highway.<class>``)
+            "motorway": 0.02, "motorway_link": 0.03, "trunk": 0.03, "trunk_link": 0.04,
+            "primary": 0.05, "primary_link": 0.05, "secondary": 0.07, "secondary_link": 0.07,
+            "tertiary": 0.09, "tertiary_link": 0.09, "unclassified": 0.12, "residential": 0.12,
+            "living_street": 0.12, "service": 0.15, "track": 0.2, "default": 0.1,
+        },
+        "features": {"bridge": 0.5, "tunnel": 0.35, "ford": 0.6},  # p of the structure itself
+        "water": {"distance_m": 50.0, "p": 0.25},  # roads this close to water: flooding, debris
+        "selection": {"max_uncertain": 12, "min_p": 0.1},
+    }
+
+
+def load_hazard(path: str | Path | None) -> dict[str, Any]:
+    """Default tables updated by a TOML file (unknown tables or keys are an error)."""
+    cfg = default_hazard()
+    if path is None:
+        return cfg
+    p = Path(path)
+    if not p.is_file():
+        raise NetworkError(f"hazard file not found: {p}")
+    try:
+        user = tomllib.loads(p.read_text())
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise NetworkError(f"{p.name}: malformed TOML ({exc})") from None
+    merged = deepcopy(cfg)
+    for table, values in user.items():
+        if table not in cfg or not isinstance(values, dict):
+            raise NetworkError(f"{p.name}: unknown hazard table [{table}]")
+        for key, value in values.items():
+            if table != "road_class" and key not in cfg[table]:
+                raise NetworkError(f"{p.name}: unknown key {key!r} in [{table}]")
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise NetworkError(f"{p.name}: [{table}] {key} must be a number")
+            if table in ("road_class", "features") or key in ("p", "min_p"):
+                if not 0.0 <= value <= 1.0:
+                    raise NetworkError(f"{p.name}: [{table}] {key}={value} is outside [0, 1]")
+            elif value < 0:
+                raise NetworkError(f"{p.name}: [{table}] {key} must not be negative")
+            merged[table][key] = value
+    return merged
+
+
+@dataclass
+class RoadHazard:
+    """Hazard of one road (a SUMO edge and its opposite): p and the reasons, water distance in m."""
+
+    edge: str
+    name: str
+    reasons: list[str]
+    p: float
+    two_way: bool
+    water_m: float
+
+
+def road_hazard(edge: str, name: str, road_class: str, tags: dict[str, str], water_m: float,
+                two_way: bool, cfg: dict[str, Any]) -> RoadHazard:
+    """Combine the reasons that apply to one road."""
+    parts: list[tuple[str, float]] = []
+    base = cfg["road_class"].get(road_class, cfg["road_class"].get("default", 0.1))
+    parts.append((road_class or "road", float(base)))
+    for feat, pf in cfg["features"].items():
+        val = tags.get(feat, "no")
+        if val not in ("no", "", "0"):
+            parts.append((feat, float(pf)))
+    if water_m <= cfg["water"]["distance_m"]:
+        parts.append((f"water {water_m:.0f} m", float(cfg["water"]["p"])))
+    keep = 1.0
+    for _, pi in parts:
+        keep *= 1.0 - pi
+    return RoadHazard(edge, name, [r for r, _ in parts], round(1.0 - keep, 4), two_way, water_m)
+
+
+def select_uncertain(roads: list[RoadHazard], cfg: dict[str, Any],
+                     max_uncertain: int | None = None) -> list[RoadHazard]:
+    """The most hazardous two-way roads (at most K, p >= min_p), highest p first."""
+    k = int(cfg["selection"]["max_uncertain"] if max_uncertain is None else max_uncertain)
+    cands = [r for r in roads if r.two_way and r.p >= cfg["selection"]["min_p"]]
+    cands.sort(key=lambda r: (-r.p, r.water_m, r.edge))
+    return cands[:k]

@@ -1,0 +1,216 @@
+"""``cosim import-osm``: an OSM extract -> netconvert -> hazard model -> a SUMO net ready for runs.
+
+The output folder ``DIR`` holds:
+
+- ``district.net.xml``: the SUMO network, uncertain roads carrying ``pbp.p`` on both directions;
+- ``netconvert.netccfg`` and ``netconvert.log``: the exact netconvert options and its messages;
+- ``hazard.csv`` (``edge, name, reason, p, uncertain``) and ``hazard.toml`` (the tables used);
+- ``preview.png``: the district with the uncertain roads coloured by p;
+- ``import.json``: source, counts, timings; ``ATTRIBUTION.txt``: the ODbL notice.
+
+Everything is written to a sibling ``DIR.partial-*`` folder that replaces ``DIR`` only once complete,
+so a failed import never leaves a folder that looks finished.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import itertools
+import json
+import shutil
+import subprocess
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from networks.sumo_net import PBP_PARAM, VCLASS, NetworkError, read_net, sumo_binary
+from osm_import.hazard import RoadHazard, load_hazard, road_hazard, select_uncertain
+from osm_import.osm_read import check_osm_file, pbf_to_xml, read_osm
+
+ATTRIBUTION = "© OpenStreetMap contributors"
+NET_NAME = "district.net.xml"
+NETCONVERT_OPTIONS = [
+    "--geometry.remove", "true", "--roundabouts.guess", "true", "--ramps.guess", "true",
+    "--junctions.join", "true", "--tls.guess-signals", "true", "--tls.discard-simple", "true",
+    "--tls.join", "true", "--keep-edges.by-vclass", VCLASS, "--remove-edges.isolated", "true",
+    "--keep-edges.components", "1", "--osm.all-attributes", "true",
+    "--osm.extra-attributes", "bridge,tunnel,ford,name,layer", "--output.street-names", "true",
+    "--output.original-names", "true",
+]
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with path.open("rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _netconvert(osm: Path, work: Path) -> None:
+    cfg = work / "netconvert.netccfg"
+    base = [sumo_binary("netconvert"), "--osm-files", str(osm.resolve()), "--output-file", NET_NAME,
+            *NETCONVERT_OPTIONS]
+    subprocess.run([*base, "--save-configuration", cfg.name], cwd=work, capture_output=True,
+                   text=True, check=False)
+    if not cfg.exists():
+        raise NetworkError("netconvert could not write its configuration")
+    proc = subprocess.run([sumo_binary("netconvert"), "-c", cfg.name, "--log", "netconvert.log",
+                           "--no-warnings", "false"], cwd=work, capture_output=True, text=True)
+    net = work / NET_NAME
+    if proc.returncode != 0 or not net.exists():
+        lines = [ln for ln in (proc.stderr or proc.stdout).splitlines() if "rror" in ln]
+        msg = lines[-1].strip() if lines else "unknown failure"
+        raise NetworkError(f"netconvert failed on {osm.name}: {msg}")
+
+
+def water_xy(net_path: Path, water: list[list[tuple[float, float]]]) -> list[np.ndarray]:
+    """Water polylines in the network's frame (metres)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
+    return [np.asarray([net.convertLonLat2XY(lon, lat) for lon, lat in line], dtype=float)
+            for line in water]
+
+
+def _water_tree(lines: list[np.ndarray], step: float = 5.0):
+    """KD-tree over points every ``step`` metres along the water polylines."""
+    from scipy.spatial import cKDTree
+
+    pts: list[np.ndarray] = []
+    for xy in lines:
+        for p, q in itertools.pairwise(xy):
+            n = max(int(np.hypot(*(q - p)) / step), 1)
+            pts.append(p + np.linspace(0.0, 1.0, n + 1)[:, None] * (q - p))
+    return cKDTree(np.concatenate(pts)) if pts else None
+
+
+def _densify(shape: list[tuple[float, ...]], step: float = 5.0) -> np.ndarray:
+    xy = np.asarray([p[:2] for p in shape], dtype=float)
+    out = [xy[:1]]
+    for p, q in itertools.pairwise(xy):
+        n = max(int(np.hypot(*(q - p)) / step), 1)
+        out.append(p + np.linspace(0.0, 1.0, n + 1)[1:, None] * (q - p))
+    return np.concatenate(out)
+
+
+def assess(net_path: Path, water: list[np.ndarray], cfg: dict[str, Any]) -> list[RoadHazard]:
+    """Hazard of every road of the converted network (one entry per forward edge)."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
+    tree = _water_tree(water)
+    edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() == "" and
+             e.allows(VCLASS)]
+    ends = {(e.getFromNode().getID(), e.getToNode().getID()) for e in edges}
+    seen: set[tuple[str, str]] = set()
+    out: list[RoadHazard] = []
+    for e in edges:
+        a, b = e.getFromNode().getID(), e.getToNode().getID()
+        if (a, b) in seen or a == b:
+            continue
+        seen |= {(a, b), (b, a)}
+        two_way = (b, a) in ends
+        cls = (e.getType() or "").removeprefix("highway.")
+        params = e.getParams()
+        dist = float(tree.query(_densify(e.getShape()))[0].min()) if tree is not None else np.inf
+        out.append(road_hazard(e.getID(), e.getName() or "", cls, params, dist, two_way, cfg))
+    return out
+
+
+def write_pbp(net_path: Path, chosen: list[RoadHazard]) -> None:
+    """Add ``pbp.p`` to both directions of every chosen road."""
+    import sumolib
+
+    net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
+    p_of: dict[str, float] = {}
+    for r in chosen:
+        e = net.getEdge(r.edge)
+        p_of[r.edge] = r.p
+        for o in e.getToNode().getOutgoing():
+            if o.getToNode() == e.getFromNode() and o.allows(VCLASS):
+                p_of[o.getID()] = r.p
+    tree = ET.parse(net_path)
+    for el in tree.getroot().iter("edge"):
+        eid = el.get("id")
+        if eid in p_of:
+            for old in el.findall(f"param[@key='{PBP_PARAM}']"):
+                el.remove(old)
+            ET.SubElement(el, "param", key=PBP_PARAM, value=f"{p_of[eid]:.4f}")
+    ET.indent(tree, space="    ")
+    tree.write(net_path, encoding="utf-8", xml_declaration=True)
+
+
+def _toml(cfg: dict[str, Any]) -> str:
+    lines = ["# hazard tables used by cosim import-osm (probabilities, metres)"]
+    for table, values in cfg.items():
+        lines.append(f"\n[{table}]")
+        lines += [f"{k} = {v}" for k, v in values.items()]
+    return "\n".join(lines) + "\n"
+
+
+def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = None,
+               max_uncertain: int | None = None) -> dict[str, Any]:
+    """Import an OSM extract into ``out`` (see the module docstring); returns ``import.json``."""
+    t0 = time.perf_counter()
+    src, out = Path(src), Path(out)
+    fmt = check_osm_file(src)
+    cfg = load_hazard(hazard)
+    if max_uncertain is not None:
+        if max_uncertain < 0:
+            raise NetworkError("--max-uncertain must not be negative")
+        cfg["selection"]["max_uncertain"] = max_uncertain
+    out.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix=f"{out.name}.partial-", dir=out.parent))
+    try:
+        summary = read_osm(src, fmt)
+        osm = pbf_to_xml(src, work / "source.osm.gz") if fmt == "pbf" else src
+        t1 = time.perf_counter()
+        _netconvert(osm, work)
+        t2 = time.perf_counter()
+        water = water_xy(work / NET_NAME, summary.water)
+        roads = assess(work / NET_NAME, water, cfg)
+        if not roads:
+            raise NetworkError(f"{src.name}: no roads a passenger car may use after conversion")
+        chosen = select_uncertain(roads, cfg)
+        write_pbp(work / NET_NAME, chosen)
+        if fmt == "pbf":
+            (work / "source.osm.gz").unlink()
+        chosen_ids = {r.edge for r in chosen}
+        with (work / "hazard.csv").open("w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["edge", "name", "reason", "p", "uncertain"])
+            for r in sorted(roads, key=lambda r: (-r.p, r.edge)):
+                w.writerow([r.edge, r.name, ";".join(r.reasons), r.p, int(r.edge in chosen_ids)])
+        (work / "hazard.toml").write_text(_toml(cfg))
+        ng = read_net(work / NET_NAME)
+        from osm_import.preview import preview_png
+
+        preview_png(ng, water, work / "preview.png",
+                    f"{src.name}: {ng.graph.n_pbps} uncertain roads of {len(ng.roads)}")
+        (work / "ATTRIBUTION.txt").write_text(
+            f"Map data {ATTRIBUTION}, Open Database License (ODbL) 1.0.\n"
+            "This network is derived from OpenStreetMap data and is ODbL too.\n")
+        meta = {
+            "source": str(src.resolve()), "source_sha256": _sha256(src), "format": fmt,
+            "attribution": ATTRIBUTION, "osm_nodes": summary.nodes, "osm_ways": summary.ways,
+            "drivable_ways": summary.drivable_ways, "water_lines": len(summary.water),
+            "junctions": len(ng.scenario.node_ids), "roads": len(ng.roads),
+            "one_way_roads": int(sum(e.oneway for e in ng.scenario.edges)),
+            "uncertain_roads": int(ng.graph.n_pbps),
+            "max_uncertain": int(cfg["selection"]["max_uncertain"]),
+            "netconvert_s": round(t2 - t1, 3), "total_s": round(time.perf_counter() - t0, 3),
+        }
+        (work / "import.json").write_text(json.dumps(meta, indent=1) + "\n")
+        if out.exists():
+            shutil.rmtree(out)
+        work.rename(out)
+        return meta
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        raise

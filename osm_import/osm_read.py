@@ -1,0 +1,125 @@
+"""Reading OpenStreetMap extracts with osmium (``.osm``, ``.osm.gz``, ``.osm.pbf``).
+
+Collects what the hazard model needs that netconvert does not keep: the water (waterway lines, water
+areas and their multipolygon members), as lon/lat polylines, and counts of drivable ways.
+"""
+
+from __future__ import annotations
+
+import gzip
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from networks.sumo_net import NetworkError
+
+WATERWAYS = {"river", "stream", "canal", "drain", "ditch", "riverbank"}
+DRIVABLE = {"motorway", "trunk", "primary", "secondary", "tertiary", "unclassified", "residential",
+            "living_street", "service", "motorway_link", "trunk_link", "primary_link",
+            "secondary_link", "tertiary_link", "road", "track"}
+
+
+@dataclass
+class OsmSummary:
+    """What an extract holds: counts, and water polylines as lists of (lon, lat)."""
+
+    nodes: int = 0
+    ways: int = 0
+    relations: int = 0
+    drivable_ways: int = 0
+    water: list[list[tuple[float, float]]] = field(default_factory=list)
+
+
+def osm_format(path: Path) -> str:
+    """``xml`` or ``pbf`` by the file's content (gzip-compressed XML counts as xml)."""
+    with path.open("rb") as fh:
+        head = fh.read(64)
+    if head[:2] == b"\x1f\x8b":
+        try:
+            with gzip.open(path, "rb") as gz:
+                head = gz.read(64)
+        except OSError:
+            raise NetworkError(f"{path.name}: broken gzip file") from None
+        return "xml" if head.lstrip().startswith(b"<") else "unknown"
+    if head.lstrip().startswith(b"<"):
+        return "xml"
+    if b"OSMHeader" in head:
+        return "pbf"
+    return "unknown"
+
+
+def check_osm_file(path: Path) -> str:
+    """Raise :class:`NetworkError` unless ``path`` looks like an OSM extract; returns its format."""
+    if not path.exists():
+        raise NetworkError(f"OSM file not found: {path}")
+    if path.is_dir():
+        raise NetworkError(f"OSM path is a directory: {path}")
+    fmt = osm_format(path)
+    if fmt == "unknown":
+        raise NetworkError(f"{path.name} is not an OSM extract (.osm, .osm.gz or .osm.pbf)")
+    if fmt == "xml":
+        opener = gzip.open if path.read_bytes()[:2] == b"\x1f\x8b" else open
+        with opener(path, "rb") as fh:  # type: ignore[operator]
+            head = fh.read(2048)
+        if b"<osm" not in head:
+            raise NetworkError(f"{path.name} is XML but not OpenStreetMap (no <osm> root)")
+    return fmt
+
+
+def _osmium_name(path: Path, fmt: str) -> str:
+    """osmium picks its parser from the file name; give it one that matches the content."""
+    name = path.name.lower()
+    if fmt == "pbf":
+        return "pbf"
+    return "osm.gz" if name.endswith(".gz") else "osm"
+
+
+def read_osm(path: Path, fmt: str) -> OsmSummary:
+    """Scan an extract: counts and water polylines (lon/lat)."""
+    import osmium
+
+    out = OsmSummary()
+    kind = _osmium_name(path, fmt)
+    water_members: set[int] = set()
+    try:
+        for rel in osmium.FileProcessor(osmium.io.File(str(path), kind), osmium.osm.RELATION):
+            tags = rel.tags
+            if tags.get("natural") == "water" or tags.get("waterway") in WATERWAYS:
+                water_members |= {m.ref for m in rel.members if m.type == "w"}
+        proc = osmium.FileProcessor(osmium.io.File(str(path), kind)).with_locations()
+        for obj in proc:
+            if obj.is_node():
+                out.nodes += 1
+            elif obj.is_relation():
+                out.relations += 1
+            elif obj.is_way():
+                out.ways += 1
+                tags = obj.tags
+                if tags.get("highway") in DRIVABLE:
+                    out.drivable_ways += 1
+                if (tags.get("waterway") in WATERWAYS or tags.get("natural") == "water"
+                        or obj.id in water_members):
+                    line = [(n.lon, n.lat) for n in obj.nodes if n.location.valid()]
+                    if len(line) >= 2:
+                        out.water.append(line)
+    except RuntimeError as exc:
+        msg = str(exc).splitlines()[0] if str(exc) else "unreadable"
+        raise NetworkError(f"{path.name}: broken OSM {fmt} file ({msg})") from None
+    if out.ways == 0:
+        raise NetworkError(f"{path.name}: no OSM ways in the extract")
+    if out.drivable_ways == 0:
+        raise NetworkError(f"{path.name}: no drivable roads (highway=*) in the extract")
+    return out
+
+
+def pbf_to_xml(path: Path, out: Path) -> Path:
+    """Write a ``.osm.pbf`` extract as ``.osm.gz`` XML for netconvert."""
+    import osmium
+
+    try:
+        with osmium.SimpleWriter(str(out)) as writer:
+            for obj in osmium.FileProcessor(osmium.io.File(str(path), "pbf")):
+                writer.add(obj)
+    except RuntimeError as exc:
+        msg = str(exc).splitlines()[0] if str(exc) else "unreadable"
+        raise NetworkError(f"{path.name}: broken OSM pbf file ({msg})") from None
+    return out

@@ -1,0 +1,47 @@
+"""``preview.png`` of an imported district: roads, water, uncertain roads coloured by p."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from networks.sumo_net import NetGraph
+
+ATTRIBUTION = "© OpenStreetMap contributors"
+
+
+def preview_png(ng: NetGraph, water: list[np.ndarray], path: Path, title: str) -> None:
+    """Draw the district (metres, network frame) with the OSM attribution."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib import colormaps
+    from matplotlib.colors import Normalize
+
+    fig, ax = plt.subplots(figsize=(8, 8), dpi=110)
+    for line in water:
+        ax.plot(line[:, 0], line[:, 1], color="#9cc3e6", lw=2.0, zorder=1)
+    for shape in ng.shapes.values():
+        xy = np.asarray(shape)
+        ax.plot(xy[:, 0], xy[:, 1], color="#b0b0b0", lw=0.9, zorder=2)
+    cmap = colormaps["plasma_r"]
+    norm = Normalize(0.0, 1.0)
+    for road in ng.roads:
+        if road.p <= 0.0:
+            continue
+        for eid in (road.fwd, road.rev):
+            if eid in ng.shapes:
+                xy = np.asarray(ng.shapes[eid])
+                ax.plot(xy[:, 0], xy[:, 1], color=cmap(norm(road.p)), lw=3.0, zorder=3)
+    sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
+    fig.colorbar(sm, ax=ax, shrink=0.6, label="blocking probability p")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(title, fontsize=10)
+    fig.text(0.99, 0.01, ATTRIBUTION, ha="right", va="bottom", fontsize=8, color="#444444")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
