@@ -292,6 +292,24 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
         raise click.exceptions.Exit(1)
 
 
+@cli.command("import-osm")
+@click.argument("osm_file", type=str)
+@click.option("--out", type=click.Path(file_okay=False), required=True,
+              help="Output folder (replaced only once the import is complete).")
+@click.option("--hazard", type=str, default=None, help="TOML file overriding the hazard tables.")
+@click.option("--max-uncertain", type=click.IntRange(min=0), default=None,
+              help="Most hazardous roads kept uncertain (default 12, real-time planning).")
+def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: int | None) -> None:
+    """Import an OSM extract (.osm, .osm.gz, .osm.pbf) as a SUMO network ready for `cosim run`."""
+    from osm_import.importer import import_osm
+
+    meta = import_osm(osm_file, out, hazard, max_uncertain)
+    click.echo(f"{Path(osm_file).name}: {meta['junctions']} junctions, {meta['roads']} roads "
+               f"({meta['one_way_roads']} one-way), {meta['uncertain_roads']} uncertain, "
+               f"{meta['total_s']:.1f} s -> {Path(out) / 'district.net.xml'} "
+               f"(map data {meta['attribution']})")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``cosim`` console script."""
     try:

@@ -7,6 +7,7 @@ areas and their multipolygon members), as lon/lat polylines, and counts of driva
 from __future__ import annotations
 
 import gzip
+import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -37,7 +38,7 @@ def osm_format(path: Path) -> str:
         try:
             with gzip.open(path, "rb") as gz:
                 head = gz.read(64)
-        except OSError:
+        except (OSError, EOFError, zlib.error):
             raise NetworkError(f"{path.name}: broken gzip file") from None
         return "xml" if head.lstrip().startswith(b"<") else "unknown"
     if head.lstrip().startswith(b"<"):
@@ -58,8 +59,11 @@ def check_osm_file(path: Path) -> str:
         raise NetworkError(f"{path.name} is not an OSM extract (.osm, .osm.gz or .osm.pbf)")
     if fmt == "xml":
         opener = gzip.open if path.read_bytes()[:2] == b"\x1f\x8b" else open
-        with opener(path, "rb") as fh:  # type: ignore[operator]
-            head = fh.read(2048)
+        try:
+            with opener(path, "rb") as fh:  # type: ignore[operator]
+                head = fh.read(2048)
+        except (OSError, EOFError, zlib.error):
+            raise NetworkError(f"{path.name}: broken gzip file") from None
         if b"<osm" not in head:
             raise NetworkError(f"{path.name} is XML but not OpenStreetMap (no <osm> root)")
     return fmt

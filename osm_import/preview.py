@@ -35,6 +35,11 @@ def preview_png(ng: NetGraph, water: list[np.ndarray], path: Path, title: str) -
             if eid in ng.shapes:
                 xy = np.asarray(ng.shapes[eid])
                 ax.plot(xy[:, 0], xy[:, 1], color=cmap(norm(road.p)), lw=3.0, zorder=3)
+    pts = np.concatenate([np.asarray(sh) for sh in ng.shapes.values()])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = 0.03 * float(max(hi - lo))
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)  # the district, not the whole river
+    ax.set_ylim(lo[1] - pad, hi[1] + pad)
     sm = plt.cm.ScalarMappable(norm=norm, cmap=cmap)
     fig.colorbar(sm, ax=ax, shrink=0.6, label="blocking probability p")
     ax.set_aspect("equal")

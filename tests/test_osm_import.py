@@ -1,0 +1,135 @@
+"""cosim import-osm on a small real OSM fixture (© OpenStreetMap contributors, ODbL)."""
+
+from __future__ import annotations
+
+import csv
+import gzip
+import json
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+from networks.sumo_net import read_net
+from osm_import.importer import import_osm
+
+FIXTURE = Path(__file__).parent / "data" / "osm" / "bad_hersfeld_bridge.osm.gz"
+
+
+@pytest.fixture(scope="module")
+def imported(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    out = tmp_path_factory.mktemp("imp") / "district"
+    import_osm(FIXTURE, out)
+    return out
+
+
+def test_import_writes_a_complete_folder(imported: Path) -> None:
+    for name in ("district.net.xml", "netconvert.netccfg", "netconvert.log", "hazard.csv",
+                 "hazard.toml", "preview.png", "import.json", "ATTRIBUTION.txt"):
+        assert (imported / name).exists(), name
+    meta = json.loads((imported / "import.json").read_text())
+    assert meta["attribution"] == "© OpenStreetMap contributors"
+    assert 0 < meta["uncertain_roads"] <= 12 and meta["one_way_roads"] > 0
+    cfg = (imported / "netconvert.netccfg").read_text()
+    for opt in ("geometry.remove", "roundabouts.guess", "ramps.guess", "junctions.join",
+                "tls.guess-signals", "keep-edges.by-vclass", "remove-edges.isolated",
+                "keep-edges.components"):
+        assert opt in cfg, opt
+    assert "OpenStreetMap" in (imported / "ATTRIBUTION.txt").read_text()
+
+
+def test_hazard_csv_matches_the_network(imported: Path) -> None:
+    rows = list(csv.DictReader((imported / "hazard.csv").open()))
+    assert list(rows[0]) == ["edge", "name", "reason", "p", "uncertain"]
+    chosen = {r["edge"]: float(r["p"]) for r in rows if r["uncertain"] == "1"}
+    ng = read_net(imported / "district.net.xml")
+    assert ng.hazard == "net"
+    on_net = {road.fwd: road.p for road in ng.roads if road.p > 0}
+    on_net |= {road.rev: road.p for road in ng.roads if road.p > 0}
+    for edge, p in chosen.items():
+        assert on_net[edge] == pytest.approx(p, abs=1e-4)
+    assert len([road for road in ng.roads if road.p > 0]) == len(chosen)
+    # the bridge over the Geis next to the water is the most hazardous road
+    top = max(rows, key=lambda r: float(r["p"]))
+    assert "bridge" in top["reason"] and "water" in top["reason"] and top["uncertain"] == "1"
+    # uncertain roads are two-way; every one-way road stays certain
+    assert all(not e.oneway for e in ng.scenario.edges if e.p > 0)
+
+
+def test_hazard_toml_and_max_uncertain(tmp_path: Path) -> None:
+    toml = tmp_path / "h.toml"
+    toml.write_text("[features]\nbridge = 0.9\n[water]\ndistance_m = 0\n")
+    meta = import_osm(FIXTURE, tmp_path / "d", toml, max_uncertain=3)
+    assert meta["uncertain_roads"] == 3
+    rows = list(csv.DictReader((tmp_path / "d" / "hazard.csv").open()))
+    top = max(float(r["p"]) for r in rows)
+    assert top == pytest.approx(1 - (1 - 0.12) * (1 - 0.9), abs=1e-3)  # residential bridge
+    assert "bridge = 0.9" in (tmp_path / "d" / "hazard.toml").read_text()
+
+
+def test_pbf_input(tmp_path: Path) -> None:
+    import osmium
+
+    pbf = tmp_path / "fixture.osm.pbf"
+    with osmium.SimpleWriter(str(pbf)) as w:
+        for obj in osmium.FileProcessor(str(FIXTURE)):
+            w.add(obj)
+    meta = import_osm(pbf, tmp_path / "p")
+    ref = import_osm(FIXTURE, tmp_path / "x")
+    assert meta["format"] == "pbf" and meta["junctions"] == ref["junctions"]
+    assert not (tmp_path / "p" / "source.osm.gz").exists()
+
+
+def _bad(tmp_path: Path, kind: str) -> Path:
+    if kind == "missing":
+        return tmp_path / "nothing.osm"
+    path = tmp_path / f"{kind}.osm"
+    if kind == "not-osm":
+        path.write_text("just some text\n")
+    elif kind == "other-xml":
+        path.write_text("<?xml version='1.0'?><routes/>")
+    elif kind == "no-roads":
+        path.write_text("<?xml version='1.0'?><osm version='0.6'>"
+                        "<node id='1' lat='50.86' lon='9.72' version='1'/>"
+                        "<node id='2' lat='50.861' lon='9.72' version='1'/>"
+                        "<way id='3' version='1'><nd ref='1'/><nd ref='2'/>"
+                        "<tag k='building' v='yes'/></way></osm>")
+    elif kind == "broken-pbf":
+        path = tmp_path / "broken.osm.pbf"
+        import osmium
+
+        full = tmp_path / "full.osm.pbf"
+        with osmium.SimpleWriter(str(full)) as w:
+            for obj in osmium.FileProcessor(str(FIXTURE)):
+                w.add(obj)
+        path.write_bytes(full.read_bytes()[:5000])
+    elif kind == "broken-gz":
+        path = tmp_path / "broken.osm.gz"
+        path.write_bytes(gzip.compress(FIXTURE.read_bytes())[:10] + b"garbage")
+    return path
+
+
+@pytest.mark.parametrize("kind, message", [
+    ("missing", "not found"), ("not-osm", "not an OSM extract"),
+    ("other-xml", "not OpenStreetMap"), ("no-roads", "no drivable roads"),
+    ("broken-pbf", "broken OSM pbf"), ("broken-gz", "broken"),
+])
+def test_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str], kind: str,
+                   message: str) -> None:
+    out = tmp_path / "district"
+    out.mkdir()
+    (out / "keep.txt").write_text("an earlier complete import")
+    assert main(["import-osm", str(_bad(tmp_path, kind)), "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and message in err[0], err
+    assert (out / "keep.txt").exists()  # the earlier folder is untouched ...
+    assert [p.name for p in tmp_path.iterdir() if "partial" in p.name] == []  # ... no leftovers
+
+
+def test_cosim_run_on_the_imported_district(imported: Path, tmp_path: Path) -> None:
+    rc = main(["run", "--net", str(imported / "district.net.xml"), "--planner", "sap-liap",
+               "--ugvs", "2", "--uavs", "1", "--rollouts", "100", "--seed", "1", "--quiet",
+               "--out", str(tmp_path / "run")])
+    assert rc == 0
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["reached"] and summary["teleports"] == 0 and summary["n_ugvs"] == 2
