@@ -189,7 +189,11 @@ class TeamMCTS:
             assert isinstance(act, UgvAction)
             t = act.target
             if t >= nv and st.status[t - nv] == UNKNOWN:
-                via = act.route[-2] if len(act.route) >= 2 else st.ugv_pos[i][0]
+                if len(act.route) >= 2:
+                    via = act.route[-2]
+                else:  # it heads to t along its own edge: turned back, it returns to the other end
+                    a, b, _ = st.ugv_pos[i]
+                    via = b if t == a else a
                 back = g.length(via, t)
                 c = np.where(blk[:, t - nv], back + dist[:, via], dist[:, t])
             else:

@@ -165,3 +165,19 @@ def test_sap_iap_beats_exact_ctp_and_respects_clairvoyant_bound(data_dir, refere
     m, ci = mean_ci95(costs)
     assert m < ref["exact_ctp"] - ci
     assert m >= ref["clairvoyant"] - ci
+
+
+def test_planners_accept_a_position_expressed_from_the_pbp_side() -> None:
+    """The co-simulation may express a UGV between an unknown PBP and a vertex as (pbp, v, d)."""
+    from sap.belief import TeamState
+    from sap.mcts import MCTSConfig
+    from sap.planners import make_planner
+
+    scn, g = two_routes(0.5)
+    pbp = g.n_vertices
+    for name in ("ctp", "sap-iap", "sap-liap"):
+        pl = make_planner(name, g, scn.ugvs, MCTSConfig(rollouts=200))
+        uavs = [] if name == "ctp" else [(0.0, 0.0)]
+        st = TeamState(g.initial_status(), [(pbp, 0, 1.0)], [1], [False], uavs)
+        route = pl.decide(st, np.random.default_rng(0)).ugv_routes[0]
+        assert route is not None and route[0] in (pbp, 0)
