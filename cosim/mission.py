@@ -199,12 +199,15 @@ class Mission:
         """The UGV's position in the planning graph, from its SUMO edge and lane position."""
         if not u.inserted:
             return at_node(u.start)
-        road_i, fwd = self.ng.edge_road[u.edge]
-        e = self.ng.scenario.edges[road_i]
-        x, y = (e.u, e.v) if fwd else (e.v, e.u)
-        length = e.length
-        d = min(max(u.s / self._length(u.lane), 0.0), 1.0) * length
-        k = self._pbp_of_road(road_i)
+        slot = self.ng.edge_road[u.edge]
+        road = self.ng.roads[slot.road]
+        e = self.ng.scenario.edges[slot.road]
+        x, y = (e.u, e.v) if slot.forward else (e.v, e.u)
+        frac = min(max(u.s / self._length(u.lane), 0.0), 1.0)
+        along = slot.offset + frac * self._length(self._lane(u.edge))
+        total = road.len_fwd if slot.forward else road.len_rev
+        d = min(along / total, 1.0) * e.length
+        k = self._pbp_of_road(slot.road)
         if k < 0:
             pos: UgvPos = (x, y, d)
         else:
@@ -218,20 +221,15 @@ class Mission:
             self._road_pbp = {r: k for k, r in enumerate(self.g.road_of_pbp)}
         return self._road_pbp.get(road_i, -1)
 
-    def _edge_of(self, p: int, q: int) -> str:
-        """SUMO edge that realises the augmented move ``p -> q``."""
+    def _edges_of(self, p: int, q: int) -> list[str]:
+        """SUMO edges that realise the augmented move ``p -> q``."""
         n = self.g.n_vertices
         if p < n and q < n:
-            return self.ng.road_edge(p, q)
+            return self.ng.road_edges(p, q)
         if q >= n:
-            return self.ng.pbp_edge(q - n, p)
+            return [self.ng.pbp_edge(q - n, p)]
         u, v = self.g.pbp_ends[p - n]
-        return self.ng.pbp_edge(p - n, int(u) if q == v else int(v))
-
-    def _opposite(self, edge: str) -> str:
-        road_i, fwd = self.ng.edge_road[edge]
-        r = self.ng.roads[road_i]
-        return r.rev if fwd else r.fwd
+        return [self.ng.pbp_edge(p - n, int(u) if q == v else int(v))]
 
     def _legs(self, pos: UgvPos, route: list[int]) -> tuple[list[str], int]:
         """SUMO edges of a planner route from ``pos`` and the PBP it ends at (-1: a vertex)."""
@@ -241,11 +239,14 @@ class Mission:
             full = [b if route[0] == a else a, *route]
         legs: list[str] = []
         for p, q in itertools.pairwise(full):
-            e = self._edge_of(p, q)
-            if not legs or legs[-1] != e:
-                legs.append(e)
+            for e in self._edges_of(p, q):
+                if not legs or legs[-1] != e:
+                    legs.append(e)
         last = full[-1]
         return legs, (last - self.g.n_vertices if last >= self.g.n_vertices else -1)
+
+    def _opposite(self, edge: str) -> str:
+        return self.ng.opposite(edge)
 
     def _connect(self, legs: list[str]) -> list[str]:
         """Fill any gap between consecutive legs with the shortest connected detour over roads that
@@ -266,7 +267,7 @@ class Mission:
         hit = self.ng.edge_road.get(edge)
         if hit is None:
             return True
-        k = self._pbp_of_road(hit[0])
+        k = self._pbp_of_road(hit.road)
         return k < 0 or self.status[k] == OPEN
 
     def _detour(self, src: str, dst: str) -> list[str] | None:
@@ -428,9 +429,12 @@ class Mission:
                 continue
             if libsumo.vehicle.isStopped(u.vid):
                 libsumo.vehicle.resume(u.vid)
-            if legs[0] == u.edge:
+            opposite = self._opposite(u.edge)
+            if u.edge in legs:  # on with its road (legs may start earlier along a merged road)
+                legs = legs[legs.index(u.edge):]
                 self._reroute(u, self._connect(legs), legs[-1], final_pos)
-            elif legs[0] == self._opposite(u.edge):
+            elif opposite and opposite in legs:
+                legs = legs[legs.index(opposite):]
                 self._turn_back(u, self._connect(legs), legs[-1], final_pos)
             else:
                 self._reroute(u, self._connect([u.edge, *legs]), legs[-1], final_pos)
@@ -483,7 +487,7 @@ class Mission:
         lane = self._lane(new)
         frac = u.s / self._length(u.lane)
         shift = TURN_SHIFT
-        k = self._pbp_of_road(self.ng.edge_road[new][0])
+        k = self._pbp_of_road(self.ng.edge_road[new].road)
         if k >= 0 and self.status[k] == BLOCKED:
             # the opposite lane's barrier stands just past the midpoint: start beyond it
             shift = self.cfg["barrier_offset_m"] + UGV_LENGTH + 0.5
@@ -629,9 +633,9 @@ class Mission:
                                        f"(it is on {u.edge})")
             if u.stop_pending and u.edge == u.final_edge:
                 self._set_final(u, u.final_edge, u.final_pos)
-            road = self.ng.edge_road.get(u.edge)
-            if road is not None:
-                k = self._pbp_of_road(road[0])
+            slot = self.ng.edge_road.get(u.edge)
+            if slot is not None:
+                k = self._pbp_of_road(slot.road)
                 if k >= 0 and self.status[k] == UNKNOWN:
                     half = 0.5 * self._length(u.lane)
                     before = prev_s if prev_edge == u.edge else 0.0

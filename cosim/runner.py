@@ -67,7 +67,8 @@ class Prepared:
 
 def prepare(spec: MissionSpec) -> Prepared:
     """Read the network, resolve the team and draw the hidden world (bad input: NetworkError)."""
-    ng = read_net(spec.net, hazard_seed=spec.seed)
+    keep = {t.strip() for text in (spec.starts, spec.goals) if text for t in text.split(",")}
+    ng = read_net(spec.net, hazard_seed=spec.seed, keep=keep)
     starts = parse_junctions(ng, spec.starts, spec.ugvs, "starts")
     goals = parse_junctions(ng, spec.goals, spec.ugvs, "goals")
     team = choose_team(ng, spec.ugvs, spec.seed)

@@ -125,22 +125,46 @@ def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED
 
 @dataclass
 class Road:
-    """One planning-graph road: a SUMO edge ``fwd`` (junction u -> v) and its opposite ``rev``.
+    """One planning-graph road from junction u to v: a chain of SUMO edges and its opposite chain.
+
+    A road is one SUMO edge, or several when junctions where nothing but the road itself meets
+    (degree 2, certain roads) are merged away.
 
     Attributes:
-        fwd, rev: SUMO edge ids (``rev`` is empty for a one-way road).
-        lane_fwd, lane_rev: the lane a UGV uses on each (the right-most lane a passenger car may use).
-        len_fwd, len_rev: those lanes' lengths (metres).
-        p: blocking probability of the road's PBP (0 = certain).
+        fwd_edges: SUMO edge ids driving u -> v, in order; ``fwd`` is the first.
+        rev_edges: SUMO edge ids driving v -> u, in order (empty for a one-way road).
+        len_fwd, len_rev: lane lengths summed along each chain (metres).
+        p: blocking probability of the road's PBP (0 = certain; only single-edge roads have one).
     """
 
-    fwd: str
-    rev: str
-    lane_fwd: str
-    lane_rev: str
+    fwd_edges: list[str]
+    rev_edges: list[str]
     len_fwd: float
     len_rev: float
     p: float
+
+    @property
+    def fwd(self) -> str:
+        return self.fwd_edges[0]
+
+    @property
+    def rev(self) -> str:
+        return self.rev_edges[0] if self.rev_edges else ""
+
+    @property
+    def oneway(self) -> bool:
+        return not self.rev_edges
+
+
+@dataclass
+class EdgeSlot:
+    """Where a SUMO edge lies on its road: the road, the direction, the index in that direction's
+    chain and the lane length before it along the chain (metres)."""
+
+    road: int
+    forward: bool
+    index: int
+    offset: float
 
 
 @dataclass
@@ -153,7 +177,7 @@ class NetGraph:
             ``ugvs``/``uavs`` are empty: the team is chosen by the caller.
         graph: the augmented planning graph; each PBP's coordinates are its lane's midpoint.
         roads: :class:`Road` per scenario edge (same order).
-        edge_road: SUMO edge id -> ``(road index, True if it is the road's forward edge)``.
+        edge_road: SUMO edge id -> its :class:`EdgeSlot` (for the edges of the planning graph).
         successors: for every passenger edge, the edges a passenger car may enter next.
         edge_to: SUMO edge id -> its end junction id (all passenger edges, one-way ones included).
         designated: ``{"starts": {ugv: junction}, "goals": {ugv: junction}}`` from junction params.
@@ -162,13 +186,14 @@ class NetGraph:
         skipped: counts of passenger edges left out of the graph (``parallel``, ``loop``) and of
             one-way roads whose ``pbp.p`` was ignored (``one_way_hazard_ignored``).
         hazard: ``"net"`` (the network's ``pbp.p``) or the default rule's description.
+        merged_junctions: junctions merged away into longer roads (degree 2, certain roads).
     """
 
     path: Path
     scenario: Scenario
     graph: RoadGraph
     roads: list[Road]
-    edge_road: dict[str, tuple[int, bool]]
+    edge_road: dict[str, EdgeSlot]
     successors: dict[str, list[str]]
     edge_to: dict[str, str]
     designated: dict[str, dict[int, str]]
@@ -176,7 +201,8 @@ class NetGraph:
     shapes: dict[str, list[tuple[float, float]]] = field(default_factory=dict)
     skipped: dict[str, int] = field(default_factory=dict)
     hazard: str = "net"
-    _pair: dict[tuple[int, int], str] = field(default_factory=dict, repr=False)
+    merged_junctions: int = 0
+    _pair: dict[tuple[int, int], list[str]] = field(default_factory=dict, repr=False)
     _index: dict[str, int] = field(default_factory=dict, repr=False)
 
     def vertex(self, junction: str) -> int:
@@ -190,12 +216,25 @@ class NetGraph:
     def __post_init__(self) -> None:
         self._index = {j: i for i, j in enumerate(self.scenario.node_ids)}
 
-    def road_edge(self, a: int, b: int) -> str:
-        """SUMO edge id that drives the road between regular vertices ``a`` -> ``b``."""
+    def road_edges(self, a: int, b: int) -> list[str]:
+        """SUMO edge ids that drive the road between regular vertices ``a`` -> ``b``."""
         return self._pair[(a, b)]
 
+    def opposite(self, edge: str) -> str:
+        """The SUMO edge beside ``edge`` in the opposite direction ("" on a one-way road)."""
+        slot = self.edge_road[edge]
+        road = self.roads[slot.road]
+        other = road.rev_edges if slot.forward else road.fwd_edges
+        return other[len(other) - 1 - slot.index] if other else ""
+
+    def chain(self, edge: str) -> list[str]:
+        """The rest of ``edge``'s road in its direction, ``edge`` included."""
+        slot = self.edge_road[edge]
+        road = self.roads[slot.road]
+        return (road.fwd_edges if slot.forward else road.rev_edges)[slot.index:]
+
     def pbp_edge(self, k: int, from_vertex: int) -> str:
-        """SUMO edge of PBP ``k``'s road driven away from ``from_vertex``."""
+        """SUMO edge of PBP ``k``'s road (always a single edge) driven away from ``from_vertex``."""
         road = self.roads[self.graph.road_of_pbp[k]]
         e = self.scenario.edges[self.graph.road_of_pbp[k]]
         return road.fwd if from_vertex == e.u else road.rev
@@ -247,8 +286,11 @@ def default_hazard(n_roads: int, seed: int) -> tuple[np.ndarray, str]:
     return p, f"default: {k} of {n_roads} roads uncertain, p ~ U(0.1, 0.6), seed {seed}"
 
 
-def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
-    """Read a SUMO network into the planning graph (see the module docstring)."""
+def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = None) -> NetGraph:
+    """Read a SUMO network into the planning graph (see the module docstring).
+
+    ``keep``: junction ids that must stay vertices (a mission's starts and goals).
+    """
     import sumolib
 
     path = Path(path)
@@ -293,39 +335,52 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
             ps = [0.0]
         raw_roads.append((fwd, rev, max(ps) if ps else None))
     raw_roads.sort(key=lambda r: _natural_key(r[0].getID()))
-    for fwd, _, _ in raw_roads:
-        for node in (fwd.getFromNode(), fwd.getToNode()):
+    designated_ids = {n.getID() for n in net.getNodes()
+                      if STARTS_PARAM in n.getParams() or GOALS_PARAM in n.getParams()}
+    chains, merged = _merge_chains(raw_roads, set(keep or ()) | designated_ids)
+    for chain in chains:
+        for node in (chain[0][0].getFromNode(), chain[-1][0].getToNode()):
             if node.getID() not in junctions:
                 junctions[node.getID()] = len(coords)
                 x, y = node.getCoord()[:2]
                 coords.append((float(x), float(y)))
-    two_way = np.array([rev is not None for _, rev, _ in raw_roads])
-    if any(p is not None and p > 0 for _, _, p in raw_roads):
-        probs = np.array([p or 0.0 for _, _, p in raw_roads])
+    single = np.array([len(c) == 1 for c in chains])
+    two_way = np.array([c[0][1] is not None for c in chains])
+    chain_p = [c[0][2] if len(c) == 1 else None for c in chains]
+    if any(p is not None and p > 0 for p in chain_p):
+        probs = np.array([p or 0.0 for p in chain_p])
         hazard = "net"
-    else:
-        probs = np.zeros(len(raw_roads))
-        sub, hazard = default_hazard(int(two_way.sum()), hazard_seed)
-        probs[two_way] = sub
+    else:  # the default hazard, on single-edge two-way roads (a PBP sits on one SUMO edge)
+        probs = np.zeros(len(chains))
+        mask = single & two_way
+        sub, hazard = default_hazard(int(mask.sum()), hazard_seed)
+        probs[mask] = sub
     roads: list[Road] = []
     sedges: list[Edge] = []
-    edge_road: dict[str, tuple[int, bool]] = {}
-    for i, ((fwd, rev, _), p) in enumerate(zip(raw_roads, probs, strict=True)):
-        lf = _passenger_lane(fwd)
-        lr = _passenger_lane(rev) if rev is not None else None
-        roads.append(Road(fwd.getID(), rev.getID() if rev is not None else "", lf.getID(),
-                          lr.getID() if lr is not None else "", float(lf.getLength()),
-                          float(lr.getLength()) if lr is not None else 0.0, float(p)))
-        sedges.append(Edge(junctions[fwd.getFromNode().getID()], junctions[fwd.getToNode().getID()],
-                           max(float(lf.getLength()), 0.01), float(p), oneway=rev is None))
-        edge_road[fwd.getID()] = (i, True)
-        if rev is not None:
-            edge_road[rev.getID()] = (i, False)
+    edge_road: dict[str, EdgeSlot] = {}
+    for i, (chain, p) in enumerate(zip(chains, probs, strict=True)):
+        fwd_edges = [f for f, _, _ in chain]
+        rev_edges = [r for _, r, _ in reversed(chain) if r is not None]
+        oneway = len(rev_edges) < len(chain)
+        if oneway:
+            rev_edges = []
+        lens_f = [float(_passenger_lane(e).getLength()) for e in fwd_edges]
+        lens_r = [float(_passenger_lane(e).getLength()) for e in rev_edges]
+        roads.append(Road([e.getID() for e in fwd_edges], [e.getID() for e in rev_edges],
+                          sum(lens_f), sum(lens_r), float(p)))
+        sedges.append(Edge(junctions[fwd_edges[0].getFromNode().getID()],
+                           junctions[fwd_edges[-1].getToNode().getID()],
+                           max(sum(lens_f), 0.01), float(p), oneway=oneway))
+        for forward, chain_edges, lens in ((True, fwd_edges, lens_f), (False, rev_edges, lens_r)):
+            offset = 0.0
+            for j, (e, length) in enumerate(zip(chain_edges, lens, strict=True)):
+                edge_road[e.getID()] = EdgeSlot(i, forward, j, offset)
+                offset += length
     ids = list(junctions)
     scn = Scenario(path.stem.removesuffix(".net"), ids, np.array(coords, dtype=float), sedges, [], [])
     graph = build_graph(scn)
     for k, r in enumerate(graph.road_of_pbp):
-        lane = net.getLane(roads[r].lane_fwd)
+        lane = _passenger_lane(net.getEdge(roads[r].fwd))
         graph.xy[graph.n_vertices + k] = _point_at(lane.getShape(), 0.5)
     usable = set(edges)
     successors = {e.getID(): [o.getID() for o in e.getOutgoing() if o in usable] for e in edges}
@@ -340,12 +395,103 @@ def read_net(path: str | Path, hazard_seed: int = 0) -> NetGraph:
     lanes = {e.getID(): _passenger_lane(e).getID() for e in edges}
     shapes = {e.getID(): [(float(p[0]), float(p[1])) for p in e.getShape()] for e in edges}
     ng = NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, designated, lanes,
-                  shapes, skipped, hazard)
+                  shapes, skipped, hazard, merged)
     for i, e in enumerate(sedges):
-        ng._pair[(e.u, e.v)] = roads[i].fwd
+        if e.p > 0.0:
+            continue  # a PBP road is driven through its PBP vertex (NetGraph.pbp_edge)
+        ng._pair[(e.u, e.v)] = roads[i].fwd_edges
         if not e.oneway:
-            ng._pair[(e.v, e.u)] = roads[i].rev
+            ng._pair[(e.v, e.u)] = roads[i].rev_edges
     return ng
+
+
+def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]], int]:
+    """Group road segments ``(fwd, rev | None, p)`` into chains through merged junctions.
+
+    A junction is merged away when exactly two certain segments meet there, both two-way or both
+    one-way in the same direction, leading to two different junctions, and it is not in ``keep``.
+    Each chain is a list of segments oriented from its first junction to its last.  Returns the
+    chains and the number of merged junctions.
+    """
+    def ends(seg: tuple) -> tuple[str, str]:
+        return seg[0].getFromNode().getID(), seg[0].getToNode().getID()
+
+    inc: dict[str, list[int]] = {}
+    for i, seg in enumerate(segs):
+        a, b = ends(seg)
+        inc.setdefault(a, []).append(i)
+        inc.setdefault(b, []).append(i)
+
+    def mergeable(j: str) -> bool:
+        if j in keep or len(inc[j]) != 2:
+            return False
+        s1, s2 = segs[inc[j][0]], segs[inc[j][1]]
+        if (s1[2] or 0.0) > 0 or (s2[2] or 0.0) > 0:
+            return False
+        o1 = [x for x in ends(s1) if x != j]
+        o2 = [x for x in ends(s2) if x != j]
+        if len(o1) != 1 or len(o2) != 1 or o1[0] == o2[0]:
+            return False
+        if (s1[1] is None) != (s2[1] is None):
+            return False
+        if s1[1] is None:  # one-way: one must enter j and the other leave it
+            return (ends(s1)[1] == j) != (ends(s2)[1] == j)
+        return True
+
+    merge = {j for j in inc if mergeable(j)}
+    used = [False] * len(segs)
+    chains: list[list[tuple]] = []
+
+    def oriented(seg: tuple, start: str) -> tuple:
+        fwd, rev, p = seg
+        if fwd.getFromNode().getID() == start or rev is None:
+            return seg
+        return (rev, fwd, p)
+
+    for start in [j for j in inc if j not in merge]:
+        for i in inc[start]:
+            if used[i]:
+                continue
+            chain, cur, seg_i = [], start, i
+            while True:
+                used[seg_i] = True
+                seg = oriented(segs[seg_i], cur)
+                chain.append(seg)
+                a, b = ends(segs[seg_i])
+                nxt = b if a == cur else a
+                if nxt not in merge:
+                    break
+                seg_i = next(x for x in inc[nxt] if x != seg_i)
+                cur = nxt
+            if len(chain) == 1:
+                chain = [segs[i]]  # a single road keeps its own orientation
+            elif chain[0][1] is None and chain[0][0].getFromNode().getID() != start:
+                chain = chain[::-1]  # a one-way chain walked against its direction
+            chains.append(chain)
+    for i, seg in enumerate(segs):  # rings made only of mergeable junctions stay as they are
+        if not used[i]:
+            chains.append([seg])
+    # a merged road must not run beside another certain road between the same two junctions (the
+    # planning graph has one edge per junction pair; a PBP road is split at its PBP): such a chain
+    # keeps its first junction
+    def pair(chain: list[tuple]) -> frozenset[str]:
+        return frozenset((chain[0][0].getFromNode().getID(), chain[-1][0].getToNode().getID()))
+
+    taken = {pair(c) for c in chains if len(c) == 1 and not (c[0][2] or 0.0) > 0}
+    out: list[list[tuple]] = []
+    todo = [c for c in chains if len(c) > 1]
+    while todo:
+        c = todo.pop()
+        if pair(c) in taken and len(c) > 1:
+            merged_back = c[0][0].getToNode().getID()
+            merge.discard(merged_back)
+            todo += [[c[0]], c[1:]]
+            continue
+        taken.add(pair(c))
+        out.append(c)
+    out += [c for c in chains if len(c) == 1]
+    out.sort(key=lambda c: _natural_key(c[0][0].getID()))
+    return out, len(merge)
 
 
 def _natural_key(text: str) -> list[object]:

@@ -81,8 +81,10 @@ def test_planners_respect_one_way_roads(planner: str) -> None:
 def test_cosim_on_one_way_streets(tmp_path: Path) -> None:
     scn = scenario_from_dict(ring(p=0.3))
     net = scenario_to_net(scn, tmp_path / "ring.net.xml")
-    ng = read_net(net)
-    assert sum(e.oneway for e in ng.scenario.edges) == 4
+    ng = read_net(net, keep={"b"})
+    # d is merged away (c -> d -> a becomes one one-way road); b is kept as the goal
+    assert ng.merged_junctions == 1 and sum(e.oneway for e in ng.scenario.edges) == 3
+    assert [len(r.fwd_edges) for r in ng.roads if r.oneway] == [1, 1, 2]
     team = [(ng.vertex("c"), ng.vertex("b"))]
     for blocked, cost in ((False, np.hypot(100, 100) + 100.0),
                           (True, np.hypot(100, 100) + 300.0)):

@@ -133,3 +133,27 @@ def test_cosim_run_on_the_imported_district(imported: Path, tmp_path: Path) -> N
     assert rc == 0
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["reached"] and summary["teleports"] == 0 and summary["n_ugvs"] == 2
+
+
+def test_planning_graph_is_small_and_faithful(imported: Path) -> None:
+    """Degree-2 junctions are merged away; every passenger edge lies on exactly one road."""
+    ng = read_net(imported / "district.net.xml")
+    assert ng.merged_junctions > 0
+    on_roads = [e for r in ng.roads for e in r.fwd_edges + r.rev_edges]
+    assert len(on_roads) == len(set(on_roads))
+    assert set(on_roads) <= set(ng.successors)
+    for i, (road, edge) in enumerate(zip(ng.roads, ng.scenario.edges, strict=True)):
+        assert edge.oneway == road.oneway
+        assert edge.length == pytest.approx(road.len_fwd)
+        for forward, chain in ((True, road.fwd_edges), (False, road.rev_edges)):
+            for j, e in enumerate(chain):
+                slot = ng.edge_road[e]
+                assert (slot.road, slot.forward, slot.index) == (i, forward, j)
+                if j:  # consecutive edges of a road meet at a merged junction
+                    merged_at = ng.edge_to[chain[j - 1]]
+                    assert merged_at not in ng.scenario.node_ids
+        if road.p > 0:
+            assert len(road.fwd_edges) == 1 and not road.oneway
+    # no two certain roads join the same pair of junctions
+    pairs = [frozenset((e.u, e.v)) for e in ng.scenario.edges if e.p == 0]
+    assert len(pairs) == len(set(pairs))
