@@ -310,6 +310,41 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
                f"(map data {meta['attribution']})")
 
 
+@cli.command("batch")
+@click.argument("config", type=str)
+@click.option("--out", type=click.Path(file_okay=False), default=None,
+              help="Batch folder (default runs/batch-<config name>).")
+@click.option("--workers", type=click.IntRange(min=1), default=None,
+              help="Processes of the local executor (default: number of cores).")
+@click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True)
+@click.option("--address", type=str, default=None, help="Ray cluster address (default: local).")
+@click.option("--no-report", is_flag=True, help="Do not rebuild the reports at the end.")
+def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
+              address: str | None, no_report: bool) -> None:
+    """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
+    from cosim.batch import load_config, run_batch
+    from cosim.report import build_report
+
+    cfg = load_config(config)
+    out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
+    ran, skipped = run_batch(config, out_dir, workers, executor, address)
+    msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
+    if not no_report:
+        summary = build_report(out_dir)
+        msg += f"; {len(summary)} cells in summary.csv, table.md"
+    click.echo(msg)
+
+
+@cli.command("report")
+@click.argument("batch_dir", type=click.Path(file_okay=False))
+def report_cmd(batch_dir: str) -> None:
+    """Rebuild summary.csv, table.md and the plots of a batch folder from its results.csv."""
+    from cosim.report import build_report
+
+    summary = build_report(batch_dir)
+    click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots")
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``cosim`` console script."""
     try:

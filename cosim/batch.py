@@ -1,0 +1,394 @@
+"""``cosim batch``: seeded experiment grids to ``results.csv``, on a process pool or on Ray.
+
+Config (TOML)::
+
+    name = "smoke"
+    seeds = 3                    # seeds 0..2 (or a list of seeds; first_seed shifts the range)
+    planners = ["ctp", "sap-dap", "sap-liap"]
+    teams = [[1, 1], [2, 1]]     # [UGVs, UAVs]; planners without drones run once per UGV count
+    rollouts = 1000              # or a list
+    modes = ["graph"]            # "graph" (graph simulator) and/or "sumo" (co-simulation)
+    top_k = 1
+    uav_speed_ratio = 3.0
+
+    [[environments]]
+    family = "bridges"           # a generated environment; run seed s = environment seed s
+    [[environments]]
+    scenario = "city.json"       # a scenario file (its first N UGVs)
+    [[environments]]
+    net = "city.net.xml"         # a SUMO network (team drawn from the seed)
+    [[environments]]
+    osm = "district.osm.gz"      # an OSM extract, imported once into DIR/districts/
+
+Every run is keyed by (env, mode, planner, ugvs, uavs, rollouts, seed); seed ``s`` is the same world
+(and the same team) for every planner, so reductions against CTP are paired.  Rows are appended and
+flushed as runs end; a rerun skips the runs already in ``results.csv`` (a line cut short by a kill is
+dropped), and a run that raises is recorded with its error while the batch goes on.
+"""
+
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import sys
+import time
+import tomllib
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from networks.generators import ENVIRONMENTS
+from networks.sumo_net import NetworkError
+from sap.planners import PLANNERS
+
+NO_UAV = ("ctp", "optimistic", "exact")
+KEY = ["env", "mode", "planner", "ugvs", "uavs", "rollouts", "seed"]
+COLUMNS = [*KEY, "env_kind", "cost", "cost_per_ugv", "mission_time_s", "decisions",
+           "plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s", "reached", "error", "wall_s"]
+TIMING = ("plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s", "wall_s")
+_TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
+        "uav_speed_ratio", "environments"}
+_ENV = {"family", "scenario", "net", "osm", "label"}
+
+
+class ConfigError(NetworkError):
+    """A malformed batch config; the message names the key."""
+
+
+@dataclass
+class Env:
+    label: str
+    kind: str  # family | scenario | net | osm
+    value: str
+
+
+@dataclass
+class BatchConfig:
+    name: str
+    seeds: list[int]
+    planners: list[str]
+    teams: list[tuple[int, int]]
+    rollouts: list[int]
+    modes: list[str]
+    top_k: int
+    uav_speed_ratio: float
+    environments: list[Env]
+
+
+def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
+    vals = value if isinstance(value, list) else [value]
+    if not vals or any(isinstance(v, bool) or not isinstance(v, int) or v < minimum for v in vals):
+        raise ConfigError(f"config: '{key}' must be an integer >= {minimum} or a list of them")
+    return vals
+
+
+def load_config(path: str | Path) -> BatchConfig:
+    """Parse and check a batch config; errors name the offending key."""
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"config file not found: {p}")
+    try:
+        raw = tomllib.loads(p.read_text())
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"config: {p.name} is not valid TOML ({exc})") from None
+    extra = sorted(set(raw) - _TOP)
+    if extra:
+        raise ConfigError(f"config: unknown key '{extra[0]}'")
+    for req in ("seeds", "planners", "teams", "environments"):
+        if req not in raw:
+            raise ConfigError(f"config: missing key '{req}'")
+    first = _int_list(raw.get("first_seed", 0), "first_seed")[0]
+    seeds_raw = raw["seeds"]
+    if isinstance(seeds_raw, list):
+        seeds = _int_list(seeds_raw, "seeds")
+    else:
+        seeds = list(range(first, first + _int_list(seeds_raw, "seeds", 1)[0]))
+    planners = raw["planners"]
+    if not isinstance(planners, list) or not planners or any(x not in PLANNERS for x in planners):
+        raise ConfigError(f"config: 'planners' must be a list of {', '.join(PLANNERS)}")
+    teams = raw["teams"]
+    if (not isinstance(teams, list) or not teams
+            or any(not isinstance(t, list) or len(t) != 2 for t in teams)):
+        raise ConfigError("config: 'teams' must be a list of [ugvs, uavs] pairs")
+    team_pairs = []
+    for t in teams:
+        u, m = _int_list(t[0], "teams", 1)[0], _int_list(t[1], "teams", 0)[0]
+        team_pairs.append((u, m))
+    rollouts = _int_list(raw.get("rollouts", 1000), "rollouts", 1)
+    modes = raw.get("modes", ["graph"])
+    modes = modes if isinstance(modes, list) else [modes]
+    if not modes or any(m not in ("graph", "sumo") for m in modes):
+        raise ConfigError("config: 'modes' must be a list of \"graph\" and/or \"sumo\"")
+    top_k = _int_list(raw.get("top_k", 1), "top_k", 1)[0]
+    ratio = raw.get("uav_speed_ratio", 3.0)
+    if isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or ratio <= 0:
+        raise ConfigError("config: 'uav_speed_ratio' must be a positive number")
+    envs_raw = raw["environments"]
+    if not isinstance(envs_raw, list) or not envs_raw:
+        raise ConfigError("config: 'environments' must be a non-empty array of tables")
+    envs: list[Env] = []
+    for i, e in enumerate(envs_raw):
+        if not isinstance(e, dict):
+            raise ConfigError(f"config: environments[{i}] must be a table")
+        bad = sorted(set(e) - _ENV)
+        if bad:
+            raise ConfigError(f"config: unknown key '{bad[0]}' in environments[{i}]")
+        kinds = [k for k in ("family", "scenario", "net", "osm") if k in e]
+        if len(kinds) != 1:
+            raise ConfigError(f"config: environments[{i}] needs exactly one of family, scenario, "
+                              f"net, osm")
+        kind = kinds[0]
+        value = str(e[kind])
+        if kind == "family" and value not in ENVIRONMENTS:
+            raise ConfigError(f"config: environments[{i}].family must be one of "
+                              f"{', '.join(ENVIRONMENTS)}")
+        if kind != "family":
+            vp = (p.parent / value) if not Path(value).is_absolute() else Path(value)
+            if not vp.exists():
+                raise ConfigError(f"config: environments[{i}].{kind} file not found: {value}")
+            value = str(vp.resolve())
+        label = str(e.get("label", value if kind == "family" else Path(value).name.split(".")[0]))
+        envs.append(Env(label, kind, value))
+    labels = [e.label for e in envs]
+    if len(set(labels)) != len(labels):
+        raise ConfigError("config: two environments have the same label (set 'label')")
+    name = raw.get("name", p.stem)
+    return BatchConfig(str(name), seeds, planners, team_pairs, rollouts, modes, top_k,
+                       float(ratio), envs)
+
+
+def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
+    """Every run of the grid as a plain dict (the task sent to a worker)."""
+    runs: list[dict[str, Any]] = []
+    seen: set[tuple] = set()
+    for env in cfg.environments:
+        value = env.value if env.kind != "osm" else str(out / "districts" / env.label /
+                                                        "district.net.xml")
+        kind = "net" if env.kind == "osm" else env.kind
+        for mode in cfg.modes:
+            for ugvs, uavs in cfg.teams:
+                for planner in cfg.planners:
+                    m = 0 if planner in NO_UAV else uavs
+                    for rollouts in cfg.rollouts:
+                        for seed in cfg.seeds:
+                            key = (env.label, mode, planner, ugvs, m, rollouts, seed)
+                            if key in seen:
+                                continue
+                            seen.add(key)
+                            runs.append({"env": env.label, "mode": mode, "planner": planner,
+                                         "ugvs": ugvs, "uavs": m, "rollouts": rollouts,
+                                         "seed": seed, "env_kind": kind, "env_value": value,
+                                         "top_k": cfg.top_k,
+                                         "uav_speed_ratio": cfg.uav_speed_ratio,
+                                         "cache": str(out / "nets")})
+    return runs
+
+
+def run_key(row: dict[str, Any]) -> tuple:
+    return (str(row["env"]), str(row["mode"]), str(row["planner"]), int(row["ugvs"]),
+            int(row["uavs"]), int(row["rollouts"]), int(row["seed"]))
+
+
+def _cached_net(scn: Any, cache: Path, name: str) -> Path:
+    """The scenario's SUMO network, built once (atomic rename: workers may race)."""
+    from networks.sumo_net import scenario_to_net
+
+    path = cache / f"{name}.net.xml"
+    if not path.exists():
+        cache.mkdir(parents=True, exist_ok=True)
+        tmp = cache / f".{name}.{os.getpid()}.net.xml"
+        scenario_to_net(scn, tmp)
+        os.replace(tmp, path)
+    return path
+
+
+def run_one(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one grid cell and seed; never raises (errors go into the row)."""
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    t0 = time.perf_counter()
+    row: dict[str, Any] = {k: task[k] for k in KEY} | {"env_kind": task["env_kind"]}
+    try:
+        row |= _run(task)
+    except Exception as exc:  # recorded, the batch goes on
+        msg = f"{type(exc).__name__}: {exc}".replace("\n", " ")
+        row |= {"cost": "", "cost_per_ugv": "", "mission_time_s": "", "decisions": "",
+                "plan_time_mean_s": "", "plan_time_max_s": "", "ap_time_mean_s": "",
+                "reached": False, "error": msg[:300]}
+    row["wall_s"] = round(time.perf_counter() - t0, 3)
+    return row
+
+
+def _run(task: dict[str, Any]) -> dict[str, Any]:
+    import numpy as np
+    import torch
+
+    torch.set_num_threads(1)
+    from sap.graph import build_graph
+    from sap.mcts import MCTSConfig
+    from sap.planners import make_planner
+    from sap.worlds import trial_world
+
+    seed, ugvs, uavs = int(task["seed"]), int(task["ugvs"]), int(task["uavs"])
+    kind, value, mode = task["env_kind"], task["env_value"], task["mode"]
+    cache = Path(task["cache"])
+    ng = None
+    if kind == "family":
+        from networks.generators import generate
+
+        scn = generate(value, seed, ugvs, max(uavs, 1))
+        if mode == "sumo":
+            from networks.sumo_net import read_net
+
+            ng = read_net(_cached_net(scn, cache, f"{value}-s{seed}-n{ugvs}"))
+    elif kind == "scenario":
+        from sap.scenario import load_scenario
+
+        scn = load_scenario(value)
+        if len(scn.ugvs) < ugvs:
+            raise ValueError(f"the scenario defines only {len(scn.ugvs)} UGVs")
+        scn = scn.with_team(ugvs=scn.ugvs[:ugvs])
+        if mode == "sumo":
+            from networks.sumo_net import read_net
+
+            ng = read_net(_cached_net(scn, cache, f"{Path(value).stem}-n{ugvs}"))
+    else:
+        from networks.sumo_net import read_net
+
+        ng = read_net(value, hazard_seed=seed)
+        scn = None
+    if ng is not None:
+        graph = ng.graph
+        if kind == "net":
+            from networks.team import choose_team
+
+            team = choose_team(ng, ugvs, seed)
+        else:
+            team = [(ng.vertex(ng.designated["starts"][i]), ng.vertex(ng.designated["goals"][i]))
+                    for i in range(ugvs)]
+    else:
+        assert scn is not None
+        graph = build_graph(scn)
+        team = scn.ugvs
+    uav_starts = [team[j % len(team)][0] for j in range(uavs)]
+    if scn is not None and ng is None and scn.uavs:
+        uav_starts = [scn.uavs[j] if j < len(scn.uavs) else team[j % len(team)][0]
+                      for j in range(uavs)]
+    world = trial_world(graph, team, seed, 0)
+    cfg = MCTSConfig(rollouts=int(task["rollouts"]), uav_speed_ratio=float(task["uav_speed_ratio"]))
+    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]))
+    rng = np.random.default_rng([seed, 0, 1])
+    if mode == "graph":
+        from sap.simulator import run_trial
+
+        res = run_trial(graph, planner, world, team, uav_starts, rng,
+                        uav_speed_ratio=float(task["uav_speed_ratio"]))
+        costs, t_mission, steps = res.cost_per_ugv, res.mission_time_s, res.steps
+        plan, ap, reached, err = res.plan_times_s, res.ap_times_s, res.reached, ""
+    else:
+        from cosim.mission import Mission, default_config
+
+        cos = {**default_config(), "uav_speed_ratio": float(task["uav_speed_ratio"])}
+        res = Mission(ng, planner, world, team, uav_starts, rng, cos, seed=seed).run()
+        costs, t_mission, steps = res.cost_per_ugv, res.mission_time_s, res.decisions
+        plan, ap, reached, err = res.plan_times_s, res.ap_times_s, res.reached, res.error
+    return {"cost": round(float(sum(costs)), 4), "cost_per_ugv": ";".join(f"{c:.4f}" for c in costs),
+            "mission_time_s": round(float(t_mission), 3), "decisions": steps,
+            "plan_time_mean_s": round(float(np.mean(plan)) if plan else 0.0, 6),
+            "plan_time_max_s": round(float(np.max(plan)) if plan else 0.0, 6),
+            "ap_time_mean_s": round(float(np.mean(ap)) if ap else 0.0, 6),
+            "reached": bool(reached), "error": err}
+
+
+def read_results(path: Path) -> list[dict[str, str]]:
+    """Rows of ``results.csv``; a last line cut short by a kill is dropped (and the file repaired)."""
+    if not path.exists():
+        return []
+    text = path.read_text()
+    if text and not text.endswith("\n"):
+        text = text[: text.rfind("\n") + 1]
+        path.write_text(text)
+    rows = list(csv.DictReader(text.splitlines()))
+    return [r for r in rows if all(r.get(k) not in (None, "") for k in KEY)]
+
+
+def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
+    """Copy the config into ``out`` and import the OSM districts it names (once)."""
+    out.mkdir(parents=True, exist_ok=True)
+    target = out / "config.toml"
+    if not target.exists() or target.read_bytes() != cfg_path.read_bytes():
+        shutil.copyfile(cfg_path, target)
+    for env in cfg.environments:
+        if env.kind == "osm" and not (out / "districts" / env.label / "district.net.xml").exists():
+            from osm_import.importer import import_osm
+
+            import_osm(env.value, out / "districts" / env.label)
+
+
+def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
+              executor: str = "local", address: str | None = None,
+              progress: bool = True) -> tuple[int, int]:
+    """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped)."""
+    cfg_path, out = Path(cfg_path), Path(out)
+    cfg = load_config(cfg_path)
+    prepare_out(cfg_path, cfg, out)
+    results = out / "results.csv"
+    done = {run_key(r) for r in read_results(results)}
+    tasks = [t for t in expand(cfg, out) if run_key(t) not in done]
+    new_file = not results.exists() or results.stat().st_size == 0
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(tasks), desc=f"batch {cfg.name}", unit="run", file=sys.stderr,
+               disable=not progress or None)
+    with results.open("a", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
+        if new_file:
+            writer.writeheader()
+            fh.flush()
+
+        def emit(row: dict[str, Any]) -> None:
+            writer.writerow(row)
+            fh.flush()
+            bar.update(1)
+
+        if executor == "ray":
+            _run_ray(tasks, emit, address)
+        elif executor == "local":
+            _run_local(tasks, emit, workers or os.cpu_count() or 1)
+        else:
+            raise ConfigError(f"unknown executor {executor!r} (local or ray)")
+    bar.close()
+    return len(tasks), len(done)
+
+
+def _run_local(tasks: list[dict], emit: Any, workers: int) -> None:
+    if workers <= 1:
+        for t in tasks:
+            emit(run_one(t))
+        return
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        for fut in as_completed([pool.submit(run_one, t) for t in tasks]):
+            emit(fut.result())
+
+
+def _run_ray(tasks: list[dict], emit: Any, address: str | None) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--executor ray needs Ray: pip install 'sap-cosim[ray]'") from None
+    started = not ray.is_initialized()
+    if started:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False,
+                 configure_logging=False)
+    try:
+        remote = ray.remote(num_cpus=1)(run_one)
+        pending = [remote.remote(t) for t in tasks]
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for ref in ready:
+                emit(ray.get(ref))
+    finally:
+        if started:
+            ray.shutdown()

@@ -1,0 +1,201 @@
+"""Reports from a batch's ``results.csv`` alone (``cosim report DIR``).
+
+- ``summary.csv``: per cell (env, mode, UGVs, UAVs, planner, rollouts): n, mean cost (m) with its 95%
+  CI, the paired reduction against CTP on the same seeds (%, with its 95% CI), mean plan and AP time
+  (s), mean number of decisions, share of missions that reached, errors.
+- ``table.md``: the layout of the paper's Table 1 (sections by UGVs, rows by planner and UAVs,
+  per environment: distance with the reduction, AP time, plan time, decisions), the paper's
+  reduction beside ours where the paper has that cell.
+- ``distance_<mode>.png``: mean travel distance by planner, per environment and team;
+  ``decision_time_<mode>.png``: mean decision time per planner.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from sap.stats import mean_ci95
+
+ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact"]
+NAMES = {"ctp": "CTP", "sap": "SAP", "sap-dap": "SAP-DAP", "sap-iap": "SAP-IAP",
+         "sap-liap": "SAP-LIAP", "optimistic": "optimistic", "exact": "exact"}
+# The paper's Table 1: travel-cost reduction against CTP (%), by (UGVs, UAVs, planner), for
+# bridges / islands / random (1000 rollouts).
+PAPER_REDUCTION = {
+    (1, 1, "sap"): (5.3, -1.3, 4.0), (1, 1, "sap-dap"): (30.0, 27.4, 26.3),
+    (1, 1, "sap-iap"): (37.7, 37.3, 31.9), (1, 1, "sap-liap"): (35.2, 34.7, 33.6),
+    (1, 2, "sap"): (30.1, 29.5, 13.1), (1, 2, "sap-dap"): (39.4, 34.5, 30.7),
+    (1, 2, "sap-iap"): (42.0, 39.7, 31.9), (1, 2, "sap-liap"): (42.4, 39.6, 34.6),
+    (2, 1, "sap"): (16.5, 20.0, 11.4), (2, 1, "sap-dap"): (31.3, 42.4, 30.1),
+    (2, 1, "sap-iap"): (44.4, 44.6, 38.1), (2, 1, "sap-liap"): (43.6, 43.4, 39.8),
+    (2, 2, "sap"): (36.3, 37.1, 19.8), (2, 2, "sap-dap"): (44.6, 48.4, 40.2),
+    (2, 2, "sap-iap"): (48.4, 47.3, 39.7), (2, 2, "sap-liap"): (47.6, 49.4, 43.4),
+    (3, 1, "sap"): (24.6, 22.4, 18.6), (3, 1, "sap-dap"): (38.1, 40.6, 32.9),
+    (3, 1, "sap-iap"): (44.7, 46.8, 40.1), (3, 1, "sap-liap"): (43.9, 45.3, 39.9),
+    (3, 2, "sap"): (39.6, 33.3, 23.4), (3, 2, "sap-dap"): (46.2, 46.1, 42.1),
+    (3, 2, "sap-iap"): (49.4, 48.4, 44.5), (3, 2, "sap-liap"): (49.9, 47.6, 46.0),
+}
+PAPER_ENVS = ("bridges", "islands", "random")
+CELL = ["env", "mode", "ugvs", "uavs", "planner", "rollouts"]
+
+
+def load(results: Path) -> pd.DataFrame:
+    df = pd.read_csv(results)
+    if df.empty:
+        return df
+    df["ok"] = df["error"].isna() & df["reached"].astype(str).str.lower().eq("true")
+    for col in ("cost", "plan_time_mean_s", "ap_time_mean_s", "decisions", "mission_time_s"):
+        df[col] = pd.to_numeric(df[col], errors="coerce")
+    return df
+
+
+def summarise(df: pd.DataFrame) -> pd.DataFrame:
+    """One row per cell (see the module docstring)."""
+    rows = []
+    ok = df[df["ok"]]
+    for cell, grp in df.groupby(CELL, sort=False):
+        env, mode, ugvs, _, planner, rollouts = cell
+        good = grp[grp["ok"]]
+        m, ci = mean_ci95(good["cost"].tolist()) if len(good) else (math.nan, math.nan)
+        base = ok[(ok["env"] == env) & (ok["mode"] == mode) & (ok["ugvs"] == ugvs)
+                  & (ok["planner"] == "ctp") & (ok["rollouts"] == rollouts)]
+        red, red_ci, n_pair = math.nan, math.nan, 0
+        if planner != "ctp" and len(base) and len(good):
+            paired = good.merge(base[["seed", "cost"]], on="seed", suffixes=("", "_ctp"))
+            if len(paired):
+                mean_ctp = paired["cost_ctp"].mean()
+                per = 100.0 * (paired["cost_ctp"] - paired["cost"]) / mean_ctp
+                red, red_ci = mean_ci95(per.tolist())
+                n_pair = len(paired)
+        rows.append({
+            **dict(zip(CELL, cell, strict=True)), "n": len(good), "cost_mean": round(m, 2),
+            "cost_ci95": round(ci, 2), "reduction_pct": round(red, 2),
+            "reduction_ci95": round(red_ci, 2), "n_paired": n_pair,
+            "plan_time_mean_s": round(float(good["plan_time_mean_s"].mean()), 4),
+            "ap_time_mean_s": round(float(good["ap_time_mean_s"].mean()), 5),
+            "decisions_mean": round(float(good["decisions"].mean()), 1),
+            "reached_rate": round(len(good) / len(grp), 3), "errors": int((~grp["ok"]).sum()),
+        })
+    out = pd.DataFrame(rows)
+    out["order"] = out["planner"].map(lambda p: ORDER.index(p) if p in ORDER else 99)
+    return out.sort_values(["mode", "ugvs", "env", "order", "uavs", "rollouts"]).drop(
+        columns="order").reset_index(drop=True)
+
+
+def _fmt(x: float, nd: int = 1) -> str:
+    return "--" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
+
+
+def table_md(summary: pd.DataFrame) -> str:
+    """Markdown in the layout of the paper's Table 1 (one block per mode and rollouts)."""
+    lines: list[str] = []
+    for (mode, rollouts), blk in summary.groupby(["mode", "rollouts"], sort=False):
+        envs = list(dict.fromkeys(blk["env"]))
+        lines.append(f"### {mode} simulator, {rollouts} rollouts\n")
+        lines.append("Distance = mean travel cost (m) ± 95% CI, (↓ reduction against CTP on the "
+                     "same seeds; the paper's in brackets); AP and plan time in seconds per "
+                     "decision; steps = decisions per mission; n = seeds.\n")
+        head = "| UGVs | planner | UAVs | " + " | ".join(
+            f"{e} distance | AP | plan | steps | n" for e in envs) + " |"
+        lines += [head, "|" + "---|" * (3 + 5 * len(envs))]
+        for ugvs, ublk in blk.groupby("ugvs", sort=True):
+            cells = ublk.assign(order=ublk["planner"].map(
+                lambda p: ORDER.index(p) if p in ORDER else 99)).sort_values(["uavs", "order"])
+            keys = list(dict.fromkeys(zip(cells["planner"], cells["uavs"], strict=True)))
+            keys.sort(key=lambda k: (k[0] != "ctp", k[1], ORDER.index(k[0]) if k[0] in ORDER
+                                     else 99))
+            for planner, uavs in keys:
+                row = [str(ugvs), NAMES.get(planner, planner), str(uavs)]
+                for e in envs:
+                    c = cells[(cells["env"] == e) & (cells["planner"] == planner)
+                              & (cells["uavs"] == uavs)]
+                    if c.empty:
+                        row += ["", "", "", "", ""]
+                        continue
+                    c = c.iloc[0]
+                    dist = f"{_fmt(c.cost_mean)} ± {_fmt(c.cost_ci95)}"
+                    if planner != "ctp" and not math.isnan(c.reduction_pct):
+                        dist += f" (↓ {_fmt(c.reduction_pct)}%"
+                        paper = PAPER_REDUCTION.get((int(ugvs), int(uavs), planner))
+                        if paper is not None and e in PAPER_ENVS and int(rollouts) == 1000:
+                            dist += f"; paper {paper[PAPER_ENVS.index(e)]:.1f}%"
+                        dist += ")"
+                    ap = _fmt(c.ap_time_mean_s, 3) if planner in ("sap-iap", "sap-liap") else "--"
+                    row += [dist, ap, _fmt(c.plan_time_mean_s, 2), _fmt(c.decisions_mean, 0),
+                            str(int(c.n))]
+                lines.append("| " + " | ".join(row) + " |")
+        lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def plots(summary: pd.DataFrame, out: Path) -> list[Path]:
+    """Bar plots of distance per planner (per environment and team) and of decision time."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    written = []
+    for mode, blk in summary.groupby("mode", sort=False):
+        envs = list(dict.fromkeys(blk["env"]))
+        teams = sorted({(int(u), int(m)) for u, m in zip(blk["ugvs"], blk["uavs"], strict=True)
+                        if m > 0}) or [(int(u), 0) for u in sorted(set(blk["ugvs"]))]
+        planners = [p for p in ORDER if p in set(blk["planner"])]
+        fig, axes = plt.subplots(len(teams), len(envs), figsize=(4.2 * len(envs),
+                                 2.8 * len(teams)), squeeze=False)
+        for i, (ugvs, uavs) in enumerate(teams):
+            for j, env in enumerate(envs):
+                ax = axes[i][j]
+                sel = blk[(blk["env"] == env) & (blk["ugvs"] == ugvs)]
+                vals, errs, labels = [], [], []
+                for p in planners:
+                    c = sel[(sel["planner"] == p) & (sel["uavs"] == (0 if p == "ctp" else uavs))]
+                    if c.empty:
+                        continue
+                    vals.append(float(c["cost_mean"].iloc[0]))
+                    errs.append(float(np.nan_to_num(c["cost_ci95"].iloc[0])))
+                    labels.append(NAMES.get(p, p))
+                ax.bar(range(len(vals)), vals, yerr=errs, color="#4a7fc1", capsize=3)
+                ax.set_xticks(range(len(vals)), labels, rotation=30, fontsize=7)
+                ax.set_title(f"{env}: {ugvs} UGV, {uavs} UAV", fontsize=9)
+                ax.set_ylabel("travel distance (m)", fontsize=8)
+        fig.tight_layout()
+        path = out / f"distance_{mode}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+        fig, ax = plt.subplots(figsize=(6, 3.5))
+        means = [float(blk[blk["planner"] == p]["plan_time_mean_s"].mean()) for p in planners]
+        ax.bar(range(len(planners)), means, color="#c1704a")
+        ax.set_xticks(range(len(planners)), [NAMES.get(p, p) for p in planners], rotation=20)
+        ax.set_ylabel("mean decision time (s)")
+        ax.set_yscale("log")
+        ax.set_title(f"decision time per planner ({mode} simulator)", fontsize=10)
+        fig.tight_layout()
+        path = out / f"decision_time_{mode}.png"
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def build_report(out: str | Path) -> pd.DataFrame:
+    """Rebuild ``summary.csv``, ``table.md`` and the plots of a batch folder from results.csv."""
+    from networks.sumo_net import NetworkError
+
+    out = Path(out)
+    results = out / "results.csv"
+    if not results.exists():
+        raise NetworkError(f"no results.csv in {out}")
+    df = load(results)
+    if df.empty:
+        raise NetworkError(f"{results} has no rows yet")
+    summary = summarise(df)
+    summary.to_csv(out / "summary.csv", index=False)
+    (out / "table.md").write_text(table_md(summary))
+    plots(summary, out)
+    return summary

@@ -1,0 +1,137 @@
+"""cosim batch / cosim report: grids, resume, failures, executors, bad configs."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+from cosim.batch import KEY, TIMING, read_results, run_batch
+from cosim.cli import main
+from cosim.report import build_report
+
+GRID = """
+name = "tiny"
+seeds = 2
+planners = ["ctp", "sap-dap"]
+teams = [[1, 1]]
+rollouts = 60
+modes = ["graph"]
+
+[[environments]]
+family = "random"
+"""
+
+
+def write(tmp_path: Path, text: str, name: str = "grid.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def rows_of(out: Path) -> list[dict[str, str]]:
+    return list(csv.DictReader((out / "results.csv").open()))
+
+
+def test_batch_runs_the_grid_and_reports(tmp_path: Path) -> None:
+    cfg = write(tmp_path, GRID)
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    rows = rows_of(out)
+    # CTP runs without drones; SAP-DAP with one; two seeds each
+    assert sorted((r["planner"], r["uavs"], r["seed"]) for r in rows) == [
+        ("ctp", "0", "0"), ("ctp", "0", "1"), ("sap-dap", "1", "0"), ("sap-dap", "1", "1")]
+    assert all(r["reached"] == "True" and not r["error"] for r in rows)
+    assert (out / "config.toml").read_text() == cfg.read_text()
+    for name in ("summary.csv", "table.md", "distance_graph.png", "decision_time_graph.png"):
+        assert (out / name).exists(), name
+    summary = list(csv.DictReader((out / "summary.csv").open()))
+    dap = next(r for r in summary if r["planner"] == "sap-dap")
+    ctp = {r["seed"]: float(r["cost"]) for r in rows if r["planner"] == "ctp"}
+    mine = {r["seed"]: float(r["cost"]) for r in rows if r["planner"] == "sap-dap"}
+    expected = 100 * (sum(ctp.values()) - sum(mine.values())) / sum(ctp.values())
+    assert float(dap["reduction_pct"]) == pytest.approx(expected, abs=0.01)
+    assert "| 1 | SAP-DAP | 1 |" in (out / "table.md").read_text()
+    # cosim report rebuilds the same summary from results.csv alone
+    before = (out / "summary.csv").read_text()
+    for name in ("summary.csv", "table.md"):
+        (out / name).unlink()
+    assert main(["report", str(out)]) == 0
+    assert (out / "summary.csv").read_text() == before
+
+
+def test_resume_after_a_kill_loses_and_duplicates_nothing(tmp_path: Path) -> None:
+    cfg = write(tmp_path, GRID)
+    out = tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    full = rows_of(out)
+    lines = (out / "results.csv").read_text().splitlines(keepends=True)
+    # killed after two rows, in the middle of writing the third
+    (out / "results.csv").write_text("".join(lines[:3]) + lines[3][:17])
+    ran, skipped = run_batch(cfg, out, workers=2, progress=False)
+    assert (ran, skipped) == (2, 2)
+    again = rows_of(out)
+    keys = [tuple(r[k] for k in KEY) for r in again]
+    assert len(keys) == len(set(keys)) == len(full)
+
+    def strip(rows: list[dict[str, str]]) -> dict[tuple, dict[str, str]]:
+        return {tuple(r[k] for k in KEY): {k: v for k, v in r.items() if k not in TIMING}
+                for r in rows}
+
+    assert strip(again) == strip(full)  # same seeds, same rows
+    assert run_batch(cfg, out, workers=1, progress=False) == (0, 4)
+
+
+def test_a_failing_run_is_recorded_and_the_batch_goes_on(tmp_path: Path) -> None:
+    cfg = write(tmp_path, GRID.replace('planners = ["ctp", "sap-dap"]',
+                                       'planners = ["exact", "ctp"]').replace(
+        "teams = [[1, 1]]", "teams = [[2, 1]]"))
+    out = tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    rows = read_results(out / "results.csv")
+    bad = [r for r in rows if r["planner"] == "exact"]
+    assert len(bad) == 2 and all("exactly one UGV" in r["error"] for r in bad)
+    assert all(r["reached"] == "True" for r in rows if r["planner"] == "ctp")
+
+
+@pytest.mark.parametrize("text, key", [
+    (GRID + "\nplannerz = 3\n", "plannerz"),
+    (GRID.replace("seeds = 2", 'seeds = "two"'), "seeds"),
+    (GRID.replace('family = "random"', 'family = "moon"'), "family"),
+    (GRID.replace('modes = ["graph"]', 'modes = ["gpu"]'), "modes"),
+    (GRID + '\n[[environments]]\nnet = "missing.net.xml"\n', "net"),
+    ("seeds = [", "TOML"),
+])
+def test_malformed_config(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
+                          key: str) -> None:
+    cfg = write(tmp_path, text)
+    assert main(["batch", str(cfg), "--out", str(tmp_path / "b")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and key in err[0], err
+    assert not (tmp_path / "b" / "results.csv").exists()
+
+
+def test_sumo_mode_runs_the_co_simulation(tmp_path: Path) -> None:
+    cfg = write(tmp_path, GRID.replace('modes = ["graph"]', 'modes = ["sumo"]').replace(
+        "seeds = 2", "seeds = 1"))
+    out = tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    rows = read_results(out / "results.csv")
+    assert len(rows) == 2 and all(r["reached"] == "True" for r in rows)
+    assert (out / "nets" / "random-s0-n1.net.xml").exists()
+    build_report(out)
+    assert (out / "distance_sumo.png").exists()
+
+
+def test_ray_executor_matches_local(tmp_path: Path) -> None:
+    pytest.importorskip("ray")
+    cfg = write(tmp_path, GRID)
+    run_batch(cfg, tmp_path / "local", workers=1, progress=False)
+    run_batch(cfg, tmp_path / "ray", executor="ray", progress=False)
+
+    def strip(out: Path) -> dict[tuple, dict[str, str]]:
+        return {tuple(r[k] for k in KEY): {k: v for k, v in r.items() if k not in TIMING}
+                for r in rows_of(out)}
+
+    assert strip(tmp_path / "ray") == strip(tmp_path / "local")
