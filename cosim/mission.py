@@ -22,6 +22,7 @@ the turn-backs; mission time is SUMO time (seconds) until the last UGV reaches i
 
 from __future__ import annotations
 
+import contextlib
 import heapq
 import itertools
 import math
@@ -50,6 +51,8 @@ def default_config() -> dict[str, Any]:
     return {
         "step_length_s": 0.25,      # s, SUMO step
         "ugv_max_speed": 10.0,      # m/s, UGV vType maxSpeed
+        "ugv_accel": 8.0,           # m/s^2, a light robot: starts and stops at PBPs cost little
+        "ugv_decel": 8.0,           # m/s^2
         "uav_speed_ratio": 3.0,     # UAV speed / UGV max speed
         "max_sim_time_s": 4 * 3600.0,  # s, a mission still running then has failed
         "barrier_offset_m": 2.5,    # m past the midpoint where a closed road's barrier's front is
@@ -118,6 +121,7 @@ class _Ugv:
     lane: str = ""
     s: float = 0.0
     distance: float = 0.0  # raw vehicle.getDistance, metres
+    base_cost: float = 0.0  # metres driven by earlier incarnations of the vehicle (re-inserted)
     jump_artifact: float = 0.0  # metres of getDistance that come from turn-back jumps
     final_edge: str = ""
     final_pos: float = 0.0
@@ -132,7 +136,7 @@ class _Ugv:
 
     @property
     def cost(self) -> float:
-        return self.distance - self.jump_artifact
+        return self.base_cost + self.distance - self.jump_artifact
 
 
 class Mission:
@@ -313,8 +317,9 @@ class Mission:
         vt.setMaxSpeed(UGV_TYPE, self.cfg["ugv_max_speed"])
         vt.setLength(UGV_TYPE, UGV_LENGTH)
         vt.setMinGap(UGV_TYPE, 1.0)
-        vt.setDecel(UGV_TYPE, 6.0)
-        vt.setEmergencyDecel(UGV_TYPE, 9.0)
+        vt.setAccel(UGV_TYPE, self.cfg["ugv_accel"])
+        vt.setDecel(UGV_TYPE, self.cfg["ugv_decel"])
+        vt.setEmergencyDecel(UGV_TYPE, max(12.0, self.cfg["ugv_decel"]))
         vt.setColor(UGV_TYPE, (20, 90, 220, 255))
         vt.copy("DEFAULT_VEHTYPE", BARRIER_TYPE)
         vt.setVehicleClass(BARRIER_TYPE, "ignoring")
@@ -414,18 +419,25 @@ class Mission:
             final_pos = 0.5 * self._length(last_lane) if pbp >= 0 else self._length(last_lane)
             u.final_pbp = pbp
             u.final_is_goal = pbp < 0 and route[-1] == u.goal
+            if u.inserted and pos[1] < 0 and u.s < 1e-6 and legs[0] != u.edge:
+                # still at the start of its first road (it has not moved yet): start again on the
+                # new route instead of asking SUMO for a turn at the junction it stands on
+                u.base_cost = u.cost
+                u.distance = u.jump_artifact = 0.0
+                u.inserted = False
             if not u.inserted:
                 legs = self._connect(legs)
                 rid = f"route_{u.vid}_{len(self.plan_times)}"
                 libsumo.route.add(rid, legs)
-                if u.vid in libsumo.vehicle.getIDList():
-                    libsumo.vehicle.remove(u.vid)
+                with contextlib.suppress(libsumo.TraCIException):
+                    libsumo.vehicle.remove(u.vid)  # also a vehicle still waiting for insertion
                 libsumo.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                                     departLane="best")
                 u.inserted = True
                 u.edge, u.lane, u.s = legs[0], self._lane(legs[0]), 0.0
                 self._set_final(u, legs[-1], final_pos)
-                self._emit(u.vid, "depart", self._xy_of_vertex(u.start))
+                if not any(ev.robot == u.vid and ev.event == "depart" for ev in self.events):
+                    self._emit(u.vid, "depart", self._xy_of_vertex(u.start))
                 continue
             if libsumo.vehicle.isStopped(u.vid):
                 libsumo.vehicle.resume(u.vid)
