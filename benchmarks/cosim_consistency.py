@@ -25,7 +25,8 @@ import numpy as np
 NO_UAV = ("ctp", "optimistic", "exact")
 
 
-def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int) -> dict:
+def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,
+            graph_row: dict | None = None) -> dict:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     import torch
 
@@ -48,12 +49,17 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
         cfg = MCTSConfig(rollouts=rollouts)
         sumo = Mission(ng, make_planner(planner, ng.graph, team, cfg), world, team, uav_starts,
                        np.random.default_rng([seed, 0, 1]), seed=seed).run()
-    graph = run_trial(ng.graph, make_planner(planner, ng.graph, team, cfg), world, team,
-                      uav_starts, np.random.default_rng([seed, 0, 1]))
+    if graph_row is None:
+        graph = run_trial(ng.graph, make_planner(planner, ng.graph, team, cfg), world, team,
+                          uav_starts, np.random.default_rng([seed, 0, 1]))
+        g_cost, g_reached, g_steps = graph.cost, graph.reached, graph.steps
+    else:  # the graph simulator does not depend on SUMO: reuse its row
+        g_cost, g_reached = graph_row["graph_cost"], graph_row["graph_reached"]
+        g_steps = graph_row["graph_decisions"]
     return {"env": env, "seed": seed, "planner": planner, "ugvs": ugvs, "uavs": uavs,
-            "rollouts": rollouts, "sumo_cost": sumo.cost, "graph_cost": graph.cost,
-            "sumo_reached": sumo.reached, "graph_reached": graph.reached, "error": sumo.error,
-            "sumo_decisions": sumo.decisions, "graph_decisions": graph.steps,
+            "rollouts": rollouts, "sumo_cost": sumo.cost, "graph_cost": g_cost,
+            "sumo_reached": sumo.reached, "graph_reached": g_reached, "error": sumo.error,
+            "sumo_decisions": sumo.decisions, "graph_decisions": g_steps,
             "sumo_wall_s": sumo.wall_s, "sumo_plan_s": sumo.plan_time_s,
             "mission_time_s": sumo.mission_time_s}
 
@@ -113,6 +119,8 @@ def main() -> None:
     ap.add_argument("--rollouts", type=int, default=1000)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default="runs/cosim_consistency.jsonl")
+    ap.add_argument("--graph-from", default=None,
+                    help="Reuse the graph-simulator side of the rows in this JSONL file.")
     args = ap.parse_args()
     envs = args.envs.split(",")
     planners = args.planners.split(",")
@@ -124,8 +132,13 @@ def main() -> None:
             for s in range(args.first_seed, args.first_seed + args.seeds) for p in planners
             if (e, s, p, args.ugvs, args.uavs, args.rollouts) not in done]
     print(f"{len(jobs)} runs to do ({len(rows)} already in {out})", flush=True)
+    reuse = {}
+    if args.graph_from:
+        for line in Path(args.graph_from).read_text().splitlines():
+            r = json.loads(line)
+            reuse[key(r)] = r
     with ProcessPoolExecutor(max_workers=args.workers) as pool, out.open("a") as fh:
-        futs = [pool.submit(one_run, *j) for j in jobs]
+        futs = [pool.submit(one_run, *j, reuse.get(j)) for j in jobs]
         for i, f in enumerate(as_completed(futs)):
             r = f.result()
             rows.append(r)
