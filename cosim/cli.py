@@ -248,7 +248,8 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--step-length", type=click.FloatRange(min=0.01, max=5.0), default=0.25,
               show_default=True, help="SUMO step (s).")
 @click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
-              help="Seeded random background trips (they avoid the closed roads).")
+              help="Seeded random background trips (they avoid the closed roads; at most one "
+                   "per 40 m of lane).")
 @click.option("--out", type=click.Path(file_okay=False), default=None,
               help="Run folder (default runs/<net>-<planner>-s<seed>).")
 @click.option("--quiet", is_flag=True, help="No live status lines.")

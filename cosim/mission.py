@@ -44,6 +44,7 @@ BACKGROUND_TYPE = "sap_background"
 POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
 UGV_LENGTH = 3.0  # m
+BACKGROUND_SPACING_M = 40.0  # m of passenger lane per background vehicle, at most
 
 
 def default_config() -> dict[str, Any]:
@@ -57,6 +58,7 @@ def default_config() -> dict[str, Any]:
         "max_sim_time_s": 4 * 3600.0,  # s, a mission still running then has failed
         "barrier_offset_m": 2.5,    # m past the midpoint where a closed road's barrier's front is
         "decision_wait_steps": 40,  # steps a decision may wait for UGVs to leave junctions
+        "stall_s": 600.0,           # s without any UGV moving: the mission has failed (gridlock)
         "background_vehicles": 0,   # number of seeded random background trips
         "background_window_s": 60.0,  # s, their departures are spread over this window
     }
@@ -306,7 +308,8 @@ class Mission:
         cmd = [sumo_binary("sumo"), "-n", str(self.ng.path), "--step-length",
                str(self.cfg["step_length_s"]), "--time-to-teleport", "-1", "--no-step-log", "true",
                "--no-warnings", "true", "--collision.action", "warn", "--seed", str(self.seed),
-               "--default.speeddev", "0"]
+               "--default.speeddev", "0", "--ignore-junction-blocker", "5",
+               "--time-to-impatience", "10"]
         if self.fcd_path is not None:
             cmd += ["--fcd-output", str(self.fcd_path), "--device.fcd.explicit",
                     ",".join(u.vid for u in self.ugvs)]
@@ -366,6 +369,9 @@ class Mission:
         count = int(self.cfg["background_vehicles"])
         if count <= 0:
             return
+        # at most one vehicle per BACKGROUND_SPACING_M of lane: denser traffic gridlocks small towns
+        lane_m = sum(self._length(lane) for lane in self.ng.passenger_lane.values())
+        count = min(count, max(1, int(lane_m / BACKGROUND_SPACING_M)))
         rng = np.random.default_rng([self.seed, 31337])
         blocked_edges = set()
         for k in np.flatnonzero(self.world):
@@ -536,6 +542,7 @@ class Mission:
             if not all(u.done for u in self.ugvs):
                 self._apply(self._decide())
             dt = float(self.cfg["step_length_s"])
+            last_moved, last_move_t = 0.0, 0.0
             wait = 0
             pending = False
             while not all(u.done for u in self.ugvs):
@@ -551,6 +558,12 @@ class Mission:
                     error = "a UGV was teleported (a teleport could pass a closed road)"
                     break
                 new_event = self._observe(dt)
+                moved = sum(u.cost for u in self.ugvs)
+                if moved > last_moved + 1e-6 or new_event:
+                    last_moved, last_move_t = moved, self.t
+                elif self.t - last_move_t > self.cfg["stall_s"]:
+                    error = f"no UGV moved for {self.cfg['stall_s']:.0f} s (gridlock)"
+                    break
                 pending = pending or new_event
                 if pending:
                     in_junction = any(u.inserted and not u.done and u.in_junction for u in self.ugvs)
