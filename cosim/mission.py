@@ -134,6 +134,8 @@ class _Ugv:
     jump_dist0: float = 0.0
     stop_pending: bool = False
     in_junction: bool = False
+    hop: list[str] | None = None  # legs after a turn the UGV makes itself
+    hop_final: tuple[str, float] | None = None
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
@@ -254,20 +256,58 @@ class Mission:
     def _opposite(self, edge: str) -> str:
         return self.ng.opposite(edge)
 
-    def _connect(self, legs: list[str]) -> list[str]:
+    def _connect(self, legs: list[str]) -> tuple[list[str], list[str] | None]:
         """Fill any gap between consecutive legs with the shortest connected detour over roads that
-        are known to be safe (no unknown or blocked PBP)."""
+        are known to be safe (no unknown or blocked PBP).
+
+        Where there is none (a turn the junction does not offer, e.g. a banned turn or a missing
+        U-turn), the route stops at the end of the leg before the gap and the rest is returned: the
+        UGV makes that turn itself (:meth:`_hop`).
+        """
         out = [legs[0]]
-        for nxt in legs[1:]:
+        for i, nxt in enumerate(legs[1:], start=1):
             cur = out[-1]
             if nxt in self.ng.successors.get(cur, ()):
                 out.append(nxt)
                 continue
             detour = self._detour(cur, nxt)
             if detour is None:
-                raise MissionError(f"no SUMO connection from edge {cur} to edge {nxt}")
+                return out, legs[i:]
             out += detour[1:]
-        return out
+        return out, None
+
+    def _plan_final(self, u: _Ugv, route: list[str], rest: list[str] | None, edge: str,
+                    pos: float) -> tuple[str, float]:
+        """The stop that ends the SUMO route now: the action's end, or the end of the leg before a
+        turn the UGV has to make itself."""
+        if rest is None:
+            u.hop, u.hop_final = None, None
+            return edge, pos
+        u.hop, u.hop_final = rest, (edge, pos)
+        return route[-1], self._length(self._lane(route[-1]))
+
+    def _hop(self, u: _Ugv) -> None:
+        """Make a turn that the junction does not offer: onto the next leg's first metre."""
+        import libsumo
+
+        assert u.hop is not None and u.hop_final is not None
+        rest, (edge, pos) = u.hop, u.hop_final
+        u.hop = u.hop_final = None
+        if libsumo.vehicle.isStopped(u.vid):
+            libsumo.vehicle.resume(u.vid)
+        self._clear_stops(u)
+        nxt = rest[0]
+        li = self._lane_index(nxt)
+        target = min(0.5, self._length(self._lane(nxt)) - 0.05)
+        x, y = libsumo.simulation.convert2D(nxt, target, li)
+        x0, y0 = libsumo.vehicle.getPosition(u.vid)
+        u.jump_artifact -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
+        libsumo.vehicle.moveToXY(u.vid, nxt, li, x, y, keepRoute=2)
+        u.phase2 = rest
+        u.jump_pos = target
+        u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
+        u.final_edge, u.final_pos = edge, pos
+        self._emit(u.vid, "turn", (x0, y0))
 
     def _safe(self, edge: str) -> bool:
         hit = self.ng.edge_road.get(edge)
@@ -416,8 +456,11 @@ class Mission:
 
         state_pos = [self._ugv_pos(u) for u in self.ugvs]
         for u, pos, route in zip(self.ugvs, state_pos, dec.ugv_routes, strict=True):
-            if u.done or route is None:
+            if u.done:
                 continue
+            if route is None:  # only possible on one-way streets that lead into a closed part
+                raise MissionError(f"{u.vid} is trapped: no known-open way to its goal and no "
+                                   f"unknown road within reach")
             legs, pbp = self._legs(pos, route)
             if not legs:
                 continue
@@ -432,16 +475,17 @@ class Mission:
                 u.distance = u.jump_artifact = 0.0
                 u.inserted = False
             if not u.inserted:
-                legs = self._connect(legs)
+                route_now, rest = self._connect(legs)
+                fe, fp = self._plan_final(u, route_now, rest, legs[-1], final_pos)
                 rid = f"route_{u.vid}_{len(self.plan_times)}"
-                libsumo.route.add(rid, legs)
+                libsumo.route.add(rid, route_now)
                 with contextlib.suppress(libsumo.TraCIException):
                     libsumo.vehicle.remove(u.vid)  # also a vehicle still waiting for insertion
                 libsumo.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                                     departLane="best")
                 u.inserted = True
                 u.edge, u.lane, u.s = legs[0], self._lane(legs[0]), 0.0
-                self._set_final(u, legs[-1], final_pos)
+                self._set_final(u, fe, fp)
                 if not any(ev.robot == u.vid and ev.event == "depart" for ev in self.events):
                     self._emit(u.vid, "depart", self._xy_of_vertex(u.start))
                 continue
@@ -450,12 +494,19 @@ class Mission:
             opposite = self._opposite(u.edge)
             if u.edge in legs:  # on with its road (legs may start earlier along a merged road)
                 legs = legs[legs.index(u.edge):]
-                self._reroute(u, self._connect(legs), legs[-1], final_pos)
+                turn = False
             elif opposite and opposite in legs:
                 legs = legs[legs.index(opposite):]
-                self._turn_back(u, self._connect(legs), legs[-1], final_pos)
+                turn = True
             else:
-                self._reroute(u, self._connect([u.edge, *legs]), legs[-1], final_pos)
+                legs = [u.edge, *legs]
+                turn = False
+            route_now, rest = self._connect(legs)
+            fe, fp = self._plan_final(u, route_now, rest, legs[-1], final_pos)
+            if turn:
+                self._turn_back(u, route_now, fe, fp)
+            else:
+                self._reroute(u, route_now, fe, fp)
         n = self.g.n_vertices
         for uav, tgt in zip(self.uavs, dec.uav_targets, strict=True):
             if tgt is None or self.status[tgt] != UNKNOWN:
@@ -650,12 +701,16 @@ class Mission:
                 u.jump_artifact += max(u.distance - u.jump_dist0 - driven, 0.0)
                 prev_edge, prev_s = u.edge, u.jump_pos or 0.0
                 legs, u.phase2 = u.phase2, None
-                if u.edge == legs[0]:
-                    libsumo.vehicle.setRoute(u.vid, legs)
-                    self._set_final(u, u.final_edge, u.final_pos)
-                else:
-                    raise MissionError(f"{u.vid}: the turn-back onto {legs[0]} failed "
+                if u.edge != legs[0]:
+                    raise MissionError(f"{u.vid}: the move onto {legs[0]} failed "
                                        f"(it is on {u.edge})")
+                if u.hop is None:  # after a turn-back the route is connected already
+                    route_now, rest = self._connect(legs)
+                    fe, fp = self._plan_final(u, route_now, rest, u.final_edge, u.final_pos)
+                else:
+                    route_now, (fe, fp) = legs, (u.final_edge, u.final_pos)
+                libsumo.vehicle.setRoute(u.vid, route_now)
+                self._set_final(u, fe, fp)
             if u.stop_pending and u.edge == u.final_edge:
                 self._set_final(u, u.final_edge, u.final_pos)
             slot = self.ng.edge_road.get(u.edge)
@@ -667,7 +722,11 @@ class Mission:
                     if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL
                                                          and prev_edge != u.edge):
                         event |= self._reveal(k, u.vid, (float(x), float(y)))
-            if u.edge == u.final_edge and u.s >= u.final_pos - POS_TOL:
+            if u.hop is not None and u.phase2 is None and u.edge == u.final_edge \
+                    and u.s >= u.final_pos - 0.5:
+                self._hop(u)
+                continue
+            if u.edge == u.final_edge and u.s >= u.final_pos - POS_TOL and u.hop is None:
                 if u.final_is_goal:
                     self._finish(u)
                     event = True

@@ -26,7 +26,7 @@ from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, UgvPos
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths
 from sap.transition import XY, Route, joint_step, settle_team
-from sap.worlds import UNREACHABLE_PENALTY, WorldPool
+from sap.worlds import WorldPool
 
 #: A robot's choice in the tree: a UGV route, a UAV's PBP index, or no action.
 Action = UgvAction | int | None
@@ -198,7 +198,7 @@ class TeamMCTS:
                 c = np.where(blk[:, t - nv], back + dist[:, via], dist[:, t])
             else:
                 c = dist[:, t]
-            c = np.where(np.isfinite(c), c, UNREACHABLE_PENALTY)
+            c = np.where(np.isfinite(c), c, self.pool.penalty)
             out.append(act.length + float(c.mean()) + others)
         return out
 
@@ -249,7 +249,7 @@ class TeamMCTS:
                 if d:
                     continue
                 c = self.pool.cost_to_go(i, pos)
-                total += float(c[m].mean()) if count else UNREACHABLE_PENALTY
+                total += float(c[m].mean()) if count else self.pool.penalty
             node._leaf = total
         return node._leaf
 
@@ -267,7 +267,7 @@ class TeamMCTS:
             stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(node, i)]
             if stuck:  # a UGV boxed in by blocked roads: only unsolvable particles lead here
                 node.terminal = True
-                node.terminal_cost = UNREACHABLE_PENALTY * len(stuck)
+                node.terminal_cost = self.pool.penalty * len(stuck)
                 node.visits += 1
                 return node.terminal_cost
             node.root = self._decision(node, robots, 0, [])

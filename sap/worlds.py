@@ -103,6 +103,13 @@ class WorldPool:
         self.solvable_rate = have / max(drawn, 1)
         self.blocked = blocked
         self.dist = dist
+        # On a graph with one-way roads a UGV can drive into a part it cannot leave when a road
+        # turns out blocked; that must weigh more than any detour, so the penalty grows with the map.
+        self.penalty = UNREACHABLE_PENALTY
+        if graph.directed:
+            finite = dist[np.isfinite(dist)]
+            if finite.size:
+                self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
         self.unknown = status == UNKNOWN
 
     def _unsolvable(self, dist: np.ndarray) -> np.ndarray:
@@ -118,4 +125,4 @@ class WorldPool:
     def cost_to_go(self, ugv: int, pos: UgvPos) -> np.ndarray:
         """``(W,)`` shortest distance (metres) from ``pos`` to UGV ``ugv``'s goal in every world."""
         d = distance_from_position(self.graph, self.dist[self.goal_index[ugv]], pos)
-        return np.where(np.isfinite(d), d, UNREACHABLE_PENALTY)
+        return np.where(np.isfinite(d), d, self.penalty)
