@@ -162,16 +162,17 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
     """Every run of the grid as a plain dict (the task sent to a worker)."""
     runs: list[dict[str, Any]] = []
     seen: set[tuple] = set()
-    for env in cfg.environments:
-        value = env.value if env.kind != "osm" else str(out / "districts" / env.label /
-                                                        "district.net.xml")
-        kind = "net" if env.kind == "osm" else env.kind
-        for mode in cfg.modes:
-            for ugvs, uavs in cfg.teams:
-                for planner in cfg.planners:
-                    m = 0 if planner in NO_UAV else uavs
-                    for rollouts in cfg.rollouts:
-                        for seed in cfg.seeds:
+    # seed-major order: a batch stopped early has the same seeds done in every cell
+    for seed in cfg.seeds:
+        for env in cfg.environments:
+            value = env.value if env.kind != "osm" else str(out / "districts" / env.label /
+                                                            "district.net.xml")
+            kind = "net" if env.kind == "osm" else env.kind
+            for mode in cfg.modes:
+                for ugvs, uavs in cfg.teams:
+                    for planner in cfg.planners:
+                        m = 0 if planner in NO_UAV else uavs
+                        for rollouts in cfg.rollouts:
                             key = (env.label, mode, planner, ugvs, m, rollouts, seed)
                             if key in seen:
                                 continue
