@@ -29,6 +29,7 @@ dropped), and a run that raises is recorded with its error while the batch goes 
 from __future__ import annotations
 
 import csv
+import hashlib
 import os
 import shutil
 import sys
@@ -252,7 +253,8 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         if mode == "sumo":
             from networks.sumo_net import read_net
 
-            ng = read_net(_cached_net(scn, cache, f"{Path(value).stem}-n{ugvs}"))
+            tag = hashlib.sha256(Path(value).read_bytes()).hexdigest()[:10]
+            ng = read_net(_cached_net(scn, cache, f"{Path(value).stem}-{tag}-n{ugvs}"))
     else:
         from networks.sumo_net import read_net
 

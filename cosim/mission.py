@@ -134,6 +134,7 @@ class _Ugv:
     jump_dist0: float = 0.0
     stop_pending: bool = False
     in_junction: bool = False
+    committed: str = ""  # inside a junction: the edge it leads to (SUMO allows no other)
     hop: list[str] | None = None  # legs after a turn the UGV makes itself
     hop_final: tuple[str, float] | None = None
     track: list[tuple[float, float, float]] = field(default_factory=list)
@@ -207,12 +208,15 @@ class Mission:
         """The UGV's position in the planning graph, from its SUMO edge and lane position."""
         if not u.inserted:
             return at_node(u.start)
-        slot = self.ng.edge_road[u.edge]
+        if u.in_junction and u.committed in self.ng.edge_road:
+            edge, frac = u.committed, 0.0  # it can only go on onto that edge
+        else:
+            edge, frac = u.edge, min(max(u.s / self._length(u.lane), 0.0), 1.0)
+        slot = self.ng.edge_road[edge]
         road = self.ng.roads[slot.road]
         e = self.ng.scenario.edges[slot.road]
         x, y = (e.u, e.v) if slot.forward else (e.v, e.u)
-        frac = min(max(u.s / self._length(u.lane), 0.0), 1.0)
-        along = slot.offset + frac * self._length(self._lane(u.edge))
+        along = slot.offset + frac * self._length(self._lane(edge))
         total = road.len_fwd if slot.forward else road.len_rev
         d = min(along / total, 1.0) * e.length
         k = self._pbp_of_road(slot.road)
@@ -221,6 +225,8 @@ class Mission:
         else:
             node = self.g.n_vertices + k
             half = self.g.pbp_half[k]
+            if self.status[k] == BLOCKED:  # it cannot be past the barrier: still on its side
+                d = min(d, half)
             pos = (x, node, min(d, half)) if d <= half + POS_TOL else (node, y, d - half)
         return settle(self.g, pos, self.status)
 
@@ -286,6 +292,24 @@ class Mission:
         u.hop, u.hop_final = rest, (edge, pos)
         return route[-1], self._length(self._lane(route[-1]))
 
+    def _reinsert(self, u: _Ugv, legs: list[str]) -> None:
+        """Put a UGV that left the network back at the start of ``legs`` (its own turn)."""
+        import libsumo
+
+        assert u.hop_final is not None
+        edge, pos = u.hop_final
+        u.base_cost = u.cost
+        u.distance = u.jump_artifact = 0.0
+        route_now, rest = self._connect(legs)
+        fe, fp = self._plan_final(u, route_now, rest, edge, pos)
+        rid = f"route_{u.vid}_re{len(self.events)}"
+        libsumo.route.add(rid, route_now)
+        libsumo.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
+                            departLane="best")
+        u.edge, u.lane, u.s, u.committed = route_now[0], self._lane(route_now[0]), 0.0, ""
+        self._set_final(u, fe, fp)
+        self._emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0))
+
     def _hop(self, u: _Ugv) -> None:
         """Make a turn that the junction does not offer: onto the next leg's first metre."""
         import libsumo
@@ -312,7 +336,7 @@ class Mission:
     def _safe(self, edge: str) -> bool:
         hit = self.ng.edge_road.get(edge)
         if hit is None:
-            return True
+            return False
         k = self._pbp_of_road(hit.road)
         return k < 0 or self.status[k] == OPEN
 
@@ -331,8 +355,8 @@ class Mission:
             if d > dist[e]:
                 continue
             for f in self.ng.successors.get(e, ()):
-                if f != dst and not self._safe(f):
-                    continue
+                if f not in self.ng.edge_road or (f != dst and not self._safe(f)):
+                    continue  # never over edges the planner does not know (skipped parallels)
                 nd = d + self._length(self._lane(f))
                 if nd < dist.get(f, math.inf):
                     dist[f] = nd
@@ -491,6 +515,14 @@ class Mission:
                 continue
             if libsumo.vehicle.isStopped(u.vid):
                 libsumo.vehicle.resume(u.vid)
+            if u.in_junction and u.committed in self.ng.edge_road:
+                # SUMO wants [edge before the junction, edge it leads to, ...]
+                nxt = u.committed
+                legs = legs[legs.index(nxt):] if nxt in legs else [nxt, *legs]
+                route_now, rest = self._connect(legs)
+                fe, fp = self._plan_final(u, route_now, rest, legs[-1], final_pos)
+                self._reroute(u, [u.edge, *route_now], fe, fp)
+                continue
             opposite = self._opposite(u.edge)
             if u.edge in legs:  # on with its road (legs may start earlier along a merged road)
                 legs = legs[legs.index(u.edge):]
@@ -617,7 +649,8 @@ class Mission:
                     break
                 pending = pending or new_event
                 if pending:
-                    in_junction = any(u.inserted and not u.done and u.in_junction for u in self.ugvs)
+                    in_junction = any(u.inserted and not u.done and (u.in_junction or u.phase2)
+                                      for u in self.ugvs)
                     if in_junction and wait < self.cfg["decision_wait_steps"]:
                         wait += 1
                         continue
@@ -678,6 +711,9 @@ class Mission:
             if u.vid in arrived:  # left the network at the end of its route
                 if u.edge == u.final_edge:
                     u.distance += max(self._length(self._lane(u.final_edge)) - u.s, 0.0)
+                if u.hop is not None:  # it ran to the end of the leg before a gap: go on
+                    self._reinsert(u, u.hop)
+                    continue
                 if u.final_is_goal:
                     self._finish(u)
                     event = True
@@ -691,8 +727,11 @@ class Mission:
             u.track.append((self.t, float(x), float(y)))
             road_id = libsumo.vehicle.getRoadID(u.vid)
             u.in_junction = road_id.startswith(":")
-            if u.in_junction:
-                continue  # u.edge / u.s keep the last road position
+            if u.in_junction:  # u.edge / u.s keep the last road position
+                route, idx = libsumo.vehicle.getRoute(u.vid), libsumo.vehicle.getRouteIndex(u.vid)
+                u.committed = route[idx + 1] if 0 <= idx < len(route) - 1 else ""
+                continue
+            u.committed = ""
             u.edge = road_id
             u.lane = libsumo.vehicle.getLaneID(u.vid)
             u.s = libsumo.vehicle.getLanePosition(u.vid)
@@ -722,9 +761,9 @@ class Mission:
                     if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL
                                                          and prev_edge != u.edge):
                         event |= self._reveal(k, u.vid, (float(x), float(y)))
-            if u.hop is not None and u.phase2 is None and u.edge == u.final_edge \
-                    and u.s >= u.final_pos - 0.5:
-                self._hop(u)
+            if u.hop is not None and u.phase2 is None and u.edge == u.final_edge and (
+                    u.s + libsumo.vehicle.getSpeed(u.vid) * dt >= u.final_pos - 0.5):
+                self._hop(u)  # at (or one step before) the end of the leg before the gap
                 continue
             if u.edge == u.final_edge and u.s >= u.final_pos - POS_TOL and u.hop is None:
                 if u.final_is_goal:

@@ -482,7 +482,7 @@ def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]],
     todo = [c for c in chains if len(c) > 1]
     while todo:
         c = todo.pop()
-        if pair(c) in taken and len(c) > 1:
+        if len(c) > 1 and (pair(c) in taken or len(pair(c)) == 1):  # parallel, or a loop
             merged_back = c[0][0].getToNode().getID()
             merge.discard(merged_back)
             todo += [[c[0]], c[1:]]

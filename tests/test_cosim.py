@@ -166,6 +166,11 @@ def test_unprepared_netgenerate_grid(tmp_path: Path) -> None:
     res, summary = run_mission(spec, None, prep)
     assert res.reached, res.error
     assert summary["teleports"] == 0 and len(res.cost_per_ugv) == 2
+    # decisions taken at once, also while a UGV is inside a junction (internal lanes here)
+    spec.cosim = {**spec.cosim, "decision_wait_steps": 0}
+    res0, _ = run_mission(spec, None, prep)
+    assert res0.reached, res0.error
+    assert res0.cost == pytest.approx(res.cost, rel=0.25)
 
 
 def test_bundled_nets_are_the_environments() -> None:
