@@ -15,7 +15,6 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import numpy as np
 import pandas as pd
 
 from sap.stats import mean_ci95
@@ -71,6 +70,8 @@ def summarise(df: pd.DataFrame) -> pd.DataFrame:
                 per = 100.0 * (paired["cost_ctp"] - paired["cost"]) / mean_ctp
                 red, red_ci = mean_ci95(per.tolist())
                 n_pair = len(paired)
+        ci = ci if math.isfinite(ci) else math.nan  # one seed: no interval
+        red_ci = red_ci if math.isfinite(red_ci) else math.nan
         rows.append({
             **dict(zip(CELL, cell, strict=True)), "n": len(good), "cost_mean": round(m, 2),
             "cost_ci95": round(ci, 2), "reduction_pct": round(red, 2),
@@ -117,7 +118,9 @@ def table_md(summary: pd.DataFrame) -> str:
                         row += ["", "", "", "", ""]
                         continue
                     c = c.iloc[0]
-                    dist = f"{_fmt(c.cost_mean)} ± {_fmt(c.cost_ci95)}"
+                    dist = _fmt(c.cost_mean)
+                    if not math.isnan(c.cost_ci95):
+                        dist += f" ± {_fmt(c.cost_ci95)}"
                     if planner != "ctp" and not math.isnan(c.reduction_pct):
                         dist += f" (↓ {_fmt(c.reduction_pct)}%"
                         paper = PAPER_REDUCTION.get((int(ugvs), int(uavs), planner))
@@ -157,7 +160,8 @@ def plots(summary: pd.DataFrame, out: Path) -> list[Path]:
                     if c.empty:
                         continue
                     vals.append(float(c["cost_mean"].iloc[0]))
-                    errs.append(float(np.nan_to_num(c["cost_ci95"].iloc[0])))
+                    err = float(c["cost_ci95"].iloc[0])
+                    errs.append(err if math.isfinite(err) else 0.0)
                     labels.append(NAMES.get(p, p))
                 ax.bar(range(len(vals)), vals, yerr=errs, color="#4a7fc1", capsize=3)
                 ax.set_xticks(range(len(vals)), labels, rotation=30, fontsize=7)
