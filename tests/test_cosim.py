@@ -234,3 +234,35 @@ def test_bad_team_inputs(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> 
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "unknown junction 'zz'" in err[0]
     assert not (tmp_path / "r").exists()
+
+
+def test_a_turn_the_junction_does_not_offer(tmp_path: Path) -> None:
+    """a-b-c is certain but b forbids the turn ab -> bc; the only other way passes an unknown PBP.
+
+    The UGV must not be routed over the unknown road to get round the missing turn: it makes the
+    turn at b itself and goes on along b-c.
+    """
+    nod = tmp_path / "t.nod.xml"
+    nod.write_text('<nodes><node id="a" x="0" y="0"/><node id="b" x="100" y="0"/>'
+                   '<node id="c" x="200" y="0"/><node id="d" x="100" y="100"/></nodes>')
+    edges = "".join(
+        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="13.89">{extra}</edge>'
+        f'<edge id="{v}{u}" from="{v}" to="{u}" numLanes="1" speed="13.89">{extra}</edge>'
+        for u, v, extra in (("a", "b", ""), ("b", "c", ""), ("a", "d", ""),
+                            ("d", "c", '<param key="pbp.p" value="0.5"/>')))
+    edg = tmp_path / "t.edg.xml"
+    edg.write_text(f"<edges>{edges}</edges>")
+    con = tmp_path / "t.con.xml"
+    con.write_text('<connections><delete from="ab" to="bc"/></connections>')
+    net = tmp_path / "t.net.xml"
+    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-x", str(con),
+                    "-o", str(net), "--no-internal-links", "true"], check=True,
+                   capture_output=True)
+    ng = read_net(net, keep={"a", "c"})
+    assert "bc" not in ng.successors["ab"]
+    team = [(ng.vertex("a"), ng.vertex("c"))]
+    res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                  np.random.default_rng(0)).run()
+    assert res.reached, res.error
+    assert [e.event for e in res.events] == ["depart", "turn", "goal"]
+    assert res.cost == pytest.approx(200.0, abs=5.0)
