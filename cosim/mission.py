@@ -659,6 +659,8 @@ class Mission:
                         self._apply(self._decide())
         except MissionError as exc:
             error = str(exc)
+        except libsumo.TraCIException as exc:  # SUMO refused a command: a failed mission, not a crash
+            error = f"SUMO refused a command at {self.t:.2f} s: {exc}".replace("\n", " ")
         finally:
             libsumo.close()
         reached = all(u.done for u in self.ugvs) and not error
