@@ -225,8 +225,9 @@ class Mission:
         else:
             node = self.g.n_vertices + k
             half = self.g.pbp_half[k]
-            if self.status[k] == BLOCKED:  # it cannot be past the barrier: still on its side
-                d = min(d, half)
+            if self.status[k] == BLOCKED and half < d <= half + self.cfg["barrier_offset_m"]:
+                d = half  # between the midpoint and its lane's barrier: still on its own side
+                # (a UGV turned back is placed beyond the opposite lane's barrier, further on)
             pos = (x, node, min(d, half)) if d <= half + POS_TOL else (node, y, d - half)
         return settle(self.g, pos, self.status)
 

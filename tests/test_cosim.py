@@ -71,6 +71,30 @@ def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     assert res.teleports == 0
 
 
+def test_after_a_turn_back_the_ugv_is_on_its_own_side(tmp_path: Path) -> None:
+    """Positions read while a turned-back UGV drives home keep it on the start side of the PBP."""
+    net = two_route_net(tmp_path, 0.2)
+    ng = read_net(net)
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    m = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                np.random.default_rng(0))
+    seen = []
+    orig = m._observe
+
+    def observe(dt: float) -> bool:
+        event = orig(dt)
+        u = m.ugvs[0]
+        if any(e.event == "turn_back" for e in m.events) and u.phase2 is None and not u.done:
+            seen.append(m._ugv_pos(u))
+        return event
+
+    m._observe = observe  # type: ignore[method-assign]
+    assert m.run().reached
+    pbp, s = ng.graph.n_vertices, ng.vertex("s")
+    on_road = [p for p in seen if pbp in (p[0], p[1])]
+    assert on_road and all(p[0] == pbp and p[1] == s for p in on_road), on_road[:3]
+
+
 def test_open_road_is_driven_through(tmp_path: Path) -> None:
     net = two_route_net(tmp_path, 0.2)
     _, res = mission(net, "optimistic", blocked=False)
