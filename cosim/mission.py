@@ -588,12 +588,15 @@ class Mission:
         new = legs[0]
         lane = self._lane(new)
         frac = u.s / self._length(u.lane)
-        shift = TURN_SHIFT
+        target = (1.0 - frac) * self._length(lane) + TURN_SHIFT
         k = self._pbp_of_road(self.ng.edge_road[new].road)
-        if k >= 0 and self.status[k] == BLOCKED:
-            # the opposite lane's barrier stands just past the midpoint: start beyond it
-            shift = self.cfg["barrier_offset_m"] + UGV_LENGTH + 0.5
-        target = min((1.0 - frac) * self._length(lane) + shift, self._length(lane) - 0.05)
+        if k >= 0 and self.world[k]:
+            # the new lane has a barrier just past its midpoint: never place the UGV on it
+            half = 0.5 * self._length(lane)
+            clear = half + self.cfg["barrier_offset_m"] + UGV_LENGTH + 0.5
+            if half - 0.5 < target < clear:
+                target = clear
+        target = min(target, self._length(lane) - 0.05)
         u.jump_artifact -= target - (1.0 - frac) * self._length(lane)  # counted as driven
         li = self._lane_index(new)
         x, y = libsumo.simulation.convert2D(new, target, li)
