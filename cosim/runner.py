@@ -14,7 +14,6 @@ Run folder (``--out DIR``):
 from __future__ import annotations
 
 import csv
-import hashlib
 import json
 import shutil
 import xml.etree.ElementTree as ET
@@ -25,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from cosim.mission import UGV_TYPE, CosimEvent, Mission, MissionResult, default_config
-from networks.sumo_net import NetGraph, NetworkError, read_net
+from networks.sumo_net import NetGraph, NetworkError, read_net, sha256_file
 from networks.team import choose_team, parse_junctions
 from sap.mcts import MCTSConfig
 from sap.planners import make_planner
@@ -93,14 +92,6 @@ def prepare(spec: MissionSpec) -> Prepared:
     return Prepared(ng, team, uav_starts, world)
 
 
-def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with path.open("rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
     """The exact configuration of a mission (``config.json``)."""
     import importlib.metadata as md
@@ -117,7 +108,7 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
     rec["net"] = str(Path(spec.net).resolve())
     rec.update({
         "command": "run",
-        "net_sha256": _sha256(Path(spec.net)),
+        "net_sha256": sha256_file(Path(spec.net)),
         "starts_resolved": [ids[s] for s, _ in prep.team],
         "goals_resolved": [ids[g] for _, g in prep.team],
         "uav_starts": [ids[s] for s in prep.uav_starts],

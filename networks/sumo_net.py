@@ -516,6 +516,17 @@ def _point_at(shape: list[tuple[float, ...]], frac: float) -> tuple[float, float
     return float(pts[-1, 0]), float(pts[-1, 1])
 
 
+def sha256_file(path: Path) -> str:
+    """SHA-256 of a file (hex), read in 1 MiB chunks: recorded with networks and OSM sources."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with path.open("rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
 def bundled_net(env: str) -> Path:
     """Path of a bundled SUMO network (``bridges``, ``islands``, ``random``)."""
     path = Path(__file__).parent / "data" / f"{env}.net.xml"

@@ -15,7 +15,6 @@ so a failed import never leaves a folder that looks finished.
 from __future__ import annotations
 
 import csv
-import hashlib
 import itertools
 import json
 import shutil
@@ -28,7 +27,7 @@ from typing import Any
 
 import numpy as np
 
-from networks.sumo_net import PBP_PARAM, VCLASS, NetworkError, read_net, sumo_binary
+from networks.sumo_net import PBP_PARAM, VCLASS, NetworkError, read_net, sha256_file, sumo_binary
 from osm_import.hazard import RoadHazard, load_hazard, road_hazard, select_uncertain
 from osm_import.osm_read import check_osm_file, pbf_to_xml, read_osm
 
@@ -42,14 +41,6 @@ NETCONVERT_OPTIONS = [
     "--osm.extra-attributes", "bridge,tunnel,ford,name,layer", "--output.street-names", "true",
     "--output.original-names", "true",
 ]
-
-
-def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with path.open("rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def _netconvert(osm: Path, work: Path) -> None:
@@ -197,7 +188,7 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
             f"Map data {ATTRIBUTION}, Open Database License (ODbL) 1.0.\n"
             "This network is derived from OpenStreetMap data and is ODbL too.\n")
         meta = {
-            "source": str(src.resolve()), "source_sha256": _sha256(src), "format": fmt,
+            "source": str(src.resolve()), "source_sha256": sha256_file(src), "format": fmt,
             "attribution": ATTRIBUTION, "osm_nodes": summary.nodes, "osm_ways": summary.ways,
             "drivable_ways": summary.drivable_ways, "water_lines": len(summary.water),
             "junctions": len(ng.scenario.node_ids), "roads": len(ng.roads),
