@@ -19,7 +19,6 @@ has ``pbp.p`` gets the default hazard of :func:`default_hazard`.
 from __future__ import annotations
 
 import math
-import os
 import re
 import shutil
 import subprocess
@@ -533,15 +532,3 @@ def bundled_net(env: str) -> Path:
     if not path.exists():
         raise NetworkError(f"no bundled network {env!r} (build them with scripts/build-nets.sh)")
     return path
-
-
-def environ_with_sumo() -> dict[str, str]:
-    """Environment with ``SUMO_HOME`` set (from the eclipse-sumo wheel when present)."""
-    env = dict(os.environ)
-    try:
-        import sumo
-
-        env.setdefault("SUMO_HOME", sumo.SUMO_HOME)
-    except ImportError:
-        pass
-    return env
