@@ -530,5 +530,5 @@ def bundled_net(env: str) -> Path:
     """Path of a bundled SUMO network (``bridges``, ``islands``, ``random``)."""
     path = Path(__file__).parent / "data" / f"{env}.net.xml"
     if not path.exists():
-        raise NetworkError(f"no bundled network {env!r} (build them with scripts/build-nets.sh)")
+        raise NetworkError(f"no bundled network {env!r} (rebuild them with python -m networks.bundle)")
     return path
