@@ -56,13 +56,14 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: np.ndarray,
     dist, prev = dijkstra(graph, sources, closed)
     if math.isfinite(dist[goal]):
         acts.append(UgvAction(tuple(path_to(prev, sources, goal)), dist[goal]))
-    for k in np.flatnonzero(status == UNKNOWN):
-        node = n + int(k)
-        if any(act.route == (node,) for act in acts):
+    on_road = {act.route[0] for act in acts if len(act.route) == 1}  # PBPs on its own road
+    for k in np.flatnonzero(status == UNKNOWN).tolist():
+        node = n + k
+        if node in on_road:
             continue
         for w in graph.pbp_ends[k]:
             w = int(w)
-            if not math.isfinite(dist[w]):
+            if dist[w] == math.inf:
                 continue
             route = path_to(prev, sources, w)
             if goal in route:

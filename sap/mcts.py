@@ -24,6 +24,7 @@ import numpy as np
 from sap.actions import UgvAction, ugv_macro_actions
 from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, UgvPos
 from sap.graph import RoadGraph
+from sap.kernels import prior_means
 from sap.paths import BatchedPaths
 from sap.transition import XY, Route, joint_step, settle_team
 from sap.worlds import WorldPool
@@ -62,7 +63,8 @@ class MCTSConfig:
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "match", "root", "state", "terminal", "terminal_cost", "ugv_acts", "visits")
+    __slots__ = ("_leaf", "leaf_terms", "match", "root", "state", "terminal", "terminal_cost",
+                 "ugv_acts", "visits")
 
     def __init__(self, state: TeamState, match: np.ndarray) -> None:
         self.state = state
@@ -72,6 +74,8 @@ class _Node:
         self.terminal = state.all_done
         self.terminal_cost = 0.0
         self._leaf: float | None = None
+        #: the leaf value's term of each UGV (metres; 0 for arrived UGVs), set with ``_leaf``
+        self.leaf_terms: list[float] = []
         self.ugv_acts: dict[int, list[UgvAction]] = {}
 
 
@@ -140,7 +144,11 @@ class TeamMCTS:
         acts = node.ugv_acts.get(i)
         if acts is None:
             st = node.state
-            acts = ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
+            key = (st.ugv_pos[i], st.status.tobytes(), st.ugv_goal[i])
+            acts = self._macro_memo.get(key)
+            if acts is None:  # the same position and belief recur across the tree
+                acts = ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
+                self._macro_memo[key] = acts
             node.ugv_acts[i] = acts
         return acts
 
@@ -181,26 +189,30 @@ class TeamMCTS:
             return [0.0] * len(acts)
         g = self.graph
         nv = g.n_vertices
-        dist = self.pool.dist[self.pool.goal_index[i]][m]
-        blk = self.pool.blocked[m]
-        others = self._leaf(node) - float(self.pool.cost_to_go(i, st.ugv_pos[i])[m].mean())
-        out = []
-        for act in acts:
+        dist = self.pool.dist[self.pool.goal_index[i]]
+        rows = np.flatnonzero(m)
+        others = self._leaf(node) - node.leaf_terms[i]
+        n_a = len(acts)
+        targets = np.empty(n_a, dtype=np.int64)
+        scout_pbp = np.full(n_a, -1, dtype=np.int64)
+        scout_via = np.zeros(n_a, dtype=np.int64)
+        scout_back = np.zeros(n_a)
+        for col, act in enumerate(acts):
             assert isinstance(act, UgvAction)
             t = act.target
+            targets[col] = t
             if t >= nv and st.status[t - nv] == UNKNOWN:
                 if len(act.route) >= 2:
                     via = act.route[-2]
                 else:  # it heads to t along its own edge: turned back, it returns to the other end
                     a, b, _ = st.ugv_pos[i]
                     via = b if t == a else a
-                back = g.length(via, t)
-                c = np.where(blk[:, t - nv], back + dist[:, via], dist[:, t])
-            else:
-                c = dist[:, t]
-            c = np.where(np.isfinite(c), c, self.pool.penalty)
-            out.append(act.length + float(c.mean()) + others)
-        return out
+                scout_pbp[col] = t - nv
+                scout_via[col] = via
+                scout_back[col] = g.length(via, t)
+        means = prior_means(dist, rows, targets, scout_pbp, scout_via, scout_back,
+                            self.pool.blocked, float(self.pool.penalty)).tolist()
+        return [act.length + mean + others for act, mean in zip(acts, means, strict=True)]
 
     def _transition(self, node: _Node, robots: list[tuple[str, int]],
                     chosen: list[Action]) -> _Transition:
@@ -218,14 +230,22 @@ class TeamMCTS:
         if tr.reveal:
             idx = np.flatnonzero(node.match)
             if idx.size:
-                pats = self.pool.blocked[np.ix_(idx, tr.reveal)]
-                uniq, inv = np.unique(pats, axis=0, return_inverse=True)
-                inv = inv.reshape(-1)
-                for j, row in enumerate(uniq):
-                    members = idx[inv == j]
+                # observation patterns as integers, first revealed PBP most significant: sorted
+                # codes are the patterns in lexicographic order (False before True)
+                r = len(tr.reveal)
+                shifts = list(range(r - 1, -1, -1))
+                if r == 1:
+                    codes = self.pool.blocked[idx, tr.reveal[0]].view(np.int8)
+                else:
+                    codes = self.pool.blocked[np.ix_(idx, tr.reveal)].astype(np.int64) @ (
+                        1 << np.array(shifts, dtype=np.int64))
+                present = (np.flatnonzero(np.bincount(codes, minlength=2)).tolist() if r <= 16
+                           else np.unique(codes).tolist())
+                for code in present:
+                    members = idx[codes == code]
                     self.rng.shuffle(members)
-                    tr.outcomes.append((tuple(bool(v) for v in row), members.size / idx.size,
-                                        members))
+                    tr.outcomes.append((tuple(bool((code >> b) & 1) for b in shifts),
+                                        members.size / idx.size, members))
                 tr.counts = [0] * len(tr.outcomes)
         return tr
 
@@ -242,14 +262,19 @@ class TeamMCTS:
     def _leaf(self, node: _Node) -> float:
         if node._leaf is None:
             st = node.state
-            total = 0.0
             m = node.match
             count = int(m.sum())
+            terms = [0.0] * len(st.ugv_pos)
             for i, (pos, d) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
                 if d:
                     continue
                 c = self.pool.cost_to_go(i, pos)
-                total += float(c[m].mean()) if count else self.pool.penalty
+                terms[i] = float(c[m].mean()) if count else self.pool.penalty
+            total = 0.0
+            for i, d in enumerate(st.ugv_done):
+                if not d:
+                    total += terms[i]
+            node.leaf_terms = terms
             node._leaf = total
         return node._leaf
 
@@ -330,6 +355,7 @@ class TeamMCTS:
         """Search from ``state`` and return the most visited joint action."""
         cfg = self.cfg
         self.rng = rng
+        self._macro_memo: dict[tuple, list[UgvAction]] = {}
         count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
         self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
                               state.ugv_goal, [not d for d in state.ugv_done], count, rng)

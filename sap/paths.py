@@ -13,6 +13,7 @@ import numpy as np
 
 from sap.belief import UgvPos
 from sap.graph import RoadGraph
+from sap.kernels import core_pbp_distances, core_vertex_distances, multi_world_dijkstra
 
 INF = math.inf
 
@@ -47,6 +48,7 @@ def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: np.ndarray,
             heap.append((d0, s))
     heapq.heapify(heap)
     adj = graph.adj
+    blocked = blocked.tolist() if isinstance(blocked, np.ndarray) else blocked
     while heap:
         d, x = heapq.heappop(heap)
         if d > dist[x]:
@@ -116,11 +118,35 @@ class BatchedPaths:
             self.rev_src = graph.hsrc
             self.rev_starts, self.rev_dst_nodes = self.starts, self.dst_nodes
 
-    def relax(self, dist: np.ndarray, weights: np.ndarray, reverse: bool = False) -> np.ndarray:
-        """Iterate ``dist[v] = min(dist[v], dist[u] + w(u, v))`` to the fixed point, in place.
+    def _arcs(self, reverse: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """CSR arcs ``(indptr, neighbour, half-edge)`` leaving each vertex (entering, reversed)."""
+        key = "rev" if reverse else "fwd"
+        cache = self.__dict__.setdefault("_arc_cache", {})
+        if key not in cache:
+            g = self.graph
+            frm, to = (g.hdst, g.hsrc) if reverse else (g.hsrc, g.hdst)
+            order = np.argsort(frm, kind="stable")
+            indptr = np.zeros(g.n + 1, dtype=np.int64)
+            np.cumsum(np.bincount(frm, minlength=g.n), out=indptr[1:])
+            cache[key] = (indptr, np.ascontiguousarray(to[order], dtype=np.int64),
+                          order.astype(np.int64))
+        return cache[key]
 
-        With ``reverse`` the half-edges are followed backwards (distances *to* the seeds).
+    def relax(self, dist: np.ndarray, weights: np.ndarray, reverse: bool = False) -> np.ndarray:
+        """Solve ``dist[v] = min(dist[v], dist[u] + w(u, v))`` to the fixed point, in place.
+
+        Per world a compiled Dijkstra from the finite entries; identical values to the vectorised
+        Bellman-Ford of :meth:`relax_bf`.  With ``reverse`` the half-edges are followed
+        backwards (distances *to* the seeds).
         """
+        if self.graph.hsrc.size == 0:
+            return dist
+        indptr, nbr, arc = self._arcs(reverse)
+        multi_world_dijkstra(dist, np.ascontiguousarray(weights, dtype=float), indptr, nbr, arc)
+        return dist
+
+    def relax_bf(self, dist: np.ndarray, weights: np.ndarray, reverse: bool = False) -> np.ndarray:
+        """:meth:`relax` by vectorised Bellman-Ford iterations (the reference), in place."""
         g = self.graph
         if g.hsrc.size == 0:
             return dist
@@ -173,7 +199,8 @@ class BatchedPaths:
             cx = (h[:, None] + to_end.min(axis=1)).T  # (n, K)
             m = h[:, None] + np.minimum(cx[ends[:, 0]], cx[ends[:, 1]]) if g.n_pbps else \
                 np.zeros((0, 0))
-            self._core_cache = {"mat": mat, "cx": cx, "m": m, "ends": ends, "h": h}
+            self._core_cache = {"mat": mat, "cx": cx, "m": np.ascontiguousarray(m), "ends": ends,
+                                "h": h, "cx_v": np.ascontiguousarray(cx[:g.n_vertices])}
             self._core_t: dict[int, np.ndarray] = {}
             self._sp = sp_dijkstra
         return self._core_cache
@@ -191,19 +218,10 @@ class BatchedPaths:
         out[:, :nv] = to_t[:nv]
         if k == 0:
             return out
-        ends, h, m, cx = core["ends"], core["h"], core["m"], core["cx"]
-        open_ = ~blocked
+        ends, h, m = core["ends"], core["h"], core["m"]
         base = h + np.minimum(to_t[ends[:, 0]], to_t[ends[:, 1]])
-        d = np.where(open_, base[None, :], INF)
-        for _ in range(k):
-            cand = (m[None, :, :] + d[:, None, :]).min(axis=2)
-            new = np.where(open_, np.minimum(d, cand), INF)
-            if np.array_equal(new, d):
-                break
-            d = new
-        reg = out[:, :nv]
-        for j in range(k):
-            np.minimum(reg, cx[None, :nv, j] + d[:, j, None], out=reg)
+        d = core_pbp_distances(np.ascontiguousarray(~blocked), base, m)
+        core_vertex_distances(to_t[:nv], core["cx_v"], d, out)
         out[:, nv:] = d
         return out
 

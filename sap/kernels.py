@@ -1,0 +1,238 @@
+"""Compiled inner loops (numba) of the batched shortest paths.
+
+These kernels compute exactly what the vectorised numpy code they replace computed (same sums in
+the same order; minima are exact), so plans do not change, only their cost in time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+INF = np.inf
+
+
+@njit(cache=True, nogil=True)
+def core_pbp_distances(open_: np.ndarray, base: np.ndarray, m: np.ndarray) -> np.ndarray:
+    """``(W, K)`` metres from each PBP to the target in each world, through open PBPs only.
+
+    Per world, Dijkstra on the dense K-vertex graph of the certain core: ``d[j]`` starts at
+    ``base[j]`` (straight over certain roads) and ``d[k] = min(d[k], m[k, j] + d[j])`` for open
+    ``k, j``; blocked PBPs stay at ``inf``.  Arc costs are non-negative, so this is the fixed point
+    that the Bellman-Ford iteration reaches, value for value.
+    """
+    n_w, k = open_.shape
+    out = np.full((n_w, k), INF)
+    done = np.zeros(k, dtype=np.bool_)
+    for w in range(n_w):
+        d = out[w]
+        for j in range(k):
+            done[j] = not open_[w, j]
+            if open_[w, j]:
+                d[j] = base[j]
+        while True:
+            best = INF
+            jb = -1
+            for j in range(k):
+                if not done[j] and d[j] < best:
+                    best = d[j]
+                    jb = j
+            if jb < 0:
+                break
+            done[jb] = True
+            for q in range(k):
+                if not done[q]:
+                    c = m[q, jb] + best
+                    if c < d[q]:
+                        d[q] = c
+    return out
+
+
+@njit(cache=True, nogil=True)
+def core_vertex_distances(to_t: np.ndarray, cx: np.ndarray, d: np.ndarray,
+                          out: np.ndarray) -> None:
+    """Fill ``out[w, x] = min(to_t[x], min_j cx[x, j] + d[w, j])`` for the ``nv`` road vertices."""
+    n_w, k = d.shape
+    nv = cx.shape[0]
+    for w in range(n_w):
+        for x in range(nv):
+            best = to_t[x]
+            for j in range(k):
+                c = cx[x, j] + d[w, j]
+                if c < best:
+                    best = c
+            out[w, x] = best
+
+
+@njit(cache=True)
+def _block_sum(a: np.ndarray, lo: int, n: int) -> float:
+    """Sum of ``a[lo:lo+n]``, ``n <= 128``, as numpy adds it (eight accumulators)."""
+    if n < 8:
+        res = 0.0
+        for i in range(lo, lo + n):
+            res += a[i]
+        return res
+    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
+    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
+    i = 8
+    stop = n - n % 8
+    while i < stop:
+        r0 += a[lo + i]
+        r1 += a[lo + i + 1]
+        r2 += a[lo + i + 2]
+        r3 += a[lo + i + 3]
+        r4 += a[lo + i + 4]
+        r5 += a[lo + i + 5]
+        r6 += a[lo + i + 6]
+        r7 += a[lo + i + 7]
+        i += 8
+    res = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        res += a[lo + i]
+        i += 1
+    return res
+
+
+@njit(cache=True)
+def _pairwise_sum(a: np.ndarray, lo: int, n: int) -> float:
+    """``a[lo:lo+n].sum()`` in numpy's pairwise order: halves (rounded down to a multiple of 8)
+    summed separately down to blocks of at most 128.  Iterative (a recursive cached numba
+    function crashes when loaded from the cache)."""
+    if n <= 128:
+        return _block_sum(a, lo, n)
+    t_lo = np.empty(128, dtype=np.int64)
+    t_n = np.empty(128, dtype=np.int64)
+    t_join = np.empty(128, dtype=np.bool_)
+    vals = np.empty(128)
+    top = 0
+    nv = 0
+    t_lo[0], t_n[0], t_join[0] = lo, n, False
+    top = 1
+    while top > 0:
+        top -= 1
+        c_lo, c_n, join = t_lo[top], t_n[top], t_join[top]
+        if join:
+            right = vals[nv - 1]
+            left = vals[nv - 2]
+            nv -= 2
+            vals[nv] = left + right
+            nv += 1
+        elif c_n <= 128:
+            vals[nv] = _block_sum(a, c_lo, c_n)
+            nv += 1
+        else:
+            n2 = c_n // 2
+            n2 -= n2 % 8
+            t_lo[top], t_n[top], t_join[top] = c_lo, c_n, True
+            t_lo[top + 1], t_n[top + 1], t_join[top + 1] = c_lo + n2, c_n - n2, False
+            t_lo[top + 2], t_n[top + 2], t_join[top + 2] = c_lo, n2, False
+            top += 3
+    return vals[0]
+
+
+@njit(cache=True)
+def numpy_mean(a: np.ndarray) -> float:
+    """``float(np.mean(a))`` of a 1-D float64 array, bit for bit."""
+    n = a.shape[0]
+    if n == 0:
+        return np.nan
+    return _pairwise_sum(a, 0, n) / n
+
+
+@njit(cache=True)
+def prior_means(dist: np.ndarray, rows: np.ndarray, targets: np.ndarray, scout_pbp: np.ndarray,
+                scout_via: np.ndarray, scout_back: np.ndarray, blocked: np.ndarray,
+                penalty: float) -> np.ndarray:
+    """Mean cost-to-go (metres) after each UGV action over the particles ``rows``.
+
+    Action ``a`` ends at ``targets[a]``; where ``scout_pbp[a] >= 0`` it inspects that PBP, and a
+    particle that blocks it costs ``scout_back[a] + dist[w, scout_via[a]]`` instead (the way back).
+    Infinite costs count ``penalty``.  Each mean equals numpy's ``mean`` of the same values.
+    """
+    n_a = targets.shape[0]
+    n_r = rows.shape[0]
+    out = np.empty(n_a)
+    buf = np.empty(n_r)
+    for a in range(n_a):
+        t = targets[a]
+        p = scout_pbp[a]
+        for r in range(n_r):
+            w = rows[r]
+            v = scout_back[a] + dist[w, scout_via[a]] if p >= 0 and blocked[w, p] else dist[w, t]
+            if not np.isfinite(v):
+                v = penalty
+            buf[r] = v
+        out[a] = _pairwise_sum(buf, 0, n_r) / n_r
+    return out
+
+
+@njit(cache=True)
+def _heap_push(keys: np.ndarray, vals: np.ndarray, size: int, key: float, val: int) -> int:
+    i = size
+    keys[i] = key
+    vals[i] = val
+    while i > 0:
+        parent = (i - 1) // 2
+        if keys[parent] <= keys[i]:
+            break
+        keys[i], keys[parent] = keys[parent], keys[i]
+        vals[i], vals[parent] = vals[parent], vals[i]
+        i = parent
+    return size + 1
+
+
+@njit(cache=True)
+def _heap_pop(keys: np.ndarray, vals: np.ndarray, size: int) -> int:
+    """Remove the root (read it before calling); returns the new size."""
+    size -= 1
+    keys[0] = keys[size]
+    vals[0] = vals[size]
+    i = 0
+    while True:
+        left = 2 * i + 1
+        if left >= size:
+            break
+        child = left
+        if left + 1 < size and keys[left + 1] < keys[left]:
+            child = left + 1
+        if keys[i] <= keys[child]:
+            break
+        keys[i], keys[child] = keys[child], keys[i]
+        vals[i], vals[child] = vals[child], vals[i]
+        i = child
+    return size
+
+
+@njit(cache=True)
+def multi_world_dijkstra(dist: np.ndarray, weights: np.ndarray, indptr: np.ndarray,
+                         nbr: np.ndarray, arc: np.ndarray) -> None:
+    """In place, per row (world): ``dist[v] = min over walks of dist[u] + weights along it``.
+
+    ``dist`` (W, n) holds the seeds (finite entries); the arcs leaving vertex ``x`` are
+    ``indptr[x]:indptr[x+1]``, going to ``nbr[j]`` with weight column ``arc[j]`` of ``weights``
+    (W, H), ``inf`` = no arc.  Weights are non-negative, so this is the fixed point of the
+    Bellman-Ford relaxation, value for value (the same sums, added from the seed outwards).
+    """
+    n_w, n = dist.shape
+    cap = n + arc.shape[0] + 1
+    keys = np.empty(cap)
+    vals = np.empty(cap, dtype=np.int64)
+    for w in range(n_w):
+        d = dist[w]
+        wt = weights[w]
+        size = 0
+        for x in range(n):
+            if d[x] < INF:
+                size = _heap_push(keys, vals, size, d[x], x)
+        while size > 0:
+            dx = keys[0]
+            x = vals[0]
+            size = _heap_pop(keys, vals, size)
+            if dx > d[x]:
+                continue
+            for j in range(indptr[x], indptr[x + 1]):
+                nd = dx + wt[arc[j]]
+                y = nbr[j]
+                if nd < d[y]:
+                    d[y] = nd
+                    size = _heap_push(keys, vals, size, nd, y)

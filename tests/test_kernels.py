@@ -1,0 +1,103 @@
+"""The compiled kernels give exactly (bit for bit) what the numpy code they replace gives."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from networks.generators import generate
+from sap.graph import build_graph
+from sap.kernels import numpy_mean, prior_means
+from sap.paths import BatchedPaths, halfedge_weights
+from sap.scenario import scenario_from_dict
+from sap.worlds import sample_blocked
+from tests.test_oneway import ring
+
+
+def graphs() -> list:
+    out = [build_graph(generate(env, seed, 2, 1)) for env in ("bridges", "islands", "random")
+           for seed in (0, 1)]
+    out.append(build_graph(scenario_from_dict(ring())))  # one-way roads
+    return out
+
+
+@pytest.mark.parametrize("n", [1, 5, 8, 9, 64, 127, 128, 129, 255, 1000, 1001, 2000, 5003])
+def test_numpy_mean_is_bit_exact(n: int) -> None:
+    rng = np.random.default_rng(n)
+    for scale in (1.0, 1e3, 1e6):
+        a = rng.random(n) * scale
+        a[rng.random(n) < 0.1] = 500.0
+        assert numpy_mean(a) == np.mean(a)
+
+
+def test_relax_equals_bellman_ford_both_directions() -> None:
+    rng = np.random.default_rng(0)
+    for g in graphs():
+        paths = BatchedPaths(g)
+        blocked = sample_blocked(g, g.initial_status(), rng, 200)
+        w = halfedge_weights(g, blocked)
+        for reverse in (False, True):
+            seeds = np.full((200, g.n), np.inf)
+            seeds[np.arange(200), rng.integers(0, g.n, 200)] = rng.random(200) * 10
+            seeds[np.arange(200), rng.integers(0, g.n, 200)] = rng.random(200) * 10
+            fast = paths.relax(seeds.copy(), w, reverse=reverse)
+            ref = paths.relax_bf(seeds.copy(), w, reverse=reverse)
+            assert np.array_equal(fast, ref)
+            assert np.isfinite(fast).any()
+
+
+def core_reference(paths: BatchedPaths, blocked: np.ndarray, target: int) -> np.ndarray:
+    """The certain-core distances by vectorised numpy (min-plus iterations), as first written."""
+    core = paths._core()
+    g = paths.graph
+    nv, k = g.n_vertices, g.n_pbps
+    to_t = paths._sp(core["mat"], directed=True, indices=[target])[0]
+    out = np.empty((blocked.shape[0], g.n))
+    out[:, :nv] = to_t[:nv]
+    ends, h, m, cx = core["ends"], core["h"], core["m"], core["cx"]
+    open_ = ~blocked
+    base = h + np.minimum(to_t[ends[:, 0]], to_t[ends[:, 1]])
+    d = np.where(open_, base[None, :], np.inf)
+    for _ in range(k):
+        new = np.where(open_, np.minimum(d, (m[None, :, :] + d[:, None, :]).min(axis=2)), np.inf)
+        if np.array_equal(new, d):
+            break
+        d = new
+    reg = out[:, :nv]
+    for j in range(k):
+        np.minimum(reg, cx[None, :nv, j] + d[:, j, None], out=reg)
+    out[:, nv:] = d
+    return out
+
+
+def test_core_distances_equal_reference_and_bellman_ford() -> None:
+    rng = np.random.default_rng(1)
+    for g in graphs():
+        paths = BatchedPaths(g)
+        blocked = sample_blocked(g, g.initial_status(), rng, 300)
+        targets = list(range(min(3, g.n_vertices)))
+        fast = paths.to_targets(blocked, targets)
+        for i, t in enumerate(targets):
+            assert np.array_equal(fast[i], core_reference(paths, blocked, t))
+        bf = paths.to_targets_bf(blocked, targets)
+        assert np.array_equal(np.isinf(fast), np.isinf(bf))
+        fin = np.isfinite(bf)
+        assert np.allclose(fast[fin], bf[fin], rtol=1e-12, atol=1e-9)
+
+
+def test_prior_means_equal_numpy() -> None:
+    rng = np.random.default_rng(2)
+    dist = rng.random((400, 30)) * 100
+    dist[rng.random((400, 30)) < 0.05] = np.inf
+    blocked = rng.random((400, 6)) < 0.4
+    rows = np.flatnonzero(rng.random(400) < 0.6)
+    targets = np.array([3, 7, 21, 29])
+    pbp = np.array([-1, 2, -1, 5])
+    via = np.array([0, 4, 0, 9])
+    back = np.array([0.0, 12.5, 0.0, 3.25])
+    got = prior_means(dist, rows, targets, pbp, via, back, blocked, 500.0)
+    for a, t in enumerate(targets):
+        c = dist[rows, t]
+        if pbp[a] >= 0:
+            c = np.where(blocked[rows, pbp[a]], back[a] + dist[rows, via[a]], c)
+        assert got[a] == np.where(np.isfinite(c), c, 500.0).mean()
