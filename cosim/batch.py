@@ -330,14 +330,18 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
 
 def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
               executor: str = "local", address: str | None = None,
-              progress: bool = True) -> tuple[int, int]:
-    """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped)."""
+              progress: bool = True, max_seeds: int | None = None) -> tuple[int, int]:
+    """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped).
+
+    ``max_seeds``: only the config's first N seeds this time (the rest stay for a later run).
+    """
     cfg_path, out = Path(cfg_path), Path(out)
     cfg = load_config(cfg_path)
     prepare_out(cfg_path, cfg, out)
     results = out / "results.csv"
     done = {run_key(r) for r in read_results(results)}
-    tasks = [t for t in expand(cfg, out) if run_key(t) not in done]
+    allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
+    tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed]
     new_file = not results.exists() or results.stat().st_size == 0
     from tqdm import tqdm
 

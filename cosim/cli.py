@@ -320,15 +320,18 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
 @click.option("--executor", type=click.Choice(["local", "ray"]), default="local", show_default=True)
 @click.option("--address", type=str, default=None, help="Ray cluster address (default: local).")
 @click.option("--no-report", is_flag=True, help="Do not rebuild the reports at the end.")
+@click.option("--seeds", "max_seeds", type=click.IntRange(min=1), default=None,
+              help="Run only the config's first N seeds (grow a study in steps; a later run "
+                   "with more, or without the option, continues).")
 def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
-              address: str | None, no_report: bool) -> None:
+              address: str | None, no_report: bool, max_seeds: int | None) -> None:
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
     from cosim.batch import load_config, run_batch
     from cosim.report import build_report
 
     cfg = load_config(config)
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
-    ran, skipped = run_batch(config, out_dir, workers, executor, address)
+    ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds)
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
         summary = build_report(out_dir)

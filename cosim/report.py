@@ -87,6 +87,47 @@ def summarise(df: pd.DataFrame) -> pd.DataFrame:
         columns="order").reset_index(drop=True)
 
 
+#: planner pairs compared on the same seeds in ``compare.md`` when both are in the results
+DEFAULT_PAIRS = (("sap-liap", "sap-iap"), ("sap-dap", "sap-iap"))
+
+
+def compare(df: pd.DataFrame, a: str, b: str) -> pd.DataFrame:
+    """Paired cost difference of planner ``a`` against ``b`` per environment, mode, team, rollouts.
+
+    ``diff_pct`` = 100 * mean(cost_a - cost_b) / mean(cost_b) over the seeds both reached, with
+    its 95% CI; positive means ``a`` drives further.
+    """
+    ok = df[df["ok"]]
+    keys = ["env", "mode", "ugvs", "uavs", "rollouts"]
+    left = ok[ok["planner"] == a][[*keys, "seed", "cost"]]
+    right = ok[ok["planner"] == b][[*keys, "seed", "cost"]]
+    both = left.merge(right, on=[*keys, "seed"], suffixes=("_a", "_b"))
+    rows = []
+    for cell, grp in both.groupby(keys, sort=True):
+        per = 100.0 * (grp["cost_a"] - grp["cost_b"]) / grp["cost_b"].mean()
+        m, ci = mean_ci95(per.tolist())
+        rows.append({**dict(zip(keys, cell, strict=True)), "a": a, "b": b, "n": len(grp),
+                     "diff_pct": round(m, 2),
+                     "diff_ci95": round(ci, 2) if math.isfinite(ci) else math.nan})
+    return pd.DataFrame(rows)
+
+
+def compare_md(tables: list[pd.DataFrame]) -> str:
+    lines = ["Paired travel-cost difference, 100 * mean(cost_A - cost_B) / mean(cost_B) on the "
+             "same seeds (positive: A drives further), ± 95% CI.", ""]
+    for t in tables:
+        if t.empty:
+            continue
+        a, b = t["a"].iloc[0], t["b"].iloc[0]
+        lines += [f"### {a} against {b}", "",
+                  "| mode | env | UGVs | UAVs | rollouts | difference | n |", "|---|---|---|---|---|---|---|"]
+        for r in t.itertuples():
+            lines.append(f"| {r.mode} | {r.env} | {r.ugvs} | {r.uavs} | {r.rollouts} | "
+                         f"{_fmt(r.diff_pct, 2)}% ± {_fmt(r.diff_ci95, 2)} | {r.n} |")
+        lines.append("")
+    return "\n".join(lines)
+
+
 def _fmt(x: float, nd: int = 1) -> str:
     return "--" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{nd}f}"
 
@@ -131,6 +172,40 @@ def table_md(summary: pd.DataFrame) -> str:
                     row += [dist, ap, _fmt(c.plan_time_mean_s, 2), _fmt(c.decisions_mean, 0),
                             str(int(c.n))]
                 lines.append("| " + " | ".join(row) + " |")
+        lines.append("")
+    return "\n".join(lines) + "\n"
+
+
+def reductions_md(summary: pd.DataFrame) -> str:
+    """Compact view: reduction against CTP (%, ± 95% CI) per team and planner, the paper's beside."""
+    lines: list[str] = []
+    for (mode, rollouts), blk in summary.groupby(["mode", "rollouts"], sort=False):
+        envs = list(dict.fromkeys(blk["env"]))
+        n = blk.loc[blk["planner"] != "ctp", "n_paired"]
+        if n.empty:  # CTP alone: nothing to reduce
+            continue
+        seeds = f"{int(n.min())}" if n.min() == n.max() else f"{int(n.min())}-{int(n.max())}"
+        lines += [f"Travel-cost reduction against CTP, {mode} simulator, {rollouts} rollouts, "
+                  f"{seeds} paired seeds per cell: ours ± 95% CI (paper's Table 1)", "",
+                  "| UGVs x UAVs | planner | " + " | ".join(envs) + " |",
+                  "|" + "---|" * (2 + len(envs))]
+        rows = blk[blk["planner"] != "ctp"].assign(order=blk["planner"].map(
+            lambda p: ORDER.index(p) if p in ORDER else 99)).sort_values(["ugvs", "uavs", "order"])
+        for (ugvs, uavs, planner), _ in rows.groupby(["ugvs", "uavs", "planner"], sort=False):
+            row = [f"{ugvs} x {uavs}", NAMES.get(planner, planner)]
+            paper = PAPER_REDUCTION.get((int(ugvs), int(uavs), planner))
+            for e in envs:
+                c = rows[(rows["env"] == e) & (rows["ugvs"] == ugvs) & (rows["uavs"] == uavs)
+                         & (rows["planner"] == planner)]
+                if c.empty:
+                    row.append("")
+                    continue
+                c = c.iloc[0]
+                cell = f"{_fmt(c.reduction_pct)} ± {_fmt(c.reduction_ci95)}"
+                if paper is not None and e in PAPER_ENVS and int(rollouts) == 1000:
+                    cell += f" ({paper[PAPER_ENVS.index(e)]:.1f})"
+                row.append(cell)
+            lines.append("| " + " | ".join(row) + " |")
         lines.append("")
     return "\n".join(lines) + "\n"
 
@@ -201,5 +276,10 @@ def build_report(out: str | Path) -> pd.DataFrame:
     summary = summarise(df)
     summary.to_csv(out / "summary.csv", index=False)
     (out / "table.md").write_text(table_md(summary))
+    (out / "reductions.md").write_text(reductions_md(summary))
+    planners = set(df["planner"])
+    pairs = [compare(df, a, b) for a, b in DEFAULT_PAIRS if a in planners and b in planners]
+    if any(not t.empty for t in pairs):
+        (out / "compare.md").write_text(compare_md(pairs))
     plots(summary, out)
     return summary

@@ -4,13 +4,19 @@ Inputs for one UGV in one belief:
 - node features ``[is_start, is_goal]`` per regular vertex;
 - edge features ``[length / mean_length, p]`` per road, each road stored once (``u -> v``) and
   reversed inside :meth:`ValueChangeGNN.forward`; ``p`` is the belief's blocking probability: the
-  prior for an unknown PBP, 0 for a road known open (or certain), 1 for one known blocked.
+  prior for an unknown PBP, 0 for a road known open (or certain), 1 for one known blocked;
+- with ``features="paths"`` (the default, an extension of the paper's inputs) the shortest-path
+  features of :mod:`sap.gnn_features` are appended to both.
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
 ``[h_u, h_v, e_uv]`` evaluated in both orientations and averaged (so that swapping a road's
 direction gives the same prediction), then Softplus.  Roads with ``p`` in {0, 1} are masked to
-exactly 0.  The output is ``v_c / mean_length``; :func:`predict_value_change` returns metres.
+exactly 0.  With ``gate`` the decoder has a second output, the logit of ``v_c > 0``, trained by
+cross-entropy beside the Huber loss; at prediction time a rejected road's value is exactly 0 (the
+Monte Carlo labels are 0 for almost half the unknown roads, and a regression alone ranks those
+arbitrarily).  The output is ``v_c / mean_length``; :meth:`LIAPPredictor.team_value_change`
+returns metres.
 """
 
 from __future__ import annotations
@@ -25,18 +31,38 @@ from torch import nn
 from torch_geometric.nn import GATv2Conv
 
 from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos
+from sap.gnn_features import EDGE_EXTRA, NODE_EXTRA, path_features
 from sap.graph import RoadGraph
 
 WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
+#: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
+#: Monte Carlo labels are clipped at 0 and the Softplus output never reaches it.
+RESOLUTION = 0.02
 
 
 @dataclass
 class GNNConfig:
-    """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer."""
+    """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer.
+
+    ``features``: ``"paper"`` (the paper's inputs alone) or ``"paths"`` (plus the shortest-path
+    features of :mod:`sap.gnn_features`).  ``gate``: also predict whether ``v_c`` is positive at
+    all (almost half of the Monte Carlo labels are exactly 0).
+    """
 
     hidden: int = 64
-    layers: int = 8
+    layers: int = 4
     heads: int = 4
+    features: str = "paths"
+    #: a second decoder output, the logit of ``v_c > 0``; predictions it rejects are exactly 0
+    gate: bool = True
+
+    @property
+    def node_dim(self) -> int:
+        return 2 + (NODE_EXTRA if self.features == "paths" else 0)
+
+    @property
+    def edge_dim(self) -> int:
+        return 2 + (EDGE_EXTRA if self.features == "paths" else 0)
 
 
 class ValueChangeGNN(nn.Module):
@@ -46,19 +72,25 @@ class ValueChangeGNN(nn.Module):
         super().__init__()
         self.cfg = cfg or GNNConfig()
         d, heads = self.cfg.hidden, self.cfg.heads
-        self.node_enc = nn.Linear(2, d)
-        self.edge_enc = nn.Linear(2, d)
+        if self.cfg.features not in ("paper", "paths"):
+            raise ValueError(f"unknown GNN features {self.cfg.features!r}")
+        self.node_enc = nn.Linear(self.cfg.node_dim, d)
+        self.edge_enc = nn.Linear(self.cfg.edge_dim, d)
         self.convs = nn.ModuleList(
             GATv2Conv(d, d // heads, heads=heads, edge_dim=d, add_self_loops=False)
             for _ in range(self.cfg.layers))
         self.norms = nn.ModuleList(nn.LayerNorm(d) for _ in range(self.cfg.layers))
         self.decoder = nn.Sequential(nn.Linear(3 * d, d), nn.ReLU(), nn.Linear(d, d // 2),
-                                     nn.ReLU(), nn.Linear(d // 2, 1))
+                                     nn.ReLU(), nn.Linear(d // 2, 2 if self.cfg.gate else 1))
         self.out = nn.Softplus()
 
-    def forward(self, x: torch.Tensor, edge_index: torch.Tensor,
-                edge_attr: torch.Tensor) -> torch.Tensor:
-        """``(E,)`` predictions for ``E`` roads given once as ``edge_index`` ``(2, E)``."""
+    def forward(self, x: torch.Tensor, edge_index: torch.Tensor, edge_attr: torch.Tensor,
+                with_gate: bool = False) -> torch.Tensor | tuple[torch.Tensor, torch.Tensor]:
+        """``(E,)`` predictions for ``E`` roads given once as ``edge_index`` ``(2, E)``.
+
+        ``with_gate``: also return the ``(E,)`` logits of ``v_c > 0`` (zeros without a gate);
+        the predictions themselves are never gated here.
+        """
         n_e = edge_index.size(1)
         both = torch.cat([edge_index, edge_index.flip(0)], dim=1)
         e = torch.relu(self.edge_enc(torch.cat([edge_attr, edge_attr], dim=0)))
@@ -69,9 +101,15 @@ class ValueChangeGNN(nn.Module):
         hu, hv = h[edge_index[0]], h[edge_index[1]]
         fwd = self.decoder(torch.cat([hu, hv, e_sym], dim=-1))
         rev = self.decoder(torch.cat([hv, hu, e_sym], dim=-1))
-        pred = self.out(0.5 * (fwd + rev)).squeeze(-1)
+        both_dirs = 0.5 * (fwd + rev)
+        pred = self.out(both_dirs[:, 0])
         p = edge_attr[:, 1]
-        return torch.where((p > 0) & (p < 1), pred, torch.zeros_like(pred))
+        uncertain = (p > 0) & (p < 1)
+        pred = torch.where(uncertain, pred, torch.zeros_like(pred))
+        if not with_gate:
+            return pred
+        logit = both_dirs[:, 1] if self.cfg.gate else torch.zeros_like(pred)
+        return pred, logit
 
 
 @dataclass
@@ -111,6 +149,24 @@ def node_features(n: int, start: int, goal: int) -> torch.Tensor:
     return x
 
 
+def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
+                 edge_attr: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """The model's ``(x, edge_attr)`` from the paper's inputs of one robot's graph.
+
+    ``x`` = ``[is_start, is_goal]``, ``edge_attr`` = ``[length, p]``; with ``"paths"`` the
+    shortest-path features are appended (``p`` stays column 1, the mask).
+    """
+    if features == "paper":
+        return x, edge_attr
+    start = int(torch.argmax(x[:, 0]))
+    goal = int(torch.argmax(x[:, 1]))
+    ea = edge_attr.numpy()
+    node, edge = path_features(x.size(0), edge_index.numpy(), ea[:, 0].astype(float),
+                               ea[:, 1].astype(float), start, goal)
+    return (torch.cat([x, torch.from_numpy(node)], dim=1),
+            torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
+
+
 def start_vertex(graph: RoadGraph, pos: UgvPos, status: np.ndarray) -> int:
     """The regular vertex a UGV's prediction starts from: where it is, or the nearer road end.
 
@@ -146,7 +202,9 @@ class LIAPPredictor:
         if not path.is_file():
             raise FileNotFoundError(f"GNN weights not found: {path} (cosim train-gnn makes them)")
         blob = torch.load(path, map_location="cpu", weights_only=False)
-        self.model = ValueChangeGNN(GNNConfig(**blob["config"]))
+        # weights saved before the feature option existed use the paper's inputs
+        self.model = ValueChangeGNN(GNNConfig(**{"features": "paper", "gate": False,
+                                                 **blob["config"]}))
         self.model.load_state_dict(blob["state_dict"])
         self.model.eval()
         self.meta = blob.get("meta", {})
@@ -161,13 +219,20 @@ class LIAPPredictor:
             return out
         gt = graph_tensors(graph, status)
         n = graph.n_vertices
-        xs = [node_features(n, start_vertex(graph, pos, status), goal) for pos, goal in robots]
+        feats = self.model.cfg.features
+        inputs = [model_inputs(feats, node_features(n, start_vertex(graph, pos, status), goal),
+                               gt.edge_index, gt.edge_attr) for pos, goal in robots]
         # one batched forward pass: the robots' copies of the graph side by side
-        r = len(xs)
-        x = torch.cat(xs, dim=0)
+        r = len(inputs)
+        x = torch.cat([xi for xi, _ in inputs], dim=0)
         ei = torch.cat([gt.edge_index + i * n for i in range(r)], dim=1)
-        ea = gt.edge_attr.repeat(r, 1)
-        pred = self.model(x, ei, ea).reshape(r, -1).sum(0).numpy() * gt.scale
+        ea = torch.cat([ai for _, ai in inputs], dim=0)
+        pred, logit = self.model(x, ei, ea, with_gate=True)
+        # the labels are clipped at 0: a prediction the gate rejects, or below the resolution,
+        # means "no change"
+        zero = (pred < RESOLUTION) | (logit < 0) if self.model.cfg.gate else pred < RESOLUTION
+        pred = torch.where(zero, torch.zeros_like(pred), pred).reshape(r, -1)
+        pred = pred.sum(0).numpy() * gt.scale
         has = gt.road_pbp >= 0
         out[gt.road_pbp[has]] = pred[has]
         out[status != UNKNOWN] = 0.0

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
-from sap.gnn import GNNConfig, ValueChangeGNN
+from sap.gnn import GNNConfig, ValueChangeGNN, model_inputs
 from sap.gnn_data import Example
 
 
@@ -29,6 +29,8 @@ class TrainConfig:
     certain_weight: float = 0.05
     val_fraction: float = 0.1
     patience: int = 10
+    #: weight of the gate's cross-entropy beside the Huber loss
+    gate_weight: float = 0.5
     seed: int = 0
     seconds: float = 1200.0
     model: GNNConfig = field(default_factory=GNNConfig)
@@ -47,6 +49,17 @@ def collate(batch: list[Example]) -> tuple[torch.Tensor, ...]:
     return torch.cat(xs), torch.cat(eis, dim=1), torch.cat(eas), torch.cat(ys)
 
 
+def with_model_inputs(data: list[Example], features: str) -> list[Example]:
+    """Examples as the model takes them (the shards store the paper's inputs alone)."""
+    if features == "paper":
+        return data
+    out = []
+    for ex in data:
+        x, ea = model_inputs(features, ex["x"], ex["edge_index"], ex["edge_attr"])
+        out.append({**ex, "x": x, "edge_attr": ea})
+    return out
+
+
 def weighted_huber(pred: torch.Tensor, y: torch.Tensor, p: torch.Tensor, delta: float,
                    certain_weight: float) -> torch.Tensor:
     w = torch.where((p > 0) & (p < 1), torch.ones_like(p), torch.full_like(p, certain_weight))
@@ -54,14 +67,32 @@ def weighted_huber(pred: torch.Tensor, y: torch.Tensor, p: torch.Tensor, delta: 
     return (w * loss).mean()
 
 
+def gate_loss(logit: torch.Tensor, y: torch.Tensor, p: torch.Tensor) -> torch.Tensor:
+    """Binary cross-entropy of ``v_c > 0`` on the uncertain roads (the others are masked)."""
+    unc = (p > 0) & (p < 1)
+    if not unc.any():
+        return logit.sum() * 0.0
+    return torch.nn.functional.binary_cross_entropy_with_logits(logit[unc], (y[unc] > 0).float())
+
+
+def loss_of(model: ValueChangeGNN, x: torch.Tensor, ei: torch.Tensor, ea: torch.Tensor,
+            y: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+    pred, logit = model(x, ei, ea, with_gate=True)
+    loss = weighted_huber(pred, y, ea[:, 1], cfg.delta, cfg.certain_weight)
+    if model.cfg.gate:
+        loss = loss + cfg.gate_weight * gate_loss(logit, y, ea[:, 1])
+    return loss
+
+
 def evaluate(model: ValueChangeGNN, data: list[Example], cfg: TrainConfig) -> float:
     model.eval()
+    data = with_model_inputs(data, model.cfg.features) if data and \
+        data[0]["x"].size(1) != model.cfg.node_dim else data
     total, count = 0.0, 0
     with torch.no_grad():
         for i in range(0, len(data), cfg.batch_size):
             x, ei, ea, y = collate(data[i:i + cfg.batch_size])
-            total += float(weighted_huber(model(x, ei, ea), y, ea[:, 1], cfg.delta,
-                                          cfg.certain_weight)) * y.numel()
+            total += float(loss_of(model, x, ei, ea, y, cfg)) * y.numel()
             count += y.numel()
     return total / max(count, 1)
 
@@ -70,6 +101,7 @@ def train(data: list[Example], cfg: TrainConfig | None = None,
           log: bool = False) -> tuple[ValueChangeGNN, dict]:
     """Fit a model; returns the best-on-validation model and a history dict."""
     cfg = cfg or TrainConfig()
+    data = with_model_inputs(data, cfg.model.features)
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(1)
     rng = np.random.default_rng(cfg.seed)
@@ -89,7 +121,7 @@ def train(data: list[Example], cfg: TrainConfig | None = None,
         run, cnt = 0.0, 0
         for i in range(0, len(tr), cfg.batch_size):
             x, ei, ea, y = collate([tr[j] for j in perm[i:i + cfg.batch_size]])
-            loss = weighted_huber(model(x, ei, ea), y, ea[:, 1], cfg.delta, cfg.certain_weight)
+            loss = loss_of(model, x, ei, ea, y, cfg)
             opt.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)

@@ -159,10 +159,15 @@ class SAPPlanner:
             out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
         else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
-            speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
-            dist = flight_distance(self.graph, state, uav)
-            out = top_k(iap_scores(self.graph, state, uav, self._vc, speed, dist), state.status,
-                        taken, self.top_k, dist)
+            key = (uav, state.uav_xy[uav], state.status.tobytes(), taken)
+            memo = self._memo.get(key)
+            if memo is None:  # the same UAV place and belief recur across the tree
+                speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
+                dist = flight_distance(self.graph, state, uav)
+                memo = top_k(iap_scores(self.graph, state, uav, self._vc, speed, dist),
+                             state.status, taken, self.top_k, dist)
+                self._memo[key] = memo
+            out = list(memo)
         self._ap += time.perf_counter() - t0
         return out
 
@@ -171,6 +176,7 @@ class SAPPlanner:
 
         t0 = time.perf_counter()
         self._ap = 0.0
+        self._memo: dict[tuple, list[int]] = {}
         if self.pruning == "iap":
             self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
             self._ap = time.perf_counter() - t0

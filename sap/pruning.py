@@ -133,7 +133,13 @@ def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int,
     if cand.size == 0:
         return []
     tb = tie_break[cand] if tie_break is not None else np.zeros(cand.size)
-    order = np.lexsort((cand, tb, -scores[cand]))
+    sc = scores[cand]
+    if k == 1:  # the first of the lexicographic order below, without sorting
+        best = sc == sc.max()
+        if tie_break is not None and best.sum() > 1:
+            best &= tb == tb[best].min()
+        return [int(cand[np.argmax(best)])]
+    order = np.lexsort((cand, tb, -sc))
     return [int(c) for c in cand[order[:k]]]
 
 

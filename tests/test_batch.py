@@ -135,3 +135,29 @@ def test_ray_executor_matches_local(tmp_path: Path) -> None:
                 for r in rows_of(out)}
 
     assert strip(tmp_path / "ray") == strip(tmp_path / "local")
+
+
+def test_compare_pairs_planners_on_the_same_seeds() -> None:
+    import pandas as pd
+
+    from cosim.report import compare
+
+    rows = []
+    for seed, (iap, liap) in enumerate([(100.0, 110.0), (200.0, 190.0), (300.0, 330.0)]):
+        for planner, cost in (("sap-iap", iap), ("sap-liap", liap)):
+            rows.append({"env": "random", "mode": "graph", "ugvs": 1, "uavs": 1, "rollouts": 10,
+                         "seed": seed, "planner": planner, "cost": cost, "ok": True})
+    rows.append({**rows[-1], "seed": 9})  # no sap-iap partner: left out
+    t = compare(pd.DataFrame(rows), "sap-liap", "sap-iap")
+    assert len(t) == 1 and t["n"].iloc[0] == 3
+    # mean difference (10 - 10 + 30) / 3 = 10 m against a mean of 200 m
+    assert t["diff_pct"].iloc[0] == pytest.approx(5.0)
+
+
+def test_seeds_option_grows_a_study_in_steps(tmp_path: Path) -> None:
+    cfg = write(tmp_path, GRID.replace('planners = ["ctp", "sap-dap"]', 'planners = ["ctp"]'))
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--seeds", "1"]) == 0
+    assert [r["seed"] for r in rows_of(out)] == ["0"]
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    assert sorted(r["seed"] for r in rows_of(out)) == ["0", "1"]

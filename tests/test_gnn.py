@@ -3,8 +3,18 @@ import pytest
 import torch
 
 from sap.belief import BLOCKED, OPEN, at_node
-from sap.gnn import WEIGHTS, GNNConfig, LIAPPredictor, ValueChangeGNN, graph_tensors, start_vertex
+from sap.gnn import (
+    WEIGHTS,
+    GNNConfig,
+    LIAPPredictor,
+    ValueChangeGNN,
+    graph_tensors,
+    model_inputs,
+    node_features,
+    start_vertex,
+)
 from sap.gnn_data import delaunay_graph, make_shard
+from sap.gnn_features import path_features
 from sap.gnn_train import TrainConfig, evaluate, train
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
@@ -14,7 +24,7 @@ from sap.worlds import trial_world
 from tests.conftest import load, two_routes
 
 
-def _inputs(seed=0):
+def _inputs(seed=0, features="paths"):
     g = build_graph(delaunay_graph(np.random.default_rng(seed), 20))
     status = g.initial_status()
     status[:3] = [OPEN, BLOCKED, OPEN]
@@ -22,7 +32,36 @@ def _inputs(seed=0):
     x = torch.zeros(g.n_vertices, 2)
     x[0, 0] = 1
     x[5, 1] = 1
+    x, ea = model_inputs(features, x, gt.edge_index, gt.edge_attr)
+    gt.edge_attr = ea
     return g, status, gt, x
+
+
+def test_path_features_on_two_routes():
+    """s-g direct (10 m, uncertain) beside the certain detour s-m-g (15 + 15 m); units of D = 10."""
+    _, g = two_routes()
+    gt = graph_tensors(g, g.initial_status())
+    ea = gt.edge_attr.numpy().astype(float)
+    node, edge = path_features(3, gt.edge_index.numpy(), ea[:, 0], ea[:, 1], 0, 1)
+    # vertices s, g, m: optimistic from s / to g, pessimistic from s / to g
+    assert node == pytest.approx(np.array([[0, 1, 0, 3], [1, 0, 3, 0], [1.5, 1.5, 1.5, 1.5]]))
+    roads = {tuple(sorted(map(int, gt.edge_index[:, i]))): edge[i] for i in range(3)}
+    # [slack, pessimistic gain, optimistic drop, risk-weighted slack, risk-weighted drop]; with
+    # p = 0.5 the direct road weighs 20 m in the risk-weighted graph, still below the 30 m detour
+    assert roads[(0, 2)] == pytest.approx([2.0, 0.0, 0.0, 1.0, 0.0])
+    assert roads[(1, 2)] == pytest.approx([2.0, 0.0, 0.0, 1.0, 0.0])
+    assert roads[(0, 1)] == pytest.approx([0.0, 2.0, 2.0, 0.0, 1.0])
+    # the paper's inputs are the first columns; p stays the mask column
+    x, full = model_inputs("paths", node_features(3, 0, 1), gt.edge_index, gt.edge_attr)
+    assert x.shape == (3, 6) and full.shape == (3, 7)
+    assert torch.equal(full[:, :2], gt.edge_attr)
+
+
+def test_paper_inputs_model_still_runs():
+    torch.manual_seed(0)
+    _, _, gt, x = _inputs(features="paper")
+    model = ValueChangeGNN(GNNConfig(hidden=16, layers=2, heads=2, features="paper"))
+    assert model(x, gt.edge_index, gt.edge_attr).shape == (gt.edge_index.size(1),)
 
 
 def test_shapes_masking_nonnegative():
@@ -45,9 +84,12 @@ def test_swapping_a_road_direction_gives_the_same_prediction():
     model = ValueChangeGNN(GNNConfig(hidden=16, layers=2, heads=2)).eval()
     ei = gt.edge_index.clone()
     ei[:, ::2] = ei.flip(0)[:, ::2]
+    base = gt.edge_attr[:, :2]
+    x2, ea2 = model_inputs("paths", x[:, :2], ei, base)  # features recomputed on the swapped roads
+    assert torch.equal(x2, x) and torch.allclose(ea2, gt.edge_attr)
     with torch.no_grad():
         a = model(x, gt.edge_index, gt.edge_attr)
-        b = model(x, ei, gt.edge_attr)
+        b = model(x2, ei, ea2)
     assert torch.allclose(a, b, atol=1e-5)
 
 
