@@ -330,18 +330,25 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
 
 def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
               executor: str = "local", address: str | None = None,
-              progress: bool = True, max_seeds: int | None = None) -> tuple[int, int]:
+              progress: bool = True, max_seeds: int | None = None,
+              only_planners: list[str] | None = None) -> tuple[int, int]:
     """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped).
 
-    ``max_seeds``: only the config's first N seeds this time (the rest stay for a later run).
+    ``max_seeds``: only the config's first N seeds this time; ``only_planners``: only these of
+    the config's planners (the rest stay for a later run).
     """
     cfg_path, out = Path(cfg_path), Path(out)
     cfg = load_config(cfg_path)
+    unknown = sorted(set(only_planners or []) - set(cfg.planners))
+    if unknown:
+        raise ConfigError(f"--only-planners: {', '.join(unknown)} not in the config's planners "
+                          f"({', '.join(cfg.planners)})")
     prepare_out(cfg_path, cfg, out)
     results = out / "results.csv"
     done = {run_key(r) for r in read_results(results)}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
-    tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed]
+    tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
+             and (not only_planners or t["planner"] in only_planners)]
     new_file = not results.exists() or results.stat().st_size == 0
     from tqdm import tqdm
 

@@ -323,15 +323,21 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
 @click.option("--seeds", "max_seeds", type=click.IntRange(min=1), default=None,
               help="Run only the config's first N seeds (grow a study in steps; a later run "
                    "with more, or without the option, continues).")
+@click.option("--only-planners", type=str, default=None,
+              help="Comma-separated planners of the config to run this time (the others stay "
+                   "for a later run).")
 def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
-              address: str | None, no_report: bool, max_seeds: int | None) -> None:
+              address: str | None, no_report: bool, max_seeds: int | None,
+              only_planners: str | None) -> None:
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
     from cosim.batch import load_config, run_batch
     from cosim.report import build_report
 
     cfg = load_config(config)
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
-    ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds)
+    only = [p.strip() for p in only_planners.split(",") if p.strip()] if only_planners else None
+    ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds,
+                             only_planners=only)
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
         summary = build_report(out_dir)

@@ -161,3 +161,17 @@ def test_seeds_option_grows_a_study_in_steps(tmp_path: Path) -> None:
     assert [r["seed"] for r in rows_of(out)] == ["0"]
     assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
     assert sorted(r["seed"] for r in rows_of(out)) == ["0", "1"]
+
+
+def test_only_planners_runs_part_of_the_grid(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    cfg = write(tmp_path, GRID.replace("seeds = 2", "seeds = 1"))
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1",
+                 "--only-planners", "ctp"]) == 0
+    assert [r["planner"] for r in rows_of(out)] == ["ctp"]
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    assert sorted(r["planner"] for r in rows_of(out)) == ["ctp", "sap-dap"]
+    capsys.readouterr()
+    assert main(["batch", str(cfg), "--out", str(out), "--only-planners", "sap-iap"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "sap-iap" in err[0]
