@@ -165,8 +165,8 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
 
 @cli.command("train-gnn")
 @click.option("--seed", type=int, default=0, show_default=True)
-@click.option("--examples", type=click.IntRange(min=10), default=6000, show_default=True)
-@click.option("--epochs", type=click.IntRange(min=1), default=60, show_default=True)
+@click.option("--examples", type=click.IntRange(min=10), default=24000, show_default=True)
+@click.option("--epochs", type=click.IntRange(min=1), default=30, show_default=True)
 @click.option("--minutes", type=click.FloatRange(min=0.1), default=20.0, show_default=True,
               help="Wall-time cap of the training loop.")
 @click.option("--workers", type=click.IntRange(min=1), default=2, show_default=True)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from networks.generators import generate
-from sap.belief import initial_state
+from sap.belief import BLOCKED, OPEN, UNKNOWN, initial_state
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig, TeamMCTS
 from sap.planners import SAPPlanner
@@ -181,3 +181,21 @@ def test_planners_accept_a_position_expressed_from_the_pbp_side() -> None:
         st = TeamState(g.initial_status(), [(pbp, 0, 1.0)], [1], [False], uavs)
         route = pl.decide(st, np.random.default_rng(0)).ugv_routes[0]
         assert route is not None and route[0] in (pbp, 0)
+
+
+def test_top_1_is_the_first_of_the_lexicographic_order() -> None:
+    """k = 1 skips the sort: best score, then the smaller tie-break, then the smaller index."""
+    rng = np.random.default_rng(5)
+    for _ in range(3000):
+        k = int(rng.integers(1, 10))
+        scores = rng.choice([0.0, -0.0, 0.5, 1.0, 2.0], k)
+        status = rng.choice([UNKNOWN, OPEN, BLOCKED], k)
+        tie = rng.choice([1.0, 2.0, 3.0], k) if rng.random() < 0.7 else None
+        taken = frozenset(int(x) for x in rng.choice(k, int(rng.integers(0, 2))))
+        valid = status == UNKNOWN
+        valid[list(taken)] = False
+        cand = np.flatnonzero(valid)
+        tb = tie[cand] if tie is not None else np.zeros(cand.size)
+        expect = [int(cand[np.lexsort((cand, tb, -scores[cand]))[0]])] if cand.size else []
+        assert top_k(scores, status, taken, 1, tie) == expect
+        assert top_k(scores, status, taken, 1, tie) == top_k(scores, status, taken, 2, tie)[:1]
