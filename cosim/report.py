@@ -187,8 +187,8 @@ def reductions_md(summary: pd.DataFrame) -> str:
         seeds = f"{int(n.min())}" if n.min() == n.max() else f"{int(n.min())}-{int(n.max())}"
         lines += [f"Travel-cost reduction against CTP, {mode} simulator, {rollouts} rollouts, "
                   f"{seeds} paired seeds per cell: ours ± 95% CI (paper's Table 1)", "",
-                  "| UGVs x UAVs | planner | " + " | ".join(envs) + " |",
-                  "|" + "---|" * (2 + len(envs))]
+                  "| UGVs x UAVs | planner | " + " | ".join(envs) + " | seeds |",
+                  "|" + "---|" * (3 + len(envs))]
         rows = blk[blk["planner"] != "ctp"].assign(order=blk["planner"].map(
             lambda p: ORDER.index(p) if p in ORDER else 99)).sort_values(["ugvs", "uavs", "order"])
         for (ugvs, uavs, planner), _ in rows.groupby(["ugvs", "uavs", "planner"], sort=False):
@@ -205,6 +205,10 @@ def reductions_md(summary: pd.DataFrame) -> str:
                 if paper is not None and e in PAPER_ENVS and int(rollouts) == 1000:
                     cell += f" ({paper[PAPER_ENVS.index(e)]:.1f})"
                 row.append(cell)
+            cell_n = rows[(rows["ugvs"] == ugvs) & (rows["uavs"] == uavs)
+                          & (rows["planner"] == planner)]["n_paired"]
+            row.append(str(int(cell_n.min())) if cell_n.min() == cell_n.max()
+                       else f"{int(cell_n.min())}-{int(cell_n.max())}")
             lines.append("| " + " | ".join(row) + " |")
         lines.append("")
     return "\n".join(lines) + "\n"
