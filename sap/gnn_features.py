@@ -67,7 +67,7 @@ def _removal_deltas(n: int, u: np.ndarray, v: np.ndarray, w: np.ndarray, keep: n
 
 def path_features(n: int, edge_index: np.ndarray, length: np.ndarray, p: np.ndarray,
                   start: int, goal: int) -> tuple[np.ndarray, np.ndarray]:
-    """``(n, 4)`` vertex and ``(E, 2)`` road features for one robot (see the module docstring).
+    """``(n, 4)`` vertex and ``(E, 5)`` road features for one robot (see the module docstring).
 
     ``edge_index`` ``(2, E)`` lists each road once; ``length`` in any unit (it cancels out); ``p``
     the belief's blocking probability (0 known open or certain, 1 known blocked).

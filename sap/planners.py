@@ -148,6 +148,7 @@ class SAPPlanner:
         self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
         self._ap = 0.0
         self._vc: np.ndarray | None = None
+        self._memo: dict[tuple, list[int]] = {}  # drone candidates of one decision
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
         from sap.pruning import dap_scores, flight_distance, iap_scores, top_k
@@ -159,7 +160,7 @@ class SAPPlanner:
             out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
         else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
-            key = (uav, state.uav_xy[uav], state.status.tobytes(), taken)
+            key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
             memo = self._memo.get(key)
             if memo is None:  # the same UAV place and belief recur across the tree
                 speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
@@ -176,7 +177,7 @@ class SAPPlanner:
 
         t0 = time.perf_counter()
         self._ap = 0.0
-        self._memo: dict[tuple, list[int]] = {}
+        self._memo = {}
         if self.pruning == "iap":
             self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
             self._ap = time.perf_counter() - t0
