@@ -47,6 +47,13 @@ def mission(net: Path, planner: str, blocked: bool, uavs: int = 0, fcd: Path | N
     return ng, m.run()
 
 
+def optimistic_mission(ng, start: str, goal: str) -> Mission:
+    """A mission of the optimistic planner from ``start`` to ``goal`` in the all-blocked world."""
+    team = [(ng.vertex(start), ng.vertex(goal))]
+    return Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                   np.random.default_rng(0))
+
+
 def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     net = two_route_net(tmp_path, 0.2)
     fcd = tmp_path / "fcd.xml"
@@ -75,9 +82,7 @@ def test_after_a_turn_back_the_ugv_is_on_its_own_side(tmp_path: Path) -> None:
     """Positions read while a turned-back UGV drives home keep it on the start side of the PBP."""
     net = two_route_net(tmp_path, 0.2)
     ng = read_net(net)
-    team = [(ng.vertex("s"), ng.vertex("g"))]
-    m = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
-                np.random.default_rng(0))
+    m = optimistic_mission(ng, "s", "g")
     seen = []
     orig = m._observe
 
@@ -139,9 +144,7 @@ def test_closed_road_cannot_be_passed(tmp_path: Path) -> None:
 
     net = two_route_net(tmp_path, 0.5)
     ng = read_net(net)
-    team = [(ng.vertex("s"), ng.vertex("g"))]
-    m = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
-                np.random.default_rng(0))
+    m = optimistic_mission(ng, "s", "g")
     m._start_sumo()
     try:
         m._place_barriers()
@@ -284,9 +287,7 @@ def test_a_turn_the_junction_does_not_offer(tmp_path: Path) -> None:
                    capture_output=True)
     ng = read_net(net, keep={"a", "c"})
     assert "bc" not in ng.successors["ab"]
-    team = [(ng.vertex("a"), ng.vertex("c"))]
-    res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
-                  np.random.default_rng(0)).run()
+    res = optimistic_mission(ng, "a", "c").run()
     assert res.reached, res.error
     assert [e.event for e in res.events] == ["depart", "turn", "goal"]
     assert res.cost == pytest.approx(200.0, abs=5.0)

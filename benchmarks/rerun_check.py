@@ -1,0 +1,51 @@
+"""Rerun committed batch rows and compare them exactly: did a change alter any plan, and how much
+faster is it?
+
+    python benchmarks/rerun_check.py reports/paper_table1 --seed 0 [--workers 2] [--env random]
+
+Takes the rows of ``--seed`` from ``DIR/results.csv``, reruns each as the batch would (the tasks
+come from ``DIR/config.toml`` through :func:`cosim.batch.expand`) and reports the rows whose cost
+per UGV or number of decisions differ, and the summed run wall time then and now (CPU seconds:
+each run is single-threaded).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from cosim.batch import expand, load_config, read_results, run_key, run_one
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("batch_dir", type=Path)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--env", action="append", help="only these environments (repeatable)")
+    args = ap.parse_args()
+    old = {run_key(r): r for r in read_results(args.batch_dir / "results.csv")
+           if int(r["seed"]) == args.seed and (not args.env or r["env"] in args.env)}
+    tasks = [t for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
+             if run_key(t) in old]
+    t0 = time.perf_counter()
+    differ, wall_old, wall_new = 0, 0.0, 0.0
+    with ProcessPoolExecutor(args.workers) as pool:
+        for task, row in zip(tasks, pool.map(run_one, tasks), strict=True):
+            ref = old[run_key(task)]
+            wall_old += float(ref["wall_s"])
+            wall_new += float(row["wall_s"])
+            if row["cost_per_ugv"] != ref["cost_per_ugv"] or \
+                    int(row["decisions"]) != int(ref["decisions"]):
+                differ += 1
+                print(f"DIFF {run_key(task)}: {ref['cost_per_ugv']} -> {row['cost_per_ugv']} "
+                      f"{row['error']}", flush=True)
+    print(f"{len(tasks)} runs of seed {args.seed}, {differ} differ; run wall time then "
+          f"{wall_old:.0f} s, now {wall_new:.0f} s ({wall_old / max(wall_new, 1e-9):.1f}x); "
+          f"elapsed {time.perf_counter() - t0:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
