@@ -22,8 +22,6 @@ from pathlib import Path
 
 import numpy as np
 
-NO_UAV = ("ctp", "optimistic", "exact")
-
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,
             graph_row: dict | None = None) -> dict:
@@ -35,7 +33,7 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     from networks.generators import generate
     from networks.sumo_net import read_net, scenario_to_net
     from sap.mcts import MCTSConfig
-    from sap.planners import make_planner
+    from sap.planners import NO_UAV, make_planner
     from sap.simulator import run_trial
     from sap.worlds import trial_world
 
@@ -47,10 +45,10 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
         uav_starts = [] if planner in NO_UAV else [team[j % ugvs][0] for j in range(uavs)]
         world = trial_world(ng.graph, team, seed, 0)
         cfg = MCTSConfig(rollouts=rollouts)
-        sumo = Mission(ng, make_planner(planner, ng.graph, team, cfg), world, team, uav_starts,
+        sumo = Mission(ng, make_planner(planner, ng.graph, team, cfg, world=world), world, team, uav_starts,
                        np.random.default_rng([seed, 0, 1]), seed=seed).run()
     if graph_row is None:
-        graph = run_trial(ng.graph, make_planner(planner, ng.graph, team, cfg), world, team,
+        graph = run_trial(ng.graph, make_planner(planner, ng.graph, team, cfg, world=world), world, team,
                           uav_starts, np.random.default_rng([seed, 0, 1]))
         g_cost, g_reached, g_steps = graph.cost, graph.reached, graph.steps
     else:  # the graph simulator does not depend on SUMO: reuse its row

@@ -23,12 +23,10 @@ from networks.generators import generate
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
 from sap.paths import BatchedPaths
-from sap.planners import make_planner
+from sap.planners import NO_UAV, make_planner
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
 from sap.worlds import trial_world
-
-NO_UAV = ("ctp", "optimistic", "exact")
 
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int) -> dict:
@@ -36,7 +34,7 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     scn = generate(env, seed, ugvs, uavs)
     g = build_graph(scn)
     world = trial_world(g, scn.ugvs, seed, 0)
-    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=rollouts))
+    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=rollouts), world=world)
     res = run_trial(g, pl, world, scn.ugvs, [] if planner in NO_UAV else scn.uavs,
                     np.random.default_rng([seed, 1]))
     dist = BatchedPaths(g).to_targets(world[None], sorted({q for _, q in scn.ugvs}))

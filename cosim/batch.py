@@ -41,9 +41,8 @@ from typing import Any
 
 from networks.generators import ENVIRONMENTS
 from networks.sumo_net import NetworkError
-from sap.planners import PLANNERS
+from sap.planners import NO_UAV, PLANNERS
 
-NO_UAV = ("ctp", "optimistic", "exact")
 KEY = ["env", "mode", "planner", "ugvs", "uavs", "rollouts", "seed"]
 COLUMNS = [*KEY, "env_kind", "cost", "cost_per_ugv", "mission_time_s", "decisions",
            "plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s", "reached", "error", "wall_s"]
@@ -279,7 +278,7 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
                       for j in range(uavs)]
     world = trial_world(graph, team, seed, 0)
     cfg = MCTSConfig(rollouts=int(task["rollouts"]), uav_speed_ratio=float(task["uav_speed_ratio"]))
-    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]))
+    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]), world=world)
     rng = np.random.default_rng([seed, 0, 1])
     if mode == "graph":
         from sap.simulator import run_trial

@@ -19,7 +19,7 @@ from networks.generators import ENVIRONMENTS, generate
 from sap.exact import TooLargeError, exact_values
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
-from sap.planners import PLANNERS, make_planner
+from sap.planners import NO_UAV, PLANNERS, make_planner
 from sap.scenario import Scenario, ScenarioError, load_scenario, save_scenario
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
@@ -109,8 +109,9 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     graph = build_graph(scn)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
                      uav_speed_ratio=uav_speed_ratio)
-    try:
-        pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k)
+    try:  # (the clairvoyant bound is built again on each trial's own world below)
+        pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
+                          world=np.zeros(graph.n_pbps, dtype=bool))
     except (ValueError, TooLargeError) as exc:
         raise InputError(str(exc)) from None
     out_path = Path(out)
@@ -136,7 +137,9 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
             except UnsolvableError as exc:
                 raise InputError(f"scenario {scn.name}: {exc}") from None
             rng = np.random.default_rng([seed, t, 1])
-            uav_starts = [] if planner in ("ctp", "optimistic", "exact") else scn.uavs
+            if planner == "clairvoyant":  # the bound reads each trial's own world
+                pl = make_planner(planner, graph, scn.ugvs, world=world)
+            uav_starts = [] if planner in NO_UAV else scn.uavs
             res = run_trial(graph, pl, world, scn.ugvs, uav_starts, rng,
                             uav_speed_ratio=uav_speed_ratio)
             writer.writerow({

@@ -19,9 +19,10 @@ import pandas as pd
 
 from sap.stats import mean_ci95
 
-ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact"]
+ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant"]
 NAMES = {"ctp": "CTP", "sap": "SAP", "sap-dap": "SAP-DAP", "sap-iap": "SAP-IAP",
-         "sap-liap": "SAP-LIAP", "optimistic": "optimistic", "exact": "exact"}
+         "sap-liap": "SAP-LIAP", "optimistic": "optimistic", "exact": "exact",
+         "clairvoyant": "clairvoyant (bound)"}
 # The paper's Table 1: travel-cost reduction against CTP (%), by (UGVs, UAVs, planner), for
 # bridges / islands / random (1000 rollouts).
 PAPER_REDUCTION = {

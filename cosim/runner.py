@@ -145,7 +145,8 @@ def run_mission(spec: MissionSpec, out: Path | None = None, prep: Prepared | Non
                      exploration=spec.exploration,
                      uav_speed_ratio=spec.cosim["uav_speed_ratio"])
     try:
-        planner = make_planner(spec.planner, prep.ng.graph, prep.team, cfg, top_k=spec.top_k)
+        planner = make_planner(spec.planner, prep.ng.graph, prep.team, cfg, top_k=spec.top_k,
+                               world=prep.world)
     except ValueError as exc:
         raise NetworkError(str(exc)) from None
     fcd = None

@@ -1,6 +1,7 @@
 """Team planners: the interface the simulators call, the CTP baseline and the optimistic reference.
 
-A planner sees only the shared belief (:class:`sap.belief.TeamState`), never the hidden world.
+A planner sees only the shared belief (:class:`sap.belief.TeamState`), never the hidden world;
+the one exception is :class:`ClairvoyantPlanner`, a bound for reports rather than a planner.
 """
 
 from __future__ import annotations
@@ -50,9 +51,13 @@ class OptimisticPlanner:
     def __init__(self, graph: RoadGraph) -> None:
         self.graph = graph
 
+    def _blocked(self, state: TeamState) -> np.ndarray:
+        """``(K,)`` PBPs the routes avoid: those known to be blocked."""
+        return state.status == BLOCKED
+
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
         t0 = time.perf_counter()
-        blocked = state.status == BLOCKED
+        blocked = self._blocked(state)
         n = self.graph.n_vertices
         routes: list[list[int] | None] = []
         for pos, goal, done in zip(state.ugv_pos, state.ugv_goal, state.ugv_done, strict=True):
@@ -63,13 +68,36 @@ class OptimisticPlanner:
             _, prev = dijkstra(self.graph, src, blocked, target=goal)
             path = path_to(prev, src, goal)
             if not path:
-                raise RuntimeError("goal unreachable under the free-space assumption")
+                raise RuntimeError(f"goal unreachable for the {self.name} planner")
             for i, x in enumerate(path):
                 if x >= n and state.status[x - n] == UNKNOWN and not (i == 0 and pos[1] < 0):
                     path = path[:i + 1]
                     break
             routes.append(path)
         return Decision(routes, [None] * len(state.uav_xy), time.perf_counter() - t0)
+
+
+class ClairvoyantPlanner(OptimisticPlanner):
+    """The clairvoyant bound: each UGV drives its shortest route in the hidden ``world``.
+
+    It reads the world it is evaluated in (``(K,)`` bool, True = blocked), so no planner can drive
+    less on that world; reports show it as the most any scouting could save.  Routes still stop at
+    the first PBP not yet observed, so the simulators record the same events as for a planner.
+    UAVs stay where they are.
+    """
+
+    name = "clairvoyant"
+
+    def __init__(self, graph: RoadGraph, world: np.ndarray) -> None:
+        super().__init__(graph)
+        world = np.asarray(world, dtype=bool)
+        if world.shape != (graph.n_pbps,):
+            raise ValueError(f"the clairvoyant planner needs the hidden world of all "
+                             f"{graph.n_pbps} PBPs, got shape {world.shape}")
+        self.world = world
+
+    def _blocked(self, state: TeamState) -> np.ndarray:
+        return self.world | (state.status == BLOCKED)
 
 
 class CTPPlanner:
@@ -191,12 +219,19 @@ class SAPPlanner:
                         info={"value": res.value, "tree_nodes": res.tree_nodes})
 
 
-PLANNERS = ("ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact")
+PLANNERS = ("ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant")
+
+#: planners that never fly a UAV (their runs are recorded with 0 UAVs)
+NO_UAV = ("ctp", "optimistic", "exact", "clairvoyant")
 
 
 def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
-                 config: MCTSConfig | None = None, top_k: int = 1) -> Planner:
-    """Build a planner by its CLI name (see :data:`PLANNERS`)."""
+                 config: MCTSConfig | None = None, top_k: int = 1,
+                 world: np.ndarray | None = None) -> Planner:
+    """Build a planner by its CLI name (see :data:`PLANNERS`).
+
+    ``world``: the hidden world of the mission, read only by ``"clairvoyant"`` (which needs it).
+    """
     if name == "ctp":
         return CTPPlanner(graph, config)
     if name == "optimistic":
@@ -204,6 +239,10 @@ def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
     if name in ("sap", "sap-dap", "sap-iap", "sap-liap"):
         pruning = {"sap": "none", "sap-dap": "dap", "sap-iap": "iap", "sap-liap": "liap"}[name]
         return SAPPlanner(graph, config, pruning, top_k)
+    if name == "clairvoyant":
+        if world is None:
+            raise ValueError("the clairvoyant planner needs the mission's hidden world")
+        return ClairvoyantPlanner(graph, world)
     if name == "exact":
         if len(ugvs) != 1:
             raise ValueError("the exact planner handles exactly one UGV")

@@ -61,6 +61,22 @@ def test_batch_runs_the_grid_and_reports(tmp_path: Path) -> None:
     assert (out / "summary.csv").read_text() == before
 
 
+def test_clairvoyant_bound_rows_and_report(tmp_path: Path) -> None:
+    cfg = write(tmp_path, GRID.replace('planners = ["ctp", "sap-dap"]',
+                                       'planners = ["ctp", "clairvoyant"]'))
+    out = tmp_path / "c"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    rows = rows_of(out)
+    bound = {r["seed"]: float(r["cost"]) for r in rows if r["planner"] == "clairvoyant"}
+    ctp = {r["seed"]: float(r["cost"]) for r in rows if r["planner"] == "ctp"}
+    assert len(bound) == 2 and all(r["uavs"] == "0" for r in rows)
+    assert all(bound[s] <= ctp[s] + 1e-9 for s in ctp)
+    summary = list(csv.DictReader((out / "summary.csv").open()))
+    red = float(next(r for r in summary if r["planner"] == "clairvoyant")["reduction_pct"])
+    assert red == pytest.approx(100 * (1 - sum(bound.values()) / sum(ctp.values())), abs=0.01)
+    assert "| 1 x 0 | clairvoyant (bound) |" in (out / "reductions.md").read_text()
+
+
 def test_resume_after_a_kill_loses_and_duplicates_nothing(tmp_path: Path) -> None:
     cfg = write(tmp_path, GRID)
     out = tmp_path / "b"

@@ -82,3 +82,23 @@ def test_bad_scenarios(tmp_path, capsys, content, needle):
                  ["exact", "--scenario", str(f)]):
         rc, _, err = run(capsys, *args)
         assert rc == 2 and needle in err and len(err.strip().splitlines()) == 1
+
+
+def test_sim_clairvoyant_bound_drives_each_trials_shortest_route(tmp_path, capsys, data_dir):
+    from sap.graph import build_graph
+    from sap.paths import BatchedPaths
+    from sap.scenario import load_scenario
+    from sap.worlds import trial_world
+
+    path = data_dir / "two-routes.json"
+    out = tmp_path / "c.csv"
+    rc, _, _ = run(capsys, "sim", "--scenario", str(path), "--planner", "clairvoyant",
+                   "--trials", "8", "--seed", "3", "--out", str(out))
+    assert rc == 0
+    scn = load_scenario(path)
+    g = build_graph(scn)
+    (s, q), = scn.ugvs
+    for r in csv.DictReader(out.open()):
+        world = trial_world(g, scn.ugvs, 3, int(r["trial"]))
+        best = BatchedPaths(g).to_targets(world[None], [q])[0][0, s]
+        assert float(r["cost"]) == pytest.approx(best, abs=1e-3) and r["n_uavs"] == "0"

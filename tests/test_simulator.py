@@ -101,3 +101,35 @@ def test_trial_worlds_are_common_and_solvable():
     many = np.array([trial_world(g, scn.ugvs, 1, t) for t in range(400)])
     unc = (g.pbp_p > 0) & (g.pbp_p < 1)
     assert np.allclose(many[:, unc].mean(0), g.pbp_p[unc], atol=0.09)
+
+
+@pytest.mark.parametrize(("blocked", "cost"), [(True, 30.0), (False, 10.0)])
+def test_clairvoyant_bound_drives_the_hidden_worlds_shortest_route(blocked, cost):
+    from sap.planners import make_planner
+
+    scn, g = two_routes()
+    world = np.array([blocked])
+    pl = make_planner("clairvoyant", g, scn.ugvs, world=world)
+    res = run_trial(g, pl, world, scn.ugvs, [], None, record_events=True)
+    assert res.reached and res.cost == pytest.approx(cost)
+    # open: it stops on the unseen PBP (the event reveals it), then goes on
+    assert len(res.events) == (1 if blocked else 2)
+
+
+def test_clairvoyant_needs_the_world_and_no_planner_beats_it():
+    from sap.mcts import MCTSConfig
+    from sap.planners import make_planner
+    from tests.conftest import load
+
+    scn, g = load("small-14.json")
+    with pytest.raises(ValueError, match="hidden world"):
+        make_planner("clairvoyant", g, scn.ugvs)
+    with pytest.raises(ValueError, match="all 8 PBPs"):
+        make_planner("clairvoyant", g, scn.ugvs, world=np.zeros(2, bool))
+    for t in range(6):
+        world = trial_world(g, scn.ugvs, 5, t)
+        bound = run_trial(g, make_planner("clairvoyant", g, scn.ugvs, world=world), world,
+                          scn.ugvs, [], None).cost
+        ctp = run_trial(g, make_planner("ctp", g, scn.ugvs, MCTSConfig(rollouts=100)), world,
+                        scn.ugvs, [], np.random.default_rng(t)).cost
+        assert bound <= ctp + 1e-9
