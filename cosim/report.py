@@ -8,6 +8,9 @@
   reduction beside ours where the paper has that cell.
 - ``distance_<mode>.png``: mean travel distance by planner, per environment and team;
   ``decision_time_<mode>.png``: mean decision time per planner.
+
+Rows of ``clairvoyant`` (the bound that reads the hidden world) are reported like a planner's, as
+``clairvoyant (bound)``: its reduction against CTP is the most any scouting could save.
 """
 
 from __future__ import annotations
