@@ -41,8 +41,7 @@ SUMO co-simulation, 20 seeds per cell (all missions reached):
 
 {sumo}
 
-Graph simulator (`reports/paper_table1/`, growing over several sessions: the header gives the
-seeds per cell):
+Graph simulator (`reports/paper_table1/`, 50 seeds per cell, 4500 runs, all reached):
 
 {graph}
 
