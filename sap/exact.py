@@ -24,6 +24,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
+from sap.errors import InputError
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths
 
@@ -31,7 +32,7 @@ MAX_EXACT_UNCERTAIN = 12
 MAX_CLAIRVOYANT_UNCERTAIN = 18
 
 
-class TooLargeError(ValueError):
+class TooLargeError(InputError):
     """The graph has too many uncertain roads for exact enumeration."""
 
 

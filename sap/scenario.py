@@ -24,8 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from sap.errors import InputError
 
-class ScenarioError(ValueError):
+
+class ScenarioError(InputError):
     """Bad scenario input; the message is one line naming the problem."""
 
 

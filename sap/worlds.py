@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
+from sap.errors import InputError
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths, dijkstra, distance_from_position, position_sources
 
@@ -19,8 +20,8 @@ from sap.paths import BatchedPaths, dijkstra, distance_from_position, position_s
 UNREACHABLE_PENALTY = 500.0
 
 
-class UnsolvableError(RuntimeError):
-    """No solvable world could be drawn."""
+class UnsolvableError(InputError):
+    """No solvable world could be drawn (the scenario's goals are almost never reachable)."""
 
 
 def sample_blocked(graph: RoadGraph, status: np.ndarray, rng: np.random.Generator,
