@@ -23,15 +23,27 @@ Config (TOML)::
 Every run is keyed by (env, mode, planner, ugvs, uavs, rollouts, seed); seed ``s`` is the same world
 (and the same team) for every planner, so reductions against CTP are paired.  Rows are appended and
 flushed as runs end; a rerun skips the runs already in ``results.csv`` (a line cut short by a kill is
-dropped), and a run that raises is recorded with its error while the batch goes on.
+dropped), and a run that raises, or whose worker process dies, is recorded with its error while the
+batch goes on; a rerun retries the error rows (unless ``retry_errors=False``).
+
+The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
+refused naming the holder), and only for one configuration: ``batch.json`` records the settings
+that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, and each environment's
+kind and content: the family name or the SHA-256 of its file); a rerun whose settings differ is
+refused naming the differing keys (grow a study with more seeds, planners, teams, rollouts or
+modes; change the others in a new folder).  Lines of ``results.csv`` that cannot be read (cut
+short, a second header, wrong field count, a non-numeric cost) are skipped and reported; a batch
+moves them to ``results.damaged.csv`` before it appends.
 """
 
 from __future__ import annotations
 
 import csv
 import hashlib
+import io
+import json
+import math
 import os
-import shutil
 import sys
 import time
 import tomllib
@@ -41,6 +53,7 @@ from typing import Any
 
 from networks.generators import ENVIRONMENTS
 from networks.sumo_net import NetworkError
+from sap.folders import FolderLock, check_name, claim, is_complete
 from sap.planners import NO_UAV, PLANNERS
 
 KEY = ["env", "mode", "planner", "ugvs", "uavs", "rollouts", "seed"]
@@ -122,8 +135,9 @@ def load_config(path: str | Path) -> BatchConfig:
         raise ConfigError("config: 'modes' must be a list of \"graph\" and/or \"sumo\"")
     top_k = _int_list(raw.get("top_k", 1), "top_k", 1)[0]
     ratio = raw.get("uav_speed_ratio", 3.0)
-    if isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or ratio <= 0:
-        raise ConfigError("config: 'uav_speed_ratio' must be a positive number")
+    if (isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or not math.isfinite(ratio)
+            or ratio <= 0):
+        raise ConfigError("config: 'uav_speed_ratio' must be a positive finite number")
     envs_raw = raw["environments"]
     if not isinstance(envs_raw, list) or not envs_raw:
         raise ConfigError("config: 'environments' must be a non-empty array of tables")
@@ -148,13 +162,25 @@ def load_config(path: str | Path) -> BatchConfig:
             if not vp.exists():
                 raise ConfigError(f"config: environments[{i}].{kind} file not found: {value}")
             value = str(vp.resolve())
-        label = str(e.get("label", value if kind == "family" else Path(value).name.split(".")[0]))
+        label = e.get("label", value if kind == "family" else Path(value).name.split(".")[0])
+        if not isinstance(label, str):
+            raise ConfigError(f"config: environments[{i}].label must be a string")
+        try:
+            check_name(label, f"config: environments[{i}].label")
+        except ValueError as exc:
+            raise ConfigError(f"{exc}{'' if 'label' in e else ' (set label)'}") from None
         envs.append(Env(label, kind, value))
     labels = [e.label for e in envs]
     if len(set(labels)) != len(labels):
         raise ConfigError("config: two environments have the same label (set 'label')")
     name = raw.get("name", p.stem)
-    return BatchConfig(str(name), seeds, planners, team_pairs, rollouts, modes, top_k,
+    if not isinstance(name, str):
+        raise ConfigError("config: 'name' must be a string")
+    try:
+        check_name(name, "config: 'name'")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
+    return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
                        float(ratio), envs)
 
 
@@ -212,10 +238,7 @@ def run_one(task: dict[str, Any]) -> dict[str, Any]:
     try:
         row |= _run(task)
     except Exception as exc:  # recorded, the batch goes on
-        msg = f"{type(exc).__name__}: {exc}".replace("\n", " ")
-        row |= {"cost": "", "cost_per_ugv": "", "mission_time_s": "", "decisions": "",
-                "plan_time_mean_s": "", "plan_time_max_s": "", "ap_time_mean_s": "",
-                "reached": False, "error": msg[:300]}
+        row = error_row(task, f"{type(exc).__name__}: {exc}")
     row["wall_s"] = round(time.perf_counter() - t0, 3)
     return row
 
@@ -302,39 +325,228 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
             "reached": bool(reached), "error": err}
 
 
+_INT_KEYS = ("ugvs", "uavs", "rollouts", "seed")
+_FLOAT_KEYS = ("cost", "mission_time_s", "plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s",
+               "wall_s")
+
+
+def _row_problem(row: dict[str, str]) -> str:
+    """Why a parsed line of ``results.csv`` is not a row ('' when it is one)."""
+    if any(row.get(k) in (None, "") for k in KEY):
+        return "a key field is empty"
+    for k in _INT_KEYS:
+        try:
+            int(row[k])
+        except ValueError:
+            return f"{k} is not an integer"
+    for k in _FLOAT_KEYS:
+        v = row.get(k)
+        if v not in (None, ""):
+            try:
+                float(v)
+            except ValueError:
+                return f"{k} is not a number"
+    return ""
+
+
+@dataclass
+class Results:
+    """The readable rows of a ``results.csv`` and the lines that are not (number, text, why)."""
+
+    header: list[str]
+    rows: list[dict[str, str]]
+    bad: list[tuple[int, str, str]]
+
+    def text(self) -> str:
+        """The readable part as CSV text (header and rows, in file order)."""
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=self.header, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        w.writerows(self.rows)
+        return buf.getvalue()
+
+
 def read_results(path: Path) -> list[dict[str, str]]:
-    """Rows of ``results.csv``; a last line cut short by a kill is dropped (and the file repaired)."""
+    """The readable rows of ``results.csv`` (see :func:`parse_results`)."""
+    return parse_results(path).rows
+
+
+def parse_results(path: Path) -> Results:
+    """Parse ``results.csv`` without changing it; damaged lines are set apart, never fatal.
+
+    The header must hold at least the key columns and ``cost`` (else ConfigError naming the ones
+    missing).  A line is damaged when it is cut short, has the wrong number of fields, repeats the
+    header, or has a key or a number that does not parse.
+    """
     if not path.exists():
-        return []
-    text = path.read_text()
-    if text and not text.endswith("\n"):
-        text = text[: text.rfind("\n") + 1]
-        path.write_text(text)
-    rows = list(csv.DictReader(text.splitlines()))
-    return [r for r in rows if all(r.get(k) not in (None, "") for k in KEY)]
+        return Results(list(COLUMNS), [], [])
+    raw = path.read_bytes().decode("utf-8", errors="replace")
+    lines = raw.split("\n")
+    last_cut = not raw.endswith("\n")
+    lines = lines[:-1] if raw.endswith("\n") else lines
+    if not lines or not lines[0].strip():
+        return Results(list(COLUMNS), [], [(i + 1, ln, "not a row") for i, ln in enumerate(lines)
+                                           if ln.strip()])
+    header = next(csv.reader([lines[0]]))
+    missing = [c for c in [*KEY, "cost"] if c not in header]
+    if missing:
+        raise ConfigError(f"{path}: not a batch results file (columns missing: {', '.join(missing)})")
+    rows: list[dict[str, str]] = []
+    bad: list[tuple[int, str, str]] = []
+    for i, line in enumerate(lines[1:], start=2):
+        if not line.strip():
+            continue
+        if last_cut and i == len(lines):
+            bad.append((i, line, "cut short"))
+            continue
+        try:
+            fields = next(csv.reader([line]))
+        except csv.Error:
+            bad.append((i, line, "not CSV"))
+            continue
+        if fields == header:
+            bad.append((i, line, "a second header"))
+            continue
+        if len(fields) != len(header):
+            bad.append((i, line, f"{len(fields)} fields, not {len(header)}"))
+            continue
+        row = dict(zip(header, fields, strict=True))
+        why = _row_problem(row)
+        if why:
+            bad.append((i, line, why))
+        else:
+            rows.append(row)
+    return Results(header, rows, bad)
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    with tmp.open("w", newline="") as fh:
+        fh.write(text)
+        fh.flush()
+        os.fsync(fh.fileno())
+    os.replace(tmp, path)
+
+
+def repair_results(path: Path, retry_errors: bool) -> tuple[list[dict[str, str]], int, int]:
+    """Make ``results.csv`` exactly header + readable rows (without the error rows to retry).
+
+    Damaged lines are appended to ``results.damaged.csv`` (nothing is lost).  Returns (rows kept,
+    damaged lines, error rows dropped for a retry).  Call it only while holding the folder lock.
+    """
+    res = parse_results(path)
+    if not path.exists():
+        return [], 0, 0
+    keep = [r for r in res.rows if not (retry_errors and r.get("error"))]
+    dropped = len(res.rows) - len(keep)
+    if res.bad:
+        with path.with_name("results.damaged.csv").open("a") as fh:
+            for n, line, why in res.bad:
+                fh.write(f"# line {n}: {why}\n{line}\n")
+    if res.bad or dropped or res.header != COLUMNS:
+        if res.header != COLUMNS:
+            raise ConfigError(f"{path}: its columns are not those of this version "
+                              f"({', '.join(COLUMNS)}); use a new --out")
+        _write_atomic(path, Results(res.header, keep, []).text())
+    return keep, len(res.bad), dropped
+
+
+def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
+    """The settings that decide a run's result besides its key (see the module docstring)."""
+    envs: dict[str, str] = {}
+    for e in cfg.environments:
+        if e.kind == "family":
+            envs[e.label] = f"family {e.value}"
+        else:
+            envs[e.label] = f"{e.kind} sha256 {hashlib.sha256(Path(e.value).read_bytes()).hexdigest()}"
+    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.uav_speed_ratio, "environments": envs}
+
+
+def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
+    out = [f"{k} ({old.get(k)!r} -> {new.get(k)!r})" for k in ("top_k", "uav_speed_ratio")
+           if old.get(k) != new.get(k)]
+    o_env, n_env = old.get("environments", {}), new.get("environments", {})
+    for label in sorted(set(o_env) & set(n_env)):
+        if o_env[label] != n_env[label]:
+            what = "content changed" if o_env[label].split()[0] == n_env[label].split()[0] else (
+                f"{o_env[label].split()[0]} -> {n_env[label].split()[0]}")
+            out.append(f"environments.{label} ({what})")
+    return out
+
+
+def _legacy_settings(out: Path) -> dict[str, Any] | None:
+    """Settings of a folder written before ``batch.json``, read from its copied ``config.toml``."""
+    try:
+        raw = tomllib.loads((out / "config.toml").read_text())
+    except (OSError, ValueError):
+        return None
+    ratio = raw.get("uav_speed_ratio", 3.0)
+    return {"top_k": raw.get("top_k", 1),
+            "uav_speed_ratio": float(ratio) if isinstance(ratio, (int, float)) else ratio}
+
+
+def is_batch_folder(path: Path) -> bool:
+    """A batch folder written before folders carried markers (``config.toml`` + ``results.csv``)."""
+    return (path / "config.toml").is_file() and (path / "results.csv").is_file()
+
+
+def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
+    """Refuse a config whose result-deciding settings differ from the folder's; returns them."""
+    new = fingerprint(cfg)
+    stored_file = out / "batch.json"
+    old: dict[str, Any] | None = None
+    if stored_file.exists():
+        try:
+            old = json.loads(stored_file.read_text())["settings"]
+        except (ValueError, KeyError, TypeError):
+            raise ConfigError(f"{stored_file}: unreadable; it records the settings of the rows in "
+                              f"results.csv (restore it, or use a new --out)") from None
+    elif (out / "results.csv").exists():
+        old = _legacy_settings(out)
+        if old is not None:  # an older folder: its environments' content was never recorded
+            old["environments"] = new["environments"]
+    if old is not None:
+        diff = _differences(old, new)
+        if diff:
+            raise ConfigError(f"{out} holds results of another configuration; differing: "
+                              f"{'; '.join(diff)} (use a new --out)")
+    return new
 
 
 def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
-    """Copy the config into ``out`` and import the OSM districts it names (once)."""
-    out.mkdir(parents=True, exist_ok=True)
+    """Record the config in ``out`` and import the OSM districts it names (once).
+
+    Call it while holding the folder lock, after :func:`check_settings`.
+    """
+    settings = check_settings(cfg, out)
+    old: dict[str, Any] = {}
+    if (out / "batch.json").exists():
+        old = json.loads((out / "batch.json").read_text()).get("settings", {})
+    merged = {**settings, "environments": {**old.get("environments", {}),
+                                           **settings["environments"]}}
+    _write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
     if not target.exists() or target.read_bytes() != cfg_path.read_bytes():
-        shutil.copyfile(cfg_path, target)
+        _write_atomic(target, cfg_path.read_text())
     for env in cfg.environments:
-        if env.kind == "osm" and not (out / "districts" / env.label / "district.net.xml").exists():
+        district = out / "districts" / env.label
+        done = is_complete(district, "import-osm") or (district / "import.json").is_file()
+        if env.kind == "osm" and not done:
             from osm_import.importer import import_osm
 
-            import_osm(env.value, out / "districts" / env.label)
+            import_osm(env.value, district)
 
 
 def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
               executor: str = "local", address: str | None = None,
               progress: bool = True, max_seeds: int | None = None,
-              only_planners: list[str] | None = None) -> tuple[int, int]:
+              only_planners: list[str] | None = None, retry_errors: bool = True,
+              force: bool = False) -> tuple[int, int]:
     """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped).
 
     ``max_seeds``: only the config's first N seeds this time; ``only_planners``: only these of
-    the config's planners (the rest stay for a later run).
+    the config's planners (the rest stay for a later run); ``retry_errors``: run again the runs
+    whose rows hold an error; ``force``: use an existing folder that is not a batch folder.
     """
     cfg_path, out = Path(cfg_path), Path(out)
     cfg = load_config(cfg_path)
@@ -342,9 +554,24 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     if unknown:
         raise ConfigError(f"--only-planners: {', '.join(unknown)} not in the config's planners "
                           f"({', '.join(cfg.planners)})")
-    prepare_out(cfg_path, cfg, out)
+    if executor not in ("local", "ray"):
+        raise ConfigError(f"unknown executor {executor!r} (local or ray)")
+    claim(out, "batch", force=force, recognise=is_batch_folder)
+    with FolderLock(out, f"cosim batch {cfg.name}"):
+        return _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
+                           only_planners, retry_errors)
+
+
+def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None, executor: str,
+                address: str | None, progress: bool, max_seeds: int | None,
+                only_planners: list[str] | None, retry_errors: bool) -> tuple[int, int]:
     results = out / "results.csv"
-    done = {run_key(r) for r in read_results(results)}
+    prepare_out(cfg_path, cfg, out)
+    rows, damaged, retried = repair_results(results, retry_errors)
+    if damaged or retried:
+        print(f"batch {cfg.name}: {damaged} damaged lines of results.csv moved to "
+              f"results.damaged.csv, {retried} error rows to run again", file=sys.stderr)
+    done = {run_key(r) for r in rows}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
              and (not only_planners or t["planner"] in only_planners)]
@@ -366,12 +593,18 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
 
         if executor == "ray":
             _run_ray(tasks, emit, address)
-        elif executor == "local":
-            _run_local(tasks, emit, workers or os.cpu_count() or 1)
         else:
-            raise ConfigError(f"unknown executor {executor!r} (local or ray)")
+            _run_local(tasks, emit, workers or os.cpu_count() or 1)
     bar.close()
     return len(tasks), len(done)
+
+
+def error_row(task: dict[str, Any], message: str) -> dict[str, Any]:
+    """The row of a run that could not give a result (its error in the ``error`` column)."""
+    row: dict[str, Any] = {k: task[k] for k in KEY} | {"env_kind": task["env_kind"]}
+    return row | {"cost": "", "cost_per_ugv": "", "mission_time_s": "", "decisions": "",
+                  "plan_time_mean_s": "", "plan_time_max_s": "", "ap_time_mean_s": "",
+                  "reached": False, "error": message.replace("\n", " ")[:300], "wall_s": ""}
 
 
 def _run_local(tasks: list[dict], emit: Any, workers: int) -> None:
@@ -379,11 +612,9 @@ def _run_local(tasks: list[dict], emit: Any, workers: int) -> None:
         for t in tasks:
             emit(run_one(t))
         return
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from cosim.pool import run_pool
 
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        for fut in as_completed([pool.submit(run_one, t) for t in tasks]):
-            emit(fut.result())
+    run_pool(tasks, run_one, workers, emit, error_row)
 
 
 def _run_ray(tasks: list[dict], emit: Any, address: str | None) -> None:

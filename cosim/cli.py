@@ -1,12 +1,16 @@
-"""The ``cosim`` command line: generate, sim, exact (more commands arrive with later layers).
+"""The ``cosim`` command line: generate, sim, exact, net, run, import-osm, batch, report, train-gnn.
 
-Bad input ends with exit code 2 and one line ``cosim: error: ...`` on stderr, never a traceback.
+Bad input (:class:`sap.errors.InputError`, raised by every layer) ends with exit code 2 and one line
+``cosim: error: ...`` on stderr, never a traceback; so does a file that cannot be read or written.
+SIGINT and SIGTERM end a command with exit code 130 / 143 and one line; what it had completed stays,
+what it had not is removed (run folders are staged, batch rows are flushed as runs end).
 """
 
 from __future__ import annotations
 
 import csv
 import json
+import signal
 import sys
 import time
 from pathlib import Path
@@ -16,20 +20,25 @@ import numpy as np
 from tqdm import tqdm
 
 from networks.generators import ENVIRONMENTS, generate
-from sap.exact import TooLargeError, exact_values
+from sap.errors import InputError
+from sap.exact import exact_values
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
 from sap.planners import NO_UAV, PLANNERS, make_planner
-from sap.scenario import Scenario, ScenarioError, load_scenario, save_scenario
+from sap.scenario import Scenario, load_scenario, save_scenario
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
-from sap.worlds import UnsolvableError, trial_world
+from sap.worlds import trial_world
+
+SEED = click.IntRange(min=0)
 
 
-class InputError(click.ClickException):
-    """Bad input detected by a command; printed as one line, exit code 2."""
+class Terminated(BaseException):
+    """Raised in the main thread by SIGTERM, so that clean-up runs as for KeyboardInterrupt."""
 
-    exit_code = 2
+
+def _on_sigterm(signum: int, frame: object) -> None:
+    raise Terminated()
 
 
 SIM_COLUMNS = [
@@ -47,7 +56,7 @@ def cli() -> None:
 
 @cli.command("generate")
 @click.argument("env", type=click.Choice(ENVIRONMENTS))
-@click.option("--seed", type=int, default=0, show_default=True, help="Generator seed.")
+@click.option("--seed", type=SEED, default=0, show_default=True, help="Generator seed.")
 @click.option("--ugvs", type=click.IntRange(min=1), default=1, show_default=True)
 @click.option("--uavs", type=click.IntRange(min=0), default=1, show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Scenario JSON.")
@@ -83,10 +92,10 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 @click.option("--scenario", type=str, default=None, help="Scenario JSON file.")
 @click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
               help="Generate the scenario instead (seeded by --env-seed).")
-@click.option("--env-seed", type=int, default=0, show_default=True)
+@click.option("--env-seed", type=SEED, default=0, show_default=True)
 @click.option("--planner", type=click.Choice(PLANNERS), default="ctp", show_default=True)
 @click.option("--trials", type=click.IntRange(min=1), default=10, show_default=True)
-@click.option("--seed", type=int, default=0, show_default=True,
+@click.option("--seed", type=SEED, default=0, show_default=True,
               help="World seed: trial t of seed S is the same world for every planner.")
 @click.option("--rollouts", type=click.IntRange(min=1), default=1000, show_default=True)
 @click.option("--ugvs", type=click.IntRange(min=1), default=None,
@@ -112,7 +121,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     try:  # (the clairvoyant bound is built again on each trial's own world below)
         pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                           world=np.zeros(graph.n_pbps, dtype=bool))
-    except (ValueError, TooLargeError) as exc:
+    except ValueError as exc:
         raise InputError(str(exc)) from None
     out_path = Path(out)
     if out_path.parent and not out_path.parent.exists():
@@ -132,10 +141,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
         bar = tqdm(range(trials), desc=f"{planner} on {scn.name}", unit="trial", file=sys.stderr,
                    disable=None)
         for t in bar:
-            try:
-                world = trial_world(graph, scn.ugvs, seed, t)
-            except UnsolvableError as exc:
-                raise InputError(f"scenario {scn.name}: {exc}") from None
+            world = trial_world(graph, scn.ugvs, seed, t)
             rng = np.random.default_rng([seed, t, 1])
             if planner == "clairvoyant":  # the bound reads each trial's own world
                 pl = make_planner(planner, graph, scn.ugvs, world=world)
@@ -167,7 +173,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
 
 
 @cli.command("train-gnn")
-@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--seed", type=SEED, default=0, show_default=True)
 @click.option("--examples", type=click.IntRange(min=10), default=24000, show_default=True)
 @click.option("--epochs", type=click.IntRange(min=1), default=30, show_default=True)
 @click.option("--minutes", type=click.FloatRange(min=0.1), default=20.0, show_default=True,
@@ -195,10 +201,7 @@ def exact_cmd(scenario: str) -> None:
     scn = load_scenario(scenario)
     graph = build_graph(scn)
     t0 = time.perf_counter()
-    try:
-        vals = exact_values(graph, *scn.ugvs[0])
-    except TooLargeError as exc:
-        raise InputError(str(exc)) from None
+    vals = exact_values(graph, *scn.ugvs[0])
     out = {"scenario": scn.name, "exact_ctp": round(vals["exact_ctp"], 6),
            "clairvoyant": round(vals["clairvoyant"], 6),
            "seconds": round(time.perf_counter() - t0, 3)}
@@ -209,7 +212,7 @@ def exact_cmd(scenario: str) -> None:
 @click.option("--scenario", type=str, default=None, help="Scenario JSON file.")
 @click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
               help="Generate the scenario instead (seeded by --env-seed).")
-@click.option("--env-seed", type=int, default=0, show_default=True)
+@click.option("--env-seed", type=SEED, default=0, show_default=True)
 @click.option("--ugvs", type=click.IntRange(min=1), default=None,
               help="UGVs whose starts and goals are kept as junction parameters.")
 @click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=13.89,
@@ -234,7 +237,7 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--planner", type=click.Choice(PLANNERS), default="sap-liap", show_default=True)
 @click.option("--ugvs", type=click.IntRange(min=1), default=1, show_default=True)
 @click.option("--uavs", type=click.IntRange(min=0), default=1, show_default=True)
-@click.option("--seed", type=int, default=0, show_default=True,
+@click.option("--seed", type=SEED, default=0, show_default=True,
               help="Seeds the hidden world, the team choice, the planner and SUMO.")
 @click.option("--trial", type=click.IntRange(min=0), default=0, show_default=True,
               help="World index under the seed (trial t of `cosim sim` is the same world).")
@@ -254,12 +257,16 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
               help="Seeded random background trips (they avoid the closed roads; at most one "
                    "per 40 m of lane).")
 @click.option("--out", type=click.Path(file_okay=False), default=None,
-              help="Run folder (default runs/<net>-<planner>-s<seed>).")
+              help="Run folder (default runs/<net>-<planner>-s<seed>); new, empty or a run folder.")
+@click.option("--force", is_flag=True,
+              help="Write into an existing folder that is not a run folder (only the run's own "
+                   "files are replaced).")
 @click.option("--quiet", is_flag=True, help="No live status lines.")
 def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int, seed: int,
             trial: int, starts: str | None, goals: str | None, rollouts: int, top_k: int,
             max_depth: int, exploration: float, uav_speed_ratio: float, ugv_speed: float,
-            step_length: float, background_vehicles: int, out: str | None, quiet: bool) -> None:
+            step_length: float, background_vehicles: int, out: str | None, force: bool,
+            quiet: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
     from cosim.mission import default_config
     from cosim.runner import MissionSpec, format_event, prepare, run_mission
@@ -274,7 +281,7 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
                        max_depth, exploration, cosim_cfg)
     prep = prepare(spec)
     stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
-    out_dir = Path(out) if out else Path("runs") / f"{stem}-{planner}-s{seed}"
+    out_dir = Path(out) if out else Path("runs") / safe_stem(f"{stem}-{planner}-s{seed}")
     ids = prep.ng.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)
     click.echo(f"{stem}: {len(ids)} junctions, {len(prep.ng.roads)} roads, "
@@ -285,7 +292,7 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
         if not quiet:
             click.echo(format_event(ev), err=True)  # type: ignore[arg-type]
 
-    res, summary = run_mission(spec, out_dir, prep, on_event=live)
+    res, summary = run_mission(spec, out_dir, prep, on_event=live, force=force)
     state = "reached" if res.reached else f"FAILED ({res.error})"
     click.echo(f"{planner} on {stem}: {state}; cost {summary['cost']:.1f} m "
                f"(per UGV {', '.join(f'{c:.1f}' for c in summary['cost_per_ugv'])}), mission "
@@ -303,11 +310,15 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
 @click.option("--hazard", type=str, default=None, help="TOML file overriding the hazard tables.")
 @click.option("--max-uncertain", type=click.IntRange(min=0), default=None,
               help="Most hazardous roads kept uncertain (default 12, real-time planning).")
-def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: int | None) -> None:
+@click.option("--force", is_flag=True,
+              help="Write into an existing folder that import-osm did not create (only the "
+                   "import's own files are replaced).")
+def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: int | None,
+                   force: bool) -> None:
     """Import an OSM extract (.osm, .osm.gz, .osm.pbf) as a SUMO network ready for `cosim run`."""
     from osm_import.importer import import_osm
 
-    meta = import_osm(osm_file, out, hazard, max_uncertain)
+    meta = import_osm(osm_file, out, hazard, max_uncertain, force=force)
     click.echo(f"{Path(osm_file).name}: {meta['junctions']} junctions, {meta['roads']} roads "
                f"({meta['one_way_roads']} one-way), {meta['uncertain_roads']} uncertain, "
                f"{meta['total_s']:.1f} s -> {Path(out) / 'district.net.xml'} "
@@ -329,9 +340,14 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
 @click.option("--only-planners", type=str, default=None,
               help="Comma-separated planners of the config to run this time (the others stay "
                    "for a later run).")
+@click.option("--no-retry-errors", is_flag=True,
+              help="Keep the rows of runs that ended in an error (default: run them again).")
+@click.option("--force", is_flag=True,
+              help="Use an existing folder that is not a batch folder (only the batch's own files "
+                   "are written).")
 def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
               address: str | None, no_report: bool, max_seeds: int | None,
-              only_planners: str | None) -> None:
+              only_planners: str | None, no_retry_errors: bool, force: bool) -> None:
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
     from cosim.batch import load_config, run_batch
     from cosim.report import build_report
@@ -340,7 +356,7 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
     only = [p.strip() for p in only_planners.split(",") if p.strip()] if only_planners else None
     ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds,
-                             only_planners=only)
+                             only_planners=only, retry_errors=not no_retry_errors, force=force)
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
         summary = build_report(out_dir)
@@ -358,22 +374,57 @@ def report_cmd(batch_dir: str) -> None:
     click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots")
 
 
+def safe_stem(text: str) -> str:
+    """``text`` made into one safe path component (other characters become ``_``)."""
+    import re
+
+    return re.sub(r"[^A-Za-z0-9._+-]", "_", text).lstrip(".-_") or "run"
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _os_error(exc: OSError) -> str:
+    where = f"{exc.filename}: " if exc.filename else ""
+    return f"{where}{exc.strerror or exc}"
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the ``cosim`` console script."""
+    """Entry point of the ``cosim`` console script (the one place that turns errors into exits)."""
+    previous = signal.getsignal(signal.SIGTERM)
+    in_main = _is_main_thread()
+    if in_main:
+        signal.signal(signal.SIGTERM, _on_sigterm)
     try:
         rv = cli.main(args=argv, prog_name="cosim", standalone_mode=False)
     except click.exceptions.Exit as exc:
         return int(exc.exit_code)
-    except click.exceptions.Abort:
-        click.echo("cosim: aborted", err=True)
-        return 1
+    except (click.exceptions.Abort, KeyboardInterrupt):
+        click.echo("cosim: interrupted (SIGINT); completed results were kept", err=True)
+        return 130
+    except Terminated:
+        click.echo("cosim: terminated (SIGTERM); completed results were kept", err=True)
+        return 143
     except click.ClickException as exc:
-        click.echo(f"cosim: error: {exc.format_message()}".replace("\n", " "), err=True)
+        click.echo(f"cosim: error: {_one_line(exc.format_message())}", err=True)
         return 2
-    except (ScenarioError, FileNotFoundError, UnsolvableError) as exc:
-        click.echo(f"cosim: error: {exc}".replace("\n", " "), err=True)
+    except InputError as exc:
+        click.echo(f"cosim: error: {_one_line(str(exc))}", err=True)
         return 2
+    except OSError as exc:  # a file that cannot be read or written (permissions, full disk...)
+        click.echo(f"cosim: error: {_one_line(_os_error(exc))}", err=True)
+        return 2
+    finally:
+        if in_main:
+            signal.signal(signal.SIGTERM, previous)
     return int(rv) if isinstance(rv, int) else 0
+
+
+def _is_main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
 
 
 if __name__ == "__main__":

@@ -9,7 +9,10 @@ SUMO is the world; the planner sees only the team's belief.
   when it drives over the lane's midpoint; every route that ends at a PBP has a stop there.  At a
   blocked PBP the UGV turns back: it is moved to the opposite lane at the mirrored point.
 - Teleports are off (``--time-to-teleport -1``); a teleport of a UGV would still be detected and ends
-  the mission as failed.
+  the mission as failed.  Collisions are checked (``--collision.action warn``, read every step with
+  ``simulation.getCollisions``): one that involves a UGV ends the mission as failed; all are
+  counted.  Emergency braking of a UGV (decelerating harder than its vType's ``decel`` by more than
+  ``EMERGENCY_MARGIN``, outside the steps where it is moved by a turn) is counted.
 - UAVs fly straight lines at ``uav_speed_ratio`` times the UGVs' maximum speed (drawn as POIs) and
   observe a PBP on arrival.
 - Any new observation (and any robot finishing its action) interrupts every robot: the belief is
@@ -34,7 +37,7 @@ from typing import Any
 
 import numpy as np
 
-from networks.sumo_net import NetGraph, sumo_binary
+from networks.sumo_net import NetGraph, NetworkError, sumo_binary
 from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, UgvPos, at_node, settle
 from sap.planners import Decision, Planner
 
@@ -45,6 +48,7 @@ POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
 UGV_LENGTH = 3.0  # m
 BACKGROUND_SPACING_M = 40.0  # m of passenger lane per background vehicle, at most
+EMERGENCY_MARGIN = 0.5  # m/s^2 beyond the UGV's comfortable decel that counts as emergency braking
 
 
 def default_config() -> dict[str, Any]:
@@ -62,6 +66,22 @@ def default_config() -> dict[str, Any]:
         "background_vehicles": 0,   # number of seeded random background trips
         "background_window_s": 60.0,  # s, their departures are spread over this window
     }
+
+
+def _sumo_load_error(net: Path) -> str:
+    """SUMO's own error line for a network it refuses to load ('' if it loads)."""
+    import subprocess
+
+    from sap.processes import child_preexec
+
+    try:
+        proc = subprocess.run([sumo_binary("sumo"), "-n", str(net), "--end", "0", "--no-step-log",
+                               "true", "--no-warnings", "true"], capture_output=True, text=True,
+                              timeout=120, preexec_fn=child_preexec())
+    except (OSError, subprocess.TimeoutExpired):
+        return ""
+    lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if "rror" in ln]
+    return lines[0].removeprefix("Error: ") if proc.returncode and lines else ""
 
 
 class MissionError(RuntimeError):
@@ -102,6 +122,9 @@ class MissionResult:
     teleports: int = 0
     background_vehicles: int = 0
     error: str = ""
+    collisions: int = 0  # every collision SUMO reported, background traffic included
+    ugv_collisions: int = 0  # collisions with a UGV as collider or victim
+    emergency_braking: int = 0  # UGV emergency-braking episodes
 
     @property
     def cost(self) -> float:
@@ -177,6 +200,11 @@ class Mission:
         self.blocked_found: list[str] = []
         self.observations = 0
         self.background_added = 0
+        self.collisions = 0
+        self.ugv_collisions = 0
+        self.emergency_braking = 0
+        self._moved: set[str] = set()  # UGVs moved by moveToXY since the last step
+        self._braking: set[str] = set()  # UGVs inside an emergency-braking episode
 
     # ------------------------------------------------------------------ helpers
 
@@ -328,6 +356,7 @@ class Mission:
         x0, y0 = libsumo.vehicle.getPosition(u.vid)
         u.jump_artifact -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
         libsumo.vehicle.moveToXY(u.vid, nxt, li, x, y, keepRoute=2)
+        self._moved.add(u.vid)
         u.phase2 = rest
         u.jump_pos = target
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
@@ -378,7 +407,11 @@ class Mission:
         if self.fcd_path is not None:
             cmd += ["--fcd-output", str(self.fcd_path), "--device.fcd.explicit",
                     ",".join(u.vid for u in self.ugvs)]
-        libsumo.start(cmd)
+        try:
+            libsumo.start(cmd)
+        except Exception as exc:  # SUMO refused the network: say why, in SUMO's own words
+            raise NetworkError(f"SUMO cannot load {self.ng.path.name}: "
+                               f"{_sumo_load_error(self.ng.path) or exc}") from None
         vt = libsumo.vehicletype
         vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
         vt.setVehicleClass(UGV_TYPE, "passenger")
@@ -601,6 +634,7 @@ class Mission:
         li = self._lane_index(new)
         x, y = libsumo.simulation.convert2D(new, target, li)
         libsumo.vehicle.moveToXY(u.vid, new, li, x, y, keepRoute=2)
+        self._moved.add(u.vid)
         u.phase2 = legs
         u.jump_pos = target
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
@@ -643,6 +677,10 @@ class Mission:
                 if tele & {u.vid for u in self.ugvs}:
                     teleports += 1
                     error = "a UGV was teleported (a teleport could pass a closed road)"
+                    break
+                crash = self._check_safety()
+                if crash:
+                    error = crash
                     break
                 new_event = self._observe(dt)
                 moved = sum(u.cost for u in self.ugvs)
@@ -687,7 +725,33 @@ class Mission:
             teleports=teleports,
             background_vehicles=self.background_added,
             error=error,
+            collisions=self.collisions,
+            ugv_collisions=self.ugv_collisions,
+            emergency_braking=self.emergency_braking,
         )
+
+    def _check_safety(self) -> str:
+        """Count this step's collisions and UGV emergency braking; the error of a UGV collision."""
+        import libsumo
+
+        error = ""
+        ids = {u.vid for u in self.ugvs}
+        for c in libsumo.simulation.getCollisions():
+            self.collisions += 1
+            if c.collider in ids or c.victim in ids:
+                self.ugv_collisions += 1
+                error = error or (f"UGV collision at {self.t:.2f} s: {c.collider} with {c.victim} "
+                                  f"({c.type}) on lane {c.lane}")
+        moved, self._moved = self._moved, set()
+        limit = -(float(self.cfg["ugv_decel"]) + EMERGENCY_MARGIN)
+        for u in self.ugvs:
+            if not u.inserted or u.done or u.vid in moved:
+                continue
+            hard = libsumo.vehicle.getAcceleration(u.vid) < limit
+            if hard and u.vid not in self._braking:
+                self.emergency_braking += 1
+            (self._braking.add if hard else self._braking.discard)(u.vid)
+        return error
 
     def _reveal(self, k: int, robot: str, xy: tuple[float, float]) -> bool:
         """Record an observation of PBP ``k``; True if it was new."""

@@ -47,7 +47,18 @@ CELL = ["env", "mode", "ugvs", "uavs", "planner", "rollouts"]
 
 
 def load(results: Path) -> pd.DataFrame:
-    df = pd.read_csv(results)
+    """The readable rows of ``results.csv``; damaged lines are skipped and reported on stderr."""
+    import io
+    import sys
+
+    from cosim.batch import parse_results
+
+    res = parse_results(results)
+    if res.bad:
+        first = res.bad[0]
+        print(f"cosim report: {results}: skipped {len(res.bad)} damaged lines (first: line "
+              f"{first[0]}, {first[2]})", file=sys.stderr)
+    df = pd.read_csv(io.StringIO(res.text()))
     if df.empty:
         return df
     df["ok"] = df["error"].isna() & df["reached"].astype(str).str.lower().eq("true")

@@ -9,6 +9,12 @@ Run folder (``--out DIR``):
 - ``fcd.xml``: SUMO's floating-car data of the UGVs, with ``replay.sumocfg``, ``replay.add.xml``
   (PBPs by status, UAV flights) and ``gui-settings.xml`` to replay the mission in sumo-gui:
   ``sumo-gui -c DIR/replay.sumocfg``.
+
+The mission writes into a staging folder inside ``DIR``; its files replace the folder's only when
+the mission has ended (``summary.json`` last), so a killed run leaves the folder as it was (or, if
+killed while the files move, marked incomplete in ``.cosim-folder.json`` and without
+``summary.json``) and never mixes the files of two runs.  ``DIR`` must be new, empty, or a run folder
+(see :mod:`sap.folders`); ``force`` writes into any folder, replacing only the run's own files.
 """
 
 from __future__ import annotations
@@ -137,10 +143,31 @@ def _rerun_command(spec: MissionSpec) -> str:
     return " ".join(parts)
 
 
+def is_run_folder(path: Path) -> bool:
+    """A run folder written before folders carried markers: its config.json says ``run``."""
+    try:
+        return json.loads((path / "config.json").read_text()).get("command") == "run"
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
 def run_mission(spec: MissionSpec, out: Path | None = None, prep: Prepared | None = None,
-                on_event: Any = None) -> tuple[MissionResult, dict[str, Any]]:
+                on_event: Any = None, force: bool = False) -> tuple[MissionResult, dict[str, Any]]:
     """Run one mission; with ``out`` write the complete run folder.  Returns (result, summary)."""
     prep = prep or prepare(spec)
+    if out is None:
+        return _run(spec, None, prep, on_event)
+    from sap.folders import staged_output
+
+    with staged_output(out, "run", completion="summary.json", force=force,
+                       recognise=is_run_folder) as st:
+        res, summary = _run(spec, st.work, prep, on_event)
+        st.commit()
+    return res, summary
+
+
+def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
+         on_event: Any) -> tuple[MissionResult, dict[str, Any]]:
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration,
                      uav_speed_ratio=spec.cosim["uav_speed_ratio"])
@@ -151,7 +178,6 @@ def run_mission(spec: MissionSpec, out: Path | None = None, prep: Prepared | Non
         raise NetworkError(str(exc)) from None
     fcd = None
     if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
         (out / "config.json").write_text(json.dumps(config_record(spec, prep), indent=1) + "\n")
         fcd = out / "fcd.xml"
     mission = Mission(prep.ng, planner, prep.world, prep.team, prep.uav_starts,
@@ -184,6 +210,8 @@ def summarise(spec: MissionSpec, prep: Prepared, res: MissionResult) -> dict[str
         "wall_s": round(res.wall_s, 3), "overhead_s": round(overhead, 3),
         "overhead_fraction": round(overhead / res.wall_s, 4) if res.wall_s > 0 else 0.0,
         "sim_steps": res.sim_steps, "teleports": res.teleports,
+        "collisions": res.collisions, "ugv_collisions": res.ugv_collisions,
+        "emergency_braking": res.emergency_braking,
         "background_vehicles": res.background_vehicles,
     }
 

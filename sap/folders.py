@@ -216,7 +216,21 @@ class FolderLock:
 @contextlib.contextmanager
 def staged_output(folder: str | Path, command: str, completion: str, force: bool = False,
                   recognise: Callable[[Path], bool] | None = None) -> Iterator[Staged]:
-    """Claim ``folder``, lock it, and yield a :class:`Staged` area whose files land on commit."""
+    """Claim ``folder``, lock it, and yield a :class:`Staged` area whose files land on commit.
+
+    A folder that this call created is removed again if nothing was committed into it.
+    """
+    created = not Path(folder).exists()
     path = claim(folder, command, force=force, recognise=recognise)
-    with FolderLock(path, f"cosim {command}"), Staged(path, command, completion) as st:
-        yield st
+    committed = False
+    try:
+        with FolderLock(path, f"cosim {command}"), Staged(path, command, completion) as st:
+            yield st
+            committed = not st.work.exists()
+    finally:
+        if created and not committed:
+            for name in (MARKER, LOCK):
+                with contextlib.suppress(OSError):
+                    (path / name).unlink()
+            with contextlib.suppress(OSError):
+                path.rmdir()

@@ -116,6 +116,7 @@ def scenario_from_dict(data: Any) -> Scenario:
     if not isinstance(nodes, list) or not nodes:
         raise ScenarioError("'nodes' must be a non-empty list")
     ids: list[str] = []
+    known: set[str] = set()
     xy = np.zeros((len(nodes), 2))
     for i, nd in enumerate(nodes):
         _check_keys(nd, _NODE, _NODE, f"node #{i}")
@@ -123,9 +124,10 @@ def scenario_from_dict(data: Any) -> Scenario:
         if not isinstance(nid, (str, int)) or isinstance(nid, bool):
             raise ScenarioError(f"node #{i} id must be a string")
         nid = str(nid)
-        if nid in ids:
+        if nid in known:
             raise ScenarioError(f"duplicate node id {nid!r}")
         ids.append(nid)
+        known.add(nid)
         xy[i] = (_number(nd["x"], f"node {nid!r} x"), _number(nd["y"], f"node {nid!r} y"))
     pos = {nid: i for i, nid in enumerate(ids)}
 
@@ -241,6 +243,8 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{p}: malformed JSON ({exc.msg} at line {exc.lineno})") from None
     except UnicodeDecodeError:
         raise ScenarioError(f"{p}: not a text file") from None
+    except RecursionError:
+        raise ScenarioError(f"{p}: JSON nested too deeply to be a scenario") from None
     return scenario_from_dict(data)
 
 
