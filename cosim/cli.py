@@ -183,14 +183,16 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False), default=None,
               help="Weights file (default: the package's shipped weights).")
+@click.option("--force", is_flag=True,
+              help="Use a --data-dir that train-gnn did not create (only its own files are written).")
 def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers: int,
-                  data_dir: str, out: str | None) -> None:
+                  data_dir: str, out: str | None, force: bool) -> None:
     """Regenerate SAP-LIAP's training data and GNN weights from a seed."""
     from cosim.gnn_pipeline import train_gnn
     from sap.gnn_train import TrainConfig
 
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
-                     TrainConfig(epochs=epochs, seconds=60.0 * minutes))
+                     TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force)
     click.echo(json.dumps(meta))
 
 

@@ -2,6 +2,11 @@
 
 The graph mixture: half random Delaunay graphs of 10-60 vertices, half the paper's three
 environment families (bridges, islands, random), each with a random seed.
+
+The data folder (``--data-dir``) is this command's (:func:`sap.folders.claim`): a new or empty
+folder, one it wrote before, or one an earlier version wrote (it has ``shards.json`` or
+``meta.json``); any other non-empty folder is refused unless ``force``.  One process at a time
+writes it; ``meta.json`` is written last, through a staging folder.
 """
 
 from __future__ import annotations
@@ -15,8 +20,9 @@ import numpy as np
 import torch
 
 from networks.generators import generate
+from sap.folders import FolderLock, Staged, claim
 from sap.gnn import WEIGHTS, save_weights
-from sap.gnn_data import generate_dataset, load_dataset, sample_delaunay
+from sap.gnn_data import INDEX, generate_dataset, load_dataset, sample_delaunay
 from sap.gnn_train import TrainConfig, train
 from sap.scenario import Scenario
 
@@ -29,9 +35,28 @@ def mixed_sampler(rng: np.random.Generator) -> Scenario:
     return generate(kind, int(rng.integers(0, 2**31 - 1)), 1, 0)
 
 
+COMMAND = "train-gnn"
+META = "meta.json"
+
+
+def is_data_dir(folder: Path) -> bool:
+    """True for a data folder written by an earlier version of ``cosim train-gnn``."""
+    return (folder / INDEX).is_file() or (folder / META).is_file()
+
+
 def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, workers: int,
-              cfg: TrainConfig, log: bool = True) -> dict:
+              cfg: TrainConfig, log: bool = True, force: bool = False) -> dict:
     """Regenerate the data set and the weights from ``seed``; returns the recorded metadata."""
+    folder = claim(data_dir, COMMAND, force=force, recognise=is_data_dir, option="--data-dir")
+    with FolderLock(folder, f"cosim {COMMAND}"), Staged(folder, COMMAND, META) as staged:
+        meta = _train(seed, examples, folder, out, workers, cfg, log)
+        (staged.work / META).write_text(json.dumps(meta, indent=1) + "\n")
+        staged.commit()
+    return meta
+
+
+def _train(seed: int, examples: int, data_dir: Path, out: Path | None, workers: int,
+           cfg: TrainConfig, log: bool) -> dict:
     t0 = time.perf_counter()
     shards = generate_dataset(data_dir, examples, seed, workers, sampler=mixed_sampler)
     gen_s = time.perf_counter() - t0
@@ -46,10 +71,9 @@ def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, worker
         "graphs": "Delaunay 10-60 vertices (1/2), bridges / islands / random families (1/2)",
         "epochs_run": hist["epochs"], "best_val_loss": hist["best_val"],
         "data_seconds": round(gen_s, 1), "train_seconds": round(hist["seconds"], 1),
-        "torch": torch.__version__, "python": platform.python_version(),
+        "torch": str(torch.__version__), "python": platform.python_version(),
         "train_config": {k: v for k, v in vars(cfg).items() if k != "model"},
         "model_config": vars(cfg.model),
     }
     save_weights(model, out or WEIGHTS, meta)
-    (Path(data_dir) / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
     return meta

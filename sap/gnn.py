@@ -17,13 +17,22 @@ cross-entropy beside the Huber loss; at prediction time a rejected road's value 
 Monte Carlo labels are 0 for almost half the unknown roads, and a regression alone ranks those
 arbitrarily).  The output is ``v_c / mean_length``; :meth:`LIAPPredictor.team_value_change`
 returns metres.
+
+Files: weights and training shards are read with ``torch.load(weights_only=True)`` only
+(:func:`load_tensor_file`), so a planted file cannot run code; they hold plain tensors, dicts,
+lists, strings and numbers.  The weights file is ``{"config": dict, "state_dict": tensors,
+"meta": dict}`` with ``meta`` also in a sidecar ``.json``.
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass
+import os
+import pickle
+import zipfile
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -31,6 +40,7 @@ from torch import nn
 from torch_geometric.nn import GATv2Conv
 
 from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos
+from sap.errors import InputError
 from sap.gnn_features import EDGE_EXTRA, NODE_EXTRA, path_features
 from sap.graph import RoadGraph
 
@@ -194,6 +204,45 @@ def start_vertex(graph: RoadGraph, pos: UgvPos, status: np.ndarray) -> int:
     return min(ends)[1] if ends else (a if a < n else int(graph.pbp_ends[a - n][0]))
 
 
+def load_tensor_file(path: Path | str, hint: str = "") -> Any:
+    """``torch.load(path, weights_only=True)``; a file that is not plain tensors is InputError.
+
+    Nothing in the file is ever unpickled as code: a pickle that names any class or function
+    beyond torch's tensor allow-list is refused.  ``hint`` is appended to the one-line message.
+    """
+    reason = "not a readable torch tensor file (corrupt, truncated or another format)"
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        # a torch.save archive, or a pickle naming a class or function: code that was refused
+        if "GLOBAL" in str(exc) or "allowlisted" in str(exc) or zipfile.is_zipfile(path):
+            reason = "not a plain tensor file (refused to unpickle code)"
+    except OSError as exc:
+        reason = f"cannot read ({exc.strerror or exc})"
+    except Exception:  # torch raises many types for a corrupt or truncated file
+        pass
+    raise InputError(f"{path}: {reason}{hint}")
+
+
+def _check_weights(path: Path, blob: Any) -> tuple[GNNConfig, dict[str, torch.Tensor], dict]:
+    """The config, state dict and metadata of a loaded weights file, or InputError."""
+    bad = f"{path}: not a GNN weights file (expected config, state_dict and meta)"
+    if not isinstance(blob, dict) or not isinstance(blob.get("config"), dict) \
+            or not isinstance(blob.get("state_dict"), dict) \
+            or not isinstance(blob.get("meta", {}), dict):
+        raise InputError(bad)
+    state = blob["state_dict"]
+    if not all(isinstance(k, str) and isinstance(v, torch.Tensor) for k, v in state.items()):
+        raise InputError(bad)
+    known = {f.name for f in fields(GNNConfig)}
+    unknown = sorted(str(k) for k in blob["config"] if k not in known)
+    if unknown:
+        raise InputError(f"{path}: unknown GNN config keys {unknown}")
+    # weights saved before the feature option existed use the paper's inputs
+    cfg = GNNConfig(**{"features": "paper", "gate": False, **blob["config"]})
+    return cfg, state, blob.get("meta", {})
+
+
 class LIAPPredictor:
     """Loads the shipped weights once and predicts ``v_c`` per PBP (metres)."""
 
@@ -201,13 +250,16 @@ class LIAPPredictor:
         path = Path(path) if path else WEIGHTS
         if not path.is_file():
             raise FileNotFoundError(f"GNN weights not found: {path} (cosim train-gnn makes them)")
-        blob = torch.load(path, map_location="cpu", weights_only=False)
-        # weights saved before the feature option existed use the paper's inputs
-        self.model = ValueChangeGNN(GNNConfig(**{"features": "paper", "gate": False,
-                                                 **blob["config"]}))
-        self.model.load_state_dict(blob["state_dict"])
+        cfg, state, meta = _check_weights(path, load_tensor_file(path))
+        try:
+            self.model = ValueChangeGNN(cfg)
+            self.model.load_state_dict(state)
+        except (ValueError, TypeError, RuntimeError) as exc:
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise InputError(f"{path}: the weights do not fit their model config ({first})") \
+                from None
         self.model.eval()
-        self.meta = blob.get("meta", {})
+        self.meta = meta
         torch.set_num_threads(1)
 
     @torch.no_grad()
@@ -240,6 +292,20 @@ class LIAPPredictor:
 
 
 def save_weights(model: ValueChangeGNN, path: Path | str, meta: dict) -> None:
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    torch.save({"config": asdict(model.cfg), "state_dict": model.state_dict(), "meta": meta}, path)
-    Path(path).with_suffix(".json").write_text(json.dumps(meta, indent=1) + "\n")
+    """Write the weights (plain tensors and JSON-able dicts, see :func:`load_tensor_file`).
+
+    ``meta`` goes through JSON first, so that only plain types reach the file (``torch.__version__``
+    is a ``str`` subclass that a weights-only load refuses); both files are replaced atomically.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(meta, indent=1) + "\n"
+    blob = {"config": asdict(model.cfg), "state_dict": model.state_dict(),
+            "meta": json.loads(text)}
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    torch.save(blob, tmp)
+    os.replace(tmp, path)
+    side = path.with_suffix(".json")
+    tmp = side.with_name(f".{side.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, side)

@@ -4,12 +4,21 @@ Each example is one UGV's start and goal on one graph in one belief: graphs from
 (random Delaunay graphs of 10-60 vertices here; ``cosim train-gnn`` mixes in the three environment
 families), beliefs in which a random share of the PBPs is already known, and labels from
 :func:`sap.pruning.value_change` with M = 1000 samples, clipped at 0.  Generation is seeded per
-shard and runs in parallel processes; shards are saved with ``torch.save``.
+shard and runs in parallel processes.
+
+Files under the data folder: ``shard-XXXX.pt``, each a ``torch.save`` of a list of examples, an
+example a dict of four plain tensors (``x``, ``edge_index``, ``edge_attr``, ``y``), read back with
+``weights_only=True`` (nothing is unpickled as code); ``shards.json``, the JSON index
+``{"shard-0000.pt": [shard_seed, count, samples], ...}`` that says which shards can be reused.
+A shard or index that cannot be read is refused with InputError naming the file (the folder is a
+cache: delete the file to regenerate it).
 """
 
 from __future__ import annotations
 
 import itertools
+import json
+import os
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -19,13 +28,18 @@ import torch
 from scipy.spatial import Delaunay
 
 from sap.belief import BLOCKED, OPEN, at_node
-from sap.gnn import graph_tensors, node_features
+from sap.errors import InputError
+from sap.gnn import graph_tensors, load_tensor_file, node_features
 from sap.graph import RoadGraph, build_graph
 from sap.paths import BatchedPaths, dijkstra
 from sap.pruning import value_change
 from sap.scenario import Edge, Scenario, components
 
 Example = dict[str, torch.Tensor]
+#: the tensors of one example, as stored in a shard
+EXAMPLE_KEYS = ("x", "edge_index", "edge_attr", "y")
+INDEX = "shards.json"
+_REGENERATE = "; delete it to regenerate the shard data"
 
 
 def delaunay_graph(rng: np.random.Generator, n: int, side: float | None = None) -> Scenario:
@@ -95,9 +109,59 @@ def make_shard(seed: int, count: int, sampler: GraphSampler = sample_delaunay, p
     return out[:count]
 
 
+def save_shard(examples: list[Example], path: Path | str) -> None:
+    """Write ``examples`` as plain tensors (a list of dicts), replacing ``path`` atomically."""
+    path = Path(path)
+    plain = [{k: ex[k].detach().cpu().contiguous() for k in EXAMPLE_KEYS} for ex in examples]
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    torch.save(plain, tmp)
+    os.replace(tmp, path)
+
+
+def load_shard(path: Path | str) -> list[Example]:
+    """The examples of one shard (weights-only load); a file of any other layout is InputError."""
+    data = load_tensor_file(path, _REGENERATE)
+    ok = isinstance(data, list) and all(
+        isinstance(ex, dict) and set(ex) == set(EXAMPLE_KEYS)
+        and all(isinstance(v, torch.Tensor) for v in ex.values()) for ex in data)
+    if not ok:
+        raise InputError(f"{path}: not a shard of GNN examples (a list of dicts of the tensors "
+                         f"{', '.join(EXAMPLE_KEYS)}){_REGENERATE}")
+    return data
+
+
+def read_index(index_file: Path) -> dict[str, list[int]]:
+    """The shard index ``{name: [shard_seed, count, samples]}``; {} when there is none."""
+    if not index_file.exists():
+        return {}
+    try:
+        index = json.loads(index_file.read_text())
+    except OSError as exc:
+        raise InputError(f"{index_file}: cannot read ({exc.strerror or exc})") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{index_file}: not a text file{_REGENERATE}") from None
+    except json.JSONDecodeError as exc:
+        raise InputError(f"{index_file}: not valid JSON (line {exc.lineno} column {exc.colno}: "
+                         f"{exc.msg}){_REGENERATE}") from None
+    ok = isinstance(index, dict) and all(
+        isinstance(k, str) and isinstance(v, list) and len(v) == 3
+        and all(isinstance(x, int) and not isinstance(x, bool) for x in v)
+        for k, v in index.items())
+    if not ok:
+        raise InputError(f"{index_file}: not a shard index (expected an object "
+                         f'{{"shard-0000.pt": [shard_seed, count, samples], ...}}){_REGENERATE}')
+    return index
+
+
+def _write_index(index_file: Path, index: dict[str, list[int]]) -> None:
+    tmp = index_file.with_name(f".{index_file.name}.{os.getpid()}.tmp")
+    tmp.write_text(json.dumps(index, indent=1) + "\n")
+    os.replace(tmp, index_file)
+
+
 def _write_shard(args: tuple[int, int, str, int, GraphSampler]) -> str:
     seed, count, path, samples, sampler = args
-    torch.save(make_shard(seed, count, sampler, samples=samples), path)
+    save_shard(make_shard(seed, count, sampler, samples=samples), path)
     return path
 
 
@@ -108,14 +172,13 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
 
     A shard depends only on ``(seed, index, size, samples)``; shards already present under that
     name (listed in ``out_dir/shards.json`` with the same parameters) are reused, so an interrupted
-    generation resumes.  Delete ``out_dir`` to regenerate everything.
+    generation resumes.  Delete ``out_dir`` to regenerate everything.  A corrupt index is
+    InputError.
     """
-    import json
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    index_file = out / "shards.json"
-    index = json.loads(index_file.read_text()) if index_file.exists() else {}
+    index_file = out / INDEX
+    index = read_index(index_file)
     jobs = []
     paths = []
     for i in range(0, examples, shard_size):
@@ -128,7 +191,7 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
         jobs.append((key[0], count, str(path), samples, sampler))
     def done(job: tuple) -> None:
         index[Path(job[2]).name] = [job[0], job[1], job[3]]
-        index_file.write_text(json.dumps(index, indent=1) + "\n")
+        _write_index(index_file, index)
 
     if workers <= 1:
         for j in jobs:
@@ -142,7 +205,8 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
 
 
 def load_dataset(paths: list[Path]) -> list[Example]:
+    """The examples of all ``paths`` (see :func:`load_shard`)."""
     data: list[Example] = []
     for p in paths:
-        data += torch.load(p, weights_only=False)
+        data += load_shard(p)
     return data

@@ -1,8 +1,13 @@
+import json
+
 import numpy as np
 import pytest
 import torch
 
+from cosim.gnn_pipeline import train_gnn
 from sap.belief import BLOCKED, OPEN, at_node
+from sap.errors import InputError
+from sap.folders import MARKER
 from sap.gnn import (
     WEIGHTS,
     GNNConfig,
@@ -11,9 +16,18 @@ from sap.gnn import (
     graph_tensors,
     model_inputs,
     node_features,
+    save_weights,
     start_vertex,
 )
-from sap.gnn_data import delaunay_graph, make_shard
+from sap.gnn_data import (
+    EXAMPLE_KEYS,
+    delaunay_graph,
+    generate_dataset,
+    load_dataset,
+    load_shard,
+    make_shard,
+    save_shard,
+)
 from sap.gnn_features import path_features
 from sap.gnn_train import TrainConfig, evaluate, train
 from sap.graph import build_graph
@@ -136,3 +150,116 @@ def test_sap_liap_mission_with_two_ugvs():
     res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, 0), scn.ugvs, scn.uavs,
                     np.random.default_rng(0))
     assert res.reached and res.ap_time_mean_s < 0.05
+
+
+@pytest.mark.skipif(not WEIGHTS.exists(), reason="no shipped weights")
+def test_shipped_weights_are_a_plain_tensor_file():
+    blob = torch.load(WEIGHTS, map_location="cpu", weights_only=True)
+    assert set(blob) == {"config", "state_dict", "meta"}
+    assert blob["meta"] == json.loads(WEIGHTS.with_suffix(".json").read_text())
+
+
+class _Payload:
+    """Unpickling this creates ``target`` (what a planted file could do with any code)."""
+
+    def __init__(self, target):
+        self.target = str(target)
+
+    def __reduce__(self):
+        return (exec, (f"open({self.target!r}, 'w').close()",))
+
+
+def test_planted_shard_is_refused_without_running_code(tmp_path):
+    target = tmp_path / "pwned"
+    shard = tmp_path / "shard-0000.pt"
+    torch.save([{"x": torch.zeros(2, 2), "y": _Payload(target)}], shard)
+    with pytest.raises(InputError, match=r"shard-0000\.pt: not a plain tensor file \(refused"):
+        load_dataset([shard])
+    assert not target.exists()
+    torch.load(shard, weights_only=False)  # the payload is live: an unsafe load would run it
+    assert target.exists()
+
+
+def test_planted_weights_file_is_refused_without_running_code(tmp_path):
+    target = tmp_path / "pwned"
+    weights = tmp_path / "w.pt"
+    torch.save({"config": {}, "state_dict": {}, "meta": _Payload(target)}, weights)
+    with pytest.raises(InputError, match=r"w\.pt: not a plain tensor file \(refused"):
+        LIAPPredictor(weights)
+    assert not target.exists()
+
+
+def test_bad_weights_files_are_input_errors(tmp_path):
+    garbage = tmp_path / "garbage.pt"
+    garbage.write_text("not torch\n")
+    with pytest.raises(InputError, match=r"garbage\.pt: not a readable torch tensor file"):
+        LIAPPredictor(garbage)
+    wrong = tmp_path / "wrong.pt"
+    torch.save([torch.zeros(1)], wrong)
+    with pytest.raises(InputError, match=r"wrong\.pt: not a GNN weights file"):
+        LIAPPredictor(wrong)
+    model = ValueChangeGNN(GNNConfig(hidden=8, layers=1, heads=2))
+    misfit = tmp_path / "misfit.pt"
+    torch.save({"config": {"hidden": 16, "layers": 1, "heads": 2}, "state_dict": model.state_dict(),
+                "meta": {}}, misfit)
+    with pytest.raises(InputError, match=r"misfit\.pt: the weights do not fit"):
+        LIAPPredictor(misfit)
+
+
+def test_saved_weights_load_weights_only_and_predict_the_same(tmp_path):
+    torch.manual_seed(0)
+    model = ValueChangeGNN(GNNConfig(hidden=8, layers=1, heads=2)).eval()
+    path = tmp_path / "w.pt"
+    save_weights(model, path, {"torch": torch.__version__, "seed": 3})  # a str subclass
+    pred = LIAPPredictor(path)
+    assert pred.meta == {"torch": str(torch.__version__), "seed": 3}
+    assert json.loads(path.with_suffix(".json").read_text()) == pred.meta
+    _, _, gt, x = _inputs()
+    with torch.no_grad():
+        assert torch.equal(model(x, gt.edge_index, gt.edge_attr),
+                           pred.model(x, gt.edge_index, gt.edge_attr))
+
+
+def test_shard_round_trip(tmp_path):
+    data = make_shard(3, 3, samples=20)
+    path = tmp_path / "shard-0000.pt"
+    save_shard(data, path)
+    back = load_shard(path)
+    assert len(back) == len(data)
+    for a, b in zip(data, back, strict=True):
+        assert set(b) == set(EXAMPLE_KEYS)
+        assert all(a[k].dtype == b[k].dtype and torch.equal(a[k], b[k]) for k in EXAMPLE_KEYS)
+    torch.save({"x": torch.zeros(1)}, path)  # plain tensors, but not a list of examples
+    with pytest.raises(InputError, match=r"shard-0000\.pt: not a shard of GNN examples"):
+        load_shard(path)
+
+
+def test_generated_shards_are_reused(tmp_path):
+    paths = generate_dataset(tmp_path, 3, seed=1, workers=1, shard_size=2, samples=20)
+    assert [p.name for p in paths] == ["shard-0000.pt", "shard-0001.pt"]
+    stamp = [p.stat().st_mtime_ns for p in paths]
+    assert generate_dataset(tmp_path, 3, seed=1, workers=1, shard_size=2, samples=20) == paths
+    assert [p.stat().st_mtime_ns for p in paths] == stamp
+    assert len(load_dataset(paths)) == 3
+
+
+@pytest.mark.parametrize("text, reason", [
+    ('{"shard-0000.pt": [1, 2', "not valid JSON"),
+    ('["shard-0000.pt"]', "not a shard index"),
+    ('{"shard-0000.pt": [1, "2", 3]}', "not a shard index"),
+])
+def test_corrupt_shard_index_is_an_input_error(tmp_path, text, reason):
+    (tmp_path / "shards.json").write_text(text)
+    with pytest.raises(InputError, match=rf"shards\.json: {reason}"):
+        generate_dataset(tmp_path, 2, seed=0, workers=1, samples=20)
+    # and through `cosim train-gnn`: the folder is recognised, the index refused before any work
+    with pytest.raises(InputError, match=rf"shards\.json: {reason}"):
+        train_gnn(0, 10, tmp_path, tmp_path / "w.pt", 1, TrainConfig(epochs=1), log=False)
+    assert not (tmp_path / "w.pt").exists()
+
+
+def test_train_gnn_refuses_a_foreign_data_dir(tmp_path):
+    (tmp_path / "notes.txt").write_text("mine\n")
+    with pytest.raises(InputError, match=r"--data-dir .*not empty"):
+        train_gnn(0, 10, tmp_path, tmp_path / "w.pt", 1, TrainConfig(epochs=1), log=False)
+    assert not (tmp_path / MARKER).exists()
