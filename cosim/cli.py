@@ -271,19 +271,21 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
             quiet: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
     from cosim.mission import default_config
-    from cosim.runner import MissionSpec, format_event, prepare, run_mission
+    from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
     from networks.sumo_net import bundled_net
+    from sap.folders import check_claim
 
     if net is not None and env is not None:
         raise InputError("give at most one of --net FILE or --env NAME")
     net_path = net if net is not None else str(bundled_net(env or "bridges"))
+    stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
+    out_dir = Path(out) if out else Path("runs") / safe_stem(f"{stem}-{planner}-s{seed}")
+    check_claim(out_dir, "run", force=force, recognise=is_run_folder)  # before any work
     cosim_cfg = {**default_config(), "uav_speed_ratio": uav_speed_ratio, "ugv_max_speed": ugv_speed,
                  "step_length_s": step_length, "background_vehicles": background_vehicles}
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg)
     prep = prepare(spec)
-    stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
-    out_dir = Path(out) if out else Path("runs") / safe_stem(f"{stem}-{planner}-s{seed}")
     ids = prep.ng.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)
     click.echo(f"{stem}: {len(ids)} junctions, {len(prep.ng.roads)} roads, "

@@ -29,6 +29,8 @@ import contextlib
 import heapq
 import itertools
 import math
+import os
+import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -68,20 +70,24 @@ def default_config() -> dict[str, Any]:
     }
 
 
-def _sumo_load_error(net: Path) -> str:
-    """SUMO's own error line for a network it refuses to load ('' if it loads)."""
-    import subprocess
+@contextlib.contextmanager
+def _stderr_to(sink: Any) -> Any:
+    """Point file descriptor 2 (where SUMO's C++ core writes its errors) at ``sink`` for a while."""
+    import sys
 
-    from sap.processes import child_preexec
-
+    sys.stderr.flush()
+    saved = os.dup(2)
+    os.dup2(sink.fileno(), 2)
     try:
-        proc = subprocess.run([sumo_binary("sumo"), "-n", str(net), "--end", "0", "--no-step-log",
-                               "true", "--no-warnings", "true"], capture_output=True, text=True,
-                              timeout=120, preexec_fn=child_preexec())
-    except (OSError, subprocess.TimeoutExpired):
-        return ""
-    lines = [ln.strip() for ln in (proc.stderr + proc.stdout).splitlines() if "rror" in ln]
-    return lines[0].removeprefix("Error: ") if proc.returncode and lines else ""
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def _first_error(text: str) -> str:
+    lines = [ln.strip() for ln in text.splitlines() if "rror" in ln]
+    return lines[0].removeprefix("Error: ") if lines else ""
 
 
 class MissionError(RuntimeError):
@@ -407,11 +413,14 @@ class Mission:
         if self.fcd_path is not None:
             cmd += ["--fcd-output", str(self.fcd_path), "--device.fcd.explicit",
                     ",".join(u.vid for u in self.ugvs)]
-        try:
-            libsumo.start(cmd)
-        except Exception as exc:  # SUMO refused the network: say why, in SUMO's own words
-            raise NetworkError(f"SUMO cannot load {self.ng.path.name}: "
-                               f"{_sumo_load_error(self.ng.path) or exc}") from None
+        with tempfile.TemporaryFile("w+") as log:
+            try:
+                with _stderr_to(log):
+                    libsumo.start(cmd)
+            except Exception as exc:  # SUMO refused the network: say why, in SUMO's own words
+                log.seek(0)
+                raise NetworkError(f"SUMO cannot load {self.ng.path.name}: "
+                                   f"{_first_error(log.read()) or exc}") from None
         vt = libsumo.vehicletype
         vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
         vt.setVehicleClass(UGV_TYPE, "passenger")

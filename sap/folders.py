@@ -70,6 +70,28 @@ def _visible(folder: Path) -> list[Path]:
             and not p.name.startswith(PARTIAL_PREFIX)]
 
 
+def check_claim(folder: str | Path, command: str, force: bool = False,
+                recognise: Callable[[Path], bool] | None = None, option: str = "--out") -> bool:
+    """Whether ``command`` may write ``folder`` (see :func:`claim`), without touching it.
+
+    Returns True when the folder does not exist yet; raises InputError when it may not be used.
+    """
+    path = Path(folder)
+    if path.exists() and not path.is_dir():
+        raise InputError(f"{option} {path}: exists and is not a folder")
+    if not path.exists():
+        return True
+    marker = read_marker(path)
+    if marker is not None and marker.get("command") == command:
+        return False
+    if not _visible(path) or force or (marker is None and recognise is not None and recognise(path)):
+        return False
+    owner = f"by `cosim {marker['command']}`" if marker else "by cosim"
+    raise InputError(f"{option} {path}: the folder is not empty and was not written {owner} "
+                     f"(choose a new folder, or give --force to write into it; "
+                     f"only the files `cosim {command}` writes are then replaced)")
+
+
 def claim(folder: str | Path, command: str, force: bool = False,
           recognise: Callable[[Path], bool] | None = None, option: str = "--out") -> Path:
     """Make ``folder`` this command's output folder, or refuse with InputError.
@@ -79,23 +101,14 @@ def claim(folder: str | Path, command: str, force: bool = False,
     or, with ``force``, any folder (only the files the command writes are then replaced).
     """
     path = Path(folder)
-    if path.exists() and not path.is_dir():
-        raise InputError(f"{option} {path}: exists and is not a folder")
-    if not path.exists():
+    if check_claim(path, command, force, recognise, option):
         path.mkdir(parents=True)
         _write_marker(path, command, "incomplete", [])
         return path
     marker = read_marker(path)
-    if marker is not None and marker.get("command") == command:
-        return path
-    if not _visible(path) or force or (marker is None and recognise is not None and recognise(path)):
-        if marker is None:
-            _write_marker(path, command, "incomplete", [])
-        return path
-    owner = f"by `cosim {marker['command']}`" if marker else "by cosim"
-    raise InputError(f"{option} {path}: the folder is not empty and was not written {owner} "
-                     f"(choose a new folder, or give --force to write into it; "
-                     f"only the files `cosim {command}` writes are then replaced)")
+    if marker is None or marker.get("command") != command:
+        _write_marker(path, command, "incomplete", [])
+    return path
 
 
 def _holds(lock_path: Path) -> bool:
