@@ -291,3 +291,34 @@ def test_a_turn_the_junction_does_not_offer(tmp_path: Path) -> None:
     assert res.reached, res.error
     assert [e.event for e in res.events] == ["depart", "turn", "goal"]
     assert res.cost == pytest.approx(200.0, abs=5.0)
+
+
+class _Reckless(Mission):
+    """A mission with one reckless car (safe-speed checks off) behind the UGV on its first road."""
+
+    def _add_background(self) -> None:
+        import libsumo
+
+        edge = self.ng.roads[0].fwd
+        libsumo.route.add("reckless_route", [edge])
+        libsumo.vehicle.add("reckless", "reckless_route", depart="3", departPos="0",
+                            departSpeed="max")
+        libsumo.vehicle.setSpeedMode("reckless", 0)
+        libsumo.vehicle.setMaxSpeed("reckless", 40.0)
+        libsumo.vehicle.setSpeed("reckless", 40.0)
+
+
+def test_a_ugv_collision_fails_the_mission_clearly(tmp_path: Path) -> None:
+    scn = scenario_from_dict({
+        "name": "long", "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 400, "y": 0},
+                                  {"id": "m", "x": 200, "y": -300}],
+        "edges": [{"u": "s", "v": "g"}, {"u": "s", "v": "m"}, {"u": "m", "v": "g"}],
+        "ugvs": [{"start": "s", "goal": "g"}]})
+    ng = read_net(scenario_to_net(scn, tmp_path / "long.net.xml"))
+    assert ng.roads[0].fwd == "e0"  # s -> g, the UGV's first road
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    res = _Reckless(ng, make_planner("optimistic", ng.graph, team),
+                    np.zeros(ng.graph.n_pbps, dtype=bool), team, [], np.random.default_rng(0)).run()
+    assert not res.reached
+    assert res.error.startswith("UGV collision at") and "reckless with ugv0" in res.error
+    assert res.collisions == res.ugv_collisions == 1
