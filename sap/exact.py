@@ -29,6 +29,7 @@ from sap.graph import RoadGraph
 from sap.paths import BatchedPaths
 
 MAX_EXACT_UNCERTAIN = 12
+MAX_EXACT_NODES = 2000  # vertices + PBPs: the solver keeps all-pairs distances per belief
 MAX_CLAIRVOYANT_UNCERTAIN = 18
 
 
@@ -75,6 +76,9 @@ class ExactCTP:
         if len(unc) > MAX_EXACT_UNCERTAIN:
             raise TooLargeError(f"{len(unc)} uncertain roads; the exact CTP solver is limited to "
                                 f"{MAX_EXACT_UNCERTAIN}")
+        if graph.n > MAX_EXACT_NODES:
+            raise TooLargeError(f"{graph.n} vertices and PBPs; the exact CTP solver keeps all-pairs "
+                                f"distances and is limited to {MAX_EXACT_NODES}")
         self.graph = graph
         self.goal = goal
         self.unc = unc

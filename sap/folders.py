@@ -54,7 +54,7 @@ def read_marker(folder: Path) -> dict[str, Any] | None:
 def is_complete(folder: Path, command: str) -> bool:
     """True when ``command`` finished writing ``folder`` (its marker says so)."""
     m = read_marker(Path(folder))
-    return bool(m) and m.get("command") == command and m.get("state") == "complete"
+    return m is not None and m.get("command") == command and m.get("state") == "complete"
 
 
 def _write_marker(folder: Path, command: str, state: str, files: list[str]) -> None:

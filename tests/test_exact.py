@@ -73,3 +73,14 @@ def test_too_large_is_refused():
     scn = generate("random", 0)
     with pytest.raises(TooLargeError):
         ExactCTP(build_graph(scn), scn.ugvs[0][1])
+
+
+def test_a_large_graph_is_refused_before_any_work():
+    n = 2500  # one uncertain road, but all-pairs distances would need n^2 floats per belief
+    scn = scenario_from_dict({
+        "nodes": [{"id": str(i), "x": float(i), "y": 0.0} for i in range(n)],
+        "edges": [{"u": str(i), "v": str(i + 1), "p": 0.5 if i == 0 else 0.0}
+                  for i in range(n - 1)] + [{"u": "0", "v": "2", "length": 5.0}],
+        "ugvs": [{"start": "0", "goal": str(n - 1)}]})
+    with pytest.raises(TooLargeError, match="limited to 2000"):
+        ExactCTP(build_graph(scn), n - 1)
