@@ -627,12 +627,17 @@ def _run_ray(tasks: list[dict], emit: Any, address: str | None) -> None:
         ray.init(address=address, include_dashboard=False, log_to_driver=False,
                  configure_logging=False)
     try:
-        remote = ray.remote(num_cpus=1)(run_one)
-        pending = [remote.remote(t) for t in tasks]
+        remote = ray.remote(num_cpus=1, max_retries=0)(run_one)
+        task_of = {ref: t for t in tasks for ref in [remote.remote(t)]}
+        pending = list(task_of)
         while pending:
             ready, pending = ray.wait(pending, num_returns=1)
             for ref in ready:
-                emit(ray.get(ref))
+                try:
+                    emit(ray.get(ref))
+                except ray.exceptions.RayError as exc:  # a worker that died: one error row
+                    first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+                    emit(error_row(task_of[ref], f"{type(exc).__name__}: {first}"))
     finally:
         if started:
             ray.shutdown()

@@ -102,7 +102,7 @@ def claim(folder: str | Path, command: str, force: bool = False,
     """
     path = Path(folder)
     if check_claim(path, command, force, recognise, option):
-        path.mkdir(parents=True)
+        path.mkdir(parents=True, exist_ok=True)
         _write_marker(path, command, "incomplete", [])
         return path
     marker = read_marker(path)
