@@ -361,6 +361,7 @@ class Mission:
         x, y = libsumo.simulation.convert2D(nxt, target, li)
         x0, y0 = libsumo.vehicle.getPosition(u.vid)
         u.jump_artifact -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
+        libsumo.vehicle.setSpeed(u.vid, 0.0)  # a turn on the spot starts from standstill
         libsumo.vehicle.moveToXY(u.vid, nxt, li, x, y, keepRoute=2)
         self._moved.add(u.vid)
         u.phase2 = rest
@@ -642,6 +643,7 @@ class Mission:
         u.jump_artifact -= target - (1.0 - frac) * self._length(lane)  # counted as driven
         li = self._lane_index(new)
         x, y = libsumo.simulation.convert2D(new, target, li)
+        libsumo.vehicle.setSpeed(u.vid, 0.0)  # reversing starts from standstill
         libsumo.vehicle.moveToXY(u.vid, new, li, x, y, keepRoute=2)
         self._moved.add(u.vid)
         u.phase2 = legs
@@ -819,6 +821,7 @@ class Mission:
                 u.jump_artifact += max(u.distance - u.jump_dist0 - driven, 0.0)
                 prev_edge, prev_s = u.edge, u.jump_pos or 0.0
                 legs, u.phase2 = u.phase2, None
+                libsumo.vehicle.setSpeed(u.vid, -1.0)  # moved: drive on under SUMO's control
                 if u.edge != legs[0]:
                     raise MissionError(f"{u.vid}: the move onto {legs[0]} failed "
                                        f"(it is on {u.edge})")
