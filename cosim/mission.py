@@ -51,6 +51,8 @@ TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of t
 UGV_LENGTH = 3.0  # m
 BACKGROUND_SPACING_M = 40.0  # m of passenger lane per background vehicle, at most
 EMERGENCY_MARGIN = 0.5  # m/s^2 beyond the UGV's comfortable decel that counts as emergency braking
+PLACE_GAP_M = 1.5  # m kept free in front of and behind a UGV placed by a turn
+LOOK_BACK_M = 60.0  # m upstream of a placed UGV in which approaching vehicles must be able to stop
 
 
 def default_config() -> dict[str, Any]:
@@ -166,6 +168,7 @@ class _Ugv:
     committed: str = ""  # inside a junction: the edge it leads to (SUMO allows no other)
     hop: list[str] | None = None  # legs after a turn the UGV makes itself
     hop_final: tuple[str, float] | None = None
+    turn_wait: tuple[list[str], str, float] | None = None  # a turn-back waiting for room
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
@@ -210,6 +213,8 @@ class Mission:
         self.ugv_collisions = 0
         self.emergency_braking = 0
         self._moved: set[str] = set()  # UGVs moved by moveToXY since the last step
+        self._claims: dict[str, list[tuple[float, float]]] = {}  # lane -> spans taken this step
+        self._incoming: dict[str, list[str]] | None = None  # lane -> lanes leading into it
         self._braking: set[str] = set()  # UGVs inside an emergency-braking episode
 
     # ------------------------------------------------------------------ helpers
@@ -350,14 +355,17 @@ class Mission:
         import libsumo
 
         assert u.hop is not None and u.hop_final is not None
+        nxt = u.hop[0]
+        target = min(0.5, self._length(self._lane(nxt)) - 0.05)
+        if not self._spot_clear(u.vid, self._lane(nxt), target):
+            return  # no room at the start of the next leg: wait at the end of this one
         rest, (edge, pos) = u.hop, u.hop_final
         u.hop = u.hop_final = None
         if libsumo.vehicle.isStopped(u.vid):
             libsumo.vehicle.resume(u.vid)
         self._clear_stops(u)
-        nxt = rest[0]
         li = self._lane_index(nxt)
-        target = min(0.5, self._length(self._lane(nxt)) - 0.05)
+        self._claim(self._lane(nxt), target)
         x, y = libsumo.simulation.convert2D(nxt, target, li)
         x0, y0 = libsumo.vehicle.getPosition(u.vid)
         u.jump_artifact -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
@@ -526,6 +534,9 @@ class Mission:
         for u, pos, route in zip(self.ugvs, state_pos, dec.ugv_routes, strict=True):
             if u.done:
                 continue
+            if u.turn_wait is not None:  # the new decision replaces the turn it waited for
+                u.turn_wait = None
+                libsumo.vehicle.setSpeed(u.vid, -1.0)
             if route is None:  # only possible on one-way streets that lead into a closed part
                 raise MissionError(f"{u.vid} is trapped: no known-open way to its goal and no "
                                    f"unknown road within reach")
@@ -559,9 +570,10 @@ class Mission:
                 continue
             if libsumo.vehicle.isStopped(u.vid):
                 libsumo.vehicle.resume(u.vid)
-            if u.in_junction and u.committed in self.ng.edge_road:
-                # SUMO wants [edge before the junction, edge it leads to, ...]
-                nxt = u.committed
+            nxt = u.committed if u.in_junction else self._too_close_to_turn(u)
+            if nxt in self.ng.edge_road:
+                # inside the junction, or too close to it to stop: the UGV goes on to the edge its
+                # route leads to (SUMO wants [edge before the junction, edge it leads to, ...])
                 legs = legs[legs.index(nxt):] if nxt in legs else [nxt, *legs]
                 route_now, rest = self._connect(legs)
                 fe, fp = self._plan_final(u, route_now, rest, legs[-1], final_pos)
@@ -589,6 +601,21 @@ class Mission:
                 uav.fly_to(None, None)
             else:
                 uav.fly_to(tgt, (float(self.g.xy[n + tgt, 0]), float(self.g.xy[n + tgt, 1])))
+
+    def _too_close_to_turn(self, u: _Ugv) -> str:
+        """The next edge of the UGV's route if it can no longer stop before its junction, else ''.
+
+        Changing the turn of a vehicle that cannot stop any more would take it into the junction
+        without yielding to the vehicles it must let pass.
+        """
+        import libsumo
+
+        route, idx = libsumo.vehicle.getRoute(u.vid), libsumo.vehicle.getRouteIndex(u.vid)
+        if not 0 <= idx < len(route) - 1 or route[idx] != u.edge:
+            return ""
+        v = libsumo.vehicle.getSpeed(u.vid)
+        stop = v * float(self.cfg["step_length_s"]) + v * v / (2.0 * float(self.cfg["ugv_decel"]))
+        return route[idx + 1] if self._length(u.lane) - u.s < stop + 0.5 else ""
 
     def _xy_of_vertex(self, v: int) -> tuple[float, float]:
         return float(self.g.xy[v, 0]), float(self.g.xy[v, 1])
@@ -624,7 +651,11 @@ class Mission:
             self._set_final(u, edge, pos)
 
     def _turn_back(self, u: _Ugv, legs: list[str], edge: str, pos: float) -> None:
-        """Turn the UGV around on its road: onto the opposite lane at the mirrored point."""
+        """Turn the UGV around on its road: onto the opposite lane at the mirrored point.
+
+        The UGV stops first; if the spot it would take is not free (another vehicle there, or one
+        behind it that could not stop), it waits stopped until it is (``turn_wait``).
+        """
         import libsumo
 
         self._clear_stops(u)
@@ -640,6 +671,12 @@ class Mission:
             if half - 0.5 < target < clear:
                 target = clear
         target = min(target, self._length(lane) - 0.05)
+        if not self._spot_clear(u.vid, lane, target):
+            u.turn_wait = (legs, edge, pos)
+            libsumo.vehicle.setSpeed(u.vid, 0.0)  # brake (normal decel) and wait for room
+            return
+        u.turn_wait = None
+        self._claim(lane, target)
         u.jump_artifact -= target - (1.0 - frac) * self._length(lane)  # counted as driven
         li = self._lane_index(new)
         x, y = libsumo.simulation.convert2D(new, target, li)
@@ -651,6 +688,77 @@ class Mission:
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
         u.final_edge, u.final_pos = edge, pos
         self._emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y))
+
+    def _claim(self, lane: str, front: float) -> None:
+        self._claims.setdefault(lane, []).append((front - UGV_LENGTH, front))
+
+    def _lanes_into(self, lane: str) -> list[str]:
+        """Lanes (internal ones included) whose vehicles can drive onto ``lane`` next."""
+        import libsumo
+
+        if self._incoming is None:
+            inc: dict[str, list[str]] = {}
+            for src in libsumo.lane.getIDList():
+                for link in libsumo.lane.getLinks(src):
+                    inc.setdefault(link[0], []).append(src)
+                    if link[4]:
+                        inc.setdefault(link[0], []).append(link[4])
+            self._incoming = inc
+        return self._incoming.get(lane, [])
+
+    def _spot_clear(self, vid: str, lane: str, front: float) -> bool:
+        """Whether a UGV placed at rest with its front ``front`` m along ``lane`` has room.
+
+        No vehicle (nor a UGV placed in this step) may overlap it with ``PLACE_GAP_M`` either
+        side, and every moving vehicle behind it, on the lane or up to ``LOOK_BACK_M`` upstream,
+        must be able to stop before it: gap >= v * tau + v^2 / (2 decel) + ``PLACE_GAP_M`` (a
+        standing one, a barrier say, needs 0.3 m).
+        """
+        import libsumo
+
+        back = front - UGV_LENGTH
+        if any(lo < front + PLACE_GAP_M and hi > back - PLACE_GAP_M
+               for lo, hi in self._claims.get(lane, [])):
+            return False
+
+        def stop_dist(w: str) -> float:  # a standing vehicle only needs not to be overlapped
+            v = libsumo.vehicle.getSpeed(w)
+            if v < 0.1:
+                return 0.3 - PLACE_GAP_M
+            return v * libsumo.vehicle.getTau(w) + v * v / (2.0 * libsumo.vehicle.getDecel(w))
+
+        for w in libsumo.lane.getLastStepVehicleIDs(lane):
+            if w == vid or w in self._moved:
+                continue
+            pw = libsumo.vehicle.getLanePosition(w)
+            if pw >= front:
+                if pw - libsumo.vehicle.getLength(w) < front + PLACE_GAP_M:
+                    return False
+            elif back - pw < PLACE_GAP_M + stop_dist(w):
+                return False
+        if back < LOOK_BACK_M:
+            for src in self._lanes_into(lane):
+                for w in libsumo.lane.getLastStepVehicleIDs(src):
+                    if w == vid or w in self._moved:
+                        continue
+                    ahead = libsumo.lane.getLength(src) - libsumo.vehicle.getLanePosition(w)
+                    if back + ahead < PLACE_GAP_M + stop_dist(w):
+                        return False
+        return True
+
+    def _retry_turns(self) -> bool:
+        """Try again the turn-backs that wait for room; True if one can no longer be made."""
+        replan = False
+        for u in self.ugvs:
+            if u.turn_wait is None or u.done:
+                continue
+            legs, edge, pos = u.turn_wait
+            if u.in_junction or self._opposite(u.edge) != legs[0]:
+                u.turn_wait = None  # it rolled on while braking: decide again from where it is
+                replan = True
+                continue
+            self._turn_back(u, legs, edge, pos)
+        return replan
 
     # ------------------------------------------------------------------ main loop
 
@@ -693,7 +801,9 @@ class Mission:
                 if crash:
                     error = crash
                     break
+                self._claims = {}
                 new_event = self._observe(dt)
+                new_event = self._retry_turns() or new_event
                 moved = sum(u.cost for u in self.ugvs)
                 if moved > last_moved + 1e-6 or new_event:
                     last_moved, last_move_t = moved, self.t
