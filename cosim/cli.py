@@ -310,7 +310,8 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
 @cli.command("import-osm")
 @click.argument("osm_file", type=str)
 @click.option("--out", type=click.Path(file_okay=False), required=True,
-              help="Output folder (replaced only once the import is complete).")
+              help="Output folder: new, empty or an earlier import (others need --force); its "
+                   "files are replaced only once the import is complete.")
 @click.option("--hazard", type=str, default=None, help="TOML file overriding the hazard tables.")
 @click.option("--max-uncertain", type=click.IntRange(min=0), default=None,
               help="Most hazardous roads kept uncertain (default 12, real-time planning).")

@@ -13,7 +13,11 @@ graph edge whose length is the lane length (metres) and whose PBP sits at the la
 without an opposite is a one-way road; it is always certain (a UGV turned back at a blocked PBP must
 drive back the way it came), so its ``pbp.p`` is ignored and counted.  Parallel edges between the same
 two junctions keep only the shortest.  A network in which no edge
-has ``pbp.p`` gets the default hazard of :func:`default_hazard`.
+has ``pbp.p`` gets the default hazard of :func:`default_hazard`.  A malformed file (not XML, missing
+attributes, numbers that are not finite, edges whose junctions or connections whose edges or lanes
+are missing) raises :class:`NetworkError` with one line naming the element, never a sumolib traceback.
+
+SUMO tools run through :func:`run_tool`: the child never outlives the Python process.
 """
 
 from __future__ import annotations
@@ -21,8 +25,10 @@ from __future__ import annotations
 import math
 import re
 import shutil
+import signal
 import subprocess
 import tempfile
+import threading
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,6 +36,7 @@ from pathlib import Path
 import numpy as np
 
 from sap.graph import RoadGraph, build_graph
+from sap.processes import child_preexec
 from sap.scenario import Edge, Scenario, ScenarioError
 
 PBP_PARAM = "pbp.p"
@@ -57,6 +64,87 @@ def sumo_binary(name: str) -> str:
     if found is None:
         raise NetworkError(f"SUMO binary {name!r} not found (pip install eclipse-sumo)")
     return found
+
+
+def _hold_signals(pending: list[tuple[int, object]]) -> dict[int, object]:
+    """Replace Python SIGINT / SIGTERM handlers by one that records the signal (main thread only)."""
+    held: dict[int, object] = {}
+    if threading.current_thread() is not threading.main_thread():
+        return held  # Python runs signal handlers in the main thread only: nothing can land here
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        handler = signal.getsignal(sig)
+        if callable(handler):
+            held[sig] = handler
+            signal.signal(sig, lambda s, f: pending.append((s, f)))
+    return held
+
+
+def _release_signals(held: dict[int, object], pending: list[tuple[int, object]]) -> None:
+    """Put the handlers back and run them for what arrived meanwhile (they may raise)."""
+    for sig, handler in held.items():
+        signal.signal(sig, handler)  # type: ignore[arg-type]
+    while pending:
+        sig, frame = pending.pop(0)
+        held[sig](sig, frame)  # type: ignore[operator]
+
+
+def run_tool(cmd: list[str], cwd: str | Path) -> subprocess.CompletedProcess[str]:
+    """Run a SUMO tool, capturing its output as text; it never outlives the caller.
+
+    The child dies with this process (``PR_SET_PDEATHSIG``: SIGKILL included).  An exception while
+    it runs (KeyboardInterrupt, or the exception the CLI raises on SIGTERM) kills and reaps it before
+    going on; a SIGINT / SIGTERM that arrives while the child is being started is held until the
+    child can be killed (``subprocess.run`` would leave it running when interrupted inside ``Popen``).
+    """
+    pending: list[tuple[int, object]] = []
+    held = _hold_signals(pending)
+    try:
+        proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                text=True, preexec_fn=child_preexec())
+    except BaseException:
+        _release_signals(held, pending)
+        raise
+    try:
+        _release_signals(held, pending)
+        out, err = proc.communicate()
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        for stream in (proc.stdout, proc.stderr):
+            if stream is not None:
+                stream.close()
+        raise
+    return subprocess.CompletedProcess(cmd, proc.returncode, out, err)
+
+
+def netconvert_message(output: str) -> str:
+    """The line of netconvert's output that names the problem (its first ``Error:``), one line."""
+    lines = [ln.strip() for ln in (output or "").splitlines() if ln.strip()]
+    errors = [ln.removeprefix("Error:").strip() for ln in lines if ln.startswith("Error:")]
+    if errors:
+        return errors[0]
+    rest = [ln for ln in lines if not ln.startswith(("Warning:", "Quitting"))]
+    return rest[-1] if rest else "unknown failure"
+
+
+# SUMO's rule for ids (SUMOXMLDefinitions::isValidNetID): none of these characters, no leading ':'
+_BAD_ID_CHARS = set(" \t\n\r|\\'\";,<>&")
+
+
+def check_sumo_id(value: str, what: str) -> str:
+    """``value`` if netconvert accepts it as an id, else NetworkError naming it and why."""
+    if not value:
+        raise NetworkError(f"{what} id is empty (SUMO needs a non-empty id)")
+    bad = sorted({c for c in value if c in _BAD_ID_CHARS or ord(c) < 32 or ord(c) == 127})
+    if bad:
+        shown = ", ".join(repr(c) for c in bad)
+        raise NetworkError(f"{what} id {value!r} cannot be a SUMO id (it contains {shown}; SUMO ids "
+                           f"may not hold whitespace, control characters, quotes, backslashes or "
+                           f"any of | ; , < > &)")
+    if value.startswith(":"):
+        raise NetworkError(f"{what} id {value!r} cannot be a SUMO id (a leading ':' marks SUMO's "
+                           f"internal junctions)")
+    return value
 
 
 # --------------------------------------------------------------------------------------------
@@ -99,6 +187,8 @@ def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED
     network's frame is the scenario's frame (metres).
     """
     out = Path(out)
+    for nid in scn.node_ids:  # netconvert would only say "Invalid node id" on stderr
+        check_sumo_id(nid, f"scenario {scn.name!r}: node")
     out.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(prefix="sap-net-") as tmp:
         nod = Path(tmp) / "plain.nod.xml"
@@ -110,9 +200,9 @@ def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED
                "--no-turnarounds", "false", "--no-turnarounds.geometry", "false",
                "--junctions.corner-detail", "0", "--no-warnings", "true",
                "--default.junctions.radius", "1", "--no-internal-links", "true"]
-        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp)
-        if proc.returncode != 0:
-            msg = (proc.stderr.strip().splitlines() or ["unknown failure"])[-1]
+        proc = run_tool(cmd, tmp)
+        if proc.returncode != 0 or not (Path(tmp) / out.name).exists():
+            msg = netconvert_message(proc.stderr or proc.stdout)
             raise NetworkError(f"netconvert failed on scenario {scn.name}: {msg}")
         shutil.move(str(Path(tmp) / out.name), out)
     return out
@@ -239,19 +329,234 @@ class NetGraph:
         return road.fwd if from_vertex == e.u else road.rev
 
 
+_EDGE_FUNCTIONS = {"", "internal", "connector", "crossing", "walkingarea"}
+
+
+class _NetChecker:
+    """One pass over a ``.net.xml`` that refuses what sumolib would crash on or read wrongly.
+
+    Checked (each failure is one line naming the element): the attributes sumolib reads, numbers
+    (finite; lane lengths not negative, speeds positive), shapes, duplicate edge or junction ids, and
+    edges, connections and ``bidi`` links that refer to junctions, edges or lanes the file lacks.
+    """
+
+    def __init__(self, name: str) -> None:
+        self.name = name
+        self.junctions: set[str] = set()
+        self.edges: dict[str, list] = {}  # normal edge id -> [from, to, lanes]
+        self.edge_ids: set[str] = set()
+        self.skipped: set[str] = set()  # crossings, walking areas, macro connectors
+        self.connections: list[tuple[str, str, int, int]] = []
+        self.bidi: list[tuple[str, str]] = []
+        self.edge: str | None = None  # the normal edge being read
+        self.junction_depth = 0  # > 0 inside a (non-internal) <junction>
+
+    def fail(self, msg: str) -> None:
+        raise NetworkError(f"{self.name}: {msg}")
+
+    def need(self, el: ET.Element, what: str, key: str) -> str:
+        value = el.get(key)
+        if value is None:
+            self.fail(f"{what} has no {key!r} attribute")
+        return value  # type: ignore[return-value]
+
+    def number(self, el: ET.Element, what: str, key: str, low: float | None = None,
+               positive: bool = False, required: bool = True) -> float | None:
+        raw = el.get(key)
+        if raw is None:
+            if required:
+                self.fail(f"{what} has no {key!r} attribute")
+            return None
+        try:
+            v = float(raw)
+        except ValueError:
+            self.fail(f"{what}: {key}={raw!r} is not a number")
+        if not math.isfinite(v):
+            self.fail(f"{what}: {key}={raw!r} is not a finite number")
+        if low is not None and v < low:
+            self.fail(f"{what}: {key}={raw} must not be negative")
+        if positive and v <= 0:
+            self.fail(f"{what}: {key}={raw} must be positive")
+        return v
+
+    def integer(self, el: ET.Element, what: str, key: str, required: bool = True) -> int | None:
+        raw = el.get(key)
+        if raw is None:
+            if required:
+                self.fail(f"{what} has no {key!r} attribute")
+            return None
+        try:
+            return int(raw)
+        except ValueError:
+            self.fail(f"{what}: {key}={raw!r} is not an integer")
+        return None
+
+    def shape(self, el: ET.Element, what: str, min_points: int = 0) -> None:
+        points = el.get("shape", "").split()
+        for pt in points:
+            xyz = pt.split(",")
+            try:
+                ok = len(xyz) in (2, 3) and all(math.isfinite(float(c)) for c in xyz)
+            except ValueError:
+                ok = False
+            if not ok:
+                self.fail(f"{what}: shape point {pt!r} is not x,y or x,y,z (finite numbers)")
+        if len(points) < min_points:
+            self.fail(f"{what}: its shape has {len(points)} point(s), at least {min_points} needed")
+
+    def start(self, el: ET.Element) -> None:
+        tag = el.tag
+        if tag == "net":
+            version = self.need(el, "<net>", "version")
+            major, _, minor = version.partition(".")
+            if not (major.isdigit() and minor.replace(".", "", 1).isdigit()):
+                self.fail(f"<net>: version={version!r} is not <major>.<minor>")
+        elif tag == "location":
+            for key in ("netOffset", "convBoundary", "origBoundary", "projParameter"):
+                self.need(el, "<location>", key)
+        elif tag == "type":
+            self.need(el, "<type>", "id")
+        elif tag == "edge":
+            self._edge(el)
+        elif tag == "lane" and self.edge is not None:
+            what = f"lane {el.get('id', '?')!r} of edge {self.edge!r}"
+            self.number(el, what, "length", low=0.0)
+            self.number(el, what, "speed", positive=True)
+            self.number(el, what, "width", required=False)
+            self.integer(el, what, "index", required=False)
+            self.shape(el, what, min_points=2)
+            self.edges[self.edge][2] += 1
+        elif tag == "neigh":
+            self.need(el, "<neigh>", "lane")
+        elif tag == "junction":
+            self._junction(el)
+        elif tag == "request":
+            if self.junction_depth == 0:
+                self.fail("<request> outside a junction")
+            self.integer(el, "<request>", "index")
+            self.need(el, "<request>", "foes")
+            self.need(el, "<request>", "response")
+        elif tag == "connection":
+            self._connection(el)
+        elif tag == "roundabout":
+            self.need(el, "<roundabout>", "nodes")
+            self.need(el, "<roundabout>", "edges")
+        elif tag == "param":
+            self.need(el, "<param>", "key")
+            self.need(el, "<param>", "value")
+
+    def end(self, el: ET.Element) -> None:
+        if el.tag == "edge" and self.edge is not None:
+            if self.edges[self.edge][2] == 0:
+                self.fail(f"edge {self.edge!r} has no lanes")
+            self.edge = None
+        elif el.tag == "junction" and self.junction_depth:
+            self.junction_depth -= 1
+
+    def _edge(self, el: ET.Element) -> None:
+        eid = self.need(el, "<edge>", "id")
+        if not eid:
+            self.fail("an edge has an empty id")
+        if eid in self.edge_ids:
+            self.fail(f"duplicate edge id {eid!r}")
+        self.edge_ids.add(eid)
+        function = el.get("function", "")
+        if function not in _EDGE_FUNCTIONS:
+            self.fail(f"edge {eid!r}: unknown function {function!r}")
+        if function != "":
+            if function != "internal":
+                self.skipped.add(eid)
+            return
+        what = f"edge {eid!r}"
+        ends = [self.need(el, what, "from"), self.need(el, what, "to")]
+        self.integer(el, what, "priority", required=False)
+        self.shape(el, what)
+        if el.get("bidi"):
+            self.bidi.append((eid, el.get("bidi", "")))
+        self.edges[eid] = [*ends, 0]
+        self.edge = eid
+
+    def _junction(self, el: ET.Element) -> None:
+        jid = self.need(el, "<junction>", "id")
+        if not jid:
+            self.fail("a junction has an empty id")
+        if jid.startswith(":"):
+            return
+        what = f"junction {jid!r}"
+        if jid in self.junctions:
+            self.fail(f"duplicate junction id {jid!r}")
+        self.need(el, what, "type")
+        self.need(el, what, "incLanes")
+        for key in ("x", "y"):
+            self.number(el, what, key)
+        self.number(el, what, "z", required=False)
+        self.shape(el, what)
+        self.junctions.add(jid)
+        self.junction_depth += 1
+
+    def _connection(self, el: ET.Element) -> None:
+        src = self.need(el, "<connection>", "from")
+        if src.startswith(":"):
+            return
+        if not src:
+            self.fail("a connection has an empty 'from'")
+        dst = self.need(el, f"connection from {src!r}", "to")
+        what = f"connection {src!r} -> {dst!r}"
+        lanes = [self.integer(el, what, "fromLane"), self.integer(el, what, "toLane")]
+        self.need(el, what, "dir")
+        self.need(el, what, "state")
+        if el.get("tl"):
+            self.integer(el, what, "linkIndex")
+            self.integer(el, what, "linkIndex2", required=False)
+        if src not in self.skipped and dst not in self.skipped:
+            self.connections.append((src, dst, lanes[0], lanes[1]))  # type: ignore[arg-type]
+
+    def finish(self) -> None:
+        for eid, (a, b, _) in self.edges.items():
+            for role, jid in (("starts", a), ("ends", b)):
+                if jid not in self.junctions:
+                    self.fail(f"edge {eid!r} {role} at junction {jid!r}, which is not in the network")
+        for src, dst, lane_a, lane_b in self.connections:
+            for eid, lane in ((src, lane_a), (dst, lane_b)):
+                if eid not in self.edges:
+                    self.fail(f"connection {src!r} -> {dst!r}: edge {eid!r} is not in the network")
+                if not 0 <= lane < self.edges[eid][2]:
+                    self.fail(f"connection {src!r} -> {dst!r}: edge {eid!r} has no lane {lane}")
+        for eid, other in self.bidi:
+            if other not in self.edges:
+                self.fail(f"edge {eid!r}: bidi edge {other!r} is not in the network")
+
+
 def _check_net_file(path: Path) -> None:
+    """Raise :class:`NetworkError` (one line) unless ``path`` is a SUMO network sumolib can read."""
     if not path.exists():
         raise NetworkError(f"network file not found: {path}")
     if path.is_dir():
         raise NetworkError(f"network path is a directory, not a .net.xml file: {path}")
+    check = _NetChecker(path.name)
+    problem: NetworkError | None = None  # the first one; a file that is not XML at all says so first
     try:
         root_seen = False
-        for _, elem in ET.iterparse(path, events=("start",)):
-            if not root_seen and elem.tag != "net":
-                raise NetworkError(f"{path.name} is not a SUMO network (root element <{elem.tag}>)")
-            root_seen = True
+        for event, elem in ET.iterparse(path, events=("start", "end")):
+            if event == "start" and not root_seen:
+                if elem.tag != "net":
+                    raise NetworkError(f"{path.name} is not a SUMO network (root element <{elem.tag}>)")
+                root_seen = True
+            if problem is None:
+                try:
+                    if event == "start":
+                        check.start(elem)
+                    else:
+                        check.end(elem)
+                except NetworkError as exc:
+                    problem = exc
+            if event == "end":
+                elem.clear()  # keep memory flat on large networks
     except ET.ParseError as exc:
         raise NetworkError(f"{path.name} is not valid XML ({exc})") from None
+    if problem is not None:
+        raise problem
+    check.finish()
 
 
 def _passenger_lane(edge) -> object | None:
@@ -297,8 +602,11 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     try:
         net = sumolib.net.readNet(str(path), withInternal=False, withPrograms=False,
                                   withConnections=True)
+    except KeyError as exc:  # whatever _check_net_file let through
+        raise NetworkError(f"{path.name}: cannot read the SUMO network (missing {exc})") from None
     except Exception as exc:  # sumolib raises plain exceptions on malformed nets
-        raise NetworkError(f"{path.name}: cannot read the SUMO network ({exc})") from None
+        raise NetworkError(f"{path.name}: cannot read the SUMO network "
+                           f"({type(exc).__name__}: {exc})".replace("\n", " ")) from None
     edges = [e for e in net.getEdges(withInternal=False)
              if e.getFunction() == "" and e.allows(VCLASS) and _passenger_lane(e) is not None]
     if not edges:

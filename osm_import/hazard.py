@@ -4,11 +4,14 @@ Each road gets ``p = 1 - prod(1 - p_i)`` over the reasons that apply to it: its 
 ``highway``), ``bridge=*``, ``tunnel=*``, ``ford=*``, and closeness to a waterway or water body.  The
 ``max_uncertain`` most hazardous two-way roads with ``p >= min_p`` keep their p; every other road is
 certain (one-way roads always are: a UGV turned back at a blocked point must drive back the way it
-came).  All defaults can be overridden by a TOML file with the same tables as :func:`default_hazard`.
+came).  All defaults can be overridden by a TOML file with the same tables as :func:`default_hazard`:
+probabilities are numbers in [0, 1], ``distance_m`` a finite number >= 0, ``max_uncertain`` a whole
+number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
 """
 
 from __future__ import annotations
 
+import math
 import tomllib
 from copy import deepcopy
 from dataclasses import dataclass
@@ -33,8 +36,33 @@ def default_hazard() -> dict[str, Any]:
     }
 
 
+def check_max_uncertain(value: object, what: str) -> int:
+    """``value`` as the number of uncertain roads: a whole number >= 0, else NetworkError."""
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise NetworkError(f"{what} must be a whole number >= 0, got {value!r}")
+    if value < 0:
+        raise NetworkError(f"{what} must be a whole number >= 0, got {value}")
+    return value
+
+
+def _check_value(table: str, key: str, value: object, where: str) -> float | int:
+    what = f"{where}[{table}] {key}"
+    if table == "selection" and key == "max_uncertain":
+        return check_max_uncertain(value, what)
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise NetworkError(f"{what} must be a number, got {value!r}")
+    if not math.isfinite(value):
+        raise NetworkError(f"{what} must be a finite number, got {value!r}")
+    if table in ("road_class", "features") or key in ("p", "min_p"):
+        if not 0.0 <= value <= 1.0:
+            raise NetworkError(f"{what}={value} is outside [0, 1]")
+    elif value < 0:
+        raise NetworkError(f"{what}={value} must not be negative")
+    return value
+
+
 def load_hazard(path: str | Path | None) -> dict[str, Any]:
-    """Default tables updated by a TOML file (unknown tables or keys are an error)."""
+    """Default tables updated by a TOML file (unknown tables or keys, or bad values, are an error)."""
     cfg = default_hazard()
     if path is None:
         return cfg
@@ -44,7 +72,7 @@ def load_hazard(path: str | Path | None) -> dict[str, Any]:
     try:
         user = tomllib.loads(p.read_text())
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise NetworkError(f"{p.name}: malformed TOML ({exc})") from None
+        raise NetworkError(f"{p.name}: malformed TOML ({exc})".replace("\n", " ")) from None
     merged = deepcopy(cfg)
     for table, values in user.items():
         if table not in cfg or not isinstance(values, dict):
@@ -52,14 +80,7 @@ def load_hazard(path: str | Path | None) -> dict[str, Any]:
         for key, value in values.items():
             if table != "road_class" and key not in cfg[table]:
                 raise NetworkError(f"{p.name}: unknown key {key!r} in [{table}]")
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
-                raise NetworkError(f"{p.name}: [{table}] {key} must be a number")
-            if table in ("road_class", "features") or key in ("p", "min_p"):
-                if not 0.0 <= value <= 1.0:
-                    raise NetworkError(f"{p.name}: [{table}] {key}={value} is outside [0, 1]")
-            elif value < 0:
-                raise NetworkError(f"{p.name}: [{table}] {key} must not be negative")
-            merged[table][key] = value
+            merged[table][key] = _check_value(table, key, value, f"{p.name}: ")
     return merged
 
 
@@ -96,7 +117,8 @@ def road_hazard(edge: str, name: str, road_class: str, tags: dict[str, str], wat
 def select_uncertain(roads: list[RoadHazard], cfg: dict[str, Any],
                      max_uncertain: int | None = None) -> list[RoadHazard]:
     """The most hazardous two-way roads (at most K, p >= min_p), highest p first."""
-    k = int(cfg["selection"]["max_uncertain"] if max_uncertain is None else max_uncertain)
+    k = check_max_uncertain(cfg["selection"]["max_uncertain"] if max_uncertain is None
+                            else max_uncertain, "max_uncertain")
     cands = [r for r in roads if r.two_way and r.p >= cfg["selection"]["min_p"]]
     cands.sort(key=lambda r: (-r.p, r.water_m, r.edge))
     return cands[:k]

@@ -8,8 +8,15 @@ The output folder ``DIR`` holds:
 - ``preview.png``: the district with the uncertain roads coloured by p;
 - ``import.json``: source, counts, timings; ``ATTRIBUTION.txt``: the ODbL notice.
 
-Everything is written to a sibling ``DIR.partial-*`` folder that replaces ``DIR`` only once complete,
-so a failed import never leaves a folder that looks finished.
+``DIR`` follows the output-folder rules of :mod:`sap.folders`: it may be new, empty, or an earlier
+import (marker ``.cosim-folder.json``, or ``import.json`` with ``district.net.xml`` from an earlier
+version); any other non-empty folder is refused unless ``force``, and then only the files above are
+replaced; nothing else in ``DIR`` is ever removed.  The input is checked first, then everything is
+written into a staging folder ``DIR/.partial-*`` whose files move in only once the import is complete
+(``import.json`` last; the marker then says ``complete``), so a failed or killed import never leaves a
+folder that looks finished.  netconvert dies with the importing process (SIGKILL included; see
+:func:`networks.sumo_net.run_tool`), and the staging folder of a process that died is removed by the
+next import into ``DIR``.
 """
 
 from __future__ import annotations
@@ -17,9 +24,7 @@ from __future__ import annotations
 import csv
 import itertools
 import json
-import shutil
-import subprocess
-import tempfile
+import re
 import time
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -27,12 +32,24 @@ from typing import Any
 
 import numpy as np
 
-from networks.sumo_net import PBP_PARAM, VCLASS, NetworkError, read_net, sha256_file, sumo_binary
-from osm_import.hazard import RoadHazard, load_hazard, road_hazard, select_uncertain
+from networks.sumo_net import (
+    PBP_PARAM,
+    VCLASS,
+    NetworkError,
+    netconvert_message,
+    read_net,
+    run_tool,
+    sha256_file,
+    sumo_binary,
+)
+from osm_import.hazard import RoadHazard, check_max_uncertain, load_hazard, road_hazard, select_uncertain
 from osm_import.osm_read import check_osm_file, pbf_to_xml, read_osm
+from sap.folders import staged_output
 
 ATTRIBUTION = "© OpenStreetMap contributors"
+COMMAND = "import-osm"
 NET_NAME = "district.net.xml"
+COMPLETION = "import.json"
 NETCONVERT_OPTIONS = [
     "--geometry.remove", "true", "--roundabouts.guess", "true", "--ramps.guess", "true",
     "--junctions.join", "true", "--tls.guess-signals", "true", "--tls.discard-simple", "true",
@@ -47,17 +64,16 @@ def _netconvert(osm: Path, work: Path) -> None:
     cfg = work / "netconvert.netccfg"
     base = [sumo_binary("netconvert"), "--osm-files", str(osm.resolve()), "--output-file", NET_NAME,
             *NETCONVERT_OPTIONS]
-    subprocess.run([*base, "--save-configuration", cfg.name], cwd=work, capture_output=True,
-                   text=True, check=False)
+    proc = run_tool([*base, "--save-configuration", cfg.name], work)
     if not cfg.exists():
-        raise NetworkError("netconvert could not write its configuration")
-    proc = subprocess.run([sumo_binary("netconvert"), "-c", cfg.name, "--log", "netconvert.log",
-                           "--no-warnings", "false"], cwd=work, capture_output=True, text=True)
+        raise NetworkError(f"netconvert could not write its configuration: "
+                           f"{netconvert_message(proc.stderr or proc.stdout)}")
+    proc = run_tool([sumo_binary("netconvert"), "-c", cfg.name, "--log", "netconvert.log",
+                     "--no-warnings", "false"], work)
     net = work / NET_NAME
     if proc.returncode != 0 or not net.exists():
-        lines = [ln for ln in (proc.stderr or proc.stdout).splitlines() if "rror" in ln]
-        msg = lines[-1].strip() if lines else "unknown failure"
-        raise NetworkError(f"netconvert failed on {osm.name}: {msg}")
+        raise NetworkError(f"netconvert failed on {osm.name}: "
+                           f"{netconvert_message(proc.stderr or proc.stdout)}")
 
 
 def water_xy(net_path: Path, water: list[list[tuple[float, float]]]) -> list[np.ndarray]:
@@ -137,29 +153,39 @@ def write_pbp(net_path: Path, chosen: list[RoadHazard]) -> None:
     tree.write(net_path, encoding="utf-8", xml_declaration=True)
 
 
+_BARE = re.compile(r"[A-Za-z0-9_-]+")
+
+
 def _toml(cfg: dict[str, Any]) -> str:
     lines = ["# hazard tables used by cosim import-osm (probabilities, metres)"]
     for table, values in cfg.items():
         lines.append(f"\n[{table}]")
-        lines += [f"{k} = {v}" for k, v in values.items()]
+        lines += [f"{k if _BARE.fullmatch(k) else json.dumps(k)} = {v}" for k, v in values.items()]
     return "\n".join(lines) + "\n"
 
 
+def earlier_import(folder: Path) -> bool:
+    """True for a folder written by an import-osm from before the folder marker."""
+    return (folder / COMPLETION).is_file() and (folder / NET_NAME).is_file()
+
+
 def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = None,
-               max_uncertain: int | None = None) -> dict[str, Any]:
-    """Import an OSM extract into ``out`` (see the module docstring); returns ``import.json``."""
+               max_uncertain: int | None = None, force: bool = False) -> dict[str, Any]:
+    """Import an OSM extract into ``out`` (see the module docstring); returns ``import.json``.
+
+    Bad input (the extract, the hazard file, ``max_uncertain``, a foreign ``out`` without
+    ``force``) raises :class:`sap.errors.InputError` before anything is written.
+    """
     t0 = time.perf_counter()
     src, out = Path(src), Path(out)
     fmt = check_osm_file(src)
     cfg = load_hazard(hazard)
     if max_uncertain is not None:
-        if max_uncertain < 0:
-            raise NetworkError("--max-uncertain must not be negative")
-        cfg["selection"]["max_uncertain"] = max_uncertain
-    out.parent.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix=f"{out.name}.partial-", dir=out.parent))
-    try:
-        summary = read_osm(src, fmt)
+        cfg["selection"]["max_uncertain"] = check_max_uncertain(max_uncertain, "--max-uncertain")
+    summary = read_osm(src, fmt)  # a broken extract is reported before the folder is touched
+    with staged_output(out, COMMAND, completion=COMPLETION, force=force,
+                       recognise=earlier_import) as staged:
+        work = staged.work
         osm = pbf_to_xml(src, work / "source.osm.gz") if fmt == "pbf" else src
         t1 = time.perf_counter()
         _netconvert(osm, work)
@@ -197,11 +223,6 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
             "max_uncertain": int(cfg["selection"]["max_uncertain"]),
             "netconvert_s": round(t2 - t1, 3), "total_s": round(time.perf_counter() - t0, 3),
         }
-        (work / "import.json").write_text(json.dumps(meta, indent=1) + "\n")
-        if out.exists():
-            shutil.rmtree(out)
-        work.rename(out)
-        return meta
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        raise
+        (work / COMPLETION).write_text(json.dumps(meta, indent=1) + "\n")
+        staged.commit()
+    return meta

@@ -69,6 +69,20 @@ def check_osm_file(path: Path) -> str:
     return fmt
 
 
+def _osmium_errors() -> tuple[type[Exception], ...]:
+    import osmium
+
+    # ValueError: "illegal id: 'a b'", "illegal version: 'x'"; InvalidLocationError: a bad lat/lon
+    return RuntimeError, ValueError, osmium.InvalidLocationError
+
+
+def _broken(path: Path, fmt: str, exc: Exception) -> NetworkError:
+    msg = str(exc).splitlines()[0] if str(exc) else "unreadable"
+    if msg.startswith("illegal id: "):
+        msg = f"illegal id {msg.removeprefix('illegal id: ')}; OSM ids are whole numbers"
+    return NetworkError(f"{path.name}: broken OSM {fmt} file ({msg})")
+
+
 def _osmium_name(path: Path, fmt: str) -> str:
     """osmium picks its parser from the file name; give it one that matches the content."""
     name = path.name.lower()
@@ -105,9 +119,8 @@ def read_osm(path: Path, fmt: str) -> OsmSummary:
                     line = [(n.lon, n.lat) for n in obj.nodes if n.location.valid()]
                     if len(line) >= 2:
                         out.water.append(line)
-    except RuntimeError as exc:
-        msg = str(exc).splitlines()[0] if str(exc) else "unreadable"
-        raise NetworkError(f"{path.name}: broken OSM {fmt} file ({msg})") from None
+    except _osmium_errors() as exc:
+        raise _broken(path, fmt, exc) from None
     if out.ways == 0:
         raise NetworkError(f"{path.name}: no OSM ways in the extract")
     if out.drivable_ways == 0:
@@ -123,7 +136,6 @@ def pbf_to_xml(path: Path, out: Path) -> Path:
         with osmium.SimpleWriter(str(out)) as writer:
             for obj in osmium.FileProcessor(osmium.io.File(str(path), "pbf")):
                 writer.add(obj)
-    except RuntimeError as exc:
-        msg = str(exc).splitlines()[0] if str(exc) else "unreadable"
-        raise NetworkError(f"{path.name}: broken OSM pbf file ({msg})") from None
+    except _osmium_errors() as exc:
+        raise _broken(path, "pbf", exc) from None
     return out
