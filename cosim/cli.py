@@ -397,10 +397,11 @@ def _os_error(exc: OSError) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``cosim`` console script (the one place that turns errors into exits)."""
-    previous = signal.getsignal(signal.SIGTERM)
+    previous = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
     in_main = _is_main_thread()
-    if in_main:
+    if in_main:  # (SIGINT too: a shell's background job would otherwise inherit it ignored)
         signal.signal(signal.SIGTERM, _on_sigterm)
+        signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         rv = cli.main(args=argv, prog_name="cosim", standalone_mode=False)
     except click.exceptions.Exit as exc:
@@ -422,7 +423,8 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     finally:
         if in_main:
-            signal.signal(signal.SIGTERM, previous)
+            signal.signal(signal.SIGTERM, previous[0])
+            signal.signal(signal.SIGINT, previous[1])
     return int(rv) if isinstance(rv, int) else 0
 
 

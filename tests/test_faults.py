@@ -298,20 +298,40 @@ def _run_args(out: Path, seed: int = 0) -> list[str]:
             "--seed", str(seed), "--background-vehicles", "30", "--out", str(out)]
 
 
-def _term_when_staged(out: Path, seed: int) -> tuple[int, str]:
+def _term_when_staged(out: Path, seed: int, sig: int = signal.SIGTERM) -> tuple[int, str]:
     proc = cosim(*_run_args(out, seed))
     assert wait_for(lambda: any(out.glob(".partial-*/config.json")), timeout=120)
-    proc.send_signal(signal.SIGTERM)
+    proc.send_signal(sig)
     rc, _, err = finish(proc)
     return rc, err
 
 
-def test_sigterm_of_cosim_run_leaves_nothing_that_looks_complete(tmp_path: Path) -> None:
+@pytest.mark.parametrize("sig, code, word", [(signal.SIGTERM, 143, "terminated"),
+                                             (signal.SIGINT, 130, "interrupted")])
+def test_a_signal_to_cosim_run_leaves_nothing_that_looks_complete(tmp_path: Path, sig: int,
+                                                                  code: int, word: str) -> None:
     out = tmp_path / "m"
-    rc, err = _term_when_staged(out, 0)
-    assert rc == 143 and "Traceback" not in err
-    assert err.strip().splitlines()[-1].startswith("cosim: terminated")
+    rc, err = _term_when_staged(out, 0, sig)
+    assert rc == code and "Traceback" not in err
+    assert err.strip().splitlines()[-1].startswith(f"cosim: {word}")
     assert not out.exists()
+
+
+def test_sigterm_of_a_batch_keeps_its_rows_and_ends_its_workers(tmp_path: Path) -> None:
+    cfg = tiny_config(tmp_path, seeds=40, rollouts=200)
+    out = tmp_path / "b"
+    proc = cosim("batch", str(cfg), "--out", str(out), "--workers", "2", "--no-report")
+    assert wait_for(lambda: len(workers_of(proc.pid)) >= 2, timeout=60)
+    workers = workers_of(proc.pid)
+    assert wait_for(lambda: len(read_results(out / "results.csv")) >= 1, timeout=120)
+    proc.send_signal(signal.SIGTERM)
+    rc, _, err = finish(proc)
+    assert rc == 143 and "Traceback" not in err
+    assert wait_for(lambda: not any(alive(w) for w in workers), timeout=10)
+    done = check_results(out / "results.csv")
+    assert 1 <= len(done) < 40 and not any(r["error"] for r in done)
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    assert len(check_results(out / "results.csv")) == 40
 
 
 def test_sigterm_during_a_rerun_keeps_the_old_run_whole(tmp_path: Path) -> None:
