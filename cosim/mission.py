@@ -51,6 +51,8 @@ TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of t
 UGV_LENGTH = 3.0  # m
 BACKGROUND_SPACING_M = 40.0  # m of passenger lane per background vehicle, at most
 EMERGENCY_MARGIN = 0.5  # m/s^2 beyond the UGV's comfortable decel that counts as emergency braking
+SPEED_MODE_DEFAULT = 31  # SUMO speed mode: safe speed, max accel / decel, right of way, red lights
+SPEED_MODE_MAX_DECEL = 4  # its bit for "regard the maximum deceleration"
 PLACE_GAP_M = 1.5  # m kept free in front of and behind a UGV placed by a turn
 LOOK_BACK_M = 60.0  # m upstream of a placed UGV in which approaching vehicles must be able to stop
 
@@ -369,7 +371,7 @@ class Mission:
         x, y = libsumo.simulation.convert2D(nxt, target, li)
         x0, y0 = libsumo.vehicle.getPosition(u.vid)
         u.jump_artifact -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
-        libsumo.vehicle.setSpeed(u.vid, 0.0)  # a turn on the spot starts from standstill
+        self._halt(u)  # a turn on the spot starts from standstill
         libsumo.vehicle.moveToXY(u.vid, nxt, li, x, y, keepRoute=2)
         self._moved.add(u.vid)
         u.phase2 = rest
@@ -680,7 +682,7 @@ class Mission:
         u.jump_artifact -= target - (1.0 - frac) * self._length(lane)  # counted as driven
         li = self._lane_index(new)
         x, y = libsumo.simulation.convert2D(new, target, li)
-        libsumo.vehicle.setSpeed(u.vid, 0.0)  # reversing starts from standstill
+        self._halt(u)  # reversing starts from standstill
         libsumo.vehicle.moveToXY(u.vid, new, li, x, y, keepRoute=2)
         self._moved.add(u.vid)
         u.phase2 = legs
@@ -688,6 +690,13 @@ class Mission:
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
         u.final_edge, u.final_pos = edge, pos
         self._emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y))
+
+    def _halt(self, u: _Ugv) -> None:
+        """Stand the UGV still at once for a move (its speed would carry over the jump)."""
+        import libsumo
+
+        libsumo.vehicle.setSpeedMode(u.vid, SPEED_MODE_DEFAULT & ~SPEED_MODE_MAX_DECEL)
+        libsumo.vehicle.setSpeed(u.vid, 0.0)
 
     def _claim(self, lane: str, front: float) -> None:
         self._claims.setdefault(lane, []).append((front - UGV_LENGTH, front))
@@ -931,7 +940,8 @@ class Mission:
                 u.jump_artifact += max(u.distance - u.jump_dist0 - driven, 0.0)
                 prev_edge, prev_s = u.edge, u.jump_pos or 0.0
                 legs, u.phase2 = u.phase2, None
-                libsumo.vehicle.setSpeed(u.vid, -1.0)  # moved: drive on under SUMO's control
+                libsumo.vehicle.setSpeedMode(u.vid, SPEED_MODE_DEFAULT)  # moved: SUMO drives on
+                libsumo.vehicle.setSpeed(u.vid, -1.0)
                 if u.edge != legs[0]:
                     raise MissionError(f"{u.vid}: the move onto {legs[0]} failed "
                                        f"(it is on {u.edge})")
