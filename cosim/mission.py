@@ -352,15 +352,16 @@ class Mission:
         self._set_final(u, fe, fp)
         self._emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0))
 
-    def _hop(self, u: _Ugv) -> None:
-        """Make a turn that the junction does not offer: onto the next leg's first metre."""
+    def _hop(self, u: _Ugv, event: str = "turn", front: float = 0.5) -> bool:
+        """Make a turn that the junction does not offer: onto the next leg, its front ``front`` m
+        along it.  False if there is no room there yet (nothing changes)."""
         import libsumo
 
         assert u.hop is not None and u.hop_final is not None
         nxt = u.hop[0]
-        target = min(0.5, self._length(self._lane(nxt)) - 0.05)
+        target = min(front, self._length(self._lane(nxt)) - 0.05)
         if not self._spot_clear(u.vid, self._lane(nxt), target):
-            return  # no room at the start of the next leg: wait at the end of this one
+            return False  # no room at the start of the next leg: wait at the end of this one
         rest, (edge, pos) = u.hop, u.hop_final
         u.hop = u.hop_final = None
         if libsumo.vehicle.isStopped(u.vid):
@@ -378,7 +379,8 @@ class Mission:
         u.jump_pos = target
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
         u.final_edge, u.final_pos = edge, pos
-        self._emit(u.vid, "turn", (x0, y0))
+        self._emit(u.vid, event, (x0, y0))
+        return True
 
     def _safe(self, edge: str) -> bool:
         hit = self.ng.edge_road.get(edge)
@@ -671,6 +673,19 @@ class Mission:
             half = 0.5 * self._length(lane)
             clear = half + self.cfg["barrier_offset_m"] + UGV_LENGTH + 0.5
             if half - 0.5 < target < clear:
+                if clear > self._length(lane) - 0.05 and (len(legs) > 1 or u.hop):
+                    # too short a lane to hold the UGV past its barrier: the turn ends at the
+                    # lane's end, so the UGV goes on wholly on the next leg
+                    hop = u.hop, u.hop_final
+                    u.hop = [*legs[1:], *(u.hop or [])]
+                    u.hop_final = u.hop_final if hop[0] else (edge, pos)
+                    if self._hop(u, "turn_back", UGV_LENGTH + PLACE_GAP_M):
+                        u.turn_wait = None
+                        return
+                    u.hop, u.hop_final = hop
+                    u.turn_wait = (legs, edge, pos)
+                    libsumo.vehicle.setSpeed(u.vid, 0.0)  # brake (normal decel) and wait for room
+                    return
                 target = clear
         target = min(target, self._length(lane) - 0.05)
         if not self._spot_clear(u.vid, lane, target):
@@ -930,6 +945,11 @@ class Mission:
             if u.in_junction:  # u.edge / u.s keep the last road position
                 route, idx = libsumo.vehicle.getRoute(u.vid), libsumo.vehicle.getRouteIndex(u.vid)
                 u.committed = route[idx + 1] if 0 <= idx < len(route) - 1 else ""
+                if 0 <= idx < len(route) and route[idx] != u.edge:
+                    # it crossed a whole edge shorter than one step (e.g. 0.2 m) without being
+                    # seen on it: SUMO counts it on that edge, at its end
+                    u.edge, u.lane = route[idx], self._lane(route[idx])
+                    u.s = self._length(u.lane)
                 continue
             u.committed = ""
             u.edge = road_id
