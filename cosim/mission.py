@@ -763,8 +763,8 @@ class Mission:
         if back < LOOK_BACK_M:
             for src in self._lanes_into(lane):
                 for w in libsumo.lane.getLastStepVehicleIDs(src):
-                    if w == vid or w in self._moved:
-                        continue
+                    if w == vid or w in self._moved or libsumo.vehicle.getSpeed(w) < 0.1:
+                        continue  # (one standing on another lane cannot overlap the spot)
                     ahead = libsumo.lane.getLength(src) - libsumo.vehicle.getLanePosition(w)
                     if back + ahead < PLACE_GAP_M + stop_dist(w):
                         return False
@@ -772,6 +772,8 @@ class Mission:
 
     def _retry_turns(self) -> bool:
         """Try again the turn-backs that wait for room; True if one can no longer be made."""
+        import libsumo
+
         replan = False
         for u in self.ugvs:
             if u.turn_wait is None or u.done:
@@ -779,6 +781,7 @@ class Mission:
             legs, edge, pos = u.turn_wait
             if u.in_junction or self._opposite(u.edge) != legs[0]:
                 u.turn_wait = None  # it rolled on while braking: decide again from where it is
+                libsumo.vehicle.setSpeed(u.vid, -1.0)
                 replan = True
                 continue
             self._turn_back(u, legs, edge, pos)
