@@ -360,7 +360,7 @@ class Results:
     def text(self) -> str:
         """The readable part as CSV text (header and rows, in file order)."""
         buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=self.header, extrasaction="ignore", lineterminator="\n")
+        w = csv.DictWriter(buf, fieldnames=self.header, extrasaction="ignore")
         w.writeheader()
         w.writerows(self.rows)
         return buf.getvalue()
