@@ -8,11 +8,19 @@ SUMO is the world; the planner sees only the team's belief.
   both directions just past the midpoint, so no vehicle can pass it.  A UGV learns a PBP's status only
   when it drives over the lane's midpoint; every route that ends at a PBP has a stop there.  At a
   blocked PBP the UGV turns back: it is moved to the opposite lane at the mirrored point.
-- Teleports are off (``--time-to-teleport -1``); a teleport of a UGV would still be detected and ends
-  the mission as failed.  Collisions are checked (``--collision.action warn``, read every step with
+- Teleports are off for UGVs (``--time-to-teleport -1``); a teleport of a UGV would still be
+  detected and ends the mission as failed.  A background vehicle stuck for ``background_stuck_s``
+  gives up: SUMO removes it (its vType's ``timeToTeleport`` with ``--time-to-teleport.remove``),
+  so background jams cannot hold a UGV for ever; they are counted as ``background_removed``.
+- Collisions are checked (``--collision.action warn``, read every step with
   ``simulation.getCollisions``): one that involves a UGV ends the mission as failed; all are
-  counted.  Emergency braking of a UGV (decelerating harder than its vType's ``decel`` by more than
-  ``EMERGENCY_MARGIN``, outside the steps where it is moved by a turn) is counted.
+  counted (one per pair of vehicles and contact).  Emergency braking of a UGV (decelerating
+  harder than its vType's ``decel`` by more than ``EMERGENCY_MARGIN``, outside the steps where it
+  is moved by a turn) is counted.
+- A UGV moved by a turn (turn-back, a turn the junction does not offer, a lane crossing over a
+  lane it may not use) stands still first and is placed only where there is room: no vehicle
+  overlaps it and every vehicle behind it, or about to be inserted behind it, can stop; else it
+  waits.  A UGV too close to its junction to stop keeps its next edge when rerouted.
 - UAVs fly straight lines at ``uav_speed_ratio`` times the UGVs' maximum speed (drawn as POIs) and
   observe a PBP on arrival.
 - Any new observation (and any robot finishing its action) interrupts every robot: the belief is
@@ -71,6 +79,7 @@ def default_config() -> dict[str, Any]:
         "stall_s": 600.0,           # s without any UGV moving: the mission has failed (gridlock)
         "background_vehicles": 0,   # number of seeded random background trips
         "background_window_s": 60.0,  # s, their departures are spread over this window
+        "background_stuck_s": 120.0,  # s a background vehicle may wait in a jam before it leaves
     }
 
 
@@ -135,6 +144,7 @@ class MissionResult:
     collisions: int = 0  # every collision SUMO reported, background traffic included
     ugv_collisions: int = 0  # collisions with a UGV as collider or victim
     emergency_braking: int = 0  # UGV emergency-braking episodes
+    background_removed: int = 0  # background vehicles that gave up in a jam (removed by SUMO)
 
     @property
     def cost(self) -> float:
@@ -213,8 +223,12 @@ class Mission:
         self.background_added = 0
         self.collisions = 0
         self.ugv_collisions = 0
+        self._colliding: set[tuple[str, str]] = set()  # pairs reported in the last step
+        self.background_removed = 0  # background vehicles removed after a jam
         self.emergency_braking = 0
         self._moved: set[str] = set()  # UGVs moved by moveToXY since the last step
+        self._bg_depart: list[tuple[float, tuple[str, ...]]] = []  # background: depart, 2 edges
+        self._crossed: set[str] = set()  # UGVs that crossed a lane in the last step
         self._claims: dict[str, list[tuple[float, float]]] = {}  # lane -> spans taken this step
         self._incoming: dict[str, list[str]] | None = None  # lane -> lanes leading into it
         self._braking: set[str] = set()  # UGVs inside an emergency-braking episode
@@ -423,6 +437,12 @@ class Mission:
                "--no-warnings", "true", "--collision.action", "warn", "--seed", str(self.seed),
                "--default.speeddev", "0", "--ignore-junction-blocker", "5",
                "--time-to-impatience", "10"]
+        # only background vehicles may give up in a jam (their vType's timeToTeleport; UGVs keep
+        # the global -1); they are then removed, never teleported, so nothing jumps along a road
+        with tempfile.NamedTemporaryFile("w", suffix=".add.xml", delete=False) as vtypes:
+            vtypes.write(f'<additional><vType id="{BACKGROUND_TYPE}" color="150,150,150" '
+                         f'timeToTeleport="{float(self.cfg["background_stuck_s"]):g}"/></additional>')
+        cmd += ["-a", vtypes.name, "--time-to-teleport.remove", "true"]
         if self.fcd_path is not None:
             cmd += ["--fcd-output", str(self.fcd_path), "--device.fcd.explicit",
                     ",".join(u.vid for u in self.ugvs)]
@@ -434,6 +454,8 @@ class Mission:
                 log.seek(0)
                 raise NetworkError(f"SUMO cannot load {self.ng.path.name}: "
                                    f"{_first_error(log.read()) or exc}") from None
+            finally:
+                os.unlink(vtypes.name)
         vt = libsumo.vehicletype
         vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
         vt.setVehicleClass(UGV_TYPE, "passenger")
@@ -449,8 +471,6 @@ class Mission:
         vt.setLength(BARRIER_TYPE, 1.0)
         vt.setMinGap(BARRIER_TYPE, 0.0)
         vt.setColor(BARRIER_TYPE, (220, 30, 30, 255))
-        vt.copy("DEFAULT_VEHTYPE", BACKGROUND_TYPE)
-        vt.setColor(BACKGROUND_TYPE, (150, 150, 150, 255))
 
     def _place_barriers(self) -> None:
         """Close every blocked road of the hidden world with barriers past its midpoint."""
@@ -513,6 +533,7 @@ class Mission:
             depart = float(rng.uniform(0.0, self.cfg["background_window_s"]))
             libsumo.vehicle.add(f"bg{i}", rid, typeID=BACKGROUND_TYPE, depart=f"{depart:.2f}",
                                 departLane="best", departSpeed="max")
+            self._bg_depart.append((round(depart, 2), tuple(rt.edges[:2])))
             added += 1
         for e in blocked_edges:
             libsumo.edge.adaptTraveltime(e, -1.0)  # back to the default travel time
@@ -668,6 +689,12 @@ class Mission:
         frac = u.s / self._length(u.lane)
         target = (1.0 - frac) * self._length(lane) + TURN_SHIFT
         k = self._pbp_of_road(self.ng.edge_road[new].road)
+        # wholly on the new lane: a rear left in the junction waits for room behind anything that
+        # stands at the end of a lane into it (a closed road's barrier) or is hit by cross traffic
+        lo = UGV_LENGTH + PLACE_GAP_M
+        if k >= 0 and self.status[k] == UNKNOWN and target < 0.5 * self._length(lane):
+            lo = min(lo, 0.5 * self._length(lane) - 2 * POS_TOL)  # not past an unseen PBP
+        target = max(target, lo)
         if k >= 0 and self.world[k]:
             # the new lane has a barrier just past its midpoint: never place the UGV on it
             half = 0.5 * self._length(lane)
@@ -712,6 +739,77 @@ class Mission:
 
         libsumo.vehicle.setSpeedMode(u.vid, SPEED_MODE_DEFAULT & ~SPEED_MODE_MAX_DECEL)
         libsumo.vehicle.setSpeed(u.vid, 0.0)
+
+    def _insertion_clear(self, vid: str, lane: str, back: float) -> bool:
+        """Whether no vehicle that SUMO may insert in the next steps (departPos base, departSpeed
+        max) on ``lane``'s edge, or on an edge before it that leads onto it, would find UGV ``vid``
+        with its rear ``back`` m along ``lane`` too close to stop for.  A trip due at t' is inserted
+        in the step that starts at or after t'; one waiting for room (pending) tries every step.
+        One inserted on the edge ``vid`` leaves starts slowly enough: it is still there then."""
+        import libsumo
+
+        edge = libsumo.lane.getEdgeID(lane)
+        here = libsumo.vehicle.getRoadID(vid)
+        dt = float(self.cfg["step_length_s"])
+        due = [r for dep, r in self._bg_depart if self.t - dt < dep <= self.t + 2 * dt]
+        due += [libsumo.vehicle.getRoute(w)[:2] for w in libsumo.simulation.getPendingVehicles()]
+        for r in due:
+            if r[0] == here:
+                continue
+            if r[0] == edge:
+                gap = back
+            elif len(r) > 1 and r[1] == edge:
+                gap = back + self._length(self._lane(r[0]))
+            else:
+                continue
+            v = libsumo.lane.getMaxSpeed(self._lane(r[0]))  # its depart speed at most
+            if gap - 5.0 < PLACE_GAP_M + v * 1.0 + v * v / (2.0 * 4.5):  # SUMO's default vType
+                return False
+        return True
+
+    def _cross_to_turn_lane(self, u: _Ugv) -> None:
+        """Cross a lane the UGV may not drive on (a bus lane, say) to the lane its turn leaves from.
+
+        SUMO never changes lanes over a lane the vehicle may not use, so a UGV on the wrong side of
+        it would wait at the end of its lane for ever.  It crosses at a standstill, at that point,
+        when the spot is free."""
+        import libsumo
+
+        V = libsumo.vehicle
+        if (self._length(u.lane) - u.s > 1.0 or V.getSpeed(u.vid) > 0.1 or V.isStopped(u.vid)
+                or u.phase2 is not None or u.turn_wait is not None):
+            return
+        route, idx = V.getRoute(u.vid), V.getRouteIndex(u.vid)
+        if not 0 <= idx < len(route) - 1 or route[idx] != u.edge:
+            return
+        best = {b[0]: b for b in V.getBestLanes(u.vid)}
+        if u.lane not in best or best[u.lane][4]:
+            return  # its lane goes on along the route
+
+        def drivable(i: int) -> bool:
+            allowed = libsumo.lane.getAllowed(f"{u.edge}_{i}")
+            return "passenger" in allowed if allowed else (
+                "passenger" not in libsumo.lane.getDisallowed(f"{u.edge}_{i}"))
+
+        here = int(u.lane.rsplit("_", 1)[1])
+        goes_on = [i for i in (int(ln.rsplit("_", 1)[1]) for ln, b in best.items() if b[4])
+                   if drivable(i)]
+        if not goes_on:
+            return
+        to = min(goes_on, key=lambda i: abs(i - here))
+        if all(drivable(i) for i in range(min(here, to) + 1, max(here, to))):
+            return  # SUMO changes lanes itself
+        lane = f"{u.edge}_{to}"
+        front = min(u.s, self._length(lane) - 0.05)
+        if not self._spot_clear(u.vid, lane, front):
+            return
+        self._claim(lane, front)
+        x, y = libsumo.simulation.convert2D(u.edge, front, to)
+        self._halt(u)  # from standstill (released after the step of the move)
+        V.moveToXY(u.vid, u.edge, to, x, y, keepRoute=2)
+        self._moved.add(u.vid)
+        self._crossed.add(u.vid)
+        self._emit(u.vid, "cross", (float(x), float(y)))
 
     def _claim(self, lane: str, front: float) -> None:
         self._claims.setdefault(lane, []).append((front - UGV_LENGTH, front))
@@ -761,6 +859,10 @@ class Mission:
             elif back - pw < PLACE_GAP_M + stop_dist(w):
                 return False
         if back < LOOK_BACK_M:
+            # SUMO inserts the step's new vehicles before it carries out the moves asked for it:
+            # one inserted (departSpeed max) in the step of the move ignores the UGV placed there
+            if not self._insertion_clear(vid, lane, back):
+                return False
             for src in self._lanes_into(lane):
                 for w in libsumo.lane.getLastStepVehicleIDs(src):
                     if w == vid or w in self._moved or libsumo.vehicle.getSpeed(w) < 0.1:
@@ -818,8 +920,13 @@ class Mission:
                     break
                 libsumo.simulationStep()
                 steps += 1
+                for vid in self._crossed:  # the lane crossing is done: SUMO drives on
+                    libsumo.vehicle.setSpeedMode(vid, SPEED_MODE_DEFAULT)
+                    libsumo.vehicle.setSpeed(vid, -1.0)
+                self._crossed = set()
                 self.t = float(libsumo.simulation.getTime())
                 tele = set(libsumo.simulation.getStartingTeleportIDList())
+                self.background_removed += len(tele - {u.vid for u in self.ugvs})
                 if tele & {u.vid for u in self.ugvs}:
                     teleports += 1
                     error = "a UGV was teleported (a teleport could pass a closed road)"
@@ -876,6 +983,7 @@ class Mission:
             collisions=self.collisions,
             ugv_collisions=self.ugv_collisions,
             emergency_braking=self.emergency_braking,
+            background_removed=self.background_removed,
         )
 
     def _check_safety(self) -> str:
@@ -884,12 +992,17 @@ class Mission:
 
         error = ""
         ids = {u.vid for u in self.ugvs}
+        pairs = set()
         for c in libsumo.simulation.getCollisions():
+            pairs.add((c.collider, c.victim))
+            if (c.collider, c.victim) in self._colliding:
+                continue  # the same collision, still reported in the next step
             self.collisions += 1
             if c.collider in ids or c.victim in ids:
                 self.ugv_collisions += 1
                 error = error or (f"UGV collision at {self.t:.2f} s: {c.collider} with {c.victim} "
                                   f"({c.type}) on lane {c.lane}")
+        self._colliding = pairs
         moved, self._moved = self._moved, set()
         limit = -(float(self.cfg["ugv_decel"]) + EMERGENCY_MARGIN)
         for u in self.ugvs:
@@ -977,6 +1090,7 @@ class Mission:
                 self._set_final(u, fe, fp)
             if u.stop_pending and u.edge == u.final_edge:
                 self._set_final(u, u.final_edge, u.final_pos)
+            self._cross_to_turn_lane(u)
             slot = self.ng.edge_road.get(u.edge)
             if slot is not None:
                 k = self._pbp_of_road(slot.road)

@@ -211,7 +211,7 @@ def summarise(spec: MissionSpec, prep: Prepared, res: MissionResult) -> dict[str
         "overhead_fraction": round(overhead / res.wall_s, 4) if res.wall_s > 0 else 0.0,
         "sim_steps": res.sim_steps, "teleports": res.teleports,
         "collisions": res.collisions, "ugv_collisions": res.ugv_collisions,
-        "emergency_braking": res.emergency_braking,
+        "emergency_braking": res.emergency_braking, "background_removed": res.background_removed,
         "background_vehicles": res.background_vehicles,
     }
 
