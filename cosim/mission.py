@@ -227,6 +227,7 @@ class Mission:
         self.background_removed = 0  # background vehicles removed after a jam
         self.emergency_braking = 0
         self._moved: set[str] = set()  # UGVs moved by moveToXY since the last step
+        self._moved_from: dict[str, str] = {}  # ... and the lane each left
         self._bg_depart: list[tuple[float, tuple[str, ...]]] = []  # background: depart, 2 edges
         self._crossed: set[str] = set()  # UGVs that crossed a lane in the last step
         self._claims: dict[str, list[tuple[float, float]]] = {}  # lane -> spans taken this step
@@ -389,6 +390,7 @@ class Mission:
         self._halt(u)  # a turn on the spot starts from standstill
         libsumo.vehicle.moveToXY(u.vid, nxt, li, x, y, keepRoute=2)
         self._moved.add(u.vid)
+        self._moved_from[u.vid] = libsumo.vehicle.getLaneID(u.vid)
         u.phase2 = rest
         u.jump_pos = target
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
@@ -727,6 +729,7 @@ class Mission:
         self._halt(u)  # reversing starts from standstill
         libsumo.vehicle.moveToXY(u.vid, new, li, x, y, keepRoute=2)
         self._moved.add(u.vid)
+        self._moved_from[u.vid] = libsumo.vehicle.getLaneID(u.vid)
         u.phase2 = legs
         u.jump_pos = target
         u.jump_dist0 = libsumo.vehicle.getDistance(u.vid)
@@ -808,6 +811,7 @@ class Mission:
         self._halt(u)  # from standstill (released after the step of the move)
         V.moveToXY(u.vid, u.edge, to, x, y, keepRoute=2)
         self._moved.add(u.vid)
+        self._moved_from[u.vid] = libsumo.vehicle.getLaneID(u.vid)
         self._crossed.add(u.vid)
         self._emit(u.vid, "cross", (float(x), float(y)))
 
@@ -997,6 +1001,10 @@ class Mission:
             pairs.add((c.collider, c.victim))
             if (c.collider, c.victim) in self._colliding:
                 continue  # the same collision, still reported in the next step
+            if self._moved_from.get(c.collider) == c.lane:
+                # not a contact: in the step of a moveToXY, SUMO advances the vehicle along the
+                # lane it leaves by the jump's length before placing it (its checked spot is free)
+                continue
             self.collisions += 1
             if c.collider in ids or c.victim in ids:
                 self.ugv_collisions += 1
@@ -1004,6 +1012,7 @@ class Mission:
                                   f"({c.type}) on lane {c.lane}")
         self._colliding = pairs
         moved, self._moved = self._moved, set()
+        self._moved_from = {}
         limit = -(float(self.cfg["ugv_decel"]) + EMERGENCY_MARGIN)
         for u in self.ugvs:
             if not u.inserted or u.done or u.vid in moved:
