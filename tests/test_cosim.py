@@ -322,3 +322,14 @@ def test_a_ugv_collision_fails_the_mission_clearly(tmp_path: Path) -> None:
     assert not res.reached
     assert res.error.startswith("UGV collision at") and "reckless with ugv0" in res.error
     assert res.collisions == res.ugv_collisions == 1
+
+
+def test_two_ugvs_turning_back_on_one_road_do_not_collide(tmp_path: Path) -> None:
+    """Both UGVs drive the direct road, the first finds it blocked and both turn back: the
+    second is placed only where the first is not (the spots past the far barrier coincide)."""
+    ng = read_net(two_route_net(tmp_path, 0.5))
+    team = [(ng.vertex("s"), ng.vertex("g"))] * 2
+    res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                  np.random.default_rng(0)).run()
+    assert res.reached and res.ugv_collisions == 0 and res.collisions == 0
+    assert sum(ev.event == "turn_back" for ev in res.events) == 2
