@@ -12,7 +12,8 @@ SUMO is the world; the planner sees only the team's belief.
   detected and ends the mission as failed.  A background vehicle stuck for ``background_stuck_s``
   gives up: SUMO removes it (its vType's ``timeToTeleport`` with ``--time-to-teleport.remove``),
   so background jams cannot hold a UGV for ever; they are counted as ``background_removed``.
-- Collisions are checked (``--collision.action warn``, read every step with
+- Collisions (physical contact: ``--collision.mingap-factor 0``; SUMO's default also counts a gap
+  below minGap) are checked (``--collision.action warn``, read every step with
   ``simulation.getCollisions``): one that involves a UGV ends the mission as failed; all are
   counted (one per pair of vehicles and contact).  Emergency braking of a UGV (decelerating
   harder than its vType's ``decel`` by more than ``EMERGENCY_MARGIN``, outside the steps where it
@@ -436,7 +437,8 @@ class Mission:
 
         cmd = [sumo_binary("sumo"), "-n", str(self.ng.path), "--step-length",
                str(self.cfg["step_length_s"]), "--time-to-teleport", "-1", "--no-step-log", "true",
-               "--no-warnings", "true", "--collision.action", "warn", "--seed", str(self.seed),
+               "--no-warnings", "true", "--collision.action", "warn",
+               "--collision.mingap-factor", "0", "--seed", str(self.seed),
                "--default.speeddev", "0", "--ignore-junction-blocker", "5",
                "--time-to-impatience", "10"]
         # only background vehicles may give up in a jam (their vType's timeToTeleport; UGVs keep
@@ -835,10 +837,10 @@ class Mission:
     def _spot_clear(self, vid: str, lane: str, front: float) -> bool:
         """Whether a UGV placed at rest with its front ``front`` m along ``lane`` has room.
 
-        No vehicle (nor a UGV placed in this step) may overlap it with ``PLACE_GAP_M`` either
-        side, and every moving vehicle behind it, on the lane or up to ``LOOK_BACK_M`` upstream,
-        must be able to stop before it: gap >= v * tau + v^2 / (2 decel) + ``PLACE_GAP_M`` (a
-        standing one, a barrier say, needs 0.3 m).
+        No vehicle (nor a UGV placed in this step) may come within ``PLACE_GAP_M`` of its front
+        or 0.3 m of its rear, and every moving one behind it, on the lane or up to
+        ``LOOK_BACK_M`` upstream, can stop before it: gap >= v tau + v^2 / (2 decel) +
+        max(minGap + 0.3, ``PLACE_GAP_M``).
         """
         import libsumo
 
@@ -847,11 +849,14 @@ class Mission:
                for lo, hi in self._claims.get(lane, [])):
             return False
 
-        def stop_dist(w: str) -> float:  # a standing vehicle only needs not to be overlapped
+        def room(w: str) -> float:
+            """Gap (m) that vehicle ``w`` behind the spot needs: 0.3 m standing, and when it moves
+            what it needs to stop (v tau + v^2 / 2 decel) beyond its minGap and ``PLACE_GAP_M``."""
             v = libsumo.vehicle.getSpeed(w)
             if v < 0.1:
-                return 0.3 - PLACE_GAP_M
-            return v * libsumo.vehicle.getTau(w) + v * v / (2.0 * libsumo.vehicle.getDecel(w))
+                return 0.3
+            stop = v * libsumo.vehicle.getTau(w) + v * v / (2.0 * libsumo.vehicle.getDecel(w))
+            return max(libsumo.vehicle.getMinGap(w) + 0.3, PLACE_GAP_M) + stop
 
         for w in libsumo.lane.getLastStepVehicleIDs(lane):
             if w == vid or w in self._moved:
@@ -860,7 +865,7 @@ class Mission:
             if pw >= front:
                 if pw - libsumo.vehicle.getLength(w) < front + PLACE_GAP_M:
                     return False
-            elif back - pw < PLACE_GAP_M + stop_dist(w):
+            elif back - pw < room(w):
                 return False
         if back < LOOK_BACK_M:
             # SUMO inserts the step's new vehicles before it carries out the moves asked for it:
@@ -872,7 +877,7 @@ class Mission:
                     if w == vid or w in self._moved or libsumo.vehicle.getSpeed(w) < 0.1:
                         continue  # (one standing on another lane cannot overlap the spot)
                     ahead = libsumo.lane.getLength(src) - libsumo.vehicle.getLanePosition(w)
-                    if back + ahead < PLACE_GAP_M + stop_dist(w):
+                    if back + ahead < room(w):
                         return False
         return True
 
