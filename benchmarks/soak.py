@@ -40,7 +40,8 @@ BUNDLED = ("bridges", "islands", "random")
 BOLOGNA = "bologna_joined"
 MAX_BACKGROUND = 200
 COLUMNS = ["network", "planner", "ugvs", "uavs", "background", "seed", "reached", "error", "teleports",
-           "collisions", "ugv_collisions", "emergency_braking", "cost_m", "mission_time_s", "wall_s"]
+           "collisions", "ugv_collisions", "emergency_braking", "background_removed", "cost_m",
+           "mission_time_s", "wall_s"]
 CRASH = "crash: "
 DEFAULT_SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 
@@ -141,7 +142,8 @@ def draw_tasks(nets: dict[str, Path], n: int, seed: int, rollouts: int) -> list[
 def _row(task: dict[str, Any], **values: Any) -> dict[str, Any]:
     row: dict[str, Any] = {k: task[k] for k in ("network", "planner", "ugvs", "uavs", "background", "seed")}
     row.update({"reached": False, "error": "", "teleports": 0, "collisions": 0, "ugv_collisions": 0,
-                "emergency_braking": 0, "cost_m": "", "mission_time_s": "", "wall_s": 0.0})
+                "emergency_braking": 0, "background_removed": 0, "cost_m": "", "mission_time_s": "",
+                "wall_s": 0.0})
     row.update(values)
     return row
 
@@ -171,7 +173,8 @@ def run_one(task: dict[str, Any]) -> dict[str, Any]:
         return _row(task, error=msg, wall_s=round(time.perf_counter() - t0, 2))
     return _row(task, reached=bool(res.reached), error=res.error.replace("\n", " "),
                 teleports=res.teleports, collisions=res.collisions, ugv_collisions=res.ugv_collisions,
-                emergency_braking=res.emergency_braking, cost_m=round(res.cost, 1),
+                emergency_braking=res.emergency_braking, background_removed=res.background_removed,
+                cost_m=round(res.cost, 1),
                 mission_time_s=round(res.mission_time_s, 2), wall_s=round(res.wall_s, 2))
 
 
@@ -191,6 +194,7 @@ def summarise(rows: list[dict[str, Any]], nets: list[str], wall: float) -> list[
         f"collisions: {sum(int(r['collisions']) for r in rows)} all / "
         f"{sum(int(r['ugv_collisions']) for r in rows)} with a UGV",
         f"emergency braking (UGV episodes): {sum(int(r['emergency_braking']) for r in rows)}",
+        f"background vehicles removed after a jam: {sum(int(r['background_removed']) for r in rows)}",
         f"gridlocks: {count(lambda r: 'gridlock' in str(r['error']))}",
         f"failed missions (not reached): {count(lambda r: not r['reached'])}",
         f"{'network':18} {'missions':>8} {'reached':>7} {'failed':>6} {'crashes':>7} {'wall s':>8}",
