@@ -428,25 +428,26 @@ def _write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def repair_results(path: Path, retry_errors: bool) -> tuple[list[dict[str, str]], int, int]:
-    """Make ``results.csv`` exactly header + readable rows (without the error rows to retry).
+def repair_results(path: Path, retry: set[tuple] | None = None) -> tuple[list[dict[str, str]], int, int]:
+    """Make ``results.csv`` exactly header + readable rows, without the error rows to run again.
 
-    Damaged lines are appended to ``results.damaged.csv`` (nothing is lost).  Returns (rows kept,
-    damaged lines, error rows dropped for a retry).  Call it only while holding the folder lock.
+    ``retry``: keys whose error rows are dropped (they are run again now).  Damaged lines are
+    appended to ``results.damaged.csv`` (nothing is lost).  Returns (rows kept, damaged lines,
+    error rows dropped).  Call it only while holding the folder lock.
     """
     res = parse_results(path)
     if not path.exists():
         return [], 0, 0
-    keep = [r for r in res.rows if not (retry_errors and r.get("error"))]
+    if res.header != COLUMNS:
+        raise ConfigError(f"{path}: its columns are not those of this version "
+                          f"({', '.join(COLUMNS)}); use a new --out")
+    keep = [r for r in res.rows if not (r.get("error") and run_key(r) in (retry or set()))]
     dropped = len(res.rows) - len(keep)
     if res.bad:
         with path.with_name("results.damaged.csv").open("a") as fh:
             for n, line, why in res.bad:
                 fh.write(f"# line {n}: {why}\n{line}\n")
-    if res.bad or dropped or res.header != COLUMNS:
-        if res.header != COLUMNS:
-            raise ConfigError(f"{path}: its columns are not those of this version "
-                              f"({', '.join(COLUMNS)}); use a new --out")
+    if res.bad or dropped:
         _write_atomic(path, Results(res.header, keep, []).text())
     return keep, len(res.bad), dropped
 
@@ -481,7 +482,8 @@ def _legacy_settings(out: Path) -> dict[str, Any] | None:
     except (OSError, ValueError):
         return None
     ratio = raw.get("uav_speed_ratio", 3.0)
-    return {"top_k": raw.get("top_k", 1),
+    top_k = raw.get("top_k", 1)
+    return {"top_k": top_k[0] if isinstance(top_k, list) and top_k else top_k,
             "uav_speed_ratio": float(ratio) if isinstance(ratio, (int, float)) else ratio}
 
 
@@ -498,6 +500,9 @@ def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
     if stored_file.exists():
         try:
             old = json.loads(stored_file.read_text())["settings"]
+            if not isinstance(old, dict) or not isinstance(old.get("environments", {}), dict) or \
+                    not all(isinstance(v, str) for v in old.get("environments", {}).values()):
+                raise TypeError
         except (ValueError, KeyError, TypeError):
             raise ConfigError(f"{stored_file}: unreadable; it records the settings of the rows in "
                               f"results.csv (restore it, or use a new --out)") from None
@@ -567,14 +572,16 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                 only_planners: list[str] | None, retry_errors: bool) -> tuple[int, int]:
     results = out / "results.csv"
     prepare_out(cfg_path, cfg, out)
-    rows, damaged, retried = repair_results(results, retry_errors)
+    present = read_results(results)
+    done = {run_key(r) for r in present if not (retry_errors and r.get("error"))}
+    allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
+    tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
+             and (not only_planners or t["planner"] in only_planners)]
+    rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks})
     if damaged or retried:
         print(f"batch {cfg.name}: {damaged} damaged lines of results.csv moved to "
               f"results.damaged.csv, {retried} error rows to run again", file=sys.stderr)
     done = {run_key(r) for r in rows}
-    allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
-    tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
-             and (not only_planners or t["planner"] in only_planners)]
     new_file = not results.exists() or results.stat().st_size == 0
     from tqdm import tqdm
 

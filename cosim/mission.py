@@ -643,6 +643,8 @@ class Mission:
         if not 0 <= idx < len(route) - 1 or route[idx] != u.edge:
             return ""
         v = libsumo.vehicle.getSpeed(u.vid)
+        if v < 0.1:
+            return ""  # standing: it may take any turn
         stop = v * float(self.cfg["step_length_s"]) + v * v / (2.0 * float(self.cfg["ugv_decel"]))
         return route[idx + 1] if self._length(u.lane) - u.s < stop + 0.5 else ""
 
@@ -1114,6 +1116,8 @@ class Mission:
                     if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL
                                                          and prev_edge != u.edge):
                         event |= self._reveal(k, u.vid, (float(x), float(y)))
+            if u.turn_wait is not None:
+                continue  # stopped for a turn-back: its old action's end is not the new one's
             if u.hop is not None and u.phase2 is None and u.edge == u.final_edge and (
                     u.s + libsumo.vehicle.getSpeed(u.vid) * dt >= u.final_pos - 0.5):
                 self._hop(u)  # at (or one step before) the end of the leg before the gap

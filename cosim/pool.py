@@ -83,7 +83,8 @@ def run_pool(tasks: list[Task], fn: Callable[[Task], Row], workers: int,
         for s in slots:
             if todo:
                 s.task = todo.pop()
-                s.conn.send(s.task)
+                with contextlib.suppress(OSError):
+                    s.conn.send(s.task)
         while any(s.task is not None for s in slots):
             busy = [s for s in slots if s.task is not None]
             ready = wait([s.conn for s in busy] + [s.proc.sentinel for s in busy])
@@ -105,7 +106,8 @@ def run_pool(tasks: list[Task], fn: Callable[[Task], Row], workers: int,
                     emit(row)
                 s.task = todo.pop() if todo else None
                 if s.task is not None:
-                    s.conn.send(s.task)
+                    with contextlib.suppress(OSError):  # died just now: its sentinel reports it
+                        s.conn.send(s.task)
         finished = True
     finally:
         for s in slots:

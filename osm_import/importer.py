@@ -12,7 +12,7 @@ The output folder ``DIR`` holds:
 import (marker ``.cosim-folder.json``, or ``import.json`` with ``district.net.xml`` from an earlier
 version); any other non-empty folder is refused unless ``force``, and then only the files above are
 replaced; nothing else in ``DIR`` is ever removed.  The input is checked first, then everything is
-written into a staging folder ``DIR/.partial-*`` whose files move in only once the import is complete
+written into a staging folder ``DIR/.cosim-partial-*`` whose files move in only once the import is complete
 (``import.json`` last; the marker then says ``complete``), so a failed or killed import never leaves a
 folder that looks finished.  netconvert dies with the importing process (SIGKILL included; see
 :func:`networks.sumo_net.run_tool`), and the staging folder of a process that died is removed by the

@@ -30,7 +30,7 @@ from sap.errors import InputError
 
 MARKER = ".cosim-folder.json"
 LOCK = ".cosim-lock"
-PARTIAL_PREFIX = ".partial-"
+PARTIAL_PREFIX = ".cosim-partial-"
 _SAFE = re.compile(r"[A-Za-z0-9][A-Za-z0-9._+-]{0,119}")
 
 
@@ -130,7 +130,7 @@ def clean_stale_partials(folder: Path) -> list[str]:
     """Remove staging folders left by processes that died (no one holds their lock)."""
     removed = []
     for p in folder.glob(f"{PARTIAL_PREFIX}*"):
-        if p.is_dir() and not _holds(p / LOCK):
+        if p.is_dir() and (p / LOCK).is_file() and not _holds(p / LOCK):
             shutil.rmtree(p, ignore_errors=True)
             removed.append(p.name)
     return removed
@@ -235,13 +235,15 @@ def staged_output(folder: str | Path, command: str, completion: str, force: bool
     """
     created = not Path(folder).exists()
     path = claim(folder, command, force=force, recognise=recognise)
-    committed = False
+    committed = locked = False
     try:
-        with FolderLock(path, f"cosim {command}"), Staged(path, command, completion) as st:
-            yield st
-            committed = not st.work.exists()
+        with FolderLock(path, f"cosim {command}"):
+            locked = True
+            with Staged(path, command, completion) as st:
+                yield st
+                committed = not st.work.exists()
     finally:
-        if created and not committed:
+        if created and locked and not committed:  # (a process refused the lock cleans nothing)
             for name in (MARKER, LOCK):
                 with contextlib.suppress(OSError):
                     (path / name).unlink()

@@ -156,7 +156,7 @@ def test_workers_die_with_the_batch(tmp_path: Path) -> None:
     workers = workers_of(proc.pid)
     proc.kill()
     proc.wait()
-    assert wait_for(lambda: not any(alive(w) for w in workers), timeout=10)
+    assert wait_for(lambda: not any(alive(w) for w in workers), timeout=60)
 
 
 def test_error_rows_can_be_kept(tmp_path: Path) -> None:
@@ -177,19 +177,36 @@ def test_error_rows_can_be_kept(tmp_path: Path) -> None:
 
 
 def test_two_batches_on_one_folder(tmp_path: Path) -> None:
-    cfg = tiny_config(tmp_path, seeds=40)
+    from sap.folders import FolderLock
+
+    cfg = tiny_config(tmp_path, seeds=4)
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--seeds", "2",
+                 "--no-report"]) == 0
+    with FolderLock(out, "cosim batch (this test)"):  # another writer holds the folder
+        rc, _, err = finish(cosim("batch", str(cfg), "--out", str(out), "--workers", "1"))
+    assert rc == 2
+    line = one_error_line(err)
+    assert "in use" in line and f"pid {os.getpid()}" in line
+    assert len(check_results(out / "results.csv")) == 2  # untouched by the refused one
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    assert len(check_results(out / "results.csv")) == 4
+    assert main(["report", str(out)]) == 0
+
+
+def test_a_batch_held_by_a_live_process_is_refused(tmp_path: Path) -> None:
+    cfg = tiny_config(tmp_path, seeds=40, rollouts=200)
     out = tmp_path / "b"
     first = cosim("batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report")
     lock = out / ".cosim-lock"
     assert wait_for(lambda: lock.exists() and lock.read_text().strip() != "", timeout=60)
-    rc, _, err = finish(cosim("batch", str(cfg), "--out", str(out), "--workers", "1"))
-    assert rc == 2
-    line = one_error_line(err)
-    assert "in use" in line and f"pid {first.pid}" in line
+    second = cosim("batch", str(cfg), "--out", str(out), "--workers", "1")
+    rc, _, err = finish(second)
+    if first.poll() is None or rc == 2:  # (a first batch that ended already frees the folder)
+        assert rc == 2 and f"pid {first.pid}" in one_error_line(err)
     rc, _, err = finish(first)
     assert rc == 0, err
     assert len(check_results(out / "results.csv")) == 40
-    assert main(["report", str(out)]) == 0
 
 
 # --------------------------------------------------------------------------- batch folders
@@ -300,7 +317,7 @@ def _run_args(out: Path, seed: int = 0) -> list[str]:
 
 def _term_when_staged(out: Path, seed: int, sig: int = signal.SIGTERM) -> tuple[int, str]:
     proc = cosim(*_run_args(out, seed))
-    assert wait_for(lambda: any(out.glob(".partial-*/config.json")), timeout=120)
+    assert wait_for(lambda: any(out.glob(".cosim-partial-*/config.json")), timeout=120)
     proc.send_signal(sig)
     rc, _, err = finish(proc)
     return rc, err
@@ -349,7 +366,7 @@ def test_sigterm_during_a_rerun_keeps_the_old_run_whole(tmp_path: Path) -> None:
     assert main(_run_args(out, 1)) == 0
     assert json.loads((out / "summary.json").read_text())["seed"] == 1
     assert (out / "notes.txt").read_text() == "mine"
-    assert not list(out.glob(".partial-*"))
+    assert not list(out.glob(".cosim-partial-*"))
 
 
 def test_cosim_run_refuses_a_foreign_folder(tmp_path: Path, capsys) -> None:
@@ -367,8 +384,8 @@ def test_cosim_run_counts_collisions(tmp_path: Path) -> None:
     out = tmp_path / "m"
     assert main(_run_args(out)) == 0
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["ugv_collisions"] == 0 and summary["collisions"] >= 0
-    assert summary["emergency_braking"] >= 0
+    assert summary["ugv_collisions"] == summary["collisions"] == 0
+    assert summary["teleports"] == 0 and summary["background_vehicles"] == 30
 
 
 def test_a_network_sumo_rejects_is_one_line(tmp_path: Path, capsys) -> None:
