@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from networks.generators import generate
-from sap.folders import FolderLock, Staged, claim
+from sap.folders import FolderLock, Staged, claim, mark_incomplete
 from sap.gnn import WEIGHTS, save_weights
 from sap.gnn_data import INDEX, generate_dataset, load_dataset, sample_delaunay
 from sap.gnn_train import TrainConfig, train
@@ -49,6 +49,9 @@ def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, worker
     """Regenerate the data set and the weights from ``seed``; returns the recorded metadata."""
     folder = claim(data_dir, COMMAND, force=force, recognise=is_data_dir, option="--data-dir")
     with FolderLock(folder, f"cosim {COMMAND}"), Staged(folder, COMMAND, META) as staged:
+        # shards are (re)written in place: until the new meta.json lands the folder is incomplete
+        mark_incomplete(folder, COMMAND)
+        (folder / META).unlink(missing_ok=True)
         meta = _train(seed, examples, folder, out, workers, cfg, log)
         (staged.work / META).write_text(json.dumps(meta, indent=1) + "\n")
         staged.commit()

@@ -65,6 +65,12 @@ def _write_marker(folder: Path, command: str, state: str, files: list[str]) -> N
     os.replace(tmp, folder / MARKER)
 
 
+def mark_incomplete(folder: Path, command: str) -> None:
+    """Say in the marker that ``command`` is (re)writing ``folder`` in place (its old files stay)."""
+    old = read_marker(folder) or {}
+    _write_marker(folder, command, "incomplete", list(old.get("files", [])))
+
+
 def _visible(folder: Path) -> list[Path]:
     return [p for p in folder.iterdir() if p.name not in (MARKER, LOCK)
             and not p.name.startswith(PARTIAL_PREFIX)]

@@ -32,6 +32,7 @@ from sap.errors import InputError
 from sap.gnn import graph_tensors, load_tensor_file, node_features
 from sap.graph import RoadGraph, build_graph
 from sap.paths import BatchedPaths, dijkstra
+from sap.processes import die_with_parent
 from sap.pruning import value_change
 from sap.scenario import Edge, Scenario, components
 
@@ -198,7 +199,8 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
             _write_shard(j)
             done(j)
     else:
-        with ProcessPoolExecutor(workers) as pool:
+        with ProcessPoolExecutor(workers, initializer=die_with_parent,
+                                 initargs=(os.getpid(),)) as pool:
             for j, _ in zip(jobs, pool.map(_write_shard, jobs), strict=True):
                 done(j)
     return paths
