@@ -54,34 +54,27 @@ class _Parser(argparse.ArgumentParser):
         sys.exit(2)
 
 
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
-def _seed(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"must be non-negative, got {value}")
-    return value
+def _at_least(minimum: int) -> Any:
+    """An argparse type: an integer >= ``minimum``."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+        if value < minimum:
+            raise argparse.ArgumentTypeError(f"must be at least {minimum}, got {value}")
+        return value
+    return parse
 
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     ap = _Parser(description=__doc__.split("\n\n")[0] if __doc__ else None)
-    ap.add_argument("--missions", type=_positive, default=200, help="missions to run (default 200)")
-    ap.add_argument("--workers", type=_positive, default=2, help="worker processes (default 2)")
+    ap.add_argument("--missions", type=_at_least(1), default=200, help="missions to run (default 200)")
+    ap.add_argument("--workers", type=_at_least(1), default=2, help="worker processes (default 2)")
     ap.add_argument("--out", type=Path, default=Path("runs/soak"),
                     help="output folder: new, empty, or an earlier soak's (default runs/soak)")
-    ap.add_argument("--seed", type=_seed, default=0, help="seed of every random draw (default 0)")
-    ap.add_argument("--rollouts", type=_positive, default=200, help="MCTS rollouts (default 200)")
+    ap.add_argument("--seed", type=_at_least(0), default=0, help="seed of every random draw (default 0)")
+    ap.add_argument("--rollouts", type=_at_least(1), default=200, help="MCTS rollouts (default 200)")
     ap.add_argument("--shared", type=Path, default=DEFAULT_SHARED,
                     help="shared data folder with osm/ and nets/ (default: the repo's ../shared/data)")
     ap.add_argument("--district", default="austin_downtown",

@@ -428,14 +428,16 @@ def _write_atomic(path: Path, text: str) -> None:
     os.replace(tmp, path)
 
 
-def repair_results(path: Path, retry: set[tuple] | None = None) -> tuple[list[dict[str, str]], int, int]:
+def repair_results(path: Path, retry: set[tuple] | None = None,
+                   res: Results | None = None) -> tuple[list[dict[str, str]], int, int]:
     """Make ``results.csv`` exactly header + readable rows, without the error rows to run again.
 
     ``retry``: keys whose error rows are dropped (they are run again now).  Damaged lines are
     appended to ``results.damaged.csv`` (nothing is lost).  Returns (rows kept, damaged lines,
-    error rows dropped).  Call it only while holding the folder lock.
+    error rows dropped); ``res``: the file already parsed.  Call it only while holding the
+    folder lock.
     """
-    res = parse_results(path)
+    res = res or parse_results(path)
     if not path.exists():
         return [], 0, 0
     if res.header != COLUMNS:
@@ -572,12 +574,12 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                 only_planners: list[str] | None, retry_errors: bool) -> tuple[int, int]:
     results = out / "results.csv"
     prepare_out(cfg_path, cfg, out)
-    present = read_results(results)
-    done = {run_key(r) for r in present if not (retry_errors and r.get("error"))}
+    parsed = parse_results(results)
+    done = {run_key(r) for r in parsed.rows if not (retry_errors and r.get("error"))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
              and (not only_planners or t["planner"] in only_planners)]
-    rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks})
+    rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks}, parsed)
     if damaged or retried:
         print(f"batch {cfg.name}: {damaged} damaged lines of results.csv moved to "
               f"results.damaged.csv, {retried} error rows to run again", file=sys.stderr)

@@ -273,13 +273,13 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
     from cosim.mission import default_config
     from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
     from networks.sumo_net import bundled_net
-    from sap.folders import check_claim
+    from sap.folders import check_claim, safe_name
 
     if net is not None and env is not None:
         raise InputError("give at most one of --net FILE or --env NAME")
     net_path = net if net is not None else str(bundled_net(env or "bridges"))
     stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
-    out_dir = Path(out) if out else Path("runs") / safe_stem(f"{stem}-{planner}-s{seed}")
+    out_dir = Path(out) if out else Path("runs") / safe_name(f"{stem}-{planner}-s{seed}")
     check_claim(out_dir, "run", force=force, recognise=is_run_folder)  # before any work
     cosim_cfg = {**default_config(), "uav_speed_ratio": uav_speed_ratio, "ugv_max_speed": ugv_speed,
                  "step_length_s": step_length, "background_vehicles": background_vehicles}
@@ -377,13 +377,6 @@ def report_cmd(batch_dir: str) -> None:
 
     summary = build_report(batch_dir)
     click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots")
-
-
-def safe_stem(text: str) -> str:
-    """``text`` made into one safe path component (other characters become ``_``)."""
-    import re
-
-    return re.sub(r"[^A-Za-z0-9._+-]", "_", text).lstrip(".-_") or "run"
 
 
 def _one_line(text: str) -> str:

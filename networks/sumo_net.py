@@ -362,10 +362,8 @@ class _NetChecker:
 
     def number(self, el: ET.Element, what: str, key: str, low: float | None = None,
                positive: bool = False, required: bool = True) -> float | None:
-        raw = el.get(key)
+        raw = self.need(el, what, key) if required else el.get(key)
         if raw is None:
-            if required:
-                self.fail(f"{what} has no {key!r} attribute")
             return None
         try:
             v = float(raw)
@@ -380,10 +378,8 @@ class _NetChecker:
         return v
 
     def integer(self, el: ET.Element, what: str, key: str, required: bool = True) -> int | None:
-        raw = el.get(key)
+        raw = self.need(el, what, key) if required else el.get(key)
         if raw is None:
-            if required:
-                self.fail(f"{what} has no {key!r} attribute")
             return None
         try:
             return int(raw)

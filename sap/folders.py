@@ -42,6 +42,12 @@ def check_name(name: str, what: str) -> str:
     return name
 
 
+def safe_name(text: str) -> str:
+    """``text`` made into one safe path component (other characters become ``_``)."""
+    name = re.sub(r"[^A-Za-z0-9._+-]", "_", text).lstrip(".-_+")[:120]
+    return name if name and ".." not in name else "run"
+
+
 def read_marker(folder: Path) -> dict[str, Any] | None:
     """The folder's marker, or None when it has none (or an unreadable one)."""
     try:

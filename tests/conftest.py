@@ -9,6 +9,7 @@ from sap.graph import build_graph
 from sap.scenario import load_scenario, scenario_from_dict
 
 DATA = Path(__file__).parent / "data"
+OSM_FIXTURE = DATA / "osm" / "bad_hersfeld_bridge.osm.gz"
 
 
 @pytest.fixture
@@ -38,3 +39,13 @@ def two_routes(p: float = 0.5, detour: float = 30.0):
 def load(name: str):
     scn = load_scenario(DATA / name)
     return scn, build_graph(scn)
+
+
+@pytest.fixture(scope="session")
+def imported_district(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """``OSM_FIXTURE`` imported once for the whole session (tests only read it, or copy it)."""
+    from osm_import.importer import import_osm
+
+    out = tmp_path_factory.mktemp("imported") / "district"
+    import_osm(OSM_FIXTURE, out)
+    return out

@@ -95,6 +95,13 @@ def wait_for(cond, timeout: float = 60.0, step: float = 0.05) -> bool:
     return False
 
 
+def batch_with_workers(cfg: Path, out: Path) -> tuple[subprocess.Popen, list[int]]:
+    """A ``cosim batch --workers 2`` process and the pids of its two pool workers."""
+    proc = cosim("batch", str(cfg), "--out", str(out), "--workers", "2", "--no-report")
+    assert wait_for(lambda: len(workers_of(proc.pid)) >= 2, timeout=60)
+    return proc, workers_of(proc.pid)
+
+
 def check_results(path: Path) -> list[dict[str, str]]:
     """No partial line, one header, no duplicate key; returns the rows."""
     text = path.read_text()
@@ -131,9 +138,8 @@ def test_batch_killed_at_random_moments_resumes_without_loss(tmp_path: Path) -> 
 def test_a_killed_worker_costs_one_run_which_is_retried(tmp_path: Path) -> None:
     cfg = tiny_config(tmp_path, seeds=12, rollouts=200)
     out = tmp_path / "b"
-    proc = cosim("batch", str(cfg), "--out", str(out), "--workers", "2", "--no-report")
-    assert wait_for(lambda: len(workers_of(proc.pid)) >= 2, timeout=60)
-    victim = workers_of(proc.pid)[0]
+    proc, workers = batch_with_workers(cfg, out)
+    victim = workers[0]
     time.sleep(0.5)
     os.kill(victim, signal.SIGKILL)
     rc, _, err = finish(proc)
@@ -151,9 +157,7 @@ def test_a_killed_worker_costs_one_run_which_is_retried(tmp_path: Path) -> None:
 def test_workers_die_with_the_batch(tmp_path: Path) -> None:
     cfg = tiny_config(tmp_path, seeds=40, rollouts=300)
     out = tmp_path / "b"
-    proc = cosim("batch", str(cfg), "--out", str(out), "--workers", "2", "--no-report")
-    assert wait_for(lambda: len(workers_of(proc.pid)) >= 2, timeout=60)
-    workers = workers_of(proc.pid)
+    proc, workers = batch_with_workers(cfg, out)
     proc.kill()
     proc.wait()
     assert wait_for(lambda: not any(alive(w) for w in workers), timeout=60)
@@ -337,9 +341,7 @@ def test_a_signal_to_cosim_run_leaves_nothing_that_looks_complete(tmp_path: Path
 def test_sigterm_of_a_batch_keeps_its_rows_and_ends_its_workers(tmp_path: Path) -> None:
     cfg = tiny_config(tmp_path, seeds=40, rollouts=200)
     out = tmp_path / "b"
-    proc = cosim("batch", str(cfg), "--out", str(out), "--workers", "2", "--no-report")
-    assert wait_for(lambda: len(workers_of(proc.pid)) >= 2, timeout=60)
-    workers = workers_of(proc.pid)
+    proc, workers = batch_with_workers(cfg, out)
     assert wait_for(lambda: len(read_results(out / "results.csv")) >= 1, timeout=120)
     proc.send_signal(signal.SIGTERM)
     rc, _, err = finish(proc)

@@ -16,11 +16,9 @@ from osm_import.importer import import_osm
 FIXTURE = Path(__file__).parent / "data" / "osm" / "bad_hersfeld_bridge.osm.gz"
 
 
-@pytest.fixture(scope="module")
-def imported(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("imp") / "district"
-    import_osm(FIXTURE, out)
-    return out
+@pytest.fixture
+def imported(imported_district: Path) -> Path:
+    return imported_district
 
 
 def test_import_writes_a_complete_folder(imported: Path) -> None:

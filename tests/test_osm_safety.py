@@ -62,11 +62,9 @@ def _error_line(stderr: str) -> str:
     return lines[0]
 
 
-@pytest.fixture(scope="module")
-def earlier(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    out = tmp_path_factory.mktemp("earlier") / "district"
-    import_osm(FIXTURE, out)
-    return out
+@pytest.fixture
+def earlier(imported_district: Path) -> Path:
+    return imported_district
 
 
 # --------------------------------------------------------------------------------------------
