@@ -22,6 +22,15 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.mission import Mission
+from networks.generators import generate
+from networks.sumo_net import read_net, scenario_to_net
+from sap.mcts import MCTSConfig
+from sap.planners import NO_UAV, make_planner
+from sap.simulator import run_trial
+from sap.stats import mean_ci95
+from sap.worlds import trial_world
+
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,
             graph_row: dict | None = None) -> dict:
@@ -29,14 +38,6 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     import torch
 
     torch.set_num_threads(1)
-    from cosim.mission import Mission
-    from networks.generators import generate
-    from networks.sumo_net import read_net, scenario_to_net
-    from sap.mcts import MCTSConfig
-    from sap.planners import NO_UAV, make_planner
-    from sap.simulator import run_trial
-    from sap.worlds import trial_world
-
     scn = generate(env, seed, ugvs, uavs)
     with tempfile.TemporaryDirectory() as tmp:
         ng = read_net(scenario_to_net(scn, Path(tmp) / f"{env}-{seed}.net.xml"))
@@ -68,8 +69,6 @@ def key(r: dict) -> tuple:
 
 def report(rows: list[dict], envs: list[str], planners: list[str], ugvs: int, uavs: int,
            rollouts: int) -> None:
-    from sap.stats import mean_ci95
-
     print(f"\nSUMO co-simulation vs graph simulator ({ugvs} UGV + {uavs} UAV, {rollouts} rollouts)")
     print(f"{'env':8} {'planner':9} {'n':>3} {'SUMO cost':>10} {'graph cost':>10} "
           f"{'SUMO red.':>16} {'graph red.':>16} {'diff (pp)':>10}")

@@ -21,6 +21,10 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.mission import CosimConfig
+from cosim.runner import MissionSpec, run_mission
+from networks.sumo_net import bundled_net
+
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -31,10 +35,6 @@ def main() -> None:
     import torch
 
     torch.set_num_threads(1)
-    from cosim.mission import default_config
-    from cosim.runner import MissionSpec, run_mission
-    from networks.sumo_net import bundled_net
-
     cases = [("ctp", 1, 0, 0), ("sap-liap", 1, 1, 0), ("sap-liap", 2, 1, 0),
              ("sap-liap", 1, 1, 200)]
     print(f"{'network':8} {'planner':9} {'team':>5} {'bg':>4} {'wall s':>7} {'plan s':>7} "
@@ -44,7 +44,7 @@ def main() -> None:
         for planner, ugvs, uavs, bg in cases:
             walls, plans, sims, steps = [], [], [], []
             for seed in range(args.seeds):
-                cfg = {**default_config(), "background_vehicles": bg}
+                cfg = CosimConfig(background_vehicles=bg)
                 spec = MissionSpec(str(bundled_net(env)), planner, ugvs, uavs, seed,
                                    rollouts=args.rollouts, cosim=cfg)
                 res, _ = run_mission(spec)

@@ -17,12 +17,13 @@ import numpy as np
 from scipy.stats import spearmanr
 
 from cosim.gnn_pipeline import mixed_sampler
-from sap.belief import OPEN, UNKNOWN, TeamState, at_node
+from sap.belief import TeamState
 from sap.gnn import LIAPPredictor
-from sap.gnn_data import delaunay_graph
+from sap.gnn.data import delaunay_graph
 from sap.graph import build_graph
 from sap.paths import BatchedPaths, dijkstra
 from sap.pruning import iap_scores, value_change
+from sap.status import OPEN, UNKNOWN, at_node
 
 
 def run(sampler, beliefs: int, rng: np.random.Generator, pred: LIAPPredictor) -> dict:

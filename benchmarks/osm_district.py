@@ -17,6 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.runner import MissionSpec, run_mission
+from osm_import.importer import import_osm
+
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
@@ -30,9 +33,6 @@ def main() -> None:
     import torch
 
     torch.set_num_threads(1)
-    from cosim.runner import MissionSpec, run_mission
-    from osm_import.importer import import_osm
-
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         meta = import_osm(args.osm, Path(tmp) / "district")

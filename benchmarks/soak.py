@@ -35,6 +35,14 @@ from typing import Any, NoReturn
 
 import numpy as np
 
+from cosim.mission import CosimConfig
+from cosim.pool import run_pool
+from cosim.runner import MissionSpec, run_mission
+from networks.sumo_net import bundled_net
+from osm_import.importer import NET_NAME, import_osm
+from sap.errors import InputError
+from sap.folders import claim
+
 PLANNERS = ("ctp", "sap-dap", "sap-iap", "sap-liap")
 BUNDLED = ("bridges", "islands", "random")
 BOLOGNA = "bologna_joined"
@@ -89,9 +97,6 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
 
 def _networks(args: argparse.Namespace) -> dict[str, Path]:
     """Name -> .net.xml of every network of the soak (shared ones prepared in ``--out``)."""
-    from networks.sumo_net import bundled_net
-    from osm_import.importer import NET_NAME, import_osm
-
     nets = {name: bundled_net(name) for name in BUNDLED}
     osm = args.shared / "osm" / f"{args.district}.osm.gz"
     if osm.is_file():
@@ -152,10 +157,7 @@ def run_one(task: dict[str, Any]) -> dict[str, Any]:
 
             torch.set_num_threads(1)
             _threads_set = True
-        from cosim.mission import default_config
-        from cosim.runner import MissionSpec, run_mission
-
-        cfg = {**default_config(), "background_vehicles": task["background"]}
+        cfg = CosimConfig(background_vehicles=int(task["background"]))
         spec = MissionSpec(task["net"], task["planner"], task["ugvs"], task["uavs"], task["seed"],
                            rollouts=task["rollouts"], cosim=cfg)
         res, _ = run_mission(spec)
@@ -204,9 +206,6 @@ def summarise(rows: list[dict[str, Any]], nets: list[str], wall: float) -> list[
 def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     os.environ["OMP_NUM_THREADS"] = "1"  # inherited by the spawned workers
-    from sap.errors import InputError
-    from sap.folders import claim
-
     try:
         claim(args.out, "soak", recognise=lambda p: (p / "soak.csv").is_file())
     except InputError as exc:
@@ -215,8 +214,6 @@ def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     nets = _networks(args)
     tasks = draw_tasks(nets, args.missions, args.seed, args.rollouts)
-    from cosim.pool import run_pool
-
     rows: list[dict[str, Any]] = []
     path = args.out / "soak.csv"
     with path.open("w", newline="") as fh:

@@ -51,10 +51,23 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from networks.generators import ENVIRONMENTS
-from networks.sumo_net import NetworkError
+import numpy as np
+from tqdm import tqdm
+
+from cosim.mission import CosimConfig, Mission
+from cosim.pool import run_pool
+from networks.generators import ENVIRONMENTS, generate
+from networks.sumo_net import read_net, scenario_to_net
+from networks.team import choose_team
+from osm_import.importer import import_osm
+from sap.errors import InputError
 from sap.folders import FolderLock, check_name, claim, is_complete
-from sap.planners import NO_UAV, PLANNERS
+from sap.graph import build_graph
+from sap.mcts import MCTSConfig
+from sap.planners import NO_UAV, PLANNERS, make_planner
+from sap.scenario import load_scenario
+from sap.simulator import run_trial
+from sap.worlds import trial_world
 
 KEY = ["env", "mode", "planner", "ugvs", "uavs", "rollouts", "seed"]
 COLUMNS = [*KEY, "env_kind", "cost", "cost_per_ugv", "mission_time_s", "decisions",
@@ -65,7 +78,7 @@ _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes",
 _ENV = {"family", "scenario", "net", "osm", "label"}
 
 
-class ConfigError(NetworkError):
+class ConfigError(InputError):
     """A malformed batch config; the message names the key."""
 
 
@@ -219,8 +232,6 @@ def run_key(row: dict[str, Any]) -> tuple:
 
 def _cached_net(scn: Any, cache: Path, name: str) -> Path:
     """The scenario's SUMO network, built once (atomic rename: workers may race)."""
-    from networks.sumo_net import scenario_to_net
-
     path = cache / f"{name}.net.xml"
     if not path.exists():
         cache.mkdir(parents=True, exist_ok=True)
@@ -244,49 +255,32 @@ def run_one(task: dict[str, Any]) -> dict[str, Any]:
 
 
 def _run(task: dict[str, Any]) -> dict[str, Any]:
-    import numpy as np
     import torch
 
     torch.set_num_threads(1)
-    from sap.graph import build_graph
-    from sap.mcts import MCTSConfig
-    from sap.planners import make_planner
-    from sap.worlds import trial_world
 
     seed, ugvs, uavs = int(task["seed"]), int(task["ugvs"]), int(task["uavs"])
     kind, value, mode = task["env_kind"], task["env_value"], task["mode"]
     cache = Path(task["cache"])
     ng = None
     if kind == "family":
-        from networks.generators import generate
-
         scn = generate(value, seed, ugvs, max(uavs, 1))
         if mode == "sumo":
-            from networks.sumo_net import read_net
-
             ng = read_net(_cached_net(scn, cache, f"{value}-s{seed}-n{ugvs}"))
     elif kind == "scenario":
-        from sap.scenario import load_scenario
-
         scn = load_scenario(value)
         if len(scn.ugvs) < ugvs:
             raise ValueError(f"the scenario defines only {len(scn.ugvs)} UGVs")
         scn = scn.with_team(ugvs=scn.ugvs[:ugvs])
         if mode == "sumo":
-            from networks.sumo_net import read_net
-
             tag = hashlib.sha256(Path(value).read_bytes()).hexdigest()[:10]
             ng = read_net(_cached_net(scn, cache, f"{Path(value).stem}-{tag}-n{ugvs}"))
     else:
-        from networks.sumo_net import read_net
-
         ng = read_net(value, hazard_seed=seed)
         scn = None
     if ng is not None:
         graph = ng.graph
         if kind == "net":
-            from networks.team import choose_team
-
             team = choose_team(ng, ugvs, seed)
         else:
             team = [(ng.vertex(ng.designated["starts"][i]), ng.vertex(ng.designated["goals"][i]))
@@ -304,16 +298,12 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]), world=world)
     rng = np.random.default_rng([seed, 0, 1])
     if mode == "graph":
-        from sap.simulator import run_trial
-
         res = run_trial(graph, planner, world, team, uav_starts, rng,
                         uav_speed_ratio=float(task["uav_speed_ratio"]))
         costs, t_mission, steps = res.cost_per_ugv, res.mission_time_s, res.steps
         plan, ap, reached, err = res.plan_times_s, res.ap_times_s, res.reached, ""
     else:
-        from cosim.mission import Mission, default_config
-
-        cos = {**default_config(), "uav_speed_ratio": float(task["uav_speed_ratio"])}
+        cos = CosimConfig(uav_speed_ratio=float(task["uav_speed_ratio"]))
         res = Mission(ng, planner, world, team, uav_starts, rng, cos, seed=seed).run()
         costs, t_mission, steps = res.cost_per_ugv, res.mission_time_s, res.decisions
         plan, ap, reached, err = res.plan_times_s, res.ap_times_s, res.reached, res.error
@@ -539,8 +529,6 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
         district = out / "districts" / env.label
         done = is_complete(district, "import-osm") or (district / "import.json").is_file()
         if env.kind == "osm" and not done:
-            from osm_import.importer import import_osm
-
             import_osm(env.value, district)
 
 
@@ -585,8 +573,6 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
               f"results.damaged.csv, {retried} error rows to run again", file=sys.stderr)
     done = {run_key(r) for r in rows}
     new_file = not results.exists() or results.stat().st_size == 0
-    from tqdm import tqdm
-
     bar = tqdm(total=len(tasks), desc=f"batch {cfg.name}", unit="run", file=sys.stderr,
                disable=not progress or None)
     with results.open("a", newline="") as fh:
@@ -621,8 +607,6 @@ def _run_local(tasks: list[dict], emit: Any, workers: int) -> None:
         for t in tasks:
             emit(run_one(t))
         return
-    from cosim.pool import run_pool
-
     run_pool(tasks, run_one, workers, emit, error_row)
 
 

@@ -12,6 +12,7 @@ import csv
 import json
 import signal
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -19,9 +20,16 @@ import click
 import numpy as np
 from tqdm import tqdm
 
+from cosim.batch import load_config, run_batch
+from cosim.mission import CosimConfig
+from cosim.report import build_report
+from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
 from networks.generators import ENVIRONMENTS, generate
+from networks.sumo_net import bundled_net, scenario_to_net
+from osm_import.importer import import_osm
 from sap.errors import InputError
 from sap.exact import exact_values
+from sap.folders import check_claim, safe_name
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
 from sap.planners import NO_UAV, PLANNERS, make_planner
@@ -188,8 +196,9 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
 def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers: int,
                   data_dir: str, out: str | None, force: bool) -> None:
     """Regenerate SAP-LIAP's training data and GNN weights from a seed."""
+    # these need torch: imported only for this command
     from cosim.gnn_pipeline import train_gnn
-    from sap.gnn_train import TrainConfig
+    from sap.gnn.train import TrainConfig
 
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
                      TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force)
@@ -223,8 +232,6 @@ def exact_cmd(scenario: str) -> None:
 def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | None, speed: float,
             out: str) -> None:
     """Convert a scenario (or a generated environment) into a SUMO network with netconvert."""
-    from networks.sumo_net import scenario_to_net
-
     scn = _scenario_from(scenario, env, env_seed, ugvs, None)
     path = scenario_to_net(scn, out, speed=speed)
     click.echo(f"{scn.name}: {len(scn.node_ids)} junctions, {len(scn.edges)} roads, "
@@ -270,19 +277,14 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
             step_length: float, background_vehicles: int, out: str | None, force: bool,
             quiet: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
-    from cosim.mission import default_config
-    from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
-    from networks.sumo_net import bundled_net
-    from sap.folders import check_claim, safe_name
-
     if net is not None and env is not None:
         raise InputError("give at most one of --net FILE or --env NAME")
     net_path = net if net is not None else str(bundled_net(env or "bridges"))
     stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
     out_dir = Path(out) if out else Path("runs") / safe_name(f"{stem}-{planner}-s{seed}")
     check_claim(out_dir, "run", force=force, recognise=is_run_folder)  # before any work
-    cosim_cfg = {**default_config(), "uav_speed_ratio": uav_speed_ratio, "ugv_max_speed": ugv_speed,
-                 "step_length_s": step_length, "background_vehicles": background_vehicles}
+    cosim_cfg = CosimConfig(uav_speed_ratio=uav_speed_ratio, ugv_max_speed_mps=ugv_speed,
+                            step_length_s=step_length, background_vehicles=background_vehicles)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg)
     prep = prepare(spec)
@@ -321,8 +323,6 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
 def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: int | None,
                    force: bool) -> None:
     """Import an OSM extract (.osm, .osm.gz, .osm.pbf) as a SUMO network ready for `cosim run`."""
-    from osm_import.importer import import_osm
-
     meta = import_osm(osm_file, out, hazard, max_uncertain, force=force)
     click.echo(f"{Path(osm_file).name}: {meta['junctions']} junctions, {meta['roads']} roads "
                f"({meta['one_way_roads']} one-way), {meta['uncertain_roads']} uncertain, "
@@ -354,9 +354,6 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
               address: str | None, no_report: bool, max_seeds: int | None,
               only_planners: str | None, no_retry_errors: bool, force: bool) -> None:
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
-    from cosim.batch import load_config, run_batch
-    from cosim.report import build_report
-
     cfg = load_config(config)
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
     only = [p.strip() for p in only_planners.split(",") if p.strip()] if only_planners else None
@@ -373,8 +370,6 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
 @click.argument("batch_dir", type=click.Path(file_okay=False))
 def report_cmd(batch_dir: str) -> None:
     """Rebuild summary.csv, table.md and the plots of a batch folder from its results.csv."""
-    from cosim.report import build_report
-
     summary = build_report(batch_dir)
     click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots")
 
@@ -422,8 +417,6 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _is_main_thread() -> bool:
-    import threading
-
     return threading.current_thread() is threading.main_thread()
 
 

@@ -21,9 +21,9 @@ import torch
 
 from networks.generators import generate
 from sap.folders import FolderLock, Staged, claim, mark_incomplete
-from sap.gnn import WEIGHTS, save_weights
-from sap.gnn_data import INDEX, generate_dataset, load_dataset, sample_delaunay
-from sap.gnn_train import TrainConfig, train
+from sap.gnn.data import INDEX, generate_dataset, load_dataset, sample_delaunay
+from sap.gnn.model import WEIGHTS, save_weights
+from sap.gnn.train import TrainConfig, train
 from sap.scenario import Scenario
 
 

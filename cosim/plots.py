@@ -6,7 +6,10 @@ import itertools
 import math
 from pathlib import Path
 
+import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.lines import Line2D
 
 from networks.sumo_net import NetGraph
 
@@ -48,11 +51,7 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
                    ugvs: list[tuple[int, int]], path: Path, title: str = "",
                    attribution: str = "") -> None:
     """Draw the mission as in the paper's behaviour figure and save it to ``path``."""
-    import matplotlib
-
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.lines import Line2D
 
     fig, ax = plt.subplots(figsize=(8, 8), dpi=110)
     for shape in ng.shapes.values():

@@ -15,11 +15,17 @@ Rows of ``clairvoyant`` (the bound that reads the hidden world) are reported lik
 
 from __future__ import annotations
 
+import io
 import math
+import sys
 from pathlib import Path
 
+import matplotlib
+import matplotlib.pyplot as plt
 import pandas as pd
 
+from cosim.batch import parse_results
+from networks.sumo_net import NetworkError
 from sap.stats import mean_ci95
 
 ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant"]
@@ -48,11 +54,6 @@ CELL = ["env", "mode", "ugvs", "uavs", "planner", "rollouts"]
 
 def load(results: Path) -> pd.DataFrame:
     """The readable rows of ``results.csv``; damaged lines are skipped and reported on stderr."""
-    import io
-    import sys
-
-    from cosim.batch import parse_results
-
     res = parse_results(results)
     if res.bad:
         first = res.bad[0]
@@ -231,10 +232,7 @@ def reductions_md(summary: pd.DataFrame) -> str:
 
 def plots(summary: pd.DataFrame, out: Path) -> list[Path]:
     """Bar plots of distance per planner (per environment and team) and of decision time."""
-    import matplotlib
-
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
     written = []
     for mode, blk in summary.groupby("mode", sort=False):
@@ -283,8 +281,6 @@ def plots(summary: pd.DataFrame, out: Path) -> list[Path]:
 
 def build_report(out: str | Path) -> pd.DataFrame:
     """Rebuild ``summary.csv``, ``table.md`` and the plots of a batch folder from results.csv."""
-    from networks.sumo_net import NetworkError
-
     out = Path(out)
     results = out / "results.csv"
     if not results.exists():

@@ -20,6 +20,7 @@ killed while the files move, marked incomplete in ``.cosim-folder.json`` and wit
 from __future__ import annotations
 
 import csv
+import importlib.metadata as md
 import json
 import shutil
 import xml.etree.ElementTree as ET
@@ -29,9 +30,12 @@ from typing import Any
 
 import numpy as np
 
-from cosim.mission import UGV_TYPE, CosimEvent, Mission, MissionResult, default_config
+from cosim.mission import UGV_TYPE, CosimConfig, CosimEvent, Mission, MissionResult
+from cosim.plots import trajectory_png
 from networks.sumo_net import NetGraph, NetworkError, read_net, sha256_file
 from networks.team import choose_team, parse_junctions
+from sap.errors import InputError
+from sap.folders import staged_output
 from sap.mcts import MCTSConfig
 from sap.planners import make_planner
 from sap.scenario import check_solvable
@@ -57,7 +61,7 @@ class MissionSpec:
     top_k: int = 1
     max_depth: int = 25
     exploration: float = 0.5
-    cosim: dict[str, Any] = field(default_factory=default_config)
+    cosim: CosimConfig = field(default_factory=CosimConfig)
 
 
 @dataclass
@@ -87,7 +91,7 @@ def prepare(spec: MissionSpec) -> Prepared:
             raise NetworkError(f"start and goal are the same junction {ids[s]!r}")
     try:
         check_solvable(ng.scenario.with_team(ugvs=team, uavs=[]))
-    except Exception as exc:
+    except InputError as exc:  # (a scenario error: name the network it comes from)
         raise NetworkError(f"{ng.path.name}: {exc}") from None
     n_uavs = spec.uavs if spec.planner in SCOUTING else 0
     uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
@@ -100,8 +104,6 @@ def prepare(spec: MissionSpec) -> Prepared:
 
 def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
     """The exact configuration of a mission (``config.json``)."""
-    import importlib.metadata as md
-
     ids = prep.ng.scenario.node_ids
 
     def version(dist: str) -> str:
@@ -133,9 +135,9 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--ugvs", str(spec.ugvs), "--uavs", str(spec.uavs), "--seed", str(spec.seed),
              "--trial", str(spec.trial), "--rollouts", str(spec.rollouts), "--top-k",
              str(spec.top_k), "--max-depth", str(spec.max_depth), "--exploration",
-             str(spec.exploration), "--uav-speed-ratio", str(c["uav_speed_ratio"]),
-             "--ugv-speed", str(c["ugv_max_speed"]), "--step-length", str(c["step_length_s"]),
-             "--background-vehicles", str(c["background_vehicles"])]
+             str(spec.exploration), "--uav-speed-ratio", str(c.uav_speed_ratio),
+             "--ugv-speed", str(c.ugv_max_speed_mps), "--step-length", str(c.step_length_s),
+             "--background-vehicles", str(c.background_vehicles)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -157,8 +159,6 @@ def run_mission(spec: MissionSpec, out: Path | None = None, prep: Prepared | Non
     prep = prep or prepare(spec)
     if out is None:
         return _run(spec, None, prep, on_event)
-    from sap.folders import staged_output
-
     with staged_output(out, "run", completion="summary.json", force=force,
                        recognise=is_run_folder) as st:
         res, summary = _run(spec, st.work, prep, on_event)
@@ -170,7 +170,7 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
          on_event: Any) -> tuple[MissionResult, dict[str, Any]]:
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration,
-                     uav_speed_ratio=spec.cosim["uav_speed_ratio"])
+                     uav_speed_ratio=spec.cosim.uav_speed_ratio)
     try:
         planner = make_planner(spec.planner, prep.ng.graph, prep.team, cfg, top_k=spec.top_k,
                                world=prep.world)
@@ -219,8 +219,6 @@ def summarise(spec: MissionSpec, prep: Prepared, res: MissionResult) -> dict[str
 def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResult,
                   summary: dict[str, Any]) -> None:
     """``events.csv``, ``summary.json``, ``trajectory.png`` and the sumo-gui replay files."""
-    from cosim.plots import trajectory_png
-
     with (out / "events.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=EVENT_COLUMNS)
         w.writeheader()
@@ -231,7 +229,7 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
              f"{res.mission_time_s:.0f} s, {res.decisions} decisions")
     trajectory_png(prep.ng, res.ugv_tracks, res.uav_tracks, res.pbp_status, prep.team,
                    out / "trajectory.png", title, attribution=_attribution(Path(spec.net)))
-    write_replay(out, prep.ng, res, spec.cosim["step_length_s"])
+    write_replay(out, prep.ng, res, spec.cosim.step_length_s)
 
 
 def _attribution(net: Path) -> str:

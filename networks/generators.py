@@ -17,6 +17,7 @@ Every generator is deterministic per seed and gives distinct start/goal pairs to
 
 from __future__ import annotations
 
+import heapq
 import itertools
 from collections.abc import Callable
 
@@ -44,8 +45,6 @@ def _connected(n: int, pairs: list[tuple[int, int]]) -> bool:
 
 def _route_length(n: int, xy: np.ndarray, pairs: list[tuple[int, int]], s: int, g: int,
                   banned: set[tuple[int, int]]) -> float:
-    import heapq
-
     adj: list[list[tuple[int, float]]] = [[] for _ in range(n)]
     for u, v in pairs:
         if (u, v) in banned:

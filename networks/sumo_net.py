@@ -22,6 +22,7 @@ SUMO tools run through :func:`run_tool`: the child never outlives the Python pro
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 import shutil
@@ -34,10 +35,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+import sumolib
 
+from sap.errors import InputError
 from sap.graph import RoadGraph, build_graph
 from sap.processes import child_preexec
-from sap.scenario import Edge, Scenario, ScenarioError
+from sap.scenario import Edge, Scenario
 
 PBP_PARAM = "pbp.p"
 STARTS_PARAM = "sap.starts"
@@ -46,7 +49,7 @@ VCLASS = "passenger"
 DEFAULT_SPEED = 13.89  # m/s, 50 km/h
 
 
-class NetworkError(ScenarioError):
+class NetworkError(InputError):
     """Bad network input; the message is one line naming the problem."""
 
 
@@ -291,7 +294,6 @@ class NetGraph:
     skipped: dict[str, int] = field(default_factory=dict)
     hazard: str = "net"
     merged_junctions: int = 0
-    _pair: dict[tuple[int, int], list[str]] = field(default_factory=dict, repr=False)
     _index: dict[str, int] = field(default_factory=dict, repr=False)
 
     def vertex(self, junction: str) -> int:
@@ -304,29 +306,6 @@ class NetGraph:
 
     def __post_init__(self) -> None:
         self._index = {j: i for i, j in enumerate(self.scenario.node_ids)}
-
-    def road_edges(self, a: int, b: int) -> list[str]:
-        """SUMO edge ids that drive the road between regular vertices ``a`` -> ``b``."""
-        return self._pair[(a, b)]
-
-    def opposite(self, edge: str) -> str:
-        """The SUMO edge beside ``edge`` in the opposite direction ("" on a one-way road)."""
-        slot = self.edge_road[edge]
-        road = self.roads[slot.road]
-        other = road.rev_edges if slot.forward else road.fwd_edges
-        return other[len(other) - 1 - slot.index] if other else ""
-
-    def chain(self, edge: str) -> list[str]:
-        """The rest of ``edge``'s road in its direction, ``edge`` included."""
-        slot = self.edge_road[edge]
-        road = self.roads[slot.road]
-        return (road.fwd_edges if slot.forward else road.rev_edges)[slot.index:]
-
-    def pbp_edge(self, k: int, from_vertex: int) -> str:
-        """SUMO edge of PBP ``k``'s road (always a single edge) driven away from ``from_vertex``."""
-        road = self.roads[self.graph.road_of_pbp[k]]
-        e = self.scenario.edges[self.graph.road_of_pbp[k]]
-        return road.fwd if from_vertex == e.u else road.rev
 
 
 _EDGE_FUNCTIONS = {"", "internal", "connector", "crossing", "walkingarea"}
@@ -591,8 +570,6 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
 
     ``keep``: junction ids that must stay vertices (a mission's starts and goals).
     """
-    import sumolib
-
     path = Path(path)
     _check_net_file(path)
     try:
@@ -697,15 +674,8 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
                     designated[name][int(tok)] = jid
     lanes = {e.getID(): _passenger_lane(e).getID() for e in edges}
     shapes = {e.getID(): [(float(p[0]), float(p[1])) for p in e.getShape()] for e in edges}
-    ng = NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, designated, lanes,
-                  shapes, skipped, hazard, merged)
-    for i, e in enumerate(sedges):
-        if e.p > 0.0:
-            continue  # a PBP road is driven through its PBP vertex (NetGraph.pbp_edge)
-        ng._pair[(e.u, e.v)] = roads[i].fwd_edges
-        if not e.oneway:
-            ng._pair[(e.v, e.u)] = roads[i].rev_edges
-    return ng
+    return NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, designated, lanes,
+                    shapes, skipped, hazard, merged)
 
 
 def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]], int]:
@@ -821,8 +791,6 @@ def _point_at(shape: list[tuple[float, ...]], frac: float) -> tuple[float, float
 
 def sha256_file(path: Path) -> str:
     """SHA-256 of a file (hex), read in 1 MiB chunks: recorded with networks and OSM sources."""
-    import hashlib
-
     h = hashlib.sha256()
     with path.open("rb") as fh:
         for chunk in iter(lambda: fh.read(1 << 20), b""):

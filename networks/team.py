@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import networkx as nx
 import numpy as np
 
 from networks.sumo_net import NetGraph, NetworkError
@@ -11,8 +12,6 @@ from sap.paths import dijkstra
 def largest_component(ng: NetGraph) -> list[int]:
     """Regular vertices of the largest strongly connected part of the road graph (one-way roads
     count in their direction only; roads that are always blocked are left out), in vertex order."""
-    import networkx as nx
-
     scn = ng.scenario
     dg = nx.DiGraph()
     dg.add_nodes_from(range(len(scn.node_ids)))

@@ -31,6 +31,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import sumolib
+from scipy.spatial import cKDTree
 
 from networks.sumo_net import (
     PBP_PARAM,
@@ -44,6 +46,7 @@ from networks.sumo_net import (
 )
 from osm_import.hazard import RoadHazard, check_max_uncertain, load_hazard, road_hazard, select_uncertain
 from osm_import.osm_read import check_osm_file, pbf_to_xml, read_osm
+from osm_import.preview import preview_png
 from sap.folders import staged_output
 
 ATTRIBUTION = "© OpenStreetMap contributors"
@@ -78,8 +81,6 @@ def _netconvert(osm: Path, work: Path) -> None:
 
 def water_xy(net_path: Path, water: list[list[tuple[float, float]]]) -> list[np.ndarray]:
     """Water polylines in the network's frame (metres)."""
-    import sumolib
-
     net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
     return [np.asarray([net.convertLonLat2XY(lon, lat) for lon, lat in line], dtype=float)
             for line in water]
@@ -87,8 +88,6 @@ def water_xy(net_path: Path, water: list[list[tuple[float, float]]]) -> list[np.
 
 def _water_tree(lines: list[np.ndarray], step: float = 5.0):
     """KD-tree over points every ``step`` metres along the water polylines."""
-    from scipy.spatial import cKDTree
-
     pts: list[np.ndarray] = []
     for xy in lines:
         for p, q in itertools.pairwise(xy):
@@ -108,8 +107,6 @@ def _densify(shape: list[tuple[float, ...]], step: float = 5.0) -> np.ndarray:
 
 def assess(net_path: Path, water: list[np.ndarray], cfg: dict[str, Any]) -> list[RoadHazard]:
     """Hazard of every road of the converted network (one entry per forward edge)."""
-    import sumolib
-
     net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
     tree = _water_tree(water)
     edges = [e for e in net.getEdges(withInternal=False) if e.getFunction() == "" and
@@ -132,8 +129,6 @@ def assess(net_path: Path, water: list[np.ndarray], cfg: dict[str, Any]) -> list
 
 def write_pbp(net_path: Path, chosen: list[RoadHazard]) -> None:
     """Add ``pbp.p`` to both directions of every chosen road."""
-    import sumolib
-
     net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
     p_of: dict[str, float] = {}
     for r in chosen:
@@ -206,8 +201,6 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
                 w.writerow([r.edge, r.name, ";".join(r.reasons), r.p, int(r.edge in chosen_ids)])
         (work / "hazard.toml").write_text(_toml(cfg))
         ng = read_net(work / NET_NAME)
-        from osm_import.preview import preview_png
-
         preview_png(ng, water, work / "preview.png",
                     f"{src.name}: {ng.graph.n_pbps} uncertain roads of {len(ng.roads)}")
         (work / "ATTRIBUTION.txt").write_text(

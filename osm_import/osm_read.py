@@ -11,6 +11,8 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import osmium
+
 from networks.sumo_net import NetworkError
 
 WATERWAYS = {"river", "stream", "canal", "drain", "ditch", "riverbank"}
@@ -70,8 +72,6 @@ def check_osm_file(path: Path) -> str:
 
 
 def _osmium_errors() -> tuple[type[Exception], ...]:
-    import osmium
-
     # ValueError: "illegal id: 'a b'", "illegal version: 'x'"; InvalidLocationError: a bad lat/lon
     return RuntimeError, ValueError, osmium.InvalidLocationError
 
@@ -93,8 +93,6 @@ def _osmium_name(path: Path, fmt: str) -> str:
 
 def read_osm(path: Path, fmt: str) -> OsmSummary:
     """Scan an extract: counts and water polylines (lon/lat)."""
-    import osmium
-
     out = OsmSummary()
     kind = _osmium_name(path, fmt)
     water_members: set[int] = set()
@@ -130,8 +128,6 @@ def read_osm(path: Path, fmt: str) -> OsmSummary:
 
 def pbf_to_xml(path: Path, out: Path) -> Path:
     """Write a ``.osm.pbf`` extract as ``.osm.gz`` XML for netconvert."""
-    import osmium
-
     try:
         with osmium.SimpleWriter(str(out)) as writer:
             for obj in osmium.FileProcessor(osmium.io.File(str(path), "pbf")):

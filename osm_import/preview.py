@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import matplotlib
+import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib import colormaps
+from matplotlib.colors import Normalize
 
 from networks.sumo_net import NetGraph
 
@@ -13,12 +17,7 @@ ATTRIBUTION = "© OpenStreetMap contributors"
 
 def preview_png(ng: NetGraph, water: list[np.ndarray], path: Path, title: str) -> None:
     """Draw the district (metres, network frame) with the OSM attribution."""
-    import matplotlib
-
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib import colormaps
-    from matplotlib.colors import Normalize
 
     fig, ax = plt.subplots(figsize=(8, 8), dpi=110)
     for line in water:

@@ -3,13 +3,14 @@
 A plain library: it imports nothing of SUMO nor of the other packages of the project.
 """
 
-from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, initial_state
+from sap.belief import TeamState, initial_state
 from sap.graph import RoadGraph, build_graph
 from sap.mcts import MCTSConfig, TeamMCTS
 from sap.planners import CTPPlanner, Decision, OptimisticPlanner, Planner, SAPPlanner, make_planner
 from sap.pruning import value_change
 from sap.scenario import Scenario, ScenarioError, load_scenario, scenario_from_dict
 from sap.simulator import TrialResult, run_trial
+from sap.status import BLOCKED, OPEN, UNKNOWN
 from sap.worlds import trial_world
 
 __all__ = [

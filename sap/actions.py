@@ -15,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos
 from sap.graph import RoadGraph
 from sap.paths import dijkstra, path_to
+from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
 
 
 @dataclass(frozen=True)
@@ -46,9 +46,9 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: np.ndarray,
     acts: list[UgvAction] = []
     sources: dict[int, float] = {}
     for x, off in ends:
-        if x >= n and status[x - n] == UNKNOWN:
+        if pbp_has(n, status, x, UNKNOWN):
             acts.append(UgvAction((x,), off))
-        elif not (x >= n and status[x - n] == BLOCKED):
+        elif not pbp_has(n, status, x, BLOCKED):
             sources[x] = off
     if not sources:
         return acts
@@ -90,15 +90,15 @@ def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...
         return f"route starts at {route[0]}, not at an end of the UGV's edge"
     elif not graph.has_edge(b if route[0] == a else a, route[0]):
         return f"route drives the wrong way along one-way road {a}-{b}"
-    elif route[0] == b and b >= n and status[b - n] == BLOCKED:
+    elif route[0] == b and pbp_has(n, status, b, BLOCKED):
         return "route passes a blocked PBP"
     for i, (x, y) in enumerate(itertools.pairwise(route)):
         if not graph.has_edge(x, y):
             return f"route jumps from {x} to {y}"
-        if x >= n and status[x - n] != OPEN and not (i == 0 and b < 0):
+        if x >= n and not pbp_has(n, status, x, OPEN) and not (i == 0 and b < 0):
             return f"route passes PBP {x - n}, which is not known to be open"
     last = route[-1]
-    if last >= n and status[last - n] == BLOCKED:
+    if pbp_has(n, status, last, BLOCKED):
         return "route ends on a blocked PBP"
     if len(route) == 1 and b < 0:
         return "route goes nowhere"

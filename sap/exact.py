@@ -27,6 +27,7 @@ from scipy.sparse.csgraph import shortest_path
 from sap.errors import InputError
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths
+from sap.status import BLOCKED, OPEN
 
 MAX_EXACT_UNCERTAIN = 12
 MAX_EXACT_NODES = 2000  # vertices + PBPs: the solver keeps all-pairs distances per belief
@@ -176,10 +177,8 @@ class ExactCTP:
     def best_action(self, x: int, status: np.ndarray) -> tuple[int, int]:
         """Optimal next target at vertex ``x`` under ``status``: ``(goal, -1)`` or ``(pbp, via)``.
 
-        ``status`` is a belief array over all PBPs (see :mod:`sap.belief`).
+        ``status`` is a belief array over all PBPs (see :mod:`sap.status`).
         """
-        from sap.belief import BLOCKED, OPEN
-
         open_mask = sum(b for k, b in self.bit.items() if status[k] == OPEN)
         blocked_mask = sum(b for k, b in self.bit.items() if status[k] == BLOCKED)
         self._v(x, open_mask, blocked_mask)

@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sap.scenario import Scenario
+from sap.scenario import Scenario, ScenarioError
+from sap.status import BLOCKED, UNKNOWN
 
 
 @dataclass
@@ -74,8 +75,6 @@ class RoadGraph:
 
     def initial_status(self) -> np.ndarray:
         """Belief at the start: p = 1 roads are known blocked, all other PBPs unknown."""
-        from sap.belief import BLOCKED, UNKNOWN
-
         status = np.full(self.n_pbps, UNKNOWN, dtype=np.int8)
         status[self.pbp_p >= 1.0] = BLOCKED
         return status
@@ -87,8 +86,6 @@ def build_graph(scn: Scenario) -> RoadGraph:
     pbp_roads = [i for i, e in enumerate(scn.edges) if e.p > 0.0]
     for i in pbp_roads:
         if scn.edges[i].oneway:
-            from sap.scenario import ScenarioError
-
             raise ScenarioError(f"edge #{i}: a one-way road cannot have p > 0")
     k_count = len(pbp_roads)
     xy = np.zeros((n + k_count, 2))

@@ -22,10 +22,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from sap.actions import UgvAction, ugv_macro_actions
-from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState, UgvPos
+from sap.belief import TeamState
 from sap.graph import RoadGraph
 from sap.kernels import prior_means
 from sap.paths import BatchedPaths
+from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
 from sap.transition import XY, Route, joint_step, settle_team
 from sap.worlds import WorldPool
 
@@ -201,7 +202,7 @@ class TeamMCTS:
             assert isinstance(act, UgvAction)
             t = act.target
             targets[col] = t
-            if t >= nv and st.status[t - nv] == UNKNOWN:
+            if pbp_has(nv, st.status, t, UNKNOWN):
                 if len(act.route) >= 2:
                     via = act.route[-2]
                 else:  # it heads to t along its own edge: turned back, it returns to the other end

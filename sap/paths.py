@@ -10,10 +10,12 @@ import heapq
 import math
 
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra as sp_dijkstra
 
-from sap.belief import UgvPos
 from sap.graph import RoadGraph
 from sap.kernels import core_pbp_distances, core_vertex_distances, multi_world_dijkstra
+from sap.status import UgvPos
 
 INF = math.inf
 
@@ -184,9 +186,6 @@ class BatchedPaths:
 
     def _core(self) -> dict[str, np.ndarray]:
         if getattr(self, "_core_cache", None) is None:
-            from scipy.sparse import csr_matrix
-            from scipy.sparse.csgraph import dijkstra as sp_dijkstra
-
             g = self.graph
             cert = g.hpbp < 0
             # reversed certain half-edges: Dijkstra from y on them gives c(x, y) for all x

@@ -12,10 +12,13 @@ from typing import Protocol
 
 import numpy as np
 
-from sap.belief import BLOCKED, OPEN, UNKNOWN, TeamState
+from sap.belief import TeamState
+from sap.exact import ExactCTP
 from sap.graph import RoadGraph
 from sap.mcts import MCTSConfig, TeamMCTS
 from sap.paths import dijkstra, path_to, position_sources
+from sap.pruning import dap_scores, flight_distance, iap_scores, team_value_change, top_k
+from sap.status import BLOCKED, OPEN, UNKNOWN, pbp_has
 
 
 @dataclass
@@ -70,7 +73,7 @@ class OptimisticPlanner:
             if not path:
                 raise RuntimeError(f"goal unreachable for the {self.name} planner")
             for i, x in enumerate(path):
-                if x >= n and state.status[x - n] == UNKNOWN and not (i == 0 and pos[1] < 0):
+                if pbp_has(n, state.status, x, UNKNOWN) and not (i == 0 and pos[1] < 0):
                     path = path[:i + 1]
                     break
             routes.append(path)
@@ -121,8 +124,6 @@ class ExactPlanner:
     name = "exact"
 
     def __init__(self, graph: RoadGraph, start: int, goal: int) -> None:
-        from sap.exact import ExactCTP
-
         self.graph = graph
         self.solver = ExactCTP(graph, goal)
         self.value = self.solver.value(start)
@@ -133,7 +134,7 @@ class ExactPlanner:
             raise ValueError("the exact planner handles one UGV")
         a, b, _ = state.ugv_pos[0]
         n = self.graph.n_vertices
-        if b >= 0 and not (b >= n and state.status[b - n] == BLOCKED):
+        if b >= 0 and not pbp_has(n, state.status, b, BLOCKED):
             raise ValueError("the exact planner decides only on vertices and at blocked PBPs")
         # at a blocked PBP the DP state is the vertex it came from (the way back is paid there)
         target, via = self.solver.best_action(a, state.status)
@@ -169,7 +170,7 @@ class SAPPlanner:
         self.iap_samples = iap_samples
         self.name = {"none": "sap", "dap": "sap-dap", "iap": "sap-iap", "liap": "sap-liap"}[pruning]
         self.predictor = None
-        if pruning == "liap":
+        if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for
             from sap.gnn import LIAPPredictor
 
             self.predictor = LIAPPredictor(weights)
@@ -179,8 +180,6 @@ class SAPPlanner:
         self._memo: dict[tuple, list[int]] = {}  # drone candidates of one decision
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
-        from sap.pruning import dap_scores, flight_distance, iap_scores, top_k
-
         t0 = time.perf_counter()
         if self.pruning == "none":
             out = [int(k) for k in np.flatnonzero(state.status == UNKNOWN) if int(k) not in taken]
@@ -201,8 +200,6 @@ class SAPPlanner:
         return out
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
-        from sap.pruning import team_value_change
-
         t0 = time.perf_counter()
         self._ap = 0.0
         self._memo = {}

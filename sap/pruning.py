@@ -12,9 +12,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from sap.belief import UNKNOWN, TeamState, UgvPos, ugv_xy
+from sap.belief import TeamState
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths, distance_from_position, from_position
+from sap.status import UNKNOWN, UgvPos
+from sap.transition import ugv_xy
 from sap.worlds import UNREACHABLE_PENALTY, sample_blocked
 
 

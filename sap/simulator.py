@@ -13,9 +13,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sap.actions import check_route
-from sap.belief import BLOCKED, OPEN, TeamState, UgvPos, initial_state
+from sap.belief import TeamState, initial_state
 from sap.graph import RoadGraph
 from sap.planners import Planner
+from sap.status import BLOCKED, OPEN, UgvPos
 from sap.transition import XY, joint_step, settle_team
 
 

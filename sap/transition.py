@@ -1,4 +1,8 @@
-"""The SAP transition model (paper Eq. 2-5), shared by the tree search and the graph simulator.
+"""Robot motion: a UGV's kinematics along a route, and the SAP transition model (paper Eq. 2-5).
+
+The kinematics (:func:`route_length`, :func:`advance_route`, :func:`settle`, :func:`ugv_xy`) move
+one UGV along a route of augmented vertices (positions: :mod:`sap.status`); the transition model,
+shared by the tree search and the graph simulator, runs a joint action of the whole team.
 
 Every robot starts its high-level action from where it is.  The joint action lasts until the first
 robot finishes (``T' = min_sigma T(b, sigma)``); all others are advanced by ``T'`` along their
@@ -10,16 +14,80 @@ Units: metres, seconds, metres per second.
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from sap.belief import EPS, UNKNOWN, UgvPos, advance_route, at_node, route_length, settle
 from sap.graph import RoadGraph
+from sap.status import BLOCKED, UNKNOWN, UgvPos, at_node, pbp_has
 
 XY = tuple[float, float]
 Route = list[int] | tuple[int, ...]
+
+EPS = 1e-9
+
+
+def route_length(graph: RoadGraph, pos: UgvPos, route: list[int]) -> float:
+    """Metres from ``pos`` along ``route`` to its last vertex.
+
+    ``route[0]`` is the vertex the UGV stands on, or the end of its current edge it heads to.
+    """
+    a, b, d = pos
+    total = 0.0 if b < 0 else d if route[0] == a else graph.length(a, b) - d
+    for x, y in itertools.pairwise(route):
+        total += graph.length(x, y)
+    return total
+
+
+def advance_route(graph: RoadGraph, pos: UgvPos, route: list[int], dist: float) -> UgvPos:
+    """Position after driving ``dist`` metres from ``pos`` along ``route`` (never past its end)."""
+    a, b, d = pos
+    if b >= 0:
+        if route[0] == a:
+            if dist < d - EPS:
+                return (a, b, d - dist)
+            dist -= d
+        else:
+            rest = graph.length(a, b) - d
+            if dist < rest - EPS:
+                return (a, b, d + dist)
+            dist -= rest
+    for x, y in itertools.pairwise(route):
+        length = graph.length(x, y)
+        if dist < length - EPS:
+            return (x, y, max(dist, 0.0))
+        dist -= length
+    if len(route) >= 2:
+        return (route[-2], route[-1], graph.length(route[-2], route[-1]))
+    if b >= 0:
+        return (a, b, 0.0) if route[0] == a else (a, b, graph.length(a, b))
+    return at_node(route[-1])
+
+
+def settle(graph: RoadGraph, pos: UgvPos, status: np.ndarray) -> UgvPos:
+    """Normalise a position that sits on a vertex; a blocked PBP keeps its side."""
+    a, b, d = pos
+    if b < 0:
+        return pos
+    if d <= EPS:
+        return at_node(a)
+    if d >= graph.length(a, b) - EPS:
+        if pbp_has(graph.n_vertices, status, b, BLOCKED):
+            return (a, b, graph.length(a, b))
+        return at_node(b)
+    return pos
+
+
+def ugv_xy(graph: RoadGraph, pos: UgvPos) -> tuple[float, float]:
+    """Planar coordinates (metres) of a UGV, interpolated along straight augmented edges."""
+    a, b, d = pos
+    if b < 0:
+        return float(graph.xy[a, 0]), float(graph.xy[a, 1])
+    f = d / graph.length(a, b)
+    p = (1.0 - f) * graph.xy[a] + f * graph.xy[b]
+    return float(p[0]), float(p[1])
 
 
 @dataclass
@@ -82,7 +150,7 @@ def joint_step(graph: RoadGraph, status: np.ndarray, ugv_pos: list[UgvPos],
         if r / ugv_speed <= dt + EPS:
             step = r
             tgt = route[-1]
-            if tgt >= nv and status[tgt - nv] == UNKNOWN:
+            if pbp_has(nv, status, tgt, UNKNOWN):
                 reveal.add(tgt - nv)
         new_ugv.append(advance_route(graph, pos, route, step))
         moved.append(step)

@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 from sap.errors import InputError
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths, dijkstra, distance_from_position, position_sources
+from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 
 #: Cost in metres charged to a sampled world in which a UGV cannot reach its goal at all.  Worlds
 #: are resampled until solvable, so this only applies when rejection sampling gives up.

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from osm_import.importer import import_osm
 from sap.graph import build_graph
 from sap.scenario import load_scenario, scenario_from_dict
 
@@ -44,8 +45,6 @@ def load(name: str):
 @pytest.fixture(scope="session")
 def imported_district(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """``OSM_FIXTURE`` imported once for the whole session (tests only read it, or copy it)."""
-    from osm_import.importer import import_osm
-
     out = tmp_path_factory.mktemp("imported") / "district"
     import_osm(OSM_FIXTURE, out)
     return out

@@ -5,11 +5,12 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from cosim.batch import KEY, TIMING, read_results, run_batch
 from cosim.cli import main
-from cosim.report import build_report
+from cosim.report import build_report, compare
 
 GRID = """
 name = "tiny"
@@ -154,10 +155,6 @@ def test_ray_executor_matches_local(tmp_path: Path) -> None:
 
 
 def test_compare_pairs_planners_on_the_same_seeds() -> None:
-    import pandas as pd
-
-    from cosim.report import compare
-
     rows = []
     for seed, (iap, liap) in enumerate([(100.0, 110.0), (200.0, 190.0), (300.0, 330.0)]):
         for planner, cost in (("sap-iap", iap), ("sap-liap", liap)):

@@ -4,6 +4,10 @@ import json
 import pytest
 
 from cosim.cli import SIM_COLUMNS, main
+from sap.graph import build_graph
+from sap.paths import BatchedPaths
+from sap.scenario import load_scenario
+from sap.worlds import trial_world
 
 
 def run(capsys, *argv):
@@ -85,11 +89,6 @@ def test_bad_scenarios(tmp_path, capsys, content, needle):
 
 
 def test_sim_clairvoyant_bound_drives_each_trials_shortest_route(tmp_path, capsys, data_dir):
-    from sap.graph import build_graph
-    from sap.paths import BatchedPaths
-    from sap.scenario import load_scenario
-    from sap.worlds import trial_world
-
     path = data_dir / "two-routes.json"
     out = tmp_path / "c.csv"
     rc, _, _ = run(capsys, "sim", "--scenario", str(path), "--planner", "clairvoyant",

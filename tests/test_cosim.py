@@ -13,9 +13,12 @@ import numpy as np
 import pytest
 
 from cosim.cli import main
-from cosim.mission import Mission, default_config
+from cosim.mission import CosimConfig, Mission
+from cosim.mission.scene import place_barriers, start_sumo
 from cosim.runner import MissionSpec, prepare, run_mission
-from networks.sumo_net import read_net, scenario_to_net, sumo_binary
+from networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
+from networks.generators import ENVIRONMENTS, generate
+from networks.sumo_net import bundled_net, read_net, scenario_to_net, sumo_binary
 from sap.mcts import MCTSConfig
 from sap.planners import make_planner
 from sap.scenario import scenario_from_dict
@@ -71,7 +74,7 @@ def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     pts = [(float(t.get("time")), float(v.get("x")), float(v.get("y")))
            for t in ET.parse(fcd).getroot() for v in t if v.get("id") == "ugv0"]
     jumps = [math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in itertools.pairwise(pts)]
-    speed_step = default_config()["ugv_max_speed"] * default_config()["step_length_s"]
+    speed_step = CosimConfig().ugv_max_speed_mps * CosimConfig().step_length_s
     # beyond one step of driving: the two junctions (the net has no internal lanes) and the U-turn
     assert sum(j > speed_step + 0.5 for j in jumps) <= 3
     assert max(jumps) < 12.0  # the U-turn starts beyond the opposite lane's barrier (6 m)
@@ -84,16 +87,16 @@ def test_after_a_turn_back_the_ugv_is_on_its_own_side(tmp_path: Path) -> None:
     ng = read_net(net)
     m = optimistic_mission(ng, "s", "g")
     seen = []
-    orig = m._observe
+    orig = m._observe_ugvs
 
     def observe(dt: float) -> bool:
         event = orig(dt)
         u = m.ugvs[0]
-        if any(e.event == "turn_back" for e in m.events) and u.phase2 is None and not u.done:
-            seen.append(m._ugv_pos(u))
+        if any(e.event == "turn_back" for e in m.events) and u.move is None and not u.done:
+            seen.append(m.control.position(u))
         return event
 
-    m._observe = observe  # type: ignore[method-assign]
+    m._observe_ugvs = observe  # type: ignore[method-assign]
     assert m.run().reached
     pbp, s = ng.graph.n_vertices, ng.vertex("s")
     on_road = [p for p in seen if pbp in (p[0], p[1])]
@@ -145,9 +148,9 @@ def test_closed_road_cannot_be_passed(tmp_path: Path) -> None:
     net = two_route_net(tmp_path, 0.5)
     ng = read_net(net)
     m = optimistic_mission(ng, "s", "g")
-    m._start_sumo()
+    start_sumo(libsumo, ng.path, m.cfg, 0, None, [])
     try:
-        m._place_barriers()
+        place_barriers(libsumo, m.router, m.world, m.cfg)
         edge = ng.roads[ng.graph.road_of_pbp[0]].fwd
         libsumo.route.add("probe_route", [edge])
         libsumo.vehicle.add("probe", "probe_route", departPos="0", departSpeed="0")
@@ -156,7 +159,7 @@ def test_closed_road_cannot_be_passed(tmp_path: Path) -> None:
             libsumo.simulationStep()
             assert "probe" in libsumo.vehicle.getIDList()  # it never arrives
             furthest = max(furthest, libsumo.vehicle.getLanePosition("probe"))
-        assert DIRECT / 2 - 5 < furthest < DIRECT / 2 + default_config()["barrier_offset_m"]
+        assert DIRECT / 2 - 5 < furthest < DIRECT / 2 + CosimConfig().barrier_offset_m
     finally:
         libsumo.close()
 
@@ -194,17 +197,13 @@ def test_unprepared_netgenerate_grid(tmp_path: Path) -> None:
     assert res.reached, res.error
     assert summary["teleports"] == 0 and len(res.cost_per_ugv) == 2
     # decisions taken at once, also while a UGV is inside a junction (internal lanes here)
-    spec.cosim = {**spec.cosim, "decision_wait_steps": 0}
+    spec.cosim = spec.cosim.replace(decision_wait_steps=0)
     res0, _ = run_mission(spec, None, prep)
     assert res0.reached, res0.error
     assert res0.cost == pytest.approx(res.cost, rel=0.25)
 
 
 def test_bundled_nets_are_the_environments() -> None:
-    from networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
-    from networks.generators import ENVIRONMENTS, generate
-    from networks.sumo_net import bundled_net
-
     for env in ENVIRONMENTS:
         scn = generate(env, BUNDLE_SEED, BUNDLE_UGVS, 1)
         ng = read_net(bundled_net(env))
@@ -296,7 +295,7 @@ def test_a_turn_the_junction_does_not_offer(tmp_path: Path) -> None:
 class _Reckless(Mission):
     """A mission with one reckless car (safe-speed checks off) behind the UGV on its first road."""
 
-    def _add_background(self) -> None:
+    def _add_background(self) -> list[tuple[float, tuple[str, ...]]]:
         import libsumo
 
         edge = self.ng.roads[0].fwd
@@ -306,6 +305,7 @@ class _Reckless(Mission):
         libsumo.vehicle.setSpeedMode("reckless", 0)
         libsumo.vehicle.setMaxSpeed("reckless", 40.0)
         libsumo.vehicle.setSpeed("reckless", 40.0)
+        return []
 
 
 def test_a_ugv_collision_fails_the_mission_clearly(tmp_path: Path) -> None:

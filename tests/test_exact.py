@@ -1,5 +1,6 @@
 import pytest
 
+from networks.generators import generate
 from sap.exact import ExactCTP, TooLargeError, clairvoyant_cost, exact_values
 from sap.graph import build_graph
 from sap.scenario import scenario_from_dict
@@ -68,8 +69,6 @@ def test_conditioning_on_solvable_worlds():
 
 
 def test_too_large_is_refused():
-    from networks.generators import generate
-
     scn = generate("random", 0)
     with pytest.raises(TooLargeError):
         ExactCTP(build_graph(scn), scn.ugvs[0][1])

@@ -19,6 +19,7 @@ import pytest
 
 from cosim.batch import COLUMNS, KEY, read_results
 from cosim.cli import main
+from sap.folders import FolderLock
 
 ROOT = Path(__file__).resolve().parents[1]
 BRIDGES = ROOT / "networks" / "data" / "bridges.net.xml"
@@ -181,8 +182,6 @@ def test_error_rows_can_be_kept(tmp_path: Path) -> None:
 
 
 def test_two_batches_on_one_folder(tmp_path: Path) -> None:
-    from sap.folders import FolderLock
-
     cfg = tiny_config(tmp_path, seeds=4)
     out = tmp_path / "b"
     assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--seeds", "2",

@@ -5,10 +5,19 @@ import pytest
 import torch
 
 from cosim.gnn_pipeline import train_gnn
-from sap.belief import BLOCKED, OPEN, at_node
 from sap.errors import InputError
 from sap.folders import MARKER
-from sap.gnn import (
+from sap.gnn.data import (
+    EXAMPLE_KEYS,
+    delaunay_graph,
+    generate_dataset,
+    load_dataset,
+    load_shard,
+    make_shard,
+    save_shard,
+)
+from sap.gnn.features import path_features
+from sap.gnn.model import (
     WEIGHTS,
     GNNConfig,
     LIAPPredictor,
@@ -19,21 +28,12 @@ from sap.gnn import (
     save_weights,
     start_vertex,
 )
-from sap.gnn_data import (
-    EXAMPLE_KEYS,
-    delaunay_graph,
-    generate_dataset,
-    load_dataset,
-    load_shard,
-    make_shard,
-    save_shard,
-)
-from sap.gnn_features import path_features
-from sap.gnn_train import TrainConfig, evaluate, train
+from sap.gnn.train import TrainConfig, evaluate, train
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
 from sap.planners import SAPPlanner
 from sap.simulator import run_trial
+from sap.status import BLOCKED, OPEN, at_node
 from sap.worlds import trial_world
 from tests.conftest import load, two_routes
 

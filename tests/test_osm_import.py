@@ -7,6 +7,7 @@ import gzip
 import json
 from pathlib import Path
 
+import osmium
 import pytest
 
 from cosim.cli import main
@@ -66,8 +67,6 @@ def test_hazard_toml_and_max_uncertain(tmp_path: Path) -> None:
 
 
 def test_pbf_input(tmp_path: Path) -> None:
-    import osmium
-
     pbf = tmp_path / "fixture.osm.pbf"
     with osmium.SimpleWriter(str(pbf)) as w:
         for obj in osmium.FileProcessor(str(FIXTURE)):
@@ -94,8 +93,6 @@ def _bad(tmp_path: Path, kind: str) -> Path:
                         "<tag k='building' v='yes'/></way></osm>")
     elif kind == "broken-pbf":
         path = tmp_path / "broken.osm.pbf"
-        import osmium
-
         full = tmp_path / "full.osm.pbf"
         with osmium.SimpleWriter(str(full)) as w:
             for obj in osmium.FileProcessor(str(FIXTURE)):

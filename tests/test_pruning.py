@@ -2,16 +2,18 @@ import numpy as np
 import pytest
 
 from networks.generators import generate
-from sap.belief import BLOCKED, OPEN, UNKNOWN, initial_state
+from sap.belief import TeamState, initial_state
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig, TeamMCTS
-from sap.planners import SAPPlanner
+from sap.planners import SAPPlanner, make_planner
 from sap.pruning import dap_scores, iap_scores, team_value_change, top_k, value_change
 from sap.scenario import scenario_from_dict
 from sap.simulator import run_trial
+from sap.stats import mean_ci95
+from sap.status import BLOCKED, OPEN, UNKNOWN
 from sap.transition import joint_step
 from sap.worlds import trial_world
-from tests.conftest import two_routes
+from tests.conftest import load, two_routes
 
 
 def test_value_change_two_routes_closed_form():
@@ -143,8 +145,6 @@ def test_scouting_beats_the_exact_ctp_optimum_on_two_routes(pruning):
     # (0.5 * 30 + 0.5 * (2 * 5/3 + 10)), so either first move is optimal.
     scn, g = two_routes()
     costs = _mean_cost(g, scn, SAPPlanner(g, MCTSConfig(rollouts=300), pruning), 40)
-    from sap.stats import mean_ci95
-
     m, ci = mean_ci95(costs)
     assert m < 25.0 - ci
     assert m >= 20.0 - ci
@@ -154,14 +154,10 @@ def test_scouting_beats_the_exact_ctp_optimum_on_two_routes(pruning):
 
 
 def test_sap_iap_beats_exact_ctp_and_respects_clairvoyant_bound(data_dir, reference_values):
-    from tests.conftest import load
-
     scn, g = load("small-14.json")
     ref = reference_values["small-14.json"]
     costs = _mean_cost(g, scn, SAPPlanner(g, MCTSConfig(rollouts=500), "iap", iap_samples=500),
                        50)
-    from sap.stats import mean_ci95
-
     m, ci = mean_ci95(costs)
     assert m < ref["exact_ctp"] - ci
     assert m >= ref["clairvoyant"] - ci
@@ -169,10 +165,6 @@ def test_sap_iap_beats_exact_ctp_and_respects_clairvoyant_bound(data_dir, refere
 
 def test_planners_accept_a_position_expressed_from_the_pbp_side() -> None:
     """The co-simulation may express a UGV between an unknown PBP and a vertex as (pbp, v, d)."""
-    from sap.belief import TeamState
-    from sap.mcts import MCTSConfig
-    from sap.planners import make_planner
-
     scn, g = two_routes(0.5)
     pbp = g.n_vertices
     for name in ("ctp", "sap-iap", "sap-liap"):

@@ -3,9 +3,9 @@ import json
 import numpy as np
 import pytest
 
-from sap.belief import BLOCKED, UNKNOWN
 from sap.graph import build_graph
 from sap.scenario import ScenarioError, load_scenario, scenario_from_dict
+from sap.status import BLOCKED, UNKNOWN
 
 BASE = {
     "nodes": [{"id": "a", "x": 0, "y": 0}, {"id": "b", "x": 3, "y": 4}, {"id": "c", "x": 6, "y": 0}],

@@ -1,11 +1,15 @@
 import numpy as np
 import pytest
 
-from sap.belief import BLOCKED, OPEN, TeamState, at_node
-from sap.planners import Decision
+from sap.belief import TeamState
+from sap.graph import build_graph
+from sap.mcts import MCTSConfig
+from sap.planners import Decision, make_planner
+from sap.scenario import scenario_from_dict
 from sap.simulator import run_trial
+from sap.status import BLOCKED, OPEN, at_node
 from sap.worlds import trial_world
-from tests.conftest import two_routes
+from tests.conftest import load, two_routes
 
 
 class Scripted:
@@ -70,9 +74,6 @@ def test_illegal_route_is_refused():
 
 
 def test_two_ugvs_first_finisher_moves_the_other_partway():
-    from sap.graph import build_graph
-    from sap.scenario import scenario_from_dict
-
     scn = scenario_from_dict({
         "nodes": [{"id": "a", "x": 0, "y": 0}, {"id": "b", "x": 4, "y": 0},
                   {"id": "c", "x": 0, "y": 10}, {"id": "d", "x": 10, "y": 10}],
@@ -90,8 +91,6 @@ def test_two_ugvs_first_finisher_moves_the_other_partway():
 
 
 def test_trial_worlds_are_common_and_solvable():
-    from tests.conftest import load
-
     scn, g = load("small-14.json")
     w1 = [trial_world(g, scn.ugvs, 3, t) for t in range(20)]
     w2 = [trial_world(g, scn.ugvs, 3, t) for t in range(20)]
@@ -105,8 +104,6 @@ def test_trial_worlds_are_common_and_solvable():
 
 @pytest.mark.parametrize(("blocked", "cost"), [(True, 30.0), (False, 10.0)])
 def test_clairvoyant_bound_drives_the_hidden_worlds_shortest_route(blocked, cost):
-    from sap.planners import make_planner
-
     scn, g = two_routes()
     world = np.array([blocked])
     pl = make_planner("clairvoyant", g, scn.ugvs, world=world)
@@ -117,10 +114,6 @@ def test_clairvoyant_bound_drives_the_hidden_worlds_shortest_route(blocked, cost
 
 
 def test_clairvoyant_needs_the_world_and_no_planner_beats_it():
-    from sap.mcts import MCTSConfig
-    from sap.planners import make_planner
-    from tests.conftest import load
-
     scn, g = load("small-14.json")
     with pytest.raises(ValueError, match="hidden world"):
         make_planner("clairvoyant", g, scn.ugvs)

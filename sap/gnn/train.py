@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
-from sap.gnn import GNNConfig, ValueChangeGNN, model_inputs
-from sap.gnn_data import Example
+from sap.gnn.data import Example
+from sap.gnn.model import GNNConfig, ValueChangeGNN, model_inputs
 
 
 @dataclass

@@ -6,7 +6,7 @@ Inputs for one UGV in one belief:
   reversed inside :meth:`ValueChangeGNN.forward`; ``p`` is the belief's blocking probability: the
   prior for an unknown PBP, 0 for a road known open (or certain), 1 for one known blocked;
 - with ``features="paths"`` (the default, an extension of the paper's inputs) the shortest-path
-  features of :mod:`sap.gnn_features` are appended to both.
+  features of :mod:`sap.gnn.features` are appended to both.
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
@@ -39,10 +39,10 @@ import torch
 from torch import nn
 from torch_geometric.nn import GATv2Conv
 
-from sap.belief import BLOCKED, OPEN, UNKNOWN, UgvPos
 from sap.errors import InputError
-from sap.gnn_features import EDGE_EXTRA, NODE_EXTRA, path_features
+from sap.gnn.features import EDGE_EXTRA, NODE_EXTRA, path_features
 from sap.graph import RoadGraph
+from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos
 
 WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
 #: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
@@ -55,7 +55,7 @@ class GNNConfig:
     """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer.
 
     ``features``: ``"paper"`` (the paper's inputs alone) or ``"paths"`` (plus the shortest-path
-    features of :mod:`sap.gnn_features`).  ``gate``: also predict whether ``v_c`` is positive at
+    features of :mod:`sap.gnn.features`).  ``gate``: also predict whether ``v_c`` is positive at
     all (almost half of the Monte Carlo labels are exactly 0).
     """
 

@@ -1,10 +1,14 @@
 """Training data for the value-change GNN (paper Sec. "Data Generation").
 
 Each example is one UGV's start and goal on one graph in one belief: graphs from a *graph sampler*
-(random Delaunay graphs of 10-60 vertices here; ``cosim train-gnn`` mixes in the three environment
-families), beliefs in which a random share of the PBPs is already known, and labels from
-:func:`sap.pruning.value_change` with M = 1000 samples, clipped at 0.  Generation is seeded per
-shard and runs in parallel processes.
+(random Delaunay graphs of 10-60 vertices, :func:`delaunay_graph`; ``cosim train-gnn`` mixes in the
+three environment families), beliefs in which a random share of the PBPs is already known, and
+labels from :func:`sap.pruning.value_change` with M = 1000 samples, clipped at 0.  Generation is
+seeded per shard and runs in parallel processes.
+
+:func:`delaunay_graph` is the GNN's own training-graph generator, not a study environment: it has
+no meaningful team (one placeholder UGV) and its blocking probabilities are spread for label variety.
+The paper's environments are :mod:`networks.generators` (which ``sap`` may not import).
 
 Files under the data folder: ``shard-XXXX.pt``, each a ``torch.save`` of a list of examples, an
 example a dict of four plain tensors (``x``, ``edge_index``, ``edge_attr``, ``y``), read back with
@@ -27,14 +31,14 @@ import numpy as np
 import torch
 from scipy.spatial import Delaunay
 
-from sap.belief import BLOCKED, OPEN, at_node
 from sap.errors import InputError
-from sap.gnn import graph_tensors, load_tensor_file, node_features
+from sap.gnn.model import graph_tensors, load_tensor_file, node_features
 from sap.graph import RoadGraph, build_graph
 from sap.paths import BatchedPaths, dijkstra
 from sap.processes import die_with_parent
 from sap.pruning import value_change
 from sap.scenario import Edge, Scenario, components
+from sap.status import BLOCKED, OPEN, at_node
 
 Example = dict[str, torch.Tensor]
 #: the tensors of one example, as stored in a shard
@@ -44,7 +48,10 @@ _REGENERATE = "; delete it to regenerate the shard data"
 
 
 def delaunay_graph(rng: np.random.Generator, n: int, side: float | None = None) -> Scenario:
-    """A random planar road graph: ``n`` points, Delaunay edges with the longest ones dropped."""
+    """A random planar road graph: ``n`` points, Delaunay edges with the longest ones dropped.
+
+    The GNN's training graphs (see the module docstring); coordinates and lengths in metres.
+    """
     side = side or 25.0 * np.sqrt(n)
     for _ in range(1000):
         xy = rng.uniform(0, side, size=(n, 2))

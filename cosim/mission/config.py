@@ -1,0 +1,82 @@
+"""The co-simulation's settings: one frozen record whose field names carry their units."""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from sap.errors import InputError
+
+
+@dataclass(frozen=True)
+class CosimConfig:
+    """Settings of one co-simulated mission (units in the field names: s, m, m/s, m/s^2).
+
+    Attributes:
+        step_length_s: SUMO's step.
+        ugv_max_speed_mps: the UGV vType's maxSpeed.
+        ugv_accel_mps2, ugv_decel_mps2: its acceleration and comfortable deceleration (a light
+            robot: starts and stops at PBPs cost little).
+        uav_speed_ratio: UAV speed as a multiple of ``ugv_max_speed_mps``.
+        max_sim_time_s: a mission still running then has failed.
+        barrier_offset_m: how far past a closed road's midpoint its barrier's front stands.
+        decision_wait_steps: steps a decision may wait for UGVs to leave junctions.
+        stall_s: time without any UGV moving after which the mission has failed (gridlock).
+        background_vehicles: number of seeded random background trips.
+        background_window_s: their departures are spread over this window.
+        background_stuck_s: how long a background vehicle may wait in a jam before it leaves.
+    """
+
+    step_length_s: float = 0.25
+    ugv_max_speed_mps: float = 10.0
+    ugv_accel_mps2: float = 8.0
+    ugv_decel_mps2: float = 8.0
+    uav_speed_ratio: float = 3.0
+    max_sim_time_s: float = 4 * 3600.0
+    barrier_offset_m: float = 2.5
+    decision_wait_steps: int = 40
+    stall_s: float = 600.0
+    background_vehicles: int = 0
+    background_window_s: float = 60.0
+    background_stuck_s: float = 120.0
+
+    def __post_init__(self) -> None:
+        for f in dataclasses.fields(self):
+            value = getattr(self, f.name)
+            whole = f.type in ("int", int)
+            if isinstance(value, bool) or not isinstance(value, (int, float)) or (
+                    whole and not isinstance(value, int)):
+                raise InputError(f"co-simulation setting {f.name!r} must be "
+                                 f"{'an integer' if whole else 'a number'}, not {value!r}")
+            low_ok = value >= 0 if f.name in _MAY_BE_ZERO else value > 0
+            if not math.isfinite(value) or not low_ok:
+                raise InputError(f"co-simulation setting {f.name!r} must be a finite number "
+                                 f"{'>= 0' if f.name in _MAY_BE_ZERO else '> 0'}, not {value!r}")
+
+    @property
+    def uav_speed_mps(self) -> float:
+        """The UAVs' speed (m/s)."""
+        return self.uav_speed_ratio * self.ugv_max_speed_mps
+
+    @classmethod
+    def from_mapping(cls, values: Mapping[str, Any]) -> CosimConfig:
+        """The defaults overridden by ``values``; an unknown key is an :class:`InputError`."""
+        return cls().replace(**values)
+
+    def replace(self, **changes: Any) -> CosimConfig:
+        """A copy with ``changes``; an unknown key is an :class:`InputError` naming the nearest one."""
+        names = [f.name for f in dataclasses.fields(self)]
+        for key in changes:
+            if key not in names:
+                near = difflib.get_close_matches(key, names, n=1)
+                hint = f" (did you mean {near[0]!r}?)" if near else ""
+                raise InputError(f"unknown co-simulation setting {key!r}{hint}")
+        return dataclasses.replace(self, **changes)
+
+
+_MAY_BE_ZERO = {"background_vehicles", "background_window_s", "barrier_offset_m",
+                "decision_wait_steps"}

@@ -1,0 +1,262 @@
+"""UGV control: a decision's routes made SUMO routes, and the moves SUMO does not make itself
+(turn-backs, turns the junction does not offer, lane crossings, re-insertion).
+
+A UGV moved by a turn stands still first and is placed only where
+:class:`~cosim.mission.placement.Placement` finds room; else it waits.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+
+from cosim.mission.placement import PLACE_GAP_M
+from cosim.mission.records import MissionError
+from cosim.mission.routing import POS_TOL
+from cosim.mission.scene import UGV_LENGTH, UGV_TYPE
+from cosim.mission.ugv import Hop, PendingMove, TurnWait, Ugv
+from cosim.mission.vehicles import SumoUgvs
+from sap.status import UNKNOWN, UgvPos
+
+TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
+
+
+class UgvControl(SumoUgvs):
+    """Drives every UGV along the SUMO legs the router makes of the planner's routes."""
+
+    def drive(self, u: Ugv, pos: UgvPos, route: list[int], decision: int) -> None:
+        """Send the UGV, now at ``pos``, along the planner's ``route`` (decision number
+        ``decision``)."""
+        vehicle = self.traci.vehicle
+        r = self.router
+        legs, pbp = r.legs(pos, route)
+        if not legs:
+            return
+        last_lane = r.lane(legs[-1])
+        final_pos = 0.5 * r.length(last_lane) if pbp >= 0 else r.length(last_lane)
+        u.stop.pbp = pbp
+        u.stop.is_goal = pbp < 0 and route[-1] == u.goal
+        if u.inserted and pos[1] < 0 and u.s < 1e-6 and legs[0] != u.edge:
+            # still at the start of its first road (it has not moved yet): start again on the new
+            # route instead of asking SUMO for a turn at the junction it stands on
+            u.restart_odometer()
+            u.inserted = False
+        if not u.inserted:
+            route_now, fe, fp = self.connect(u, legs, legs[-1], final_pos)
+            rid = f"route_{u.vid}_{decision}"
+            self.traci.route.add(rid, route_now)
+            with contextlib.suppress(self.traci.TraCIException):
+                vehicle.remove(u.vid)  # also a vehicle still waiting for insertion
+            vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
+                        departLane="best")
+            u.inserted = True
+            u.edge, u.lane, u.s = legs[0], r.lane(legs[0]), 0.0
+            self.set_final(u, fe, fp)
+            if u.vid not in self._departed:
+                self._departed.add(u.vid)
+                self.emit(u.vid, "depart", r.xy(u.start))
+            return
+        if vehicle.isStopped(u.vid):
+            vehicle.resume(u.vid)
+        nxt = u.committed if u.in_junction else self.too_close_to_turn(u)
+        if nxt in r.ng.edge_road:
+            # inside the junction, or too close to it to stop: the UGV goes on to the edge its
+            # route leads to (SUMO wants [edge before the junction, edge it leads to, ...])
+            legs = legs[legs.index(nxt):] if nxt in legs else [nxt, *legs]
+            route_now, fe, fp = self.connect(u, legs, legs[-1], final_pos)
+            self.reroute(u, [u.edge, *route_now], fe, fp)
+            return
+        opposite = r.opposite(u.edge)
+        if u.edge in legs:  # on with its road (legs may start earlier along a merged road)
+            legs = legs[legs.index(u.edge):]
+            turn = False
+        elif opposite and opposite in legs:
+            legs = legs[legs.index(opposite):]
+            turn = True
+        else:
+            legs = [u.edge, *legs]
+            turn = False
+        route_now, fe, fp = self.connect(u, legs, legs[-1], final_pos)
+        if turn:
+            self.turn_back(u, route_now, fe, fp)
+        else:
+            self.reroute(u, route_now, fe, fp)
+
+    def cancel_turn_wait(self, u: Ugv) -> None:
+        """A new decision replaces the turn-back the UGV waited for."""
+        if u.turn_wait is not None:
+            u.turn_wait = None
+            self.traci.vehicle.setSpeed(u.vid, -1.0)
+
+    # ------------------------------------------------------------------ moves SUMO does not make
+
+    def reinsert(self, u: Ugv) -> None:
+        """Put a UGV that left the network at the end of its route back at the start of its hop's
+        legs (its own turn)."""
+        assert u.hop is not None
+        legs, (edge, pos) = u.hop.legs, u.hop.end
+        u.restart_odometer()
+        route_now, fe, fp = self.connect(u, legs, edge, pos)
+        rid = f"route_{u.vid}_re{self._reinserts}"
+        self._reinserts += 1
+        self.traci.route.add(rid, route_now)
+        self.traci.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
+                               departLane="best")
+        u.edge, u.lane, u.s, u.committed = route_now[0], self.router.lane(route_now[0]), 0.0, ""
+        self.set_final(u, fe, fp)
+        self.emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0))
+
+    def hop(self, u: Ugv, event: str = "turn", front: float = 0.5) -> bool:
+        """Make a turn that the junction does not offer: onto the next leg, its front ``front`` m
+        along it.  False if there is no room there yet (nothing changes)."""
+        assert u.hop is not None
+        r = self.router
+        nxt = u.hop.legs[0]
+        target = min(front, r.length(r.lane(nxt)) - 0.05)
+        if not self.place.spot_clear(u.vid, r.lane(nxt), target):
+            return False  # no room at the start of the next leg: wait at the end of this one
+        rest, (edge, pos) = u.hop.legs, u.hop.end
+        u.hop = None
+        if self.traci.vehicle.isStopped(u.vid):
+            self.traci.vehicle.resume(u.vid)
+        self.clear_stops(u)
+        li = r.lane_index(nxt)
+        self.place.claim(r.lane(nxt), target)
+        x, y = self.traci.simulation.convert2D(nxt, target, li)
+        x0, y0 = self.traci.vehicle.getPosition(u.vid)
+        u.jump_m -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
+        self.move_to(u, nxt, li, x, y)
+        u.move = PendingMove(rest, target, self.traci.vehicle.getDistance(u.vid))
+        u.stop.edge, u.stop.pos_m = edge, pos
+        self.emit(u.vid, event, (x0, y0))
+        return True
+
+    def turn_back(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
+        """Turn the UGV around on its road: onto the opposite lane at the mirrored point.
+
+        The UGV stops first; if the spot it would take is not free (another vehicle there, or one
+        behind it that could not stop), it waits stopped until it is (``u.turn_wait``).
+        """
+        r = self.router
+        self.clear_stops(u)
+        new = legs[0]
+        lane = r.lane(new)
+        frac = u.s / r.length(u.lane)
+        target = (1.0 - frac) * r.length(lane) + TURN_SHIFT
+        k = r.pbp_of_road(r.ng.edge_road[new].road)
+        # wholly on the new lane: a rear left in the junction waits for room behind anything that
+        # stands at the end of a lane into it (a closed road's barrier) or is hit by cross traffic
+        lo = UGV_LENGTH + PLACE_GAP_M
+        if k >= 0 and self.status[k] == UNKNOWN and target < 0.5 * r.length(lane):
+            lo = min(lo, 0.5 * r.length(lane) - 2 * POS_TOL)  # not past an unseen PBP
+        target = max(target, lo)
+        if k >= 0 and self.world[k]:
+            # the new lane has a barrier just past its midpoint: never place the UGV on it
+            half = 0.5 * r.length(lane)
+            clear = half + self.cfg.barrier_offset_m + UGV_LENGTH + 0.5
+            if half - 0.5 < target < clear:
+                if clear > r.length(lane) - 0.05 and (len(legs) > 1 or u.hop is not None):
+                    # too short a lane to hold the UGV past its barrier: the turn ends at the
+                    # lane's end, so the UGV goes on wholly on the next leg
+                    saved = u.hop
+                    u.hop = Hop([*legs[1:], *(saved.legs if saved else [])],
+                                saved.end if saved else (edge, pos))
+                    if self.hop(u, "turn_back", UGV_LENGTH + PLACE_GAP_M):
+                        u.turn_wait = None
+                        return
+                    u.hop = saved
+                    self._wait_for_room(u, legs, edge, pos)
+                    return
+                target = clear
+        target = min(target, r.length(lane) - 0.05)
+        if not self.place.spot_clear(u.vid, lane, target):
+            self._wait_for_room(u, legs, edge, pos)
+            return
+        u.turn_wait = None
+        self.place.claim(lane, target)
+        u.jump_m -= target - (1.0 - frac) * r.length(lane)  # counted as driven
+        li = r.lane_index(new)
+        x, y = self.traci.simulation.convert2D(new, target, li)
+        self.move_to(u, new, li, x, y)  # reversing starts from standstill
+        u.move = PendingMove(legs, target, self.traci.vehicle.getDistance(u.vid))
+        u.stop.edge, u.stop.pos_m = edge, pos
+        self.emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y))
+
+    def _wait_for_room(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
+        u.turn_wait = TurnWait(legs, (edge, pos))
+        self.traci.vehicle.setSpeed(u.vid, 0.0)  # brake (normal decel) and wait for room
+
+    def retry_turns(self, ugvs: list[Ugv]) -> bool:
+        """Try again the turn-backs that wait for room; True if one can no longer be made."""
+        replan = False
+        for u in ugvs:
+            if u.turn_wait is None or u.done:
+                continue
+            legs, (edge, pos) = u.turn_wait.legs, u.turn_wait.end
+            if u.in_junction or self.router.opposite(u.edge) != legs[0]:
+                u.turn_wait = None  # it rolled on while braking: decide again from where it is
+                self.traci.vehicle.setSpeed(u.vid, -1.0)
+                replan = True
+                continue
+            self.turn_back(u, legs, edge, pos)
+        return replan
+
+    def land(self, u: Ugv) -> float:
+        """After the step of a move: count the jump out of the odometer and set the route.
+
+        Returns where the UGV landed (m along its lane)."""
+        assert u.move is not None
+        mv, u.move = u.move, None
+        driven = max(u.s - mv.landing_m, 0.0) if u.edge == mv.legs[0] else 0.0
+        u.jump_m += max(u.distance_m - mv.odometer0_m - driven, 0.0)
+        self.release(u.vid)
+        if u.edge != mv.legs[0]:
+            raise MissionError(f"{u.vid}: the move onto {mv.legs[0]} failed (it is on {u.edge})")
+        if u.hop is None:  # after a turn-back the route is connected already
+            route_now, fe, fp = self.connect(u, mv.legs, u.stop.edge, u.stop.pos_m)
+        else:
+            route_now, fe, fp = mv.legs, u.stop.edge, u.stop.pos_m
+        self.traci.vehicle.setRoute(u.vid, route_now)
+        self.set_final(u, fe, fp)
+        return mv.landing_m
+
+    def cross_to_turn_lane(self, u: Ugv) -> None:
+        """Cross a lane the UGV may not drive on (a bus lane, say) to the lane its turn leaves from.
+
+        SUMO never changes lanes over a lane the vehicle may not use, so a UGV on the wrong side of
+        it would wait at the end of its lane for ever.  It crosses at a standstill, at that point,
+        when the spot is free."""
+        traci, r = self.traci, self.router
+        V = traci.vehicle
+        if (r.length(u.lane) - u.s > 1.0 or V.getSpeed(u.vid) > 0.1 or V.isStopped(u.vid)
+                or u.move is not None or u.turn_wait is not None):
+            return
+        route, idx = V.getRoute(u.vid), V.getRouteIndex(u.vid)
+        if not 0 <= idx < len(route) - 1 or route[idx] != u.edge:
+            return
+        best = {b[0]: b for b in V.getBestLanes(u.vid)}
+        if u.lane not in best or best[u.lane][4]:
+            return  # its lane goes on along the route
+
+        def drivable(i: int) -> bool:
+            allowed = traci.lane.getAllowed(f"{u.edge}_{i}")
+            return "passenger" in allowed if allowed else (
+                "passenger" not in traci.lane.getDisallowed(f"{u.edge}_{i}"))
+
+        here = int(u.lane.rsplit("_", 1)[1])
+        goes_on = [i for i in (int(ln.rsplit("_", 1)[1]) for ln, b in best.items() if b[4])
+                   if drivable(i)]
+        if not goes_on:
+            return
+        to = min(goes_on, key=lambda i: abs(i - here))
+        if all(drivable(i) for i in range(min(here, to) + 1, max(here, to))):
+            return  # SUMO changes lanes itself
+        lane = f"{u.edge}_{to}"
+        front = min(u.s, r.length(lane) - 0.05)
+        if not self.place.spot_clear(u.vid, lane, front):
+            return
+        self.place.claim(lane, front)
+        x, y = traci.simulation.convert2D(u.edge, front, to)
+        self.move_to(u, u.edge, to, x, y)  # from standstill (released after the step of the move)
+        self.crossed.add(u.vid)
+        self.emit(u.vid, "cross", (float(x), float(y)))

@@ -1,0 +1,329 @@
+"""The mission loop: step SUMO, observe the robots, update the belief and decide again at every
+event."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from cosim.mission.config import CosimConfig
+from cosim.mission.control import UgvControl
+from cosim.mission.placement import Placement
+from cosim.mission.records import CosimEvent, MissionError, MissionResult
+from cosim.mission.routing import POS_TOL, Router
+from cosim.mission.safety import SafetyMonitor
+from cosim.mission.scene import PBP_GREEN, PBP_RED, add_background, add_pois, place_barriers, start_sumo
+from cosim.mission.ugv import Ugv
+from cosim.uav import Uav
+from networks.sumo_net import NetGraph
+from sap.belief import TeamState
+from sap.planners import Decision, Planner
+from sap.status import BLOCKED, OPEN, UNKNOWN
+
+STATUS_NAMES = {UNKNOWN: "unknown", OPEN: "open", BLOCKED: "blocked"}
+
+
+def _sumo_lane_length(lane: str) -> float:
+    """A lane's length (m) in the running SUMO."""
+    import libsumo
+
+    return float(libsumo.lane.getLength(lane))
+
+
+class Mission:
+    """One mission of ``planner`` in the hidden ``world`` on the SUMO network ``ng``.
+
+    ``ugvs`` are ``(start, goal)`` vertex pairs and ``uav_starts`` vertices of ``ng.graph``;
+    ``world`` is ``(K,)`` bool (True = blocked).  ``on_event`` receives every :class:`CosimEvent`
+    as it happens (the live status of ``cosim run``).  :meth:`run` runs it once.
+    """
+
+    def __init__(self, ng: NetGraph, planner: Planner, world: np.ndarray,
+                 ugvs: list[tuple[int, int]], uav_starts: list[int], rng: np.random.Generator,
+                 config: CosimConfig | None = None, seed: int = 0, fcd_path: Path | None = None,
+                 on_event: Callable[[CosimEvent], None] | None = None) -> None:
+        self.ng = ng
+        self.g = ng.graph
+        self.planner = planner
+        self.world = np.asarray(world, dtype=bool)
+        self.rng = rng
+        self.cfg = config if config is not None else CosimConfig()
+        self.seed = seed
+        self.fcd_path = fcd_path
+        self.on_event = on_event
+        self.traci: Any = None  # the libsumo module while the mission runs
+        self.ugvs = [Ugv(f"ugv{i}", s, g) for i, (s, g) in enumerate(ugvs)]
+        self.uavs = [Uav(float(self.g.xy[s, 0]), float(self.g.xy[s, 1]), self.cfg.uav_speed_mps)
+                     for s in uav_starts]
+        self.status = self.g.initial_status()
+        self.events: list[CosimEvent] = []
+        self.t = 0.0
+        self.blocked_found: list[str] = []
+        self.observations = 0
+        self.plan_times: list[float] = []
+        self.ap_times: list[float] = []
+        self.background_added = 0
+        self.background_removed = 0  # background vehicles removed after a jam
+        self.steps = 0
+        self.teleports = 0
+        self.router = Router(ng, _sumo_lane_length)
+
+    def _emit(self, robot: str, event: str, xy: tuple[float, float], k: int = -1,
+              status: str = "") -> None:
+        ev = CosimEvent(round(self.t, 3), robot, event, round(xy[0], 2), round(xy[1], 2),
+                        self.router.pbp_name(k) if k >= 0 else "", status)
+        self.events.append(ev)
+        if self.on_event is not None:
+            self.on_event(ev)
+
+    # ------------------------------------------------------------------ decisions
+
+    def _state(self) -> TeamState:
+        return TeamState(self.status.copy(), [self.control.position(u) for u in self.ugvs],
+                         [u.goal for u in self.ugvs], [u.done for u in self.ugvs],
+                         [(uav.x, uav.y) for uav in self.uavs])
+
+    def _decide_and_apply(self) -> None:
+        dec = self.planner.decide(self._state(), self.rng)
+        self.plan_times.append(dec.plan_time_s)
+        self.ap_times.append(dec.ap_time_s)
+        self._apply(dec)
+
+    def _apply(self, dec: Decision) -> None:
+        """Reroute every UGV and retarget every UAV."""
+        positions = [self.control.position(u) for u in self.ugvs]
+        for u, pos, route in zip(self.ugvs, positions, dec.ugv_routes, strict=True):
+            if u.done:
+                continue
+            self.control.cancel_turn_wait(u)
+            if route is None:  # only possible on one-way streets that lead into a closed part
+                raise MissionError(f"{u.vid} is trapped: no known-open way to its goal and no "
+                                   f"unknown road within reach")
+            self.control.drive(u, pos, route, len(self.plan_times))
+        n = self.g.n_vertices
+        for uav, tgt in zip(self.uavs, dec.uav_targets, strict=True):
+            if tgt is None or self.status[tgt] != UNKNOWN:
+                uav.fly_to(None, None)
+            else:
+                uav.fly_to(tgt, (float(self.g.xy[n + tgt, 0]), float(self.g.xy[n + tgt, 1])))
+
+    # ------------------------------------------------------------------ main loop
+
+    def run(self) -> MissionResult:
+        """Run the mission in a fresh SUMO (libsumo: one per process) and report it."""
+        import libsumo
+
+        wall0 = time.perf_counter()
+        self.traci = libsumo
+        start_sumo(libsumo, self.ng.path, self.cfg, self.seed, self.fcd_path,
+                   [u.vid for u in self.ugvs])
+        self.safety = SafetyMonitor(libsumo, self.cfg)
+        self.place = Placement(libsumo, self.router, self.cfg, [])
+        self.control = UgvControl(libsumo, self.router, self.place, self.cfg, self.status,
+                                  self.world, self._emit)
+        error = ""
+        try:
+            place_barriers(libsumo, self.router, self.world, self.cfg)
+            add_pois(libsumo, self.router, self.status, self.uavs)
+            self.place.departures = self._add_background()
+            self.background_added = len(self.place.departures)
+            error = self._loop()
+        except MissionError as exc:
+            error = str(exc)
+        except libsumo.TraCIException as exc:  # SUMO refused a command: a failed mission, not a crash
+            error = f"SUMO refused a command at {self.t:.2f} s: {exc}".replace("\n", " ")
+        finally:
+            libsumo.close()
+        return self._result(error, time.perf_counter() - wall0)
+
+    def _add_background(self) -> list[tuple[float, tuple[str, ...]]]:
+        """The background traffic; each trip's departure (s) and first two edges."""
+        return add_background(self.traci, self.router, self.world, self.cfg, self.seed)
+
+    def _loop(self) -> str:
+        """Step until every UGV is at its goal or the mission fails (then its error)."""
+        traci = self.traci
+        for u in self.ugvs:
+            if u.start == u.goal:
+                u.done = True
+        if not all(u.done for u in self.ugvs):
+            self._decide_and_apply()
+        dt = float(self.cfg.step_length_s)
+        last_moved, last_move_t = 0.0, 0.0
+        wait = 0
+        pending = False
+        ugv_ids = {u.vid for u in self.ugvs}
+        while not all(u.done for u in self.ugvs):
+            if self.t >= self.cfg.max_sim_time_s:
+                return f"mission not finished after {self.cfg.max_sim_time_s:.0f} s"
+            traci.simulationStep()
+            self.steps += 1
+            for vid in self.control.crossed:  # the lane crossing is done: SUMO drives on
+                self.control.release(vid)
+            self.control.crossed = set()
+            self.t = float(traci.simulation.getTime())
+            tele = set(traci.simulation.getStartingTeleportIDList())
+            self.background_removed += len(tele - ugv_ids)
+            if tele & ugv_ids:
+                self.teleports += 1
+                return "a UGV was teleported (a teleport could pass a closed road)"
+            crash = self.safety.check(self.t, self.ugvs, *self.place.take_moves())
+            if crash:
+                return crash
+            self.place.new_step()
+            new_event = self._observe_ugvs(dt)
+            new_event = self._observe_uavs(dt) or new_event
+            new_event = self.control.retry_turns(self.ugvs) or new_event
+            moved = sum(u.cost for u in self.ugvs)
+            if moved > last_moved + 1e-6 or new_event:
+                last_moved, last_move_t = moved, self.t
+            elif self.t - last_move_t > self.cfg.stall_s:
+                return f"no UGV moved for {self.cfg.stall_s:.0f} s (gridlock)"
+            pending = pending or new_event
+            if pending:
+                in_junction = any(u.inserted and not u.done and (u.in_junction or u.move is not None)
+                                  for u in self.ugvs)
+                if in_junction and wait < self.cfg.decision_wait_steps:
+                    wait += 1
+                    continue
+                pending, wait = False, 0
+                if not all(u.done for u in self.ugvs):
+                    self._decide_and_apply()
+        return ""
+
+    def _result(self, error: str, wall_s: float) -> MissionResult:
+        return MissionResult(
+            cost_per_ugv=[u.cost for u in self.ugvs],
+            mission_time_s=self.t,
+            reached=all(u.done for u in self.ugvs) and not error,
+            decisions=len(self.plan_times),
+            plan_times_s=self.plan_times,
+            ap_times_s=self.ap_times,
+            blocked_found=self.blocked_found,
+            observations=self.observations,
+            events=self.events,
+            ugv_tracks=[u.track for u in self.ugvs],
+            uav_tracks=[uav.track for uav in self.uavs],
+            pbp_status={self.router.pbp_name(k): STATUS_NAMES[int(s)]
+                        for k, s in enumerate(self.status)},
+            wall_s=wall_s,
+            sim_steps=self.steps,
+            teleports=self.teleports,
+            background_vehicles=self.background_added,
+            error=error,
+            collisions=self.safety.collisions,
+            ugv_collisions=self.safety.ugv_collisions,
+            emergency_braking=self.safety.emergency_braking,
+            background_removed=self.background_removed,
+        )
+
+    # ------------------------------------------------------------------ observations
+
+    def _reveal(self, k: int, robot: str, xy: tuple[float, float]) -> bool:
+        """Record an observation of PBP ``k``; True if it was new."""
+        if self.status[k] != UNKNOWN:
+            return False
+        blocked = bool(self.world[k])
+        self.status[k] = BLOCKED if blocked else OPEN
+        self.observations += 1
+        name = self.router.pbp_name(k)
+        if blocked:
+            self.blocked_found.append(name)
+        self.traci.poi.setColor(f"pbp_{name}", PBP_RED if blocked else PBP_GREEN)
+        self._emit(robot, "observe", xy, k, "blocked" if blocked else "open")
+        return True
+
+    def _observe_ugvs(self, dt: float) -> bool:
+        """Read the UGVs' positions after a step; True if an event asks for a new decision."""
+        traci = self.traci
+        event = False
+        arrived = set(traci.simulation.getArrivedIDList())
+        present = None
+        for u in self.ugvs:
+            if not u.inserted or u.done:
+                continue
+            if u.vid in arrived:  # left the network at the end of its route
+                event |= self._arrived(u)
+                continue
+            if present is None:
+                present = set(traci.vehicle.getIDList())
+            if u.vid not in present:
+                continue  # still waiting for insertion
+            event |= self._observe_ugv(u, dt)
+        return event
+
+    def _arrived(self, u: Ugv) -> bool:
+        """The UGV left the network at the end of its SUMO route; True if it reached its goal."""
+        if u.edge == u.stop.edge:
+            u.distance_m += max(self.router.length(self.router.lane(u.stop.edge)) - u.s, 0.0)
+        if u.hop is not None:  # it ran to the end of the leg before a gap: go on
+            self.control.reinsert(u)
+            return False
+        if u.stop.is_goal:
+            self._finish(u)
+            return True
+        raise MissionError(f"{u.vid} left the network before its goal")
+
+    def _observe_ugv(self, u: Ugv, dt: float) -> bool:
+        """Update one UGV on the network; True if it observed a PBP or finished an action."""
+        V = self.traci.vehicle
+        event = False
+        prev_edge, prev_s = u.edge, u.s
+        x, y = self.control.read(u, self.t)
+        if u.in_junction:
+            return False
+        if u.move is not None:
+            prev_edge, prev_s = u.edge, self.control.land(u)
+        if u.stop.pending and u.edge == u.stop.edge:
+            self.control.set_final(u, u.stop.edge, u.stop.pos_m)
+        self.control.cross_to_turn_lane(u)
+        slot = self.ng.edge_road.get(u.edge)
+        if slot is not None:
+            k = self.router.pbp_of_road(slot.road)
+            if k >= 0 and self.status[k] == UNKNOWN:
+                half = 0.5 * self.router.length(u.lane)
+                before = prev_s if prev_edge == u.edge else 0.0
+                if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL and prev_edge != u.edge):
+                    event |= self._reveal(k, u.vid, (float(x), float(y)))
+        if u.turn_wait is not None:
+            return event  # stopped for a turn-back: its old action's end is not the new one's
+        if u.hop is not None and u.move is None and u.edge == u.stop.edge and (
+                u.s + V.getSpeed(u.vid) * dt >= u.stop.pos_m - 0.5):
+            self.control.hop(u)  # at (or one step before) the end of the leg before the gap
+            return event
+        if u.edge == u.stop.edge and u.s >= u.stop.pos_m - POS_TOL and u.hop is None:
+            if u.stop.is_goal:
+                self._finish(u)
+                event = True
+            elif V.isStopped(u.vid) and u.stop.pbp < 0:
+                event = True  # finished an action that ends on a vertex
+        return event
+
+    def _observe_uavs(self, dt: float) -> bool:
+        """Fly the UAVs one step; True if one arrived or lost its target to another robot."""
+        poi = self.traci.poi
+        event = False
+        for j, uav in enumerate(self.uavs):
+            if uav.advance(dt, self.t):
+                poi.setPosition(f"uav{j}", uav.x, uav.y)
+                k = uav.target
+                uav.fly_to(None, None)
+                if k is not None:
+                    event |= self._reveal(k, f"uav{j}", (uav.x, uav.y))
+                event = True
+            elif uav.goal_xy is not None:
+                poi.setPosition(f"uav{j}", uav.x, uav.y)
+                if uav.target is not None and self.status[uav.target] != UNKNOWN:
+                    uav.fly_to(None, None)  # someone else saw it first
+                    event = True
+        return event
+
+    def _finish(self, u: Ugv) -> None:
+        u.done = True
+        self._emit(u.vid, "goal", self.router.xy(u.goal))
+        if u.vid in self.traci.vehicle.getIDList():
+            self.traci.vehicle.remove(u.vid)

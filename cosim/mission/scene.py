@@ -1,0 +1,177 @@
+"""The SUMO scene of a mission: SUMO's start, the vehicle types, the closed roads' barriers, the
+PBP and UAV markers (POIs) and the seeded background traffic.
+
+Every function is handed the libsumo module (``traci``) and, where it needs lane lengths or PBP
+names, the mission's :class:`~cosim.mission.routing.Router`.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import sys
+import tempfile
+from collections.abc import Iterator
+from pathlib import Path
+from typing import IO, Any
+
+import numpy as np
+
+from cosim.mission.config import CosimConfig
+from cosim.mission.routing import Router
+from cosim.uav import Uav
+from networks.sumo_net import NetworkError, sumo_binary
+from sap.status import BLOCKED
+
+UGV_TYPE = "sap_ugv"
+BARRIER_TYPE = "sap_barrier"
+BACKGROUND_TYPE = "sap_background"
+UGV_LENGTH = 3.0  # m
+BACKGROUND_SPACING_M = 40.0  # m of passenger lane per background vehicle, at most
+PBP_GREY = (160, 160, 160, 255)
+PBP_RED = (220, 30, 30, 255)
+PBP_GREEN = (40, 170, 60, 255)
+
+
+@contextlib.contextmanager
+def _stderr_to(sink: IO[str]) -> Iterator[None]:
+    """Point file descriptor 2 (where SUMO's C++ core writes its errors) at ``sink`` for a while."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    os.dup2(sink.fileno(), 2)
+    try:
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+
+
+def _first_error(text: str) -> str:
+    lines = [ln.strip() for ln in text.splitlines() if "rror" in ln]
+    return lines[0].removeprefix("Error: ") if lines else ""
+
+
+def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
+                 fcd_vehicles: list[str], vtypes_file: str) -> list[str]:
+    """SUMO's command line for a mission (teleports off, collisions warned, seeded)."""
+    cmd = [sumo_binary("sumo"), "-n", str(net), "--step-length",
+           str(cfg.step_length_s), "--time-to-teleport", "-1", "--no-step-log", "true",
+           "--no-warnings", "true", "--collision.action", "warn",
+           "--collision.mingap-factor", "0", "--seed", str(seed),
+           "--default.speeddev", "0", "--ignore-junction-blocker", "5",
+           "--time-to-impatience", "10"]
+    # only background vehicles may give up in a jam (their vType's timeToTeleport; UGVs keep the
+    # global -1); they are then removed, never teleported, so nothing jumps along a road
+    cmd += ["-a", vtypes_file, "--time-to-teleport.remove", "true"]
+    if fcd_path is not None:
+        cmd += ["--fcd-output", str(fcd_path), "--device.fcd.explicit", ",".join(fcd_vehicles)]
+    return cmd
+
+
+def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
+               fcd_vehicles: list[str]) -> None:
+    """Start SUMO on ``net`` and define the UGV and barrier vehicle types; a network SUMO refuses
+    is a :class:`NetworkError` in SUMO's own words."""
+    with tempfile.NamedTemporaryFile("w", suffix=".add.xml", delete=False) as vtypes:
+        vtypes.write(f'<additional><vType id="{BACKGROUND_TYPE}" color="150,150,150" '
+                     f'timeToTeleport="{float(cfg.background_stuck_s):g}"/></additional>')
+    cmd = sumo_command(net, cfg, seed, fcd_path, fcd_vehicles, vtypes.name)
+    with tempfile.TemporaryFile("w+") as log:
+        try:
+            with _stderr_to(log):
+                traci.start(cmd)
+        except Exception as exc:  # SUMO refused the network: say why, in SUMO's own words
+            log.seek(0)
+            raise NetworkError(f"SUMO cannot load {net.name}: "
+                               f"{_first_error(log.read()) or exc}") from None
+        finally:
+            os.unlink(vtypes.name)
+    vt = traci.vehicletype
+    vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
+    vt.setVehicleClass(UGV_TYPE, "passenger")
+    vt.setMaxSpeed(UGV_TYPE, cfg.ugv_max_speed_mps)
+    vt.setLength(UGV_TYPE, UGV_LENGTH)
+    vt.setMinGap(UGV_TYPE, 1.0)
+    vt.setAccel(UGV_TYPE, cfg.ugv_accel_mps2)
+    vt.setDecel(UGV_TYPE, cfg.ugv_decel_mps2)
+    vt.setEmergencyDecel(UGV_TYPE, max(12.0, cfg.ugv_decel_mps2))
+    vt.setColor(UGV_TYPE, (20, 90, 220, 255))
+    vt.copy("DEFAULT_VEHTYPE", BARRIER_TYPE)
+    vt.setVehicleClass(BARRIER_TYPE, "ignoring")
+    vt.setLength(BARRIER_TYPE, 1.0)
+    vt.setMinGap(BARRIER_TYPE, 0.0)
+    vt.setColor(BARRIER_TYPE, PBP_RED)
+
+
+def blocked_edges(router: Router, world: np.ndarray) -> list[str]:
+    """Both SUMO edges of every closed road of the hidden world, in PBP order."""
+    out: list[str] = []
+    for k in np.flatnonzero(world):
+        out += [e for e in router.pbp_edges(int(k)) if e]
+    return out
+
+
+def place_barriers(traci: Any, router: Router, world: np.ndarray, cfg: CosimConfig) -> None:
+    """Close every blocked road of the hidden world: a stopped barrier on each lane of both
+    directions, its front ``barrier_offset_m`` past the midpoint."""
+    for k in np.flatnonzero(world):
+        for edge in router.pbp_edges(int(k)):
+            rid = f"barrier_route_{edge}"
+            traci.route.add(rid, [edge])
+            for li in range(traci.edge.getLaneNumber(edge)):
+                lane_len = router.length(f"{edge}_{li}")
+                pos = round(min(0.5 * lane_len + cfg.barrier_offset_m, lane_len - 0.1), 2)
+                vid = f"barrier_{edge}_{li}"
+                traci.vehicle.add(vid, rid, typeID=BARRIER_TYPE, departPos=f"{pos:.2f}",
+                                  departSpeed="0", departLane=str(li))
+                traci.vehicle.setStop(vid, edge, pos=pos, laneIndex=li, duration=1e9)
+
+
+def add_pois(traci: Any, router: Router, status: np.ndarray, uavs: list[Uav]) -> None:
+    """A marker per PBP (grey; red where the belief knows it blocked) and per UAV."""
+    g = router.g
+    for k in range(g.n_pbps):
+        x, y = g.xy[g.n_vertices + k]
+        color = PBP_RED if status[k] == BLOCKED else PBP_GREY
+        traci.poi.add(f"pbp_{router.pbp_name(k)}", float(x), float(y), color, "pbp", 50,
+                      width=4.0, height=4.0)
+    for j, uav in enumerate(uavs):
+        traci.poi.add(f"uav{j}", uav.x, uav.y, (250, 170, 0, 255), "uav", 100,
+                      width=6.0, height=6.0)
+        uav.track.append((0.0, uav.x, uav.y))
+
+
+def add_background(traci: Any, router: Router, world: np.ndarray, cfg: CosimConfig,
+                   seed: int) -> list[tuple[float, tuple[str, ...]]]:
+    """Seeded random trips that know the closures (locals avoid the blocked roads).
+
+    Returns each added trip's departure time (s) and its first two edges.
+    """
+    count = int(cfg.background_vehicles)
+    if count <= 0:
+        return []
+    # at most one vehicle per BACKGROUND_SPACING_M of lane: denser traffic gridlocks small towns
+    lane_m = sum(router.length(lane) for lane in router.ng.passenger_lane.values())
+    count = min(count, max(1, int(lane_m / BACKGROUND_SPACING_M)))
+    rng = np.random.default_rng([seed, 31337])
+    closed = set(blocked_edges(router, world))
+    for e in closed:
+        traci.edge.adaptTraveltime(e, 1e7)
+    edges = sorted(router.ng.successors)
+    departures: list[tuple[float, tuple[str, ...]]] = []
+    for i in range(count * 5):
+        if len(departures) >= count:
+            break
+        a, b = rng.choice(len(edges), size=2, replace=False)
+        rt = traci.simulation.findRoute(edges[a], edges[b], vType=BACKGROUND_TYPE)
+        if not rt.edges or rt.travelTime >= 1e6 or closed & set(rt.edges):
+            continue
+        rid = f"bg_route_{i}"
+        traci.route.add(rid, list(rt.edges))
+        depart = float(rng.uniform(0.0, cfg.background_window_s))
+        traci.vehicle.add(f"bg{i}", rid, typeID=BACKGROUND_TYPE, depart=f"{depart:.2f}",
+                          departLane="best", departSpeed="max")
+        departures.append((round(depart, 2), tuple(rt.edges[:2])))
+    for e in closed:
+        traci.edge.adaptTraveltime(e, -1.0)  # back to the default travel time
+    return departures

@@ -1,0 +1,90 @@
+"""A UGV's state in the co-simulation: where SUMO has it, where its route ends, the moves it has
+yet to make itself, and its odometer."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+
+@dataclass
+class Stop:
+    """The end of the UGV's current SUMO route: a stop ``pos_m`` metres along ``edge``.
+
+    ``is_goal``: the action ends at the UGV's goal; ``pbp``: the PBP it ends at (-1: a vertex);
+    ``pending``: SUMO refused the stop (too close to brake), it is asked again every step.
+    """
+
+    edge: str = ""
+    pos_m: float = 0.0
+    is_goal: bool = False
+    pbp: int = -1
+    pending: bool = False
+
+
+@dataclass
+class Hop:
+    """A turn the junction does not offer (a banned turn, a missing U-turn): the UGV's SUMO route
+    stops before it, and at that end the UGV moves itself onto ``legs[0]`` and drives on along
+    ``legs`` to ``end`` (edge, metres along it)."""
+
+    legs: list[str]
+    end: tuple[str, float]
+
+
+@dataclass
+class PendingMove:
+    """A move by ``moveToXY`` that SUMO carries out in the next step: the UGV lands ``landing_m``
+    metres along ``legs[0]`` and then drives ``legs``; ``odometer0_m`` is its
+    ``vehicle.getDistance`` when it was moved (the jump is not driven distance)."""
+
+    legs: list[str]
+    landing_m: float
+    odometer0_m: float
+
+
+@dataclass
+class TurnWait:
+    """A turn-back onto ``legs[0]`` that waits, stopped, for room; the action ends at ``end``."""
+
+    legs: list[str]
+    end: tuple[str, float]
+
+
+@dataclass
+class Ugv:
+    """One UGV: SUMO vehicle ``vid`` from vertex ``start`` to ``goal``.
+
+    ``edge``/``lane``/``s`` (m) are its last position on a road; inside a junction they keep it
+    and ``committed`` is the edge the junction leads it to.  Travel cost (m) is SUMO's driven
+    distance ``distance_m`` plus ``base_m`` of earlier incarnations of the vehicle (re-inserted)
+    minus ``jump_m``, the part of ``getDistance`` that comes from moves by ``moveToXY``.
+    """
+
+    vid: str
+    start: int
+    goal: int
+    inserted: bool = False
+    done: bool = False
+    edge: str = ""
+    lane: str = ""
+    s: float = 0.0
+    in_junction: bool = False
+    committed: str = ""
+    distance_m: float = 0.0
+    base_m: float = 0.0
+    jump_m: float = 0.0
+    stop: Stop = field(default_factory=Stop)
+    hop: Hop | None = None
+    move: PendingMove | None = None
+    turn_wait: TurnWait | None = None
+    track: list[tuple[float, float, float]] = field(default_factory=list)
+
+    @property
+    def cost(self) -> float:
+        """Metres driven so far."""
+        return self.base_m + self.distance_m - self.jump_m
+
+    def restart_odometer(self) -> None:
+        """The vehicle is inserted anew: what it drove so far becomes ``base_m``."""
+        self.base_m = self.cost
+        self.distance_m = self.jump_m = 0.0
