@@ -24,9 +24,10 @@ import numpy as np
 
 from cosim.mission import Mission
 from networks.generators import generate
-from networks.sumo_net import read_net, scenario_to_net
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import read_net
 from sap.mcts import MCTSConfig
-from sap.planners import NO_UAV, make_planner
+from sap.registry import NO_UAV, make_planner
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
 from sap.worlds import trial_world
@@ -51,7 +52,7 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     if graph_row is None:
         graph = run_trial(ng.graph, make_planner(planner, ng.graph, team, cfg, world=world), world, team,
                           uav_starts, np.random.default_rng([seed, 0, 1]))
-        g_cost, g_reached, g_steps = graph.cost, graph.reached, graph.steps
+        g_cost, g_reached, g_steps = graph.cost, graph.reached, graph.decisions
     else:  # the graph simulator does not depend on SUMO: reuse its row
         g_cost, g_reached = graph_row["graph_cost"], graph_row["graph_reached"]
         g_steps = graph_row["graph_decisions"]

@@ -27,7 +27,9 @@ from sap.status import OPEN, UNKNOWN, at_node
 
 
 def run(sampler, beliefs: int, rng: np.random.Generator, pred: LIAPPredictor) -> dict:
-    rhos, agree, times = [], [], []
+    rhos: list[float] = []
+    agree: list[bool] = []
+    times: list[float] = []
     while len(rhos) < beliefs:
         scn = sampler(rng)
         g = build_graph(scn)

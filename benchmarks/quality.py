@@ -23,7 +23,7 @@ from networks.generators import generate
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
 from sap.paths import BatchedPaths
-from sap.planners import NO_UAV, make_planner
+from sap.registry import NO_UAV, make_planner
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
 from sap.worlds import trial_world
@@ -41,7 +41,7 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     goals = sorted({q for _, q in scn.ugvs})
     clair = sum(float(dist[goals.index(q)][0, s]) for s, q in scn.ugvs)
     return {"env": env, "seed": seed, "planner": planner, "ugvs": ugvs, "uavs": uavs,
-            "rollouts": rollouts, "cost": res.cost, "reached": res.reached, "steps": res.steps,
+            "rollouts": rollouts, "cost": res.cost, "reached": res.reached, "steps": res.decisions,
             "plan_time_mean_s": res.plan_time_mean_s, "ap_time_mean_s": res.ap_time_mean_s,
             "clairvoyant": clair}
 
@@ -49,7 +49,7 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
 def summarise(rows: list[dict]) -> None:
     for env in sorted({r["env"] for r in rows}):
         sub = [r for r in rows if r["env"] == env]
-        by = {}
+        by: dict[str, dict[int, dict]] = {}
         for r in sub:
             by.setdefault(r["planner"], {})[r["seed"]] = r
         base = by.get("ctp", {})

@@ -4,7 +4,7 @@ faster is it?
     python benchmarks/rerun_check.py reports/paper_table1 --seed 0 [--workers 2] [--env random]
 
 Takes the rows of ``--seed`` from ``DIR/results.csv``, reruns each as the batch would (the tasks
-come from ``DIR/config.toml`` through :func:`cosim.batch.expand`) and reports the rows whose cost
+come from ``DIR/config.toml`` through :func:`cosim.batch_config.expand`) and reports the rows whose cost
 per UGV or number of decisions differ, and the summed run wall time then and now (CPU seconds:
 each run is single-threaded).
 """
@@ -16,7 +16,9 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from cosim.batch import expand, load_config, read_results, run_key, run_one
+from cosim.batch import run_one
+from cosim.batch_config import expand, load_config
+from cosim.results import read_results, run_key
 
 
 def main() -> None:

@@ -1,1 +1,14 @@
-"""cosim: the command line (and, later, the libsumo co-simulation loop and the batch runner)."""
+"""cosim: the applications on top of the planners.
+
+- :mod:`cosim.cli`: the ``cosim`` command line (the one place that turns errors into exit codes);
+- :mod:`cosim.mission`: the SUMO co-simulation of one mission (libsumo), a package;
+- :mod:`cosim.pipeline`: the run pipeline shared by ``sim``, ``batch`` and ``run``;
+- :mod:`cosim.rows`: the one result-row schema of a run;
+- :mod:`cosim.runner`: ``cosim run``: a mission to a complete run folder;
+- :mod:`cosim.batch`: ``cosim batch``: seeded experiment grids to ``results.csv``;
+- :mod:`cosim.pool`: the process pool of the batch (Ray where a study outgrows one machine);
+- :mod:`cosim.report`: ``cosim report``: tables and plots of a batch;
+- :mod:`cosim.trajectory_plot`: the figure of one mission;
+- :mod:`cosim.uav`: UAV flight kinematics of the co-simulation;
+- :mod:`cosim.gnn_pipeline`: ``cosim train-gnn``: the GNN's data and training.
+"""

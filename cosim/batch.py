@@ -1,6 +1,6 @@
 """``cosim batch``: seeded experiment grids to ``results.csv``, on a process pool or on Ray.
 
-Config (TOML)::
+Config (TOML, see :mod:`cosim.batch_config`)::
 
     name = "smoke"
     seeds = 3                    # seeds 0..2 (or a list of seeds; first_seed shifts the range)
@@ -40,194 +40,34 @@ from __future__ import annotations
 
 import csv
 import hashlib
-import io
 import json
-import math
 import os
 import sys
 import time
 import tomllib
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from tqdm import tqdm
 
-from cosim.mission import CosimConfig, Mission
+from cosim.batch_config import BatchConfig, ConfigError, expand, load_config
+from cosim.mission import CosimConfig
+from cosim.pipeline import execute, prepare_run
 from cosim.pool import run_pool
-from networks.generators import ENVIRONMENTS, generate
-from networks.sumo_net import read_net, scenario_to_net
+from cosim.results import COLUMNS, KEY, error_row, parse_results, repair_results, run_key, write_atomic
+from cosim.rows import csv_row, result_row
+from networks.generators import generate
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import read_net
 from networks.team import choose_team
 from osm_import.importer import import_osm
-from sap.errors import InputError
-from sap.folders import FolderLock, check_name, claim, is_complete
+from sap.folders import FolderLock, claim, is_complete
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
-from sap.planners import NO_UAV, PLANNERS, make_planner
+from sap.registry import make_planner
 from sap.scenario import load_scenario
-from sap.simulator import run_trial
-from sap.worlds import trial_world
-
-KEY = ["env", "mode", "planner", "ugvs", "uavs", "rollouts", "seed"]
-COLUMNS = [*KEY, "env_kind", "cost", "cost_per_ugv", "mission_time_s", "decisions",
-           "plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s", "reached", "error", "wall_s"]
-TIMING = ("plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s", "wall_s")
-_TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
-        "uav_speed_ratio", "environments"}
-_ENV = {"family", "scenario", "net", "osm", "label"}
-
-
-class ConfigError(InputError):
-    """A malformed batch config; the message names the key."""
-
-
-@dataclass
-class Env:
-    label: str
-    kind: str  # family | scenario | net | osm
-    value: str
-
-
-@dataclass
-class BatchConfig:
-    name: str
-    seeds: list[int]
-    planners: list[str]
-    teams: list[tuple[int, int]]
-    rollouts: list[int]
-    modes: list[str]
-    top_k: int
-    uav_speed_ratio: float
-    environments: list[Env]
-
-
-def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
-    vals = value if isinstance(value, list) else [value]
-    if not vals or any(isinstance(v, bool) or not isinstance(v, int) or v < minimum for v in vals):
-        raise ConfigError(f"config: '{key}' must be an integer >= {minimum} or a list of them")
-    return vals
-
-
-def load_config(path: str | Path) -> BatchConfig:
-    """Parse and check a batch config; errors name the offending key."""
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"config file not found: {p}")
-    try:
-        raw = tomllib.loads(p.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ConfigError(f"config: {p.name} is not valid TOML ({exc})") from None
-    extra = sorted(set(raw) - _TOP)
-    if extra:
-        raise ConfigError(f"config: unknown key '{extra[0]}'")
-    for req in ("seeds", "planners", "teams", "environments"):
-        if req not in raw:
-            raise ConfigError(f"config: missing key '{req}'")
-    first = _int_list(raw.get("first_seed", 0), "first_seed")[0]
-    seeds_raw = raw["seeds"]
-    if isinstance(seeds_raw, list):
-        seeds = _int_list(seeds_raw, "seeds")
-    else:
-        seeds = list(range(first, first + _int_list(seeds_raw, "seeds", 1)[0]))
-    planners = raw["planners"]
-    if not isinstance(planners, list) or not planners or any(x not in PLANNERS for x in planners):
-        raise ConfigError(f"config: 'planners' must be a list of {', '.join(PLANNERS)}")
-    teams = raw["teams"]
-    if (not isinstance(teams, list) or not teams
-            or any(not isinstance(t, list) or len(t) != 2 for t in teams)):
-        raise ConfigError("config: 'teams' must be a list of [ugvs, uavs] pairs")
-    team_pairs = []
-    for t in teams:
-        u, m = _int_list(t[0], "teams", 1)[0], _int_list(t[1], "teams", 0)[0]
-        team_pairs.append((u, m))
-    rollouts = _int_list(raw.get("rollouts", 1000), "rollouts", 1)
-    modes = raw.get("modes", ["graph"])
-    modes = modes if isinstance(modes, list) else [modes]
-    if not modes or any(m not in ("graph", "sumo") for m in modes):
-        raise ConfigError("config: 'modes' must be a list of \"graph\" and/or \"sumo\"")
-    top_k = _int_list(raw.get("top_k", 1), "top_k", 1)[0]
-    ratio = raw.get("uav_speed_ratio", 3.0)
-    if (isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or not math.isfinite(ratio)
-            or ratio <= 0):
-        raise ConfigError("config: 'uav_speed_ratio' must be a positive finite number")
-    envs_raw = raw["environments"]
-    if not isinstance(envs_raw, list) or not envs_raw:
-        raise ConfigError("config: 'environments' must be a non-empty array of tables")
-    envs: list[Env] = []
-    for i, e in enumerate(envs_raw):
-        if not isinstance(e, dict):
-            raise ConfigError(f"config: environments[{i}] must be a table")
-        bad = sorted(set(e) - _ENV)
-        if bad:
-            raise ConfigError(f"config: unknown key '{bad[0]}' in environments[{i}]")
-        kinds = [k for k in ("family", "scenario", "net", "osm") if k in e]
-        if len(kinds) != 1:
-            raise ConfigError(f"config: environments[{i}] needs exactly one of family, scenario, "
-                              f"net, osm")
-        kind = kinds[0]
-        value = str(e[kind])
-        if kind == "family" and value not in ENVIRONMENTS:
-            raise ConfigError(f"config: environments[{i}].family must be one of "
-                              f"{', '.join(ENVIRONMENTS)}")
-        if kind != "family":
-            vp = (p.parent / value) if not Path(value).is_absolute() else Path(value)
-            if not vp.exists():
-                raise ConfigError(f"config: environments[{i}].{kind} file not found: {value}")
-            value = str(vp.resolve())
-        label = e.get("label", value if kind == "family" else Path(value).name.split(".")[0])
-        if not isinstance(label, str):
-            raise ConfigError(f"config: environments[{i}].label must be a string")
-        try:
-            check_name(label, f"config: environments[{i}].label")
-        except ValueError as exc:
-            raise ConfigError(f"{exc}{'' if 'label' in e else ' (set label)'}") from None
-        envs.append(Env(label, kind, value))
-    labels = [e.label for e in envs]
-    if len(set(labels)) != len(labels):
-        raise ConfigError("config: two environments have the same label (set 'label')")
-    name = raw.get("name", p.stem)
-    if not isinstance(name, str):
-        raise ConfigError("config: 'name' must be a string")
-    try:
-        check_name(name, "config: 'name'")
-    except ValueError as exc:
-        raise ConfigError(str(exc)) from None
-    return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
-                       float(ratio), envs)
-
-
-def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
-    """Every run of the grid as a plain dict (the task sent to a worker)."""
-    runs: list[dict[str, Any]] = []
-    seen: set[tuple] = set()
-    # seed-major order: a batch stopped early has the same seeds done in every cell
-    for seed in cfg.seeds:
-        for env in cfg.environments:
-            value = env.value if env.kind != "osm" else str(out / "districts" / env.label /
-                                                            "district.net.xml")
-            kind = "net" if env.kind == "osm" else env.kind
-            for mode in cfg.modes:
-                for ugvs, uavs in cfg.teams:
-                    for planner in cfg.planners:
-                        m = 0 if planner in NO_UAV else uavs
-                        for rollouts in cfg.rollouts:
-                            key = (env.label, mode, planner, ugvs, m, rollouts, seed)
-                            if key in seen:
-                                continue
-                            seen.add(key)
-                            runs.append({"env": env.label, "mode": mode, "planner": planner,
-                                         "ugvs": ugvs, "uavs": m, "rollouts": rollouts,
-                                         "seed": seed, "env_kind": kind, "env_value": value,
-                                         "top_k": cfg.top_k,
-                                         "uav_speed_ratio": cfg.uav_speed_ratio,
-                                         "cache": str(out / "nets")})
-    return runs
-
-
-def run_key(row: dict[str, Any]) -> tuple:
-    return (str(row["env"]), str(row["mode"]), str(row["planner"]), int(row["ugvs"]),
-            int(row["uavs"]), int(row["rollouts"]), int(row["seed"]))
+from sap.speeds import Speeds
 
 
 def _cached_net(scn: Any, cache: Path, name: str) -> Path:
@@ -289,159 +129,20 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         assert scn is not None
         graph = build_graph(scn)
         team = scn.ugvs
-    uav_starts = [team[j % len(team)][0] for j in range(uavs)]
-    if scn is not None and ng is None and scn.uavs:
-        uav_starts = [scn.uavs[j] if j < len(scn.uavs) else team[j % len(team)][0]
-                      for j in range(uavs)]
-    world = trial_world(graph, team, seed, 0)
-    cfg = MCTSConfig(rollouts=int(task["rollouts"]), uav_speed_ratio=float(task["uav_speed_ratio"]))
-    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]), world=world)
+    # a scenario's own UAV starts are its vertices: they hold on the graph built from it only
+    listed = scn.uavs if scn is not None and ng is None else []
+    prep = prepare_run(graph, team, task["planner"], uavs, seed, 0, listed, ng)
+    speeds = Speeds(uav_ratio=float(task["uav_speed_ratio"]))  # (at the planners' scale)
+    cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds)
+    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
+                           world=prep.world)
     rng = np.random.default_rng([seed, 0, 1])
-    if mode == "graph":
-        res = run_trial(graph, planner, world, team, uav_starts, rng,
-                        uav_speed_ratio=float(task["uav_speed_ratio"]))
-        costs, t_mission, steps = res.cost_per_ugv, res.mission_time_s, res.steps
-        plan, ap, reached, err = res.plan_times_s, res.ap_times_s, res.reached, ""
-    else:
-        cos = CosimConfig(uav_speed_ratio=float(task["uav_speed_ratio"]))
-        res = Mission(ng, planner, world, team, uav_starts, rng, cos, seed=seed).run()
-        costs, t_mission, steps = res.cost_per_ugv, res.mission_time_s, res.decisions
-        plan, ap, reached, err = res.plan_times_s, res.ap_times_s, res.reached, res.error
-    return {"cost": round(float(sum(costs)), 4), "cost_per_ugv": ";".join(f"{c:.4f}" for c in costs),
-            "mission_time_s": round(float(t_mission), 3), "decisions": steps,
-            "plan_time_mean_s": round(float(np.mean(plan)) if plan else 0.0, 6),
-            "plan_time_max_s": round(float(np.max(plan)) if plan else 0.0, 6),
-            "ap_time_mean_s": round(float(np.mean(ap)) if ap else 0.0, 6),
-            "reached": bool(reached), "error": err}
-
-
-_INT_KEYS = ("ugvs", "uavs", "rollouts", "seed")
-_FLOAT_KEYS = ("cost", "mission_time_s", "plan_time_mean_s", "plan_time_max_s", "ap_time_mean_s",
-               "wall_s")
-
-
-def _row_problem(row: dict[str, str]) -> str:
-    """Why a parsed line of ``results.csv`` is not a row ('' when it is one)."""
-    if any(row.get(k) in (None, "") for k in KEY):
-        return "a key field is empty"
-    for k in _INT_KEYS:
-        try:
-            int(row[k])
-        except ValueError:
-            return f"{k} is not an integer"
-    for k in _FLOAT_KEYS:
-        v = row.get(k)
-        if v not in (None, ""):
-            try:
-                float(v)
-            except ValueError:
-                return f"{k} is not a number"
-    return ""
-
-
-@dataclass
-class Results:
-    """The readable rows of a ``results.csv`` and the lines that are not (number, text, why)."""
-
-    header: list[str]
-    rows: list[dict[str, str]]
-    bad: list[tuple[int, str, str]]
-
-    def text(self) -> str:
-        """The readable part as CSV text (header and rows, in file order)."""
-        buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=self.header, extrasaction="ignore")
-        w.writeheader()
-        w.writerows(self.rows)
-        return buf.getvalue()
-
-
-def read_results(path: Path) -> list[dict[str, str]]:
-    """The readable rows of ``results.csv`` (see :func:`parse_results`)."""
-    return parse_results(path).rows
-
-
-def parse_results(path: Path) -> Results:
-    """Parse ``results.csv`` without changing it; damaged lines are set apart, never fatal.
-
-    The header must hold at least the key columns and ``cost`` (else ConfigError naming the ones
-    missing).  A line is damaged when it is cut short, has the wrong number of fields, repeats the
-    header, or has a key or a number that does not parse.
-    """
-    if not path.exists():
-        return Results(list(COLUMNS), [], [])
-    raw = path.read_bytes().decode("utf-8", errors="replace")
-    lines = raw.split("\n")
-    last_cut = not raw.endswith("\n")
-    lines = lines[:-1] if raw.endswith("\n") else lines
-    if not lines or not lines[0].strip():
-        return Results(list(COLUMNS), [], [(i + 1, ln, "not a row") for i, ln in enumerate(lines)
-                                           if ln.strip()])
-    header = next(csv.reader([lines[0]]))
-    missing = [c for c in [*KEY, "cost"] if c not in header]
-    if missing:
-        raise ConfigError(f"{path}: not a batch results file (columns missing: {', '.join(missing)})")
-    rows: list[dict[str, str]] = []
-    bad: list[tuple[int, str, str]] = []
-    for i, line in enumerate(lines[1:], start=2):
-        if not line.strip():
-            continue
-        if last_cut and i == len(lines):
-            bad.append((i, line, "cut short"))
-            continue
-        try:
-            fields = next(csv.reader([line]))
-        except csv.Error:
-            bad.append((i, line, "not CSV"))
-            continue
-        if fields == header:
-            bad.append((i, line, "a second header"))
-            continue
-        if len(fields) != len(header):
-            bad.append((i, line, f"{len(fields)} fields, not {len(header)}"))
-            continue
-        row = dict(zip(header, fields, strict=True))
-        why = _row_problem(row)
-        if why:
-            bad.append((i, line, why))
-        else:
-            rows.append(row)
-    return Results(header, rows, bad)
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with tmp.open("w", newline="") as fh:
-        fh.write(text)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
-
-
-def repair_results(path: Path, retry: set[tuple] | None = None,
-                   res: Results | None = None) -> tuple[list[dict[str, str]], int, int]:
-    """Make ``results.csv`` exactly header + readable rows, without the error rows to run again.
-
-    ``retry``: keys whose error rows are dropped (they are run again now).  Damaged lines are
-    appended to ``results.damaged.csv`` (nothing is lost).  Returns (rows kept, damaged lines,
-    error rows dropped); ``res``: the file already parsed.  Call it only while holding the
-    folder lock.
-    """
-    res = res or parse_results(path)
-    if not path.exists():
-        return [], 0, 0
-    if res.header != COLUMNS:
-        raise ConfigError(f"{path}: its columns are not those of this version "
-                          f"({', '.join(COLUMNS)}); use a new --out")
-    keep = [r for r in res.rows if not (r.get("error") and run_key(r) in (retry or set()))]
-    dropped = len(res.rows) - len(keep)
-    if res.bad:
-        with path.with_name("results.damaged.csv").open("a") as fh:
-            for n, line, why in res.bad:
-                fh.write(f"# line {n}: {why}\n{line}\n")
-    if res.bad or dropped:
-        _write_atomic(path, Results(res.header, keep, []).text())
-    return keep, len(res.bad), dropped
+    base = CosimConfig()
+    cosim = None if mode == "graph" else base.replace(
+        speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
+    row = csv_row(result_row(execute(prep, planner, rng, speeds, cosim, seed)))
+    del row["blocked_found"]  # (results.csv keeps its columns)
+    return row
 
 
 def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
@@ -452,7 +153,7 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
             envs[e.label] = f"family {e.value}"
         else:
             envs[e.label] = f"{e.kind} sha256 {hashlib.sha256(Path(e.value).read_bytes()).hexdigest()}"
-    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.uav_speed_ratio, "environments": envs}
+    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio, "environments": envs}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
@@ -521,10 +222,10 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
         old = json.loads((out / "batch.json").read_text()).get("settings", {})
     merged = {**settings, "environments": {**old.get("environments", {}),
                                            **settings["environments"]}}
-    _write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
+    write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
     if not target.exists() or target.read_bytes() != cfg_path.read_bytes():
-        _write_atomic(target, cfg_path.read_text())
+        write_atomic(target, cfg_path.read_text())
     for env in cfg.environments:
         district = out / "districts" / env.label
         done = is_complete(district, "import-osm") or (district / "import.json").is_file()
@@ -592,14 +293,6 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
             _run_local(tasks, emit, workers or os.cpu_count() or 1)
     bar.close()
     return len(tasks), len(done)
-
-
-def error_row(task: dict[str, Any], message: str) -> dict[str, Any]:
-    """The row of a run that could not give a result (its error in the ``error`` column)."""
-    row: dict[str, Any] = {k: task[k] for k in KEY} | {"env_kind": task["env_kind"]}
-    return row | {"cost": "", "cost_per_ugv": "", "mission_time_s": "", "decisions": "",
-                  "plan_time_mean_s": "", "plan_time_max_s": "", "ap_time_mean_s": "",
-                  "reached": False, "error": message.replace("\n", " ")[:300], "wall_s": ""}
 
 
 def _run_local(tasks: list[dict], emit: Any, workers: int) -> None:

@@ -20,23 +20,26 @@ import click
 import numpy as np
 from tqdm import tqdm
 
-from cosim.batch import load_config, run_batch
+from cosim.batch import run_batch
+from cosim.batch_config import load_config
 from cosim.mission import CosimConfig
+from cosim.pipeline import execute, prepare_run
 from cosim.report import build_report
+from cosim.rows import RESULT_COLUMNS, csv_row, result_row
 from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
 from networks.generators import ENVIRONMENTS, generate
-from networks.sumo_net import bundled_net, scenario_to_net
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import bundled_net
 from osm_import.importer import import_osm
 from sap.errors import InputError
 from sap.exact import exact_values
 from sap.folders import check_claim, safe_name
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
-from sap.planners import NO_UAV, PLANNERS, make_planner
+from sap.registry import PLANNERS, make_planner
 from sap.scenario import Scenario, load_scenario, save_scenario
-from sap.simulator import run_trial
+from sap.speeds import Speeds
 from sap.stats import mean_ci95
-from sap.worlds import trial_world
 
 SEED = click.IntRange(min=0)
 
@@ -49,11 +52,10 @@ def _on_sigterm(signum: int, frame: object) -> None:
     raise Terminated()
 
 
-SIM_COLUMNS = [
-    "trial", "seed", "scenario", "planner", "n_ugvs", "n_uavs", "rollouts", "cost",
-    "cost_per_ugv", "mission_time_s", "steps", "plan_time_mean_s", "plan_time_max_s",
-    "ap_time_mean_s", "reached", "blocked_found",
-]
+#: one row per trial: the run schema of :mod:`cosim.rows` after the trial's key; ``steps`` repeats
+#: ``decisions`` (the name the design's contract gives it)
+SIM_COLUMNS = ["trial", "seed", "scenario", "planner", "ugvs", "uavs", "rollouts", *RESULT_COLUMNS,
+               "blocked_found", "steps"]
 
 
 @click.group()
@@ -124,13 +126,12 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
+    speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
-                     uav_speed_ratio=uav_speed_ratio)
-    try:  # (the clairvoyant bound is built again on each trial's own world below)
-        pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
-                          world=np.zeros(graph.n_pbps, dtype=bool))
-    except ValueError as exc:
-        raise InputError(str(exc)) from None
+                     speeds=speeds)
+    # (the clairvoyant bound is built again on each trial's own world below)
+    pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
+                      world=np.zeros(graph.n_pbps, dtype=bool))
     out_path = Path(out)
     if out_path.parent and not out_path.parent.exists():
         out_path.parent.mkdir(parents=True, exist_ok=True)
@@ -149,28 +150,20 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
         bar = tqdm(range(trials), desc=f"{planner} on {scn.name}", unit="trial", file=sys.stderr,
                    disable=None)
         for t in bar:
-            world = trial_world(graph, scn.ugvs, seed, t)
+            prep = prepare_run(graph, scn.ugvs, planner, len(scn.uavs), seed, t, scn.uavs)
             rng = np.random.default_rng([seed, t, 1])
             if planner == "clairvoyant":  # the bound reads each trial's own world
-                pl = make_planner(planner, graph, scn.ugvs, world=world)
-            uav_starts = [] if planner in NO_UAV else scn.uavs
-            res = run_trial(graph, pl, world, scn.ugvs, uav_starts, rng,
-                            uav_speed_ratio=uav_speed_ratio)
-            writer.writerow({
+                pl = make_planner(planner, graph, scn.ugvs, world=prep.world)
+            res = execute(prep, pl, rng, speeds)
+            row = result_row(res)
+            writer.writerow(csv_row({
                 "trial": t, "seed": seed, "scenario": scn.name, "planner": planner,
-                "n_ugvs": len(scn.ugvs), "n_uavs": len(uav_starts), "rollouts": rollouts,
-                "cost": round(res.cost, 4),
-                "cost_per_ugv": ";".join(f"{c:.4f}" for c in res.cost_per_ugv),
-                "mission_time_s": round(res.mission_time_s, 4), "steps": res.steps,
-                "plan_time_mean_s": round(res.plan_time_mean_s, 6),
-                "plan_time_max_s": round(res.plan_time_max_s, 6),
-                "ap_time_mean_s": round(res.ap_time_mean_s, 6), "reached": res.reached,
-                "blocked_found": len(res.blocked_found),
-            })
+                "ugvs": len(prep.team), "uavs": len(prep.uav_starts), "rollouts": rollouts,
+                **row, "steps": row["decisions"]}))
             fh.flush()
-            costs.append(res.cost)
+            costs.append(row["cost"])
             plan_times += res.plan_times_s
-            reached += res.reached
+            reached += row["reached"]
             m, _ = mean_ci95(costs)
             bar.set_postfix(mean_cost=f"{m:.1f}")
     m, ci = mean_ci95(costs)
@@ -283,15 +276,15 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
     stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
     out_dir = Path(out) if out else Path("runs") / safe_name(f"{stem}-{planner}-s{seed}")
     check_claim(out_dir, "run", force=force, recognise=is_run_folder)  # before any work
-    cosim_cfg = CosimConfig(uav_speed_ratio=uav_speed_ratio, ugv_max_speed_mps=ugv_speed,
+    cosim_cfg = CosimConfig(speeds=Speeds(ugv_speed, uav_speed_ratio),
                             step_length_s=step_length, background_vehicles=background_vehicles)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg)
     prep = prepare(spec)
-    ids = prep.ng.scenario.node_ids
+    ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)
-    click.echo(f"{stem}: {len(ids)} junctions, {len(prep.ng.roads)} roads, "
-               f"{prep.ng.graph.n_pbps} uncertain; {planner} with {len(prep.team)} UGV(s) "
+    click.echo(f"{stem}: {len(ids)} junctions, {len(prep.net.roads)} roads, "
+               f"{prep.net.graph.n_pbps} uncertain; {planner} with {len(prep.team)} UGV(s) "
                f"[{team}] and {len(prep.uav_starts)} UAV(s); seed {seed}", err=True)
 
     def live(ev: object) -> None:
@@ -304,7 +297,7 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
                f"(per UGV {', '.join(f'{c:.1f}' for c in summary['cost_per_ugv'])}), mission "
                f"{summary['mission_time_s']:.1f} s, {summary['decisions']} decisions, plan "
                f"{summary['plan_time_total_s']:.2f} s, wall {summary['wall_s']:.2f} s, "
-               f"{len(summary['blocked_found'])} blocked found -> {out_dir}")
+               f"{summary['blocked_found']} blocked found -> {out_dir}")
     if not res.reached:
         raise click.exceptions.Exit(1)
 

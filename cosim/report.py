@@ -24,8 +24,8 @@ import matplotlib
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from cosim.batch import parse_results
-from networks.sumo_net import NetworkError
+from cosim.results import parse_results
+from networks.sumo_tools import NetworkError
 from sap.stats import mean_ci95
 
 ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant"]
@@ -68,7 +68,7 @@ def load(results: Path) -> pd.DataFrame:
     return df
 
 
-def summarise(df: pd.DataFrame) -> pd.DataFrame:
+def cell_table(df: pd.DataFrame) -> pd.DataFrame:
     """One row per cell (see the module docstring)."""
     rows = []
     ok = df[df["ok"]]
@@ -129,6 +129,7 @@ def compare(df: pd.DataFrame, a: str, b: str) -> pd.DataFrame:
 
 
 def compare_md(tables: list[pd.DataFrame]) -> str:
+    """Markdown tables of the paired cost difference between the planners of several studies."""
     lines = ["Paired travel-cost difference, 100 * mean(cost_A - cost_B) / mean(cost_B) on the "
              "same seeds (positive: A drives further), ± 95% CI.", ""]
     for t in tables:
@@ -230,7 +231,7 @@ def reductions_md(summary: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def plots(summary: pd.DataFrame, out: Path) -> list[Path]:
+def study_plots(summary: pd.DataFrame, out: Path) -> list[Path]:
     """Bar plots of distance per planner (per environment and team) and of decision time."""
     matplotlib.use("Agg")
 
@@ -288,7 +289,7 @@ def build_report(out: str | Path) -> pd.DataFrame:
     df = load(results)
     if df.empty:
         raise NetworkError(f"{results} has no rows yet")
-    summary = summarise(df)
+    summary = cell_table(df)
     summary.to_csv(out / "summary.csv", index=False)
     (out / "table.md").write_text(table_md(summary))
     (out / "reductions.md").write_text(reductions_md(summary))
@@ -296,5 +297,5 @@ def build_report(out: str | Path) -> pd.DataFrame:
     pairs = [compare(df, a, b) for a, b in DEFAULT_PAIRS if a in planners and b in planners]
     if any(not t.empty for t in pairs):
         (out / "compare.md").write_text(compare_md(pairs))
-    plots(summary, out)
+    study_plots(summary, out)
     return summary

@@ -30,18 +30,19 @@ from typing import Any
 
 import numpy as np
 
-from cosim.mission import UGV_TYPE, CosimConfig, CosimEvent, Mission, MissionResult
-from cosim.plots import trajectory_png
-from networks.sumo_net import NetGraph, NetworkError, read_net, sha256_file
+from cosim.mission import UGV_TYPE, CosimConfig, CosimEvent, MissionResult
+from cosim.pipeline import Prepared, execute, prepare_run
+from cosim.rows import result_row
+from cosim.trajectory_plot import trajectory_png
+from networks.sumo_net import NetGraph, read_net
+from networks.sumo_tools import NetworkError, sha256_file
 from networks.team import choose_team, parse_junctions
-from sap.errors import InputError
+from sap.errors import InputError, UnsolvableError
 from sap.folders import staged_output
 from sap.mcts import MCTSConfig
-from sap.planners import make_planner
+from sap.registry import make_planner
 from sap.scenario import check_solvable
-from sap.worlds import UnsolvableError, trial_world
 
-SCOUTING = ("sap", "sap-dap", "sap-iap", "sap-liap")
 EVENT_COLUMNS = ["time_s", "robot", "event", "x", "y", "pbp", "status"]
 
 
@@ -64,16 +65,6 @@ class MissionSpec:
     cosim: CosimConfig = field(default_factory=CosimConfig)
 
 
-@dataclass
-class Prepared:
-    """A mission ready to run: the network, the team (vertices) and the hidden world."""
-
-    ng: NetGraph
-    team: list[tuple[int, int]]
-    uav_starts: list[int]
-    world: np.ndarray
-
-
 def prepare(spec: MissionSpec) -> Prepared:
     """Read the network, resolve the team and draw the hidden world (bad input: NetworkError)."""
     keep = {t.strip() for text in (spec.starts, spec.goals) if text for t in text.split(",")}
@@ -93,18 +84,15 @@ def prepare(spec: MissionSpec) -> Prepared:
         check_solvable(ng.scenario.with_team(ugvs=team, uavs=[]))
     except InputError as exc:  # (a scenario error: name the network it comes from)
         raise NetworkError(f"{ng.path.name}: {exc}") from None
-    n_uavs = spec.uavs if spec.planner in SCOUTING else 0
-    uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
     try:
-        world = trial_world(ng.graph, team, spec.seed, spec.trial)
+        return prepare_run(ng.graph, team, spec.planner, spec.uavs, spec.seed, spec.trial, ng=ng)
     except UnsolvableError as exc:
         raise NetworkError(f"{ng.path.name}: {exc}") from None
-    return Prepared(ng, team, uav_starts, world)
 
 
 def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
     """The exact configuration of a mission (``config.json``)."""
-    ids = prep.ng.scenario.node_ids
+    ids = prep.net.scenario.node_ids
 
     def version(dist: str) -> str:
         try:
@@ -120,9 +108,9 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
         "starts_resolved": [ids[s] for s, _ in prep.team],
         "goals_resolved": [ids[g] for _, g in prep.team],
         "uav_starts": [ids[s] for s in prep.uav_starts],
-        "hazard": prep.ng.hazard,
-        "uncertain_roads": int(prep.ng.graph.n_pbps),
-        "skipped_edges": prep.ng.skipped,
+        "hazard": prep.net.hazard,
+        "uncertain_roads": int(prep.net.graph.n_pbps),
+        "skipped_edges": prep.net.skipped,
         "rerun": _rerun_command(spec),
         "versions": {d: version(d) for d in ("sap-cosim", "eclipse-sumo", "libsumo", "torch")},
     })
@@ -135,8 +123,8 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--ugvs", str(spec.ugvs), "--uavs", str(spec.uavs), "--seed", str(spec.seed),
              "--trial", str(spec.trial), "--rollouts", str(spec.rollouts), "--top-k",
              str(spec.top_k), "--max-depth", str(spec.max_depth), "--exploration",
-             str(spec.exploration), "--uav-speed-ratio", str(c.uav_speed_ratio),
-             "--ugv-speed", str(c.ugv_max_speed_mps), "--step-length", str(c.step_length_s),
+             str(spec.exploration), "--uav-speed-ratio", str(c.speeds.uav_ratio),
+             "--ugv-speed", str(c.speeds.ugv_mps), "--step-length", str(c.step_length_s),
              "--background-vehicles", str(c.background_vehicles)]
     if spec.starts:
         parts += ["--starts", spec.starts]
@@ -170,43 +158,33 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
          on_event: Any) -> tuple[MissionResult, dict[str, Any]]:
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration,
-                     uav_speed_ratio=spec.cosim.uav_speed_ratio)
-    try:
-        planner = make_planner(spec.planner, prep.ng.graph, prep.team, cfg, top_k=spec.top_k,
-                               world=prep.world)
-    except ValueError as exc:
-        raise NetworkError(str(exc)) from None
+                     speeds=spec.cosim.speeds.planning())
+    planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
+                           world=prep.world)
     fcd = None
     if out is not None:
         (out / "config.json").write_text(json.dumps(config_record(spec, prep), indent=1) + "\n")
         fcd = out / "fcd.xml"
-    mission = Mission(prep.ng, planner, prep.world, prep.team, prep.uav_starts,
-                      np.random.default_rng([spec.seed, spec.trial, 1]), spec.cosim,
-                      seed=spec.seed, fcd_path=fcd, on_event=on_event)
-    res = mission.run()
-    summary = summarise(spec, prep, res)
+    res = execute(prep, planner, np.random.default_rng([spec.seed, spec.trial, 1]),
+                  cfg.speeds, spec.cosim, seed=spec.seed, fcd_path=fcd, on_event=on_event)
+    assert isinstance(res, MissionResult)
+    summary = mission_summary(spec, prep, res)
     if out is not None:
         write_outputs(out, spec, prep, res, summary)
     return res, summary
 
 
-def summarise(spec: MissionSpec, prep: Prepared, res: MissionResult) -> dict[str, Any]:
-    """``summary.json``: metres, seconds."""
-    plan = np.asarray(res.plan_times_s) if res.plan_times_s else np.zeros(1)
-    ap = np.asarray(res.ap_times_s) if res.ap_times_s else np.zeros(1)
+def mission_summary(spec: MissionSpec, prep: Prepared, res: MissionResult) -> dict[str, Any]:
+    """``summary.json``: the mission's key, the run row of :mod:`cosim.rows` (``blocked_found`` a
+    count; the roads are ``blocked_roads``) and the co-simulation's own figures (metres,
+    seconds)."""
     overhead = max(res.wall_s - res.plan_time_s, 0.0)
     return {
         "net": Path(spec.net).name, "planner": spec.planner, "seed": spec.seed,
-        "trial": spec.trial, "n_ugvs": len(prep.team), "n_uavs": len(prep.uav_starts),
-        "reached": res.reached, "error": res.error,
-        "cost_per_ugv": [round(c, 3) for c in res.cost_per_ugv], "cost": round(res.cost, 3),
-        "mission_time_s": round(res.mission_time_s, 3), "decisions": res.decisions,
-        "plan_time_total_s": round(res.plan_time_s, 4),
-        "plan_time_mean_s": round(float(plan.mean()), 5),
-        "plan_time_max_s": round(float(plan.max()), 5),
-        "ap_time_mean_s": round(float(ap.mean()), 6),
-        "observations": res.observations, "blocked_found": res.blocked_found,
-        "blocked_in_world": int(prep.world.sum()), "uncertain_roads": int(prep.ng.graph.n_pbps),
+        "trial": spec.trial, "ugvs": len(prep.team), "uavs": len(prep.uav_starts),
+        **result_row(res), "blocked_roads": res.blocked_found,
+        "plan_time_total_s": round(res.plan_time_s, 4), "observations": res.observations,
+        "blocked_in_world": int(prep.world.sum()), "uncertain_roads": int(prep.net.graph.n_pbps),
         "wall_s": round(res.wall_s, 3), "overhead_s": round(overhead, 3),
         "overhead_fraction": round(overhead / res.wall_s, 4) if res.wall_s > 0 else 0.0,
         "sim_steps": res.sim_steps, "teleports": res.teleports,
@@ -227,9 +205,9 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
     title = (f"{spec.planner} on {Path(spec.net).name}: cost {res.cost:.0f} m, "
              f"{res.mission_time_s:.0f} s, {res.decisions} decisions")
-    trajectory_png(prep.ng, res.ugv_tracks, res.uav_tracks, res.pbp_status, prep.team,
+    trajectory_png(prep.net, res.ugv_tracks, res.uav_tracks, res.pbp_status, prep.team,
                    out / "trajectory.png", title, attribution=_attribution(Path(spec.net)))
-    write_replay(out, prep.ng, res, spec.cosim.step_length_s)
+    write_replay(out, prep.net, res, spec.cosim.step_length_s)
 
 
 def _attribution(net: Path) -> str:

@@ -23,6 +23,7 @@ class Uav:
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     def fly_to(self, target: int | None, xy: tuple[float, float] | None) -> None:
+        """Head for PBP ``target`` at ``xy`` (m); ``None`` hovers."""
         self.target = target
         self.goal_xy = xy
 

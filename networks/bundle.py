@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from networks.generators import ENVIRONMENTS, generate
-from networks.sumo_net import scenario_to_net
+from networks.scenario_net import scenario_to_net
 
 DATA = Path(__file__).parent / "data"
 BUNDLE_SEED = 0
@@ -18,6 +18,7 @@ BUNDLE_UGVS = 3
 
 
 def main() -> int:
+    """Write ``networks/data/<env>.net.xml`` for every environment; returns the exit status (0)."""
     for env in ENVIRONMENTS:
         scn = generate(env, BUNDLE_SEED, BUNDLE_UGVS, 1)
         path = scenario_to_net(scn, DATA / f"{env}.net.xml")

@@ -24,13 +24,16 @@ from collections.abc import Callable
 import numpy as np
 from scipy.spatial import Delaunay
 
-from sap.scenario import Edge, Scenario, ScenarioError, check_solvable, components
+from sap.errors import ScenarioError
+from sap.scenario import Edge, Scenario, check_solvable, components
 
 ENVIRONMENTS = ("bridges", "islands", "random")
 
 
 def _scenario(name: str, xy: np.ndarray, pairs: list[tuple[int, int, float]],
               ugvs: list[tuple[int, int]], n_uavs: int) -> Scenario:
+    """The scenario of vertices ``xy`` (metres) and roads ``(u, v, p)`` (length = straight distance);
+    UAV ``j`` starts at UGV ``j mod N``'s start.  ScenarioError unless every goal is reachable."""
     ids = [f"v{i}" for i in range(len(xy))]
     edges = [Edge(u, v, float(np.hypot(*(xy[u] - xy[v]))), float(round(p, 4))) for u, v, p in pairs]
     uavs = [ugvs[j % len(ugvs)][0] for j in range(n_uavs)]
@@ -40,11 +43,13 @@ def _scenario(name: str, xy: np.ndarray, pairs: list[tuple[int, int, float]],
 
 
 def _connected(n: int, pairs: list[tuple[int, int]]) -> bool:
+    """True when the undirected graph of ``n`` vertices and edges ``pairs`` is connected."""
     return len(set(components(n, pairs))) == 1
 
 
 def _route_length(n: int, xy: np.ndarray, pairs: list[tuple[int, int]], s: int, g: int,
                   banned: set[tuple[int, int]]) -> float:
+    """Shortest road distance ``s`` -> ``g`` (metres, straight edges) without the ``banned`` edges."""
     adj: list[list[tuple[int, float]]] = [[] for _ in range(n)]
     for u, v in pairs:
         if (u, v) in banned:
@@ -67,7 +72,10 @@ def _route_length(n: int, xy: np.ndarray, pairs: list[tuple[int, int]], s: int, 
 
 
 def bridges(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
-    """River city: two banks (2 rows x 5 columns each, 40 m blocks) joined by three bridges."""
+    """River city: two banks (2 rows x 5 columns each, 40 m blocks) joined by three bridges.
+
+    The banks are about 70 m apart; at most 5 UGVs (starts on the top bank, goals on the bottom one).
+    """
     rng = np.random.default_rng([seed, 101])
     cols, spacing, river = 5, 40.0, 70.0
     if n_ugvs > cols:
@@ -110,7 +118,10 @@ def bridges(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
 
 
 def islands(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
-    """Rural villages: 2 x 3 villages of 4-5 vertices, 90 m apart, joined by long connectors."""
+    """Rural villages: 2 x 3 villages of 4-5 vertices, 90 m apart, joined by long connectors.
+
+    Starts in the left column of villages, goals in the right one (the farthest free vertex).
+    """
     rng = np.random.default_rng([seed, 202])
     rows, cols, spacing = 2, 3, 90.0
     xy: list[tuple[float, float]] = []
@@ -168,7 +179,10 @@ def islands(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
 
 
 def random_town(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
-    """Dense town: 16 vertices >= 20 m apart, Delaunay edges <= 40 m, 28-30 edges."""
+    """Dense town: 16 vertices >= 20 m apart in a 100 m square, Delaunay edges <= 40 m, 28-30 edges.
+
+    At most 8 UGVs; starts are the left-most vertices, each goal the farthest free vertex.
+    """
     rng = np.random.default_rng([seed, 303])
     n, side, min_gap, max_len = 16, 100.0, 20.0, 40.0
     if n_ugvs > n // 2:
@@ -229,7 +243,10 @@ GENERATORS: dict[str, Callable[[int, int, int], Scenario]] = {
 
 
 def generate(env: str, seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
-    """Generate one of :data:`ENVIRONMENTS` for ``seed`` with the given team."""
+    """Generate one of :data:`ENVIRONMENTS` for ``seed`` with the given team.
+
+    Raises :class:`sap.scenario.ScenarioError` for an unknown environment or a team it cannot hold.
+    """
     if env not in GENERATORS:
         raise ScenarioError(f"unknown environment {env!r} (choose from {', '.join(ENVIRONMENTS)})")
     if n_ugvs < 1 or n_uavs < 0:

@@ -1,215 +1,30 @@
-"""Scenario <-> SUMO network: netconvert out, sumolib in.
+"""A SUMO network read as a planning problem (:class:`NetGraph`, sumolib in).
 
-A scenario becomes a SUMO network through netconvert (plain node/edge XML in, ``.net.xml`` out): every
-road is a pair of opposite one-lane edges ``e<i>`` / ``-e<i>`` (a one-way road only ``e<i>``) with the
-road's length, and an
-uncertain road carries its blocking probability as the edge parameter ``pbp.p`` on both edges.  The
-scenario's UGV starts and goals are kept as junction parameters ``sap.starts`` / ``sap.goals`` (the
-indices of the UGVs that start / end there, ``;``-separated).
-
-Reading any ``.net.xml`` gives the planning graph (:class:`NetGraph`): junctions are vertices, every
-*road* (a SUMO edge that a passenger car may use, together with its opposite edge if there is one) is a
-graph edge whose length is the lane length (metres) and whose PBP sits at the lane's midpoint.  An edge
-without an opposite is a one-way road; it is always certain (a UGV turned back at a blocked PBP must
-drive back the way it came), so its ``pbp.p`` is ignored and counted.  Parallel edges between the same
-two junctions keep only the shortest.  A network in which no edge
-has ``pbp.p`` gets the default hazard of :func:`default_hazard`.  A malformed file (not XML, missing
-attributes, numbers that are not finite, edges whose junctions or connections whose edges or lanes
-are missing) raises :class:`NetworkError` with one line naming the element, never a sumolib traceback.
-
-SUMO tools run through :func:`run_tool`: the child never outlives the Python process.
+Junctions are vertices; every *road* (a SUMO edge that a passenger car may use, together with its
+opposite edge if there is one) is a graph edge whose length is the lane length (metres) and whose
+PBP sits at the lane's midpoint.  An edge without an opposite is a one-way road; it is always
+certain (a UGV turned back at a blocked PBP must drive back the way it came), so its ``pbp.p`` is
+ignored and counted.  Parallel edges between the same two junctions keep only the shortest.  A
+network in which no edge has ``pbp.p`` gets the hazard of :func:`seeded_hazard`.  A malformed file
+raises :class:`~networks.sumo_tools.NetworkError` with one line naming the element, never a sumolib
+traceback (:mod:`networks.net_check`).
 """
 
 from __future__ import annotations
 
-import hashlib
 import math
 import re
-import shutil
-import signal
-import subprocess
-import tempfile
-import threading
-import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import sumolib
 
-from sap.errors import InputError
+from networks.net_check import check_net_file
+from networks.sumo_tools import GOALS_PARAM, PBP_PARAM, STARTS_PARAM, VCLASS, NetworkError
 from sap.graph import RoadGraph, build_graph
-from sap.processes import child_preexec
 from sap.scenario import Edge, Scenario
-
-PBP_PARAM = "pbp.p"
-STARTS_PARAM = "sap.starts"
-GOALS_PARAM = "sap.goals"
-VCLASS = "passenger"
-DEFAULT_SPEED = 13.89  # m/s, 50 km/h
-
-
-class NetworkError(InputError):
-    """Bad network input; the message is one line naming the problem."""
-
-
-def sumo_binary(name: str) -> str:
-    """Path of a SUMO binary (``netconvert``, ``sumo``): from the eclipse-sumo wheel, else PATH."""
-    try:
-        import sumo  # the eclipse-sumo wheel
-
-        cand = Path(sumo.SUMO_HOME) / "bin" / name
-        if cand.exists():
-            return str(cand)
-    except ImportError:
-        pass
-    found = shutil.which(name)
-    if found is None:
-        raise NetworkError(f"SUMO binary {name!r} not found (pip install eclipse-sumo)")
-    return found
-
-
-def _hold_signals(pending: list[tuple[int, object]]) -> dict[int, object]:
-    """Replace Python SIGINT / SIGTERM handlers by one that records the signal (main thread only)."""
-    held: dict[int, object] = {}
-    if threading.current_thread() is not threading.main_thread():
-        return held  # Python runs signal handlers in the main thread only: nothing can land here
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        handler = signal.getsignal(sig)
-        if callable(handler):
-            held[sig] = handler
-            signal.signal(sig, lambda s, f: pending.append((s, f)))
-    return held
-
-
-def _release_signals(held: dict[int, object], pending: list[tuple[int, object]]) -> None:
-    """Put the handlers back and run them for what arrived meanwhile (they may raise)."""
-    for sig, handler in held.items():
-        signal.signal(sig, handler)  # type: ignore[arg-type]
-    while pending:
-        sig, frame = pending.pop(0)
-        held[sig](sig, frame)  # type: ignore[operator]
-
-
-def run_tool(cmd: list[str], cwd: str | Path) -> subprocess.CompletedProcess[str]:
-    """Run a SUMO tool, capturing its output as text; it never outlives the caller.
-
-    The child dies with this process (``PR_SET_PDEATHSIG``: SIGKILL included).  An exception while
-    it runs (KeyboardInterrupt, or the exception the CLI raises on SIGTERM) kills and reaps it before
-    going on; a SIGINT / SIGTERM that arrives while the child is being started is held until the
-    child can be killed (``subprocess.run`` would leave it running when interrupted inside ``Popen``).
-    """
-    pending: list[tuple[int, object]] = []
-    held = _hold_signals(pending)
-    try:
-        proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                                text=True, preexec_fn=child_preexec())
-    except BaseException:
-        _release_signals(held, pending)
-        raise
-    try:
-        _release_signals(held, pending)
-        out, err = proc.communicate()
-    except BaseException:
-        proc.kill()
-        proc.wait()
-        for stream in (proc.stdout, proc.stderr):
-            if stream is not None:
-                stream.close()
-        raise
-    return subprocess.CompletedProcess(cmd, proc.returncode, out, err)
-
-
-def netconvert_message(output: str) -> str:
-    """The line of netconvert's output that names the problem (its first ``Error:``), one line."""
-    lines = [ln.strip() for ln in (output or "").splitlines() if ln.strip()]
-    errors = [ln.removeprefix("Error:").strip() for ln in lines if ln.startswith("Error:")]
-    if errors:
-        return errors[0]
-    rest = [ln for ln in lines if not ln.startswith(("Warning:", "Quitting"))]
-    return rest[-1] if rest else "unknown failure"
-
-
-# SUMO's rule for ids (SUMOXMLDefinitions::isValidNetID): none of these characters, no leading ':'
-_BAD_ID_CHARS = set(" \t\n\r|\\'\";,<>&")
-
-
-def check_sumo_id(value: str, what: str) -> str:
-    """``value`` if netconvert accepts it as an id, else NetworkError naming it and why."""
-    if not value:
-        raise NetworkError(f"{what} id is empty (SUMO needs a non-empty id)")
-    bad = sorted({c for c in value if c in _BAD_ID_CHARS or ord(c) < 32 or ord(c) == 127})
-    if bad:
-        shown = ", ".join(repr(c) for c in bad)
-        raise NetworkError(f"{what} id {value!r} cannot be a SUMO id (it contains {shown}; SUMO ids "
-                           f"may not hold whitespace, control characters, quotes, backslashes or "
-                           f"any of | ; , < > &)")
-    if value.startswith(":"):
-        raise NetworkError(f"{what} id {value!r} cannot be a SUMO id (a leading ':' marks SUMO's "
-                           f"internal junctions)")
-    return value
-
-
-# --------------------------------------------------------------------------------------------
-# scenario -> .net.xml
-
-
-def _node_xml(scn: Scenario) -> ET.Element:
-    root = ET.Element("nodes")
-    starts: dict[int, list[int]] = {}
-    goals: dict[int, list[int]] = {}
-    for i, (s, g) in enumerate(scn.ugvs):
-        starts.setdefault(s, []).append(i)
-        goals.setdefault(g, []).append(i)
-    for i, nid in enumerate(scn.node_ids):
-        node = ET.SubElement(root, "node", id=nid, x=f"{scn.xy[i, 0]:.3f}", y=f"{scn.xy[i, 1]:.3f}",
-                             type="priority")
-        for key, table in ((STARTS_PARAM, starts), (GOALS_PARAM, goals)):
-            if i in table:
-                ET.SubElement(node, "param", key=key, value=";".join(map(str, table[i])))
-    return root
-
-
-def _edge_xml(scn: Scenario, speed: float) -> ET.Element:
-    root = ET.Element("edges")
-    for i, e in enumerate(scn.edges):
-        pairs = [(f"e{i}", e.u, e.v)] + ([] if e.oneway else [(f"-e{i}", e.v, e.u)])
-        for eid, u, v in pairs:
-            edge = ET.SubElement(root, "edge", id=eid, attrib={"from": scn.node_ids[u]},
-                                 to=scn.node_ids[v], numLanes="1", speed=f"{speed:.2f}",
-                                 length=f"{e.length:.3f}", allow=VCLASS)
-            if e.p > 0.0:
-                ET.SubElement(edge, "param", key=PBP_PARAM, value=f"{e.p:.6g}")
-    return root
-
-
-def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED) -> Path:
-    """Write ``scn`` as a SUMO network through netconvert; returns the ``.net.xml`` path.
-
-    ``speed`` is every lane's speed limit in m/s.  Coordinates are kept as they are (no offset), so the
-    network's frame is the scenario's frame (metres).
-    """
-    out = Path(out)
-    for nid in scn.node_ids:  # netconvert would only say "Invalid node id" on stderr
-        check_sumo_id(nid, f"scenario {scn.name!r}: node")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix="sap-net-") as tmp:
-        nod = Path(tmp) / "plain.nod.xml"
-        edg = Path(tmp) / "plain.edg.xml"
-        ET.ElementTree(_node_xml(scn)).write(nod, encoding="utf-8", xml_declaration=True)
-        ET.ElementTree(_edge_xml(scn, speed)).write(edg, encoding="utf-8", xml_declaration=True)
-        cmd = [sumo_binary("netconvert"), "--node-files", nod.name, "--edge-files", edg.name,
-               "--output-file", out.name, "--offset.disable-normalization", "true",
-               "--no-turnarounds", "false", "--no-turnarounds.geometry", "false",
-               "--junctions.corner-detail", "0", "--no-warnings", "true",
-               "--default.junctions.radius", "1", "--no-internal-links", "true"]
-        proc = run_tool(cmd, tmp)
-        if proc.returncode != 0 or not (Path(tmp) / out.name).exists():
-            msg = netconvert_message(proc.stderr or proc.stdout)
-            raise NetworkError(f"netconvert failed on scenario {scn.name}: {msg}")
-        shutil.move(str(Path(tmp) / out.name), out)
-    return out
-
 
 # --------------------------------------------------------------------------------------------
 # .net.xml -> planning graph
@@ -237,14 +52,17 @@ class Road:
 
     @property
     def fwd(self) -> str:
+        """The first SUMO edge driving u -> v."""
         return self.fwd_edges[0]
 
     @property
     def rev(self) -> str:
+        """The first SUMO edge driving v -> u ("" on a one-way road)."""
         return self.rev_edges[0] if self.rev_edges else ""
 
     @property
     def oneway(self) -> bool:
+        """True when the road has no opposite chain."""
         return not self.rev_edges
 
 
@@ -308,240 +126,21 @@ class NetGraph:
         self._index = {j: i for i, j in enumerate(self.scenario.node_ids)}
 
 
-_EDGE_FUNCTIONS = {"", "internal", "connector", "crossing", "walkingarea"}
+# sumolib has no type hints: its net, edges, lanes and nodes are typed Any here.  A road segment is
+# (forward sumolib edge, opposite sumolib edge or None, the segment's pbp.p or None).
+_Segment = tuple[Any, Any, float | None]
 
 
-class _NetChecker:
-    """One pass over a ``.net.xml`` that refuses what sumolib would crash on or read wrongly.
-
-    Checked (each failure is one line naming the element): the attributes sumolib reads, numbers
-    (finite; lane lengths not negative, speeds positive), shapes, duplicate edge or junction ids, and
-    edges, connections and ``bidi`` links that refer to junctions, edges or lanes the file lacks.
-    """
-
-    def __init__(self, name: str) -> None:
-        self.name = name
-        self.junctions: set[str] = set()
-        self.edges: dict[str, list] = {}  # normal edge id -> [from, to, lanes]
-        self.edge_ids: set[str] = set()
-        self.skipped: set[str] = set()  # crossings, walking areas, macro connectors
-        self.connections: list[tuple[str, str, int, int]] = []
-        self.bidi: list[tuple[str, str]] = []
-        self.edge: str | None = None  # the normal edge being read
-        self.junction_depth = 0  # > 0 inside a (non-internal) <junction>
-
-    def fail(self, msg: str) -> None:
-        raise NetworkError(f"{self.name}: {msg}")
-
-    def need(self, el: ET.Element, what: str, key: str) -> str:
-        value = el.get(key)
-        if value is None:
-            self.fail(f"{what} has no {key!r} attribute")
-        return value  # type: ignore[return-value]
-
-    def number(self, el: ET.Element, what: str, key: str, low: float | None = None,
-               positive: bool = False, required: bool = True) -> float | None:
-        raw = self.need(el, what, key) if required else el.get(key)
-        if raw is None:
-            return None
-        try:
-            v = float(raw)
-        except ValueError:
-            self.fail(f"{what}: {key}={raw!r} is not a number")
-        if not math.isfinite(v):
-            self.fail(f"{what}: {key}={raw!r} is not a finite number")
-        if low is not None and v < low:
-            self.fail(f"{what}: {key}={raw} must not be negative")
-        if positive and v <= 0:
-            self.fail(f"{what}: {key}={raw} must be positive")
-        return v
-
-    def integer(self, el: ET.Element, what: str, key: str, required: bool = True) -> int | None:
-        raw = self.need(el, what, key) if required else el.get(key)
-        if raw is None:
-            return None
-        try:
-            return int(raw)
-        except ValueError:
-            self.fail(f"{what}: {key}={raw!r} is not an integer")
-        return None
-
-    def shape(self, el: ET.Element, what: str, min_points: int = 0) -> None:
-        points = el.get("shape", "").split()
-        for pt in points:
-            xyz = pt.split(",")
-            try:
-                ok = len(xyz) in (2, 3) and all(math.isfinite(float(c)) for c in xyz)
-            except ValueError:
-                ok = False
-            if not ok:
-                self.fail(f"{what}: shape point {pt!r} is not x,y or x,y,z (finite numbers)")
-        if len(points) < min_points:
-            self.fail(f"{what}: its shape has {len(points)} point(s), at least {min_points} needed")
-
-    def start(self, el: ET.Element) -> None:
-        tag = el.tag
-        if tag == "net":
-            version = self.need(el, "<net>", "version")
-            major, _, minor = version.partition(".")
-            if not (major.isdigit() and minor.replace(".", "", 1).isdigit()):
-                self.fail(f"<net>: version={version!r} is not <major>.<minor>")
-        elif tag == "location":
-            for key in ("netOffset", "convBoundary", "origBoundary", "projParameter"):
-                self.need(el, "<location>", key)
-        elif tag == "type":
-            self.need(el, "<type>", "id")
-        elif tag == "edge":
-            self._edge(el)
-        elif tag == "lane" and self.edge is not None:
-            what = f"lane {el.get('id', '?')!r} of edge {self.edge!r}"
-            self.number(el, what, "length", low=0.0)
-            self.number(el, what, "speed", positive=True)
-            self.number(el, what, "width", required=False)
-            self.integer(el, what, "index", required=False)
-            self.shape(el, what, min_points=2)
-            self.edges[self.edge][2] += 1
-        elif tag == "neigh":
-            self.need(el, "<neigh>", "lane")
-        elif tag == "junction":
-            self._junction(el)
-        elif tag == "request":
-            if self.junction_depth == 0:
-                self.fail("<request> outside a junction")
-            self.integer(el, "<request>", "index")
-            self.need(el, "<request>", "foes")
-            self.need(el, "<request>", "response")
-        elif tag == "connection":
-            self._connection(el)
-        elif tag == "roundabout":
-            self.need(el, "<roundabout>", "nodes")
-            self.need(el, "<roundabout>", "edges")
-        elif tag == "param":
-            self.need(el, "<param>", "key")
-            self.need(el, "<param>", "value")
-
-    def end(self, el: ET.Element) -> None:
-        if el.tag == "edge" and self.edge is not None:
-            if self.edges[self.edge][2] == 0:
-                self.fail(f"edge {self.edge!r} has no lanes")
-            self.edge = None
-        elif el.tag == "junction" and self.junction_depth:
-            self.junction_depth -= 1
-
-    def _edge(self, el: ET.Element) -> None:
-        eid = self.need(el, "<edge>", "id")
-        if not eid:
-            self.fail("an edge has an empty id")
-        if eid in self.edge_ids:
-            self.fail(f"duplicate edge id {eid!r}")
-        self.edge_ids.add(eid)
-        function = el.get("function", "")
-        if function not in _EDGE_FUNCTIONS:
-            self.fail(f"edge {eid!r}: unknown function {function!r}")
-        if function != "":
-            if function != "internal":
-                self.skipped.add(eid)
-            return
-        what = f"edge {eid!r}"
-        ends = [self.need(el, what, "from"), self.need(el, what, "to")]
-        self.integer(el, what, "priority", required=False)
-        self.shape(el, what)
-        if el.get("bidi"):
-            self.bidi.append((eid, el.get("bidi", "")))
-        self.edges[eid] = [*ends, 0]
-        self.edge = eid
-
-    def _junction(self, el: ET.Element) -> None:
-        jid = self.need(el, "<junction>", "id")
-        if not jid:
-            self.fail("a junction has an empty id")
-        if jid.startswith(":"):
-            return
-        what = f"junction {jid!r}"
-        if jid in self.junctions:
-            self.fail(f"duplicate junction id {jid!r}")
-        self.need(el, what, "type")
-        self.need(el, what, "incLanes")
-        for key in ("x", "y"):
-            self.number(el, what, key)
-        self.number(el, what, "z", required=False)
-        self.shape(el, what)
-        self.junctions.add(jid)
-        self.junction_depth += 1
-
-    def _connection(self, el: ET.Element) -> None:
-        src = self.need(el, "<connection>", "from")
-        if src.startswith(":"):
-            return
-        if not src:
-            self.fail("a connection has an empty 'from'")
-        dst = self.need(el, f"connection from {src!r}", "to")
-        what = f"connection {src!r} -> {dst!r}"
-        lanes = [self.integer(el, what, "fromLane"), self.integer(el, what, "toLane")]
-        self.need(el, what, "dir")
-        self.need(el, what, "state")
-        if el.get("tl"):
-            self.integer(el, what, "linkIndex")
-            self.integer(el, what, "linkIndex2", required=False)
-        if src not in self.skipped and dst not in self.skipped:
-            self.connections.append((src, dst, lanes[0], lanes[1]))  # type: ignore[arg-type]
-
-    def finish(self) -> None:
-        for eid, (a, b, _) in self.edges.items():
-            for role, jid in (("starts", a), ("ends", b)):
-                if jid not in self.junctions:
-                    self.fail(f"edge {eid!r} {role} at junction {jid!r}, which is not in the network")
-        for src, dst, lane_a, lane_b in self.connections:
-            for eid, lane in ((src, lane_a), (dst, lane_b)):
-                if eid not in self.edges:
-                    self.fail(f"connection {src!r} -> {dst!r}: edge {eid!r} is not in the network")
-                if not 0 <= lane < self.edges[eid][2]:
-                    self.fail(f"connection {src!r} -> {dst!r}: edge {eid!r} has no lane {lane}")
-        for eid, other in self.bidi:
-            if other not in self.edges:
-                self.fail(f"edge {eid!r}: bidi edge {other!r} is not in the network")
-
-
-def _check_net_file(path: Path) -> None:
-    """Raise :class:`NetworkError` (one line) unless ``path`` is a SUMO network sumolib can read."""
-    if not path.exists():
-        raise NetworkError(f"network file not found: {path}")
-    if path.is_dir():
-        raise NetworkError(f"network path is a directory, not a .net.xml file: {path}")
-    check = _NetChecker(path.name)
-    problem: NetworkError | None = None  # the first one; a file that is not XML at all says so first
-    try:
-        root_seen = False
-        for event, elem in ET.iterparse(path, events=("start", "end")):
-            if event == "start" and not root_seen:
-                if elem.tag != "net":
-                    raise NetworkError(f"{path.name} is not a SUMO network (root element <{elem.tag}>)")
-                root_seen = True
-            if problem is None:
-                try:
-                    if event == "start":
-                        check.start(elem)
-                    else:
-                        check.end(elem)
-                except NetworkError as exc:
-                    problem = exc
-            if event == "end":
-                elem.clear()  # keep memory flat on large networks
-    except ET.ParseError as exc:
-        raise NetworkError(f"{path.name} is not valid XML ({exc})") from None
-    if problem is not None:
-        raise problem
-    check.finish()
-
-
-def _passenger_lane(edge) -> object | None:
+def _passenger_lane(edge: Any) -> Any:
+    """The first lane of a sumolib edge that a passenger car may use (a sumolib lane), or None."""
     for lane in edge.getLanes():
         if lane.allows(VCLASS):
             return lane
     return None
 
 
-def _p_of(edge) -> float | None:
+def _p_of(edge: Any) -> float | None:
+    """A sumolib edge's ``pbp.p`` (None if it has none); NetworkError unless it is in [0, 1]."""
     raw = edge.getParams().get(PBP_PARAM)
     if raw is None:
         return None
@@ -554,7 +153,7 @@ def _p_of(edge) -> float | None:
     return p
 
 
-def default_hazard(n_roads: int, seed: int) -> tuple[np.ndarray, str]:
+def seeded_hazard(n_roads: int, seed: int) -> tuple[np.ndarray, str]:
     """Hazard of a network without ``pbp.p``: ``min(12, ceil(n/4))`` roads drawn uniformly (seeded)
     get p ~ U(0.1, 0.6); all other roads are certain.  Returns ``(p per road, description)``."""
     rng = np.random.default_rng([seed, 4242])
@@ -571,7 +170,7 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     ``keep``: junction ids that must stay vertices (a mission's starts and goals).
     """
     path = Path(path)
-    _check_net_file(path)
+    check_net_file(path)
     try:
         net = sumolib.net.readNet(str(path), withInternal=False, withPrograms=False,
                                   withConnections=True)
@@ -590,7 +189,7 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     skipped = {"parallel": 0, "loop": 0, "one_way_hazard_ignored": 0}
     junctions: dict[str, int] = {}
     coords: list[tuple[float, float]] = []
-    raw_roads: list[tuple[object, object | None, float | None]] = []
+    raw_roads: list[_Segment] = []
     seen: set[tuple[str, str]] = set()
     for e in edges:
         a, b = e.getFromNode().getID(), e.getToNode().getID()
@@ -633,7 +232,7 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     else:  # the default hazard, on single-edge two-way roads (a PBP sits on one SUMO edge)
         probs = np.zeros(len(chains))
         mask = single & two_way
-        sub, hazard = default_hazard(int(mask.sum()), hazard_seed)
+        sub, hazard = seeded_hazard(int(mask.sum()), hazard_seed)
         probs[mask] = sub
     roads: list[Road] = []
     sedges: list[Edge] = []
@@ -678,7 +277,7 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
                     shapes, skipped, hazard, merged)
 
 
-def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]], int]:
+def _merge_chains(segs: list[_Segment], keep: set[str]) -> tuple[list[list[_Segment]], int]:
     """Group road segments ``(fwd, rev | None, p)`` into chains through merged junctions.
 
     A junction is merged away when exactly two certain segments meet there, both two-way or both
@@ -686,7 +285,7 @@ def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]],
     Each chain is a list of segments oriented from its first junction to its last.  Returns the
     chains and the number of merged junctions.
     """
-    def ends(seg: tuple) -> tuple[str, str]:
+    def ends(seg: _Segment) -> tuple[str, str]:
         return seg[0].getFromNode().getID(), seg[0].getToNode().getID()
 
     inc: dict[str, list[int]] = {}
@@ -713,9 +312,9 @@ def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]],
 
     merge = {j for j in inc if mergeable(j)}
     used = [False] * len(segs)
-    chains: list[list[tuple]] = []
+    chains: list[list[_Segment]] = []
 
-    def oriented(seg: tuple, start: str) -> tuple:
+    def oriented(seg: _Segment, start: str) -> _Segment:
         fwd, rev, p = seg
         if fwd.getFromNode().getID() == start or rev is None:
             return seg
@@ -747,11 +346,11 @@ def _merge_chains(segs: list[tuple], keep: set[str]) -> tuple[list[list[tuple]],
     # a merged road must not run beside another certain road between the same two junctions (the
     # planning graph has one edge per junction pair; a PBP road is split at its PBP): such a chain
     # keeps its first junction
-    def pair(chain: list[tuple]) -> frozenset[str]:
+    def pair(chain: list[_Segment]) -> frozenset[str]:
         return frozenset((chain[0][0].getFromNode().getID(), chain[-1][0].getToNode().getID()))
 
     taken = {pair(c) for c in chains if len(c) == 1 and not (c[0][2] or 0.0) > 0}
-    out: list[list[tuple]] = []
+    out: list[list[_Segment]] = []
     todo = [c for c in chains if len(c) > 1]
     while todo:
         c = todo.pop()
@@ -787,15 +386,6 @@ def _point_at(shape: list[tuple[float, ...]], frac: float) -> tuple[float, float
             return float(p[0]), float(p[1])
         acc += s
     return float(pts[-1, 0]), float(pts[-1, 1])
-
-
-def sha256_file(path: Path) -> str:
-    """SHA-256 of a file (hex), read in 1 MiB chunks: recorded with networks and OSM sources."""
-    h = hashlib.sha256()
-    with path.open("rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
 
 
 def bundled_net(env: str) -> Path:

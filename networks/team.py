@@ -5,7 +5,8 @@ from __future__ import annotations
 import networkx as nx
 import numpy as np
 
-from networks.sumo_net import NetGraph, NetworkError
+from networks.sumo_net import NetGraph
+from networks.sumo_tools import NetworkError
 from sap.paths import dijkstra
 
 

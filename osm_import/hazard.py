@@ -4,7 +4,7 @@ Each road gets ``p = 1 - prod(1 - p_i)`` over the reasons that apply to it: its 
 ``highway``), ``bridge=*``, ``tunnel=*``, ``ford=*``, and closeness to a waterway or water body.  The
 ``max_uncertain`` most hazardous two-way roads with ``p >= min_p`` keep their p; every other road is
 certain (one-way roads always are: a UGV turned back at a blocked point must drive back the way it
-came).  All defaults can be overridden by a TOML file with the same tables as :func:`default_hazard`:
+came).  All defaults can be overridden by a TOML file with the same tables as :func:`hazard_tables`:
 probabilities are numbers in [0, 1], ``distance_m`` a finite number >= 0, ``max_uncertain`` a whole
 number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
 """
@@ -12,16 +12,16 @@ number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
 from __future__ import annotations
 
 import math
-import tomllib
 from copy import deepcopy
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from networks.sumo_net import NetworkError
+from networks.sumo_tools import NetworkError
+from sap.documents import check_keys, read_document
 
 
-def default_hazard() -> dict[str, Any]:
+def hazard_tables() -> dict[str, Any]:
     """The default hazard tables (probabilities in [0, 1], distances in metres)."""
     return {
         "road_class": {  # base p by OSM highway class (netconvert type ``highway.<class>``)
@@ -46,6 +46,7 @@ def check_max_uncertain(value: object, what: str) -> int:
 
 
 def _check_value(table: str, key: str, value: object, where: str) -> float | int:
+    """``value`` if it is valid for ``[table] key`` of a hazard file, else NetworkError."""
     what = f"{where}[{table}] {key}"
     if table == "selection" and key == "max_uncertain":
         return check_max_uncertain(value, what)
@@ -63,23 +64,18 @@ def _check_value(table: str, key: str, value: object, where: str) -> float | int
 
 def load_hazard(path: str | Path | None) -> dict[str, Any]:
     """Default tables updated by a TOML file (unknown tables or keys, or bad values, are an error)."""
-    cfg = default_hazard()
+    cfg = hazard_tables()
     if path is None:
         return cfg
     p = Path(path)
-    if not p.is_file():
-        raise NetworkError(f"hazard file not found: {p}")
-    try:
-        user = tomllib.loads(p.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise NetworkError(f"{p.name}: malformed TOML ({exc})".replace("\n", " ")) from None
+    user = read_document(p, "hazard", "toml", NetworkError)
     merged = deepcopy(cfg)
     for table, values in user.items():
         if table not in cfg or not isinstance(values, dict):
             raise NetworkError(f"{p.name}: unknown hazard table [{table}]")
+        if table != "road_class":
+            check_keys(values, cfg[table], f"[{table}] of {p.name}", error=NetworkError)
         for key, value in values.items():
-            if table != "road_class" and key not in cfg[table]:
-                raise NetworkError(f"{p.name}: unknown key {key!r} in [{table}]")
             merged[table][key] = _check_value(table, key, value, f"{p.name}: ")
     return merged
 
@@ -98,7 +94,11 @@ class RoadHazard:
 
 def road_hazard(edge: str, name: str, road_class: str, tags: dict[str, str], water_m: float,
                 two_way: bool, cfg: dict[str, Any]) -> RoadHazard:
-    """Combine the reasons that apply to one road."""
+    """Combine the reasons that apply to one road: ``p = 1 - prod(1 - p_i)``, rounded to 4 places.
+
+    ``road_class`` is the OSM ``highway`` value, ``tags`` the edge's OSM tags (SUMO edge params),
+    ``water_m`` its distance to the nearest water (metres).
+    """
     parts: list[tuple[str, float]] = []
     base = cfg["road_class"].get(road_class, cfg["road_class"].get("default", 0.1))
     parts.append((road_class or "road", float(base)))
@@ -116,7 +116,10 @@ def road_hazard(edge: str, name: str, road_class: str, tags: dict[str, str], wat
 
 def select_uncertain(roads: list[RoadHazard], cfg: dict[str, Any],
                      max_uncertain: int | None = None) -> list[RoadHazard]:
-    """The most hazardous two-way roads (at most K, p >= min_p), highest p first."""
+    """The most hazardous two-way roads (at most K, p >= min_p), highest p first.
+
+    K is ``max_uncertain`` if given, else ``cfg["selection"]["max_uncertain"]``.
+    """
     k = check_max_uncertain(cfg["selection"]["max_uncertain"] if max_uncertain is None
                             else max_uncertain, "max_uncertain")
     cands = [r for r in roads if r.two_way and r.p >= cfg["selection"]["min_p"]]

@@ -15,7 +15,7 @@ replaced; nothing else in ``DIR`` is ever removed.  The input is checked first, 
 written into a staging folder ``DIR/.cosim-partial-*`` whose files move in only once the import is complete
 (``import.json`` last; the marker then says ``complete``), so a failed or killed import never leaves a
 folder that looks finished.  netconvert dies with the importing process (SIGKILL included; see
-:func:`networks.sumo_net.run_tool`), and the staging folder of a process that died is removed by the
+:func:`networks.sumo_tools.run_tool`), and the staging folder of a process that died is removed by the
 next import into ``DIR``.
 """
 
@@ -34,12 +34,12 @@ import numpy as np
 import sumolib
 from scipy.spatial import cKDTree
 
-from networks.sumo_net import (
+from networks.sumo_net import read_net
+from networks.sumo_tools import (
     PBP_PARAM,
     VCLASS,
     NetworkError,
     netconvert_message,
-    read_net,
     run_tool,
     sha256_file,
     sumo_binary,
@@ -64,6 +64,7 @@ NETCONVERT_OPTIONS = [
 
 
 def _netconvert(osm: Path, work: Path) -> None:
+    """Convert ``osm`` into ``work/district.net.xml``, saving netconvert's configuration and log."""
     cfg = work / "netconvert.netccfg"
     base = [sumo_binary("netconvert"), "--osm-files", str(osm.resolve()), "--output-file", NET_NAME,
             *NETCONVERT_OPTIONS]
@@ -86,8 +87,8 @@ def water_xy(net_path: Path, water: list[list[tuple[float, float]]]) -> list[np.
             for line in water]
 
 
-def _water_tree(lines: list[np.ndarray], step: float = 5.0):
-    """KD-tree over points every ``step`` metres along the water polylines."""
+def _water_tree(lines: list[np.ndarray], step: float = 5.0) -> cKDTree | None:
+    """KD-tree over points every ``step`` metres along the water polylines (None without water)."""
     pts: list[np.ndarray] = []
     for xy in lines:
         for p, q in itertools.pairwise(xy):
@@ -97,6 +98,7 @@ def _water_tree(lines: list[np.ndarray], step: float = 5.0):
 
 
 def _densify(shape: list[tuple[float, ...]], step: float = 5.0) -> np.ndarray:
+    """A polyline (metres) with points added about ``step`` metres apart along each segment."""
     xy = np.asarray([p[:2] for p in shape], dtype=float)
     out = [xy[:1]]
     for p, q in itertools.pairwise(xy):
@@ -152,6 +154,7 @@ _BARE = re.compile(r"[A-Za-z0-9_-]+")
 
 
 def _toml(cfg: dict[str, Any]) -> str:
+    """The hazard tables as TOML text (``hazard.toml``)."""
     lines = ["# hazard tables used by cosim import-osm (probabilities, metres)"]
     for table, values in cfg.items():
         lines.append(f"\n[{table}]")

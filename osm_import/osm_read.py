@@ -10,10 +10,11 @@ import gzip
 import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import cast
 
 import osmium
 
-from networks.sumo_net import NetworkError
+from networks.sumo_tools import NetworkError
 
 WATERWAYS = {"river", "stream", "canal", "drain", "ditch", "riverbank"}
 DRIVABLE = {"motorway", "trunk", "primary", "secondary", "tertiary", "unclassified", "residential",
@@ -62,7 +63,7 @@ def check_osm_file(path: Path) -> str:
     if fmt == "xml":
         opener = gzip.open if path.read_bytes()[:2] == b"\x1f\x8b" else open
         try:
-            with opener(path, "rb") as fh:  # type: ignore[operator]
+            with opener(path, "rb") as fh:
                 head = fh.read(2048)
         except (OSError, EOFError, zlib.error):
             raise NetworkError(f"{path.name}: broken gzip file") from None
@@ -72,11 +73,13 @@ def check_osm_file(path: Path) -> str:
 
 
 def _osmium_errors() -> tuple[type[Exception], ...]:
+    """The exceptions osmium raises on a broken extract."""
     # ValueError: "illegal id: 'a b'", "illegal version: 'x'"; InvalidLocationError: a bad lat/lon
     return RuntimeError, ValueError, osmium.InvalidLocationError
 
 
 def _broken(path: Path, fmt: str, exc: Exception) -> NetworkError:
+    """One-line NetworkError for an extract osmium could not read."""
     msg = str(exc).splitlines()[0] if str(exc) else "unreadable"
     if msg.startswith("illegal id: "):
         msg = f"illegal id {msg.removeprefix('illegal id: ')}; OSM ids are whole numbers"
@@ -97,24 +100,28 @@ def read_osm(path: Path, fmt: str) -> OsmSummary:
     kind = _osmium_name(path, fmt)
     water_members: set[int] = set()
     try:
-        for rel in osmium.FileProcessor(osmium.io.File(str(path), kind), osmium.osm.RELATION):
+        for entity in osmium.FileProcessor(osmium.io.File(str(path), kind), osmium.osm.RELATION):
+            rel = cast(osmium.osm.Relation, entity)  # the entity filter lets only relations through
             tags = rel.tags
             if tags.get("natural") == "water" or tags.get("waterway") in WATERWAYS:
                 water_members |= {m.ref for m in rel.members if m.type == "w"}
         proc = osmium.FileProcessor(osmium.io.File(str(path), kind)).with_locations()
-        for obj in proc:
+        for entity in proc:
+            # nodes, ways and relations (no areas are built; a changeset has no is_node() and fails)
+            obj = cast("osmium.osm.Node | osmium.osm.Way | osmium.osm.Relation", entity)
             if obj.is_node():
                 out.nodes += 1
             elif obj.is_relation():
                 out.relations += 1
             elif obj.is_way():
                 out.ways += 1
-                tags = obj.tags
+                way = cast(osmium.osm.Way, obj)
+                tags = way.tags
                 if tags.get("highway") in DRIVABLE:
                     out.drivable_ways += 1
                 if (tags.get("waterway") in WATERWAYS or tags.get("natural") == "water"
-                        or obj.id in water_members):
-                    line = [(n.lon, n.lat) for n in obj.nodes if n.location.valid()]
+                        or way.id in water_members):
+                    line = [(n.lon, n.lat) for n in way.nodes if n.location.valid()]
                     if len(line) >= 2:
                         out.water.append(line)
     except _osmium_errors() as exc:

@@ -1,21 +1,67 @@
 """sap: the planning core of sap-cosim (graph, belief, simulator, CTP/SAP planners, exact solver).
 
-A plain library: it imports nothing of SUMO nor of the other packages of the project.
+A plain library: it imports nothing of SUMO nor of the other packages of the project.  Lengths are
+in metres, times in seconds, speeds in m/s.  Layout:
+
+- :mod:`sap.status`: a PBP's status (UNKNOWN / OPEN / BLOCKED) and a UGV's position;
+- :mod:`sap.graph`: the augmented road graph (:class:`RoadGraph`), one PBP per uncertain road;
+- :mod:`sap.scenario`: the scenario model and its JSON format;
+- :mod:`sap.documents`, :mod:`sap.errors`: reading configuration files; the one input error type;
+- :mod:`sap.speeds`: the team's UGV and UAV speeds;
+- :mod:`sap.belief`: the team's shared belief (:class:`TeamState`);
+- :mod:`sap.transition`: robot motion and the joint-action transition model;
+- :mod:`sap.actions`: a UGV's high-level actions (routes to the goal or to frontier PBPs);
+- :mod:`sap.paths`, :mod:`sap.kernels`: shortest paths in one world or many at once, and their
+  compiled (numba) inner loops;
+- :mod:`sap.worlds`: hidden worlds of trials and the planners' particle pools;
+- :mod:`sap.pruning`: drone-action pruning (DAP, IAP) and the value change ``v_c``;
+- :mod:`sap.mcts`: POMCP over joint actions of the team (:class:`TeamMCTS`);
+- :mod:`sap.planners`, :mod:`sap.decision`, :mod:`sap.registry`: the planners, the interface they
+  implement (:class:`Planner`, :class:`Decision`) and the registry that builds them by name;
+- :mod:`sap.simulator`: the event-driven graph simulator (:func:`run_trial`);
+- :mod:`sap.exact`: the exact single-UGV CTP policy and the clairvoyant bound on small graphs;
+- :mod:`sap.folders`, :mod:`sap.processes`, :mod:`sap.stats`: output folders the commands own,
+  child processes that die with their parent, means with confidence intervals;
+- :mod:`sap.gnn`: SAP-LIAP's value-change GNN (needs torch; imported only when asked for).
 """
 
 from sap.belief import TeamState, initial_state
+from sap.decision import Decision, Planner
+from sap.errors import InputError, ScenarioError
 from sap.graph import RoadGraph, build_graph
 from sap.mcts import MCTSConfig, TeamMCTS
-from sap.planners import CTPPlanner, Decision, OptimisticPlanner, Planner, SAPPlanner, make_planner
+from sap.planners import CTPPlanner, OptimisticPlanner, SAPPlanner
 from sap.pruning import value_change
-from sap.scenario import Scenario, ScenarioError, load_scenario, scenario_from_dict
+from sap.registry import PLANNERS, make_planner
+from sap.scenario import Scenario, load_scenario, scenario_from_dict
 from sap.simulator import TrialResult, run_trial
 from sap.status import BLOCKED, OPEN, UNKNOWN
 from sap.worlds import trial_world
 
 __all__ = [
-    "BLOCKED", "OPEN", "UNKNOWN", "CTPPlanner", "Decision", "MCTSConfig", "OptimisticPlanner",
-    "Planner", "RoadGraph", "SAPPlanner", "Scenario", "ScenarioError", "TeamMCTS", "TeamState",
-    "TrialResult", "build_graph", "initial_state", "load_scenario", "make_planner", "run_trial",
-    "scenario_from_dict", "trial_world", "value_change",
+    "BLOCKED",
+    "OPEN",
+    "PLANNERS",
+    "UNKNOWN",
+    "CTPPlanner",
+    "Decision",
+    "InputError",
+    "MCTSConfig",
+    "OptimisticPlanner",
+    "Planner",
+    "RoadGraph",
+    "SAPPlanner",
+    "Scenario",
+    "ScenarioError",
+    "TeamMCTS",
+    "TeamState",
+    "TrialResult",
+    "build_graph",
+    "initial_state",
+    "load_scenario",
+    "make_planner",
+    "run_trial",
+    "scenario_from_dict",
+    "trial_world",
+    "value_change",
 ]

@@ -14,6 +14,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.graph import RoadGraph
 from sap.paths import dijkstra, path_to
@@ -30,10 +31,11 @@ class UgvAction:
 
     @property
     def target(self) -> int:
+        """The vertex or PBP (augmented vertex) the action ends at."""
         return self.route[-1]
 
 
-def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: np.ndarray,
+def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
                       goal: int) -> list[UgvAction]:
     """The UGV's candidate actions in belief ``status``: the goal and each frontier PBP side."""
     n = graph.n_vertices
@@ -73,7 +75,7 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: np.ndarray,
 
 
 def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...],
-                status: np.ndarray) -> str | None:
+                status: NDArray[np.int8]) -> str | None:
     """Why ``route`` is not a legal action from ``pos`` under ``status`` (``None`` if it is).
 
     A legal route leaves along the UGV's current edge (or from its vertex), follows augmented

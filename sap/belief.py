@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.graph import RoadGraph
 from sap.status import UgvPos, at_node
@@ -27,22 +28,27 @@ class TeamState:
         uav_xy: one ``(x, y)`` per UAV, metres.
     """
 
-    status: np.ndarray
+    status: NDArray[np.int8]
     ugv_pos: list[UgvPos]
     ugv_goal: list[int]
     ugv_done: list[bool]
     uav_xy: list[tuple[float, float]]
 
     def copy(self) -> TeamState:
+        """An independent copy (the status array and every list are copied)."""
         return TeamState(self.status.copy(), list(self.ugv_pos), list(self.ugv_goal),
                          list(self.ugv_done), list(self.uav_xy))
 
     @property
     def all_done(self) -> bool:
+        """Whether every UGV has reached its goal."""
         return all(self.ugv_done)
 
 
 def initial_state(graph: RoadGraph, ugvs: list[tuple[int, int]], uav_starts: list[int]) -> TeamState:
+    """The belief at the start of a mission: the graph's initial status, each UGV standing on its
+    start vertex (``ugvs`` are ``(start, goal)`` vertex pairs; a UGV that starts on its goal is
+    done) and each UAV above its start vertex."""
     return TeamState(
         status=graph.initial_status(),
         ugv_pos=[at_node(s) for s, _ in ugvs],

@@ -1,7 +1,8 @@
 """The one error type for bad input, raised by every layer and caught once by the CLI.
 
 A message is one line that names the problem (the file, key, node or option); the CLI prints it as
-``cosim: error: ...`` and exits with code 2.  Subclasses only say where the input came from.
+``cosim: error: ...`` and exits with code 2.  Subclasses only say where the input came from; the
+planning core's are here, the network and batch layers add their own (below).
 """
 
 from __future__ import annotations
@@ -9,3 +10,19 @@ from __future__ import annotations
 
 class InputError(ValueError):
     """Bad input (a file, an option, a configuration): the message is one line naming the problem."""
+
+
+class ScenarioError(InputError):
+    """Bad scenario input; the message is one line naming the problem."""
+
+
+class UnsolvableError(InputError):
+    """No solvable world could be drawn (the scenario's goals are almost never reachable)."""
+
+
+class TooLargeError(InputError):
+    """The graph has too many uncertain roads for exact enumeration."""
+
+
+# the other layers' own: networks.sumo_tools.NetworkError (a SUMO network or tool),
+# cosim.batch_config.ConfigError (a batch config or results file)

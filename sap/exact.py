@@ -21,10 +21,11 @@ import math
 import sys
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from sap.errors import InputError
+from sap.errors import TooLargeError
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths
 from sap.status import BLOCKED, OPEN
@@ -34,15 +35,12 @@ MAX_EXACT_NODES = 2000  # vertices + PBPs: the solver keeps all-pairs distances 
 MAX_CLAIRVOYANT_UNCERTAIN = 18
 
 
-class TooLargeError(InputError):
-    """The graph has too many uncertain roads for exact enumeration."""
-
 
 def _uncertain(graph: RoadGraph) -> list[int]:
     return [k for k in range(graph.n_pbps) if 0.0 < graph.pbp_p[k] < 1.0]
 
 
-def _enumerate_worlds(graph: RoadGraph, unc: list[int]) -> tuple[np.ndarray, np.ndarray]:
+def _enumerate_worlds(graph: RoadGraph, unc: list[int]) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
     """All ``2^U`` worlds over the uncertain PBPs: ``(blocked (2^U, K), prior weight)``."""
     u = len(unc)
     codes = np.arange(1 << u, dtype=np.int64)
@@ -95,13 +93,13 @@ class ExactCTP:
         self.codes = codes
         self.weight = weight
         self._mass: dict[tuple[int, int], float] = {}
-        self._dist: dict[int, np.ndarray] = {}
+        self._dist: dict[int, NDArray[np.float64]] = {}
         self._memo: dict[tuple[int, int, int], float] = {}
         self._choice: dict[tuple[int, int, int], tuple[int, int]] = {}
         # bit of each PBP's road in a belief mask (0 for roads that are never open: p = 1)
         self._pbp_bit = np.array([self.bit.get(k, 0) for k in range(graph.n_pbps)], dtype=np.int64)
 
-    def _known_dist(self, open_mask: int) -> np.ndarray:
+    def _known_dist(self, open_mask: int) -> NDArray[np.float64]:
         """All-pairs distances over roads known open (certain roads and opened PBPs)."""
         d = self._dist.get(open_mask)
         if d is None:
@@ -146,7 +144,7 @@ class ExactCTP:
             return got
         g = self.graph
         d = self._known_dist(open_mask)
-        best = d[x, self.goal]
+        best: float = d[x, self.goal]
         choice = (self.goal, -1)
         mass = self._prob_mass(open_mask, blocked_mask)
         for k in self.unc:
@@ -174,7 +172,7 @@ class ExactCTP:
         self._choice[key] = choice
         return best
 
-    def best_action(self, x: int, status: np.ndarray) -> tuple[int, int]:
+    def best_action(self, x: int, status: NDArray[np.int8]) -> tuple[int, int]:
         """Optimal next target at vertex ``x`` under ``status``: ``(goal, -1)`` or ``(pbp, via)``.
 
         ``status`` is a belief array over all PBPs (see :mod:`sap.status`).

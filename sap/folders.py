@@ -1,6 +1,6 @@
 """Output folders that a command owns: safe names, ownership markers, staged writes and locks.
 
-The rules (DESIGN.md, "Output folders"):
+The rules every command that writes a folder follows:
 
 - every name that becomes a path is one safe path component (:func:`check_name`);
 - a command writes only into a folder it creates, an empty one, or one it wrote before and can
@@ -174,6 +174,7 @@ class Staged:
         self.close()
 
     def close(self) -> None:
+        """Release the staging lock and remove the staging folder with whatever it still holds."""
         if self._lock_fd >= 0:
             os.close(self._lock_fd)
             self._lock_fd = -1

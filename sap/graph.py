@@ -1,9 +1,10 @@
-"""The planning graph: roads as an undirected graph with one PBP per uncertain road.
+"""The planning graph: the road network, with one PBP per uncertain road.
 
 Every road ``e = (u, v)`` with blocking probability ``p_e > 0`` gets a possible blocking point (PBP)
 at its midpoint.  The PBP becomes a vertex of the *augmented* graph, and the road is split into two
 halves of length ``L_e / 2`` around it.  Regular vertices are numbered ``0 .. n-1`` and PBP vertices
-``n .. n+K-1``, so PBP ``k`` is augmented vertex ``n + k``.
+``n .. n+K-1``, so PBP ``k`` is augmented vertex ``n + k``.  Roads are two-way unless a scenario
+marks one one-way; a one-way road cannot carry a PBP.
 
 All lengths are in metres, coordinates in metres in a planar frame.
 """
@@ -13,8 +14,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
-from sap.scenario import Scenario, ScenarioError
+from sap.errors import ScenarioError
+from sap.scenario import Scenario
 from sap.status import BLOCKED, UNKNOWN
 
 
@@ -39,15 +42,15 @@ class RoadGraph:
 
     n_vertices: int
     n_pbps: int
-    xy: np.ndarray
+    xy: NDArray[np.float64]
     adj: list[list[tuple[int, float]]]
-    pbp_ends: np.ndarray
-    pbp_p: np.ndarray
-    pbp_half: np.ndarray
-    hsrc: np.ndarray
-    hdst: np.ndarray
-    hlen: np.ndarray
-    hpbp: np.ndarray
+    pbp_ends: NDArray[np.int64]
+    pbp_p: NDArray[np.float64]
+    pbp_half: NDArray[np.float64]
+    hsrc: NDArray[np.int64]
+    hdst: NDArray[np.int64]
+    hlen: NDArray[np.float64]
+    hpbp: NDArray[np.int64]
     road_of_pbp: list[int] = field(default_factory=list)
     directed: bool = False
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
@@ -63,6 +66,7 @@ class RoadGraph:
         return node - self.n_vertices if node >= self.n_vertices else -1
 
     def pbp_node(self, k: int) -> int:
+        """Augmented vertex of PBP ``k`` (``n_vertices + k``)."""
         return self.n_vertices + k
 
     def length(self, a: int, b: int) -> float:
@@ -73,7 +77,7 @@ class RoadGraph:
         """Whether ``a -> b`` may be driven."""
         return (a, b) in self._arcs
 
-    def initial_status(self) -> np.ndarray:
+    def initial_status(self) -> NDArray[np.int8]:
         """Belief at the start: p = 1 roads are known blocked, all other PBPs unknown."""
         status = np.full(self.n_pbps, UNKNOWN, dtype=np.int8)
         status[self.pbp_p >= 1.0] = BLOCKED

@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import numpy as np
 from numba import njit
+from numpy.typing import NDArray
 
 INF = np.inf
 
 
 @njit(cache=True, nogil=True)
-def core_pbp_distances(open_: np.ndarray, base: np.ndarray, m: np.ndarray) -> np.ndarray:
+def core_pbp_distances(open_: NDArray[np.bool_], base: NDArray[np.float64],
+                       m: NDArray[np.float64]) -> NDArray[np.float64]:
     """``(W, K)`` metres from each PBP to the target in each world, through open PBPs only.
 
     Per world, Dijkstra on the dense K-vertex graph of the certain core: ``d[j]`` starts at
@@ -49,8 +51,8 @@ def core_pbp_distances(open_: np.ndarray, base: np.ndarray, m: np.ndarray) -> np
 
 
 @njit(cache=True, nogil=True)
-def core_vertex_distances(to_t: np.ndarray, cx: np.ndarray, d: np.ndarray,
-                          out: np.ndarray) -> None:
+def core_vertex_distances(to_t: NDArray[np.float64], cx: NDArray[np.float64],
+                          d: NDArray[np.float64], out: NDArray[np.float64]) -> None:
     """Fill ``out[w, x] = min(to_t[x], min_j cx[x, j] + d[w, j])`` for the ``nv`` road vertices."""
     n_w, k = d.shape
     nv = cx.shape[0]
@@ -65,8 +67,9 @@ def core_vertex_distances(to_t: np.ndarray, cx: np.ndarray, d: np.ndarray,
 
 
 @njit(cache=True)
-def _block_sum(a: np.ndarray, lo: int, n: int) -> float:
+def _block_sum(a: NDArray[np.float64], lo: int, n: int) -> float:
     """Sum of ``a[lo:lo+n]``, ``n <= 128``, as numpy adds it (eight accumulators)."""
+    res: float
     if n < 8:
         res = 0.0
         for i in range(lo, lo + n):
@@ -94,7 +97,7 @@ def _block_sum(a: np.ndarray, lo: int, n: int) -> float:
 
 
 @njit(cache=True)
-def _pairwise_sum(a: np.ndarray, lo: int, n: int) -> float:
+def _pairwise_sum(a: NDArray[np.float64], lo: int, n: int) -> float:
     """``a[lo:lo+n].sum()`` in numpy's pairwise order: halves (rounded down to a multiple of 8)
     summed separately down to blocks of at most 128.  Iterative (a recursive cached numba
     function crashes when loaded from the cache)."""
@@ -127,22 +130,24 @@ def _pairwise_sum(a: np.ndarray, lo: int, n: int) -> float:
             t_lo[top + 1], t_n[top + 1], t_join[top + 1] = c_lo + n2, c_n - n2, False
             t_lo[top + 2], t_n[top + 2], t_join[top + 2] = c_lo, n2, False
             top += 3
-    return vals[0]
+    total: float = vals[0]
+    return total
 
 
 @njit(cache=True)
-def numpy_mean(a: np.ndarray) -> float:
+def numpy_mean(a: NDArray[np.float64]) -> float:
     """``float(np.mean(a))`` of a 1-D float64 array, bit for bit."""
-    n = a.shape[0]
+    n: int = a.shape[0]
     if n == 0:
         return np.nan
     return _pairwise_sum(a, 0, n) / n
 
 
 @njit(cache=True)
-def prior_means(dist: np.ndarray, rows: np.ndarray, targets: np.ndarray, scout_pbp: np.ndarray,
-                scout_via: np.ndarray, scout_back: np.ndarray, blocked: np.ndarray,
-                penalty: float) -> np.ndarray:
+def prior_means(dist: NDArray[np.float64], rows: NDArray[np.intp], targets: NDArray[np.int64],
+                scout_pbp: NDArray[np.int64], scout_via: NDArray[np.int64],
+                scout_back: NDArray[np.float64], blocked: NDArray[np.bool_],
+                penalty: float) -> NDArray[np.float64]:
     """Mean cost-to-go (metres) after each UGV action over the particles ``rows``.
 
     Action ``a`` ends at ``targets[a]``; where ``scout_pbp[a] >= 0`` it inspects that PBP, and a
@@ -167,7 +172,10 @@ def prior_means(dist: np.ndarray, rows: np.ndarray, targets: np.ndarray, scout_p
 
 
 @njit(cache=True)
-def _heap_push(keys: np.ndarray, vals: np.ndarray, size: int, key: float, val: int) -> int:
+def _heap_push(keys: NDArray[np.float64], vals: NDArray[np.int64], size: int, key: float,
+               val: int) -> int:
+    """Push ``(key, val)`` on the binary min-heap held in ``keys[:size]``, ``vals[:size]``; returns
+    the new size."""
     i = size
     keys[i] = key
     vals[i] = val
@@ -182,7 +190,7 @@ def _heap_push(keys: np.ndarray, vals: np.ndarray, size: int, key: float, val: i
 
 
 @njit(cache=True)
-def _heap_pop(keys: np.ndarray, vals: np.ndarray, size: int) -> int:
+def _heap_pop(keys: NDArray[np.float64], vals: NDArray[np.int64], size: int) -> int:
     """Remove the root (read it before calling); returns the new size."""
     size -= 1
     keys[0] = keys[size]
@@ -204,8 +212,9 @@ def _heap_pop(keys: np.ndarray, vals: np.ndarray, size: int) -> int:
 
 
 @njit(cache=True)
-def multi_world_dijkstra(dist: np.ndarray, weights: np.ndarray, indptr: np.ndarray,
-                         nbr: np.ndarray, arc: np.ndarray) -> None:
+def multi_world_dijkstra(dist: NDArray[np.float64], weights: NDArray[np.float64],
+                         indptr: NDArray[np.int64], nbr: NDArray[np.int64],
+                         arc: NDArray[np.int64]) -> None:
     """In place, per row (world): ``dist[v] = min over walks of dist[u] + weights along it``.
 
     ``dist`` (W, n) holds the seeds (finite entries); the arcs leaving vertex ``x`` are

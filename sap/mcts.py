@@ -17,15 +17,18 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.actions import UgvAction, ugv_macro_actions
 from sap.belief import TeamState
+from sap.decision import Decision
 from sap.graph import RoadGraph
 from sap.kernels import prior_means
 from sap.paths import BatchedPaths
+from sap.speeds import Speeds
 from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
 from sap.transition import XY, Route, joint_step, settle_team
 from sap.worlds import WorldPool
@@ -45,8 +48,7 @@ class MCTSConfig:
         rollouts: simulations per decision.
         max_depth: transitions below the root before the leaf estimate is used.
         exploration: UCB constant as a fraction of the root's estimated cost-to-go (metres).
-        ugv_speed: metres per second.
-        uav_speed_ratio: UAV speed as a multiple of the UGV speed.
+        speeds: the team's speeds in the planning model (:class:`sap.speeds.Speeds`).
         particles: worlds in the pool (default: one per rollout, at most 2000).
         prior_visits: weight, in visits, of the hindsight estimate that UGV actions start from
             (0: plain UCT, every action tried once first).
@@ -55,8 +57,7 @@ class MCTSConfig:
     rollouts: int = 1000
     max_depth: int = 25
     exploration: float = 0.5
-    ugv_speed: float = 1.0
-    uav_speed_ratio: float = 3.0
+    speeds: Speeds = field(default_factory=Speeds)
     particles: int | None = None
     prior_visits: int = 3
 
@@ -64,14 +65,14 @@ class MCTSConfig:
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "leaf_terms", "match", "root", "state", "terminal", "terminal_cost",
+    __slots__ = ("_leaf", "first_choice", "leaf_terms", "match", "state", "terminal", "terminal_cost",
                  "ugv_acts", "visits")
 
-    def __init__(self, state: TeamState, match: np.ndarray) -> None:
+    def __init__(self, state: TeamState, match: NDArray[np.bool_]) -> None:
         self.state = state
         self.match = match
         self.visits = 0
-        self.root: _Decision | None = None
+        self.first_choice: _Choice | None = None  # the first robot's choice of the joint action
         self.terminal = state.all_done
         self.terminal_cost = 0.0
         self._leaf: float | None = None
@@ -80,7 +81,7 @@ class _Node:
         self.ugv_acts: dict[int, list[UgvAction]] = {}
 
 
-class _Decision:
+class _Choice:
     """One robot's choice inside a joint action: UCB statistics over its candidate actions."""
 
     __slots__ = ("actions", "children", "level", "n", "q", "untried", "visits")
@@ -89,7 +90,7 @@ class _Decision:
                  prior: list[float] | None = None, prior_visits: int = 1) -> None:
         self.level = level
         self.actions = actions
-        self.children: list[_Decision | _Transition | None] = [None] * len(actions)
+        self.children: list[_Choice | _Transition | None] = [None] * len(actions)
         if prior is None:
             self.n = [0] * len(actions)
             self.q = [0.0] * len(actions)
@@ -109,25 +110,16 @@ class _Transition:
 
     __slots__ = ("children", "cost", "counts", "outcomes", "reveal", "uav_xy", "ugv_pos")
 
-    def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY], reveal: list[int]):
+    def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY],
+                 reveal: list[int]) -> None:
         self.cost = cost
         self.ugv_pos = ugv_pos
         self.uav_xy = uav_xy
         self.reveal = reveal
         self.children: dict[tuple[bool, ...], _Node] = {}
         #: observation outcomes among the node's particles: (obs, probability, particle indices)
-        self.outcomes: list[tuple[tuple[bool, ...], float, np.ndarray]] = []
+        self.outcomes: list[tuple[tuple[bool, ...], float, NDArray[np.intp]]] = []
         self.counts: list[int] = []
-
-
-@dataclass
-class PlanResult:
-    """The chosen joint action and diagnostics of one decision."""
-
-    ugv_routes: list[Route | None]
-    uav_targets: list[int | None]
-    value: float
-    tree_nodes: int
 
 
 class TeamMCTS:
@@ -169,20 +161,20 @@ class TeamMCTS:
             return acts or [None]
         assert self.drone_candidates is not None
         taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
-                          if k == "uav" and a is not None)
+                          if k == "uav" and a is not None and not isinstance(a, UgvAction))
         cands: list[Action] = list(self.drone_candidates(st, idx, taken))
         return cands or [None]
 
     def _decision(self, node: _Node, robots: list[tuple[str, int]], level: int,
-                  prefix: list[Action]) -> _Decision:
+                  prefix: list[Action]) -> _Choice:
         acts = self._actions(node, robots, level, prefix)
         kind, idx = robots[level]
         prior = None
         if kind == "ugv" and self.cfg.prior_visits > 0 and acts[0] is not None:
-            prior = self._ugv_prior(node, idx, acts)
-        return _Decision(level, acts, self.rng, prior, self.cfg.prior_visits)
+            prior = self._ugv_prior(node, idx, self._ugv_actions(node, idx))
+        return _Choice(level, acts, self.rng, prior, self.cfg.prior_visits)
 
-    def _ugv_prior(self, node: _Node, i: int, acts: list[Action]) -> list[float]:
+    def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
         """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
         st = node.state
         m = node.match
@@ -199,7 +191,6 @@ class TeamMCTS:
         scout_via = np.zeros(n_a, dtype=np.int64)
         scout_back = np.zeros(n_a)
         for col, act in enumerate(acts):
-            assert isinstance(act, UgvAction)
             t = act.target
             targets[col] = t
             if pbp_has(nv, st.status, t, UNKNOWN):
@@ -226,27 +217,28 @@ class TeamMCTS:
             else:
                 uav_t[idx] = a if isinstance(a, int) else None
         step = joint_step(self.graph, st.status, st.ugv_pos, ugv_t, st.uav_xy, uav_t,
-                          self.cfg.ugv_speed, self.cfg.ugv_speed * self.cfg.uav_speed_ratio)
+                          self.cfg.speeds.ugv_mps, self.cfg.speeds.uav_mps)
         tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
         if tr.reveal:
-            idx = np.flatnonzero(node.match)
-            if idx.size:
+            rows = np.flatnonzero(node.match)
+            if rows.size:
                 # observation patterns as integers, first revealed PBP most significant: sorted
                 # codes are the patterns in lexicographic order (False before True)
                 r = len(tr.reveal)
                 shifts = list(range(r - 1, -1, -1))
                 if r == 1:
-                    codes = self.pool.blocked[idx, tr.reveal[0]].view(np.int8)
+                    codes = self.pool.blocked[rows, tr.reveal[0]].view(np.int8)
                 else:
-                    codes = self.pool.blocked[np.ix_(idx, tr.reveal)].astype(np.int64) @ (
+                    cols = np.asarray(tr.reveal, dtype=np.intp)
+                    codes = self.pool.blocked[np.ix_(rows, cols)].astype(np.int64) @ (
                         1 << np.array(shifts, dtype=np.int64))
                 present = (np.flatnonzero(np.bincount(codes, minlength=2)).tolist() if r <= 16
                            else np.unique(codes).tolist())
                 for code in present:
-                    members = idx[codes == code]
+                    members = rows[codes == code]
                     self.rng.shuffle(members)
                     tr.outcomes.append((tuple(bool((code >> b) & 1) for b in shifts),
-                                        members.size / idx.size, members))
+                                        members.size / rows.size, members))
                 tr.counts = [0] * len(tr.outcomes)
         return tr
 
@@ -288,7 +280,7 @@ class TeamMCTS:
             node.visits += 1
             return self._leaf(node)
         robots = self._robots(node.state)
-        if node.root is None:
+        if node.first_choice is None:
             st = node.state
             stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(node, i)]
             if stuck:  # a UGV boxed in by blocked roads: only unsolvable particles lead here
@@ -296,9 +288,9 @@ class TeamMCTS:
                 node.terminal_cost = self.pool.penalty * len(stuck)
                 node.visits += 1
                 return node.terminal_cost
-            node.root = self._decision(node, robots, 0, [])
-        dec = node.root
-        trail: list[tuple[_Decision, int]] = []
+            node.first_choice = self._decision(node, robots, 0, [])
+        dec = node.first_choice
+        trail: list[tuple[_Choice, int]] = []
         chosen: list[Action] = []
         c = self.c_ucb
         while True:
@@ -352,11 +344,12 @@ class TeamMCTS:
         node.visits += 1
         return cost
 
-    def plan(self, state: TeamState, rng: np.random.Generator) -> PlanResult:
-        """Search from ``state`` and return the most visited joint action."""
+    def plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """Search from ``state`` and return the most visited joint action (its ``info``: the root's
+        estimated cost-to-go ``value`` in metres and ``tree_nodes``; times are the caller's)."""
         cfg = self.cfg
         self.rng = rng
-        self._macro_memo: dict[tuple, list[UgvAction]] = {}
+        self._macro_memo: dict[tuple[UgvPos, bytes, int], list[UgvAction]] = {}
         count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
         self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
                               state.ugv_goal, [not d for d in state.ugv_done], count, rng)
@@ -368,13 +361,14 @@ class TeamMCTS:
         for sim in range(cfg.rollouts):
             self._simulate(root, sim % self.pool.size, 0)
         robots = self._robots(state)
-        ugv_t: list[Route | None] = [None] * len(state.ugv_pos)
+        ugv_t: list[list[int] | None] = [None] * len(state.ugv_pos)
         uav_t: list[int | None] = [None] * len(state.uav_xy)
-        dec = root.root
+        dec = root.first_choice
         value = self._leaf(root)
         level = 0
-        while isinstance(dec, _Decision):
-            i = max(range(len(dec.n)), key=lambda j: (dec.n[j], -dec.q[j]))
+        while isinstance(dec, _Choice):
+            visits, totals = dec.n, dec.q
+            i = max(range(len(visits)), key=lambda j: (visits[j], -totals[j]))
             if level == 0 and dec.n[i]:
                 value = dec.q[i] / dec.n[i]
             kind, idx = robots[dec.level]
@@ -384,6 +378,6 @@ class TeamMCTS:
             else:
                 uav_t[idx] = act if isinstance(act, int) else None
             nxt = dec.children[i]
-            dec = nxt if isinstance(nxt, _Decision) else None
+            dec = nxt if isinstance(nxt, _Choice) else None
             level += 1
-        return PlanResult(ugv_t, uav_t, value, self.n_nodes)
+        return Decision(ugv_t, uav_t, info={"value": value, "tree_nodes": self.n_nodes})

@@ -1,6 +1,8 @@
 """Shortest paths on the augmented graph: one world at a time, or many sampled worlds at once.
 
 A blocked PBP cuts its road: both of its half-edges are unusable, so no path passes through it.
+:func:`dijkstra` serves one world (a heap Dijkstra over ``RoadGraph.adj``); :class:`BatchedPaths`
+serves a batch of ``W`` worlds at once with the compiled kernels of :mod:`sap.kernels`.
 Distances are in metres.
 """
 
@@ -8,8 +10,10 @@ from __future__ import annotations
 
 import heapq
 import math
+from typing import TypedDict
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra as sp_dijkstra
 
@@ -20,13 +24,13 @@ from sap.status import UgvPos
 INF = math.inf
 
 
-def position_sources(graph: RoadGraph, pos: UgvPos, blocked: np.ndarray) -> dict[int, float]:
+def position_sources(graph: RoadGraph, pos: UgvPos, blocked: NDArray[np.bool_]) -> dict[int, float]:
     """Initial distances (metres) from a UGV position to the vertices it can reach directly."""
     a, b, d = pos
     if b < 0:
         return {a: 0.0}
     n = graph.n_vertices
-    out = {}
+    out: dict[int, float] = {}
     if not (a >= n and blocked[a - n]) and graph.has_edge(b, a):
         out[a] = d
     if not (b >= n and blocked[b - n]) and graph.has_edge(a, b):
@@ -34,7 +38,7 @@ def position_sources(graph: RoadGraph, pos: UgvPos, blocked: np.ndarray) -> dict
     return out
 
 
-def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: np.ndarray,
+def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: NDArray[np.bool_],
              target: int | None = None) -> tuple[list[float], list[int]]:
     """Single-world Dijkstra from several sources; ``blocked`` is a ``(K,)`` bool mask.
 
@@ -50,18 +54,18 @@ def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: np.ndarray,
             heap.append((d0, s))
     heapq.heapify(heap)
     adj = graph.adj
-    blocked = blocked.tolist() if isinstance(blocked, np.ndarray) else blocked
+    mask: list[bool] = blocked.tolist() if isinstance(blocked, np.ndarray) else blocked
     while heap:
         d, x = heapq.heappop(heap)
         if d > dist[x]:
             continue
         if x == target:
             break
-        if x >= n and blocked[x - n]:
+        if x >= n and mask[x - n]:
             continue  # a blocked PBP can be reached but not passed
         for y, length in adj[x]:
             nd = d + length
-            if nd < dist[y] and not (y >= n and blocked[y - n]):
+            if nd < dist[y] and not (y >= n and mask[y - n]):
                 dist[y] = nd
                 prev[y] = x
                 heapq.heappush(heap, (nd, y))
@@ -76,7 +80,7 @@ def path_to(prev: list[int], sources: dict[int, float], target: int) -> list[int
     return path[::-1] if path[-1] in sources else []
 
 
-def halfedge_weights(graph: RoadGraph, blocked: np.ndarray) -> np.ndarray:
+def halfedge_weights(graph: RoadGraph, blocked: NDArray[np.bool_]) -> NDArray[np.float64]:
     """``(W, H)`` half-edge lengths per world, ``inf`` where the half-edge touches a blocked PBP."""
     blocked = np.atleast_2d(blocked)
     w = np.broadcast_to(graph.hlen, (blocked.shape[0], graph.hlen.size)).copy()
@@ -89,7 +93,7 @@ def halfedge_weights(graph: RoadGraph, blocked: np.ndarray) -> np.ndarray:
     return w
 
 
-def _segments(dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def _segments(dst: NDArray[np.int64]) -> tuple[NDArray[np.intp], NDArray[np.int64]]:
     """Start offsets and vertices of the runs of equal values in a sorted destination array."""
     if dst.size == 0:
         return np.zeros(0, int), np.zeros(0, int)
@@ -97,14 +101,33 @@ def _segments(dst: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return starts, dst[starts]
 
 
-class BatchedPaths:
-    """Distances from a position and to fixed targets in many worlds at once (vectorised
-    Bellman-Ford).
+#: CSR arcs ``(indptr, neighbour, half-edge)`` of :meth:`BatchedPaths._arcs`
+_Arcs = tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]
 
-    The half-edge structure of the graph is prepared once; :meth:`to_targets` then takes a ``(W, K)``
-    boolean matrix of blocked PBPs and returns ``(T, W, n)`` distances (metres) from every vertex to
-    each target.  On a graph with one-way roads the distances to a target run over the reversed
-    half-edges.
+
+class _Core(TypedDict):
+    """The per-graph tables of :meth:`BatchedPaths._core` (distances in metres)."""
+
+    mat: csr_matrix  # (n, n) the certain half-edges, reversed
+    cx: NDArray[np.float64]  # (n, K) h_j + c(x, nearer end of j)
+    m: NDArray[np.float64]  # (K, K) arc costs between PBPs through the certain core
+    ends: NDArray[np.int64]  # (K, 2) the road ends of each PBP
+    h: NDArray[np.float64]  # (K,) half road lengths
+    cx_v: NDArray[np.float64]  # cx of the regular vertices
+
+
+class BatchedPaths:
+    """Distances from a position and to fixed targets in many worlds at once.
+
+    The half-edge structure of the graph is prepared once (and, on first use, CSR arc lists and the
+    tables of the certain core).  :meth:`to_targets` takes a ``(W, K)`` boolean matrix of blocked
+    PBPs and returns ``(T, W, n)`` distances (metres) from every augmented vertex to each target:
+    for targets that are regular vertices through the certain core (shortest paths over the
+    certain roads, computed once per graph and target, then a K-vertex Dijkstra per world),
+    otherwise by :meth:`to_targets_bf` over the whole augmented graph.  :meth:`relax` (used by
+    :meth:`to_targets_bf` and :func:`from_position`) runs a compiled Dijkstra per world;
+    :meth:`relax_bf` is the vectorised Bellman-Ford it replaced, kept as the reference.  Distances
+    to a target run over the reversed half-edges, so one-way roads are followed the right way.
     """
 
     def __init__(self, graph: RoadGraph) -> None:
@@ -112,7 +135,7 @@ class BatchedPaths:
         self.starts, self.dst_nodes = _segments(graph.hdst)
         if graph.directed:  # reversed half-edges, sorted by their new destination
             order = np.argsort(graph.hsrc, kind="stable")
-            self.rev_perm = order
+            self.rev_perm: NDArray[np.intp] | None = order
             self.rev_src = graph.hdst[order]
             self.rev_starts, self.rev_dst_nodes = _segments(graph.hsrc[order])
         else:
@@ -120,10 +143,10 @@ class BatchedPaths:
             self.rev_src = graph.hsrc
             self.rev_starts, self.rev_dst_nodes = self.starts, self.dst_nodes
 
-    def _arcs(self, reverse: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _arcs(self, reverse: bool) -> _Arcs:
         """CSR arcs ``(indptr, neighbour, half-edge)`` leaving each vertex (entering, reversed)."""
         key = "rev" if reverse else "fwd"
-        cache = self.__dict__.setdefault("_arc_cache", {})
+        cache: dict[str, _Arcs] = self.__dict__.setdefault("_arc_cache", {})
         if key not in cache:
             g = self.graph
             frm, to = (g.hdst, g.hsrc) if reverse else (g.hsrc, g.hdst)
@@ -134,7 +157,8 @@ class BatchedPaths:
                           order.astype(np.int64))
         return cache[key]
 
-    def relax(self, dist: np.ndarray, weights: np.ndarray, reverse: bool = False) -> np.ndarray:
+    def relax(self, dist: NDArray[np.float64], weights: NDArray[np.float64],
+              reverse: bool = False) -> NDArray[np.float64]:
         """Solve ``dist[v] = min(dist[v], dist[u] + w(u, v))`` to the fixed point, in place.
 
         Per world a compiled Dijkstra from the finite entries; identical values to the vectorised
@@ -147,7 +171,8 @@ class BatchedPaths:
         multi_world_dijkstra(dist, np.ascontiguousarray(weights, dtype=float), indptr, nbr, arc)
         return dist
 
-    def relax_bf(self, dist: np.ndarray, weights: np.ndarray, reverse: bool = False) -> np.ndarray:
+    def relax_bf(self, dist: NDArray[np.float64], weights: NDArray[np.float64],
+                 reverse: bool = False) -> NDArray[np.float64]:
         """:meth:`relax` by vectorised Bellman-Ford iterations (the reference), in place."""
         g = self.graph
         if g.hsrc.size == 0:
@@ -168,7 +193,7 @@ class BatchedPaths:
             dist[:, cols] = np.where(improved, best, cur)
         return dist
 
-    def to_targets(self, blocked: np.ndarray, targets: list[int]) -> np.ndarray:
+    def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
         """``(T, W, n)`` metres from every augmented vertex to each target in each world."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         if all(t < self.graph.n_vertices for t in targets):
@@ -184,7 +209,7 @@ class BatchedPaths:
     # with arc costs M[k, j] = h_k + c(end of k, end of j) + h_j.  That is exactly what the
     # Bellman-Ford over the whole augmented graph computes, at O(W K^2 + W n K) per target.
 
-    def _core(self) -> dict[str, np.ndarray]:
+    def _core(self) -> _Core:
         if getattr(self, "_core_cache", None) is None:
             g = self.graph
             cert = g.hpbp < 0
@@ -198,13 +223,14 @@ class BatchedPaths:
             cx = (h[:, None] + to_end.min(axis=1)).T  # (n, K)
             m = h[:, None] + np.minimum(cx[ends[:, 0]], cx[ends[:, 1]]) if g.n_pbps else \
                 np.zeros((0, 0))
-            self._core_cache = {"mat": mat, "cx": cx, "m": np.ascontiguousarray(m), "ends": ends,
-                                "h": h, "cx_v": np.ascontiguousarray(cx[:g.n_vertices])}
-            self._core_t: dict[int, np.ndarray] = {}
+            self._core_cache: _Core = {"mat": mat, "cx": cx, "m": np.ascontiguousarray(m),
+                                       "ends": ends, "h": h,
+                                       "cx_v": np.ascontiguousarray(cx[:g.n_vertices])}
+            self._core_t: dict[int, NDArray[np.float64]] = {}
             self._sp = sp_dijkstra
         return self._core_cache
 
-    def _core_to_target(self, blocked: np.ndarray, target: int) -> np.ndarray:
+    def _core_to_target(self, blocked: NDArray[np.bool_], target: int) -> NDArray[np.float64]:
         core = self._core()
         g = self.graph
         nv, k = g.n_vertices, g.n_pbps
@@ -224,8 +250,9 @@ class BatchedPaths:
         out[:, nv:] = d
         return out
 
-    def to_targets_bf(self, blocked: np.ndarray, targets: list[int]) -> np.ndarray:
-        """:meth:`to_targets` by Bellman-Ford over the whole augmented graph (the reference)."""
+    def to_targets_bf(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
+        """:meth:`to_targets` by :meth:`relax` over the whole augmented graph (the reference, and
+        the way for targets that are PBPs)."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         n_w = blocked.shape[0]
         w = halfedge_weights(self.graph, blocked)
@@ -237,7 +264,7 @@ class BatchedPaths:
         return dist.reshape(n_t, n_w, self.graph.n)
 
 
-def from_position(paths: BatchedPaths, blocked: np.ndarray, pos: UgvPos) -> np.ndarray:
+def from_position(paths: BatchedPaths, blocked: NDArray[np.bool_], pos: UgvPos) -> NDArray[np.float64]:
     """``(W, n)`` metres from a UGV position to every augmented vertex in each world."""
     graph = paths.graph
     blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
@@ -256,7 +283,8 @@ def from_position(paths: BatchedPaths, blocked: np.ndarray, pos: UgvPos) -> np.n
     return paths.relax(dist, halfedge_weights(graph, blocked))
 
 
-def distance_from_position(graph: RoadGraph, dist_to_goal: np.ndarray, pos: UgvPos) -> np.ndarray:
+def distance_from_position(graph: RoadGraph, dist_to_goal: NDArray[np.float64],
+                           pos: UgvPos) -> NDArray[np.float64]:
     """Distance (metres) from a UGV position given distances-to-goal of its edge ends.
 
     ``dist_to_goal`` has the vertex axis last (any leading world axes); a blocked PBP end has

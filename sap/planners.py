@@ -1,44 +1,31 @@
-"""Team planners: the interface the simulators call, the CTP baseline and the optimistic reference.
+"""The team planners: CTP (POMCP over UGV actions), SAP with its drone-action prunings (DAP, IAP,
+LIAP), the exact single-UGV CTP policy, and two references (optimistic, clairvoyant).
 
-A planner sees only the shared belief (:class:`sap.belief.TeamState`), never the hidden world;
-the one exception is :class:`ClairvoyantPlanner`, a bound for reports rather than a planner.
+Each implements :class:`sap.decision.Planner`; :mod:`sap.registry` builds them by name.  A planner
+sees only the shared belief (:class:`sap.belief.TeamState`), never the hidden world; the one
+exception is :class:`ClairvoyantPlanner`, a bound for reports rather than a planner.
 """
 
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
-from typing import Protocol
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.belief import TeamState
+from sap.decision import Decision
+from sap.errors import InputError
 from sap.exact import ExactCTP
 from sap.graph import RoadGraph
 from sap.mcts import MCTSConfig, TeamMCTS
 from sap.paths import dijkstra, path_to, position_sources
-from sap.pruning import dap_scores, flight_distance, iap_scores, team_value_change, top_k
+from sap.pruning import PRUNINGS, dap_scores, flight_distance, iap_scores, team_value_change, top_k
 from sap.status import BLOCKED, OPEN, UNKNOWN, pbp_has
 
-
-@dataclass
-class Decision:
-    """A joint action: one route per UGV (see :mod:`sap.actions`) and one PBP index per UAV.
-
-    ``None`` means no action (a UGV at its goal, an idle UAV).  Times are wall-clock seconds.
-    """
-
-    ugv_routes: list[list[int] | None]
-    uav_targets: list[int | None]
-    plan_time_s: float = 0.0
-    ap_time_s: float = 0.0
-    info: dict[str, float] = field(default_factory=dict)
-
-
-class Planner(Protocol):
-    name: str
-
-    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision: ...
+if TYPE_CHECKING:
+    from sap.gnn.model import LIAPPredictor
 
 
 class OptimisticPlanner:
@@ -54,11 +41,15 @@ class OptimisticPlanner:
     def __init__(self, graph: RoadGraph) -> None:
         self.graph = graph
 
-    def _blocked(self, state: TeamState) -> np.ndarray:
+    def _blocked(self, state: TeamState) -> NDArray[np.bool_]:
         """``(K,)`` PBPs the routes avoid: those known to be blocked."""
-        return state.status == BLOCKED
+        known: NDArray[np.bool_] = state.status == BLOCKED
+        return known
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """Each active UGV's shortest route avoiding the PBPs known to be blocked (for the
+        clairvoyant bound, also those blocked in its world), cut at the first unknown PBP on it;
+        the UAVs get no action and ``rng`` is not used."""
         t0 = time.perf_counter()
         blocked = self._blocked(state)
         n = self.graph.n_vertices
@@ -91,16 +82,18 @@ class ClairvoyantPlanner(OptimisticPlanner):
 
     name = "clairvoyant"
 
-    def __init__(self, graph: RoadGraph, world: np.ndarray) -> None:
+    def __init__(self, graph: RoadGraph, world: NDArray[np.bool_]) -> None:
         super().__init__(graph)
         world = np.asarray(world, dtype=bool)
         if world.shape != (graph.n_pbps,):
-            raise ValueError(f"the clairvoyant planner needs the hidden world of all "
+            raise InputError(f"the clairvoyant planner needs the hidden world of all "
                              f"{graph.n_pbps} PBPs, got shape {world.shape}")
         self.world = world
 
-    def _blocked(self, state: TeamState) -> np.ndarray:
-        return self.world | (state.status == BLOCKED)
+    def _blocked(self, state: TeamState) -> NDArray[np.bool_]:
+        """``(K,)`` PBPs the routes avoid: those blocked in the hidden world or known blocked."""
+        avoid: NDArray[np.bool_] = self.world | (state.status == BLOCKED)
+        return avoid
 
 
 class CTPPlanner:
@@ -112,10 +105,13 @@ class CTPPlanner:
         self.mcts = TeamMCTS(graph, config)
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """The UGVs' most visited joint action after :attr:`mcts` searches ``state`` (UAVs never
+        enter the tree); every UAV gets ``None``."""
         t0 = time.perf_counter()
-        res = self.mcts.plan(state, rng)
-        return Decision(res.ugv_routes, [None] * len(state.uav_xy), time.perf_counter() - t0,
-                        info={"value": res.value, "tree_nodes": res.tree_nodes})
+        dec = self.mcts.plan(state, rng)
+        dec.uav_targets = [None] * len(state.uav_xy)
+        dec.plan_time_s = time.perf_counter() - t0
+        return dec
 
 
 class ExactPlanner:
@@ -129,13 +125,16 @@ class ExactPlanner:
         self.value = self.solver.value(start)
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """The optimal policy's next route for the one UGV: to the goal, or to the next PBP to
+        inspect, over roads known to be open.  Raises InputError for more than one UGV, or for a
+        UGV inside a road that is not turned back at a blocked PBP; ``rng`` is not used."""
         t0 = time.perf_counter()
         if len(state.ugv_pos) != 1:
-            raise ValueError("the exact planner handles one UGV")
+            raise InputError("the exact planner handles one UGV")
         a, b, _ = state.ugv_pos[0]
         n = self.graph.n_vertices
         if b >= 0 and not pbp_has(n, state.status, b, BLOCKED):
-            raise ValueError("the exact planner decides only on vertices and at blocked PBPs")
+            raise InputError("the exact planner decides only on vertices and at blocked PBPs")
         # at a blocked PBP the DP state is the vertex it came from (the way back is paid there)
         target, via = self.solver.best_action(a, state.status)
         blocked = state.status != OPEN
@@ -161,23 +160,24 @@ class SAPPlanner:
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
                  top_k: int = 1, iap_samples: int = 1000, weights: str | None = None) -> None:
-        if pruning not in ("none", "dap", "iap", "liap"):
-            raise ValueError(f"unknown pruning {pruning!r}")
+        if pruning not in PRUNINGS:
+            raise InputError(f"unknown pruning {pruning!r} (choose from {', '.join(PRUNINGS)})")
         self.graph = graph
         self.cfg = config or MCTSConfig()
         self.pruning = pruning
         self.top_k = top_k
         self.iap_samples = iap_samples
-        self.name = {"none": "sap", "dap": "sap-dap", "iap": "sap-iap", "liap": "sap-liap"}[pruning]
-        self.predictor = None
+        self.name = "sap" if pruning == "none" else f"sap-{pruning}"
+        self.predictor: LIAPPredictor | None = None
         if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for
             from sap.gnn import LIAPPredictor
 
             self.predictor = LIAPPredictor(weights)
         self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
         self._ap = 0.0
-        self._vc: np.ndarray | None = None
-        self._memo: dict[tuple, list[int]] = {}  # drone candidates of one decision
+        self._vc: NDArray[np.float64] | None = None
+        #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
+        self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
         t0 = time.perf_counter()
@@ -190,7 +190,7 @@ class SAPPlanner:
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
             memo = self._memo.get(key)
             if memo is None:  # the same UAV place and belief recur across the tree
-                speed = self.cfg.ugv_speed * self.cfg.uav_speed_ratio
+                speed = self.cfg.speeds.uav_mps
                 dist = flight_distance(self.graph, state, uav)
                 memo = top_k(iap_scores(self.graph, state, uav, self._vc, speed, dist),
                              state.status, taken, self.top_k, dist)
@@ -200,6 +200,8 @@ class SAPPlanner:
         return out
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """The most visited joint UGV + UAV action after :attr:`mcts` searches ``state``, the UAVs'
+        candidates pruned as :attr:`pruning` says (IAP / LIAP value change estimated first)."""
         t0 = time.perf_counter()
         self._ap = 0.0
         self._memo = {}
@@ -211,37 +213,6 @@ class SAPPlanner:
                                                  strict=True) if not d]
             self._vc = self.predictor.team_value_change(self.graph, state.status, robots)
             self._ap = time.perf_counter() - t0
-        res = self.mcts.plan(state, rng)
-        return Decision(res.ugv_routes, res.uav_targets, time.perf_counter() - t0, self._ap,
-                        info={"value": res.value, "tree_nodes": res.tree_nodes})
-
-
-PLANNERS = ("ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant")
-
-#: planners that never fly a UAV (their runs are recorded with 0 UAVs)
-NO_UAV = ("ctp", "optimistic", "exact", "clairvoyant")
-
-
-def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
-                 config: MCTSConfig | None = None, top_k: int = 1,
-                 world: np.ndarray | None = None) -> Planner:
-    """Build a planner by its CLI name (see :data:`PLANNERS`).
-
-    ``world``: the hidden world of the mission, read only by ``"clairvoyant"`` (which needs it).
-    """
-    if name == "ctp":
-        return CTPPlanner(graph, config)
-    if name == "optimistic":
-        return OptimisticPlanner(graph)
-    if name in ("sap", "sap-dap", "sap-iap", "sap-liap"):
-        pruning = {"sap": "none", "sap-dap": "dap", "sap-iap": "iap", "sap-liap": "liap"}[name]
-        return SAPPlanner(graph, config, pruning, top_k)
-    if name == "clairvoyant":
-        if world is None:
-            raise ValueError("the clairvoyant planner needs the mission's hidden world")
-        return ClairvoyantPlanner(graph, world)
-    if name == "exact":
-        if len(ugvs) != 1:
-            raise ValueError("the exact planner handles exactly one UGV")
-        return ExactPlanner(graph, *ugvs[0])
-    raise ValueError(f"unknown planner {name!r} (choose from {', '.join(PLANNERS)})")
+        dec = self.mcts.plan(state, rng)
+        dec.plan_time_s, dec.ap_time_s = time.perf_counter() - t0, self._ap
+        return dec

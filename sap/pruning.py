@@ -11,6 +11,7 @@ The pruned planners keep the top-K PBPs per UAV (default K = 1).
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.belief import TeamState
 from sap.graph import RoadGraph
@@ -19,11 +20,15 @@ from sap.status import UNKNOWN, UgvPos
 from sap.transition import ugv_xy
 from sap.worlds import UNREACHABLE_PENALTY, sample_blocked
 
+#: drone-action prunings of SAP: none (every unknown PBP is a candidate), distance-based,
+#: information-gain-based (Monte Carlo), learned information gain (GNN)
+PRUNINGS = ("none", "dap", "iap", "liap")
 
-def value_change(graph: RoadGraph, status: np.ndarray, pos: UgvPos, goal: int,
+
+def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
                  rng: np.random.Generator, samples: int = 1000,
                  paths: BatchedPaths | None = None,
-                 penalty: float = UNREACHABLE_PENALTY) -> np.ndarray:
+                 penalty: float = UNREACHABLE_PENALTY) -> NDArray[np.float64]:
     """``(K,)`` value change ``v_c`` (metres) of every PBP for one UGV at ``pos`` heading to ``goal``.
 
     ``V(b | e blocked)`` and ``V(b | e open)`` are means over ``samples`` realisations of the other
@@ -46,9 +51,9 @@ def value_change(graph: RoadGraph, status: np.ndarray, pos: UgvPos, goal: int,
     from_pos = from_position(paths, worlds, pos)
     sp = distance_from_position(graph, to_goal, pos)
     a, b, d = pos
-    recompute: list[tuple[int, np.ndarray]] = []
-    sp_open_all = {}
-    sp_blk_all = {}
+    recompute: list[tuple[int, NDArray[np.intp]]] = []
+    sp_open_all: dict[int, NDArray[np.float64]] = {}
+    sp_blk_all: dict[int, NDArray[np.float64]] = {}
     for k in unknown:
         u, v = (int(x) for x in graph.pbp_ends[k])
         node = n + int(k)
@@ -74,8 +79,8 @@ def value_change(graph: RoadGraph, status: np.ndarray, pos: UgvPos, goal: int,
         forced[np.arange(rows.size), col] = True
         again = distance_from_position(graph, paths.to_targets(forced, [goal])[0], pos)
         start = 0
-        for k, w in recompute:
-            sp_blk_all[k][w] = again[start:start + w.size]
+        for pbp, w in recompute:
+            sp_blk_all[pbp][w] = again[start:start + w.size]
             start += w.size
     for k in unknown:
         hi = np.minimum(sp_blk_all[int(k)], penalty)
@@ -85,7 +90,7 @@ def value_change(graph: RoadGraph, status: np.ndarray, pos: UgvPos, goal: int,
 
 
 def team_value_change(graph: RoadGraph, state: TeamState, rng: np.random.Generator,
-                      samples: int = 1000, paths: BatchedPaths | None = None) -> np.ndarray:
+                      samples: int = 1000, paths: BatchedPaths | None = None) -> NDArray[np.float64]:
     """``sum_i v_c^i`` over the UGVs that have not arrived (paper Eq. 9), metres."""
     paths = paths or BatchedPaths(graph)
     total = np.zeros(graph.n_pbps)
@@ -95,11 +100,12 @@ def team_value_change(graph: RoadGraph, state: TeamState, rng: np.random.Generat
     return total
 
 
-def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: np.ndarray,
-               uav_speed: float, dist: np.ndarray | None = None) -> np.ndarray:
+def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: NDArray[np.float64],
+               uav_speed: float, dist: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
     """``(K,)`` IAP priority of each PBP for UAV ``uav`` (Eq. 11); 0 for known PBPs.
 
-    ``dist``: the UAV's flight distances (metres) when already computed.
+    ``team_vc``: the team value change of every PBP (metres, :func:`team_value_change`);
+    ``uav_speed`` in m/s; ``dist``: the UAV's flight distances (metres) when already computed.
     """
     if dist is None:
         dist = flight_distance(graph, state, uav)
@@ -110,7 +116,7 @@ def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: np.ndarray
     return score
 
 
-def dap_scores(graph: RoadGraph, state: TeamState) -> np.ndarray:
+def dap_scores(graph: RoadGraph, state: TeamState) -> NDArray[np.float64]:
     """``(K,)`` DAP priority of each PBP (Eq. 7): inverse summed distance to the active UGVs."""
     pxy = graph.xy[graph.n_vertices:]
     total = np.zeros(graph.n_pbps)
@@ -121,8 +127,8 @@ def dap_scores(graph: RoadGraph, state: TeamState) -> np.ndarray:
     return 1.0 / np.maximum(total, 1e-9)
 
 
-def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int,
-          tie_break: np.ndarray | None = None) -> list[int]:
+def top_k(scores: NDArray[np.float64], status: NDArray[np.int8], taken: frozenset[int], k: int,
+          tie_break: NDArray[np.float64] | None = None) -> list[int]:
     """Indices of the ``k`` best-scoring unknown PBPs not already taken by another UAV.
 
     Equal scores (typically all zero once no PBP can change a UGV's plan) are ordered by
@@ -145,7 +151,7 @@ def top_k(scores: np.ndarray, status: np.ndarray, taken: frozenset[int], k: int,
     return [int(c) for c in cand[order[:k]]]
 
 
-def flight_distance(graph: RoadGraph, state: TeamState, uav: int) -> np.ndarray:
+def flight_distance(graph: RoadGraph, state: TeamState, uav: int) -> NDArray[np.float64]:
     """``(K,)`` straight-line metres from UAV ``uav`` to every PBP."""
     x, y = state.uav_xy[uav]
     pxy = graph.xy[graph.n_vertices:]

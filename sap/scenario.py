@@ -1,4 +1,7 @@
-"""Scenario model and the scenario JSON contract of DESIGN.md.
+"""Scenario model and the scenario JSON format.
+
+A scenario is a road graph (nodes with planar coordinates in metres, roads with a blocking
+probability ``p``), the UGV team (a start and a goal node each) and the UAVs' start nodes:
 
 ```json
 {"name": "optional",
@@ -23,12 +26,10 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from numpy.typing import NDArray
 
-from sap.errors import InputError
-
-
-class ScenarioError(InputError):
-    """Bad scenario input; the message is one line naming the problem."""
+from sap.documents import check_keys, read_document
+from sap.errors import ScenarioError
 
 
 @dataclass(frozen=True)
@@ -47,22 +48,29 @@ class Edge:
 
 @dataclass(frozen=True)
 class Scenario:
-    """A validated scenario: vertices, roads, the UGV team (start, goal) and the UAV starts."""
+    """A validated scenario: vertices, roads, the UGV team (start, goal) and the UAV starts.
+
+    ``node_ids`` names the vertices, ``xy`` ``(n, 2)`` their coordinates (metres); ``ugvs`` are
+    ``(start, goal)`` and ``uavs`` start vertex indices.
+    """
 
     name: str
     node_ids: list[str]
-    xy: np.ndarray
+    xy: NDArray[np.float64]
     edges: list[Edge]
     ugvs: list[tuple[int, int]]
     uavs: list[int]
 
     def index(self, node_id: str) -> int:
+        """Vertex index of the node named ``node_id``; an unknown name is a ScenarioError."""
         try:
             return self.node_ids.index(node_id)
         except ValueError:
             raise ScenarioError(f"unknown node {node_id!r}") from None
 
     def to_dict(self) -> dict[str, Any]:
+        """The scenario as a JSON document (the format above; coordinates and lengths in metres
+        rounded to 4 decimals, ``p`` to 6; ``oneway`` written only when true)."""
         ids = self.node_ids
         return {
             "name": self.name,
@@ -99,14 +107,7 @@ def _number(value: Any, what: str) -> float:
 
 
 def _check_keys(obj: Any, allowed: set[str], required: set[str], what: str) -> None:
-    if not isinstance(obj, dict):
-        raise ScenarioError(f"{what} must be an object")
-    extra = sorted(set(obj) - allowed)
-    if extra:
-        raise ScenarioError(f"unknown key {extra[0]!r} in {what}")
-    missing = sorted(required - set(obj))
-    if missing:
-        raise ScenarioError(f"missing key {missing[0]!r} in {what}")
+    check_keys(obj, allowed, what, required, ScenarioError, "an object")
 
 
 def scenario_from_dict(data: Any) -> Scenario:
@@ -234,19 +235,9 @@ def check_solvable(scn: Scenario) -> None:
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario JSON file."""
-    p = Path(path)
-    if not p.is_file():
-        raise ScenarioError(f"scenario file not found: {p}")
-    try:
-        data = json.loads(p.read_text())
-    except json.JSONDecodeError as exc:
-        raise ScenarioError(f"{p}: malformed JSON ({exc.msg} at line {exc.lineno})") from None
-    except UnicodeDecodeError:
-        raise ScenarioError(f"{p}: not a text file") from None
-    except RecursionError:
-        raise ScenarioError(f"{p}: JSON nested too deeply to be a scenario") from None
-    return scenario_from_dict(data)
+    return scenario_from_dict(read_document(path, "scenario", "json", ScenarioError))
 
 
 def save_scenario(scn: Scenario, path: str | Path) -> None:
+    """Write ``scn`` to ``path`` as scenario JSON (:meth:`Scenario.to_dict`)."""
     Path(path).write_text(json.dumps(scn.to_dict(), indent=1) + "\n")

@@ -11,11 +11,13 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.actions import check_route
 from sap.belief import TeamState, initial_state
+from sap.decision import Planner
 from sap.graph import RoadGraph
-from sap.planners import Planner
+from sap.speeds import PLANNING_SPEEDS, Speeds
 from sap.status import BLOCKED, OPEN, UgvPos
 from sap.transition import XY, joint_step, settle_team
 
@@ -32,28 +34,34 @@ class Event:
 
 @dataclass
 class TrialResult:
-    """Outcome of one mission (metres, seconds)."""
+    """Outcome of one mission (metres, seconds): ``decisions`` is the number of joint actions the
+    planner chose (one per event), ``blocked_found`` the blocked PBPs the team saw, ``error``
+    always empty (the graph simulator has no failure besides not arriving)."""
 
     cost: float
     cost_per_ugv: list[float]
     mission_time_s: float
-    steps: int
+    decisions: int
     reached: bool
     plan_times_s: list[float] = field(default_factory=list)
     ap_times_s: list[float] = field(default_factory=list)
     events: list[Event] = field(default_factory=list)
     blocked_found: list[int] = field(default_factory=list)
+    error: str = ""
 
     @property
     def plan_time_mean_s(self) -> float:
+        """Mean wall-clock time of a decision (seconds; 0 without decisions)."""
         return float(np.mean(self.plan_times_s)) if self.plan_times_s else 0.0
 
     @property
     def plan_time_max_s(self) -> float:
+        """Longest wall-clock time of a decision (seconds; 0 without decisions)."""
         return float(np.max(self.plan_times_s)) if self.plan_times_s else 0.0
 
     @property
     def ap_time_mean_s(self) -> float:
+        """Mean time per decision spent scoring drone actions (seconds; 0 without decisions)."""
         return float(np.mean(self.ap_times_s)) if self.ap_times_s else 0.0
 
 
@@ -76,23 +84,23 @@ def _check_decision(graph: RoadGraph, state: TeamState, ugv_t: list[list[int] | 
         seen.add(tgt)
 
 
-def run_trial(graph: RoadGraph, planner: Planner, world: np.ndarray,
+def run_trial(graph: RoadGraph, planner: Planner, world: NDArray[np.bool_],
               ugvs: list[tuple[int, int]], uav_starts: list[int], rng: np.random.Generator,
-              ugv_speed: float = 1.0, uav_speed_ratio: float = 3.0, max_steps: int = 2000,
+              speeds: Speeds = PLANNING_SPEEDS, max_decisions: int = 2000,
               record_events: bool = False) -> TrialResult:
     """Run ``planner`` in the hidden ``world`` ((K,) bool, True = blocked) until all UGVs arrive."""
     state = initial_state(graph, ugvs, uav_starts)
     cost = [0.0] * len(ugvs)
     t = 0.0
-    steps = 0
+    decisions = 0
     plan_times: list[float] = []
     ap_times: list[float] = []
     events: list[Event] = []
     found: list[int] = []
-    uav_speed = ugv_speed * uav_speed_ratio
-    while not state.all_done and steps < max_steps:
+    ugv_speed, uav_speed = speeds.ugv_mps, speeds.uav_mps
+    while not state.all_done and decisions < max_decisions:
         dec = planner.decide(state, rng)
-        steps += 1
+        decisions += 1
         plan_times.append(dec.plan_time_s)
         ap_times.append(dec.ap_time_s)
         ugv_t = [None if d else r for r, d in zip(dec.ugv_routes, state.ugv_done, strict=True)]
@@ -114,5 +122,5 @@ def run_trial(graph: RoadGraph, planner: Planner, world: np.ndarray,
         state.uav_xy = step.uav_xy
         if record_events:
             events.append(Event(t, list(state.ugv_pos), list(state.uav_xy), revealed))
-    return TrialResult(sum(cost), cost, t, steps, state.all_done, plan_times, ap_times, events,
+    return TrialResult(sum(cost), cost, t, decisions, state.all_done, plan_times, ap_times, events,
                        found)

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import NDArray
 
 
-def mean_ci95(values: list[float] | np.ndarray) -> tuple[float, float]:
+def mean_ci95(values: list[float] | NDArray[np.float64]) -> tuple[float, float]:
     """Mean and the half-width of its 95% confidence interval (normal approximation)."""
     x = np.asarray(values, dtype=float)
     if x.size == 0:

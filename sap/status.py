@@ -13,6 +13,7 @@ Imports nothing of the project, so that any module may use it.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 
 UNKNOWN = 0
 OPEN = 1
@@ -26,6 +27,6 @@ def at_node(node: int) -> UgvPos:
     return (node, -1, 0.0)
 
 
-def pbp_has(n: int, status: np.ndarray, x: int, s: int) -> bool:
+def pbp_has(n: int, status: NDArray[np.int8], x: int, s: int) -> bool:
     """Whether augmented vertex ``x`` is a PBP (``x >= n``, ``n`` regular vertices) with status ``s``."""
     return x >= n and status[x - n] == s

@@ -16,20 +16,24 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from sap.graph import RoadGraph
 from sap.status import BLOCKED, UNKNOWN, UgvPos, at_node, pbp_has
 
+#: a UAV position, metres
 XY = tuple[float, float]
+#: a UGV route: augmented vertices (see :func:`route_length`)
 Route = list[int] | tuple[int, ...]
 
 EPS = 1e-9
 
 
-def route_length(graph: RoadGraph, pos: UgvPos, route: list[int]) -> float:
+def route_length(graph: RoadGraph, pos: UgvPos, route: Route) -> float:
     """Metres from ``pos`` along ``route`` to its last vertex.
 
     ``route[0]`` is the vertex the UGV stands on, or the end of its current edge it heads to.
@@ -41,7 +45,7 @@ def route_length(graph: RoadGraph, pos: UgvPos, route: list[int]) -> float:
     return total
 
 
-def advance_route(graph: RoadGraph, pos: UgvPos, route: list[int], dist: float) -> UgvPos:
+def advance_route(graph: RoadGraph, pos: UgvPos, route: Route, dist: float) -> UgvPos:
     """Position after driving ``dist`` metres from ``pos`` along ``route`` (never past its end)."""
     a, b, d = pos
     if b >= 0:
@@ -66,7 +70,7 @@ def advance_route(graph: RoadGraph, pos: UgvPos, route: list[int], dist: float) 
     return at_node(route[-1])
 
 
-def settle(graph: RoadGraph, pos: UgvPos, status: np.ndarray) -> UgvPos:
+def settle(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8]) -> UgvPos:
     """Normalise a position that sits on a vertex; a blocked PBP keeps its side."""
     a, b, d = pos
     if b < 0:
@@ -111,12 +115,15 @@ class Step:
     uav_arrived: list[int]
 
 
-def joint_step(graph: RoadGraph, status: np.ndarray, ugv_pos: list[UgvPos],
-               ugv_routes: list[Route | None], uav_xy: list[XY], uav_targets: list[int | None],
+def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos],
+               ugv_routes: Sequence[Route | None], uav_xy: list[XY],
+               uav_targets: Sequence[int | None],
                ugv_speed: float, uav_speed: float) -> Step:
     """Advance every robot until the first one completes its action (``None``: no action).
 
-    A UGV's action is a route (see :mod:`sap.actions`), a UAV's the index of the PBP it flies to.
+    A UGV's action is a route (see :mod:`sap.actions`), a UAV's the index of the PBP it flies to
+    in a straight line; ``ugv_speed`` and ``uav_speed`` in m/s.  Raises ValueError when no robot
+    has an action.
     """
     times: list[float] = []
     rem_ugv: list[float] = []
@@ -174,7 +181,7 @@ def joint_step(graph: RoadGraph, status: np.ndarray, ugv_pos: list[UgvPos],
     return Step(dt, new_ugv, new_uav, moved, sorted(reveal), arrived)
 
 
-def settle_team(graph: RoadGraph, status: np.ndarray, ugv_pos: list[UgvPos],
+def settle_team(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos],
                 goals: list[int], done: list[bool]) -> tuple[list[UgvPos], list[bool]]:
     """Settle positions after the observations are applied; a UGV on its goal is done."""
     out_pos: list[UgvPos] = []

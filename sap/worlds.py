@@ -2,15 +2,17 @@
 
 A world is a ``(K,)`` boolean vector, ``True`` where a PBP is blocked.  Each PBP is blocked
 independently with its probability ``p``, and any world in which some UGV cannot reach its goal is
-resampled (DESIGN.md).  The world of trial ``t`` depends only on ``(seed, t)``, so every planner is
-compared on the same worlds (common random numbers).
+resampled, so trials and particles are conditioned on solvable worlds (as :mod:`sap.exact` is).
+The world of trial ``t`` depends only on ``(seed, t)``, so every planner is compared on the same
+worlds (common random numbers).
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 
-from sap.errors import InputError
+from sap.errors import UnsolvableError
 from sap.graph import RoadGraph
 from sap.paths import BatchedPaths, dijkstra, distance_from_position, position_sources
 from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
@@ -20,12 +22,9 @@ from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 UNREACHABLE_PENALTY = 500.0
 
 
-class UnsolvableError(InputError):
-    """No solvable world could be drawn (the scenario's goals are almost never reachable)."""
 
-
-def sample_blocked(graph: RoadGraph, status: np.ndarray, rng: np.random.Generator,
-                   count: int) -> np.ndarray:
+def sample_blocked(graph: RoadGraph, status: NDArray[np.int8], rng: np.random.Generator,
+                   count: int) -> NDArray[np.bool_]:
     """``(count, K)`` worlds drawn from the belief: known PBPs fixed, unknown ones Bernoulli(p)."""
     blocked = rng.random((count, graph.n_pbps)) < graph.pbp_p
     blocked[:, status == BLOCKED] = True
@@ -33,18 +32,19 @@ def sample_blocked(graph: RoadGraph, status: np.ndarray, rng: np.random.Generato
     return blocked
 
 
-def reachable(graph: RoadGraph, blocked: np.ndarray, pos: UgvPos, goal: int) -> bool:
+def reachable(graph: RoadGraph, blocked: NDArray[np.bool_], pos: UgvPos, goal: int) -> bool:
+    """Whether a UGV at ``pos`` can reach ``goal`` in the world ``blocked`` (``(K,)`` bool)."""
     dist, _ = dijkstra(graph, position_sources(graph, pos, blocked), blocked, target=goal)
     return dist[goal] < np.inf
 
 
 def trial_world(graph: RoadGraph, ugvs: list[tuple[int, int]], seed: int, trial: int,
-                max_tries: int = 100_000) -> np.ndarray:
+                max_tries: int = 100_000) -> NDArray[np.bool_]:
     """The hidden world of trial ``trial`` under ``seed``: same for every planner."""
     rng = np.random.default_rng([seed, trial, 7919])
     status = graph.initial_status()
     for _ in range(max_tries):
-        world = sample_blocked(graph, status, rng, 1)[0]
+        world: NDArray[np.bool_] = sample_blocked(graph, status, rng, 1)[0]
         if all(reachable(graph, world, at_node(s), g) for s, g in ugvs):
             return world
     raise UnsolvableError(f"no solvable world in {max_tries} draws")
@@ -59,7 +59,7 @@ class WorldPool:
         dist: ``(G, W, n)`` metres from every augmented vertex to each goal in each world.
     """
 
-    def __init__(self, graph: RoadGraph, paths: BatchedPaths, status: np.ndarray,
+    def __init__(self, graph: RoadGraph, paths: BatchedPaths, status: NDArray[np.int8],
                  ugv_pos: list[UgvPos], ugv_goal: list[int], active: list[bool], count: int,
                  rng: np.random.Generator, max_draws: int = 50) -> None:
         """Draw ``count`` worlds in which every ``active`` UGV can reach its goal.
@@ -75,8 +75,8 @@ class WorldPool:
         self.goal_index = [gidx.get(g, 0) for g in ugv_goal]
         self._check = [(p, self.goal_index[i]) for i, (p, a) in enumerate(zip(ugv_pos, active,
                                                                              strict=True)) if a]
-        kept_b: list[np.ndarray] = []
-        kept_d: list[np.ndarray] = []
+        kept_b: list[NDArray[np.bool_]] = []
+        kept_d: list[NDArray[np.float64]] = []
         have = 0
         drawn = 0
         batch = count
@@ -102,8 +102,8 @@ class WorldPool:
                 blocked, dist = blocked[idx], dist[:, idx]
             blocked, dist = blocked[:count], dist[:, :count]
         self.solvable_rate = have / max(drawn, 1)
-        self.blocked = blocked
-        self.dist = dist
+        self.blocked: NDArray[np.bool_] = blocked
+        self.dist: NDArray[np.float64] = dist
         # On a graph with one-way roads a UGV can drive into a part it cannot leave when a road
         # turns out blocked; that must weigh more than any detour, so the penalty grows with the map.
         self.penalty = UNREACHABLE_PENALTY
@@ -113,7 +113,7 @@ class WorldPool:
                 self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
         self.unknown = status == UNKNOWN
 
-    def _unsolvable(self, dist: np.ndarray) -> np.ndarray:
+    def _unsolvable(self, dist: NDArray[np.float64]) -> NDArray[np.bool_]:
         bad = np.zeros(dist.shape[1], dtype=bool)
         for pos, gi in self._check:
             bad |= ~np.isfinite(distance_from_position(self.graph, dist[gi], pos))
@@ -121,9 +121,10 @@ class WorldPool:
 
     @property
     def size(self) -> int:
-        return self.blocked.shape[0]
+        """Number of particles ``W``."""
+        return int(self.blocked.shape[0])
 
-    def cost_to_go(self, ugv: int, pos: UgvPos) -> np.ndarray:
+    def cost_to_go(self, ugv: int, pos: UgvPos) -> NDArray[np.float64]:
         """``(W,)`` shortest distance (metres) from ``pos`` to UGV ``ugv``'s goal in every world."""
         d = distance_from_position(self.graph, self.dist[self.goal_index[ugv]], pos)
         return np.where(np.isfinite(d), d, self.penalty)

@@ -8,9 +8,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from cosim.batch import KEY, TIMING, read_results, run_batch
+from cosim.batch import run_batch
 from cosim.cli import main
 from cosim.report import build_report, compare
+from cosim.results import KEY, TIMING, read_results
 
 GRID = """
 name = "tiny"

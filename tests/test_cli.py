@@ -100,4 +100,4 @@ def test_sim_clairvoyant_bound_drives_each_trials_shortest_route(tmp_path, capsy
     for r in csv.DictReader(out.open()):
         world = trial_world(g, scn.ugvs, 3, int(r["trial"]))
         best = BatchedPaths(g).to_targets(world[None], [q])[0][0, s]
-        assert float(r["cost"]) == pytest.approx(best, abs=1e-3) and r["n_uavs"] == "0"
+        assert float(r["cost"]) == pytest.approx(best, abs=1e-3) and r["uavs"] == "0"

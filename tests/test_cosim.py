@@ -18,9 +18,11 @@ from cosim.mission.scene import place_barriers, start_sumo
 from cosim.runner import MissionSpec, prepare, run_mission
 from networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
 from networks.generators import ENVIRONMENTS, generate
-from networks.sumo_net import bundled_net, read_net, scenario_to_net, sumo_binary
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import bundled_net, read_net
+from networks.sumo_tools import sumo_binary
 from sap.mcts import MCTSConfig
-from sap.planners import make_planner
+from sap.registry import make_planner
 from sap.scenario import scenario_from_dict
 from sap.simulator import run_trial
 
@@ -71,10 +73,10 @@ def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     assert [e.event for e in res.events] == ["depart", "observe", "turn_back", "goal"]
     assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
     # no teleport: the recorded trajectory moves continuously except for the U-turn itself
-    pts = [(float(t.get("time")), float(v.get("x")), float(v.get("y")))
+    pts = [(float(t.attrib["time"]), float(v.attrib["x"]), float(v.attrib["y"]))
            for t in ET.parse(fcd).getroot() for v in t if v.get("id") == "ugv0"]
     jumps = [math.hypot(b[1] - a[1], b[2] - a[2]) for a, b in itertools.pairwise(pts)]
-    speed_step = CosimConfig().ugv_max_speed_mps * CosimConfig().step_length_s
+    speed_step = CosimConfig().speeds.ugv_mps * CosimConfig().step_length_s
     # beyond one step of driving: the two junctions (the net has no internal lanes) and the U-turn
     assert sum(j > speed_step + 0.5 for j in jumps) <= 3
     assert max(jumps) < 12.0  # the U-turn starts beyond the opposite lane's barrier (6 m)
@@ -192,7 +194,7 @@ def test_unprepared_netgenerate_grid(tmp_path: Path) -> None:
                     "70", "-o", str(net)], check=True, capture_output=True)
     spec = MissionSpec(str(net), planner="sap-dap", ugvs=2, uavs=1, seed=3, rollouts=100)
     prep = prepare(spec)
-    assert prep.ng.hazard.startswith("default")
+    assert prep.net.hazard.startswith("default")
     res, summary = run_mission(spec, None, prep)
     assert res.reached, res.error
     assert summary["teleports"] == 0 and len(res.cost_per_ugv) == 2

@@ -12,7 +12,7 @@ from sap.scenario import Edge
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
 from sap.worlds import trial_world
-from tests.conftest import load, two_routes
+from tests.helpers import load, two_routes
 
 
 def paired_costs(scn, g, planner, trials, seed=0):

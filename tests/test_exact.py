@@ -1,10 +1,11 @@
 import pytest
 
 from networks.generators import generate
-from sap.exact import ExactCTP, TooLargeError, clairvoyant_cost, exact_values
+from sap.errors import TooLargeError
+from sap.exact import ExactCTP, clairvoyant_cost, exact_values
 from sap.graph import build_graph
 from sap.scenario import scenario_from_dict
-from tests.conftest import load, two_routes
+from tests.helpers import load, two_routes
 
 
 def test_two_routes_closed_form():

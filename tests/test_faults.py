@@ -17,8 +17,8 @@ from pathlib import Path
 
 import pytest
 
-from cosim.batch import COLUMNS, KEY, read_results
 from cosim.cli import main
+from cosim.results import COLUMNS, KEY, read_results
 from sap.folders import FolderLock
 
 ROOT = Path(__file__).resolve().parents[1]

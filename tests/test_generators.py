@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 
 from networks.generators import ENVIRONMENTS, generate
-from sap.scenario import ScenarioError, check_solvable, components
+from sap.errors import ScenarioError
+from sap.scenario import check_solvable, components
 
 SEEDS = range(6)
 

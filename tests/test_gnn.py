@@ -35,7 +35,7 @@ from sap.planners import SAPPlanner
 from sap.simulator import run_trial
 from sap.status import BLOCKED, OPEN, at_node
 from sap.worlds import trial_world
-from tests.conftest import load, two_routes
+from tests.helpers import load, two_routes
 
 
 def _inputs(seed=0, features="paths"):

@@ -11,7 +11,7 @@ from sap.kernels import numpy_mean, prior_means
 from sap.paths import BatchedPaths, halfedge_weights
 from sap.scenario import scenario_from_dict
 from sap.worlds import sample_blocked
-from tests.test_oneway import ring
+from tests.helpers import ring
 
 
 def graphs() -> list:

@@ -8,24 +8,16 @@ import numpy as np
 import pytest
 
 from cosim.mission import Mission
-from networks.sumo_net import read_net, scenario_to_net
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import read_net
+from sap.errors import ScenarioError
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
 from sap.paths import BatchedPaths, dijkstra, from_position
-from sap.planners import make_planner
-from sap.scenario import ScenarioError, scenario_from_dict
+from sap.registry import make_planner
+from sap.scenario import scenario_from_dict
 from sap.simulator import run_trial
-
-
-def ring(p: float = 0.4) -> dict:
-    """A one-way ring a->b->c->d->a (100 m sides) with a two-way uncertain chord a-c."""
-    nodes = [{"id": k, "x": x, "y": y} for k, x, y in
-             (("a", 0, 0), ("b", 100, 0), ("c", 100, 100), ("d", 0, 100))]
-    edges = [{"u": u, "v": v, "oneway": True} for u, v in (("a", "b"), ("b", "c"), ("c", "d"),
-                                                           ("d", "a"))]
-    edges.append({"u": "a", "v": "c", "p": p})
-    return {"nodes": nodes, "edges": edges, "ugvs": [{"start": "c", "goal": "b"}],
-            "uavs": [{"start": "c"}]}
+from tests.helpers import ring
 
 
 def test_scenario_extension_round_trip_and_errors() -> None:

@@ -127,7 +127,7 @@ def test_cosim_run_on_the_imported_district(imported: Path, tmp_path: Path) -> N
                "--out", str(tmp_path / "run")])
     assert rc == 0
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
-    assert summary["reached"] and summary["teleports"] == 0 and summary["n_ugvs"] == 2
+    assert summary["reached"] and summary["teleports"] == 0 and summary["ugvs"] == 2
 
 
 def test_planning_graph_is_small_and_faithful(imported: Path) -> None:

@@ -22,14 +22,9 @@ from pathlib import Path
 
 import pytest
 
-from networks.sumo_net import (
-    NetworkError,
-    bundled_net,
-    netconvert_message,
-    read_net,
-    scenario_to_net,
-    sumo_binary,
-)
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import bundled_net, read_net
+from networks.sumo_tools import NetworkError, netconvert_message, sumo_binary
 from osm_import.hazard import load_hazard, select_uncertain
 from osm_import.importer import import_osm
 from sap.errors import InputError
@@ -43,13 +38,23 @@ OWN_FILES = {"district.net.xml", "netconvert.netccfg", "netconvert.log", "hazard
              "preview.png", "import.json", "ATTRIBUTION.txt"}
 
 
-def _cosim(*args: str, cwd: Path | None = None, **kw) -> subprocess.Popen | subprocess.CompletedProcess:
+def _cosim_cmd(args: tuple[str, ...]) -> tuple[list[str], dict[str, str]]:
     cmd = [sys.executable, "-m", "cosim.cli", *args]
     env = {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
-    if kw.pop("background", False):
-        return subprocess.Popen(cmd, cwd=cwd or ROOT, env=env, stdout=subprocess.PIPE,
-                                stderr=subprocess.PIPE, text=True)
+    return cmd, env
+
+
+def _cosim(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    """``cosim`` run to its end (output captured as text)."""
+    cmd, env = _cosim_cmd(args)
     return subprocess.run(cmd, cwd=cwd or ROOT, env=env, capture_output=True, text=True, timeout=120)
+
+
+def _cosim_background(*args: str, cwd: Path | None = None) -> subprocess.Popen[str]:
+    """``cosim`` started in the background (stdout and stderr piped, as text)."""
+    cmd, env = _cosim_cmd(args)
+    return subprocess.Popen(cmd, cwd=cwd or ROOT, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
 
 
 def _tree(folder: Path) -> dict[str, bytes]:
@@ -181,14 +186,14 @@ def _alive(pid: int) -> bool:
     return stat[stat.rindex(")") + 2] != "Z"
 
 
-def _start_in_netconvert(out: Path) -> tuple[subprocess.Popen, int]:
+def _start_in_netconvert(out: Path) -> tuple[subprocess.Popen[str], int]:
     """A ``cosim import-osm`` subprocess caught while its netconvert converts (a few tries).
 
     netconvert is then stopped (SIGSTOP): it can neither finish nor die of a broken pipe on its own,
     so it ends only if it is killed as the tests require.
     """
     for _ in range(4):
-        proc = _cosim("import-osm", str(FIXTURE), "--out", str(out), background=True)
+        proc = _cosim_background("import-osm", str(FIXTURE), "--out", str(out))
         deadline = time.monotonic() + 60
         while proc.poll() is None and time.monotonic() < deadline:
             conv = [p for p, cmd in _proc_children(proc.pid) if "netconvert" in cmd and " -c " in cmd]

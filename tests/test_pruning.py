@@ -5,15 +5,16 @@ from networks.generators import generate
 from sap.belief import TeamState, initial_state
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig, TeamMCTS
-from sap.planners import SAPPlanner, make_planner
+from sap.planners import SAPPlanner
 from sap.pruning import dap_scores, iap_scores, team_value_change, top_k, value_change
+from sap.registry import make_planner
 from sap.scenario import scenario_from_dict
 from sap.simulator import run_trial
 from sap.stats import mean_ci95
 from sap.status import BLOCKED, OPEN, UNKNOWN
 from sap.transition import joint_step
 from sap.worlds import trial_world
-from tests.conftest import load, two_routes
+from tests.helpers import load, two_routes
 
 
 def test_value_change_two_routes_closed_form():
@@ -101,7 +102,7 @@ def test_fig4_transition_uav_observation_interrupts_and_branches():
     m = TeamMCTS(g, MCTSConfig(rollouts=50), lambda s, j, t: [b2])
     m.plan(st, np.random.default_rng(0))
     root = m.last_root
-    dec = root.root
+    dec = root.first_choice
     assert dec.actions == [b2]
     tr = next(c for c in dec.children[0].children if c is not None)
     probs = {obs: p for obs, p, _ in tr.outcomes}

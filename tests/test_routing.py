@@ -12,9 +12,11 @@ import pytest
 
 from cosim.mission import CosimConfig
 from cosim.mission.routing import Router
-from networks.sumo_net import read_net, scenario_to_net
+from networks.scenario_net import scenario_to_net
+from networks.sumo_net import read_net
 from sap.errors import InputError
 from sap.scenario import scenario_from_dict
+from sap.speeds import Speeds
 from sap.status import BLOCKED, OPEN, UNKNOWN
 
 
@@ -89,16 +91,18 @@ def test_gaps_are_bridged_only_over_roads_known_safe(tmp_path: Path) -> None:
 
 def test_settings_reject_unknown_and_bad_values() -> None:
     cfg = CosimConfig.from_mapping({"background_vehicles": 5})
-    assert cfg.background_vehicles == 5 and cfg.uav_speed_mps == pytest.approx(30.0)
-    with pytest.raises(InputError, match=r"unknown co-simulation setting 'ugv_max_speed'.*"
-                                         r"ugv_max_speed_mps"):
-        CosimConfig.from_mapping({"ugv_max_speed": 5.0})
+    assert cfg.background_vehicles == 5 and cfg.speeds.uav_mps == pytest.approx(30.0)
+    with pytest.raises(InputError, match=r"unknown key 'step_length' in the co-simulation "
+                                         r"settings \(did you mean 'step_length_s'\?\)"):
+        CosimConfig.from_mapping({"step_length": 0.5})
     with pytest.raises(InputError, match="step_length_s"):
         CosimConfig(step_length_s=0.0)
     with pytest.raises(InputError, match="an integer"):
         CosimConfig(background_vehicles=2.5)  # type: ignore[arg-type]
     with pytest.raises(InputError, match="a number"):
-        CosimConfig(uav_speed_ratio="fast")  # type: ignore[arg-type]
+        CosimConfig(ugv_accel_mps2="fast")  # type: ignore[arg-type]
+    with pytest.raises(InputError, match="'uav_ratio' must be a positive"):
+        CosimConfig(speeds=Speeds(uav_ratio=0.0))
     with pytest.raises(InputError):
         CosimConfig(stall_s=math.inf)
     with pytest.raises(AttributeError):

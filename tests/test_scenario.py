@@ -3,8 +3,9 @@ import json
 import numpy as np
 import pytest
 
+from sap.errors import ScenarioError
 from sap.graph import build_graph
-from sap.scenario import ScenarioError, load_scenario, scenario_from_dict
+from sap.scenario import load_scenario, scenario_from_dict
 from sap.status import BLOCKED, UNKNOWN
 
 BASE = {

@@ -2,14 +2,15 @@ import numpy as np
 import pytest
 
 from sap.belief import TeamState
+from sap.decision import Decision
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
-from sap.planners import Decision, make_planner
+from sap.registry import make_planner
 from sap.scenario import scenario_from_dict
 from sap.simulator import run_trial
 from sap.status import BLOCKED, OPEN, at_node
 from sap.worlds import trial_world
-from tests.conftest import load, two_routes
+from tests.helpers import load, two_routes
 
 
 class Scripted:
@@ -38,7 +39,7 @@ def test_ugv_discovers_block_only_on_arrival_and_turns_back():
     assert res.events[0].revealed == [(0, True)]
     assert pol.seen[1].ugv_pos == [(S, PBP, 5.0)]  # at the PBP, on the side it came from
     assert res.cost == pytest.approx(5 + 5 + 30)
-    assert res.reached and res.steps == 2 and res.blocked_found == [0]
+    assert res.reached and res.decisions == 2 and res.blocked_found == [0]
 
 
 def test_uav_observation_interrupts_the_ugv_first_finisher_timing():
@@ -87,7 +88,7 @@ def test_two_ugvs_first_finisher_moves_the_other_partway():
     assert pol.seen[1].ugv_pos[1] == (2, 3, pytest.approx(4.0))
     assert pol.seen[1].ugv_done == [True, False]
     assert res.cost_per_ugv == pytest.approx([4.0, 10.0])
-    assert res.steps == 2
+    assert res.decisions == 2
 
 
 def test_trial_worlds_are_common_and_solvable():

@@ -22,7 +22,7 @@ SUMO is the world; the planner sees only the team's belief.
   lane it may not use) stands still first and is placed only where there is room: no vehicle
   overlaps it and every vehicle behind it, or about to be inserted behind it, can stop; else it
   waits.  A UGV too close to its junction to stop keeps its next edge when rerouted.
-- UAVs fly straight lines at ``uav_speed_ratio`` times the UGVs' maximum speed (drawn as POIs) and
+- UAVs fly straight lines at ``speeds.uav_ratio`` times the UGVs' maximum speed (drawn as POIs) and
   observe a PBP on arrival.
 - Any new observation (and any robot finishing its action) interrupts every robot: the belief is
   updated, the planner decides again, every UGV is rerouted and every UAV retargeted.  Decisions wait

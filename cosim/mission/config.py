@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from sap.documents import check_keys
 from sap.errors import InputError
+from sap.speeds import Speeds
 
 
 @dataclass(frozen=True)
@@ -18,10 +19,10 @@ class CosimConfig:
 
     Attributes:
         step_length_s: SUMO's step.
-        ugv_max_speed_mps: the UGV vType's maxSpeed.
-        ugv_accel_mps2, ugv_decel_mps2: its acceleration and comfortable deceleration (a light
-            robot: starts and stops at PBPs cost little).
-        uav_speed_ratio: UAV speed as a multiple of ``ugv_max_speed_mps``.
+        speeds: the team's speeds (:class:`sap.speeds.Speeds`): ``ugv_mps`` is the UGV vType's
+            maxSpeed, the UAVs fly at ``uav_ratio`` times it.
+        ugv_accel_mps2, ugv_decel_mps2: the UGVs' acceleration and comfortable deceleration (a
+            light robot: starts and stops at PBPs cost little).
         max_sim_time_s: a mission still running then has failed.
         barrier_offset_m: how far past a closed road's midpoint its barrier's front stands.
         decision_wait_steps: steps a decision may wait for UGVs to leave junctions.
@@ -32,10 +33,9 @@ class CosimConfig:
     """
 
     step_length_s: float = 0.25
-    ugv_max_speed_mps: float = 10.0
+    speeds: Speeds = dataclasses.field(default_factory=lambda: Speeds(ugv_mps=10.0))
     ugv_accel_mps2: float = 8.0
     ugv_decel_mps2: float = 8.0
-    uav_speed_ratio: float = 3.0
     max_sim_time_s: float = 4 * 3600.0
     barrier_offset_m: float = 2.5
     decision_wait_steps: int = 40
@@ -45,7 +45,11 @@ class CosimConfig:
     background_stuck_s: float = 120.0
 
     def __post_init__(self) -> None:
+        if not isinstance(self.speeds, Speeds):
+            raise InputError(f"co-simulation setting 'speeds' must be a Speeds, not {self.speeds!r}")
         for f in dataclasses.fields(self):
+            if f.name == "speeds":
+                continue
             value = getattr(self, f.name)
             whole = f.type in ("int", int)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or (
@@ -57,11 +61,6 @@ class CosimConfig:
                 raise InputError(f"co-simulation setting {f.name!r} must be a finite number "
                                  f"{'>= 0' if f.name in _MAY_BE_ZERO else '> 0'}, not {value!r}")
 
-    @property
-    def uav_speed_mps(self) -> float:
-        """The UAVs' speed (m/s)."""
-        return self.uav_speed_ratio * self.ugv_max_speed_mps
-
     @classmethod
     def from_mapping(cls, values: Mapping[str, Any]) -> CosimConfig:
         """The defaults overridden by ``values``; an unknown key is an :class:`InputError`."""
@@ -69,12 +68,7 @@ class CosimConfig:
 
     def replace(self, **changes: Any) -> CosimConfig:
         """A copy with ``changes``; an unknown key is an :class:`InputError` naming the nearest one."""
-        names = [f.name for f in dataclasses.fields(self)]
-        for key in changes:
-            if key not in names:
-                near = difflib.get_close_matches(key, names, n=1)
-                hint = f" (did you mean {near[0]!r}?)" if near else ""
-                raise InputError(f"unknown co-simulation setting {key!r}{hint}")
+        check_keys(changes, [f.name for f in dataclasses.fields(self)], "the co-simulation settings")
         return dataclasses.replace(self, **changes)
 
 

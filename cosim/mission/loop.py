@@ -21,7 +21,7 @@ from cosim.mission.ugv import Ugv
 from cosim.uav import Uav
 from networks.sumo_net import NetGraph
 from sap.belief import TeamState
-from sap.planners import Decision, Planner
+from sap.decision import Decision, Planner
 from sap.status import BLOCKED, OPEN, UNKNOWN
 
 STATUS_NAMES = {UNKNOWN: "unknown", OPEN: "open", BLOCKED: "blocked"}
@@ -57,7 +57,7 @@ class Mission:
         self.on_event = on_event
         self.traci: Any = None  # the libsumo module while the mission runs
         self.ugvs = [Ugv(f"ugv{i}", s, g) for i, (s, g) in enumerate(ugvs)]
-        self.uavs = [Uav(float(self.g.xy[s, 0]), float(self.g.xy[s, 1]), self.cfg.uav_speed_mps)
+        self.uavs = [Uav(float(self.g.xy[s, 0]), float(self.g.xy[s, 1]), self.cfg.speeds.uav_mps)
                      for s in uav_starts]
         self.status = self.g.initial_status()
         self.events: list[CosimEvent] = []

@@ -20,7 +20,7 @@ import numpy as np
 from cosim.mission.config import CosimConfig
 from cosim.mission.routing import Router
 from cosim.uav import Uav
-from networks.sumo_net import NetworkError, sumo_binary
+from networks.sumo_tools import NetworkError, sumo_binary
 from sap.status import BLOCKED
 
 UGV_TYPE = "sap_ugv"
@@ -89,7 +89,7 @@ def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Pat
     vt = traci.vehicletype
     vt.copy("DEFAULT_VEHTYPE", UGV_TYPE)
     vt.setVehicleClass(UGV_TYPE, "passenger")
-    vt.setMaxSpeed(UGV_TYPE, cfg.ugv_max_speed_mps)
+    vt.setMaxSpeed(UGV_TYPE, cfg.speeds.ugv_mps)
     vt.setLength(UGV_TYPE, UGV_LENGTH)
     vt.setMinGap(UGV_TYPE, 1.0)
     vt.setAccel(UGV_TYPE, cfg.ugv_accel_mps2)

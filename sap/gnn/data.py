@@ -72,7 +72,10 @@ def delaunay_graph(rng: np.random.Generator, n: int, side: float | None = None) 
     raise RuntimeError("could not build a connected random graph")
 
 
+#: draws one training graph from a generator
 GraphSampler = Callable[[np.random.Generator], Scenario]
+#: one shard to write: ``(shard_seed, count, path, samples, sampler)``
+_ShardJob = tuple[int, int, str, int, GraphSampler]
 
 
 def sample_delaunay(rng: np.random.Generator) -> Scenario:
@@ -135,7 +138,8 @@ def load_shard(path: Path | str) -> list[Example]:
     if not ok:
         raise InputError(f"{path}: not a shard of GNN examples (a list of dicts of the tensors "
                          f"{', '.join(EXAMPLE_KEYS)}){_REGENERATE}")
-    return data
+    examples: list[Example] = data
+    return examples
 
 
 def read_index(index_file: Path) -> dict[str, list[int]]:
@@ -158,7 +162,8 @@ def read_index(index_file: Path) -> dict[str, list[int]]:
     if not ok:
         raise InputError(f"{index_file}: not a shard index (expected an object "
                          f'{{"shard-0000.pt": [shard_seed, count, samples], ...}}){_REGENERATE}')
-    return index
+    checked: dict[str, list[int]] = index
+    return checked
 
 
 def _write_index(index_file: Path, index: dict[str, list[int]]) -> None:
@@ -167,7 +172,8 @@ def _write_index(index_file: Path, index: dict[str, list[int]]) -> None:
     os.replace(tmp, index_file)
 
 
-def _write_shard(args: tuple[int, int, str, int, GraphSampler]) -> str:
+def _write_shard(args: _ShardJob) -> str:
+    """Make and save one shard (a worker's job); returns its path."""
     seed, count, path, samples, sampler = args
     save_shard(make_shard(seed, count, sampler, samples=samples), path)
     return path
@@ -187,7 +193,7 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
     out.mkdir(parents=True, exist_ok=True)
     index_file = out / INDEX
     index = read_index(index_file)
-    jobs = []
+    jobs: list[_ShardJob] = []
     paths = []
     for i in range(0, examples, shard_size):
         count = min(shard_size, examples - i)
@@ -197,7 +203,7 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
         if path.exists() and index.get(path.name) == key:
             continue
         jobs.append((key[0], count, str(path), samples, sampler))
-    def done(job: tuple) -> None:
+    def done(job: _ShardJob) -> None:
         index[Path(job[2]).name] = [job[0], job[1], job[3]]
         _write_index(index_file, index)
 

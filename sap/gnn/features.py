@@ -23,6 +23,7 @@ nothing.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
@@ -32,8 +33,8 @@ NODE_EXTRA = 4
 EDGE_EXTRA = 5
 
 
-def _dist(n: int, u: np.ndarray, v: np.ndarray, w: np.ndarray, keep: np.ndarray,
-          sources: list[int]) -> np.ndarray:
+def _dist(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
+          keep: NDArray[np.bool_], sources: list[int]) -> NDArray[np.float64]:
     """Undirected shortest distances (same units as ``w``) from ``sources`` over roads ``keep``."""
     if not keep.any():
         out = np.full((len(sources), n), np.inf)
@@ -41,12 +42,13 @@ def _dist(n: int, u: np.ndarray, v: np.ndarray, w: np.ndarray, keep: np.ndarray,
         return out
     uk, vk, wk = u[keep], v[keep], np.maximum(w[keep], 1e-9)  # csgraph drops explicit zeros
     mat = csr_matrix((np.r_[wk, wk], (np.r_[uk, vk], np.r_[vk, uk])), shape=(n, n))
-    return dijkstra(mat, directed=True, indices=sources)
+    dist: NDArray[np.float64] = dijkstra(mat, directed=True, indices=sources)
+    return dist
 
 
-def _removal_deltas(n: int, u: np.ndarray, v: np.ndarray, w: np.ndarray, keep: np.ndarray,
-                    start: int, goal: int, ds: np.ndarray, dg: np.ndarray,
-                    cap: float) -> np.ndarray:
+def _removal_deltas(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
+                    keep: NDArray[np.bool_], start: int, goal: int, ds: NDArray[np.float64],
+                    dg: NDArray[np.float64], cap: float) -> NDArray[np.float64]:
     """``(E,)`` how much longer the shortest start-goal route over ``keep`` gets without each road.
 
     Only roads on that route (``ds[u] + w + dg[v] == d``) can change it; each of those is removed in
@@ -65,8 +67,9 @@ def _removal_deltas(n: int, u: np.ndarray, v: np.ndarray, w: np.ndarray, keep: n
     return np.maximum(out, 0.0)
 
 
-def path_features(n: int, edge_index: np.ndarray, length: np.ndarray, p: np.ndarray,
-                  start: int, goal: int) -> tuple[np.ndarray, np.ndarray]:
+def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.float64],
+                  p: NDArray[np.float64], start: int,
+                  goal: int) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
     """``(n, 4)`` vertex and ``(E, 5)`` road features for one robot (see the module docstring).
 
     ``edge_index`` ``(2, E)`` lists each road once; ``length`` in any unit (it cancels out); ``p``

@@ -36,6 +36,7 @@ from typing import Any
 
 import numpy as np
 import torch
+from numpy.typing import NDArray
 from torch import nn
 from torch_geometric.nn import GATv2Conv
 
@@ -68,10 +69,12 @@ class GNNConfig:
 
     @property
     def node_dim(self) -> int:
+        """Width of the model's vertex input (2, plus the path features with ``"paths"``)."""
         return 2 + (NODE_EXTRA if self.features == "paths" else 0)
 
     @property
     def edge_dim(self) -> int:
+        """Width of the model's road input (2, plus the path features with ``"paths"``)."""
         return 2 + (EDGE_EXTRA if self.features == "paths" else 0)
 
 
@@ -129,10 +132,10 @@ class GraphTensors:
     edge_index: torch.Tensor
     edge_attr: torch.Tensor
     scale: float
-    road_pbp: np.ndarray  # (E,) PBP index of each road, -1 for roads without one
+    road_pbp: NDArray[np.int64]  # (E,) PBP index of each road, -1 for roads without one
 
 
-def graph_tensors(graph: RoadGraph, status: np.ndarray) -> GraphTensors:
+def graph_tensors(graph: RoadGraph, status: NDArray[np.int8]) -> GraphTensors:
     """Road list, edge features and length scale of ``graph`` under belief ``status``."""
     n = graph.n_vertices
     roads: list[tuple[int, int, float, float, int]] = []
@@ -153,6 +156,7 @@ def graph_tensors(graph: RoadGraph, status: np.ndarray) -> GraphTensors:
 
 
 def node_features(n: int, start: int, goal: int) -> torch.Tensor:
+    """The paper's ``(n, 2)`` vertex features ``[is_start, is_goal]`` of one robot."""
     x = torch.zeros(n, 2)
     x[start, 0] = 1.0
     x[goal, 1] = 1.0
@@ -177,7 +181,7 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
             torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
 
 
-def start_vertex(graph: RoadGraph, pos: UgvPos, status: np.ndarray) -> int:
+def start_vertex(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8]) -> int:
     """The regular vertex a UGV's prediction starts from: where it is, or the nearer road end.
 
     A UGV on a PBP or inside a road is represented by the end of its road it is closest to (along
@@ -224,7 +228,8 @@ def load_tensor_file(path: Path | str, hint: str = "") -> Any:
     raise InputError(f"{path}: {reason}{hint}")
 
 
-def _check_weights(path: Path, blob: Any) -> tuple[GNNConfig, dict[str, torch.Tensor], dict]:
+def _check_weights(path: Path,
+                   blob: Any) -> tuple[GNNConfig, dict[str, torch.Tensor], dict[str, Any]]:
     """The config, state dict and metadata of a loaded weights file, or InputError."""
     bad = f"{path}: not a GNN weights file (expected config, state_dict and meta)"
     if not isinstance(blob, dict) or not isinstance(blob.get("config"), dict) \
@@ -263,8 +268,8 @@ class LIAPPredictor:
         torch.set_num_threads(1)
 
     @torch.no_grad()
-    def team_value_change(self, graph: RoadGraph, status: np.ndarray,
-                          robots: list[tuple[UgvPos, int]]) -> np.ndarray:
+    def team_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
+                          robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
         """``(K,)`` summed predicted ``v_c`` over ``robots`` = ``[(position, goal)]``, metres."""
         out = np.zeros(graph.n_pbps)
         if not robots or not (status == UNKNOWN).any():
@@ -291,7 +296,7 @@ class LIAPPredictor:
         return out
 
 
-def save_weights(model: ValueChangeGNN, path: Path | str, meta: dict) -> None:
+def save_weights(model: ValueChangeGNN, path: Path | str, meta: dict[str, Any]) -> None:
     """Write the weights (plain tensors and JSON-able dicts, see :func:`load_tensor_file`).
 
     ``meta`` goes through JSON first, so that only plain types reach the file (``torch.__version__``

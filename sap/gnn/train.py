@@ -9,6 +9,7 @@ from __future__ import annotations
 import copy
 import time
 from dataclasses import dataclass, field
+from typing import NotRequired, TypedDict
 
 import numpy as np
 import torch
@@ -34,6 +35,16 @@ class TrainConfig:
     seed: int = 0
     seconds: float = 1200.0
     model: GNNConfig = field(default_factory=GNNConfig)
+
+
+class TrainHistory(TypedDict):
+    """What :func:`train` reports: the per-epoch mean losses and the fit's outcome."""
+
+    train: list[float]  # mean training loss of each epoch
+    val: list[float]  # validation loss after each epoch
+    epochs: int  # epochs run
+    best_val: NotRequired[float]  # the best validation loss (that of the returned model)
+    seconds: NotRequired[float]  # wall time of the fit
 
 
 def collate(batch: list[Example]) -> tuple[torch.Tensor, ...]:
@@ -62,6 +73,8 @@ def with_model_inputs(data: list[Example], features: str) -> list[Example]:
 
 def weighted_huber(pred: torch.Tensor, y: torch.Tensor, p: torch.Tensor, delta: float,
                    certain_weight: float) -> torch.Tensor:
+    """Mean Huber loss (threshold ``delta``) over the roads, those with ``p`` in {0, 1} weighted
+    ``certain_weight`` (paper Eq. 13-14)."""
     w = torch.where((p > 0) & (p < 1), torch.ones_like(p), torch.full_like(p, certain_weight))
     loss = torch.nn.functional.huber_loss(pred, y, reduction="none", delta=delta)
     return (w * loss).mean()
@@ -77,6 +90,8 @@ def gate_loss(logit: torch.Tensor, y: torch.Tensor, p: torch.Tensor) -> torch.Te
 
 def loss_of(model: ValueChangeGNN, x: torch.Tensor, ei: torch.Tensor, ea: torch.Tensor,
             y: torch.Tensor, cfg: TrainConfig) -> torch.Tensor:
+    """The training loss of one batch: :func:`weighted_huber`, plus ``cfg.gate_weight`` times
+    :func:`gate_loss` for a gated model (``ea[:, 1]`` is the roads' ``p``)."""
     pred, logit = model(x, ei, ea, with_gate=True)
     loss = weighted_huber(pred, y, ea[:, 1], cfg.delta, cfg.certain_weight)
     if model.cfg.gate:
@@ -85,6 +100,8 @@ def loss_of(model: ValueChangeGNN, x: torch.Tensor, ei: torch.Tensor, ea: torch.
 
 
 def evaluate(model: ValueChangeGNN, data: list[Example], cfg: TrainConfig) -> float:
+    """:func:`loss_of` over ``data`` in batches without gradients, the batches weighted by their
+    number of roads; puts the model in eval mode (and gives ``data`` the model's inputs first)."""
     model.eval()
     data = with_model_inputs(data, model.cfg.features) if data and \
         data[0]["x"].size(1) != model.cfg.node_dim else data
@@ -98,8 +115,8 @@ def evaluate(model: ValueChangeGNN, data: list[Example], cfg: TrainConfig) -> fl
 
 
 def train(data: list[Example], cfg: TrainConfig | None = None,
-          log: bool = False) -> tuple[ValueChangeGNN, dict]:
-    """Fit a model; returns the best-on-validation model and a history dict."""
+          log: bool = False) -> tuple[ValueChangeGNN, TrainHistory]:
+    """Fit a model; returns the best-on-validation model and its :class:`TrainHistory`."""
     cfg = cfg or TrainConfig()
     data = with_model_inputs(data, cfg.model.features)
     torch.manual_seed(cfg.seed)
@@ -113,7 +130,7 @@ def train(data: list[Example], cfg: TrainConfig | None = None,
     opt = torch.optim.AdamW(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
     sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=cfg.epochs)
     best, best_state, bad = float("inf"), copy.deepcopy(model.state_dict()), 0
-    hist: dict = {"train": [], "val": [], "epochs": 0}
+    hist: TrainHistory = {"train": [], "val": [], "epochs": 0}
     t0 = time.perf_counter()
     for epoch in range(cfg.epochs):
         model.train()
@@ -123,7 +140,7 @@ def train(data: list[Example], cfg: TrainConfig | None = None,
             x, ei, ea, y = collate([tr[j] for j in perm[i:i + cfg.batch_size]])
             loss = loss_of(model, x, ei, ea, y, cfg)
             opt.zero_grad()
-            loss.backward()
+            loss.backward()  # type: ignore[no-untyped-call]  # torch leaves Tensor.backward unannotated
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             opt.step()
             run += float(loss.detach()) * y.numel()

@@ -26,6 +26,8 @@ def main(src: str) -> None:
     keep_nodes: set[int] = set()
     for w in osmium.FileProcessor(src).with_locations().with_filter(osmium.filter.EntityFilter(
             osmium.osm.WAY)):
+        if not isinstance(w, osmium.osm.Way):  # the filter passes ways only
+            continue
         if any(n.location.valid() and inside(n.lon, n.lat) for n in w.nodes):
             keep_ways.add(w.id)
             keep_nodes |= {n.ref for n in w.nodes}
@@ -33,7 +35,8 @@ def main(src: str) -> None:
         OUT.unlink()
     with osmium.SimpleWriter(str(OUT)) as out:
         for obj in osmium.FileProcessor(src):
-            if (obj.is_node() and obj.id in keep_nodes) or (obj.is_way() and obj.id in keep_ways):
+            if ((isinstance(obj, osmium.osm.Node) and obj.id in keep_nodes)
+                    or (isinstance(obj, osmium.osm.Way) and obj.id in keep_ways)):
                 out.add(obj)
     print(f"{len(keep_ways)} ways, {len(keep_nodes)} nodes -> {OUT}")
 

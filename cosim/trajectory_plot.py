@@ -75,9 +75,11 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
             ax.annotate("", xy=q, xytext=p, zorder=5,
                         arrowprops={"arrowstyle": "-|>", "color": color, "lw": 2.0,
                                     "shrinkA": 0, "shrinkB": 0, "mutation_scale": 12})
-        s, goal = ugvs[i]
-        ax.scatter(*g.xy[s], s=120, marker="s", c=color, edgecolors="black", zorder=6)
-        ax.scatter(*g.xy[goal], s=180, marker="*", c=color, edgecolors="black", zorder=6)
+        start, goal = ugvs[i]
+        ax.scatter(g.xy[start, 0], g.xy[start, 1], s=120, marker="s", c=color, edgecolors="black",
+                   zorder=6)
+        ax.scatter(g.xy[goal, 0], g.xy[goal, 1], s=180, marker="*", c=color, edgecolors="black",
+                   zorder=6)
     for j, track in enumerate(uav_tracks):
         color = UAV_COLORS[j % len(UAV_COLORS)]
         pts = _turns(track)

@@ -1,0 +1,42 @@
+"""Plain helpers shared by several test modules (fixtures stay in ``conftest.py``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from sap.graph import RoadGraph, build_graph
+from sap.scenario import Scenario, load_scenario, scenario_from_dict
+
+DATA = Path(__file__).parent / "data"
+
+
+def load(name: str) -> tuple[Scenario, RoadGraph]:
+    """A scenario file of ``tests/data`` and its planning graph."""
+    scn = load_scenario(DATA / name)
+    return scn, build_graph(scn)
+
+
+def two_routes(p: float = 0.5, detour: float = 30.0) -> tuple[Scenario, RoadGraph]:
+    """s-g direct (10 m, blocking probability p) beside a certain detour s-m-g of ``detour`` m."""
+    scn = scenario_from_dict({
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 10, "y": 0},
+                  {"id": "m", "x": 5, "y": -10}],
+        "edges": [{"u": "s", "v": "g", "p": p},
+                  {"u": "s", "v": "m", "length": detour / 2},
+                  {"u": "m", "v": "g", "length": detour / 2}],
+        "ugvs": [{"start": "s", "goal": "g"}],
+        "uavs": [{"start": "s"}],
+    })
+    return scn, build_graph(scn)
+
+
+def ring(p: float = 0.4) -> dict[str, Any]:
+    """A one-way ring a->b->c->d->a (100 m sides) with a two-way uncertain chord a-c."""
+    nodes = [{"id": k, "x": x, "y": y} for k, x, y in
+             (("a", 0, 0), ("b", 100, 0), ("c", 100, 100), ("d", 0, 100))]
+    edges = [{"u": u, "v": v, "oneway": True} for u, v in (("a", "b"), ("b", "c"), ("c", "d"),
+                                                           ("d", "a"))]
+    edges.append({"u": "a", "v": "c", "p": p})
+    return {"nodes": nodes, "edges": edges, "ugvs": [{"start": "c", "goal": "b"}],
+            "uavs": [{"start": "c"}]}
