@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 import sumolib
+from numpy.typing import NDArray
 
 from networks.net_check import check_net_file
 from networks.sumo_tools import GOALS_PARAM, PBP_PARAM, STARTS_PARAM, VCLASS, NetworkError
@@ -170,25 +171,60 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     ``keep``: junction ids that must stay vertices (a mission's starts and goals).
     """
     path = Path(path)
-    check_net_file(path)
-    try:
-        net = sumolib.net.readNet(str(path), withInternal=False, withPrograms=False,
-                                  withConnections=True)
-    except KeyError as exc:  # whatever _check_net_file let through
-        raise NetworkError(f"{path.name}: cannot read the SUMO network (missing {exc})") from None
-    except Exception as exc:  # sumolib raises plain exceptions on malformed nets
-        raise NetworkError(f"{path.name}: cannot read the SUMO network "
-                           f"({type(exc).__name__}: {exc})".replace("\n", " ")) from None
+    net = _read_sumolib(path)
     edges = [e for e in net.getEdges(withInternal=False)
              if e.getFunction() == "" and e.allows(VCLASS) and _passenger_lane(e) is not None]
     if not edges:
         raise NetworkError(f"{path.name} has no roads a passenger car may use")
-    by_ends: dict[tuple[str, str], list] = {}
+    raw_roads, skipped = _road_segments(edges)
+    designated_ids = {n.getID() for n in net.getNodes()
+                      if STARTS_PARAM in n.getParams() or GOALS_PARAM in n.getParams()}
+    chains, merged = _merge_chains(raw_roads, set(keep or ()) | designated_ids)
+    junctions: dict[str, int] = {}
+    coords: list[tuple[float, float]] = []
+    for chain in chains:
+        for node in (chain[0][0].getFromNode(), chain[-1][0].getToNode()):
+            if node.getID() not in junctions:
+                junctions[node.getID()] = len(coords)
+                x, y = node.getCoord()[:2]
+                coords.append((float(x), float(y)))
+    probs, hazard = _chain_hazard(chains, hazard_seed)
+    roads, sedges, edge_road = _roads(chains, probs, junctions)
+    ids = list(junctions)
+    scn = Scenario(path.stem.removesuffix(".net"), ids, np.array(coords, dtype=float), sedges, [], [])
+    graph = build_graph(scn)
+    for k, r in enumerate(graph.road_of_pbp):
+        lane = _passenger_lane(net.getEdge(roads[r].fwd))
+        graph.xy[graph.n_vertices + k] = _point_at(lane.getShape(), 0.5)
+    usable = set(edges)
+    successors = {e.getID(): [o.getID() for o in e.getOutgoing() if o in usable] for e in edges}
+    edge_to = {e.getID(): e.getToNode().getID() for e in edges}
+    lanes = {e.getID(): _passenger_lane(e).getID() for e in edges}
+    shapes = {e.getID(): [(float(p[0]), float(p[1])) for p in e.getShape()] for e in edges}
+    return NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, _designated(net, ids),
+                    lanes, shapes, skipped, hazard, merged)
+
+
+def _read_sumolib(path: Path) -> Any:
+    """The sumolib net of a checked ``.net.xml`` (connections, no internal edges, no programs)."""
+    check_net_file(path)
+    try:
+        return sumolib.net.readNet(str(path), withInternal=False, withPrograms=False,
+                                   withConnections=True)
+    except KeyError as exc:  # whatever check_net_file let through
+        raise NetworkError(f"{path.name}: cannot read the SUMO network (missing {exc})") from None
+    except Exception as exc:  # sumolib raises plain exceptions on malformed nets
+        raise NetworkError(f"{path.name}: cannot read the SUMO network "
+                           f"({type(exc).__name__}: {exc})".replace("\n", " ")) from None
+
+
+def _road_segments(edges: list[Any]) -> tuple[list[_Segment], dict[str, int]]:
+    """One segment per junction pair (the shortest edge each way), sorted by edge id, and the
+    counts of what was left out (parallel edges, loops, hazards on one-way roads)."""
+    by_ends: dict[tuple[str, str], list[Any]] = {}
     for e in edges:
         by_ends.setdefault((e.getFromNode().getID(), e.getToNode().getID()), []).append(e)
     skipped = {"parallel": 0, "loop": 0, "one_way_hazard_ignored": 0}
-    junctions: dict[str, int] = {}
-    coords: list[tuple[float, float]] = []
     raw_roads: list[_Segment] = []
     seen: set[tuple[str, str]] = set()
     for e in edges:
@@ -214,26 +250,28 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
             ps = [0.0]
         raw_roads.append((fwd, rev, max(ps) if ps else None))
     raw_roads.sort(key=lambda r: _natural_key(r[0].getID()))
-    designated_ids = {n.getID() for n in net.getNodes()
-                      if STARTS_PARAM in n.getParams() or GOALS_PARAM in n.getParams()}
-    chains, merged = _merge_chains(raw_roads, set(keep or ()) | designated_ids)
-    for chain in chains:
-        for node in (chain[0][0].getFromNode(), chain[-1][0].getToNode()):
-            if node.getID() not in junctions:
-                junctions[node.getID()] = len(coords)
-                x, y = node.getCoord()[:2]
-                coords.append((float(x), float(y)))
+    return raw_roads, skipped
+
+
+def _chain_hazard(chains: list[list[_Segment]], hazard_seed: int) -> tuple[NDArray[np.float64], str]:
+    """Blocking probability per road (the network's ``pbp.p``, or :func:`seeded_hazard` on the
+    single-edge two-way roads of a network without any) and the hazard's description."""
     single = np.array([len(c) == 1 for c in chains])
     two_way = np.array([c[0][1] is not None for c in chains])
     chain_p = [c[0][2] if len(c) == 1 else None for c in chains]
     if any(p is not None and p > 0 for p in chain_p):
-        probs = np.array([p or 0.0 for p in chain_p])
-        hazard = "net"
-    else:  # the default hazard, on single-edge two-way roads (a PBP sits on one SUMO edge)
-        probs = np.zeros(len(chains))
-        mask = single & two_way
-        sub, hazard = seeded_hazard(int(mask.sum()), hazard_seed)
-        probs[mask] = sub
+        return np.array([p or 0.0 for p in chain_p]), "net"
+    probs = np.zeros(len(chains))  # (a PBP sits on one SUMO edge)
+    mask = single & two_way
+    sub, hazard = seeded_hazard(int(mask.sum()), hazard_seed)
+    probs[mask] = sub
+    return probs, hazard
+
+
+def _roads(chains: list[list[_Segment]], probs: NDArray[np.float64], junctions: dict[str, int]
+           ) -> tuple[list[Road], list[Edge], dict[str, EdgeSlot]]:
+    """The :class:`Road` and scenario edge of every chain, and where each SUMO edge lies on its
+    road (lengths in metres)."""
     roads: list[Road] = []
     sedges: list[Edge] = []
     edge_road: dict[str, EdgeSlot] = {}
@@ -255,15 +293,11 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
             for j, (e, length) in enumerate(zip(chain_edges, lens, strict=True)):
                 edge_road[e.getID()] = EdgeSlot(i, forward, j, offset)
                 offset += length
-    ids = list(junctions)
-    scn = Scenario(path.stem.removesuffix(".net"), ids, np.array(coords, dtype=float), sedges, [], [])
-    graph = build_graph(scn)
-    for k, r in enumerate(graph.road_of_pbp):
-        lane = _passenger_lane(net.getEdge(roads[r].fwd))
-        graph.xy[graph.n_vertices + k] = _point_at(lane.getShape(), 0.5)
-    usable = set(edges)
-    successors = {e.getID(): [o.getID() for o in e.getOutgoing() if o in usable] for e in edges}
-    edge_to = {e.getID(): e.getToNode().getID() for e in edges}
+    return roads, sedges, edge_road
+
+
+def _designated(net: Any, ids: list[str]) -> dict[str, dict[int, str]]:
+    """The UGV starts and goals the network's junction parameters name: UGV index -> junction."""
     designated: dict[str, dict[int, str]] = {"starts": {}, "goals": {}}
     for jid in ids:
         params = net.getNode(jid).getParams()
@@ -271,10 +305,7 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
             for tok in params.get(key, "").split(";"):
                 if tok.strip().isdigit():
                     designated[name][int(tok)] = jid
-    lanes = {e.getID(): _passenger_lane(e).getID() for e in edges}
-    shapes = {e.getID(): [(float(p[0]), float(p[1])) for p in e.getShape()] for e in edges}
-    return NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, designated, lanes,
-                    shapes, skipped, hazard, merged)
+    return designated
 
 
 def _merge_chains(segs: list[_Segment], keep: set[str]) -> tuple[list[list[_Segment]], int]:
