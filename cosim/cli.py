@@ -284,8 +284,9 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)
     click.echo(f"{stem}: {len(ids)} junctions, {len(prep.net.roads)} roads, "
-               f"{prep.net.graph.n_pbps} uncertain; {planner} with {len(prep.team)} UGV(s) "
-               f"[{team}] and {len(prep.uav_starts)} UAV(s); seed {seed}", err=True)
+               f"{prep.net.graph.n_pbps} uncertain ({_hazard_why(prep.net.hazard)}); {planner} "
+               f"with {len(prep.team)} UGV(s) [{team}] and {len(prep.uav_starts)} UAV(s); seed "
+               f"{seed}", err=True)
 
     def live(ev: object) -> None:
         if not quiet:
@@ -302,6 +303,11 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
         raise click.exceptions.Exit(1)
 
 
+def _hazard_why(hazard: str) -> str:
+    """Why the network's roads are uncertain, for the status line of ``cosim run``."""
+    return "the network's pbp.p" if hazard == "net" else hazard
+
+
 @cli.command("import-osm")
 @click.argument("osm_file", type=str)
 @click.option("--out", type=click.Path(file_okay=False), required=True,
@@ -309,7 +315,8 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
                    "files are replaced only once the import is complete.")
 @click.option("--hazard", type=str, default=None, help="TOML file overriding the hazard tables.")
 @click.option("--max-uncertain", type=click.IntRange(min=0), default=None,
-              help="Most hazardous roads kept uncertain (default 12, real-time planning).")
+              help="Keep only the K most hazardous roads uncertain (default: every two-way road "
+                   "with p >= min_p).")
 @click.option("--force", is_flag=True,
               help="Write into an existing folder that import-osm did not create (only the "
                    "import's own files are replaced).")

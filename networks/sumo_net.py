@@ -27,6 +27,8 @@ from networks.sumo_tools import GOALS_PARAM, PBP_PARAM, STARTS_PARAM, VCLASS, Ne
 from sap.graph import RoadGraph, build_graph
 from sap.scenario import Edge, Scenario
 
+UNCERTAIN_SHARE_DEN = 4  # a network without pbp.p: 1 in 4 of its single-edge two-way roads uncertain
+
 # --------------------------------------------------------------------------------------------
 # .net.xml -> planning graph
 
@@ -155,10 +157,11 @@ def _p_of(edge: Any) -> float | None:
 
 
 def seeded_hazard(n_roads: int, seed: int) -> tuple[np.ndarray, str]:
-    """Hazard of a network without ``pbp.p``: ``min(12, ceil(n/4))`` roads drawn uniformly (seeded)
-    get p ~ U(0.1, 0.6); all other roads are certain.  Returns ``(p per road, description)``."""
+    """Hazard of a network without ``pbp.p``: a quarter of its ``n_roads`` roads that can carry a
+    PBP (``ceil(n / 4)``, no cap: the hazard grows with the network), drawn uniformly (seeded), get
+    p ~ U(0.1, 0.6); all other roads are certain.  Returns ``(p per road, description)``."""
     rng = np.random.default_rng([seed, 4242])
-    k = min(12, math.ceil(n_roads / 4))
+    k = math.ceil(n_roads / UNCERTAIN_SHARE_DEN)
     p = np.zeros(n_roads)
     chosen = rng.choice(n_roads, size=k, replace=False) if k else np.zeros(0, dtype=int)
     p[chosen] = np.round(rng.uniform(0.1, 0.6, size=k), 4)

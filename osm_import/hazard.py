@@ -1,12 +1,13 @@
 """Hazard model: blocking probabilities of roads from what OpenStreetMap says about them.
 
 Each road gets ``p = 1 - prod(1 - p_i)`` over the reasons that apply to it: its road class (OSM
-``highway``), ``bridge=*``, ``tunnel=*``, ``ford=*``, and closeness to a waterway or water body.  The
-``max_uncertain`` most hazardous two-way roads with ``p >= min_p`` keep their p; every other road is
-certain (one-way roads always are: a UGV turned back at a blocked point must drive back the way it
-came).  All defaults can be overridden by a TOML file with the same tables as :func:`hazard_tables`:
-probabilities are numbers in [0, 1], ``distance_m`` a finite number >= 0, ``max_uncertain`` a whole
-number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
+``highway``), ``bridge=*``, ``tunnel=*``, ``ford=*``, and closeness to water (waterways, riverbanks,
+coastlines, water bodies).  Every two-way road with ``p >= min_p`` keeps its p (at most
+``max_uncertain`` of them, the most hazardous, when a cap is set; by default there is none); every
+other road is certain (one-way roads always are: a UGV turned back at a blocked point must drive
+back the way it came).  All defaults can be overridden by a TOML file with the same tables as
+:func:`hazard_tables`: probabilities are numbers in [0, 1], ``distance_m`` a finite number >= 0,
+``max_uncertain`` a whole number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
 """
 
 from __future__ import annotations
@@ -32,7 +33,7 @@ def hazard_tables() -> dict[str, Any]:
         },
         "features": {"bridge": 0.5, "tunnel": 0.35, "ford": 0.6},  # p of the structure itself
         "water": {"distance_m": 50.0, "p": 0.25},  # roads this close to water: flooding, debris
-        "selection": {"max_uncertain": 12, "min_p": 0.1},
+        "selection": {"max_uncertain": None, "min_p": 0.1},  # None: no cap
     }
 
 
@@ -116,12 +117,12 @@ def road_hazard(edge: str, name: str, road_class: str, tags: dict[str, str], wat
 
 def select_uncertain(roads: list[RoadHazard], cfg: dict[str, Any],
                      max_uncertain: int | None = None) -> list[RoadHazard]:
-    """The most hazardous two-way roads (at most K, p >= min_p), highest p first.
+    """The two-way roads with ``p >= min_p``, highest p first: all of them, or the K most hazardous.
 
-    K is ``max_uncertain`` if given, else ``cfg["selection"]["max_uncertain"]``.
+    K is ``max_uncertain`` if given, else ``cfg["selection"]["max_uncertain"]`` (None: no cap).
     """
-    k = check_max_uncertain(cfg["selection"]["max_uncertain"] if max_uncertain is None
-                            else max_uncertain, "max_uncertain")
+    cap = cfg["selection"]["max_uncertain"] if max_uncertain is None else max_uncertain
+    k = None if cap is None else check_max_uncertain(cap, "max_uncertain")
     cands = [r for r in roads if r.two_way and r.p >= cfg["selection"]["min_p"]]
     cands.sort(key=lambda r: (-r.p, r.water_m, r.edge))
-    return cands[:k]
+    return cands if k is None else cands[:k]

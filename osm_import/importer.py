@@ -158,7 +158,8 @@ def _toml(cfg: dict[str, Any]) -> str:
     lines = ["# hazard tables used by cosim import-osm (probabilities, metres)"]
     for table, values in cfg.items():
         lines.append(f"\n[{table}]")
-        lines += [f"{k if _BARE.fullmatch(k) else json.dumps(k)} = {v}" for k, v in values.items()]
+        lines += [f"{k if _BARE.fullmatch(k) else json.dumps(k)} = {v}" for k, v in values.items()
+                  if v is not None]  # (an unset max_uncertain: no cap)
     return "\n".join(lines) + "\n"
 
 
@@ -216,7 +217,7 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
             "junctions": len(ng.scenario.node_ids), "roads": len(ng.roads),
             "one_way_roads": int(sum(e.oneway for e in ng.scenario.edges)),
             "uncertain_roads": int(ng.graph.n_pbps),
-            "max_uncertain": int(cfg["selection"]["max_uncertain"]),
+            "max_uncertain": cfg["selection"]["max_uncertain"],  # None: no cap
             "netconvert_s": round(t2 - t1, 3), "total_s": round(time.perf_counter() - t0, 3),
         }
         (work / COMPLETION).write_text(json.dumps(meta, indent=1) + "\n")

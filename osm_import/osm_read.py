@@ -1,7 +1,8 @@
 """Reading OpenStreetMap extracts with osmium (``.osm``, ``.osm.gz``, ``.osm.pbf``).
 
-Collects what the hazard model needs that netconvert does not keep: the water (waterway lines, water
-areas and their multipolygon members), as lon/lat polylines, and counts of drivable ways.
+Collects what the hazard model needs that netconvert does not keep: the water (waterway lines,
+riverbanks, coastlines, water areas (``natural=water``, any ``water=*``) and their multipolygon
+members), as lon/lat polylines, and counts of drivable ways.
 """
 
 from __future__ import annotations
@@ -10,13 +11,21 @@ import gzip
 import zlib
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import cast
+from typing import Any, cast
 
 import osmium
 
 from networks.sumo_tools import NetworkError
 
 WATERWAYS = {"river", "stream", "canal", "drain", "ditch", "riverbank"}
+WATER_NATURAL = {"water", "coastline"}  # natural=* that is water (or its edge: the sea's)
+
+
+def is_water(tags: Any) -> bool:
+    """Whether an OSM way or relation with ``tags`` is water: a waterway, a riverbank, a coastline
+    or a water body (``natural=water``, or any ``water=*``)."""
+    return (tags.get("waterway") in WATERWAYS or tags.get("natural") in WATER_NATURAL
+            or bool(tags.get("water")))
 DRIVABLE = {"motorway", "trunk", "primary", "secondary", "tertiary", "unclassified", "residential",
             "living_street", "service", "motorway_link", "trunk_link", "primary_link",
             "secondary_link", "tertiary_link", "road", "track"}
@@ -103,7 +112,7 @@ def read_osm(path: Path, fmt: str) -> OsmSummary:
         for entity in osmium.FileProcessor(osmium.io.File(str(path), kind), osmium.osm.RELATION):
             rel = cast(osmium.osm.Relation, entity)  # the entity filter lets only relations through
             tags = rel.tags
-            if tags.get("natural") == "water" or tags.get("waterway") in WATERWAYS:
+            if is_water(tags):
                 water_members |= {m.ref for m in rel.members if m.type == "w"}
         proc = osmium.FileProcessor(osmium.io.File(str(path), kind)).with_locations()
         for entity in proc:
@@ -119,8 +128,7 @@ def read_osm(path: Path, fmt: str) -> OsmSummary:
                 tags = way.tags
                 if tags.get("highway") in DRIVABLE:
                     out.drivable_ways += 1
-                if (tags.get("waterway") in WATERWAYS or tags.get("natural") == "water"
-                        or way.id in water_members):
+                if is_water(tags) or way.id in water_members:
                     line = [(n.lon, n.lat) for n in way.nodes if n.location.valid()]
                     if len(line) >= 2:
                         out.water.append(line)

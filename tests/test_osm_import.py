@@ -13,6 +13,7 @@ import pytest
 from cosim.cli import main
 from networks.sumo_net import read_net
 from osm_import.importer import import_osm
+from osm_import.osm_read import is_water, read_osm
 
 FIXTURE = Path(__file__).parent / "data" / "osm" / "bad_hersfeld_bridge.osm.gz"
 
@@ -28,7 +29,8 @@ def test_import_writes_a_complete_folder(imported: Path) -> None:
         assert (imported / name).exists(), name
     meta = json.loads((imported / "import.json").read_text())
     assert meta["attribution"] == "© OpenStreetMap contributors"
-    assert 0 < meta["uncertain_roads"] <= 12 and meta["one_way_roads"] > 0
+    assert meta["uncertain_roads"] > 12 and meta["one_way_roads"] > 0  # (no cap: see below)
+    assert meta["max_uncertain"] is None
     cfg = (imported / "netconvert.netccfg").read_text()
     for opt in ("geometry.remove", "roundabouts.guess", "ramps.guess", "junctions.join",
                 "tls.guess-signals", "keep-edges.by-vclass", "remove-edges.isolated",
@@ -53,6 +55,10 @@ def test_hazard_csv_matches_the_network(imported: Path) -> None:
     assert "bridge" in top["reason"] and "water" in top["reason"] and top["uncertain"] == "1"
     # uncertain roads are two-way; every one-way road stays certain
     assert all(not e.oneway for e in ng.scenario.edges if e.p > 0)
+    # no cap: every two-way road with p >= min_p (0.1) is uncertain, and no other road
+    two_way = {e for road in ng.roads if road.rev_edges for e in (*road.fwd_edges, *road.rev_edges)}
+    for r in rows:
+        assert (r["uncertain"] == "1") == (float(r["p"]) >= 0.1 and r["edge"] in two_way), r
 
 
 def test_hazard_toml_and_max_uncertain(tmp_path: Path) -> None:
@@ -152,3 +158,19 @@ def test_planning_graph_is_small_and_faithful(imported: Path) -> None:
     # no two certain roads join the same pair of junctions
     pairs = [frozenset((e.u, e.v)) for e in ng.scenario.edges if e.p == 0]
     assert len(pairs) == len(set(pairs))
+
+
+def test_coastlines_riverbanks_and_water_areas_are_water(tmp_path: Path) -> None:
+    """A coastline, a riverbank, a lake tagged ``water=*`` and a river are water; a road is not."""
+    nodes = "".join(f'<node id="{i}" lat="{50.0 + i * 1e-4:.6f}" lon="9.7" version="1"/>'
+                    for i in range(1, 9))
+    ways = [("highway", "residential"), ("natural", "coastline"), ("waterway", "riverbank"),
+            ("water", "lake"), ("waterway", "river")]
+    body = "".join(f'<way id="{10 + j}" version="1"><nd ref="{j + 1}"/><nd ref="{j + 2}"/>'
+                   f'<tag k="{k}" v="{v}"/></way>' for j, (k, v) in enumerate(ways))
+    osm = tmp_path / "w.osm"
+    osm.write_text(f'<?xml version="1.0"?><osm version="0.6">{nodes}{body}</osm>')
+    summary = read_osm(osm, "xml")
+    assert len(summary.water) == 4 and summary.drivable_ways == 1
+    assert is_water({"natural": "coastline"}) and is_water({"water": "pond"})
+    assert not is_water({"natural": "wood"}) and not is_water({"highway": "primary"})
