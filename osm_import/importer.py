@@ -34,7 +34,7 @@ import numpy as np
 import sumolib
 from scipy.spatial import cKDTree
 
-from networks.sumo_net import read_net
+from networks.sumo_net import NetGraph, read_net
 from networks.sumo_tools import (
     PBP_PARAM,
     VCLASS,
@@ -150,6 +150,23 @@ def write_pbp(net_path: Path, chosen: list[RoadHazard]) -> None:
     tree.write(net_path, encoding="utf-8", xml_declaration=True)
 
 
+def _write_hazard_csv(path: Path, roads: list[RoadHazard], chosen: set[str], ng: NetGraph) -> None:
+    """``hazard.csv``: one row per road, most hazardous first.  A road the planning graph keeps as
+    one edge is named as the co-simulation names its PBP (its forward edge, as in ``events.csv``);
+    a road merged into a longer chain keeps its own edge id."""
+    def pbp_id(edge: str) -> str:
+        slot = ng.edge_road.get(edge)
+        if slot is None or len(ng.roads[slot.road].fwd_edges) != 1:
+            return edge
+        return ng.roads[slot.road].fwd
+
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["edge", "name", "reason", "p", "uncertain"])
+        for r in sorted(roads, key=lambda r: (-r.p, pbp_id(r.edge))):
+            w.writerow([pbp_id(r.edge), r.name, ";".join(r.reasons), r.p, int(r.edge in chosen)])
+
+
 _BARE = re.compile(r"[A-Za-z0-9_-]+")
 
 
@@ -197,14 +214,9 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
         write_pbp(work / NET_NAME, chosen)
         if fmt == "pbf":
             (work / "source.osm.gz").unlink()
-        chosen_ids = {r.edge for r in chosen}
-        with (work / "hazard.csv").open("w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["edge", "name", "reason", "p", "uncertain"])
-            for r in sorted(roads, key=lambda r: (-r.p, r.edge)):
-                w.writerow([r.edge, r.name, ";".join(r.reasons), r.p, int(r.edge in chosen_ids)])
         (work / "hazard.toml").write_text(_toml(cfg))
         ng = read_net(work / NET_NAME)
+        _write_hazard_csv(work / "hazard.csv", roads, {r.edge for r in chosen}, ng)
         preview_png(ng, water, work / "preview.png",
                     f"{src.name}: {ng.graph.n_pbps} uncertain roads of {len(ng.roads)}")
         (work / "ATTRIBUTION.txt").write_text(

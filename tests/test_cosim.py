@@ -71,6 +71,8 @@ def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     assert math.hypot(obs[0].x - pbp_xy[0], obs[0].y - pbp_xy[1]) < 1.0
     # ... then turned back and took the detour: 100 m there, 100 m back, 360.6 m around
     assert [e.event for e in res.events] == ["depart", "observe", "turn_back", "goal"]
+    turn = res.events[2]  # it says why: the PBP it found blocked
+    assert (turn.pbp, turn.status) == (obs[0].pbp, "blocked") and turn.pbp
     assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
     # no teleport: the recorded trajectory moves continuously except for the U-turn itself
     pts = [(float(t.attrib["time"]), float(v.attrib["x"]), float(v.attrib["y"]))

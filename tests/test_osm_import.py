@@ -134,6 +134,13 @@ def test_cosim_run_on_the_imported_district(imported: Path, tmp_path: Path) -> N
     assert rc == 0
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
     assert summary["reached"] and summary["teleports"] == 0 and summary["ugvs"] == 2
+    # the PBP ids the mission reports are the ids of hazard.csv's uncertain roads
+    uncertain = {r["edge"] for r in csv.DictReader((imported / "hazard.csv").open())
+                 if r["uncertain"] == "1"}
+    seen = {r["pbp"] for r in csv.DictReader((tmp_path / "run" / "events.csv").open()) if r["pbp"]}
+    assert seen and seen <= uncertain, seen - uncertain
+    ng = read_net(imported / "district.net.xml")
+    assert {ng.roads[int(r)].fwd for r in ng.graph.road_of_pbp} == uncertain
 
 
 def test_planning_graph_is_small_and_faithful(imported: Path) -> None:

@@ -16,7 +16,7 @@ from cosim.mission.routing import POS_TOL
 from cosim.mission.scene import UGV_LENGTH, UGV_TYPE
 from cosim.mission.ugv import Hop, PendingMove, TurnWait, Ugv
 from cosim.mission.vehicles import SumoUgvs
-from sap.status import UNKNOWN, UgvPos
+from sap.status import BLOCKED, UNKNOWN, UgvPos
 
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
 
@@ -54,7 +54,7 @@ class UgvControl(SumoUgvs):
             self.set_final(u, fe, fp)
             if u.vid not in self._departed:
                 self._departed.add(u.vid)
-                self.emit(u.vid, "depart", r.xy(u.start))
+                self.emit(u.vid, "depart", r.xy(u.start), -1, "")
             return
         if vehicle.isStopped(u.vid):
             vehicle.resume(u.vid)
@@ -104,7 +104,7 @@ class UgvControl(SumoUgvs):
                                departLane="best")
         u.edge, u.lane, u.s, u.committed = route_now[0], self.router.lane(route_now[0]), 0.0, ""
         self.set_final(u, fe, fp)
-        self.emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0))
+        self.emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0), -1, "")
 
     def hop(self, u: Ugv, event: str = "turn", front: float = 0.5) -> bool:
         """Make a turn that the junction does not offer: onto the next leg, its front ``front`` m
@@ -128,7 +128,8 @@ class UgvControl(SumoUgvs):
         self.move_to(u, nxt, li, x, y)
         u.move = PendingMove(rest, target, self.traci.vehicle.getDistance(u.vid))
         u.stop.edge, u.stop.pos_m = edge, pos
-        self.emit(u.vid, event, (x0, y0))
+        k, why = self._turn_reason(u, u.edge) if event == "turn_back" else (-1, "")
+        self.emit(u.vid, event, (x0, y0), k, why)
         return True
 
     def turn_back(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
@@ -180,7 +181,17 @@ class UgvControl(SumoUgvs):
         self.move_to(u, new, li, x, y)  # reversing starts from standstill
         u.move = PendingMove(legs, target, self.traci.vehicle.getDistance(u.vid))
         u.stop.edge, u.stop.pos_m = edge, pos
-        self.emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y))
+        k, why = self._turn_reason(u, u.edge)
+        self.emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y), k, why)
+
+    def _turn_reason(self, u: Ugv, edge: str) -> tuple[int, str]:
+        """Why the UGV turns back on ``edge``: at its road's PBP, known blocked (``blocked``), or
+        because the new decision goes the other way (``replan``)."""
+        slot = self.router.ng.edge_road.get(edge)
+        k = self.router.pbp_of_road(slot.road) if slot is not None else -1
+        if k >= 0 and self.status[k] == BLOCKED:
+            return k, "blocked"
+        return -1, "replan"
 
     def _wait_for_room(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
         u.turn_wait = TurnWait(legs, (edge, pos))
@@ -259,4 +270,4 @@ class UgvControl(SumoUgvs):
         x, y = traci.simulation.convert2D(u.edge, front, to)
         self.move_to(u, u.edge, to, x, y)  # from standstill (released after the step of the move)
         self.crossed.add(u.vid)
-        self.emit(u.vid, "cross", (float(x), float(y)))
+        self.emit(u.vid, "cross", (float(x), float(y)), -1, "")

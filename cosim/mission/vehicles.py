@@ -22,7 +22,9 @@ from sap.status import UgvPos, at_node
 SPEED_MODE_DEFAULT = 31  # SUMO speed mode: safe speed, max accel / decel, right of way, red lights
 SPEED_MODE_MAX_DECEL = 4  # its bit for "regard the maximum deceleration"
 
-Emit = Callable[[str, str, tuple[float, float]], None]
+#: ``emit(robot, event, xy, pbp, status)``: record an event at ``xy`` (m); ``pbp`` is a PBP index
+#: (-1: none) and ``status`` a word about it
+Emit = Callable[[str, str, tuple[float, float], int, str], None]
 
 
 class SumoUgvs:
