@@ -8,7 +8,9 @@ Run folder (``--out DIR``):
 - ``trajectory.png``: the map with the UGV and UAV paths and the PBPs by status;
 - ``fcd.xml``: SUMO's floating-car data of the UGVs, with ``replay.sumocfg``, ``replay.add.xml``
   (PBPs by status, UAV flights) and ``gui-settings.xml`` to replay the mission in sumo-gui:
-  ``sumo-gui -c DIR/replay.sumocfg``.
+  ``sumo-gui -c DIR/replay.sumocfg``;
+- ``ATTRIBUTION.txt``: the ODbL notice (and source extract), only for networks imported from
+  OpenStreetMap.
 
 The mission writes into a staging folder inside ``DIR``; its files replace the folder's only when
 the mission has ended (``summary.json`` last), so a killed run leaves the folder as it was (or, if
@@ -22,6 +24,8 @@ from __future__ import annotations
 import csv
 import importlib.metadata as md
 import json
+import math
+import re
 import shutil
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, field
@@ -210,14 +214,61 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
     write_replay(out, prep.net, res, spec.cosim.step_length_s)
 
 
-def _attribution(net: Path) -> str:
-    """ODbL attribution for networks imported from OpenStreetMap."""
+OSM_ATTRIBUTION = "© OpenStreetMap contributors"
+ATTRIBUTION_FILE = "ATTRIBUTION.txt"
+_OSM_FILES = re.compile(r'<osm-files\s+value="([^"]*)"')
+
+
+def _osm_origin(net: Path) -> str | None:
+    """Whether ``net`` comes from OpenStreetMap: the name of its OSM extract (``""`` when not
+    recorded), or None when nothing says it does.
+
+    The evidence, first found wins: ``import.json`` of ``cosim import-osm`` beside the net (it names
+    the source), an ``ATTRIBUTION.txt`` naming OpenStreetMap beside it (an import or run folder),
+    netconvert's header (``<osm-files>``: only in nets netconvert wrote itself) and netconvert's OSM
+    road types (``highway.*``: they stay in nets that were rewritten, e.g. by ``write_pbp``).
+    Unreadable or malformed files count as no evidence; this never raises.
+    """
+    folder = net.parent
+    try:
+        meta = json.loads((folder / "import.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        meta = None
+    if isinstance(meta, dict) and ("OpenStreetMap" in str(meta.get("attribution", ""))
+                                   or "osm_ways" in meta):
+        source = meta.get("source")
+        return Path(source).name if isinstance(source, str) else ""
+    try:
+        note = (folder / ATTRIBUTION_FILE).read_text(encoding="utf-8", errors="replace")
+    except OSError:
+        note = ""
+    if "OpenStreetMap" in note:
+        found = re.search(r"^Source: (.+)$", note, re.MULTILINE)
+        return found.group(1).strip() if found else ""
     try:
         with net.open("r", encoding="utf-8", errors="replace") as fh:
-            head = fh.read(4000)
+            head = fh.read(1 << 16)
     except OSError:
-        return ""
-    return "© OpenStreetMap contributors" if "osm" in head.lower() else ""
+        return None
+    found = _OSM_FILES.search(head)
+    if found:
+        return ", ".join(Path(f).name for f in found.group(1).split(",") if f.strip())
+    return "" if 'id="highway.' in head or 'type="highway.' in head else None
+
+
+def _attribution(net: Path) -> str:
+    """ODbL attribution (for ``trajectory.png``) of networks imported from OpenStreetMap."""
+    return OSM_ATTRIBUTION if _osm_origin(net) is not None else ""
+
+
+def _attribution_text(net_name: str, source: str) -> str:
+    """``ATTRIBUTION.txt`` of a run on an OpenStreetMap network."""
+    lines = [f"Map data {OSM_ATTRIBUTION}, Open Database License (ODbL) 1.0.",
+             f"The network {net_name} (copied here for the replay), trajectory.png and the replay "
+             "are derived from OpenStreetMap data; the network is ODbL too."]
+    if source:
+        lines.append(f"Source: {source}")
+    return "\n".join(lines) + "\n"
 
 
 def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float) -> None:
@@ -241,6 +292,10 @@ def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float
                       fill="0", lineWidth="1", layer="90", type="uav flight")
     if ng.path.resolve() != (out / ng.path.name).resolve():
         shutil.copyfile(ng.path, out / ng.path.name)  # the run folder replays on its own
+    origin = _osm_origin(ng.path)
+    if origin is not None:  # the copied net is ODbL: its notice goes with it
+        (out / ATTRIBUTION_FILE).write_text(_attribution_text(ng.path.name, origin),
+                                            encoding="utf-8")
     ET.ElementTree(add).write(out / "replay.add.xml", encoding="utf-8", xml_declaration=True)
     xs = [p[0] for s in ng.shapes.values() for p in s]
     ys = [p[1] for s in ng.shapes.values() for p in s]
@@ -258,6 +313,16 @@ def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float
     ET.SubElement(tm, "begin", value="0")
     ET.SubElement(tm, "end", value=f"{res.mission_time_s + 1:.2f}")
     ET.SubElement(tm, "step-length", value=str(step_length))
+    # SUMO's fcd-replay device reads fcd.xml 2 x route-steps ahead (400 s by default) and, at each
+    # later read, replaces the route of every UGV already driving "on init" (replaceRouteEdges(...,
+    # onInit=true) in MSDevice_FCDReplay), which puts the vehicle's route back to its first edge;
+    # when the UGV is then on the second or higher lane of a multi-lane road (OSM imports have
+    # many, the bundled nets none) SUMO 1.28 crashes (SIGSEGV).  A route-steps beyond the mission's
+    # end makes SUMO read the whole file before the first step: each UGV gets its full route at
+    # insertion and no parser is left open at exit (which crashes too, when a replay ends early).
+    horizon = max(res.mission_time_s, res.sim_steps * step_length) + 1.0
+    proc = ET.SubElement(cfg, "processing")
+    ET.SubElement(proc, "route-steps", value=str(math.ceil(horizon)))
     dev = ET.SubElement(cfg, "device")
     ET.SubElement(dev, "device.fcd-replay.file", value="fcd.xml")
     gui_el = ET.SubElement(cfg, "gui_only")

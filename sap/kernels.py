@@ -245,3 +245,33 @@ def multi_world_dijkstra(dist: NDArray[np.float64], weights: NDArray[np.float64]
                 if nd < d[y]:
                     d[y] = nd
                     size = _heap_push(keys, vals, size, nd, y)
+
+
+@njit(cache=True, nogil=True)
+def multi_world_reach(reach: NDArray[np.bool_], ok: NDArray[np.bool_], indptr: NDArray[np.int64],
+                      nbr: NDArray[np.int64], arc: NDArray[np.int64]) -> None:
+    """In place, per row (world): ``reach[y]`` becomes True for every vertex ``y`` that a walk from a
+    seed (an entry already True) reaches over arcs whose half-edge is usable (``ok`` (W, H)).
+
+    The arcs leaving ``x`` are ``indptr[x]:indptr[x+1]`` as in :func:`multi_world_dijkstra`; a vertex
+    is reached here exactly when its distance there is finite.
+    """
+    n_w, n = reach.shape
+    stack = np.empty(n, dtype=np.int64)
+    for w in range(n_w):
+        r = reach[w]
+        o = ok[w]
+        size = 0
+        for x in range(n):
+            if r[x]:
+                stack[size] = x
+                size += 1
+        while size > 0:
+            size -= 1
+            x = stack[size]
+            for j in range(indptr[x], indptr[x + 1]):
+                y = nbr[j]
+                if not r[y] and o[arc[j]]:
+                    r[y] = True
+                    stack[size] = y
+                    size += 1

@@ -18,7 +18,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra as sp_dijkstra
 
 from sap.graph import RoadGraph
-from sap.kernels import core_pbp_distances, core_vertex_distances, multi_world_dijkstra
+from sap.kernels import core_pbp_distances, core_vertex_distances, multi_world_dijkstra, multi_world_reach
 from sap.status import UgvPos
 
 INF = math.inf
@@ -192,6 +192,29 @@ class BatchedPaths:
                 break
             dist[:, cols] = np.where(improved, best, cur)
         return dist
+
+    def reach_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
+        """``(T, W, n)``: 0 where a vertex can reach the target in a world, ``inf`` where it cannot
+        (exactly where :meth:`to_targets` is infinite), at a fraction of its cost."""
+        blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
+        g = self.graph
+        n_w = blocked.shape[0]
+        ok = np.ones((n_w, g.hlen.size), dtype=bool)
+        touch = g.hpbp >= 0
+        if touch.any():
+            ok[:, touch] = ~blocked[:, g.hpbp[touch]]
+        out = np.full((len(targets), n_w, g.n), INF)
+        if g.hsrc.size == 0:
+            for i, t in enumerate(targets):
+                out[i, :, t] = 0.0
+            return out
+        indptr, nbr, arc = self._arcs(True)
+        for i, t in enumerate(targets):
+            reach = np.zeros((n_w, g.n), dtype=bool)
+            reach[:, t] = True
+            multi_world_reach(reach, ok, indptr, nbr, arc)
+            out[i][reach] = 0.0
+        return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
         """``(T, W, n)`` metres from every augmented vertex to each target in each world."""

@@ -76,31 +76,30 @@ class WorldPool:
         self._check = [(p, self.goal_index[i]) for i, (p, a) in enumerate(zip(ugv_pos, active,
                                                                              strict=True)) if a]
         kept_b: list[NDArray[np.bool_]] = []
-        kept_d: list[NDArray[np.float64]] = []
         have = 0
         drawn = 0
         batch = count
+        # rejection by reachability alone (exactly where the distances would be infinite); the
+        # distances are computed once, for the worlds kept (each world's are its own)
         while have < count and drawn < max_draws * count:
             fresh = sample_blocked(graph, status, rng, batch)
             drawn += batch
-            dist = paths.to_targets(fresh, self.goals)
-            ok = ~self._unsolvable(dist)
+            ok = ~self._unsolvable(paths.reach_targets(fresh, self.goals))
             kept_b.append(fresh[ok])
-            kept_d.append(dist[:, ok])
             have += int(ok.sum())
             # draw more at once when solvable worlds are rare
             rate = max(have / drawn, 1.0 / (4 * count))
             batch = int(min(max((count - have) / rate * 1.2, 16), 8 * count))
         if have == 0:
             # no solvable world found: keep unsolvable ones, charged UNREACHABLE_PENALTY
-            blocked, dist = fresh, dist
+            blocked = fresh
         else:
             blocked = np.concatenate(kept_b)
-            dist = np.concatenate(kept_d, axis=1)
             if have < count:  # i.i.d. from the same conditional law: resample with replacement
                 idx = rng.integers(0, have, size=count)
-                blocked, dist = blocked[idx], dist[:, idx]
-            blocked, dist = blocked[:count], dist[:, :count]
+                blocked = blocked[idx]
+            blocked = blocked[:count]
+        dist = paths.to_targets(blocked, self.goals)
         self.solvable_rate = have / max(drawn, 1)
         self.blocked: NDArray[np.bool_] = blocked
         self.dist: NDArray[np.float64] = dist

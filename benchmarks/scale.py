@@ -1,0 +1,146 @@
+"""City-scale decision-time benchmark: median / p95 seconds per decision, AP time and peak memory.
+
+    python benchmarks/scale.py [--cases town400,district,brunswick] [--planners sap-liap,sap-iap,ctp]
+                               [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
+                               [--cache runs/scale]
+
+Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
+core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
+the slowest).  Cases:
+
+- ``town400``: a 400-vertex random Delaunay town (the GNN's generator, seed 0), 3 UGVs + 2 UAVs;
+- ``district``: the shared Bad Hersfeld centre extract imported with every hazardous road uncertain
+  (``cosim import-osm``, cached in ``--cache``), 3 UGVs + 2 UAVs;
+- ``brunswick``: the shared Brunswick network (6,024 SUMO junctions) with its default hazard
+  replaced by p ~ U(0.1, 0.6) on every road that can carry a PBP, 5 UGVs + 3 UAVs.
+
+Prints one row per (case, planner): junctions, uncertain roads, team, decisions, median and p95
+decision time (s), mean AP time (s), peak memory (MB, the process's maximum resident set).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import gzip
+import multiprocessing as mp
+import os
+import resource
+import shutil
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from networks.sumo_net import read_net
+from networks.team import choose_team
+from osm_import.importer import import_osm
+from sap.gnn.data import delaunay_graph
+from sap.graph import RoadGraph, build_graph
+from sap.mcts import MCTSConfig
+from sap.registry import NO_UAV, make_planner
+from sap.scenario import Scenario
+from sap.simulator import run_trial
+from sap.worlds import trial_world
+
+DEFAULT_SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
+TEAMS = {"town400": (3, 2), "district": (3, 2), "brunswick": (5, 3)}
+
+
+def _far_pairs(xy: np.ndarray, n: int, rng: np.random.Generator) -> list[tuple[int, int]]:
+    """``n`` distinct (start, goal) vertex pairs, each goal the farthest free vertex from its start."""
+    used: set[int] = set()
+    pairs: list[tuple[int, int]] = []
+    for s in rng.permutation(len(xy)):
+        if len(pairs) == n:
+            break
+        if int(s) in used:
+            continue
+        d = np.hypot(*(xy - xy[s]).T)
+        d[list(used | {int(s)})] = -1.0
+        g = int(np.argmax(d))
+        used |= {int(s), g}
+        pairs.append((int(s), g))
+    return pairs
+
+
+def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple[int, int]], int]:
+    """The planning graph of a case, its team and its junction count."""
+    ugvs, _ = TEAMS[case]
+    if case == "town400":
+        scn = delaunay_graph(np.random.default_rng(0), 400)
+        return build_graph(scn), _far_pairs(scn.xy, ugvs, np.random.default_rng(1)), 400
+    if case == "district":
+        out = cache / "bad_hersfeld_centre"
+        if not (out / "import.json").exists():
+            import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out)
+        ng = read_net(out / "district.net.xml")
+        return ng.graph, choose_team(ng, ugvs, 0), len(ng.scenario.node_ids)
+    if case == "brunswick":
+        net = cache / "brunswick_port.net.xml"
+        if not net.exists():
+            cache.mkdir(parents=True, exist_ok=True)
+            with gzip.open(shared / "nets" / "brunswick_port.net.xml.gz", "rb") as src, \
+                    net.open("wb") as dst:
+                shutil.copyfileobj(src, dst)
+        ng = read_net(net)
+        team = choose_team(ng, ugvs, 0)
+        scn = ng.scenario
+        rng = np.random.default_rng(7)
+        capable = [i for i, (road, e) in enumerate(zip(ng.roads, scn.edges, strict=True))
+                   if len(road.fwd_edges) == 1 and not e.oneway]
+        edges = list(scn.edges)
+        for i in capable:
+            edges[i] = dataclasses.replace(edges[i], p=round(float(rng.uniform(0.1, 0.6)), 4))
+        hazard = Scenario(scn.name, scn.node_ids, scn.xy, edges, [], [])
+        return build_graph(hazard), team, 6024
+    raise SystemExit(f"unknown case {case!r}")
+
+
+def measure(job: tuple[str, str, int, int, str, str]) -> dict[str, Any]:
+    """One (case, planner) in this process: the row of the table."""
+    case, planner, rollouts, max_decisions, shared, cache = job
+    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    graph, team, junctions = problem(case, Path(shared), Path(cache))
+    n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
+    uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
+    world = trial_world(graph, team, 0, 0)
+    t0 = time.perf_counter()
+    pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts), world=world)
+    build_s = time.perf_counter() - t0
+    res = run_trial(graph, pl, world, team, uav_starts, np.random.default_rng(0),
+                    max_decisions=max_decisions)
+    t = np.asarray(res.plan_times_s)
+    return {"case": case, "junctions": junctions, "uncertain": graph.n_pbps,
+            "team": f"{len(team)}x{n_uavs}", "planner": planner, "decisions": len(t),
+            "median_s": float(np.median(t)), "p95_s": float(np.percentile(t, 95)),
+            "ap_mean_s": float(np.mean(res.ap_times_s)), "build_s": build_s,
+            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cases", default="town400,district,brunswick")
+    ap.add_argument("--planners", default="sap-liap,sap-iap,ctp")
+    ap.add_argument("--rollouts", type=int, default=1000)
+    ap.add_argument("--max-decisions", type=int, default=20)
+    ap.add_argument("--shared", type=Path, default=DEFAULT_SHARED)
+    ap.add_argument("--cache", type=Path, default=Path("runs/scale"))
+    args = ap.parse_args()
+    jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache))
+            for c in args.cases.split(",") for p in args.planners.split(",")]
+    print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
+          f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",
+          flush=True)
+    ctx = mp.get_context("spawn")
+    for job in jobs:
+        with ctx.Pool(1) as pool:  # a fresh process: its own peak memory, no warm caches
+            r = pool.apply(measure, (job,))
+        print(f"{r['case']:<10} {r['junctions']:>9} {r['uncertain']:>9} {r['team']:>5} "
+              f"{r['planner']:<9} {r['decisions']:>9} {r['median_s']:>9.3f} {r['p95_s']:>7.3f} "
+              f"{r['ap_mean_s']:>6.3f} {r['build_s']:>7.2f} {r['peak_mb']:>8.0f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
