@@ -21,6 +21,11 @@ from sap.graph import RoadGraph
 from sap.kernels import core_pbp_distances, core_vertex_distances, multi_world_dijkstra, multi_world_reach
 from sap.status import UgvPos
 
+#: below this many PBPs distances go through the certain core (O(K^2 + n K) per world: the paper's
+#: graphs); from it on, per-world Dijkstra over the whole graph (O(E log n): cities), 3-5x faster
+#: there.  Both are exact shortest paths; they may differ in the last bits of a sum.
+CORE_MAX_PBPS = 64
+
 INF = math.inf
 
 
@@ -193,33 +198,30 @@ class BatchedPaths:
             dist[:, cols] = np.where(improved, best, cur)
         return dist
 
-    def reach_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
-        """``(T, W, n)``: 0 where a vertex can reach the target in a world, ``inf`` where it cannot
-        (exactly where :meth:`to_targets` is infinite), at a fraction of its cost."""
+    def reach_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.bool_]:
+        """``(T, W, n)``: whether each vertex can reach each target in each world (exactly where
+        :meth:`to_targets` is finite), at a fraction of its cost."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         g = self.graph
         n_w = blocked.shape[0]
+        out = np.zeros((len(targets), n_w, g.n), dtype=bool)
+        for i, t in enumerate(targets):
+            out[i, :, t] = True
+        if g.hsrc.size == 0:
+            return out
         ok = np.ones((n_w, g.hlen.size), dtype=bool)
         touch = g.hpbp >= 0
         if touch.any():
             ok[:, touch] = ~blocked[:, g.hpbp[touch]]
-        out = np.full((len(targets), n_w, g.n), INF)
-        if g.hsrc.size == 0:
-            for i, t in enumerate(targets):
-                out[i, :, t] = 0.0
-            return out
         indptr, nbr, arc = self._arcs(True)
-        for i, t in enumerate(targets):
-            reach = np.zeros((n_w, g.n), dtype=bool)
-            reach[:, t] = True
-            multi_world_reach(reach, ok, indptr, nbr, arc)
-            out[i][reach] = 0.0
+        for i in range(len(targets)):
+            multi_world_reach(out[i], ok, indptr, nbr, arc)
         return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
         """``(T, W, n)`` metres from every augmented vertex to each target in each world."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
-        if all(t < self.graph.n_vertices for t in targets):
+        if self.graph.n_pbps < CORE_MAX_PBPS and all(t < self.graph.n_vertices for t in targets):
             return np.stack([self._core_to_target(blocked, t) for t in targets])
         return self.to_targets_bf(blocked, targets)
 
@@ -304,6 +306,17 @@ def from_position(paths: BatchedPaths, blocked: NDArray[np.bool_], pos: UgvPos) 
         dist[ok_a, a] = d
         dist[ok_b, b] = graph.length(a, b) - d
     return paths.relax(dist, halfedge_weights(graph, blocked))
+
+
+def reachable_from_position(graph: RoadGraph, reach: NDArray[np.bool_],
+                            pos: UgvPos) -> NDArray[np.bool_]:
+    """Whether a UGV at ``pos`` can reach the goal, given whether its edge ends can (``reach``,
+    vertex axis last): where :func:`distance_from_position` is finite."""
+    a, b, _ = pos
+    if b < 0:
+        return reach[..., a]
+    out = reach[..., a] & graph.has_edge(b, a)
+    return out | (reach[..., b] & graph.has_edge(a, b))
 
 
 def distance_from_position(graph: RoadGraph, dist_to_goal: NDArray[np.float64],

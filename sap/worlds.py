@@ -14,7 +14,13 @@ from numpy.typing import NDArray
 
 from sap.errors import UnsolvableError
 from sap.graph import RoadGraph
-from sap.paths import BatchedPaths, dijkstra, distance_from_position, position_sources
+from sap.paths import (
+    BatchedPaths,
+    dijkstra,
+    distance_from_position,
+    position_sources,
+    reachable_from_position,
+)
 from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 
 #: Cost in metres charged to a sampled world in which a UGV cannot reach its goal at all.  Worlds
@@ -84,7 +90,10 @@ class WorldPool:
         while have < count and drawn < max_draws * count:
             fresh = sample_blocked(graph, status, rng, batch)
             drawn += batch
-            ok = ~self._unsolvable(paths.reach_targets(fresh, self.goals))
+            reach = paths.reach_targets(fresh, self.goals)
+            ok = np.ones(batch, dtype=bool)
+            for pos, gi in self._check:
+                ok &= reachable_from_position(graph, reach[gi], pos)
             kept_b.append(fresh[ok])
             have += int(ok.sum())
             # draw more at once when solvable worlds are rare
@@ -111,12 +120,6 @@ class WorldPool:
             if finite.size:
                 self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
         self.unknown = status == UNKNOWN
-
-    def _unsolvable(self, dist: NDArray[np.float64]) -> NDArray[np.bool_]:
-        bad = np.zeros(dist.shape[1], dtype=bool)
-        for pos, gi in self._check:
-            bad |= ~np.isfinite(distance_from_position(self.graph, dist[gi], pos))
-        return bad
 
     @property
     def size(self) -> int:

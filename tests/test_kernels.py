@@ -8,7 +8,8 @@ import pytest
 from networks.generators import generate
 from sap.graph import build_graph
 from sap.kernels import numpy_mean, prior_means
-from sap.paths import BatchedPaths, halfedge_weights
+from sap.paths import (BatchedPaths, distance_from_position, halfedge_weights,
+                       reachable_from_position)
 from sap.scenario import scenario_from_dict
 from sap.worlds import sample_blocked
 from tests.helpers import ring
@@ -101,3 +102,24 @@ def test_prior_means_equal_numpy() -> None:
         if pbp[a] >= 0:
             c = np.where(blocked[rows, pbp[a]], back[a] + dist[rows, via[a]], c)
         assert got[a] == np.where(np.isfinite(c), c, 500.0).mean()
+
+
+def test_reachability_is_exactly_where_distances_are_finite() -> None:
+    """The world pool rejects worlds by reachability alone: it must agree with the distances,
+    vertex by vertex and from positions inside roads, one-way roads and blocked PBPs included."""
+    rng = np.random.default_rng(3)
+    for g in graphs():
+        paths = BatchedPaths(g)
+        status = g.initial_status()
+        blocked = sample_blocked(g, status, rng, 300)
+        blocked[:, : max(1, g.n_pbps // 2)] |= rng.random((300, max(1, g.n_pbps // 2))) < 0.5
+        targets = [0, g.n_vertices - 1]
+        reach = paths.reach_targets(blocked, targets)
+        dist = paths.to_targets(blocked, targets)
+        assert np.array_equal(reach, np.isfinite(dist))
+        assert not reach.all() and reach.any()
+        for a in range(g.n_vertices):
+            for b in (int(x) for x in g.hdst[g.hsrc == a]):
+                pos = (a, b, 0.5 * g.length(a, b))
+                assert np.array_equal(reachable_from_position(g, reach[0], pos),
+                                      np.isfinite(distance_from_position(g, dist[0], pos)))
