@@ -249,24 +249,33 @@ def multi_world_dijkstra(dist: NDArray[np.float64], weights: NDArray[np.float64]
 
 @njit(cache=True, nogil=True)
 def multi_world_reach(reach: NDArray[np.bool_], ok: NDArray[np.bool_], indptr: NDArray[np.int64],
-                      nbr: NDArray[np.int64], arc: NDArray[np.int64]) -> None:
+                      nbr: NDArray[np.int64], arc: NDArray[np.int64],
+                      need: NDArray[np.int64]) -> None:
     """In place, per row (world): ``reach[y]`` becomes True for every vertex ``y`` that a walk from a
     seed (an entry already True) reaches over arcs whose half-edge is usable (``ok`` (W, H)).
 
     The arcs leaving ``x`` are ``indptr[x]:indptr[x+1]`` as in :func:`multi_world_dijkstra`; a vertex
-    is reached here exactly when its distance there is finite.
+    is reached here exactly when its distance there is finite.  With a non-empty ``need`` a world's
+    search stops once every vertex in ``need`` is reached (the others may stay False).
     """
     n_w, n = reach.shape
     stack = np.empty(n, dtype=np.int64)
+    wanted = np.zeros(n, dtype=np.bool_)
+    for x in need:
+        wanted[x] = True
+    n_need = int(wanted.sum())
     for w in range(n_w):
         r = reach[w]
         o = ok[w]
         size = 0
+        missing = n_need
         for x in range(n):
             if r[x]:
                 stack[size] = x
                 size += 1
-        while size > 0:
+                if wanted[x]:
+                    missing -= 1
+        while size > 0 and (n_need == 0 or missing > 0):
             size -= 1
             x = stack[size]
             for j in range(indptr[x], indptr[x + 1]):
@@ -275,3 +284,5 @@ def multi_world_reach(reach: NDArray[np.bool_], ok: NDArray[np.bool_], indptr: N
                     r[y] = True
                     stack[size] = y
                     size += 1
+                    if wanted[y]:
+                        missing -= 1

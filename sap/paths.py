@@ -198,9 +198,11 @@ class BatchedPaths:
             dist[:, cols] = np.where(improved, best, cur)
         return dist
 
-    def reach_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.bool_]:
+    def reach_targets(self, blocked: NDArray[np.bool_], targets: list[int],
+                      need: list[int] | None = None) -> NDArray[np.bool_]:
         """``(T, W, n)``: whether each vertex can reach each target in each world (exactly where
-        :meth:`to_targets` is finite), at a fraction of its cost."""
+        :meth:`to_targets` is finite), at a fraction of its cost.  With ``need``, only those
+        vertices are sure to be right (the search of a world stops once they are reached)."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         g = self.graph
         n_w = blocked.shape[0]
@@ -214,8 +216,9 @@ class BatchedPaths:
         if touch.any():
             ok[:, touch] = ~blocked[:, g.hpbp[touch]]
         indptr, nbr, arc = self._arcs(True)
+        wanted = np.asarray(need if need is not None else [], dtype=np.int64)
         for i in range(len(targets)):
-            multi_world_reach(out[i], ok, indptr, nbr, arc)
+            multi_world_reach(out[i], ok, indptr, nbr, arc, wanted)
         return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:

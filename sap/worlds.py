@@ -90,10 +90,7 @@ class WorldPool:
         while have < count and drawn < max_draws * count:
             fresh = sample_blocked(graph, status, rng, batch)
             drawn += batch
-            reach = paths.reach_targets(fresh, self.goals)
-            ok = np.ones(batch, dtype=bool)
-            for pos, gi in self._check:
-                ok &= reachable_from_position(graph, reach[gi], pos)
+            ok = self._solvable(paths, fresh)
             kept_b.append(fresh[ok])
             have += int(ok.sum())
             # draw more at once when solvable worlds are rare
@@ -120,6 +117,23 @@ class WorldPool:
             if finite.size:
                 self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
         self.unknown = status == UNKNOWN
+
+    def _solvable(self, paths: BatchedPaths, fresh: NDArray[np.bool_]) -> NDArray[np.bool_]:
+        """Which worlds let every active UGV reach its goal: goal by goal, only among the worlds
+        still solvable, each search stopping once the UGVs' edge ends are reached."""
+        ok = np.ones(fresh.shape[0], dtype=bool)
+        for gi, goal in enumerate(self.goals):
+            checks = [pos for pos, g in self._check if g == gi]
+            idx = np.flatnonzero(ok)
+            if not checks or idx.size == 0:
+                continue
+            need = sorted({v for a, b, _ in checks for v in (a, b) if v >= 0})
+            reach = paths.reach_targets(fresh[idx], [goal], need)[0]
+            good = np.ones(idx.size, dtype=bool)
+            for pos in checks:
+                good &= reachable_from_position(self.graph, reach, pos)
+            ok[idx[~good]] = False
+        return ok
 
     @property
     def size(self) -> int:

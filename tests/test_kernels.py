@@ -8,8 +8,7 @@ import pytest
 from networks.generators import generate
 from sap.graph import build_graph
 from sap.kernels import numpy_mean, prior_means
-from sap.paths import (BatchedPaths, distance_from_position, halfedge_weights,
-                       reachable_from_position)
+from sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
 from sap.scenario import scenario_from_dict
 from sap.worlds import sample_blocked
 from tests.helpers import ring
@@ -118,6 +117,8 @@ def test_reachability_is_exactly_where_distances_are_finite() -> None:
         dist = paths.to_targets(blocked, targets)
         assert np.array_equal(reach, np.isfinite(dist))
         assert not reach.all() and reach.any()
+        need = sorted({int(v) for v in rng.integers(0, g.n, 3)})  # searches that stop early
+        assert np.array_equal(paths.reach_targets(blocked, targets, need)[..., need], reach[..., need])
         for a in range(g.n_vertices):
             for b in (int(x) for x in g.hdst[g.hsrc == a]):
                 pos = (a, b, 0.5 * g.length(a, b))
