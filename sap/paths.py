@@ -284,12 +284,11 @@ class BatchedPaths:
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         n_w = blocked.shape[0]
         w = halfedge_weights(self.graph, blocked)
-        n_t = len(targets)
-        dist = np.full((n_t * n_w, self.graph.n), INF)
-        for i, t in enumerate(targets):
-            dist[i * n_w:(i + 1) * n_w, t] = 0.0
-        self.relax(dist, np.tile(w, (n_t, 1)) if n_t > 1 else w, reverse=True)
-        return dist.reshape(n_t, n_w, self.graph.n)
+        dist = np.full((len(targets), n_w, self.graph.n), INF)
+        for i, t in enumerate(targets):  # (each world's distances are its own: one target at a time)
+            dist[i, :, t] = 0.0
+            self.relax(dist[i], w, reverse=True)
+        return dist
 
 
 def from_position(paths: BatchedPaths, blocked: NDArray[np.bool_], pos: UgvPos) -> NDArray[np.float64]:
