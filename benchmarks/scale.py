@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import gzip
+import json
 import multiprocessing as mp
 import os
 import resource
@@ -73,17 +74,20 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
         return build_graph(scn), _far_pairs(scn.xy, ugvs, np.random.default_rng(1)), 400
     if case == "district":
         out = cache / "bad_hersfeld_centre"
-        if not (out / "import.json").exists():
-            import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out)
+        meta = out / "import.json"
+        if not meta.exists() or json.loads(meta.read_text()).get("max_uncertain") is not None:
+            import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out, force=True)
         ng = read_net(out / "district.net.xml")
         return ng.graph, choose_team(ng, ugvs, 0), len(ng.scenario.node_ids)
     if case == "brunswick":
         net = cache / "brunswick_port.net.xml"
         if not net.exists():
             cache.mkdir(parents=True, exist_ok=True)
+            part = net.with_name(f".{net.name}.{os.getpid()}.part")
             with gzip.open(shared / "nets" / "brunswick_port.net.xml.gz", "rb") as src, \
-                    net.open("wb") as dst:
+                    part.open("wb") as dst:
                 shutil.copyfileobj(src, dst)
+            os.replace(part, net)  # a killed copy never looks complete
         ng = read_net(net)
         team = choose_team(ng, ugvs, 0)
         scn = ng.scenario

@@ -59,7 +59,8 @@ from cosim.results import COLUMNS, KEY, error_row, parse_results, repair_results
 from cosim.rows import csv_row, result_row
 from networks.generators import generate
 from networks.scenario_net import scenario_to_net
-from networks.sumo_net import read_net
+from networks.sumo_net import UNCERTAIN_SHARE_DEN, read_net
+from networks.sumo_tools import PBP_PARAM
 from networks.team import choose_team
 from osm_import.importer import import_osm
 from sap.folders import FolderLock, claim, is_complete
@@ -152,7 +153,12 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
         if e.kind == "family":
             envs[e.label] = f"family {e.value}"
         else:
-            envs[e.label] = f"{e.kind} sha256 {hashlib.sha256(Path(e.value).read_bytes()).hexdigest()}"
+            data = Path(e.value).read_bytes()
+            envs[e.label] = f"{e.kind} sha256 {hashlib.sha256(data).hexdigest()}"
+            if e.kind == "net" and PBP_PARAM.encode() not in data:
+                # its hazard comes from the default rule, which this records (a folder resumed
+                # under another rule is refused, never mixed)
+                envs[e.label] += f"; default hazard 1 in {UNCERTAIN_SHARE_DEN}"
     return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio, "environments": envs}
 
 

@@ -25,7 +25,7 @@ def is_water(tags: Any) -> bool:
     """Whether an OSM way or relation with ``tags`` is water: a waterway, a riverbank, a coastline
     or a water body (``natural=water``, or any ``water=*``)."""
     return (tags.get("waterway") in WATERWAYS or tags.get("natural") in WATER_NATURAL
-            or bool(tags.get("water")))
+            or tags.get("water") not in (None, "", "no"))
 DRIVABLE = {"motorway", "trunk", "primary", "secondary", "tertiary", "unclassified", "residential",
             "living_street", "service", "motorway_link", "trunk_link", "primary_link",
             "secondary_link", "tertiary_link", "road", "track"}

@@ -8,10 +8,13 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from cosim.batch import run_batch
+from cosim.batch import fingerprint, run_batch
+from cosim.batch_config import load_config
 from cosim.cli import main
 from cosim.report import build_report, compare
 from cosim.results import KEY, TIMING, read_results
+from networks.scenario_net import scenario_to_net
+from sap.scenario import scenario_from_dict
 
 GRID = """
 name = "tiny"
@@ -189,3 +192,22 @@ def test_only_planners_runs_part_of_the_grid(tmp_path: Path, capsys: pytest.Capt
     assert main(["batch", str(cfg), "--out", str(out), "--only-planners", "sap-iap"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "sap-iap" in err[0]
+
+
+def test_a_net_without_pbp_p_records_its_default_hazard_rule(tmp_path: Path) -> None:
+    """A folder's results on such a net came from the default hazard rule: the fingerprint says so,
+    so a folder written under another rule is refused rather than mixed."""
+    nets = {}
+    for name, p in (("plain", 0.0), ("hazard", 0.3)):
+        scn = scenario_from_dict({
+            "name": name, "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 200, "y": 0},
+                                    {"id": "m", "x": 100, "y": -150}],
+            "edges": [{"u": "s", "v": "g", "p": p}, {"u": "s", "v": "m"}, {"u": "m", "v": "g"}],
+            "ugvs": [{"start": "s", "goal": "g"}]})
+        nets[name] = scenario_to_net(scn, tmp_path / f"{name}.net.xml")
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
+                   + "".join(f'[[environments]]\nnet = "{p}"\nlabel = "{n}"\n' for n, p in nets.items()))
+    envs = fingerprint(load_config(cfg))["environments"]
+    assert envs["plain"].endswith("; default hazard 1 in 4")
+    assert envs["hazard"].startswith("net sha256 ") and "default hazard" not in envs["hazard"]

@@ -72,7 +72,7 @@ def test_discovery_only_at_arrival_and_turn_back(tmp_path: Path) -> None:
     # ... then turned back and took the detour: 100 m there, 100 m back, 360.6 m around
     assert [e.event for e in res.events] == ["depart", "observe", "turn_back", "goal"]
     turn = res.events[2]  # it says why: the PBP it found blocked
-    assert (turn.pbp, turn.status) == (obs[0].pbp, "blocked") and turn.pbp
+    assert (turn.pbp, turn.status) == (obs[0].pbp, "pbp_blocked") and turn.pbp
     assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
     # no teleport: the recorded trajectory moves continuously except for the U-turn itself
     pts = [(float(t.attrib["time"]), float(v.attrib["x"]), float(v.attrib["y"]))
@@ -120,7 +120,8 @@ def test_no_leak_ctp_drives_to_an_unlearned_blocked_pbp(tmp_path: Path) -> None:
     net = two_route_net(tmp_path, 0.2)
     _, res = mission(net, "ctp", blocked=True)
     assert res.reached
-    assert any(e.robot == "ugv0" and e.status == "blocked" for e in res.events)
+    assert any(e.robot == "ugv0" and e.event == "observe" and e.status == "blocked"
+               for e in res.events)
     assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
 
 

@@ -181,3 +181,4 @@ def test_coastlines_riverbanks_and_water_areas_are_water(tmp_path: Path) -> None
     assert len(summary.water) == 4 and summary.drivable_ways == 1
     assert is_water({"natural": "coastline"}) and is_water({"water": "pond"})
     assert not is_water({"natural": "wood"}) and not is_water({"highway": "primary"})
+    assert not is_water({"water": "no"})

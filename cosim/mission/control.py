@@ -185,12 +185,12 @@ class UgvControl(SumoUgvs):
         self.emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y), k, why)
 
     def _turn_reason(self, u: Ugv, edge: str) -> tuple[int, str]:
-        """Why the UGV turns back on ``edge``: at its road's PBP, known blocked (``blocked``), or
-        because the new decision goes the other way (``replan``)."""
+        """Why the UGV turns back on ``edge``: its road's PBP is known blocked (``pbp_blocked``,
+        with the PBP), or the new decision goes the other way (``replan``)."""
         slot = self.router.ng.edge_road.get(edge)
         k = self.router.pbp_of_road(slot.road) if slot is not None else -1
         if k >= 0 and self.status[k] == BLOCKED:
-            return k, "blocked"
+            return k, "pbp_blocked"
         return -1, "replan"
 
     def _wait_for_room(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
