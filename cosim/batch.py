@@ -19,6 +19,8 @@ Config (TOML, see :mod:`cosim.batch_config`)::
     net = "city.net.xml"         # a SUMO network (team drawn from the seed)
     [[environments]]
     osm = "district.osm.gz"      # an OSM extract, imported once into DIR/districts/
+    max_uncertain = 100          # (osm only, optional) keep the 100 most hazardous roads uncertain
+    hazard = "hazard.toml"       # (osm only, optional) the import's hazard tables
 
 Every run is keyed by (env, mode, planner, ugvs, uavs, rollouts, seed); seed ``s`` is the same world
 (and the same team) for every planner, so reductions against CTP are paired.  Rows are appended and
@@ -60,7 +62,7 @@ from cosim.rows import csv_row, result_row
 from networks.generators import generate
 from networks.scenario_net import scenario_to_net
 from networks.sumo_net import UNCERTAIN_SHARE_DEN, read_net
-from networks.sumo_tools import PBP_PARAM
+from networks.sumo_tools import PBP_PARAM, sha256_file
 from networks.team import choose_team
 from osm_import.importer import import_osm
 from sap.folders import FolderLock, claim, is_complete
@@ -155,6 +157,10 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
         else:
             data = Path(e.value).read_bytes()
             envs[e.label] = f"{e.kind} sha256 {hashlib.sha256(data).hexdigest()}"
+            if e.max_uncertain is not None:
+                envs[e.label] += f"; max_uncertain {e.max_uncertain}"
+            if e.hazard is not None:
+                envs[e.label] += f"; hazard sha256 {sha256_file(Path(e.hazard))}"
             if e.kind == "net" and PBP_PARAM.encode() not in data:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)
@@ -236,7 +242,7 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
         district = out / "districts" / env.label
         done = is_complete(district, "import-osm") or (district / "import.json").is_file()
         if env.kind == "osm" and not done:
-            import_osm(env.value, district)
+            import_osm(env.value, district, env.hazard, env.max_uncertain)
 
 
 def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,

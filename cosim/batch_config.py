@@ -19,6 +19,8 @@ Config (TOML)::
     net = "city.net.xml"         # a SUMO network (team drawn from the seed)
     [[environments]]
     osm = "district.osm.gz"      # an OSM extract, imported once into DIR/districts/
+    max_uncertain = 100          # (osm only, optional) keep the 100 most hazardous roads uncertain
+    hazard = "hazard.toml"       # (osm only, optional) the import's hazard tables
 """
 
 from __future__ import annotations
@@ -37,7 +39,7 @@ from sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
         "uav_speed_ratio", "environments"}
-_ENV = {"family", "scenario", "net", "osm", "label"}
+_ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
 class ConfigError(InputError):
@@ -47,11 +49,14 @@ class ConfigError(InputError):
 @dataclass
 class Env:
     """One environment of the grid: its label, its kind (family, scenario, net, osm) and the
-    family name or file path."""
+    family name or file path; an ``osm`` one may cap its uncertain roads (``max_uncertain``) and
+    name a hazard TOML (``hazard``) for its import."""
 
     label: str
     kind: str  # family | scenario | net | osm
     value: str
+    max_uncertain: int | None = None
+    hazard: str | None = None
 
 
 @dataclass
@@ -135,7 +140,18 @@ def load_config(path: str | Path) -> BatchConfig:
             check_name(label, f"config: environments[{i}].label")
         except ValueError as exc:
             raise ConfigError(f"{exc}{'' if 'label' in e else ' (set label)'}") from None
-        envs.append(Env(label, kind, value))
+        cap, hazard = e.get("max_uncertain"), e.get("hazard")
+        if (cap is not None or hazard is not None) and kind != "osm":
+            raise ConfigError(f"config: environments[{i}]: max_uncertain and hazard are for osm "
+                              f"environments only")
+        if cap is not None and (isinstance(cap, bool) or not isinstance(cap, int) or cap < 0):
+            raise ConfigError(f"config: environments[{i}].max_uncertain must be a whole number >= 0")
+        if hazard is not None:
+            hp = (p.parent / str(hazard)) if not Path(str(hazard)).is_absolute() else Path(str(hazard))
+            if not hp.is_file():
+                raise ConfigError(f"config: environments[{i}].hazard file not found: {hazard}")
+            hazard = str(hp.resolve())
+        envs.append(Env(label, kind, value, cap, hazard))
     labels = [e.label for e in envs]
     if len(set(labels)) != len(labels):
         raise ConfigError("config: two environments have the same label (set 'label')")

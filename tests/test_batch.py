@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from cosim.batch import fingerprint, run_batch
-from cosim.batch_config import load_config
+from cosim.batch_config import ConfigError, load_config
 from cosim.cli import main
 from cosim.report import build_report, compare
 from cosim.results import KEY, TIMING, read_results
@@ -211,3 +211,23 @@ def test_a_net_without_pbp_p_records_its_default_hazard_rule(tmp_path: Path) -> 
     envs = fingerprint(load_config(cfg))["environments"]
     assert envs["plain"].endswith("; default hazard 1 in 4")
     assert envs["hazard"].startswith("net sha256 ") and "default hazard" not in envs["hazard"]
+
+
+def test_osm_environments_take_an_uncertainty_cap_and_hazard_tables(tmp_path: Path) -> None:
+    osm = tmp_path / "d.osm"
+    osm.write_text('<?xml version="1.0"?><osm version="0.6"></osm>')
+    hz = tmp_path / "h.toml"
+    hz.write_text("[water]\ndistance_m = 10\n")
+    cfg = tmp_path / "c.toml"
+    base = 'seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n[[environments]]\n'
+    cfg.write_text(base + 'osm = "d.osm"\nmax_uncertain = 7\nhazard = "h.toml"\n')
+    loaded = load_config(cfg)
+    env = loaded.environments[0]
+    assert (env.max_uncertain, env.hazard) == (7, str(hz.resolve()))
+    assert "; max_uncertain 7; hazard sha256 " in fingerprint(loaded)["environments"][env.label]
+    for bad, words in (('osm = "d.osm"\nmax_uncertain = -1\n', "max_uncertain"),
+                       ('osm = "d.osm"\nhazard = "none.toml"\n', "hazard file not found"),
+                       ('family = "bridges"\nmax_uncertain = 3\n', "osm environments only")):
+        cfg.write_text(base + bad)
+        with pytest.raises(ConfigError, match=words):
+            load_config(cfg)
