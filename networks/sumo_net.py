@@ -258,11 +258,15 @@ def _road_segments(edges: list[Any]) -> tuple[list[_Segment], dict[str, int]]:
 
 def _chain_hazard(chains: list[list[_Segment]], hazard_seed: int) -> tuple[NDArray[np.float64], str]:
     """Blocking probability per road (the network's ``pbp.p``, or :func:`seeded_hazard` on the
-    single-edge two-way roads of a network without any) and the hazard's description."""
+    single-edge two-way roads of a network without any) and the hazard's description.
+
+    A network whose ``pbp.p`` are all 0 (an imported district where no road is uncertain) keeps
+    that: the default hazard is for networks that say nothing about their hazard."""
     single = np.array([len(c) == 1 for c in chains])
     two_way = np.array([c[0][1] is not None for c in chains])
     chain_p = [c[0][2] if len(c) == 1 else None for c in chains]
-    if any(p is not None and p > 0 for p in chain_p):
+    stated = any(seg[2] is not None for c in chains for seg in c)
+    if any(p is not None and p > 0 for p in chain_p) or stated:
         return np.array([p or 0.0 for p in chain_p]), "net"
     probs = np.zeros(len(chains))  # (a PBP sits on one SUMO edge)
     mask = single & two_way

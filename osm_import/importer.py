@@ -129,16 +129,19 @@ def assess(net_path: Path, water: list[np.ndarray], cfg: dict[str, Any]) -> list
     return out
 
 
-def write_pbp(net_path: Path, chosen: list[RoadHazard]) -> None:
-    """Add ``pbp.p`` to both directions of every chosen road."""
+def write_pbp(net_path: Path, chosen: list[RoadHazard], roads: list[RoadHazard]) -> None:
+    """Add ``pbp.p`` to both directions of every chosen road; when none is chosen, ``pbp.p = 0`` on
+    every road, so that the network says it is certain (a network without any ``pbp.p`` would get
+    the default hazard)."""
     net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
     p_of: dict[str, float] = {}
-    for r in chosen:
+    for r in chosen or roads:
+        p = r.p if chosen else 0.0
         e = net.getEdge(r.edge)
-        p_of[r.edge] = r.p
+        p_of[r.edge] = p
         for o in e.getToNode().getOutgoing():
             if o.getToNode() == e.getFromNode() and o.allows(VCLASS):
-                p_of[o.getID()] = r.p
+                p_of[o.getID()] = p
     tree = ET.parse(net_path)
     for el in tree.getroot().iter("edge"):
         eid = el.get("id")
@@ -211,7 +214,7 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
         if not roads:
             raise NetworkError(f"{src.name}: no roads a passenger car may use after conversion")
         chosen = select_uncertain(roads, cfg)
-        write_pbp(work / NET_NAME, chosen)
+        write_pbp(work / NET_NAME, chosen, roads)
         if fmt == "pbf":
             (work / "source.osm.gz").unlink()
         (work / "hazard.toml").write_text(_toml(cfg))

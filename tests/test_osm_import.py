@@ -182,3 +182,11 @@ def test_coastlines_riverbanks_and_water_areas_are_water(tmp_path: Path) -> None
     assert is_water({"natural": "coastline"}) and is_water({"water": "pond"})
     assert not is_water({"natural": "wood"}) and not is_water({"highway": "primary"})
     assert not is_water({"water": "no"})
+
+
+def test_an_import_with_no_uncertain_road_stays_certain(tmp_path: Path) -> None:
+    """``--max-uncertain 0``: the network says every road is certain; it does not fall back to the
+    default hazard of networks without pbp.p."""
+    meta = import_osm(FIXTURE, tmp_path / "d", max_uncertain=0)
+    ng = read_net(tmp_path / "d" / "district.net.xml")
+    assert meta["uncertain_roads"] == 0 and ng.graph.n_pbps == 0 and ng.hazard == "net"
