@@ -2,7 +2,7 @@
 
     python benchmarks/scale.py [--cases town400,district,brunswick] [--planners sap-liap,sap-iap,ctp]
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
-                               [--cache runs/scale]
+                               [--cache runs/scale] [--profile 15]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
@@ -16,16 +16,20 @@ the slowest).  Cases:
 
 Prints one row per (case, planner): junctions, uncertain roads, team, decisions, median and p95
 decision time (s), mean AP time (s), peak memory (MB, the process's maximum resident set).
+``--profile N`` also prints each mission's N costliest functions (cProfile, by own time).
 """
 
 from __future__ import annotations
 
 import argparse
+import cProfile
 import dataclasses
 import gzip
+import io
 import json
 import multiprocessing as mp
 import os
+import pstats
 import resource
 import shutil
 import time
@@ -102,9 +106,9 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str]) -> dict[str, Any]:
-    """One (case, planner) in this process: the row of the table."""
-    case, planner, rollouts, max_decisions, shared, cache = job
+def measure(job: tuple[str, str, int, int, str, str, int]) -> dict[str, Any]:
+    """One (case, planner) in this process: the row of the table (and its profile)."""
+    case, planner, rollouts, max_decisions, shared, cache, profile = job
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
@@ -113,14 +117,24 @@ def measure(job: tuple[str, str, int, int, str, str]) -> dict[str, Any]:
     t0 = time.perf_counter()
     pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts), world=world)
     build_s = time.perf_counter() - t0
+    prof = cProfile.Profile() if profile else None
+    if prof is not None:
+        prof.enable()
     res = run_trial(graph, pl, world, team, uav_starts, np.random.default_rng(0),
                     max_decisions=max_decisions)
+    text = ""
+    if prof is not None:
+        prof.disable()
+        buf = io.StringIO()
+        pstats.Stats(prof, stream=buf).sort_stats("tottime").print_stats(profile)
+        text = buf.getvalue()
     t = np.asarray(res.plan_times_s)
     return {"case": case, "junctions": junctions, "uncertain": graph.n_pbps,
             "team": f"{len(team)}x{n_uavs}", "planner": planner, "decisions": len(t),
             "median_s": float(np.median(t)), "p95_s": float(np.percentile(t, 95)),
             "ap_mean_s": float(np.mean(res.ap_times_s)), "build_s": build_s,
-            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0}
+            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+            "profile": text}
 
 
 def main() -> None:
@@ -131,8 +145,10 @@ def main() -> None:
     ap.add_argument("--max-decisions", type=int, default=20)
     ap.add_argument("--shared", type=Path, default=DEFAULT_SHARED)
     ap.add_argument("--cache", type=Path, default=Path("runs/scale"))
+    ap.add_argument("--profile", type=int, default=0, metavar="N",
+                    help="print each mission's N costliest functions (cProfile)")
     args = ap.parse_args()
-    jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache))
+    jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",
@@ -144,6 +160,8 @@ def main() -> None:
         print(f"{r['case']:<10} {r['junctions']:>9} {r['uncertain']:>9} {r['team']:>5} "
               f"{r['planner']:<9} {r['decisions']:>9} {r['median_s']:>9.3f} {r['p95_s']:>7.3f} "
               f"{r['ap_mean_s']:>6.3f} {r['build_s']:>7.2f} {r['peak_mb']:>8.0f}", flush=True)
+        if r["profile"]:
+            print(r["profile"], flush=True)
 
 
 if __name__ == "__main__":

@@ -1,26 +1,6 @@
 """``cosim batch``: seeded experiment grids to ``results.csv``, on a process pool or on Ray.
 
-Config (TOML, see :mod:`cosim.batch_config`)::
-
-    name = "smoke"
-    seeds = 3                    # seeds 0..2 (or a list of seeds; first_seed shifts the range)
-    planners = ["ctp", "sap-dap", "sap-liap"]
-    teams = [[1, 1], [2, 1]]     # [UGVs, UAVs]; planners without drones run once per UGV count
-    rollouts = 1000              # or a list
-    modes = ["graph"]            # "graph" (graph simulator) and/or "sumo" (co-simulation)
-    top_k = 1
-    uav_speed_ratio = 3.0
-
-    [[environments]]
-    family = "bridges"           # a generated environment; run seed s = environment seed s
-    [[environments]]
-    scenario = "city.json"       # a scenario file (its first N UGVs)
-    [[environments]]
-    net = "city.net.xml"         # a SUMO network (team drawn from the seed)
-    [[environments]]
-    osm = "district.osm.gz"      # an OSM extract, imported once into DIR/districts/
-    max_uncertain = 100          # (osm only, optional) keep the 100 most hazardous roads uncertain
-    hazard = "hazard.toml"       # (osm only, optional) the import's hazard tables
+The config (TOML) and its keys: :mod:`cosim.batch_config`.
 
 Every run is keyed by (env, mode, planner, ugvs, uavs, rollouts, seed); seed ``s`` is the same world
 (and the same team) for every planner, so reductions against CTP are paired.  Rows are appended and
@@ -31,7 +11,8 @@ batch goes on; a rerun retries the error rows (unless ``retry_errors=False``).
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, and each environment's
-kind and content: the family name or the SHA-256 of its file); a rerun whose settings differ is
+kind and content: the family name or the SHA-256 of its file, an OSM one's import options, and
+for a network without ``pbp.p`` the default hazard rule); a rerun whose settings differ is
 refused naming the differing keys (grow a study with more seeds, planners, teams, rollouts or
 modes; change the others in a new folder).  Lines of ``results.csv`` that cannot be read (cut
 short, a second header, wrong field count, a non-numeric cost) are skipped and reported; a batch
