@@ -11,8 +11,8 @@ the slowest).  Cases:
 - ``town400``: a 400-vertex random Delaunay town (the GNN's generator, seed 0), 3 UGVs + 2 UAVs;
 - ``district``: the shared Bad Hersfeld centre extract imported with every hazardous road uncertain
   (``cosim import-osm``, cached in ``--cache``), 3 UGVs + 2 UAVs;
-- ``brunswick``: the shared Brunswick network (6,024 SUMO junctions) with its default hazard
-  replaced by p ~ U(0.1, 0.6) on every road that can carry a PBP, 5 UGVs + 3 UAVs.
+- ``brunswick``: the shared Brunswick network (6,024 SUMO junctions) with its default hazard (1 in
+  4 of its roads, p ~ U(0.1, 0.6), seed 0: 310 uncertain roads, 298 hazards), 5 UGVs + 3 UAVs.
 
 Prints one row per (case, planner): junctions, uncertain roads, team, decisions, median and p95
 decision time (s), mean AP time (s), peak memory (MB, the process's maximum resident set).
@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import cProfile
-import dataclasses
 import gzip
 import io
 import json
@@ -45,7 +44,6 @@ from sap.gnn.data import delaunay_graph
 from sap.graph import RoadGraph, build_graph
 from sap.mcts import MCTSConfig
 from sap.registry import NO_UAV, make_planner
-from sap.scenario import Scenario
 from sap.simulator import run_trial
 from sap.worlds import trial_world
 
@@ -79,7 +77,8 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
     if case == "district":
         out = cache / "bad_hersfeld_centre"
         meta = out / "import.json"
-        if not meta.exists() or json.loads(meta.read_text()).get("max_uncertain") is not None:
+        old = json.loads(meta.read_text()) if meta.exists() else {}
+        if old.get("max_uncertain") is not None or "hazards" not in old:  # capped, or old rules
             import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out, force=True)
         ng = read_net(out / "district.net.xml")
         return ng.graph, choose_team(ng, ugvs, 0), len(ng.scenario.node_ids)
@@ -92,17 +91,8 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
                     part.open("wb") as dst:
                 shutil.copyfileobj(src, dst)
             os.replace(part, net)  # a killed copy never looks complete
-        ng = read_net(net)
-        team = choose_team(ng, ugvs, 0)
-        scn = ng.scenario
-        rng = np.random.default_rng(7)
-        capable = [i for i, (road, e) in enumerate(zip(ng.roads, scn.edges, strict=True))
-                   if len(road.fwd_edges) == 1 and not e.oneway]
-        edges = list(scn.edges)
-        for i in capable:
-            edges[i] = dataclasses.replace(edges[i], p=round(float(rng.uniform(0.1, 0.6)), 4))
-        hazard = Scenario(scn.name, scn.node_ids, scn.xy, edges, [], [])
-        return build_graph(hazard), team, 6024
+        ng = read_net(net)  # its default hazard: 1 in 4 roads, divided roads as one
+        return ng.graph, choose_team(ng, ugvs, 0), 6024
     raise SystemExit(f"unknown case {case!r}")
 
 

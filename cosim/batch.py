@@ -42,7 +42,7 @@ from cosim.results import COLUMNS, KEY, error_row, parse_results, repair_results
 from cosim.rows import csv_row, result_row
 from networks.generators import generate
 from networks.scenario_net import scenario_to_net
-from networks.sumo_net import UNCERTAIN_SHARE_DEN, read_net
+from networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_net
 from networks.sumo_tools import PBP_PARAM, sha256_file
 from networks.team import choose_team
 from osm_import.importer import import_osm
@@ -145,7 +145,10 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
             if e.kind == "net" and PBP_PARAM.encode() not in data:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)
-                envs[e.label] += f"; default hazard 1 in {UNCERTAIN_SHARE_DEN}"
+                envs[e.label] += (f"; default hazard 1 in {UNCERTAIN_SHARE_DEN}, "
+                                  f"hazard rules {HAZARD_RULES}")
+            elif e.kind == "osm":
+                envs[e.label] += f"; hazard rules {HAZARD_RULES}"
     return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio, "environments": envs}
 
 

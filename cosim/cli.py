@@ -29,7 +29,7 @@ from cosim.rows import RESULT_COLUMNS, csv_row, result_row
 from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
 from networks.generators import ENVIRONMENTS, generate
 from networks.scenario_net import scenario_to_net
-from networks.sumo_net import bundled_net
+from networks.sumo_net import NetGraph, bundled_net
 from osm_import.importer import import_osm
 from sap.errors import InputError
 from sap.exact import exact_values
@@ -263,12 +263,16 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--force", is_flag=True,
               help="Write into an existing folder that is not a run folder (only the run's own "
                    "files are replaced).")
+@click.option("--hazard", type=str, default=None,
+              help="Hazard tables (TOML, as for import-osm) applied to a network converted from "
+                   "OSM: its roads' uncertainty from their OSM tags (road class, bridge, tunnel, "
+                   "ford; water needs import-osm), replacing any pbp.p it has.")
 @click.option("--quiet", is_flag=True, help="No live status lines.")
 def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int, seed: int,
             trial: int, starts: str | None, goals: str | None, rollouts: int, top_k: int,
             max_depth: int, exploration: float, uav_speed_ratio: float, ugv_speed: float,
             step_length: float, background_vehicles: int, out: str | None, force: bool,
-            quiet: bool) -> None:
+            hazard: str | None, quiet: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
     if net is not None and env is not None:
         raise InputError("give at most one of --net FILE or --env NAME")
@@ -279,12 +283,13 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
     cosim_cfg = CosimConfig(speeds=Speeds(ugv_speed, uav_speed_ratio),
                             step_length_s=step_length, background_vehicles=background_vehicles)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
-                       max_depth, exploration, cosim_cfg)
+                       max_depth, exploration, cosim_cfg, hazard)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)
     click.echo(f"{stem}: {len(ids)} junctions, {len(prep.net.roads)} roads, "
-               f"{prep.net.graph.n_pbps} uncertain ({_hazard_why(prep.net.hazard)}); {planner} "
+               f"{prep.net.graph.n_pbps} uncertain ({_hazard_why(prep.net.hazard, hazard)}"
+               f"{_shared(prep.net)}); {planner} "
                f"with {len(prep.team)} UGV(s) [{team}] and {len(prep.uav_starts)} UAV(s); seed "
                f"{seed}", err=True)
 
@@ -303,9 +308,17 @@ def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int
         raise click.exceptions.Exit(1)
 
 
-def _hazard_why(hazard: str) -> str:
+def _hazard_why(hazard: str, tables: str | None = None) -> str:
     """Why the network's roads are uncertain, for the status line of ``cosim run``."""
+    if tables is not None:
+        return f"hazard tables {Path(tables).name} on the network's OSM tags"
     return "the network's pbp.p" if hazard == "net" else hazard
+
+
+def _shared(ng: NetGraph) -> str:
+    """How many hazards the uncertain roads make, where carriageways share one."""
+    g = ng.graph
+    return f"; {g.n_groups} hazards, divided roads as one" if g.grouped else ""
 
 
 @cli.command("import-osm")
@@ -315,8 +328,8 @@ def _hazard_why(hazard: str) -> str:
                    "files are replaced only once the import is complete.")
 @click.option("--hazard", type=str, default=None, help="TOML file overriding the hazard tables.")
 @click.option("--max-uncertain", type=click.IntRange(min=0), default=None,
-              help="Keep only the K most hazardous roads uncertain (default: every two-way road "
-                   "with p >= min_p).")
+              help="Keep only the K most hazardous roads uncertain (default: every road with "
+                   "p >= min_p, one-way roads too).")
 @click.option("--force", is_flag=True,
               help="Write into an existing folder that import-osm did not create (only the "
                    "import's own files are replaced).")
@@ -325,7 +338,8 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
     """Import an OSM extract (.osm, .osm.gz, .osm.pbf) as a SUMO network ready for `cosim run`."""
     meta = import_osm(osm_file, out, hazard, max_uncertain, force=force)
     click.echo(f"{Path(osm_file).name}: {meta['junctions']} junctions, {meta['roads']} roads "
-               f"({meta['one_way_roads']} one-way), {meta['uncertain_roads']} uncertain, "
+               f"({meta['one_way_roads']} one-way), {meta['uncertain_roads']} uncertain "
+               f"({meta['divided_roads']} divided roads: {meta['hazards']} hazards), "
                f"{meta['total_s']:.1f} s -> {Path(out) / 'district.net.xml'} "
                f"(map data {meta['attribution']})")
 

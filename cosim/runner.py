@@ -21,12 +21,14 @@ killed while the files move, marked incomplete in ``.cosim-folder.json`` and wit
 
 from __future__ import annotations
 
+import atexit
 import csv
 import importlib.metadata as md
 import json
 import math
 import re
 import shutil
+import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
@@ -41,6 +43,7 @@ from cosim.trajectory_plot import trajectory_png
 from networks.sumo_net import NetGraph, read_net
 from networks.sumo_tools import NetworkError, sha256_file
 from networks.team import choose_team, parse_junctions
+from osm_import.importer import rehazard
 from sap.errors import InputError, UnsolvableError
 from sap.folders import staged_output
 from sap.mcts import MCTSConfig
@@ -67,12 +70,14 @@ class MissionSpec:
     max_depth: int = 25
     exploration: float = 0.5
     cosim: CosimConfig = field(default_factory=CosimConfig)
+    hazard: str | None = None  # hazard tables (TOML) applied to the net's OSM tags
 
 
 def prepare(spec: MissionSpec) -> Prepared:
     """Read the network, resolve the team and draw the hidden world (bad input: NetworkError)."""
     keep = {t.strip() for text in (spec.starts, spec.goals) if text for t in text.split(",")}
-    ng = read_net(spec.net, hazard_seed=spec.seed, keep=keep)
+    net = Path(spec.net) if spec.hazard is None else hazard_copy(Path(spec.net), spec.hazard)
+    ng = read_net(net, hazard_seed=spec.seed, keep=keep)
     starts = parse_junctions(ng, spec.starts, spec.ugvs, "starts")
     goals = parse_junctions(ng, spec.goals, spec.ugvs, "goals")
     team = choose_team(ng, spec.ugvs, spec.seed)
@@ -94,6 +99,19 @@ def prepare(spec: MissionSpec) -> Prepared:
         raise NetworkError(f"{ng.path.name}: {exc}") from None
 
 
+def hazard_copy(net: Path, hazard: str) -> Path:
+    """A copy of ``net`` (same name, in a temporary folder removed at exit) with the hazard of the
+    tables in ``hazard`` derived from its OSM tags (:func:`osm_import.importer.rehazard`)."""
+    if not net.is_file():
+        raise NetworkError(f"no network file {net}")
+    tmp = Path(tempfile.mkdtemp(prefix="cosim-hazard-"))
+    atexit.register(shutil.rmtree, tmp, True)
+    copy = tmp / net.name
+    shutil.copyfile(net, copy)
+    rehazard(copy, hazard)
+    return copy
+
+
 def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
     """The exact configuration of a mission (``config.json``)."""
     ids = prep.net.scenario.node_ids
@@ -109,6 +127,9 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
     rec.update({
         "command": "run",
         "net_sha256": sha256_file(Path(spec.net)),
+        # --hazard: the tables applied to the net's OSM tags ("hazard" is then "net")
+        "hazard_tables": str(Path(spec.hazard).resolve()) if spec.hazard else None,
+        "hazard_tables_sha256": sha256_file(Path(spec.hazard)) if spec.hazard else None,
         "starts_resolved": [ids[s] for s, _ in prep.team],
         "goals_resolved": [ids[g] for _, g in prep.team],
         "uav_starts": [ids[s] for s in prep.uav_starts],
@@ -134,6 +155,8 @@ def _rerun_command(spec: MissionSpec) -> str:
         parts += ["--starts", spec.starts]
     if spec.goals:
         parts += ["--goals", spec.goals]
+    if spec.hazard:
+        parts += ["--hazard", str(Path(spec.hazard).resolve())]
     return " ".join(parts)
 
 

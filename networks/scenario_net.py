@@ -14,6 +14,7 @@ from pathlib import Path
 
 from networks.sumo_tools import (
     GOALS_PARAM,
+    HAZARD_PARAM,
     PBP_PARAM,
     STARTS_PARAM,
     VCLASS,
@@ -47,7 +48,7 @@ def _node_xml(scn: Scenario) -> ET.Element:
 
 def _edge_xml(scn: Scenario, speed: float) -> ET.Element:
     """netconvert's plain ``<edges>``: one-lane edges ``e<i>`` / ``-e<i>`` (length in metres, speed in
-    m/s), ``pbp.p`` on uncertain roads."""
+    m/s), ``pbp.p`` on uncertain roads, ``pbp.hazard`` on roads that share a hazard."""
     root = ET.Element("edges")
     for i, e in enumerate(scn.edges):
         pairs = [(f"e{i}", e.u, e.v)] + ([] if e.oneway else [(f"-e{i}", e.v, e.u)])
@@ -57,6 +58,8 @@ def _edge_xml(scn: Scenario, speed: float) -> ET.Element:
                                  length=f"{e.length:.3f}", allow=VCLASS)
             if e.p > 0.0:
                 ET.SubElement(edge, "param", key=PBP_PARAM, value=f"{e.p:.6g}")
+            if e.hazard:
+                ET.SubElement(edge, "param", key=HAZARD_PARAM, value=e.hazard)
     return root
 
 

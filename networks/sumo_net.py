@@ -2,10 +2,13 @@
 
 Junctions are vertices; every *road* (a SUMO edge that a passenger car may use, together with its
 opposite edge if there is one) is a graph edge whose length is the lane length (metres) and whose
-PBP sits at the lane's midpoint.  An edge without an opposite is a one-way road; it is always
-certain (a UGV turned back at a blocked PBP must drive back the way it came), so its ``pbp.p`` is
-ignored and counted.  Parallel edges between the same two junctions keep only the shortest.  A
-network in which no edge has ``pbp.p`` gets the hazard of :func:`seeded_hazard`.  A malformed file
+PBP sits at the lane's midpoint.  An edge without an opposite is a one-way road; it may carry a
+PBP too (a UGV turned back there reverses to the junction it entered from).  Edges with the same
+``pbp.hazard`` share one PBP status (the carriageways of a divided road; the group's p is the
+highest of its ``pbp.p``).  Parallel edges between the same two junctions keep only the shortest.
+A network in which no edge has ``pbp.p`` gets the hazard of :func:`seeded_hazard` over its
+physical roads, the two carriageways of a divided road (:mod:`networks.carriageways`) counting as
+one.  A malformed file
 raises :class:`~networks.sumo_tools.NetworkError` with one line naming the element, never a sumolib
 traceback (:mod:`networks.net_check`).
 """
@@ -14,6 +17,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -22,12 +26,25 @@ import numpy as np
 import sumolib
 from numpy.typing import NDArray
 
+from networks.carriageways import Carriageway, hazard_name, pair_carriageways
 from networks.net_check import check_net_file
-from networks.sumo_tools import GOALS_PARAM, PBP_PARAM, STARTS_PARAM, VCLASS, NetworkError
+from networks.sumo_tools import (
+    GOALS_PARAM,
+    HAZARD_PARAM,
+    PBP_PARAM,
+    STARTS_PARAM,
+    VCLASS,
+    NetworkError,
+)
 from sap.graph import RoadGraph, build_graph
 from sap.scenario import Edge, Scenario
 
-UNCERTAIN_SHARE_DEN = 4  # a network without pbp.p: 1 in 4 of its single-edge two-way roads uncertain
+UNCERTAIN_SHARE_DEN = 4  # a network without pbp.p: 1 in 4 of its roads uncertain
+#: version of the rules that give a network its hazard (the default hazard, OSM imports); bumped
+#: when they change, so that a batch folder never mixes rows made under two of them.  2: one-way
+#: roads may be uncertain, a divided road's carriageways share one hazard, the default hazard is
+#: drawn per road before degree-2 junctions are merged.
+HAZARD_RULES = 2
 
 # --------------------------------------------------------------------------------------------
 # .net.xml -> planning graph
@@ -45,6 +62,7 @@ class Road:
         rev_edges: SUMO edge ids driving v -> u, in order (empty for a one-way road).
         len_fwd, len_rev: lane lengths summed along each chain (metres).
         p: blocking probability of the road's PBP (0 = certain; only single-edge roads have one).
+        hazard: the hazard it shares with other roads ("" = its own; see ``pbp.hazard``).
     """
 
     fwd_edges: list[str]
@@ -52,6 +70,7 @@ class Road:
     len_fwd: float
     len_rev: float
     p: float
+    hazard: str = ""
 
     @property
     def fwd(self) -> str:
@@ -96,8 +115,7 @@ class NetGraph:
         designated: ``{"starts": {ugv: junction}, "goals": {ugv: junction}}`` from junction params.
         passenger_lane: SUMO edge id -> the lane a UGV drives on it.
         shapes: SUMO edge id -> its polyline (metres, network frame).
-        skipped: counts of passenger edges left out of the graph (``parallel``, ``loop``) and of
-            one-way roads whose ``pbp.p`` was ignored (``one_way_hazard_ignored``).
+        skipped: counts of passenger edges left out of the graph (``parallel``, ``loop``).
         hazard: ``"net"`` (the network's ``pbp.p``) or the default rule's description.
         merged_junctions: junctions merged away into longer roads (degree 2, certain roads).
     """
@@ -180,6 +198,10 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     if not edges:
         raise NetworkError(f"{path.name} has no roads a passenger car may use")
     raw_roads, skipped = _road_segments(edges)
+    if any(seg[2] is not None for seg in raw_roads):
+        shared, hazard = _stated_hazards(raw_roads), "net"
+    else:  # drawn per road before degree-2 junctions are merged (a merged road is certain)
+        raw_roads, shared, hazard = _default_hazard(raw_roads, hazard_seed)
     designated_ids = {n.getID() for n in net.getNodes()
                       if STARTS_PARAM in n.getParams() or GOALS_PARAM in n.getParams()}
     chains, merged = _merge_chains(raw_roads, set(keep or ()) | designated_ids)
@@ -191,14 +213,14 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
                 junctions[node.getID()] = len(coords)
                 x, y = node.getCoord()[:2]
                 coords.append((float(x), float(y)))
-    probs, hazard = _chain_hazard(chains, hazard_seed)
-    roads, sedges, edge_road = _roads(chains, probs, junctions)
+    probs, names = _chain_hazard(chains, shared)
+    roads, sedges, edge_road = _roads(chains, probs, names, junctions)
     ids = list(junctions)
     scn = Scenario(path.stem.removesuffix(".net"), ids, np.array(coords, dtype=float), sedges, [], [])
     graph = build_graph(scn)
     for k, r in enumerate(graph.road_of_pbp):
         lane = _passenger_lane(net.getEdge(roads[r].fwd))
-        graph.xy[graph.n_vertices + k] = _point_at(lane.getShape(), 0.5)
+        graph.xy[graph.n_vertices + k] = point_at(lane.getShape(), 0.5)
     usable = set(edges)
     successors = {e.getID(): [o.getID() for o in e.getOutgoing() if o in usable] for e in edges}
     edge_to = {e.getID(): e.getToNode().getID() for e in edges}
@@ -223,11 +245,11 @@ def _read_sumolib(path: Path) -> Any:
 
 def _road_segments(edges: list[Any]) -> tuple[list[_Segment], dict[str, int]]:
     """One segment per junction pair (the shortest edge each way), sorted by edge id, and the
-    counts of what was left out (parallel edges, loops, hazards on one-way roads)."""
+    counts of what was left out (parallel edges, loops)."""
     by_ends: dict[tuple[str, str], list[Any]] = {}
     for e in edges:
         by_ends.setdefault((e.getFromNode().getID(), e.getToNode().getID()), []).append(e)
-    skipped = {"parallel": 0, "loop": 0, "one_way_hazard_ignored": 0}
+    skipped = {"parallel": 0, "loop": 0}
     raw_roads: list[_Segment] = []
     seen: set[tuple[str, str]] = set()
     for e in edges:
@@ -248,41 +270,83 @@ def _road_segments(edges: list[Any]) -> tuple[list[_Segment], dict[str, int]]:
                 fwd, rev = rev, fwd
         skipped["parallel"] += len(by_ends[(a, b)]) + len(opposite or []) - 1 - (rev is not None)
         ps = [p for p in (_p_of(fwd), _p_of(rev) if rev is not None else None) if p is not None]
-        if rev is None and any(p > 0 for p in ps):
-            skipped["one_way_hazard_ignored"] += 1  # a PBP needs a way back: one-way roads are certain
-            ps = [0.0]
         raw_roads.append((fwd, rev, max(ps) if ps else None))
     raw_roads.sort(key=lambda r: _natural_key(r[0].getID()))
     return raw_roads, skipped
 
 
-def _chain_hazard(chains: list[list[_Segment]], hazard_seed: int) -> tuple[NDArray[np.float64], str]:
-    """Blocking probability per road (the network's ``pbp.p``, or :func:`seeded_hazard` on the
-    single-edge two-way roads of a network without any) and the hazard's description.
-
-    A network whose ``pbp.p`` are all 0 (an imported district where no road is uncertain) keeps
-    that: the default hazard is for networks that say nothing about their hazard."""
-    single = np.array([len(c) == 1 for c in chains])
-    two_way = np.array([c[0][1] is not None for c in chains])
-    chain_p = [c[0][2] if len(c) == 1 else None for c in chains]
-    stated = any(seg[2] is not None for c in chains for seg in c)
-    if any(p is not None and p > 0 for p in chain_p) or stated:
-        return np.array([p or 0.0 for p in chain_p]), "net"
-    probs = np.zeros(len(chains))  # (a PBP sits on one SUMO edge)
-    mask = single & two_way
-    sub, hazard = seeded_hazard(int(mask.sum()), hazard_seed)
-    probs[mask] = sub
-    return probs, hazard
+def _stated_hazards(segs: list[_Segment]) -> dict[str, str]:
+    """The ``pbp.hazard`` of every uncertain segment that names one (either direction), by the
+    segment's forward edge id."""
+    out: dict[str, str] = {}
+    for fwd, rev, p in segs:
+        for e in (fwd, rev):
+            if p and e is not None and e.getParams().get(HAZARD_PARAM):
+                out[fwd.getID()] = str(e.getParams()[HAZARD_PARAM])
+                break
+    return out
 
 
-def _roads(chains: list[list[_Segment]], probs: NDArray[np.float64], junctions: dict[str, int]
-           ) -> tuple[list[Road], list[Edge], dict[str, EdgeSlot]]:
+def _default_hazard(segs: list[_Segment], hazard_seed: int
+                    ) -> tuple[list[_Segment], dict[str, str], str]:
+    """:func:`seeded_hazard` over the physical roads of a network without any ``pbp.p``: every
+    segment (an edge and its opposite) is a road, except that the two carriageways of a divided
+    road (:mod:`networks.carriageways`) are one.  Returns the segments with their p, the shared
+    hazard id of each paired carriageway (by forward edge id) and the hazard's description."""
+    pairs = pair_carriageways([_carriageway(f) for f, r, _ in segs if r is None])
+    index = {f.getID(): i for i, (f, _, _) in enumerate(segs)}
+    unit = [-1] * len(segs)
+    for n_pair, pair in enumerate(pairs):
+        unit[index[pair[0]]] = unit[index[pair[1]]] = n_pair
+    n_units = len(pairs)
+    for i in range(len(segs)):
+        if unit[i] < 0:
+            unit[i] = n_units
+            n_units += 1
+    p, hazard = seeded_hazard(n_units, hazard_seed)
+    out: list[_Segment] = [(f, r, float(p[unit[i]])) for i, (f, r, _) in enumerate(segs)]
+    shared = {e: hazard_name(pair) for pair in pairs if p[unit[index[pair[0]]]] > 0 for e in pair}
+    if pairs:
+        hazard += f" ({len(pairs)} divided roads: 2 carriageways, one road)"
+    return out, shared, hazard
+
+
+def _chain_hazard(chains: list[list[_Segment]], shared: dict[str, str]
+                  ) -> tuple[NDArray[np.float64], list[str]]:
+    """Blocking probability and shared hazard id per road: a single-segment road keeps its
+    segment's p (a merged road is certain); the roads of one hazard get its highest p."""
+    probs = np.array([(c[0][2] or 0.0) if len(c) == 1 else 0.0 for c in chains])
+    names = [shared.get(c[0][0].getID(), "") if len(c) == 1 and probs[i] > 0 else ""
+             for i, c in enumerate(chains)]
+    top: dict[str, float] = {}
+    for name, p in zip(names, probs, strict=True):
+        if name:
+            top[name] = max(top.get(name, 0.0), float(p))
+    for i, name in enumerate(names):
+        if name:
+            probs[i] = top[name]
+    count = Counter(n for n in names if n)
+    return probs, [n if n and count[n] > 1 else "" for n in names]
+
+
+def _carriageway(edge: Any) -> Carriageway:
+    """A one-way sumolib edge as a :class:`Carriageway` (its lane's shape and length)."""
+    lane = _passenger_lane(edge)
+    shape = lane.getShape()
+    x0, y0 = shape[0][:2]
+    x1, y1 = shape[-1][:2]
+    return Carriageway(edge.getID(), (float(x0), float(y0)), (float(x1), float(y1)),
+                       point_at(shape, 0.5), float(lane.getLength()))
+
+
+def _roads(chains: list[list[_Segment]], probs: NDArray[np.float64], names: list[str],
+           junctions: dict[str, int]) -> tuple[list[Road], list[Edge], dict[str, EdgeSlot]]:
     """The :class:`Road` and scenario edge of every chain, and where each SUMO edge lies on its
     road (lengths in metres)."""
     roads: list[Road] = []
     sedges: list[Edge] = []
     edge_road: dict[str, EdgeSlot] = {}
-    for i, (chain, p) in enumerate(zip(chains, probs, strict=True)):
+    for i, (chain, p, name) in enumerate(zip(chains, probs, names, strict=True)):
         fwd_edges = [f for f, _, _ in chain]
         rev_edges = [r for _, r, _ in reversed(chain) if r is not None]
         oneway = len(rev_edges) < len(chain)
@@ -291,10 +355,10 @@ def _roads(chains: list[list[_Segment]], probs: NDArray[np.float64], junctions: 
         lens_f = [float(_passenger_lane(e).getLength()) for e in fwd_edges]
         lens_r = [float(_passenger_lane(e).getLength()) for e in rev_edges]
         roads.append(Road([e.getID() for e in fwd_edges], [e.getID() for e in rev_edges],
-                          sum(lens_f), sum(lens_r), float(p)))
+                          sum(lens_f), sum(lens_r), float(p), name))
         sedges.append(Edge(junctions[fwd_edges[0].getFromNode().getID()],
                            junctions[fwd_edges[-1].getToNode().getID()],
-                           max(sum(lens_f), 0.01), float(p), oneway=oneway))
+                           max(sum(lens_f), 0.01), float(p), oneway=oneway, hazard=name))
         for forward, chain_edges, lens in ((True, fwd_edges, lens_f), (False, rev_edges, lens_r)):
             offset = 0.0
             for j, (e, length) in enumerate(zip(chain_edges, lens, strict=True)):
@@ -409,7 +473,7 @@ def _natural_key(text: str) -> list[object]:
     return [int(t) if t.isdigit() else t for t in re.split(r"(\d+)", text)]
 
 
-def _point_at(shape: list[tuple[float, ...]], frac: float) -> tuple[float, float]:
+def point_at(shape: list[tuple[float, ...]], frac: float) -> tuple[float, float]:
     """Point at fraction ``frac`` of a polyline's length."""
     pts = np.asarray([p[:2] for p in shape], dtype=float)
     if len(pts) == 1:

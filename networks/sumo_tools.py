@@ -22,6 +22,7 @@ from sap.errors import InputError
 from sap.processes import child_preexec
 
 PBP_PARAM = "pbp.p"
+HAZARD_PARAM = "pbp.hazard"  # edges naming the same value share one PBP status (a divided road)
 STARTS_PARAM = "sap.starts"
 GOALS_PARAM = "sap.goals"
 VCLASS = "passenger"

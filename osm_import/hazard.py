@@ -2,12 +2,12 @@
 
 Each road gets ``p = 1 - prod(1 - p_i)`` over the reasons that apply to it: its road class (OSM
 ``highway``), ``bridge=*``, ``tunnel=*``, ``ford=*``, and closeness to water (waterways, riverbanks,
-coastlines, water bodies).  Every two-way road with ``p >= min_p`` keeps its p (at most
-``max_uncertain`` of them, the most hazardous, when a cap is set; by default there is none); every
-other road is certain (one-way roads always are: a UGV turned back at a blocked point must drive
-back the way it came).  All defaults can be overridden by a TOML file with the same tables as
-:func:`hazard_tables`: probabilities are numbers in [0, 1], ``distance_m`` a finite number >= 0,
-``max_uncertain`` a whole number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
+coastlines, water bodies). Every road with ``p >= min_p`` keeps its p (at most ``max_uncertain`` of
+them, the most hazardous, when a cap is set; by default there is none), one-way roads included (a
+UGV turned back on one reverses to the junction it came from); every other road is certain. All
+defaults can be overridden by a TOML file with the same tables as :func:`hazard_tables`:
+probabilities are numbers in [0, 1], ``distance_m`` a finite number >= 0, ``max_uncertain`` a whole
+number >= 0 (booleans are not numbers; ``inf`` and ``nan`` are refused).
 """
 
 from __future__ import annotations
@@ -117,12 +117,12 @@ def road_hazard(edge: str, name: str, road_class: str, tags: dict[str, str], wat
 
 def select_uncertain(roads: list[RoadHazard], cfg: dict[str, Any],
                      max_uncertain: int | None = None) -> list[RoadHazard]:
-    """The two-way roads with ``p >= min_p``, highest p first: all of them, or the K most hazardous.
+    """The roads with ``p >= min_p``, highest p first: all of them, or the K most hazardous.
 
     K is ``max_uncertain`` if given, else ``cfg["selection"]["max_uncertain"]`` (None: no cap).
     """
     cap = cfg["selection"]["max_uncertain"] if max_uncertain is None else max_uncertain
     k = None if cap is None else check_max_uncertain(cap, "max_uncertain")
-    cands = [r for r in roads if r.two_way and r.p >= cfg["selection"]["min_p"]]
+    cands = [r for r in roads if r.p >= cfg["selection"]["min_p"]]
     cands.sort(key=lambda r: (-r.p, r.water_m, r.edge))
     return cands if k is None else cands[:k]

@@ -2,9 +2,11 @@
 
 The output folder ``DIR`` holds:
 
-- ``district.net.xml``: the SUMO network, uncertain roads carrying ``pbp.p`` on both directions;
+- ``district.net.xml``: the SUMO network, uncertain roads carrying ``pbp.p`` on both directions
+  (and the two carriageways of a divided road one ``pbp.hazard``: one hazard, the higher p);
 - ``netconvert.netccfg`` and ``netconvert.log``: the exact netconvert options and its messages;
-- ``hazard.csv`` (``edge, name, reason, p, uncertain``) and ``hazard.toml`` (the tables used);
+- ``hazard.csv`` (``edge, name, reason, p, uncertain, hazard``: ``hazard`` is the shared id of a
+  divided road's carriageways, else empty) and ``hazard.toml`` (the tables used);
 - ``preview.png``: the district with the uncertain roads coloured by p;
 - ``import.json``: source, counts, timings; ``ATTRIBUTION.txt``: the ODbL notice.
 
@@ -34,8 +36,10 @@ import numpy as np
 import sumolib
 from scipy.spatial import cKDTree
 
-from networks.sumo_net import NetGraph, read_net
+from networks.carriageways import Carriageway, hazard_name, pair_carriageways
+from networks.sumo_net import NetGraph, point_at, read_net
 from networks.sumo_tools import (
+    HAZARD_PARAM,
     PBP_PARAM,
     VCLASS,
     NetworkError,
@@ -129,11 +133,43 @@ def assess(net_path: Path, water: list[np.ndarray], cfg: dict[str, Any]) -> list
     return out
 
 
-def write_pbp(net_path: Path, chosen: list[RoadHazard], roads: list[RoadHazard]) -> None:
-    """Add ``pbp.p`` to both directions of every chosen road; when none is chosen, ``pbp.p = 0`` on
-    every road, so that the network says it is certain (a network without any ``pbp.p`` would get
-    the default hazard)."""
+def pair_divided(net_path: Path, chosen: list[RoadHazard], roads: list[RoadHazard]
+                 ) -> tuple[list[RoadHazard], dict[str, str]]:
+    """The chosen roads with the twin carriageway of every chosen divided road
+    (:mod:`networks.carriageways`), both at the pair's higher p, and each paired edge's shared
+    hazard id."""
     net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
+    one_way = [r for r in roads if not r.two_way]
+    ways = []
+    for r in one_way:
+        shape = net.getEdge(r.edge).getShape()
+        ways.append(Carriageway(r.edge, (float(shape[0][0]), float(shape[0][1])),
+                                (float(shape[-1][0]), float(shape[-1][1])), point_at(shape, 0.5),
+                                float(net.getEdge(r.edge).getLength())))
+    by_edge = {r.edge: r for r in roads}
+    picked = {r.edge: r for r in chosen}
+    names: dict[str, str] = {}
+    for pair in pair_carriageways(ways):
+        if not (pair[0] in picked or pair[1] in picked):
+            continue
+        p = max(by_edge[e].p for e in pair)
+        for e in pair:
+            r = by_edge[e]
+            reasons = r.reasons if "divided road" in r.reasons else [*r.reasons, "divided road"]
+            picked[e] = RoadHazard(r.edge, r.name, reasons, p, r.two_way, r.water_m)
+            names[e] = hazard_name(pair)
+    out = sorted(picked.values(), key=lambda r: (-r.p, r.water_m, r.edge))
+    return out, names
+
+
+def write_pbp(net_path: Path, chosen: list[RoadHazard], roads: list[RoadHazard],
+              hazards: dict[str, str] | None = None) -> None:
+    """Add ``pbp.p`` to both directions of every chosen road (and ``pbp.hazard`` to the edges in
+    ``hazards``), removing any the network had; when none is chosen, ``pbp.p = 0`` on every road,
+    so that the network says it is certain (a network without any ``pbp.p`` would get the
+    default hazard)."""
+    net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
+    hazards = hazards or {}
     p_of: dict[str, float] = {}
     for r in chosen or roads:
         p = r.p if chosen else 0.0
@@ -145,15 +181,19 @@ def write_pbp(net_path: Path, chosen: list[RoadHazard], roads: list[RoadHazard])
     tree = ET.parse(net_path)
     for el in tree.getroot().iter("edge"):
         eid = el.get("id")
+        for old in el.findall(f"param[@key='{PBP_PARAM}']") + el.findall(
+                f"param[@key='{HAZARD_PARAM}']"):
+            el.remove(old)  # (a network's earlier hazard is replaced as a whole)
         if eid in p_of:
-            for old in el.findall(f"param[@key='{PBP_PARAM}']"):
-                el.remove(old)
             ET.SubElement(el, "param", key=PBP_PARAM, value=f"{p_of[eid]:.4f}")
+            if eid in hazards:
+                ET.SubElement(el, "param", key=HAZARD_PARAM, value=hazards[eid])
     ET.indent(tree, space="    ")
     tree.write(net_path, encoding="utf-8", xml_declaration=True)
 
 
-def _write_hazard_csv(path: Path, roads: list[RoadHazard], chosen: set[str], ng: NetGraph) -> None:
+def _write_hazard_csv(path: Path, roads: list[RoadHazard], chosen: dict[str, RoadHazard],
+                      hazards: dict[str, str], ng: NetGraph) -> None:
     """``hazard.csv``: one row per road, most hazardous first.  A road the planning graph keeps as
     one edge is named as the co-simulation names its PBP (its forward edge, as in ``events.csv``);
     a road merged into a longer chain keeps its own edge id."""
@@ -165,9 +205,11 @@ def _write_hazard_csv(path: Path, roads: list[RoadHazard], chosen: set[str], ng:
 
     with path.open("w", newline="") as fh:
         w = csv.writer(fh)
-        w.writerow(["edge", "name", "reason", "p", "uncertain"])
-        for r in sorted(roads, key=lambda r: (-r.p, pbp_id(r.edge))):
-            w.writerow([pbp_id(r.edge), r.name, ";".join(r.reasons), r.p, int(r.edge in chosen)])
+        w.writerow(["edge", "name", "reason", "p", "uncertain", "hazard"])
+        rows = [chosen.get(r.edge, r) for r in roads]
+        for r in sorted(rows, key=lambda r: (-r.p, pbp_id(r.edge))):
+            w.writerow([pbp_id(r.edge), r.name, ";".join(r.reasons), r.p, int(r.edge in chosen),
+                        hazards.get(r.edge, "")])
 
 
 _BARE = re.compile(r"[A-Za-z0-9_-]+")
@@ -181,6 +223,23 @@ def _toml(cfg: dict[str, Any]) -> str:
         lines += [f"{k if _BARE.fullmatch(k) else json.dumps(k)} = {v}" for k, v in values.items()
                   if v is not None]  # (an unset max_uncertain: no cap)
     return "\n".join(lines) + "\n"
+
+
+def rehazard(net_path: Path, hazard: str | Path | None) -> tuple[int, int]:
+    """Give a network that kept its OSM tags (netconvert's ``--osm.all-attributes``) the hazard of
+    the tables in ``hazard``, in place: road class, ``bridge``, ``tunnel`` and ``ford`` as
+    ``cosim import-osm`` applies them (water is not in a SUMO network: only an import from the
+    extract knows it).  Returns (uncertain roads, divided roads); a network without OSM road
+    classes is an :class:`~networks.sumo_tools.NetworkError`."""
+    cfg = load_hazard(hazard)
+    net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
+    if not any((e.getType() or "").startswith("highway.") for e in net.getEdges()):
+        raise NetworkError(f"{net_path.name} has no OSM road classes (edge type highway.*): "
+                           f"--hazard needs a network converted from OpenStreetMap")
+    roads = assess(net_path, [], cfg)
+    chosen, hazards = pair_divided(net_path, select_uncertain(roads, cfg), roads)
+    write_pbp(net_path, chosen, roads, hazards)
+    return len(chosen), len(hazards) // 2
 
 
 def earlier_import(folder: Path) -> bool:
@@ -213,13 +272,13 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
         roads = assess(work / NET_NAME, water, cfg)
         if not roads:
             raise NetworkError(f"{src.name}: no roads a passenger car may use after conversion")
-        chosen = select_uncertain(roads, cfg)
-        write_pbp(work / NET_NAME, chosen, roads)
+        chosen, hazards = pair_divided(work / NET_NAME, select_uncertain(roads, cfg), roads)
+        write_pbp(work / NET_NAME, chosen, roads, hazards)
         if fmt == "pbf":
             (work / "source.osm.gz").unlink()
         (work / "hazard.toml").write_text(_toml(cfg))
         ng = read_net(work / NET_NAME)
-        _write_hazard_csv(work / "hazard.csv", roads, {r.edge for r in chosen}, ng)
+        _write_hazard_csv(work / "hazard.csv", roads, {r.edge: r for r in chosen}, hazards, ng)
         preview_png(ng, water, work / "preview.png",
                     f"{src.name}: {ng.graph.n_pbps} uncertain roads of {len(ng.roads)}")
         (work / "ATTRIBUTION.txt").write_text(
@@ -232,6 +291,8 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
             "junctions": len(ng.scenario.node_ids), "roads": len(ng.roads),
             "one_way_roads": int(sum(e.oneway for e in ng.scenario.edges)),
             "uncertain_roads": int(ng.graph.n_pbps),
+            "hazards": int(ng.graph.n_groups),  # divided roads' carriageways count as one
+            "divided_roads": len(hazards) // 2,
             "max_uncertain": cfg["selection"]["max_uncertain"],  # None: no cap
             "netconvert_s": round(t2 - t1, 3), "total_s": round(time.perf_counter() - t0, 3),
         }

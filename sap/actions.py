@@ -1,10 +1,10 @@
 """High-level UGV actions: drive from the current position to a vertex or a PBP.
 
 A UGV's action starts where it is (possibly inside an edge) and ends at a vertex or a PBP (paper,
-"Defining Abstract Action").  Between observations nothing new is learnt, so the only targets that
+"Defining Abstract Action"). Between observations nothing new is learnt, so the only targets that
 matter are the UNKNOWN PBPs at the frontier of the roads known to be open, approached from either
-end of their road, and the goal; the UGV drives there by the shortest known-open route.  Any other
-target is a prefix of one of these routes.  Lengths in metres.
+end of their road (a one-way road from its start only), and the goal; the UGV drives there by the
+shortest known-open route. Any other target is a prefix of one of these routes. Lengths in metres.
 """
 
 from __future__ import annotations
@@ -63,8 +63,7 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
         node = n + k
         if node in on_road:
             continue
-        for w in graph.pbp_ends[k]:
-            w = int(w)
+        for w in graph.entries(k):
             if dist[w] == math.inf:
                 continue
             route = path_to(prev, sources, w)

@@ -12,7 +12,8 @@ to an endpoint ``w`` of a road with an UNKNOWN PBP ``k`` and on to ``k`` (``h_k`
                                               + (1 - q) * V(k, b + k open) )
 
 with ``q = P(k blocked | b, solvable)``.  Every policy of the midpoint model is of this form, so the
-minimum is the optimum.  Distances in metres.
+minimum is the optimum.  A one-way road's PBP is approached from its start only; PBPs that share a
+hazard share one belief bit (observing one observes the group).  Distances in metres.
 """
 
 from __future__ import annotations
@@ -37,17 +38,20 @@ MAX_CLAIRVOYANT_UNCERTAIN = 18
 
 
 def _uncertain(graph: RoadGraph) -> list[int]:
-    return [k for k in range(graph.n_pbps) if 0.0 < graph.pbp_p[k] < 1.0]
+    """The uncertain hazard groups (0 < p < 1), each by its first PBP."""
+    return [k for k in range(graph.n_pbps)
+            if 0.0 < graph.pbp_p[k] < 1.0 and graph.mates(k)[0] == k]
 
 
 def _enumerate_worlds(graph: RoadGraph, unc: list[int]) -> tuple[NDArray[np.bool_], NDArray[np.float64]]:
-    """All ``2^U`` worlds over the uncertain PBPs: ``(blocked (2^U, K), prior weight)``."""
+    """All ``2^U`` worlds over the uncertain groups: ``(blocked (2^U, K), prior weight)``."""
     u = len(unc)
     codes = np.arange(1 << u, dtype=np.int64)
     bits = ((codes[:, None] >> np.arange(u)) & 1).astype(bool)
     blocked = np.zeros((1 << u, graph.n_pbps), dtype=bool)
     blocked[:, graph.pbp_p >= 1.0] = True
-    blocked[:, unc] = bits
+    for i, k in enumerate(unc):
+        blocked[:, graph.mates(k)] = bits[:, [i]]
     p = graph.pbp_p[unc]
     weight = np.prod(np.where(bits, p, 1.0 - p), axis=1) if u else np.ones(1)
     return blocked, weight
@@ -81,7 +85,8 @@ class ExactCTP:
         self.graph = graph
         self.goal = goal
         self.unc = unc
-        self.bit = {k: 1 << i for i, k in enumerate(unc)}
+        # one belief bit per uncertain hazard group, shared by the group's PBPs
+        self.bit = {m: 1 << i for i, k in enumerate(unc) for m in graph.mates(k)}
         blocked, weight = _enumerate_worlds(graph, unc)
         dist = BatchedPaths(graph).to_targets(blocked, [goal])[0]
         # A world is solvable when the goal is reachable from every regular vertex we may start at;
@@ -89,7 +94,7 @@ class ExactCTP:
         self._world_dist = dist
         codes = np.zeros(len(weight), dtype=np.int64)
         for i, k in enumerate(unc):
-            codes |= blocked[:, k].astype(np.int64) << i
+            codes |= blocked[:, k].astype(np.int64) << i  # (groups: bit i is k's group)
         self.codes = codes
         self.weight = weight
         self._mass: dict[tuple[int, int], float] = {}
@@ -147,16 +152,14 @@ class ExactCTP:
         best: float = d[x, self.goal]
         choice = (self.goal, -1)
         mass = self._prob_mass(open_mask, blocked_mask)
-        for k in self.unc:
-            bit = self.bit[k]
+        for k, bit in self.bit.items():
             if (open_mask | blocked_mask) & bit:
                 continue
             m_blk = self._prob_mass(open_mask, blocked_mask | bit)
             q = m_blk / mass
             h = float(g.pbp_half[k])
             node = g.pbp_node(k)
-            for w in g.pbp_ends[k]:
-                w = int(w)
+            for w in g.entries(k):
                 reach = d[x, w]
                 if not math.isfinite(reach) or reach + h >= best:
                     continue

@@ -4,7 +4,10 @@ Every road ``e = (u, v)`` with blocking probability ``p_e > 0`` gets a possible 
 at its midpoint.  The PBP becomes a vertex of the *augmented* graph, and the road is split into two
 halves of length ``L_e / 2`` around it.  Regular vertices are numbered ``0 .. n-1`` and PBP vertices
 ``n .. n+K-1``, so PBP ``k`` is augmented vertex ``n + k``.  Roads are two-way unless a scenario
-marks one one-way; a one-way road cannot carry a PBP.
+marks one one-way.  A one-way road ``u -> v`` with a PBP has the arcs ``u <-> PBP`` (a UGV on the
+first half may reverse to ``u``, the junction it entered from) and ``PBP -> v``.  PBPs of roads
+that share a hazard (:attr:`sap.scenario.Edge.hazard`) form one *group*: one status, blocked or
+open together, all observed when one is (:meth:`RoadGraph.mates`).
 
 All lengths are in metres, coordinates in metres in a planar frame.
 """
@@ -37,7 +40,11 @@ class RoadGraph:
             sorted by destination; ``hpbp`` is the PBP index an edge touches, or -1.
         road_of_pbp: index in ``Scenario.edges`` of each PBP's road.
         directed: True if some road is one-way; ``adj`` and the half-edges then hold only the
-            directions that may be driven (PBPs are on two-way roads only).
+            directions that may be driven.
+        pbp_oneway: ``(K,)`` whether each PBP's road is one-way (entered only from ``u``).
+        pbp_group: ``(K,)`` the hazard group of each PBP, numbered by first PBP; a PBP whose road
+            shares no hazard is a group of its own (then ``pbp_group[k] == k`` throughout).
+        n_groups: number of groups ``G``; ``grouped`` is True when ``G < K``.
     """
 
     n_vertices: int
@@ -53,6 +60,10 @@ class RoadGraph:
     hpbp: NDArray[np.int64]
     road_of_pbp: list[int] = field(default_factory=list)
     directed: bool = False
+    pbp_oneway: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))
+    pbp_group: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+    n_groups: int = 0
+    _mates: list[list[int]] = field(default_factory=list, repr=False)
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
     _arcs: set[tuple[int, int]] = field(default_factory=set, repr=False)
 
@@ -68,6 +79,31 @@ class RoadGraph:
     def pbp_node(self, k: int) -> int:
         """Augmented vertex of PBP ``k`` (``n_vertices + k``)."""
         return self.n_vertices + k
+
+    @property
+    def grouped(self) -> bool:
+        """Whether some PBPs share a hazard group."""
+        return self.n_groups < self.n_pbps
+
+    @property
+    def group_p(self) -> NDArray[np.float64]:
+        """``(G,)`` blocking probability of each hazard group."""
+        return self.pbp_p[[m[0] for m in self._mates]]
+
+    def mates(self, k: int) -> list[int]:
+        """The PBPs of PBP ``k``'s hazard group, ``k`` included, in increasing order."""
+        return self._mates[self.pbp_group[k]]
+
+    def with_mates(self, pbps: list[int]) -> list[int]:
+        """``pbps`` and the other PBPs of their groups, sorted (``pbps`` sorted if no groups)."""
+        if not self.grouped:
+            return sorted(pbps)
+        return sorted({m for k in pbps for m in self._mates[self.pbp_group[k]]})
+
+    def entries(self, k: int) -> list[int]:
+        """The road ends from which a UGV may drive onto PBP ``k`` (``u`` only on a one-way road)."""
+        u, v = self.pbp_ends[k]
+        return [int(u)] if self.pbp_oneway[k] else [int(u), int(v)]
 
     def length(self, a: int, b: int) -> float:
         """Length in metres of the augmented edge ``a``-``b`` (either direction)."""
@@ -88,9 +124,19 @@ def build_graph(scn: Scenario) -> RoadGraph:
     """Build the augmented planning graph of a validated scenario."""
     n = len(scn.node_ids)
     pbp_roads = [i for i, e in enumerate(scn.edges) if e.p > 0.0]
-    for i in pbp_roads:
-        if scn.edges[i].oneway:
-            raise ScenarioError(f"edge #{i}: a one-way road cannot have p > 0")
+    # hazard groups numbered by their first PBP
+    group_of: dict[str, int] = {}
+    pbp_group = np.zeros(len(pbp_roads), dtype=np.int64)
+    mates: list[list[int]] = []
+    for k, i in enumerate(pbp_roads):
+        name = scn.edges[i].hazard
+        g = group_of.setdefault(name, len(mates)) if name else len(mates)
+        if g == len(mates):
+            mates.append([])
+        mates[g].append(k)
+        pbp_group[k] = g
+        if name and scn.edges[pbp_roads[mates[g][0]]].p != scn.edges[i].p:
+            raise ScenarioError(f"edge #{i}: hazard {name!r} has two values of p")
     k_count = len(pbp_roads)
     xy = np.zeros((n + k_count, 2))
     xy[:n] = scn.xy
@@ -118,8 +164,8 @@ def build_graph(scn: Scenario) -> RoadGraph:
             pbp_ends[k] = (e.u, e.v)
             pbp_p[k] = e.p
             pbp_half[k] = 0.5 * e.length
-            link(e.u, node, 0.5 * e.length)
-            link(node, e.v, 0.5 * e.length)
+            link(e.u, node, 0.5 * e.length)  # reversing to u is allowed on a one-way road too
+            link(node, e.v, 0.5 * e.length, e.oneway)
             k += 1
         else:
             link(e.u, e.v, e.length, e.oneway)
@@ -147,6 +193,10 @@ def build_graph(scn: Scenario) -> RoadGraph:
         hpbp=np.asarray(hp, dtype=np.int64)[order],
         road_of_pbp=pbp_roads,
         directed=any(e.oneway for e in scn.edges),
+        pbp_oneway=np.array([scn.edges[i].oneway for i in pbp_roads], dtype=bool),
+        pbp_group=pbp_group,
+        n_groups=len(mates),
+        _mates=mates,
         _elen=elen,
         _arcs=arcs,
     )

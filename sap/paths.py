@@ -247,8 +247,12 @@ class BatchedPaths:
             to_end = (sp_dijkstra(mat, directed=True, indices=ends.ravel()).reshape(
                 g.n_pbps, 2, g.n) if g.n_pbps else np.zeros((0, 2, g.n)))
             h = np.asarray(g.pbp_half, dtype=float)
-            # cx[x, j] = h_j + min(c(x, u_j), c(x, v_j)); M[k, j] = h_k + min over ends of k of cx
-            cx = (h[:, None] + to_end.min(axis=1)).T  # (n, K)
+            # cx[x, j] = h_j + min over the ends j is entered from of c(x, end);
+            # M[k, j] = h_k + min over both ends of k (it may be left either way) of cx
+            entry = to_end.min(axis=1)  # a one-way road's PBP is entered from u only
+            if g.pbp_oneway.any():
+                entry[g.pbp_oneway] = to_end[g.pbp_oneway, 0]
+            cx = (h[:, None] + entry).T  # (n, K)
             m = h[:, None] + np.minimum(cx[ends[:, 0]], cx[ends[:, 1]]) if g.n_pbps else \
                 np.zeros((0, 0))
             self._core_cache: _Core = {"mat": mat, "cx": cx, "m": np.ascontiguousarray(m),

@@ -181,8 +181,19 @@ class SAPPlanner:
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
         t0 = time.perf_counter()
+        g = self.graph
+        if g.grouped and taken:  # a PBP another UAV flies to observes its whole group
+            taken = frozenset(g.with_mates(list(taken)))
         if self.pruning == "none":
             out = [int(k) for k in np.flatnonzero(state.status == UNKNOWN) if int(k) not in taken]
+            if g.grouped:  # one target per hazard group: its PBP nearest to the UAV
+                dist = flight_distance(g, state, uav)
+                best: dict[int, int] = {}
+                for k in out:
+                    grp = int(g.pbp_group[k])
+                    if grp not in best or dist[k] < dist[best[grp]]:
+                        best[grp] = k
+                out = sorted(best.values())
         elif self.pruning == "dap":
             out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
         else:  # iap / liap: scores from the value change estimated at the root

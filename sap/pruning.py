@@ -37,8 +37,9 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     from the distances to the goal and from the robot in each sampled world, forcing ``e`` open is a
     minimum over the paths through ``e``; forcing it blocked needs a new shortest path only in the
     worlds where ``e`` is open and on a shortest path, and those are batched together.  Clipped at
-    0; exactly 0 for PBPs whose status is known (p in {0, 1} or observed).  This is also the label
-    generator of the learned predictor.
+    0; exactly 0 for PBPs whose status is known (p in {0, 1} or observed).  The PBPs of a hazard
+    group are forced together and share the group's value.  This is also the label generator of
+    the learned predictor.
     """
     paths = paths or BatchedPaths(graph)
     out = np.zeros(graph.n_pbps)
@@ -54,16 +55,29 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     recompute: list[tuple[int, NDArray[np.intp]]] = []
     sp_open_all: dict[int, NDArray[np.float64]] = {}
     sp_blk_all: dict[int, NDArray[np.float64]] = {}
+    vias: dict[int, NDArray[np.float64]] = {}
     for k in unknown:
         u, v = (int(x) for x in graph.pbp_ends[k])
         node = n + int(k)
         h = float(graph.pbp_half[k])
-        via = np.minimum(from_pos[:, u] + 2 * h + to_goal[:, v], from_pos[:, v] + 2 * h + to_goal[:, u])
+        via = from_pos[:, u] + 2 * h + to_goal[:, v]
+        if not graph.pbp_oneway[k]:
+            via = np.minimum(via, from_pos[:, v] + 2 * h + to_goal[:, u])
         if b >= 0 and node in (a, b):  # the UGV is on this road, next to the PBP
             other_end = b if node == a else a
-            to_pbp = d if node == a else graph.length(a, b) - d
-            far = v if other_end == u else u
-            via = np.minimum(via, to_pbp + h + to_goal[:, far])
+            if not (graph.pbp_oneway[k] and other_end == v):  # (no way back up a one-way road)
+                to_pbp = d if node == a else graph.length(a, b) - d
+                far = v if other_end == u else u
+                via = np.minimum(via, to_pbp + h + to_goal[:, far])
+        vias[int(k)] = via
+    # a hazard group is opened or blocked as a whole: its value is that of the group, for each PBP
+    for k in unknown:
+        mates = graph.mates(int(k))
+        if mates[0] != k:
+            continue
+        via = vias[int(k)]
+        for m in mates[1:]:
+            via = np.minimum(via, vias[m])
         blk = worlds[:, k]
         sp_open = np.where(blk, np.minimum(sp, via), sp)
         sp_blk = sp.copy()
@@ -75,17 +89,19 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     if recompute:
         rows = np.concatenate([w for _, w in recompute])
         forced = worlds[rows].copy()
-        col = np.concatenate([np.full(w.size, k) for k, w in recompute])
-        forced[np.arange(rows.size), col] = True
+        at = 0
+        for pbp, w in recompute:
+            forced[at:at + w.size][:, graph.mates(pbp)] = True
+            at += w.size
         again = distance_from_position(graph, paths.to_targets(forced, [goal])[0], pos)
         start = 0
         for pbp, w in recompute:
             sp_blk_all[pbp][w] = again[start:start + w.size]
             start += w.size
-    for k in unknown:
-        hi = np.minimum(sp_blk_all[int(k)], penalty)
-        lo = np.minimum(sp_open_all[int(k)], penalty)
-        out[k] = max(0.0, float(hi.mean() - lo.mean()))
+    for pbp in sp_open_all:
+        hi = np.minimum(sp_blk_all[pbp], penalty)
+        lo = np.minimum(sp_open_all[pbp], penalty)
+        out[graph.mates(pbp)] = max(0.0, float(hi.mean() - lo.mean()))
     return out
 
 

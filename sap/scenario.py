@@ -12,9 +12,13 @@ probability ``p``), the UGV team (a start and a goal node each) and the UAVs' st
 ```
 ``length`` (metres) defaults to the Euclidean distance, ``p`` to 0, ``uavs`` to none; unknown keys
 are an error.  An edge may also say ``"oneway": true`` (a compatible extension): it can then only be
-driven from ``u`` to ``v``, and it cannot carry a PBP (``p`` must be 0), since a UGV turned back at a
-blocked PBP must drive back the way it came.  Every problem raises :class:`ScenarioError` with a
-one-line message.
+driven from ``u`` to ``v``.  A one-way road may carry a PBP: a UGV discovers it on arriving at the
+PBP (the road's midpoint), and turned back there it reverses to ``u``, the junction it entered from
+(``L / 2`` metres back); it may also reverse from anywhere on the ``u`` half, never on the ``v``
+half.  Edges may name a shared ``"hazard": "id"`` (a compatible extension): all edges with the same
+id are one physical hazard (the two carriageways of a divided bridge, say) with one PBP status,
+observed by reaching the PBP of any of them; they must have the same ``p > 0``.  Every problem
+raises :class:`ScenarioError` with a one-line message.
 """
 
 from __future__ import annotations
@@ -36,7 +40,9 @@ from sap.errors import ScenarioError
 class Edge:
     """A road between vertex indices ``u`` and ``v``; ``length`` in metres.
 
-    Roads are two-way unless ``oneway``: then only ``u -> v`` may be driven.
+    Roads are two-way unless ``oneway``: then only ``u -> v`` may be driven (and, on a road with a
+    PBP, reversing from the ``u`` half back to ``u``).  ``hazard`` names the shared hazard of the
+    road's PBP ("" = its own).
     """
 
     u: int
@@ -44,6 +50,7 @@ class Edge:
     length: float
     p: float
     oneway: bool = False
+    hazard: str = ""
 
 
 @dataclass(frozen=True)
@@ -70,7 +77,7 @@ class Scenario:
 
     def to_dict(self) -> dict[str, Any]:
         """The scenario as a JSON document (the format above; coordinates and lengths in metres
-        rounded to 4 decimals, ``p`` to 6; ``oneway`` written only when true)."""
+        rounded to 4 decimals, ``p`` to 6; ``oneway`` and ``hazard`` written only when set)."""
         ids = self.node_ids
         return {
             "name": self.name,
@@ -81,6 +88,7 @@ class Scenario:
             "edges": [
                 {"u": ids[e.u], "v": ids[e.v], "p": round(e.p, 6), "length": round(e.length, 4)}
                 | ({"oneway": True} if e.oneway else {})
+                | ({"hazard": e.hazard} if e.hazard else {})
                 for e in self.edges
             ],
             "ugvs": [{"start": ids[s], "goal": ids[g]} for s, g in self.ugvs],
@@ -97,7 +105,7 @@ class Scenario:
 
 _TOP = {"name", "nodes", "edges", "ugvs", "uavs"}
 _NODE = {"id", "x", "y"}
-_EDGE = {"u", "v", "p", "length", "oneway"}
+_EDGE = {"u", "v", "p", "length", "oneway", "hazard"}
 
 
 def _number(value: Any, what: str) -> float:
@@ -165,9 +173,11 @@ def scenario_from_dict(data: Any) -> Scenario:
         oneway = ed.get("oneway", False)
         if not isinstance(oneway, bool):
             raise ScenarioError(f"edge #{i} oneway must be true or false")
-        if oneway and p > 0.0:
-            raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: a one-way road cannot have p > 0")
-        edges.append(Edge(u, v, length, p, oneway))
+        hazard = ed.get("hazard", "")
+        if not isinstance(hazard, str):
+            raise ScenarioError(f"edge #{i} hazard must be a string")
+        edges.append(Edge(u, v, length, p, oneway, hazard))
+    check_hazards(edges, ids)
 
     ugvs_in = data["ugvs"]
     if not isinstance(ugvs_in, list) or not ugvs_in:
@@ -189,6 +199,21 @@ def scenario_from_dict(data: Any) -> Scenario:
     scn = Scenario(name, ids, xy, edges, ugvs, uavs)
     check_solvable(scn)
     return scn
+
+
+def check_hazards(edges: list[Edge], ids: list[str]) -> None:
+    """Raise unless the edges that name one shared hazard all have the same ``p > 0``."""
+    first: dict[str, Edge] = {}
+    for e in edges:
+        if not e.hazard:
+            continue
+        where = f"edge {ids[e.u]!r}-{ids[e.v]!r}"
+        if e.p <= 0.0:
+            raise ScenarioError(f"{where}: hazard {e.hazard!r} needs p > 0")
+        other = first.setdefault(e.hazard, e)
+        if other.p != e.p:
+            raise ScenarioError(f"{where}: hazard {e.hazard!r} has p={e.p} here but p={other.p} "
+                                f"on edge {ids[other.u]!r}-{ids[other.v]!r}")
 
 
 def components(n: int, pairs: list[tuple[int, int]]) -> list[int]:

@@ -6,8 +6,8 @@ shared by the tree search and the graph simulator, runs a joint action of the wh
 
 Every robot starts its high-level action from where it is.  The joint action lasts until the first
 robot finishes (``T' = min_sigma T(b, sigma)``); all others are advanced by ``T'`` along their
-actions.  A finisher that reaches an UNKNOWN PBP makes a new observation; the caller then branches
-(tree) or reads the true world (simulator) and every robot is re-planned.
+actions.  A finisher that reaches an UNKNOWN PBP makes a new observation (of its whole hazard group);
+the caller then branches (tree) or reads the true world (simulator) and every robot is re-planned.
 
 Units: metres, seconds, metres per second.
 """
@@ -103,7 +103,8 @@ class Step:
         ugv_pos: UGV positions after ``dt`` (finishers exactly at their targets, not yet settled).
         uav_xy: UAV positions after ``dt``.
         moved: metres driven by each UGV during the step.
-        reveal: PBPs that finishers reached while UNKNOWN, in increasing order.
+        reveal: PBPs that finishers reached while UNKNOWN, with the other PBPs of their hazard
+            groups, in increasing order.
         uav_arrived: for each UAV, the PBP it reached at the end of the step, or -1.
     """
 
@@ -178,7 +179,7 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
             f = uav_speed * dt / r
             new_uav.append((x + f * (tx - x), y + f * (ty - y)))
             arrived.append(-1)
-    return Step(dt, new_ugv, new_uav, moved, sorted(reveal), arrived)
+    return Step(dt, new_ugv, new_uav, moved, graph.with_mates(list(reveal)), arrived)
 
 
 def settle_team(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos],

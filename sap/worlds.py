@@ -1,10 +1,10 @@
 """Sampling hidden worlds: the true world of a trial, and a planner's particles.
 
-A world is a ``(K,)`` boolean vector, ``True`` where a PBP is blocked.  Each PBP is blocked
-independently with its probability ``p``, and any world in which some UGV cannot reach its goal is
-resampled, so trials and particles are conditioned on solvable worlds (as :mod:`sap.exact` is).
-The world of trial ``t`` depends only on ``(seed, t)``, so every planner is compared on the same
-worlds (common random numbers).
+A world is a ``(K,)`` boolean vector, ``True`` where a PBP is blocked. Each hazard group (a PBP, or
+the PBPs of roads sharing a hazard) is blocked independently with its probability ``p``, and any
+world in which some UGV cannot reach its goal is resampled, so trials and particles are conditioned
+on solvable worlds (as :mod:`sap.exact` is). The world of trial ``t`` depends only on ``(seed, t)``,
+so every planner is compared on the same worlds (common random numbers).
 """
 
 from __future__ import annotations
@@ -31,8 +31,12 @@ UNREACHABLE_PENALTY = 500.0
 
 def sample_blocked(graph: RoadGraph, status: NDArray[np.int8], rng: np.random.Generator,
                    count: int) -> NDArray[np.bool_]:
-    """``(count, K)`` worlds drawn from the belief: known PBPs fixed, unknown ones Bernoulli(p)."""
-    blocked = rng.random((count, graph.n_pbps)) < graph.pbp_p
+    """``(count, K)`` worlds drawn from the belief: known PBPs fixed, unknown ones Bernoulli(p),
+    one draw per hazard group (its PBPs blocked or open together)."""
+    if graph.grouped:
+        blocked = (rng.random((count, graph.n_groups)) < graph.group_p)[:, graph.pbp_group]
+    else:
+        blocked = rng.random((count, graph.n_pbps)) < graph.pbp_p
     blocked[:, status == BLOCKED] = True
     blocked[:, status == OPEN] = False
     return blocked

@@ -209,7 +209,7 @@ def test_a_net_without_pbp_p_records_its_default_hazard_rule(tmp_path: Path) -> 
     cfg.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
                    + "".join(f'[[environments]]\nnet = "{p}"\nlabel = "{n}"\n' for n, p in nets.items()))
     envs = fingerprint(load_config(cfg))["environments"]
-    assert envs["plain"].endswith("; default hazard 1 in 4")
+    assert envs["plain"].endswith("; default hazard 1 in 4, hazard rules 2")
     assert envs["hazard"].startswith("net sha256 ") and "default hazard" not in envs["hazard"]
 
 

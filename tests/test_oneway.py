@@ -25,10 +25,13 @@ def test_scenario_extension_round_trip_and_errors() -> None:
     assert [e.oneway for e in scn.edges] == [True] * 4 + [False]
     again = scenario_from_dict(scn.to_dict())
     assert [e.oneway for e in again.edges] == [e.oneway for e in scn.edges]
-    bad = ring()
-    bad["edges"][0]["p"] = 0.3
-    with pytest.raises(ScenarioError, match="one-way road cannot have p"):
-        scenario_from_dict(bad)
+    risky = ring()
+    risky["edges"][0]["p"] = 0.3  # a one-way road may carry a PBP
+    g = build_graph(scenario_from_dict(risky))
+    assert g.pbp_oneway.tolist() == [True, False] and g.entries(0) == [0]
+    node = g.pbp_node(0)
+    assert g.has_edge(0, node) and g.has_edge(node, 0) and g.has_edge(node, 1)
+    assert not g.has_edge(1, node)
     cut = ring(p=1.0)  # without the chord b is reachable from c only the long way round
     assert scenario_from_dict(cut).ugvs
     dead = ring()

@@ -41,7 +41,7 @@ def test_import_writes_a_complete_folder(imported: Path) -> None:
 
 def test_hazard_csv_matches_the_network(imported: Path) -> None:
     rows = list(csv.DictReader((imported / "hazard.csv").open()))
-    assert list(rows[0]) == ["edge", "name", "reason", "p", "uncertain"]
+    assert list(rows[0]) == ["edge", "name", "reason", "p", "uncertain", "hazard"]
     chosen = {r["edge"]: float(r["p"]) for r in rows if r["uncertain"] == "1"}
     ng = read_net(imported / "district.net.xml")
     assert ng.hazard == "net"
@@ -53,12 +53,15 @@ def test_hazard_csv_matches_the_network(imported: Path) -> None:
     # the bridge over the Geis next to the water is the most hazardous road
     top = max(rows, key=lambda r: float(r["p"]))
     assert "bridge" in top["reason"] and "water" in top["reason"] and top["uncertain"] == "1"
-    # uncertain roads are two-way; every one-way road stays certain
-    assert all(not e.oneway for e in ng.scenario.edges if e.p > 0)
-    # no cap: every two-way road with p >= min_p (0.1) is uncertain, and no other road
-    two_way = {e for road in ng.roads if road.rev_edges for e in (*road.fwd_edges, *road.rev_edges)}
+    # no cap: every road with p >= min_p (0.1) is uncertain, one-way roads too, and no other road
     for r in rows:
-        assert (r["uncertain"] == "1") == (float(r["p"]) >= 0.1 and r["edge"] in two_way), r
+        assert (r["uncertain"] == "1") == (float(r["p"]) >= 0.1), r
+    assert any(e.oneway for e in ng.scenario.edges if e.p > 0)
+    # a divided road's two carriageways share one hazard id, in hazard.csv and on the network
+    shared = {r["edge"]: r["hazard"] for r in rows if r["hazard"]}
+    assert all(list(shared.values()).count(h) == 2 for h in shared.values())
+    assert {road.fwd: road.hazard for road in ng.roads if road.hazard} == shared
+    assert ng.graph.n_groups == ng.graph.n_pbps - len(shared) // 2
 
 
 def test_hazard_toml_and_max_uncertain(tmp_path: Path) -> None:
@@ -161,7 +164,7 @@ def test_planning_graph_is_small_and_faithful(imported: Path) -> None:
                     merged_at = ng.edge_to[chain[j - 1]]
                     assert merged_at not in ng.scenario.node_ids
         if road.p > 0:
-            assert len(road.fwd_edges) == 1 and not road.oneway
+            assert len(road.fwd_edges) == 1  # (one-way roads may carry a PBP)
     # no two certain roads join the same pair of junctions
     pairs = [frozenset((e.u, e.v)) for e in ng.scenario.edges if e.p == 0]
     assert len(pairs) == len(set(pairs))
@@ -190,3 +193,32 @@ def test_an_import_with_no_uncertain_road_stays_certain(tmp_path: Path) -> None:
     meta = import_osm(FIXTURE, tmp_path / "d", max_uncertain=0)
     ng = read_net(tmp_path / "d" / "district.net.xml")
     assert meta["uncertain_roads"] == 0 and ng.graph.n_pbps == 0 and ng.hazard == "net"
+
+
+def test_run_hazard_rederives_the_uncertain_roads(imported: Path, tmp_path: Path,
+                                                 capsys: pytest.CaptureFixture[str]) -> None:
+    """``cosim run --hazard`` applies the tables to the network's OSM tags (no water in a net)."""
+    toml = tmp_path / "bridges.toml"
+    toml.write_text("[road_class]\ndefault = 0.0\nresidential = 0.0\ntertiary = 0.0\n"
+                    "secondary = 0.0\nprimary = 0.0\nunclassified = 0.0\nservice = 0.0\n"
+                    "[features]\nbridge = 0.9\n")
+    net = imported / "district.net.xml"
+    before = net.read_bytes()
+    rc = main(["run", "--net", str(net), "--planner", "ctp", "--ugvs", "1", "--uavs", "0",
+               "--rollouts", "50", "--hazard", str(toml), "--out", str(tmp_path / "run"),
+               "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 0, err
+    assert net.read_bytes() == before  # the user's network is never changed
+    cfg = json.loads((tmp_path / "run" / "config.json").read_text())
+    assert cfg["hazard_tables"] == str(toml.resolve()) and cfg["hazard"] == "net"
+    # only the bridges are uncertain now (p = 0.9 and what is left of their road class), in the
+    # run folder's copy of the net
+    ng = read_net(tmp_path / "run" / "district.net.xml")
+    assert cfg["uncertain_roads"] == ng.graph.n_pbps > 0
+    assert all(0.9 <= r.p < 0.91 for r in ng.roads if r.p > 0)
+    assert "hazard tables bridges.toml on the network's OSM tags" in err
+    # a network that was not converted from OSM has no tags to read
+    rc = main(["run", "--env", "bridges", "--hazard", str(toml), "--out", str(tmp_path / "r2")])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(err) == 1 and "no OSM road classes" in err[0], err

@@ -1,5 +1,6 @@
 """UGV control: a decision's routes made SUMO routes, and the moves SUMO does not make itself
-(turn-backs, turns the junction does not offer, lane crossings, re-insertion).
+(turn-backs, reversing up a one-way road, turns the junction does not offer, lane crossings,
+re-insertion).
 
 A UGV moved by a turn stands still first and is placed only where
 :class:`~cosim.mission.placement.Placement` finds room; else it waits.
@@ -14,7 +15,7 @@ from cosim.mission.placement import PLACE_GAP_M
 from cosim.mission.records import MissionError
 from cosim.mission.routing import POS_TOL
 from cosim.mission.scene import UGV_LENGTH, UGV_TYPE
-from cosim.mission.ugv import Hop, PendingMove, TurnWait, Ugv
+from cosim.mission.ugv import Hop, PendingMove, Reverse, TurnWait, Ugv
 from cosim.mission.vehicles import SumoUgvs
 from sap.status import BLOCKED, UNKNOWN, UgvPos
 
@@ -30,12 +31,20 @@ class UgvControl(SumoUgvs):
         vehicle = self.traci.vehicle
         r = self.router
         legs, pbp = r.legs(pos, route)
-        if not legs:
+        reverses = u.inserted and not u.in_junction and r.reverses(pos, route)
+        if u.reverse is not None and not reverses:
+            u.reverse = None  # the new decision drives on instead
+            self.release(u.vid)
+        if not legs and not reverses:
             return
-        last_lane = r.lane(legs[-1])
-        final_pos = 0.5 * r.length(last_lane) if pbp >= 0 else r.length(last_lane)
+        if legs:
+            last_lane = r.lane(legs[-1])
+            final_pos = 0.5 * r.length(last_lane) if pbp >= 0 else r.length(last_lane)
         u.stop.pbp = pbp
         u.stop.is_goal = pbp < 0 and route[-1] == u.goal
+        if reverses:
+            self.start_reverse(u, legs, (legs[-1], final_pos) if legs else (u.edge, 0.0))
+            return
         if u.inserted and pos[1] < 0 and u.s < 1e-6 and legs[0] != u.edge:
             # still at the start of its first road (it has not moved yet): start again on the new
             # route instead of asking SUMO for a turn at the junction it stands on
@@ -82,6 +91,53 @@ class UgvControl(SumoUgvs):
         else:
             self.reroute(u, route_now, fe, fp)
 
+    def start_reverse(self, u: Ugv, legs: list[str], end: tuple[str, float]) -> None:
+        """Reverse the UGV up its one-way road to the junction it entered from, then drive on
+        along ``legs`` to ``end`` (a new decision during a reversal goes on with it)."""
+        fresh = u.reverse is None
+        u.hop = None
+        u.reverse = Reverse(legs, end, u.reverse.odometer_m if u.reverse is not None else None)
+        self.clear_stops(u)
+        if self.traci.vehicle.isStopped(u.vid):
+            self.traci.vehicle.resume(u.vid)
+        self.halt(u)
+        u.stop.edge, u.stop.pos_m = end
+        if fresh:
+            k, why = self._turn_reason(u, u.edge)
+            x, y = self.traci.vehicle.getPosition(u.vid)
+            self.emit(u.vid, "turn_back", (float(x), float(y)), k, why)
+
+    def reverse_step(self, u: Ugv, dt: float) -> bool:
+        """One step of a reversal (``dt`` s at the UGV's speed; it waits while a vehicle behind
+        leaves no room).  True when the UGV is back at the junction and its action ends there."""
+        rv = u.reverse
+        assert rv is not None
+        r = self.router
+        V = self.traci.vehicle
+        if rv.odometer_m is not None:  # SUMO's getDistance follows the lane position (it falls
+            u.jump_m += u.distance_m - rv.odometer_m  # as the UGV reverses): not the drive
+            rv.odometer_m = None
+        home = min(UGV_LENGTH, r.length(u.lane) - 0.05)  # its rear at the junction
+        if u.s <= home + 1e-6:
+            u.reverse = None
+            if not rv.legs:
+                return True
+            u.hop = Hop(rv.legs, rv.end, u.s)  # the turn into the next road, made by the UGV
+            u.stop.edge, u.stop.pos_m = u.edge, u.s  # (retried every step until there is room)
+            self.hop(u)
+            return False
+        step = min(self.cfg.speeds.ugv_mps * dt, u.s - home)
+        li = r.lane_index(u.edge)
+        if not self.place.spot_clear(u.vid, u.lane, u.s - step):
+            return False  # no room behind it yet
+        x, y = self.traci.simulation.convert2D(u.edge, u.s - step, li)
+        rv.odometer_m = u.distance_m
+        u.jump_m -= step  # reversing is driving
+        self.halt(u)
+        V.moveToXY(u.vid, u.edge, li, x, y, angle=V.getAngle(u.vid), keepRoute=2)
+        self.place.record_move(u.vid)
+        return False
+
     def cancel_turn_wait(self, u: Ugv) -> None:
         """A new decision replaces the turn-back the UGV waited for."""
         if u.turn_wait is not None:
@@ -115,7 +171,8 @@ class UgvControl(SumoUgvs):
         target = min(front, r.length(r.lane(nxt)) - 0.05)
         if not self.place.spot_clear(u.vid, r.lane(nxt), target):
             return False  # no room at the start of the next leg: wait at the end of this one
-        rest, (edge, pos) = u.hop.legs, u.hop.end
+        hop = u.hop
+        rest, (edge, pos) = hop.legs, hop.end
         u.hop = None
         if self.traci.vehicle.isStopped(u.vid):
             self.traci.vehicle.resume(u.vid)
@@ -124,7 +181,8 @@ class UgvControl(SumoUgvs):
         self.place.claim(r.lane(nxt), target)
         x, y = self.traci.simulation.convert2D(nxt, target, li)
         x0, y0 = self.traci.vehicle.getPosition(u.vid)
-        u.jump_m -= math.hypot(x - x0, y - y0)  # the turn itself counts as driven
+        turn = hop.driven_m + target if hop.driven_m is not None else math.hypot(x - x0, y - y0)
+        u.jump_m -= turn  # the turn itself counts as driven
         self.move_to(u, nxt, li, x, y)
         u.move = PendingMove(rest, target, self.traci.vehicle.getDistance(u.vid))
         u.stop.edge, u.stop.pos_m = edge, pos

@@ -224,17 +224,19 @@ class Mission:
     # ------------------------------------------------------------------ observations
 
     def _reveal(self, k: int, robot: str, xy: tuple[float, float]) -> bool:
-        """Record an observation of PBP ``k``; True if it was new."""
+        """Record an observation of PBP ``k`` and of the other PBPs of its hazard group (one
+        ``observe`` event each); True if it was new."""
         if self.status[k] != UNKNOWN:
             return False
-        blocked = bool(self.world[k])
-        self.status[k] = BLOCKED if blocked else OPEN
-        self.observations += 1
-        name = self.router.pbp_name(k)
-        if blocked:
-            self.blocked_found.append(name)
-        self.traci.poi.setColor(f"pbp_{name}", PBP_RED if blocked else PBP_GREEN)
-        self._emit(robot, "observe", xy, k, "blocked" if blocked else "open")
+        for m in [k, *(j for j in self.g.mates(k) if j != k)]:
+            blocked = bool(self.world[m])
+            self.status[m] = BLOCKED if blocked else OPEN
+            self.observations += 1
+            name = self.router.pbp_name(m)
+            if blocked:
+                self.blocked_found.append(name)
+            self.traci.poi.setColor(f"pbp_{name}", PBP_RED if blocked else PBP_GREEN)
+            self._emit(robot, "observe", xy, m, "blocked" if blocked else "open")
         return True
 
     def _observe_ugvs(self, dt: float) -> bool:
@@ -278,6 +280,12 @@ class Mission:
             return False
         if u.move is not None:
             prev_edge, prev_s = u.edge, self.control.land(u)
+        if u.reverse is not None:
+            if self.control.reverse_step(u, dt):  # back at the junction: its action ends there
+                if u.stop.is_goal:
+                    self._finish(u)
+                return True
+            return False
         if u.stop.pending and u.edge == u.stop.edge:
             self.control.set_final(u, u.stop.edge, u.stop.pos_m)
         self.control.cross_to_turn_lane(u)

@@ -81,7 +81,8 @@ class Router:
         return self._pair[(a, b)]
 
     def pbp_edge(self, k: int, from_vertex: int) -> str:
-        """SUMO edge of PBP ``k``'s road (always a single edge) driven away from ``from_vertex``."""
+        """SUMO edge of PBP ``k``'s road (always a single edge) driven away from ``from_vertex``
+        ("" from the end of a one-way road)."""
         road = self.ng.roads[int(self.g.road_of_pbp[k])]
         e = self.ng.scenario.edges[int(self.g.road_of_pbp[k])]
         return road.fwd if from_vertex == e.u else road.rev
@@ -127,7 +128,19 @@ class Router:
         if q >= n:
             return [self.pbp_edge(q - n, p)]
         u, v = self.g.pbp_ends[p - n]
+        if self.g.pbp_oneway[p - n] and q == u:
+            return []  # reversing to a one-way road's start: no SUMO edge (see reverses)
         return [self.pbp_edge(p - n, int(u) if q == v else int(v))]
+
+    def reverses(self, pos: UgvPos, route: list[int]) -> bool:
+        """Whether ``route`` from ``pos`` starts by reversing up a one-way road with a PBP to the
+        junction the UGV entered it from (a move no SUMO edge makes)."""
+        a, b, _ = pos
+        full = [b if route[0] == a else a, *route] if b >= 0 else list(route)
+        n = self.g.n_vertices
+        if len(full) < 2 or full[0] < n or not self.g.pbp_oneway[full[0] - n]:
+            return False
+        return full[1] == int(self.g.pbp_ends[full[0] - n][0])
 
     def legs(self, pos: UgvPos, route: list[int]) -> tuple[list[str], int]:
         """SUMO edges of a planner route from ``pos`` and the PBP it ends at (-1: a vertex)."""

@@ -114,17 +114,16 @@ def blocked_edges(router: Router, world: np.ndarray) -> list[str]:
 def place_barriers(traci: Any, router: Router, world: np.ndarray, cfg: CosimConfig) -> None:
     """Close every blocked road of the hidden world: a stopped barrier on each lane of both
     directions, its front ``barrier_offset_m`` past the midpoint."""
-    for k in np.flatnonzero(world):
-        for edge in router.pbp_edges(int(k)):
-            rid = f"barrier_route_{edge}"
-            traci.route.add(rid, [edge])
-            for li in range(traci.edge.getLaneNumber(edge)):
-                lane_len = router.length(f"{edge}_{li}")
-                pos = round(min(0.5 * lane_len + cfg.barrier_offset_m, lane_len - 0.1), 2)
-                vid = f"barrier_{edge}_{li}"
-                traci.vehicle.add(vid, rid, typeID=BARRIER_TYPE, departPos=f"{pos:.2f}",
-                                  departSpeed="0", departLane=str(li))
-                traci.vehicle.setStop(vid, edge, pos=pos, laneIndex=li, duration=1e9)
+    for edge in blocked_edges(router, world):
+        rid = f"barrier_route_{edge}"
+        traci.route.add(rid, [edge])
+        for li in range(traci.edge.getLaneNumber(edge)):
+            lane_len = router.length(f"{edge}_{li}")
+            pos = round(min(0.5 * lane_len + cfg.barrier_offset_m, lane_len - 0.1), 2)
+            vid = f"barrier_{edge}_{li}"
+            traci.vehicle.add(vid, rid, typeID=BARRIER_TYPE, departPos=f"{pos:.2f}",
+                              departSpeed="0", departLane=str(li))
+            traci.vehicle.setStop(vid, edge, pos=pos, laneIndex=li, duration=1e9)
 
 
 def add_pois(traci: Any, router: Router, status: np.ndarray, uavs: list[Uav]) -> None:

@@ -25,10 +25,13 @@ class Stop:
 class Hop:
     """A turn the junction does not offer (a banned turn, a missing U-turn): the UGV's SUMO route
     stops before it, and at that end the UGV moves itself onto ``legs[0]`` and drives on along
-    ``legs`` to ``end`` (edge, metres along it)."""
+    ``legs`` to ``end`` (edge, metres along it).  ``driven_m``: metres the turn counts as driven
+    (None: the straight line of the move); after a reversal, what is left of the lane to the
+    junction plus the landing point, as SUMO counts lanes without the junction between them."""
 
     legs: list[str]
     end: tuple[str, float]
+    driven_m: float | None = None  # what the turn counts as driven (None: the straight line)
 
 
 @dataclass
@@ -48,6 +51,18 @@ class TurnWait:
 
     legs: list[str]
     end: tuple[str, float]
+
+
+@dataclass
+class Reverse:
+    """A UGV reversing along a one-way road to the junction it entered from (no SUMO edge leads
+    back): moved ``moveToXY`` step by step at its speed, the distance counted as driven; at the
+    junction it goes on along ``legs`` (a :class:`Hop`) to ``end``; with no legs its action ends
+    there.  ``odometer_m`` is ``vehicle.getDistance`` before the last step's move."""
+
+    legs: list[str]
+    end: tuple[str, float]
+    odometer_m: float | None = None
 
 
 @dataclass
@@ -77,6 +92,7 @@ class Ugv:
     hop: Hop | None = None
     move: PendingMove | None = None
     turn_wait: TurnWait | None = None
+    reverse: Reverse | None = None
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
