@@ -25,14 +25,31 @@ def largest_component(ng: NetGraph) -> list[int]:
     return sorted(best)
 
 
+def robust_component(ng: NetGraph) -> list[int]:
+    """The vertices of :func:`largest_component` that no single road closure can cut off: its
+    largest part joined by two road-disjoint ways (2-edge-connected, directions ignored); the
+    largest component itself where that part has fewer than two vertices."""
+    comp = largest_component(ng)
+    ug = nx.Graph()
+    ug.add_nodes_from(comp)
+    inside = set(comp)
+    ug.add_edges_from((e.u, e.v) for e in ng.scenario.edges
+                      if e.p < 1.0 and e.u in inside and e.v in inside)
+    ug.remove_edges_from(list(nx.bridges(ug)))
+    core = max(nx.connected_components(ug), key=lambda c: (len(c), -min(c)))
+    return sorted(core) if len(core) >= 2 else comp
+
+
 def choose_team(ng: NetGraph, n_ugvs: int, seed: int) -> list[tuple[int, int]]:
     """``n_ugvs`` distinct (start, goal) vertex pairs, deterministic in ``seed``.
 
     UGV ``i`` uses the network's designated junctions (``sap.starts`` / ``sap.goals``) when it has
-    both; otherwise its start is drawn from the largest connected part and its goal among the 20% of
-    that part farthest from the start by road (metres), never a junction already used.
+    both; otherwise its start is drawn from the part of the network that no single road closure
+    cuts off (:func:`robust_component`: a mission is not decided by a dead end behind one hazard)
+    and its goal among the 20% of that part farthest from the start by road (metres), never a
+    junction already used.
     """
-    comp = largest_component(ng)
+    comp = robust_component(ng)
     if len(comp) < 2:
         raise NetworkError(f"{ng.path.name}: no two connected junctions to start and end a mission")
     rng = np.random.default_rng([seed, 1709])

@@ -248,11 +248,13 @@ def multi_world_dijkstra(dist: NDArray[np.float64], weights: NDArray[np.float64]
 
 
 @njit(cache=True, nogil=True)
-def multi_world_reach(reach: NDArray[np.bool_], ok: NDArray[np.bool_], indptr: NDArray[np.int64],
-                      nbr: NDArray[np.int64], arc: NDArray[np.int64],
-                      need: NDArray[np.int64]) -> None:
+def multi_world_reach(reach: NDArray[np.bool_], blocked: NDArray[np.bool_],
+                      indptr: NDArray[np.int64], nbr: NDArray[np.int64],
+                      arc_pbp: NDArray[np.int64], need: NDArray[np.int64]) -> None:
     """In place, per row (world): ``reach[y]`` becomes True for every vertex ``y`` that a walk from a
-    seed (an entry already True) reaches over arcs whose half-edge is usable (``ok`` (W, H)).
+    seed (an entry already True) reaches over usable arcs: an arc is unusable in world ``w`` when
+    it touches a PBP blocked there (``arc_pbp[j]`` is the PBP arc ``j`` touches, or -1;
+    ``blocked`` (W, K)).
 
     The arcs leaving ``x`` are ``indptr[x]:indptr[x+1]`` as in :func:`multi_world_dijkstra`; a vertex
     is reached here exactly when its distance there is finite.  With a non-empty ``need`` a world's
@@ -266,7 +268,7 @@ def multi_world_reach(reach: NDArray[np.bool_], ok: NDArray[np.bool_], indptr: N
     n_need = int(wanted.sum())
     for w in range(n_w):
         r = reach[w]
-        o = ok[w]
+        b = blocked[w]
         size = 0
         missing = n_need
         for x in range(n):
@@ -280,7 +282,8 @@ def multi_world_reach(reach: NDArray[np.bool_], ok: NDArray[np.bool_], indptr: N
             x = stack[size]
             for j in range(indptr[x], indptr[x + 1]):
                 y = nbr[j]
-                if not r[y] and o[arc[j]]:
+                k = arc_pbp[j]
+                if not r[y] and (k < 0 or not b[k]):
                     r[y] = True
                     stack[size] = y
                     size += 1

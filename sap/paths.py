@@ -211,14 +211,11 @@ class BatchedPaths:
             out[i, :, t] = True
         if g.hsrc.size == 0:
             return out
-        ok = np.ones((n_w, g.hlen.size), dtype=bool)
-        touch = g.hpbp >= 0
-        if touch.any():
-            ok[:, touch] = ~blocked[:, g.hpbp[touch]]
         indptr, nbr, arc = self._arcs(True)
+        arc_pbp = np.ascontiguousarray(g.hpbp[arc])  # the PBP each arc touches (-1: none)
         wanted = np.asarray(need if need is not None else [], dtype=np.int64)
         for i in range(len(targets)):
-            multi_world_reach(out[i], ok, indptr, nbr, arc, wanted)
+            multi_world_reach(out[i], blocked, indptr, nbr, arc_pbp, wanted)
         return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:

@@ -220,5 +220,5 @@ def test_run_hazard_rederives_the_uncertain_roads(imported: Path, tmp_path: Path
     assert "hazard tables bridges.toml on the network's OSM tags" in err
     # a network that was not converted from OSM has no tags to read
     rc = main(["run", "--env", "bridges", "--hazard", str(toml), "--out", str(tmp_path / "r2")])
-    err = capsys.readouterr().err.strip().splitlines()
-    assert rc == 2 and len(err) == 1 and "no OSM road classes" in err[0], err
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(lines) == 1 and "no OSM road classes" in lines[0], lines

@@ -77,8 +77,10 @@ def test_replay_on_a_shared_district(tmp_path: Path) -> None:
     if not src.is_file():
         pytest.skip(f"{src} is not here")
     import_osm(src, tmp_path / "district")
+    # at 5 m/s the mission lasts well past the replay's 400 s read-ahead (where SUMO crashed)
     spec = MissionSpec(str(tmp_path / "district" / "district.net.xml"), planner="sap-dap", ugvs=2,
-                       uavs=1, seed=0, rollouts=200)
+                       uavs=1, seed=0, rollouts=200,
+                       cosim=CosimConfig(speeds=Speeds(ugv_mps=5.0)))
     res, _ = run_mission(spec, tmp_path / "run")
     assert res.mission_time_s > DEFAULT_READ_AHEAD_S
     proc = _replay(tmp_path / "run")
