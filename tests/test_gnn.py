@@ -18,7 +18,9 @@ from sap.gnn.data import (
 )
 from sap.gnn.features import path_features
 from sap.gnn.model import (
+    PAPER_WEIGHTS,
     WEIGHTS,
+    WEIGHTS_ENV,
     GNNConfig,
     LIAPPredictor,
     ValueChangeGNN,
@@ -38,7 +40,7 @@ from sap.worlds import trial_world
 from tests.helpers import load, two_routes
 
 
-def _inputs(seed=0, features="paths"):
+def _inputs(seed=0, features="cities"):
     g = build_graph(delaunay_graph(np.random.default_rng(seed), 20))
     status = g.initial_status()
     status[:3] = [OPEN, BLOCKED, OPEN]
@@ -46,7 +48,7 @@ def _inputs(seed=0, features="paths"):
     x = torch.zeros(g.n_vertices, 2)
     x[0, 0] = 1
     x[5, 1] = 1
-    x, ea = model_inputs(features, x, gt.edge_index, gt.edge_attr)
+    x, ea = model_inputs(features, x, gt.edge_index, gt.edge_attr, gt.oneway, 500.0 / gt.scale)
     gt.edge_attr = ea
     return g, status, gt, x
 
@@ -99,7 +101,8 @@ def test_swapping_a_road_direction_gives_the_same_prediction():
     ei = gt.edge_index.clone()
     ei[:, ::2] = ei.flip(0)[:, ::2]
     base = gt.edge_attr[:, :2]
-    x2, ea2 = model_inputs("paths", x[:, :2], ei, base)  # features recomputed on the swapped roads
+    # features recomputed on the swapped roads
+    x2, ea2 = model_inputs("cities", x[:, :2], ei, base, None, 500.0 / gt.scale)
     assert torch.equal(x2, x) and torch.allclose(ea2, gt.edge_attr)
     with torch.no_grad():
         a = model(x, gt.edge_index, gt.edge_attr)
@@ -128,6 +131,17 @@ def test_start_vertex_inside_a_road():
     assert start_vertex(g, (0, 3, 4.9), status) == 0   # 4.9 m back to s < 0.1 + 5 on to g
     status[0] = BLOCKED
     assert start_vertex(g, (0, 3, 4.9), status) == 0
+
+
+def test_paper_weights_are_selected_by_the_environment(monkeypatch):
+    """SAP_LIAP_WEIGHTS picks the weights the paper table was made with (paths inputs, no cap)."""
+    monkeypatch.setenv(WEIGHTS_ENV, str(PAPER_WEIGHTS))
+    old = LIAPPredictor()
+    assert old.model.cfg.features == "paths"
+    assert old.meta["examples"] == json.loads(PAPER_WEIGHTS.with_suffix(".json").read_text())[
+        "examples"]
+    monkeypatch.delenv(WEIGHTS_ENV)
+    assert LIAPPredictor().model.cfg.features == "cities"
 
 
 @pytest.mark.skipif(not WEIGHTS.exists(), reason="no shipped weights")
@@ -227,8 +241,8 @@ def test_shard_round_trip(tmp_path):
     back = load_shard(path)
     assert len(back) == len(data)
     for a, b in zip(data, back, strict=True):
-        assert set(b) == set(EXAMPLE_KEYS)
-        assert all(a[k].dtype == b[k].dtype and torch.equal(a[k], b[k]) for k in EXAMPLE_KEYS)
+        assert set(EXAMPLE_KEYS) <= set(b) == set(a)
+        assert all(a[k].dtype == b[k].dtype and torch.equal(a[k], b[k]) for k in a)
     torch.save({"x": torch.zeros(1)}, path)  # plain tensors, but not a list of examples
     with pytest.raises(InputError, match=r"shard-0000\.pt: not a shard of GNN examples"):
         load_shard(path)

@@ -5,8 +5,13 @@ Inputs for one UGV in one belief:
 - edge features ``[length / mean_length, p]`` per road, each road stored once (``u -> v``) and
   reversed inside :meth:`ValueChangeGNN.forward`; ``p`` is the belief's blocking probability: the
   prior for an unknown PBP, 0 for a road known open (or certain), 1 for one known blocked;
-- with ``features="paths"`` (the default, an extension of the paper's inputs) the shortest-path
-  features of :mod:`sap.gnn.features` are appended to both.
+- with ``features="paths"`` (an extension of the paper's inputs) the shortest-path features of
+  :mod:`sap.gnn.features` are appended to both; they drive a one-way road (stored in its driving
+  direction, :attr:`GraphTensors.oneway`) in that direction only;
+- with ``features="cities"`` (the default) also the room below the Monte Carlo estimator's cost
+  cap (:data:`sap.worlds.UNREACHABLE_PENALTY`, in metres: the one input that is not scale-free;
+  on a city a route can be longer than the cap, and the labels saturate there) and the detours of
+  the optimistic route (see :mod:`sap.gnn.features`).
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
@@ -30,7 +35,7 @@ import json
 import os
 import pickle
 import zipfile
-from dataclasses import asdict, dataclass, fields
+from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -41,41 +46,56 @@ from torch import nn
 from torch_geometric.nn import GATv2Conv
 
 from sap.errors import InputError
-from sap.gnn.features import EDGE_EXTRA, NODE_EXTRA, path_features
+from sap.gnn.features import CAP_EDGE_EXTRA, CAP_NODE_EXTRA, EDGE_EXTRA, NODE_EXTRA, path_features
 from sap.graph import RoadGraph
 from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos
+from sap.worlds import UNREACHABLE_PENALTY
 
 WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
+#: the weights SAP-LIAP used before the city-trained ones (``reports/paper_table1`` and
+#: ``reports/liap_vs_iap`` were made with them); select them with ``SAP_LIAP_WEIGHTS``
+PAPER_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_paper.pt"
+#: environment variable naming the weights file SAP-LIAP loads when none is given
+WEIGHTS_ENV = "SAP_LIAP_WEIGHTS"
 #: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
 #: Monte Carlo labels are clipped at 0 and the Softplus output never reaches it.
 RESOLUTION = 0.02
+#: A slack below this (in units of the route length) puts a road on the route (rounding).
+ON_ROUTE = 1e-6
+
+
+#: the input sets and their extra (vertex, road) columns beside the paper's two
+_EXTRA = {"paper": (0, 0), "paths": (NODE_EXTRA, EDGE_EXTRA),
+          "cities": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA)}
+FEATURES = tuple(_EXTRA)
 
 
 @dataclass
 class GNNConfig:
     """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer.
 
-    ``features``: ``"paper"`` (the paper's inputs alone) or ``"paths"`` (plus the shortest-path
-    features of :mod:`sap.gnn.features`).  ``gate``: also predict whether ``v_c`` is positive at
-    all (almost half of the Monte Carlo labels are exactly 0).
+    ``features``: ``"paper"`` (the paper's inputs alone), ``"paths"`` (plus the shortest-path
+    features of :mod:`sap.gnn.features`) or ``"cities"`` (plus the room below the estimator's
+    cost cap and the detours).  ``gate``: also predict whether ``v_c`` is positive at all
+    (almost half of the Monte Carlo labels are exactly 0 on small graphs, most on cities).
     """
 
     hidden: int = 64
     layers: int = 4
     heads: int = 4
-    features: str = "paths"
+    features: str = "cities"
     #: a second decoder output, the logit of ``v_c > 0``; predictions it rejects are exactly 0
     gate: bool = True
 
     @property
     def node_dim(self) -> int:
-        """Width of the model's vertex input (2, plus the path features with ``"paths"``)."""
-        return 2 + (NODE_EXTRA if self.features == "paths" else 0)
+        """Width of the model's vertex input (2, plus the path features, plus the room)."""
+        return 2 + _EXTRA.get(self.features, (0, 0))[0]
 
     @property
     def edge_dim(self) -> int:
-        """Width of the model's road input (2, plus the path features with ``"paths"``)."""
-        return 2 + (EDGE_EXTRA if self.features == "paths" else 0)
+        """Width of the model's road input (2, plus the path features, plus the room)."""
+        return 2 + _EXTRA.get(self.features, (0, 0))[1]
 
 
 class ValueChangeGNN(nn.Module):
@@ -85,7 +105,7 @@ class ValueChangeGNN(nn.Module):
         super().__init__()
         self.cfg = cfg or GNNConfig()
         d, heads = self.cfg.hidden, self.cfg.heads
-        if self.cfg.features not in ("paper", "paths"):
+        if self.cfg.features not in FEATURES:
             raise ValueError(f"unknown GNN features {self.cfg.features!r}")
         self.node_enc = nn.Linear(self.cfg.node_dim, d)
         self.edge_enc = nn.Linear(self.cfg.edge_dim, d)
@@ -133,26 +153,41 @@ class GraphTensors:
     edge_attr: torch.Tensor
     scale: float
     road_pbp: NDArray[np.int64]  # (E,) PBP index of each road, -1 for roads without one
+    #: (E,) roads drivable only from edge_index[0] to edge_index[1]
+    oneway: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))
+
+
+def _pbp_oneway(graph: RoadGraph) -> NDArray[np.bool_]:
+    """``(K,)`` whether each PBP's road is one-way (all False where the graph cannot say so)."""
+    flags = getattr(graph, "pbp_oneway", None)
+    if flags is None or len(flags) != graph.n_pbps:
+        return np.zeros(graph.n_pbps, dtype=bool)
+    return np.asarray(flags, dtype=bool)
 
 
 def graph_tensors(graph: RoadGraph, status: NDArray[np.int8]) -> GraphTensors:
-    """Road list, edge features and length scale of ``graph`` under belief ``status``."""
+    """Road list, edge features and length scale of ``graph`` under belief ``status``.
+
+    Each road appears once, ``u -> v``; a one-way road in its driving direction (``oneway``).
+    """
     n = graph.n_vertices
-    roads: list[tuple[int, int, float, float, int]] = []
+    roads: list[tuple[int, int, float, float, int, bool]] = []
     for a in range(n):
         for b, length in graph.adj[a]:
             if b < n and (a < b or not graph.has_edge(b, a)):  # each road once
-                roads.append((a, b, length, 0.0, -1))
+                roads.append((a, b, length, 0.0, -1, not graph.has_edge(b, a)))
+    pbp_oneway = _pbp_oneway(graph)
     for k in range(graph.n_pbps):
         u, v = (int(x) for x in graph.pbp_ends[k])
         st = status[k]
         p = graph.pbp_p[k] if st == UNKNOWN else (0.0 if st == OPEN else 1.0)
-        roads.append((u, v, 2.0 * float(graph.pbp_half[k]), float(p), k))
+        roads.append((u, v, 2.0 * float(graph.pbp_half[k]), float(p), k, bool(pbp_oneway[k])))
     lengths = np.array([r[2] for r in roads])
     scale = float(lengths.mean()) if lengths.size else 1.0
     ei = torch.tensor([[r[0] for r in roads], [r[1] for r in roads]], dtype=torch.long)
     ea = torch.tensor([[r[2] / scale, r[3]] for r in roads], dtype=torch.float32)
-    return GraphTensors(ei, ea.reshape(-1, 2), scale, np.array([r[4] for r in roads]))
+    return GraphTensors(ei, ea.reshape(-1, 2), scale, np.array([r[4] for r in roads]),
+                        np.array([r[5] for r in roads], dtype=bool))
 
 
 def node_features(n: int, start: int, goal: int) -> torch.Tensor:
@@ -164,19 +199,28 @@ def node_features(n: int, start: int, goal: int) -> torch.Tensor:
 
 
 def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
-                 edge_attr: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+                 edge_attr: torch.Tensor,
+                 oneway: NDArray[np.bool_] | torch.Tensor | None = None,
+                 penalty: float | None = None) -> tuple[torch.Tensor, torch.Tensor]:
     """The model's ``(x, edge_attr)`` from the paper's inputs of one robot's graph.
 
     ``x`` = ``[is_start, is_goal]``, ``edge_attr`` = ``[length, p]``; with ``"paths"`` the
-    shortest-path features are appended (``p`` stays column 1, the mask).
+    shortest-path features are appended (``p`` stays column 1, the mask), computed with the
+    one-way roads ``oneway`` (``(E,)``, None: every road two-way) driven in their direction only;
+    with ``"cities"`` also the room below the cost cap ``penalty`` (in the unit of the lengths in
+    ``edge_attr``, required).
     """
     if features == "paper":
         return x, edge_attr
     start = int(torch.argmax(x[:, 0]))
     goal = int(torch.argmax(x[:, 1]))
     ea = edge_attr.numpy()
+    ow = None if oneway is None else np.asarray(oneway, dtype=bool)
+    if features == "cities" and penalty is None:
+        raise ValueError('the "cities" inputs need the cost cap (penalty)')
     node, edge = path_features(x.size(0), edge_index.numpy(), ea[:, 0].astype(float),
-                               ea[:, 1].astype(float), start, goal)
+                               ea[:, 1].astype(float), start, goal, ow,
+                               penalty if features == "cities" else None)
     return (torch.cat([x, torch.from_numpy(node)], dim=1),
             torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
 
@@ -248,11 +292,43 @@ def _check_weights(path: Path,
     return cfg, state, blob.get("meta", {})
 
 
+def on_a_route(edge_attr: NDArray[np.floating[Any]]) -> NDArray[np.bool_]:
+    """``(E,)`` the uncertain roads that the ``"cities"`` inputs ``edge_attr`` put on the UGV's
+    optimistic route or on a detour of it (:mod:`sap.gnn.features`) with room below the cost cap.
+
+    The Monte Carlo estimator gives such a road a positive value whenever a sampled world has its
+    route open up to it; on city graphs this is almost exactly the set of roads with a value, and
+    :meth:`LIAPPredictor.team_value_change` never sets them to 0.
+    """
+    p = edge_attr[:, 1]
+    route = (edge_attr[:, 2] < ON_ROUTE) & (edge_attr[:, 2 + EDGE_EXTRA] > 0.0)
+    detour = (edge_attr[:, 3 + EDGE_EXTRA] < ON_ROUTE) & (edge_attr[:, 4 + EDGE_EXTRA] > 0.0)
+    out: NDArray[np.bool_] = (p > 0.0) & (p < 1.0) & (route | detour)
+    return out
+
+
+def _group_max(graph: RoadGraph, per: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(R, K)`` per-robot values with each hazard group's PBPs given the largest of them.
+
+    The Monte Carlo estimator blocks a hazard group (the two carriageways of a divided road, say)
+    as a whole; a UGV drives one of them, so the group is worth about what its best PBP is worth.
+    A graph whose PBPs share no hazard is returned as it is.
+    """
+    if not getattr(graph, "grouped", False):
+        return per
+    groups = np.asarray(graph.pbp_group, dtype=np.int64)
+    best = np.zeros((per.shape[0], int(groups.max()) + 1))
+    np.maximum.at(best, (np.arange(per.shape[0])[:, None], groups[None, :]), per)
+    grouped: NDArray[np.float64] = best[:, groups]
+    return grouped
+
+
 class LIAPPredictor:
-    """Loads the shipped weights once and predicts ``v_c`` per PBP (metres)."""
+    """Loads the weights once (``path``, else the file ``$SAP_LIAP_WEIGHTS`` names, else the
+    shipped ones) and predicts ``v_c`` per PBP (metres)."""
 
     def __init__(self, path: Path | str | None = None) -> None:
-        path = Path(path) if path else WEIGHTS
+        path = Path(path) if path else Path(os.environ.get(WEIGHTS_ENV) or WEIGHTS)
         if not path.is_file():
             raise FileNotFoundError(f"GNN weights not found: {path} (cosim train-gnn makes them)")
         cfg, state, meta = _check_weights(path, load_tensor_file(path))
@@ -278,7 +354,8 @@ class LIAPPredictor:
         n = graph.n_vertices
         feats = self.model.cfg.features
         inputs = [model_inputs(feats, node_features(n, start_vertex(graph, pos, status), goal),
-                               gt.edge_index, gt.edge_attr) for pos, goal in robots]
+                               gt.edge_index, gt.edge_attr, gt.oneway,
+                               UNREACHABLE_PENALTY / gt.scale) for pos, goal in robots]
         # one batched forward pass: the robots' copies of the graph side by side
         r = len(inputs)
         x = torch.cat([xi for xi, _ in inputs], dim=0)
@@ -288,12 +365,19 @@ class LIAPPredictor:
         # the labels are clipped at 0: a prediction the gate rejects, or below the resolution,
         # means "no change"
         zero = (pred < RESOLUTION) | (logit < 0) if self.model.cfg.gate else pred < RESOLUTION
-        pred = torch.where(zero, torch.zeros_like(pred), pred).reshape(r, -1)
-        pred = pred.sum(0).numpy() * gt.scale
+        if feats == "cities":
+            # a road on the route or on a detour below the cap is worth something (see
+            # on_a_route): never "no change", at least the resolution
+            sure = torch.from_numpy(on_a_route(ea.numpy()))
+            zero &= ~sure
+            pred = torch.where(sure, torch.clamp(pred, min=RESOLUTION), pred)
+        pred = torch.where(zero, torch.zeros_like(pred), pred).reshape(r, -1).numpy()
         has = gt.road_pbp >= 0
-        out[gt.road_pbp[has]] = pred[has]
-        out[status != UNKNOWN] = 0.0
-        return out
+        per = np.zeros((r, graph.n_pbps))
+        per[:, gt.road_pbp[has]] = pred[:, has] * gt.scale
+        total: NDArray[np.float64] = _group_max(graph, per).sum(0)
+        total[status != UNKNOWN] = 0.0
+        return total
 
 
 def save_weights(model: ValueChangeGNN, path: Path | str, meta: dict[str, Any]) -> None:

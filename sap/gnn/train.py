@@ -66,7 +66,9 @@ def with_model_inputs(data: list[Example], features: str) -> list[Example]:
         return data
     out = []
     for ex in data:
-        x, ea = model_inputs(features, ex["x"], ex["edge_index"], ex["edge_attr"])
+        cap = ex.get("penalty")
+        x, ea = model_inputs(features, ex["x"], ex["edge_index"], ex["edge_attr"],
+                             ex.get("oneway"), None if cap is None else float(cap))
         out.append({**ex, "x": x, "edge_attr": ea})
     return out
 
