@@ -352,7 +352,8 @@ class TeamMCTS:
         self._macro_memo: dict[tuple[UgvPos, bytes, int], list[UgvAction]] = {}
         count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
         self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
-                              state.ugv_goal, [not d for d in state.ugv_done], count, rng)
+                              state.ugv_goal, [not d for d in state.ugv_done], count, rng,
+                              previous=getattr(self, "pool", None))
         root = _Node(state.copy(), np.ones(self.pool.size, dtype=bool))
         self.last_root = root  # kept for inspection (tests, diagnostics)
         self.n_nodes = 1

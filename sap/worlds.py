@@ -26,6 +26,9 @@ from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 #: Cost in metres charged to a sampled world in which a UGV cannot reach its goal at all.  Worlds
 #: are resampled until solvable, so this only applies when rejection sampling gives up.
 UNREACHABLE_PENALTY = 500.0
+#: a pool reuses the last decision's worlds on graphs with at least this many PBPs (below it every
+#: decision draws afresh, as the paper's small graphs always did)
+REUSE_MIN_PBPS = 64
 
 
 
@@ -71,13 +74,22 @@ class WorldPool:
 
     def __init__(self, graph: RoadGraph, paths: BatchedPaths, status: NDArray[np.int8],
                  ugv_pos: list[UgvPos], ugv_goal: list[int], active: list[bool], count: int,
-                 rng: np.random.Generator, max_draws: int = 50) -> None:
+                 rng: np.random.Generator, max_draws: int = 50,
+                 previous: WorldPool | None = None) -> None:
         """Draw ``count`` worlds in which every ``active`` UGV can reach its goal.
 
         Worlds are drawn in growing batches until ``count`` solvable ones are found or
         ``max_draws * count`` have been tried; if some were found they are resampled with
         replacement to fill the pool, otherwise unsolvable worlds are kept (and cost
         :data:`UNREACHABLE_PENALTY`).
+
+        ``previous``: the pool of the same mission's last decision.  On a graph with at least
+        :data:`REUSE_MIN_PBPS` PBPs its distinct draws (:attr:`draws`, before any resampling) that
+        agree with the new observations and are still solvable are kept and only the rest is drawn
+        anew, so that where solvable worlds are rare the distinct particles accumulate.  They are exact
+        draws of the new law: the belief only gained observations, no UGV became active, and each
+        UGV drove to its new position over roads known open, so a world solvable now was solvable
+        then (:meth:`_reusable`).
         """
         self.graph = graph
         self.goals = sorted({g for g, a in zip(ugv_goal, active, strict=True) if a}) or [ugv_goal[0]]
@@ -85,10 +97,24 @@ class WorldPool:
         self.goal_index = [gidx.get(g, 0) for g in ugv_goal]
         self._check = [(p, self.goal_index[i]) for i, (p, a) in enumerate(zip(ugv_pos, active,
                                                                              strict=True)) if a]
+        self.status = status.copy()
+        self.ugv_pos = list(ugv_pos)
+        self.active = list(active)
+        #: the pool's distinct independent draws (``blocked`` may resample them)
+        self.draws: NDArray[np.bool_] = np.zeros((0, graph.n_pbps), dtype=bool)
         kept_b: list[NDArray[np.bool_]] = []
         have = 0
         drawn = 0
         batch = count
+        if previous is not None and self._reusable(previous):
+            prev = previous.draws
+            agree = prev[:, status == BLOCKED].all(axis=1) & ~prev[:, status == OPEN].any(axis=1)
+            rows = np.flatnonzero(agree)
+            rows = rows[self._solvable(paths, prev[rows])][:count]
+            kept_b.append(prev[rows])
+            have = drawn = int(rows.size)
+            batch = max(count - have, 16)
+        self.reused = have
         # rejection by reachability alone (exactly where the distances would be infinite); the
         # distances are computed once, for the worlds kept (each world's are its own)
         while have < count and drawn < max_draws * count:
@@ -104,11 +130,11 @@ class WorldPool:
             # no solvable world found: keep unsolvable ones, charged UNREACHABLE_PENALTY
             blocked = fresh
         else:
-            blocked = np.concatenate(kept_b)
+            blocked = np.concatenate(kept_b)[:count]
+            self.draws = blocked  # independent draws of the conditional law
             if have < count:  # i.i.d. from the same conditional law: resample with replacement
-                idx = rng.integers(0, have, size=count)
+                idx = rng.integers(0, blocked.shape[0], size=count)
                 blocked = blocked[idx]
-            blocked = blocked[:count]
         dist = paths.to_targets(blocked, self.goals)
         self.solvable_rate = have / max(drawn, 1)
         self.blocked: NDArray[np.bool_] = blocked
@@ -121,6 +147,28 @@ class WorldPool:
             if finite.size:
                 self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
         self.unknown = status == UNKNOWN
+
+    def _reusable(self, previous: WorldPool) -> bool:
+        """Whether ``previous`` is this mission's last pool and its worlds may be kept (see
+        :meth:`__init__`)."""
+        g = self.graph
+        if (previous.graph is not g or g.n_pbps < REUSE_MIN_PBPS or not previous.draws.size
+                or len(previous.active) != len(self.active)):
+            return False
+        old_known = previous.status != UNKNOWN
+        if not (self.status[old_known] == previous.status[old_known]).all():
+            return False  # a belief that lost knowledge: another mission
+        closed = self.status != OPEN
+        for was, now, old, new in zip(previous.active, self.active, previous.ugv_pos,
+                                      self.ugv_pos, strict=True):
+            if now and not was:
+                return False
+            if now:  # it drove from old to new over roads known open
+                dist, _ = dijkstra(g, position_sources(g, old, closed), closed)
+                a, b, _ = new
+                if not any(v >= 0 and dist[v] < np.inf for v in (a, b)):
+                    return False
+        return True
 
     def _solvable(self, paths: BatchedPaths, fresh: NDArray[np.bool_]) -> NDArray[np.bool_]:
         """Which worlds let every active UGV reach its goal: goal by goal, only among the worlds

@@ -244,3 +244,30 @@ def test_default_hazard_pairs_carriageways(tmp_path: Path) -> None:
             assert pair == {"e1|e4"}
         p = {r.fwd: r.p for r in ng.roads}
         assert p["e1"] == p["e4"]  # one physical road, one draw
+
+
+def test_world_pool_keeps_last_decisions_draws_on_large_graphs() -> None:
+    from sap.gnn.data import delaunay_graph
+    from sap.paths import BatchedPaths
+    from sap.worlds import REUSE_MIN_PBPS, WorldPool
+
+    scn = delaunay_graph(np.random.default_rng(3), 120)
+    g = build_graph(scn)
+    assert g.n_pbps >= REUSE_MIN_PBPS
+    paths = BatchedPaths(g)
+    rng = np.random.default_rng(0)
+    s, t = 0, g.n_vertices - 1
+    status = g.initial_status()
+    first = WorldPool(g, paths, status, [at_node(s)], [t], [True], 200, rng)
+    assert first.reused == 0 and first.draws.shape[0] > 0
+    # one more observation, the UGV where it stood: the agreeing draws are kept, and every world
+    # agrees with the new belief
+    k = int(np.flatnonzero(status == 0)[0])
+    status2 = status.copy()
+    status2[k] = OPEN
+    again = WorldPool(g, paths, status2, [at_node(s)], [t], [True], 200, rng, previous=first)
+    assert again.reused == int((~first.draws[:, k]).sum()) > 0
+    assert not again.blocked[:, k].any()
+    # a belief that lost what the last one knew is another mission: nothing is kept
+    fresh = WorldPool(g, paths, status, [at_node(s)], [t], [True], 200, rng, previous=again)
+    assert fresh.reused == 0
