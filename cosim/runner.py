@@ -22,6 +22,7 @@ killed while the files move, marked incomplete in ``.cosim-folder.json`` and wit
 from __future__ import annotations
 
 import atexit
+import contextlib
 import csv
 import importlib.metadata as md
 import json
@@ -105,11 +106,19 @@ def hazard_copy(net: Path, hazard: str) -> Path:
     if not net.is_file():
         raise NetworkError(f"no network file {net}")
     tmp = Path(tempfile.mkdtemp(prefix="cosim-hazard-"))
-    atexit.register(shutil.rmtree, tmp, True)
     copy = tmp / net.name
+    atexit.register(_remove_copy, copy)
     shutil.copyfile(net, copy)
     rehazard(copy, hazard)
     return copy
+
+
+def _remove_copy(copy: Path) -> None:
+    """Remove the network copy of :func:`hazard_copy` and its folder, nothing else (a folder that
+    holds anything more stays)."""
+    copy.unlink(missing_ok=True)
+    with contextlib.suppress(OSError):
+        copy.parent.rmdir()
 
 
 def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
