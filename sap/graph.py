@@ -64,6 +64,7 @@ class RoadGraph:
     pbp_group: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     n_groups: int = 0
     _mates: list[list[int]] = field(default_factory=list, repr=False)
+    _entries: list[list[int]] = field(default_factory=list, repr=False)
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
     _arcs: set[tuple[int, int]] = field(default_factory=set, repr=False)
 
@@ -102,8 +103,10 @@ class RoadGraph:
 
     def entries(self, k: int) -> list[int]:
         """The road ends from which a UGV may drive onto PBP ``k`` (``u`` only on a one-way road)."""
-        u, v = self.pbp_ends[k]
-        return [int(u)] if self.pbp_oneway[k] else [int(u), int(v)]
+        if len(self._entries) != self.n_pbps:  # built once (the tree asks for it per action)
+            self._entries = [[int(u)] if one else [int(u), int(v)]
+                             for (u, v), one in zip(self.pbp_ends, self.pbp_oneway, strict=True)]
+        return self._entries[k]
 
     def length(self, a: int, b: int) -> float:
         """Length in metres of the augmented edge ``a``-``b`` (either direction)."""
