@@ -59,6 +59,7 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
     if math.isfinite(dist[goal]):
         acts.append(UgvAction(tuple(path_to(prev, sources, goal)), dist[goal]))
     on_road = {act.route[0] for act in acts if len(act.route) == 1}  # PBPs on its own road
+    routes: dict[int, tuple[int, ...]] = {s: (s,) for s in sources if prev[s] < 0}
     for k in np.flatnonzero(status == UNKNOWN).tolist():
         node = n + k
         if node in on_road:
@@ -66,11 +67,26 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
         for w in graph.entries(k):
             if dist[w] == math.inf:
                 continue
-            route = path_to(prev, sources, w)
+            route = _route(prev, routes, w)
             if goal in route:
                 continue  # it would stop at its goal on the way
             acts.append(UgvAction((*route, node), dist[w] + float(graph.pbp_half[k])))
     return acts
+
+
+def _route(prev: list[int], routes: dict[int, tuple[int, ...]], w: int) -> tuple[int, ...]:
+    """:func:`~sap.paths.path_to` ``w`` (``w`` reached), sharing the prefixes already built in
+    ``routes`` (which holds the sources' own one-vertex routes)."""
+    chain = []
+    x = w
+    while x not in routes:
+        chain.append(x)
+        x = prev[x]
+    route = routes[x]
+    for y in reversed(chain):
+        route = (*route, y)
+        routes[y] = route
+    return route
 
 
 def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...],

@@ -6,6 +6,8 @@ the same order; minima are exact), so plans do not change, only their cost in ti
 
 from __future__ import annotations
 
+import heapq
+
 import numpy as np
 from numba import njit
 from numpy.typing import NDArray
@@ -289,3 +291,160 @@ def multi_world_reach(reach: NDArray[np.bool_], blocked: NDArray[np.bool_],
                     size += 1
                     if wanted[y]:
                         missing -= 1
+
+
+@njit(cache=True)
+def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
+                  keep: NDArray[np.bool_], two_way: NDArray[np.bool_], source: int,
+                  backward: bool) -> NDArray[np.float64]:
+    """``(n,)`` shortest distances (unit of ``w``) from ``source`` over the roads ``keep``, or
+    *to* it with ``backward``.
+
+    Road ``e`` is driven from ``u[e]`` to ``v[e]``, and back too where ``two_way[e]``; of parallel
+    roads the shortest counts; ``w`` must be positive.  Unreachable vertices are ``inf``.
+    """
+    deg = np.zeros(n + 1, dtype=np.int64)
+    for e in range(u.size):
+        if keep[e]:
+            a, b = (v[e], u[e]) if backward else (u[e], v[e])
+            deg[a + 1] += 1
+            if two_way[e]:
+                deg[b + 1] += 1
+    for i in range(n):
+        deg[i + 1] += deg[i]
+    fill = deg[:-1].copy()
+    nbr = np.empty(deg[n], dtype=np.int64)
+    cost = np.empty(deg[n], dtype=np.float64)
+    for e in range(u.size):
+        if keep[e]:
+            a, b = (v[e], u[e]) if backward else (u[e], v[e])
+            nbr[fill[a]] = b
+            cost[fill[a]] = w[e]
+            fill[a] += 1
+            if two_way[e]:
+                nbr[fill[b]] = a
+                cost[fill[b]] = w[e]
+                fill[b] += 1
+    dist = np.full(n, INF)
+    done = np.zeros(n, dtype=np.bool_)
+    dist[source] = 0.0
+    heap = [(0.0, source)]
+    while heap:
+        d, x = heapq.heappop(heap)
+        if done[x]:
+            continue
+        done[x] = True
+        for j in range(deg[x], deg[x + 1]):
+            y = nbr[j]
+            c = d + cost[j]
+            if c < dist[y]:
+                dist[y] = c
+                heapq.heappush(heap, (c, y))
+    return dist
+
+
+@njit(cache=True)
+def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float64],
+                              indptr: NDArray[np.int64], nbr: NDArray[np.int64],
+                              arc: NDArray[np.int64], arc_pbp: NDArray[np.int64], goal: int,
+                              lower: NDArray[np.float64], ends: NDArray[np.int64],
+                              offsets: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(W,)`` shortest distance from a UGV position to ``goal`` in each world of ``blocked``.
+
+    Per world an A* search backwards from ``goal`` over the *reversed* arcs (``indptr``, ``nbr``,
+    ``arc`` as :meth:`BatchedPaths._arcs` with ``reverse``; arc ``j`` has length ``hlen[arc[j]]``
+    and is unusable where it touches a PBP blocked in the world, ``arc_pbp[j]``), guided by
+    ``lower[x]``, a lower bound of the distance from the position to vertex ``x`` in every world
+    (``inf``: unreachable from it), and stopped once no vertex can improve the best total.  The
+    position is left through ``ends[i]`` at ``offsets[i]`` metres (``inf``: not that way), so a
+    world's value is ``min_i offsets[i] + dist(ends[i], goal)``: the sums of a full backward
+    search from ``goal``, added in the same order.
+    """
+    n_w = blocked.shape[0]
+    n = indptr.shape[0] - 1
+    g = np.full(n, INF)
+    settled = np.zeros(n, dtype=np.bool_)
+    touched = np.empty(n, dtype=np.int64)
+    cap = n + arc.shape[0] + 1
+    keys = np.empty(cap)
+    vals = np.empty(cap, dtype=np.int64)
+    out = np.full(n_w, INF)
+    for w in range(n_w):
+        b = blocked[w]
+        n_t = 0
+        g[goal] = 0.0
+        touched[n_t] = goal
+        n_t += 1
+        size = 0
+        if lower[goal] < INF:
+            size = _heap_push(keys, vals, size, lower[goal], goal)
+        best = INF
+        while size > 0:
+            f = keys[0]
+            x = vals[0]
+            size = _heap_pop(keys, vals, size)
+            if f >= best:
+                break
+            if settled[x]:
+                continue
+            settled[x] = True
+            gx = g[x]
+            for i in range(ends.shape[0]):
+                if ends[i] == x and offsets[i] < INF:
+                    c = offsets[i] + gx
+                    if c < best:
+                        best = c
+            for j in range(indptr[x], indptr[x + 1]):
+                k = arc_pbp[j]
+                if k >= 0 and b[k]:
+                    continue
+                y = nbr[j]
+                ng = gx + hlen[arc[j]]
+                if ng < g[y]:
+                    if g[y] == INF:
+                        touched[n_t] = y
+                        n_t += 1
+                    g[y] = ng
+                    if lower[y] < INF:
+                        size = _heap_push(keys, vals, size, ng + lower[y], y)
+        out[w] = best
+        for t in range(n_t):
+            g[touched[t]] = INF
+            settled[touched[t]] = False
+    return out
+
+
+@njit(cache=True)
+def multi_world_dijkstra_blocked(dist: NDArray[np.float64], blocked: NDArray[np.bool_],
+                                 hlen: NDArray[np.float64], indptr: NDArray[np.int64],
+                                 nbr: NDArray[np.int64], arc: NDArray[np.int64],
+                                 arc_pbp: NDArray[np.int64]) -> None:
+    """:func:`multi_world_dijkstra` with the weights of each world implied: arc ``j`` has length
+    ``hlen[arc[j]]`` and is unusable in world ``w`` where it touches a PBP blocked there
+    (``arc_pbp[j]``, -1: none; ``blocked`` (W, K)); the same sums, without a (W, H) weight array."""
+    n_w, n = dist.shape
+    cap = n + arc.shape[0] + 1
+    keys = np.empty(cap)
+    vals = np.empty(cap, dtype=np.int64)
+    for w in range(n_w):
+        d = dist[w]
+        b = blocked[w]
+        size = 0
+        for x in range(n):
+            if d[x] < INF:
+                size = _heap_push(keys, vals, size, d[x], x)
+        while size > 0:
+            dx = keys[0]
+            x = vals[0]
+            size = _heap_pop(keys, vals, size)
+            if dx > d[x]:
+                continue
+            for j in range(indptr[x], indptr[x + 1]):
+                k = arc_pbp[j]
+                if k >= 0 and b[k]:
+                    continue
+                nd = dx + hlen[arc[j]]
+                y = nbr[j]
+                if nd < d[y]:
+                    d[y] = nd
+                    size = _heap_push(keys, vals, size, nd, y)

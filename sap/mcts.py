@@ -15,6 +15,7 @@ visited one.  Costs are metres driven by the UGVs.
 
 from __future__ import annotations
 
+import gc
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -131,6 +132,10 @@ class TeamMCTS:
         self.cfg = config or MCTSConfig()
         self.paths = BatchedPaths(graph)
         self.drone_candidates = drone_candidates
+        # load the compiled search kernels now (numba reads them from its cache on first use, about
+        # half a second per process), so that the first decision is timed like the others
+        one = np.zeros((1, graph.n_pbps), dtype=bool)
+        self.paths.reach_targets(one, [0], [0])
 
     # -- tree construction -------------------------------------------------------------------
     def _ugv_actions(self, node: _Node, i: int) -> list[UgvAction]:
@@ -346,7 +351,20 @@ class TeamMCTS:
 
     def plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
         """Search from ``state`` and return the most visited joint action (its ``info``: the root's
-        estimated cost-to-go ``value`` in metres and ``tree_nodes``; times are the caller's)."""
+        estimated cost-to-go ``value`` in metres and ``tree_nodes``; times are the caller's).
+
+        Python's cyclic garbage collector is paused for the search (the tree holds no cycles; a
+        full collection over its objects stalled city-scale decisions by 0.1-0.3 s) and runs
+        again after it."""
+        paused = gc.isenabled()
+        gc.disable()
+        try:
+            return self._plan(state, rng)
+        finally:
+            if paused:
+                gc.enable()
+
+    def _plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
         cfg = self.cfg
         self.rng = rng
         self._macro_memo: dict[tuple[UgvPos, bytes, int], list[UgvAction]] = {}

@@ -18,7 +18,14 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra as sp_dijkstra
 
 from sap.graph import RoadGraph
-from sap.kernels import core_pbp_distances, core_vertex_distances, multi_world_dijkstra, multi_world_reach
+from sap.kernels import (
+    core_pbp_distances,
+    core_vertex_distances,
+    multi_world_dijkstra,
+    multi_world_dijkstra_blocked,
+    multi_world_goal_distance,
+    multi_world_reach,
+)
 from sap.status import UgvPos
 
 #: below this many PBPs distances go through the certain core (O(K^2 + n K) per world: the paper's
@@ -176,6 +183,23 @@ class BatchedPaths:
         multi_world_dijkstra(dist, np.ascontiguousarray(weights, dtype=float), indptr, nbr, arc)
         return dist
 
+    def relax_worlds(self, dist: NDArray[np.float64], blocked: NDArray[np.bool_],
+                     reverse: bool = False) -> NDArray[np.float64]:
+        """:meth:`relax` with the weights of the worlds ``blocked`` (``(W, K)``), i.e. those of
+        :func:`halfedge_weights`, read from the graph instead of a ``(W, H)`` array (same values)."""
+        g = self.graph
+        if g.hsrc.size == 0:
+            return dist
+        indptr, nbr, arc = self._arcs(reverse)
+        key = "pbp_rev" if reverse else "pbp_fwd"
+        cache: dict[str, NDArray[np.int64]] = self.__dict__.setdefault("_arc_pbp_cache", {})
+        if key not in cache:
+            cache[key] = np.ascontiguousarray(g.hpbp[arc], dtype=np.int64)
+        hlen: NDArray[np.float64] = np.ascontiguousarray(g.hlen, dtype=float)
+        multi_world_dijkstra_blocked(dist, np.ascontiguousarray(blocked, dtype=bool), hlen,
+                                     indptr, nbr, arc, cache[key])
+        return dist
+
     def relax_bf(self, dist: NDArray[np.float64], weights: NDArray[np.float64],
                  reverse: bool = False) -> NDArray[np.float64]:
         """:meth:`relax` by vectorised Bellman-Ford iterations (the reference), in place."""
@@ -216,6 +240,35 @@ class BatchedPaths:
         wanted = np.asarray(need if need is not None else [], dtype=np.int64)
         for i in range(len(targets)):
             multi_world_reach(out[i], blocked, indptr, nbr, arc_pbp, wanted)
+        return out
+
+    def position_to_target(self, blocked: NDArray[np.bool_], pos: UgvPos, target: int,
+                           lower: NDArray[np.float64]) -> NDArray[np.float64]:
+        """``(W,)`` metres from UGV position ``pos`` to ``target`` in each world: the value of
+        :func:`distance_from_position` on :meth:`to_targets_bf`'s distances (the same sums), by
+        an A* search per world that stops at the position.
+
+        ``lower`` ``(n,)``: a lower bound of the distance from ``pos`` to every vertex in all the
+        worlds (e.g. :func:`from_position` in a world where only the PBPs blocked in all of them are
+        blocked).
+        """
+        blocked = np.ascontiguousarray(np.atleast_2d(blocked), dtype=bool)
+        g = self.graph
+        if g.hsrc.size == 0:
+            return np.full(blocked.shape[0], 0.0 if pos[0] == target and pos[1] < 0 else INF)
+        indptr, nbr, arc = self._arcs(True)
+        arc_pbp = np.ascontiguousarray(g.hpbp[arc])
+        a, b, d = pos
+        if b < 0:
+            ends, offsets = [a], [0.0]
+        else:
+            length = g.length(a, b)
+            ends = [a, b]
+            offsets = [d if g.has_edge(b, a) else INF, (length - d) if g.has_edge(a, b) else INF]
+        out: NDArray[np.float64] = multi_world_goal_distance(
+            blocked, np.ascontiguousarray(g.hlen, dtype=float), indptr, nbr, arc, arc_pbp, target,
+            np.ascontiguousarray(lower, dtype=float), np.asarray(ends, dtype=np.int64),
+            np.asarray(offsets, dtype=float))
         return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:
@@ -284,11 +337,10 @@ class BatchedPaths:
         the way for targets that are PBPs)."""
         blocked = np.atleast_2d(np.asarray(blocked, dtype=bool))
         n_w = blocked.shape[0]
-        w = halfedge_weights(self.graph, blocked)
         dist = np.full((len(targets), n_w, self.graph.n), INF)
         for i, t in enumerate(targets):  # (each world's distances are its own: one target at a time)
             dist[i, :, t] = 0.0
-            self.relax(dist[i], w, reverse=True)
+            self.relax_worlds(dist[i], blocked, reverse=True)
         return dist
 
 
@@ -308,7 +360,7 @@ def from_position(paths: BatchedPaths, blocked: NDArray[np.bool_], pos: UgvPos) 
         ok_b &= graph.has_edge(a, b)
         dist[ok_a, a] = d
         dist[ok_b, b] = graph.length(a, b) - d
-    return paths.relax(dist, halfedge_weights(graph, blocked))
+    return paths.relax_worlds(dist, blocked)
 
 
 def reachable_from_position(graph: RoadGraph, reach: NDArray[np.bool_],

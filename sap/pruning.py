@@ -15,8 +15,8 @@ from numpy.typing import NDArray
 
 from sap.belief import TeamState
 from sap.graph import RoadGraph
-from sap.paths import BatchedPaths, distance_from_position, from_position
-from sap.status import UNKNOWN, UgvPos
+from sap.paths import CORE_MAX_PBPS, BatchedPaths, distance_from_position, from_position
+from sap.status import BLOCKED, UNKNOWN, UgvPos
 from sap.transition import ugv_xy
 from sap.worlds import UNREACHABLE_PENALTY, sample_blocked
 
@@ -28,20 +28,29 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
                  rng: np.random.Generator, samples: int = 1000,
                  paths: BatchedPaths | None = None,
-                 penalty: float = UNREACHABLE_PENALTY) -> NDArray[np.float64]:
+                 penalty: float = UNREACHABLE_PENALTY,
+                 capped: bool | None = None) -> NDArray[np.float64]:
     """``(K,)`` value change ``v_c`` (metres) of every PBP for one UGV at ``pos`` heading to ``goal``.
 
     ``V(b | e blocked)`` and ``V(b | e open)`` are means over ``samples`` realisations of the other
-    unknown PBPs of the shortest-path cost from ``pos`` to ``goal`` (``penalty`` where unreachable).
-    Both values are evaluated on the same realisations (paired), all edges and samples at once:
-    from the distances to the goal and from the robot in each sampled world, forcing ``e`` open is a
-    minimum over the paths through ``e``; forcing it blocked needs a new shortest path only in the
-    worlds where ``e`` is open and on a shortest path, and those are batched together.  Clipped at
-    0; exactly 0 for PBPs whose status is known (p in {0, 1} or observed).  The PBPs of a hazard
-    group are forced together and share the group's value.  This is also the label generator of
-    the learned predictor.
+    unknown PBPs of the shortest-path cost from ``pos`` to ``goal``.  Both values are evaluated on
+    the same realisations (paired), all edges and samples at once: from the distances to the goal
+    and from the robot in each sampled world, forcing ``e`` open is a minimum over the paths through
+    ``e``; forcing it blocked needs a new shortest path only in the worlds where ``e`` is open and
+    on a shortest path, and those are batched together.  Clipped at 0; exactly 0 for PBPs whose
+    status is known (p in {0, 1} or observed).  The PBPs of a hazard group are forced together and
+    share the group's value.  This is also the label generator of the learned predictor.
+
+    ``capped`` (the paper-era estimator, Table 1): every cost counts ``min(cost, penalty)`` (so
+    ``penalty`` where unreachable).  On a city a route is longer than the 500 m cap and every
+    ``v_c`` would be 0, so uncapped: the mean over the pairs in which the UGV reaches its goal
+    both ways of the cost difference (a world in which it does not is not one the mission can be
+    in).  ``None``: capped on graphs with fewer than :data:`~sap.paths.CORE_MAX_PBPS` PBPs (the
+    paper's), uncapped from there on.
     """
     paths = paths or BatchedPaths(graph)
+    if capped is None:
+        capped = graph.n_pbps < CORE_MAX_PBPS
     out = np.zeros(graph.n_pbps)
     unknown = np.flatnonzero(status == UNKNOWN)
     if unknown.size == 0 or samples <= 0:
@@ -52,56 +61,66 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     from_pos = from_position(paths, worlds, pos)
     sp = distance_from_position(graph, to_goal, pos)
     a, b, d = pos
-    recompute: list[tuple[int, NDArray[np.intp]]] = []
-    sp_open_all: dict[int, NDArray[np.float64]] = {}
-    sp_blk_all: dict[int, NDArray[np.float64]] = {}
-    vias: dict[int, NDArray[np.float64]] = {}
-    for k in unknown:
-        u, v = (int(x) for x in graph.pbp_ends[k])
-        node = n + int(k)
-        h = float(graph.pbp_half[k])
-        via = from_pos[:, u] + 2 * h + to_goal[:, v]
-        if not graph.pbp_oneway[k]:
-            via = np.minimum(via, from_pos[:, v] + 2 * h + to_goal[:, u])
-        if b >= 0 and node in (a, b):  # the UGV is on this road, next to the PBP
+    ends = np.asarray(graph.pbp_ends, dtype=np.int64).reshape(-1, 2)[unknown]
+    us, vs = ends[:, 0], ends[:, 1]
+    half = np.asarray(graph.pbp_half, dtype=float)[unknown]
+    two_way = ~graph.pbp_oneway[unknown]
+    # (W, U) the shortest route through each unknown PBP (the same sums as one PBP at a time)
+    via = from_pos[:, us] + 2 * half + to_goal[:, vs]
+    back = from_pos[:, vs[two_way]] + 2 * half[two_way] + to_goal[:, us[two_way]]
+    via[:, two_way] = np.minimum(via[:, two_way], back)
+    col = {int(k): c for c, k in enumerate(unknown)}
+    if b >= 0:
+        for node in (a, b):
+            k = node - n
+            if node < n or k not in col:
+                continue
+            # the UGV is on this road, next to the PBP
             other_end = b if node == a else a
+            u, v = (int(x) for x in graph.pbp_ends[k])
             if not (graph.pbp_oneway[k] and other_end == v):  # (no way back up a one-way road)
                 to_pbp = d if node == a else graph.length(a, b) - d
                 far = v if other_end == u else u
-                via = np.minimum(via, to_pbp + h + to_goal[:, far])
-        vias[int(k)] = via
+                via[:, col[k]] = np.minimum(via[:, col[k]], to_pbp + float(graph.pbp_half[k])
+                                            + to_goal[:, far])
     # a hazard group is opened or blocked as a whole: its value is that of the group, for each PBP
-    for k in unknown:
-        mates = graph.mates(int(k))
-        if mates[0] != k:
-            continue
-        via = vias[int(k)]
-        for m in mates[1:]:
-            via = np.minimum(via, vias[m])
-        blk = worlds[:, k]
-        sp_open = np.where(blk, np.minimum(sp, via), sp)
-        sp_blk = sp.copy()
-        on_path = ~blk & (via <= sp + 1e-9) & np.isfinite(sp)
-        if on_path.any():
-            recompute.append((int(k), np.flatnonzero(on_path)))
-        sp_open_all[int(k)] = sp_open
-        sp_blk_all[int(k)] = sp_blk
-    if recompute:
-        rows = np.concatenate([w for _, w in recompute])
-        forced = worlds[rows].copy()
-        at = 0
-        for pbp, w in recompute:
-            forced[at:at + w.size][:, graph.mates(pbp)] = True
-            at += w.size
-        again = distance_from_position(graph, paths.to_targets(forced, [goal])[0], pos)
-        start = 0
-        for pbp, w in recompute:
-            sp_blk_all[pbp][w] = again[start:start + w.size]
-            start += w.size
-    for pbp in sp_open_all:
-        hi = np.minimum(sp_blk_all[pbp], penalty)
-        lo = np.minimum(sp_open_all[pbp], penalty)
-        out[graph.mates(pbp)] = max(0.0, float(hi.mean() - lo.mean()))
+    leaders = [int(k) for k in unknown if graph.mates(int(k))[0] == k]
+    lcols = np.asarray([col[k] for k in leaders], dtype=np.intp)
+    lvia = via[:, lcols]
+    for c, k in enumerate(leaders):
+        for m in graph.mates(k)[1:]:
+            lvia[:, c] = np.minimum(lvia[:, c], via[:, col[m]])
+    blk = worlds[:, leaders]
+    spc = sp[:, None]
+    sp_open = np.where(blk, np.minimum(spc, lvia), spc)
+    sp_blk = np.repeat(spc, len(leaders), axis=1)
+    on_path = ~blk & (lvia <= spc + 1e-9) & np.isfinite(spc)
+    wrows, wcols = np.nonzero(on_path.T)  # grouped by leader
+    if wrows.size:
+        forced = worlds[wcols].copy()
+        for c, k in enumerate(leaders):
+            sel = wrows == c
+            if sel.any():
+                forced[np.ix_(np.flatnonzero(sel), np.asarray(graph.mates(k)))] = True
+        if graph.n_pbps >= CORE_MAX_PBPS:  # city scale: a search per world that stops at pos
+            lower = from_position(paths, status == BLOCKED, pos)[0]
+            again = paths.position_to_target(forced, pos, goal, lower)
+            sp_rows = sp[wcols]
+            # blocking a PBP never shortens the route; a tie within rounding is no change at all
+            again = np.where(again <= sp_rows + 1e-9 * np.maximum(sp_rows, 1.0), sp_rows, again)
+        else:
+            again = distance_from_position(graph, paths.to_targets(forced, [goal])[0], pos)
+        sp_blk[wcols, wrows] = again
+    if capped:
+        hi = np.ascontiguousarray(np.minimum(sp_blk, penalty).T)
+        lo = np.ascontiguousarray(np.minimum(sp_open, penalty).T)
+        value = hi.mean(axis=1) - lo.mean(axis=1)
+    else:
+        ok = np.isfinite(sp_blk) & np.isfinite(sp_open)
+        diff = np.where(ok, sp_blk, 0.0) - np.where(ok, sp_open, 0.0)
+        value = diff.sum(axis=0) / np.maximum(ok.sum(axis=0), 1)
+    for c, k in enumerate(leaders):
+        out[graph.mates(k)] = max(0.0, float(value[c]))
     return out
 
 

@@ -29,6 +29,11 @@ UNREACHABLE_PENALTY = 500.0
 #: a pool reuses the last decision's worlds on graphs with at least this many PBPs (below it every
 #: decision draws afresh, as the paper's small graphs always did)
 REUSE_MIN_PBPS = 64
+#: on such graphs fresh rejection draws stop after this many per particle once :data:`MIN_SEEDS`
+#: solvable worlds are in hand; the rest of the pool is filled by :meth:`WorldPool._mcmc_fill`
+SEED_DRAWS = 4
+#: solvable worlds wanted (independent draws) before the pool is filled by MCMC moves
+MIN_SEEDS = 32
 
 
 
@@ -43,6 +48,18 @@ def sample_blocked(graph: RoadGraph, status: NDArray[np.int8], rng: np.random.Ge
     blocked[:, status == BLOCKED] = True
     blocked[:, status == OPEN] = False
     return blocked
+
+
+def distinct_rows(worlds: NDArray[np.bool_]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """``(first, inverse)``: a row index of each distinct world of ``(W, K)`` ``worlds``, and for
+    each row which of them it is (``worlds[first][inverse] == worlds``); rows compared bit-packed."""
+    if worlds.shape[1] == 0 or worlds.shape[0] == 0:
+        n = min(worlds.shape[0], 1)
+        return np.arange(n, dtype=np.intp), np.zeros(worlds.shape[0], dtype=np.intp)
+    packed = np.ascontiguousarray(np.packbits(worlds, axis=1))
+    keys = packed.view(np.dtype((np.void, max(packed.shape[1], 1)))).ravel()
+    _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+    return first, inverse.ravel()
 
 
 def reachable(graph: RoadGraph, blocked: NDArray[np.bool_], pos: UgvPos, goal: int) -> bool:
@@ -106,18 +123,22 @@ class WorldPool:
         have = 0
         drawn = 0
         batch = count
+        prev_rows = np.zeros(0, dtype=np.int64)
         if previous is not None and self._reusable(previous):
             prev = previous.draws
             agree = prev[:, status == BLOCKED].all(axis=1) & ~prev[:, status == OPEN].any(axis=1)
             rows = np.flatnonzero(agree)
-            rows = rows[self._solvable(paths, prev[rows])][:count]
+            prev_rows = rows = rows[self._solvable(paths, prev[rows])][:count]
             kept_b.append(prev[rows])
             have = drawn = int(rows.size)
             batch = max(count - have, 16)
         self.reused = have
         # rejection by reachability alone (exactly where the distances would be infinite); the
         # distances are computed once, for the worlds kept (each world's are its own)
+        large = graph.n_pbps >= REUSE_MIN_PBPS
         while have < count and drawn < max_draws * count:
+            if large and have >= MIN_SEEDS and drawn >= SEED_DRAWS * count:
+                break
             fresh = sample_blocked(graph, status, rng, batch)
             drawn += batch
             ok = self._solvable(paths, fresh)
@@ -126,16 +147,23 @@ class WorldPool:
             # draw more at once when solvable worlds are rare
             rate = max(have / drawn, 1.0 / (4 * count))
             batch = int(min(max((count - have) / rate * 1.2, 16), 8 * count))
+        #: distances of :attr:`draws` (``(G, D, n)``), kept for the next decision's pool
+        self.draw_dist: NDArray[np.float64] = np.zeros((len(self.goals), 0, graph.n))
         if have == 0:
             # no solvable world found: keep unsolvable ones, charged UNREACHABLE_PENALTY
             blocked = fresh
+            dist = self._distances(paths, blocked)
         else:
             blocked = np.concatenate(kept_b)[:count]
-            self.draws = blocked  # independent draws of the conditional law
+            if large and have < count:
+                blocked = self._mcmc_fill(paths, blocked, count, rng)
+                have = int(blocked.shape[0])
+            self.draws = blocked  # draws of the conditional law
+            self.draw_dist = dist = self._distances(paths, blocked, previous, prev_rows)
             if have < count:  # i.i.d. from the same conditional law: resample with replacement
                 idx = rng.integers(0, blocked.shape[0], size=count)
                 blocked = blocked[idx]
-        dist = paths.to_targets(blocked, self.goals)
+                dist = dist[:, idx]
         self.solvable_rate = have / max(drawn, 1)
         self.blocked: NDArray[np.bool_] = blocked
         self.dist: NDArray[np.float64] = dist
@@ -147,6 +175,74 @@ class WorldPool:
             if finite.size:
                 self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
         self.unknown = status == UNKNOWN
+
+    def _distances(self, paths: BatchedPaths, blocked: NDArray[np.bool_],
+                   previous: WorldPool | None = None,
+                   rows: NDArray[np.int64] | None = None) -> NDArray[np.float64]:
+        """``(G, W, n)`` metres to the goals in each world of ``blocked``.
+
+        A world's distances depend on the world alone: the first ``len(rows)`` worlds, which are
+        ``previous.draws[rows]``, take ``previous``'s distances to the goals it shared; the others
+        are searched once per distinct world.
+        """
+        n_w = blocked.shape[0]
+        out = np.empty((len(self.goals), n_w, self.graph.n))
+        start = 0 if rows is None or previous is None else int(rows.size)
+        shared = {g: i for i, g in enumerate(previous.goals)} if start and previous else {}
+        old_gi = [gi for gi, g in enumerate(self.goals) if g in shared]
+        new_gi = [gi for gi, g in enumerate(self.goals) if g not in shared]
+        for gi in old_gi:
+            out[gi, :start] = previous.draw_dist[shared[self.goals[gi]]][rows]  # type: ignore[union-attr]
+        groups = [(old_gi, start), (new_gi, 0)]
+        for gis, lo in groups:
+            if not gis or lo >= n_w:
+                continue
+            part = blocked[lo:]
+            goals = [self.goals[gi] for gi in gis]
+            first, inverse = distinct_rows(part)
+            if first.size == part.shape[0]:
+                out[gis, lo:] = paths.to_targets(part, goals)
+            else:
+                out[gis, lo:] = paths.to_targets(part[first], goals)[:, inverse]
+        return out
+
+    def _mcmc_fill(self, paths: BatchedPaths, seeds: NDArray[np.bool_], count: int,
+                   rng: np.random.Generator, max_steps: int = 8) -> NDArray[np.bool_]:
+        """Grow ``seeds`` (draws of the conditional law) to ``count`` worlds by Metropolis chains.
+
+        One chain per missing world starts at a seed chosen uniformly.  A step proposes to redraw
+        a random subset of the unknown hazard groups (each with probability ``q``) from their
+        prior; it moves iff the proposed world is solvable, else the chain stays.  The proposal is
+        reversible with respect to the prior, so for the law "prior conditioned on solvable" the
+        Metropolis acceptance ratio is exactly that indicator: a chain started at a draw of the law
+        stays distributed by it, and each chain's final state is again a draw of it (correlated with
+        its seed, where resampling with replacement would copy it).  The chains step until nine in
+        ten have moved at least once, or ``max_steps``; ``q`` adapts between steps towards an
+        acceptance of about one half.
+        """
+        g = self.graph
+        unknown_groups = np.unique(g.pbp_group[self.status == UNKNOWN]) if g.grouped else \
+            np.flatnonzero(self.status == UNKNOWN)
+        n = count - int(seeds.shape[0])
+        if unknown_groups.size == 0 or n <= 0:
+            return seeds
+        n_groups = g.n_groups if g.grouped else g.n_pbps
+        chains = seeds[rng.integers(0, seeds.shape[0], size=n)]
+        moved = np.zeros(n, dtype=bool)
+        q = min(1.0, 8.0 / unknown_groups.size)
+        for _ in range(max_steps):
+            redraw = np.zeros((n, n_groups), dtype=bool)
+            redraw[:, unknown_groups] = rng.random((n, unknown_groups.size)) < q
+            mask = redraw[:, g.pbp_group] if g.grouped else redraw
+            proposal = np.where(mask, sample_blocked(g, self.status, rng, n), chains)
+            ok = self._solvable(paths, proposal) & mask.any(axis=1)
+            chains[ok] = proposal[ok]
+            moved |= ok
+            if moved.mean() >= 0.9:
+                break
+            rate = float(ok.mean())
+            q = min(1.0, q * 2.0) if rate > 0.7 else (q / 2.0 if rate < 0.3 else q)
+        return np.concatenate([seeds, chains])
 
     def _reusable(self, previous: WorldPool) -> bool:
         """Whether ``previous`` is this mission's last pool and its worlds may be kept (see

@@ -36,8 +36,8 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
+
+from sap.kernels import road_dijkstra
 
 #: Cap of every distance feature, in units of the optimistic start-goal distance.
 CAP = 4.0
@@ -48,15 +48,6 @@ CAP_NODE_EXTRA = 1
 CAP_EDGE_EXTRA = 3
 
 
-def _arcs(n: int, src: NDArray[np.int64], dst: NDArray[np.int64],
-          w: NDArray[np.float64]) -> csr_matrix:
-    """The ``(n, n)`` arc matrix; of parallel arcs the shortest (a sparse matrix would add them)."""
-    order = np.lexsort((w, dst, src))
-    src, dst, w = src[order], dst[order], w[order]
-    first = np.r_[True, (src[1:] != src[:-1]) | (dst[1:] != dst[:-1])]
-    return csr_matrix((w[first], (src[first], dst[first])), shape=(n, n))
-
-
 def _dist(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
           keep: NDArray[np.bool_], sources: list[int],
           oneway: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
@@ -64,22 +55,16 @@ def _dist(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.floa
     row 1 (if any) *to* ``sources[1]``.
 
     Without one-way roads (``oneway`` None or all False) both rows are undirected distances from
-    their source; a one-way road is driven from ``u`` to ``v`` only.
+    their source; a one-way road is driven from ``u`` to ``v`` only.  Zero lengths count as 1e-9.
     """
-    if not keep.any():
-        out = np.full((len(sources), n), np.inf)
-        out[np.arange(len(sources)), sources] = 0.0
-        return out
-    uk, vk, wk = u[keep], v[keep], np.maximum(w[keep], 1e-9)  # csgraph drops explicit zeros
+    wk = np.maximum(w, 1e-9)
     if oneway is None or not oneway[keep].any():
-        mat = _arcs(n, np.r_[uk, vk], np.r_[vk, uk], np.r_[wk, wk])
-        dist: NDArray[np.float64] = dijkstra(mat, directed=True, indices=sources)
-        return dist
-    back = ~oneway[keep]
-    mat = _arcs(n, np.r_[uk, vk[back]], np.r_[vk, uk[back]], np.r_[wk, wk[back]])
-    rows = [dijkstra(mat, directed=True, indices=sources[:1])[0]]
-    if len(sources) > 1:  # to the second source: forward distances in the reversed graph
-        rows.append(dijkstra(mat.T.tocsr(), directed=True, indices=sources[1:2])[0])
+        two_way = np.ones(u.size, dtype=bool)
+        return np.stack([road_dijkstra(n, u, v, wk, keep, two_way, s, False) for s in sources])
+    two_way = ~oneway
+    rows = [road_dijkstra(n, u, v, wk, keep, two_way, sources[0], False)]
+    if len(sources) > 1:  # to the second source
+        rows.append(road_dijkstra(n, u, v, wk, keep, two_way, sources[1], True))
     return np.stack(rows)
 
 

@@ -1,0 +1,180 @@
+"""City-scale machinery (issue 15, item 3): the world pool's Metropolis fill, the uncapped value
+change, and the compiled searches against their references, at exact values where derivable."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from sap.gnn.data import delaunay_graph
+from sap.gnn.features import _dist
+from sap.graph import RoadGraph, build_graph
+from sap.paths import (
+    CORE_MAX_PBPS,
+    BatchedPaths,
+    distance_from_position,
+    from_position,
+    halfedge_weights,
+)
+from sap.pruning import value_change
+from sap.scenario import scenario_from_dict
+from sap.status import at_node
+from sap.worlds import REUSE_MIN_PBPS, WorldPool, distinct_rows, sample_blocked
+
+
+def _with_spurs(nodes: list[dict[str, Any]], edges: list[dict[str, Any]], spurs: int,
+                p: float = 0.5) -> RoadGraph:
+    """The graph of ``nodes``/``edges`` (UGV s -> t) plus ``spurs`` uncertain dead ends at ``s``
+    (50 m, blocking probability ``p``): PBPs that no route uses."""
+    nodes = list(nodes)
+    edges = list(edges)
+    for i in range(spurs):
+        nodes.append({"id": f"x{i}", "x": -50.0 * np.cos(i / spurs * np.pi),
+                      "y": -50.0 * np.sin(i / spurs * np.pi) - 1.0})
+        edges.append({"u": "s", "v": f"x{i}", "p": p, "length": 50.0})
+    return build_graph(scenario_from_dict({"nodes": nodes, "edges": edges,
+                                           "ugvs": [{"start": "s", "goal": "t"}],
+                                           "uavs": [{"start": "s"}]}))
+
+
+def _two_serial_routes() -> RoadGraph:
+    """s -> t by route A (5 uncertain roads in series, p = 0.5) or route B (the same), 60 spurs:
+    solvable with probability 1 - (31/32)^2; given that, route A is open with probability
+    (1/32) / (1 - (31/32)^2) = 0.5079."""
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "t", "x": 600, "y": 0}]
+    edges = []
+    for r, y in (("a", 100), ("b", -100)):
+        prev = "s"
+        for i in range(1, 5):
+            nodes.append({"id": f"{r}{i}", "x": 120 * i, "y": y})
+            edges.append({"u": prev, "v": f"{r}{i}", "p": 0.5})
+            prev = f"{r}{i}"
+        edges.append({"u": prev, "v": "t", "p": 0.5})
+    return _with_spurs(nodes, edges, 60)
+
+
+def test_metropolis_fill_keeps_the_conditional_law() -> None:
+    g = _two_serial_routes()
+    assert g.n_pbps >= REUSE_MIN_PBPS
+    y = g.xy[g.n_vertices:, 1]  # the PBPs' heights: route A above, B below, spurs in between
+    route_a, route_b = np.flatnonzero(y >= 49), np.flatnonzero(y <= -49)
+    spurs = np.flatnonzero((y > -49) & (y < 0))
+    assert len(route_a) == len(route_b) == 5 and len(spurs) == 60
+    paths = BatchedPaths(g)
+    status = g.initial_status()
+    s, t = 0, 1
+    count = 4000
+    pool = WorldPool(g, paths, status, [at_node(s)], [t], [True], count, np.random.default_rng(1))
+    worlds = pool.blocked
+    assert worlds.shape == (count, g.n_pbps)
+    # every world is solvable: one of the two routes wholly open
+    a_open = ~worlds[:, route_a].any(axis=1)
+    b_open = ~worlds[:, route_b].any(axis=1)
+    assert (a_open | b_open).all()
+    # fewer than 1 in 10 draws is solvable: the rejection phase found some hundreds, the chains
+    # the rest, and they are new worlds (resampling with replacement would repeat the seeds)
+    first, _ = distinct_rows(worlds)
+    assert first.size > 0.95 * count
+    # the law of the chains is the conditional law: P(A open | solvable) = 0.5079 (4000 correlated
+    # draws: within 0.05), the spurs unaffected (0.5)
+    assert abs(a_open.mean() - 0.5079) < 0.05
+    assert abs(worlds[:, spurs].mean() - 0.5) < 0.02
+
+
+def _long_two_routes(spurs: int) -> RoadGraph:
+    """s -> t: route A 1000 m (one uncertain road of 2 x 500 m, p = 0.5), route B 1600 m certain."""
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "t", "x": 1000, "y": 0},
+             {"id": "m", "x": 1000, "y": 300}, {"id": "a", "x": 500, "y": 0}]
+    edges = [{"u": "s", "v": "a", "length": 500.0},
+             {"u": "a", "v": "t", "length": 500.0, "p": 0.5},
+             {"u": "s", "v": "m", "length": 800.0},
+             {"u": "m", "v": "t", "length": 800.0}]
+    return _with_spurs(nodes, edges, spurs)
+
+
+def test_value_change_on_routes_longer_than_the_cap() -> None:
+    """Blocking route A costs the 600 m detour in every world; the paper's estimator, which
+    charges min(cost, 500 m), sees nothing."""
+    g = _long_two_routes(CORE_MAX_PBPS)
+    assert g.n_pbps > CORE_MAX_PBPS
+    status = g.initial_status()
+    k = int(np.argmax(g.pbp_p * (np.asarray(g.pbp_ends)[:, 1] == 1)))  # the road a-t
+    assert tuple(g.pbp_ends[k]) in ((3, 1), (1, 3))
+    vc = value_change(g, status, at_node(0), 1, np.random.default_rng(0), 400)
+    assert vc[k] == 600.0
+    assert (np.delete(vc, k) == 0.0).all()
+    capped = value_change(g, status, at_node(0), 1, np.random.default_rng(0), 400, capped=True)
+    assert (capped == 0.0).all()
+    # the same road on a paper-size graph: capped by default (Table 1's estimator)
+    small = _long_two_routes(3)
+    assert small.n_pbps < CORE_MAX_PBPS
+    assert (value_change(small, small.initial_status(), at_node(0), 1,
+                         np.random.default_rng(0), 400) == 0.0).all()
+
+
+def _city() -> tuple[RoadGraph, BatchedPaths]:
+    g = build_graph(delaunay_graph(np.random.default_rng(3), 120))
+    assert g.n_pbps >= CORE_MAX_PBPS
+    return g, BatchedPaths(g)
+
+
+def test_compiled_world_searches_equal_their_references() -> None:
+    g, paths = _city()
+    rng = np.random.default_rng(5)
+    worlds = sample_blocked(g, g.initial_status(), rng, 60)
+    # distances with the weights read from the graph = with the (W, H) weight array
+    seeds = np.full((60, g.n), np.inf)
+    seeds[:, 7] = 0.0
+    ref = paths.relax(seeds.copy(), halfedge_weights(g, worlds), reverse=True)
+    assert np.array_equal(paths.relax_worlds(seeds.copy(), worlds, reverse=True), ref)
+    # the A* from a position, stopped there = the full backward search, value for value
+    goal = g.n_vertices - 1
+    full = paths.to_targets_bf(worlds, [goal])[0]
+    for pos in [at_node(0), at_node(11)] + [(int(g.hsrc[h]), int(g.hdst[h]), 0.3 * g.hlen[h])
+                                            for h in (0, 5, 40, 77)]:
+        lower = from_position(paths, np.zeros(g.n_pbps, dtype=bool), pos)[0]
+        got = paths.position_to_target(worlds, pos, goal, lower)
+        assert np.array_equal(got, distance_from_position(g, full, pos)), pos
+
+
+def test_road_distances_equal_scipy() -> None:
+    """The GNN inputs' compiled Dijkstra against scipy's on random graphs with parallel roads,
+    zero lengths and one-way roads."""
+    rng = np.random.default_rng(0)
+    for t in range(300):
+        n = int(rng.integers(2, 30))
+        e = int(rng.integers(1, 60))
+        u = rng.integers(0, n, e).astype(np.int64)
+        v = rng.integers(0, n, e).astype(np.int64)
+        w = np.round(rng.random(e) * 100, 1)
+        w[rng.random(e) < 0.05] = 0.0
+        keep = rng.random(e) < 0.8
+        oneway = rng.random(e) < 0.3 if t % 2 else None
+        src = [int(rng.integers(0, n)), int(rng.integers(0, n))]
+        got = _dist(n, u, v, w, keep, src, oneway)
+        wk = np.maximum(w, 1e-9)
+        fwd = keep
+        back = keep if oneway is None else keep & ~oneway
+        rows = np.r_[u[fwd], v[back]]
+        cols = np.r_[v[fwd], u[back]]
+        ww = np.r_[wk[fwd], wk[back]]
+        mat = np.full((n, n), np.inf)
+        np.minimum.at(mat, (rows, cols), ww)
+        sparse = csr_matrix(np.where(np.isfinite(mat), mat, 0.0))
+        ref0 = dijkstra(sparse, directed=True, indices=src[0])
+        ref1 = dijkstra(sparse.T.tocsr() if oneway is not None else sparse, directed=True,
+                        indices=src[1])
+        assert np.array_equal(got[0], ref0) and np.array_equal(got[1], ref1), t
+
+
+def test_distinct_rows() -> None:
+    rng = np.random.default_rng(1)
+    for k in (0, 1, 8, 9, 200):
+        a = rng.random((50, k)) < 0.1
+        a = a[rng.integers(0, 50, 90)]
+        first, inverse = distinct_rows(a)
+        assert (a[first][inverse] == a).all()
+        assert first.size == np.unique(a, axis=0).shape[0]
