@@ -7,8 +7,9 @@ Run folder (``--out DIR``):
 - ``summary.json``: costs (m), times (s), decisions, plan / AP times, blocked PBPs found;
 - ``trajectory.png``: the map with the UGV and UAV paths and the PBPs by status;
 - ``fcd.xml``: SUMO's floating-car data of the UGVs, with ``replay.sumocfg``, ``replay.add.xml``
-  (PBPs by status, UAV flights) and ``gui-settings.xml`` to replay the mission in sumo-gui:
-  ``sumo-gui -c DIR/replay.sumocfg``;
+  (PBPs by status, UAV flights), ``replay-fcd.xml`` (the FCD cut into legs SUMO can route: a UGV
+  that turned back is a new replay vehicle ``ugv0.1`` after it) and ``gui-settings.xml`` to
+  replay the mission in sumo-gui: ``sumo-gui -c DIR/replay.sumocfg``;
 - ``ATTRIBUTION.txt``: the ODbL notice (and source extract), only for networks imported from
   OpenStreetMap.
 
@@ -39,6 +40,7 @@ import numpy as np
 
 from cosim.mission import UGV_TYPE, CosimConfig, CosimEvent, MissionResult
 from cosim.pipeline import Prepared, execute, prepare_run
+from cosim.replay_fcd import split_legs
 from cosim.rows import result_row
 from cosim.trajectory_plot import trajectory_png
 from networks.sumo_net import NetGraph, read_net
@@ -303,6 +305,10 @@ def _attribution_text(net_name: str, source: str) -> str:
     return "\n".join(lines) + "\n"
 
 
+#: the replay's copy of ``fcd.xml``, each UGV cut into routable legs (:mod:`cosim.replay_fcd`)
+REPLAY_FCD = "replay-fcd.xml"
+
+
 def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float) -> None:
     """sumo-gui replay: ``replay.sumocfg`` + ``replay.add.xml`` + ``gui-settings.xml``."""
     add = ET.Element("additional")
@@ -356,7 +362,11 @@ def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float
     proc = ET.SubElement(cfg, "processing")
     ET.SubElement(proc, "route-steps", value=str(math.ceil(horizon)))
     dev = ET.SubElement(cfg, "device")
-    ET.SubElement(dev, "device.fcd-replay.file", value="fcd.xml")
+    fcd = "fcd.xml"
+    if (out / fcd).is_file():  # legs SUMO can route (see cosim.replay_fcd)
+        split_legs(out / fcd, out / REPLAY_FCD, ng.successors)
+        fcd = REPLAY_FCD
+    ET.SubElement(dev, "device.fcd-replay.file", value=fcd)
     gui_el = ET.SubElement(cfg, "gui_only")
     ET.SubElement(gui_el, "gui-settings-file", value="gui-settings.xml")
     ET.ElementTree(cfg).write(out / "replay.sumocfg", encoding="utf-8", xml_declaration=True)

@@ -3,10 +3,11 @@ line naming the element, what sumolib would crash on or read wrongly."""
 
 from __future__ import annotations
 
+import gzip
 import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
-from typing import Literal, NoReturn, overload
+from typing import IO, Literal, NoReturn, overload
 
 from networks.sumo_tools import NetworkError
 
@@ -227,26 +228,48 @@ def check_net_file(path: Path) -> None:
     if path.is_dir():
         raise NetworkError(f"network path is a directory, not a .net.xml file: {path}")
     check = _NetChecker(path.name)
-    problem: NetworkError | None = None  # the first one; a file that is not XML at all says so first
+    problem: NetworkError | None = None
+    with path.open("rb") as raw:
+        gzipped = raw.read(2) == b"\x1f\x8b"  # a .net.xml.gz, which SUMO and sumolib read as it is
     try:
-        root_seen = False
-        for event, elem in ET.iterparse(path, events=("start", "end")):
-            if event == "start" and not root_seen:
-                if elem.tag != "net":
-                    raise NetworkError(f"{path.name} is not a SUMO network (root element <{elem.tag}>)")
-                root_seen = True
-            if problem is None:
-                try:
-                    if event == "start":
-                        check.start(elem)
-                    else:
-                        check.end(elem)
-                except NetworkError as exc:
-                    problem = exc
-            if event == "end":
-                elem.clear()  # keep memory flat on large networks
-    except ET.ParseError as exc:
+        with (gzip.open(path, "rb") if gzipped else path.open("rb")) as fh:
+            _iterate(fh, path, check)
+    except (ET.ParseError, OSError, EOFError) as exc:
         raise NetworkError(f"{path.name} is not valid XML ({exc})") from None
+    except _Problem as found:
+        problem = found.error
     if problem is not None:
         raise problem
     check.finish()
+
+
+class _Problem(Exception):
+    """The first problem :func:`_iterate` found (it reads on to see whether the file is XML)."""
+
+    def __init__(self, error: NetworkError) -> None:
+        super().__init__(str(error))
+        self.error = error
+
+
+def _iterate(fh: IO[bytes] | gzip.GzipFile, path: Path, check: _NetChecker) -> None:
+    """Feed ``check`` the elements of the network read from ``fh``; raises :class:`_Problem` with the
+    first problem once the whole file has parsed (a file that is not XML at all says so first)."""
+    problem: NetworkError | None = None
+    root_seen = False
+    for event, elem in ET.iterparse(fh, events=("start", "end")):
+        if event == "start" and not root_seen:
+            if elem.tag != "net":
+                raise NetworkError(f"{path.name} is not a SUMO network (root element <{elem.tag}>)")
+            root_seen = True
+        if problem is None:
+            try:
+                if event == "start":
+                    check.start(elem)
+                else:
+                    check.end(elem)
+            except NetworkError as exc:
+                problem = exc
+        if event == "end":
+            elem.clear()  # keep memory flat on large networks
+    if problem is not None:
+        raise _Problem(problem)

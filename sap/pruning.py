@@ -25,6 +25,18 @@ from sap.worlds import UNREACHABLE_PENALTY, sample_blocked
 PRUNINGS = ("none", "dap", "iap", "liap")
 
 
+def capped_estimator(graph: RoadGraph) -> bool:
+    """Whether :func:`value_change` charges ``min(cost, penalty)`` on ``graph`` by default: on
+    graphs with fewer than :data:`~sap.paths.CORE_MAX_PBPS` PBPs (the paper's, Table 1)."""
+    return graph.n_pbps < CORE_MAX_PBPS
+
+
+def estimator_penalty(graph: RoadGraph) -> float:
+    """The cost cap (metres) of :func:`value_change`'s default on ``graph``: ``inf`` where it is
+    uncapped.  The learned predictor is told it (its ``"cities"`` inputs)."""
+    return UNREACHABLE_PENALTY if capped_estimator(graph) else float("inf")
+
+
 def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
                  rng: np.random.Generator, samples: int = 1000,
                  paths: BatchedPaths | None = None,
@@ -50,7 +62,7 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     """
     paths = paths or BatchedPaths(graph)
     if capped is None:
-        capped = graph.n_pbps < CORE_MAX_PBPS
+        capped = capped_estimator(graph)
     out = np.zeros(graph.n_pbps)
     unknown = np.flatnonzero(status == UNKNOWN)
     if unknown.size == 0 or samples <= 0:

@@ -178,3 +178,26 @@ def test_distinct_rows() -> None:
         first, inverse = distinct_rows(a)
         assert (a[first][inverse] == a).all()
         assert first.size == np.unique(a, axis=0).shape[0]
+
+
+def test_gnn_inputs_without_a_cost_cap() -> None:
+    """Uncapped (penalty inf): the room below the cap is CAP wherever a route exists, never NaN,
+    and every other input is the capped one's."""
+    from sap.gnn.features import CAP, path_features
+    from sap.gnn.model import graph_tensors
+    from sap.pruning import estimator_penalty
+
+    g, _ = _city()
+    assert estimator_penalty(g) == float("inf")
+    gt = graph_tensors(g, g.initial_status())
+    ea = gt.edge_attr.numpy().astype(float)
+    args = (g.n_vertices, gt.edge_index.numpy(), ea[:, 0], ea[:, 1], 0, g.n_vertices - 1,
+            gt.oneway)
+    node, edge = path_features(*args, penalty=float("inf"))
+    capped_node, capped_edge = path_features(*args, penalty=1e6)
+    assert np.isfinite(node).all() and np.isfinite(edge).all()
+    assert (node[:, -1] == CAP).all()
+    assert np.array_equal(node[:, :-1], capped_node[:, :-1])
+    assert np.array_equal(edge[:, :5], capped_edge[:, :5])
+    assert np.array_equal(edge[:, 6], capped_edge[:, 6])  # the detours' slack
+    assert set(np.unique(edge[:, 5])) <= {0.0, np.float32(CAP)}

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gzip
 import itertools
 import json
 import math
@@ -222,6 +223,9 @@ def test_bundled_nets_are_the_environments() -> None:
     (lambda d: d / "missing.net.xml", "not found"),
     (lambda d: _write(d / "a.net.xml", "<routes/>"), "not a SUMO network"),
     (lambda d: _write(d / "b.net.xml", "<net><edge"), "not valid XML"),
+    (lambda d: _gz(d / "c.net.xml.gz", b"<net><edge"), "not valid XML"),
+    (lambda d: _write_bytes(d / "d.net.xml.gz", gzip.compress(b"<net/>")[:12]), "not valid XML"),
+    (lambda d: _gz(d / "e.net.xml.gz", b"<routes/>"), "not a SUMO network"),
 ])
 def test_bad_network_files(tmp_path: Path, capsys: pytest.CaptureFixture[str], make,
                            message: str) -> None:
@@ -235,6 +239,23 @@ def test_bad_network_files(tmp_path: Path, capsys: pytest.CaptureFixture[str], m
 def _write(path: Path, text: str) -> Path:
     path.write_text(text)
     return path
+
+
+def _write_bytes(path: Path, data: bytes) -> Path:
+    path.write_bytes(data)
+    return path
+
+
+def _gz(path: Path, data: bytes) -> Path:
+    return _write_bytes(path, gzip.compress(data))
+
+
+def test_a_gzipped_network_is_read_as_sumo_reads_it(tmp_path: Path) -> None:
+    net = tmp_path / "bridges.net.xml.gz"
+    net.write_bytes(gzip.compress(bundled_net("bridges").read_bytes()))
+    plain, packed = read_net(bundled_net("bridges")), read_net(net)
+    assert [r.fwd for r in packed.roads] == [r.fwd for r in plain.roads]
+    assert packed.graph.n_pbps == plain.graph.n_pbps
 
 
 def _plain_net(tmp_path: Path, allow: str, edges: list[tuple[str, str]]) -> Path:

@@ -23,7 +23,6 @@ from sap.gnn.train import with_model_inputs
 from sap.graph import build_graph
 from sap.scenario import Edge, Scenario, components, scenario_from_dict
 from sap.status import OPEN, UNKNOWN, at_node
-from sap.worlds import UNREACHABLE_PENALTY
 from tests.helpers import ring
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -136,8 +135,8 @@ def test_street_examples_carry_one_way_roads_and_the_cap(tmp_path):
     data = make_shard(2, 2, sample_streets, per_graph=2, samples=50)
     for ex in data:
         assert ex["oneway"].dtype == torch.bool and ex["oneway"].shape == ex["y"].shape
-        scale = float(UNREACHABLE_PENALTY / ex["penalty"][0])
-        assert 10.0 < scale < 300.0  # the mean road length, metres
+        # these (seeded) street networks have >= 64 PBPs: uncapped labels, the cap is inf
+        assert float(ex["penalty"][0]) == float("inf")
     path = tmp_path / "city-0000.pt"
     from sap.gnn.data import save_shard
     save_shard(data, path)

@@ -6,6 +6,7 @@ import json
 import re
 import shutil
 import subprocess
+import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
@@ -14,7 +15,7 @@ import pytest
 import cosim.runner as runner
 from cosim.mission import CosimConfig
 from cosim.runner import MissionSpec, run_mission
-from networks.sumo_net import bundled_net
+from networks.sumo_net import bundled_net, read_net
 from networks.sumo_tools import sumo_binary
 from osm_import.importer import import_osm
 from sap.folders import MARKER
@@ -131,3 +132,43 @@ def test_osm_origin_without_or_with_a_broken_import_json(imported_district: Path
 def test_a_rerun_from_a_run_folder_keeps_the_source(osm_run: dict[str, Any]) -> None:
     """A run folder holds the net and ATTRIBUTION.txt: a run on that net names the source too."""
     assert runner._osm_origin(osm_run["out"] / "district.net.xml") == "bad_hersfeld_bridge.osm.gz"
+
+
+def test_split_legs_starts_a_replay_vehicle_after_each_unconnected_move(tmp_path: Path) -> None:
+    fcd = tmp_path / "fcd.xml"
+    steps = [("a_0", "b_0"), ("a_0", ":j_0_0"), ("b_0", "c_0"), ("-b_0", "c_0"),
+             (":k_1_0", "c_0"), ("d_0", "c_0"), ("-a_0", "c_0")]
+    body = "".join(f'<timestep time="{t}"><vehicle id="ugv0" lane="{l0}"/>'
+                   f'<vehicle id="ugv1" lane="{l1}"/></timestep>' for t, (l0, l1) in enumerate(steps))
+    fcd.write_text(f'<fcd-export>{body}</fcd-export>')
+    # a -> b -> d are connections, b -> -b (a turn-back) and d -> -a are not
+    succ = {"a": ["b"], "b": ["d", "c"], "d": ["-a", "x"], "-b": ["-a"]}
+    legs = runner.split_legs(fcd, tmp_path / "replay.xml", succ)
+    assert legs == {"ugv0": 3, "ugv1": 1}  # ugv1: b -> (internal) -> c, connected
+    ids = [[v.get("id") for v in ts] for ts in ET.parse(tmp_path / "replay.xml").getroot()]
+    assert [i[0] for i in ids] == ["ugv0", "ugv0", "ugv0", "ugv0.1", "ugv0.1", "ugv0.2",
+                                   "ugv0.2"]
+    assert {i[1] for i in ids} == {"ugv1"}
+
+
+def test_replay_with_turn_backs_on_a_net_without_turnarounds(tmp_path: Path) -> None:
+    """The shared Bologna network (gzipped, as published): CTP, 2 UGVs, seed 0 turns back five
+    times where SUMO has no U-turn; the replay must still run to the end (skipped without
+    ../shared/data)."""
+    net = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "nets" / \
+        "bologna_joined.net.xml.gz"
+    if not net.is_file():
+        pytest.skip(f"{net} is not here")
+    spec = MissionSpec(str(net), planner="ctp", ugvs=2, uavs=0, seed=0)
+    res, _ = run_mission(spec, tmp_path / "run")
+    events = (tmp_path / "run" / "events.csv").read_text()
+    turns = events.count(",turn_back,")
+    assert res.reached and turns > 0
+    proc = _replay(tmp_path / "run")
+    assert proc.returncode == 0, (proc.returncode, proc.stderr[-2000:])
+    ended = re.search(r"Simulation ended at time: (\d+(?:\.\d+)?)", proc.stdout)
+    assert ended and float(ended.group(1)) >= res.mission_time_s
+    inserted = re.search(r"Inserted: (\d+)", proc.stdout)
+    legs = runner.split_legs(tmp_path / "run" / "fcd.xml", tmp_path / "again.xml",
+                             read_net(net).successors)
+    assert inserted and int(inserted.group(1)) == sum(legs.values()) > 2

@@ -16,11 +16,12 @@ The paper's environments are :mod:`networks.generators` (which ``sap`` may not i
 Files under the data folder: ``shard-XXXX.pt`` (and ``city-XXXX.pt`` for the street networks), each
 a ``torch.save`` of a list of examples, an example a dict of plain tensors (``x``, ``edge_index``,
 ``edge_attr``, ``y``, ``penalty``: the estimator's cost cap in units of the mean road length, shape
-``(1,)``, and ``oneway``, the one-way roads, on graphs that have any), read back with
-``weights_only=True`` (nothing is unpickled as code); ``shards.json``, the JSON index
-``{"shard-0000.pt": [shard_seed, count, samples, layout], ...}`` that says which shards can be
-reused (``layout`` is :data:`LAYOUT`; an entry without it, from before the layout had ``penalty``,
-is regenerated).
+``(1,)``, ``inf`` where the labels are uncapped (graphs with 64 PBPs or more,
+:func:`sap.pruning.estimator_penalty`; layout 3 on), and ``oneway``, the one-way roads, on
+graphs that have any), read back with ``weights_only=True`` (nothing is unpickled as code);
+``shards.json``, the JSON index ``{"shard-0000.pt": [shard_seed, count, samples, layout], ...}``
+that says which shards can be reused (``layout`` is :data:`LAYOUT`; an entry of another layout,
+or without one, from before the layout had ``penalty``, is regenerated).
 A shard or index that cannot be read is refused with InputError naming the file (the folder is a
 cache: delete the file to regenerate it).
 """
@@ -46,10 +47,9 @@ from sap.gnn.model import graph_tensors, load_tensor_file, node_features
 from sap.graph import RoadGraph, build_graph
 from sap.paths import BatchedPaths, dijkstra
 from sap.processes import die_with_parent
-from sap.pruning import value_change
+from sap.pruning import estimator_penalty, value_change
 from sap.scenario import Edge, Scenario, components
 from sap.status import BLOCKED, OPEN, at_node
-from sap.worlds import UNREACHABLE_PENALTY
 
 Example = dict[str, torch.Tensor]
 #: the tensors every example has, as stored in a shard
@@ -57,7 +57,7 @@ EXAMPLE_KEYS = ("x", "edge_index", "edge_attr", "y")
 #: tensors an example may have as well (see the module docstring)
 OPTIONAL_KEYS = ("penalty", "oneway")
 #: the layout of the examples this version writes (the index's fourth number)
-LAYOUT = 2
+LAYOUT = 3
 INDEX = "shards.json"
 _REGENERATE = "; delete it to regenerate the shard data"
 
@@ -257,7 +257,7 @@ def sample_example(rng: np.random.Generator, scn: Scenario, g: RoadGraph, paths:
     y[has] = vc[gt.road_pbp[has]] / gt.scale
     ex = {"x": node_features(n, start, goal), "edge_index": gt.edge_index,
           "edge_attr": gt.edge_attr, "y": torch.tensor(y, dtype=torch.float32),
-          "penalty": torch.tensor([UNREACHABLE_PENALTY / gt.scale], dtype=torch.float64)}
+          "penalty": torch.tensor([estimator_penalty(g) / gt.scale], dtype=torch.float64)}
     if gt.oneway.any():
         ex["oneway"] = torch.from_numpy(gt.oneway)
     return ex

@@ -145,14 +145,24 @@ def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.floa
                                           cap, oneway) / scale, CAP)
     edge = np.stack([slack, gain, drop_opt, slack_exp, drop_exp], axis=1)
     if penalty is not None:
-        room = np.full((n, 1), np.clip((penalty - opt[0, goal]) / scale, 0.0, CAP))
+        room = np.full((n, 1), _room(penalty, opt[0, goal], scale))
         node = np.concatenate([node, room], axis=1)
         detour_slack, detour_room = _detours(n, u, v, length, p, start, goal, via_opt,
                                              d_opt if reachable else np.inf, scale, penalty,
                                              oneway)
-        edge = np.concatenate([edge, np.clip((penalty - via_opt) / scale, 0.0, CAP)[:, None],
+        edge = np.concatenate([edge, _room(penalty, via_opt, scale)[:, None],
                                detour_slack[:, None], detour_room[:, None]], axis=1)
     return node.astype(np.float32), edge.astype(np.float32)
+
+
+def _room(penalty: float, cost: NDArray[np.float64] | float, scale: float) -> NDArray[np.float64]:
+    """The room ``(penalty - cost) / scale`` below the cost cap, within ``[0, CAP]``: ``CAP`` for a
+    finite cost under no cap (``penalty = inf``, the uncapped estimator), 0 for an infinite cost."""
+    c = np.asarray(cost, dtype=float)
+    with np.errstate(invalid="ignore"):
+        room = np.clip((penalty - c) / scale, 0.0, CAP)
+    out: NDArray[np.float64] = np.where(np.isfinite(c), room, 0.0)
+    return out
 
 
 def _detours(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
@@ -181,5 +191,5 @@ def _detours(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.f
         via_r = _via(dist[0], dist[1], u, v, w, oneway)
         via_r[r] = np.inf
         slack = np.minimum(slack, np.clip((via_r - d_r) / scale, 0.0, CAP))
-        room = np.maximum(room, np.clip((penalty - via_r) / scale, 0.0, CAP))
+        room = np.maximum(room, _room(penalty, via_r, scale))
     return slack, room

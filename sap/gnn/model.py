@@ -9,9 +9,10 @@ Inputs for one UGV in one belief:
   :mod:`sap.gnn.features` are appended to both; they drive a one-way road (stored in its driving
   direction, :attr:`GraphTensors.oneway`) in that direction only;
 - with ``features="cities"`` (the default) also the room below the Monte Carlo estimator's cost
-  cap (:data:`sap.worlds.UNREACHABLE_PENALTY`, in metres: the one input that is not scale-free;
-  on a city a route can be longer than the cap, and the labels saturate there) and the detours of
-  the optimistic route (see :mod:`sap.gnn.features`).
+  cap (:func:`sap.pruning.estimator_penalty`, in metres: the one input that is not scale-free;
+  500 m on the paper's graphs, where the labels saturate past it, and none, ``inf``, on graphs
+  with 64 PBPs or more, where the estimator is uncapped) and the detours of the optimistic route
+  (see :mod:`sap.gnn.features`).
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
@@ -48,8 +49,8 @@ from torch_geometric.nn import GATv2Conv
 from sap.errors import InputError
 from sap.gnn.features import CAP_EDGE_EXTRA, CAP_NODE_EXTRA, EDGE_EXTRA, NODE_EXTRA, path_features
 from sap.graph import RoadGraph
+from sap.pruning import estimator_penalty
 from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos
-from sap.worlds import UNREACHABLE_PENALTY
 
 WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
 #: the weights SAP-LIAP used before the city-trained ones (``reports/paper_table1`` and
@@ -355,7 +356,7 @@ class LIAPPredictor:
         feats = self.model.cfg.features
         inputs = [model_inputs(feats, node_features(n, start_vertex(graph, pos, status), goal),
                                gt.edge_index, gt.edge_attr, gt.oneway,
-                               UNREACHABLE_PENALTY / gt.scale) for pos, goal in robots]
+                               estimator_penalty(graph) / gt.scale) for pos, goal in robots]
         # one batched forward pass: the robots' copies of the graph side by side
         r = len(inputs)
         x = torch.cat([xi for xi, _ in inputs], dim=0)
