@@ -22,6 +22,9 @@ from sap.status import BLOCKED, UNKNOWN, UgvPos
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
 
 
+#: the shortest lane a UGV can be placed on (its length and the gaps kept around it), metres
+MIN_LANE_M = UGV_LENGTH + PLACE_GAP_M
+
 class UgvControl(SumoUgvs):
     """Drives every UGV along the SUMO legs the router makes of the planner's routes."""
 
@@ -167,6 +170,12 @@ class UgvControl(SumoUgvs):
         along it.  False if there is no room there yet (nothing changes)."""
         assert u.hop is not None
         r = self.router
+        while len(u.hop.legs) > 1 and r.length(r.lane(u.hop.legs[0])) < MIN_LANE_M:
+            # a lane shorter than a UGV (OSM imports have some of 0.2 m) cannot hold it: SUMO
+            # would place it on a neighbouring edge; it lands on the leg after
+            u.hop.legs = u.hop.legs[1:]
+            if u.hop.driven_m is not None:
+                u.hop.driven_m = None  # (the straight line of the move, the short lane included)
         nxt = u.hop.legs[0]
         target = min(front, r.length(r.lane(nxt)) - 0.05)
         if not self.place.spot_clear(u.vid, r.lane(nxt), target):
@@ -200,6 +209,16 @@ class UgvControl(SumoUgvs):
         self.clear_stops(u)
         new = legs[0]
         lane = r.lane(new)
+        if r.length(lane) < MIN_LANE_M and (len(legs) > 1 or u.hop is not None):
+            # the opposite lane cannot hold the UGV (see hop): the turn lands on the leg after
+            saved = u.hop
+            u.hop = Hop([*legs, *(saved.legs if saved else [])], saved.end if saved else (edge, pos))
+            if self.hop(u, "turn_back", UGV_LENGTH + PLACE_GAP_M):
+                u.turn_wait = None
+                return
+            u.hop = saved
+            self._wait_for_room(u, legs, edge, pos)
+            return
         frac = u.s / r.length(u.lane)
         target = (1.0 - frac) * r.length(lane) + TURN_SHIFT
         k = r.pbp_of_road(r.ng.edge_road[new].road)
