@@ -98,7 +98,11 @@ class WorldPool:
         Worlds are drawn in growing batches until ``count`` solvable ones are found or
         ``max_draws * count`` have been tried; if some were found they are resampled with
         replacement to fill the pool, otherwise unsolvable worlds are kept (and cost
-        :data:`UNREACHABLE_PENALTY`).
+        :data:`UNREACHABLE_PENALTY`).  On a graph with at least :data:`REUSE_MIN_PBPS` PBPs the
+        draws stop after ``SEED_DRAWS * count`` once :data:`MIN_SEEDS` solvable worlds are in hand,
+        and Metropolis chains started at them fill the pool (:meth:`_mcmc_fill`): where solvable
+        worlds are rare (0.1-0.4% of the draws in a district with 3 UGVs) the pool holds ~1000
+        distinct worlds of the conditional law instead of copies of a few hundred.
 
         ``previous``: the pool of the same mission's last decision.  On a graph with at least
         :data:`REUSE_MIN_PBPS` PBPs its distinct draws (:attr:`draws`, before any resampling) that
