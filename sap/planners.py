@@ -48,7 +48,8 @@ class OptimisticPlanner:
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
         """Each active UGV's shortest route avoiding the PBPs known to be blocked (for the
-        clairvoyant bound, also those blocked in its world), cut at the first unknown PBP on it;
+        clairvoyant bound, also those blocked in its world), cut at the first unknown PBP on it
+        (None for a UGV that no road not known blocked leads to its goal from: it is trapped);
         the UAVs get no action and ``rng`` is not used."""
         t0 = time.perf_counter()
         blocked = self._blocked(state)
@@ -61,8 +62,9 @@ class OptimisticPlanner:
             src = position_sources(self.graph, pos, blocked)
             _, prev = dijkstra(self.graph, src, blocked, target=goal)
             path = path_to(prev, src, goal)
-            if not path:
-                raise RuntimeError(f"goal unreachable for the {self.name} planner")
+            if not path:  # trapped (one-way streets into a part cut off): no action to take
+                routes.append(None)
+                continue
             for i, x in enumerate(path):
                 if pbp_has(n, state.status, x, UNKNOWN) and not (i == 0 and pos[1] < 0):
                     path = path[:i + 1]

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from sap.actions import check_route
+from sap.actions import check_route, ugv_macro_actions
 from sap.belief import TeamState, initial_state
 from sap.decision import Planner
 from sap.graph import RoadGraph
@@ -36,7 +36,8 @@ class Event:
 class TrialResult:
     """Outcome of one mission (metres, seconds): ``decisions`` is the number of joint actions the
     planner chose (one per event), ``blocked_found`` the blocked PBPs the team saw, ``error``
-    always empty (the graph simulator has no failure besides not arriving)."""
+    empty unless a UGV got trapped (one-way streets into a part cut off by blocked roads: the
+    mission ends there, not arrived, as in the co-simulation)."""
 
     cost: float
     cost_per_ugv: list[float]
@@ -84,6 +85,18 @@ def _check_decision(graph: RoadGraph, state: TeamState, ugv_t: list[list[int] | 
         seen.add(tgt)
 
 
+def _trapped(graph: RoadGraph, state: TeamState, ugv_t: list[list[int] | None]) -> str | None:
+    """Why the mission cannot go on: a UGV without an action that has none to take (a one-way
+    street led it into a part whose known-open roads do not reach its goal and no unknown road
+    is within reach); None otherwise."""
+    for i, (pos, done, route) in enumerate(zip(state.ugv_pos, state.ugv_done, ugv_t, strict=True)):
+        if not done and route is None and not ugv_macro_actions(graph, pos, state.status,
+                                                                state.ugv_goal[i]):
+            return (f"UGV {i} is trapped: no known-open way to its goal and no unknown road within "
+                    f"reach")
+    return None
+
+
 def run_trial(graph: RoadGraph, planner: Planner, world: NDArray[np.bool_],
               ugvs: list[tuple[int, int]], uav_starts: list[int], rng: np.random.Generator,
               speeds: Speeds = PLANNING_SPEEDS, max_decisions: int = 2000,
@@ -104,6 +117,10 @@ def run_trial(graph: RoadGraph, planner: Planner, world: NDArray[np.bool_],
         plan_times.append(dec.plan_time_s)
         ap_times.append(dec.ap_time_s)
         ugv_t = [None if d else r for r, d in zip(dec.ugv_routes, state.ugv_done, strict=True)]
+        trapped = _trapped(graph, state, ugv_t)
+        if trapped is not None:  # the mission ends there, as in the co-simulation
+            return TrialResult(sum(cost), cost, t, decisions, False, plan_times, ap_times, events,
+                               found, trapped)
         _check_decision(graph, state, ugv_t, dec.uav_targets)
         step = joint_step(graph, state.status, state.ugv_pos, ugv_t, state.uav_xy,
                           dec.uav_targets, ugv_speed, uav_speed)

@@ -127,3 +127,22 @@ def test_clairvoyant_needs_the_world_and_no_planner_beats_it():
         ctp = run_trial(g, make_planner("ctp", g, scn.ugvs, MCTSConfig(rollouts=100)), world,
                         scn.ugvs, [], np.random.default_rng(t)).cost
         assert bound <= ctp + 1e-9
+
+
+def test_a_ugv_trapped_behind_a_one_way_street_ends_the_mission() -> None:
+    """s -> m is one-way (100 m), m - g uncertain (100 m, blocked in this world), s - g a certain
+    500 m detour: the optimistic planner drives to m, finds m - g blocked and has no way on; the
+    mission ends where it finds the PBP blocked, not arrived, after 100 m + 50 m."""
+    scn = scenario_from_dict({
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "m", "x": 100, "y": 0},
+                  {"id": "g", "x": 200, "y": 0}],
+        "edges": [{"u": "s", "v": "m", "oneway": True, "length": 100.0},
+                  {"u": "m", "v": "g", "p": 0.5, "length": 100.0},
+                  {"u": "s", "v": "g", "length": 500.0}],
+        "ugvs": [{"start": "s", "goal": "g"}], "uavs": []})
+    g = build_graph(scn)
+    world = np.ones(g.n_pbps, dtype=bool)
+    pl = make_planner("optimistic", g, scn.ugvs, MCTSConfig(rollouts=10))
+    res = run_trial(g, pl, world, scn.ugvs, [], np.random.default_rng(0))
+    assert not res.reached and res.error.startswith("UGV 0 is trapped")
+    assert res.cost == pytest.approx(150.0)
