@@ -159,6 +159,8 @@ class WorldPool:
             dist = self._distances(paths, blocked)
         else:
             blocked = np.concatenate(kept_b)[:count]
+            #: share of the fresh draws that were solvable (reused worlds count as drawn)
+            self.solvable_rate = have / max(drawn, 1)
             if large and have < count:
                 blocked = self._mcmc_fill(paths, blocked, count, rng)
                 have = int(blocked.shape[0])
@@ -168,7 +170,8 @@ class WorldPool:
                 idx = rng.integers(0, blocked.shape[0], size=count)
                 blocked = blocked[idx]
                 dist = dist[:, idx]
-        self.solvable_rate = have / max(drawn, 1)
+        if have == 0:
+            self.solvable_rate = 0.0
         self.blocked: NDArray[np.bool_] = blocked
         self.dist: NDArray[np.float64] = dist
         # On a graph with one-way roads a UGV can drive into a part it cannot leave when a road

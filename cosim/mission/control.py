@@ -20,10 +20,9 @@ from cosim.mission.vehicles import SumoUgvs
 from sap.status import BLOCKED, UNKNOWN, UgvPos
 
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
-
-
 #: the shortest lane a UGV can be placed on (its length and the gaps kept around it), metres
 MIN_LANE_M = UGV_LENGTH + PLACE_GAP_M
+
 
 class UgvControl(SumoUgvs):
     """Drives every UGV along the SUMO legs the router makes of the planner's routes."""
