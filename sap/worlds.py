@@ -161,11 +161,16 @@ class WorldPool:
             blocked = np.concatenate(kept_b)[:count]
             #: share of the fresh draws that were solvable (reused worlds count as drawn)
             self.solvable_rate = have / max(drawn, 1)
+            # only the independent draws are kept for the next decision: chain states handed on
+            # as seeds would make every later pool descend from a few ancestors (its empirical law
+            # drifts from the belief even though each world is marginally a draw of it)
+            self.draws = blocked
+            n_draws = int(blocked.shape[0])
             if large and have < count:
                 blocked = self._mcmc_fill(paths, blocked, count, rng)
                 have = int(blocked.shape[0])
-            self.draws = blocked  # draws of the conditional law
-            self.draw_dist = dist = self._distances(paths, blocked, previous, prev_rows)
+            dist = self._distances(paths, blocked, previous, prev_rows)
+            self.draw_dist = dist[:, :n_draws]
             if have < count:  # i.i.d. from the same conditional law: resample with replacement
                 idx = rng.integers(0, blocked.shape[0], size=count)
                 blocked = blocked[idx]
