@@ -210,13 +210,7 @@ class UgvControl(SumoUgvs):
         lane = r.lane(new)
         if r.length(lane) < MIN_LANE_M and (len(legs) > 1 or u.hop is not None):
             # the opposite lane cannot hold the UGV (see hop): the turn lands on the leg after
-            saved = u.hop
-            u.hop = Hop([*legs, *(saved.legs if saved else [])], saved.end if saved else (edge, pos))
-            if self.hop(u, "turn_back", UGV_LENGTH + PLACE_GAP_M):
-                u.turn_wait = None
-                return
-            u.hop = saved
-            self._wait_for_room(u, legs, edge, pos)
+            self._turn_onto_next_leg(u, legs, edge, pos)
             return
         frac = u.s / r.length(u.lane)
         target = (1.0 - frac) * r.length(lane) + TURN_SHIFT
@@ -235,14 +229,7 @@ class UgvControl(SumoUgvs):
                 if clear > r.length(lane) - 0.05 and (len(legs) > 1 or u.hop is not None):
                     # too short a lane to hold the UGV past its barrier: the turn ends at the
                     # lane's end, so the UGV goes on wholly on the next leg
-                    saved = u.hop
-                    u.hop = Hop([*legs[1:], *(saved.legs if saved else [])],
-                                saved.end if saved else (edge, pos))
-                    if self.hop(u, "turn_back", UGV_LENGTH + PLACE_GAP_M):
-                        u.turn_wait = None
-                        return
-                    u.hop = saved
-                    self._wait_for_room(u, legs, edge, pos)
+                    self._turn_onto_next_leg(u, legs, edge, pos)
                     return
                 target = clear
         target = min(target, r.length(lane) - 0.05)
@@ -259,6 +246,17 @@ class UgvControl(SumoUgvs):
         u.stop.edge, u.stop.pos_m = edge, pos
         k, why = self._turn_reason(u, u.edge)
         self.emit(u.vid, "turn_back", (u.track[-1][1], u.track[-1][2]) if u.track else (x, y), k, why)
+
+    def _turn_onto_next_leg(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
+        """Turn back past ``legs[0]``, which cannot hold the UGV: a hop onto the leg after it (or
+        the pending hop's legs), or, without room there yet, wait for it."""
+        saved = u.hop
+        u.hop = Hop([*legs[1:], *(saved.legs if saved else [])], saved.end if saved else (edge, pos))
+        if self.hop(u, "turn_back", UGV_LENGTH + PLACE_GAP_M):
+            u.turn_wait = None
+            return
+        u.hop = saved
+        self._wait_for_room(u, legs, edge, pos)
 
     def _turn_reason(self, u: Ugv, edge: str) -> tuple[int, str]:
         """Why the UGV turns back on ``edge``: its road's PBP is known blocked (``pbp_blocked``,
