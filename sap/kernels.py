@@ -448,3 +448,23 @@ def multi_world_dijkstra_blocked(dist: NDArray[np.float64], blocked: NDArray[np.
                 if nd < d[y]:
                     d[y] = nd
                     size = _heap_push(keys, vals, size, nd, y)
+
+
+@njit(cache=True)
+def position_cost_mean(dist: NDArray[np.float64], rows: NDArray[np.intp], a: int, b: int,
+                       off_a: float, off_b: float, penalty: float) -> float:
+    """Mean over the particles ``rows`` of the distance (metres) from a UGV position to the goal,
+    ``penalty`` where it is infinite: at vertex ``a`` if ``b < 0``, else on edge ``a``-``b``,
+    ``off_a`` / ``off_b`` metres from its ends (``inf``: not that way); ``dist``: ``(W, n)`` metres
+    to the goal.  The value of ``mean(where(isfinite(c), c, penalty)[rows])`` with ``c`` from
+    :func:`sap.paths.distance_from_position`, bit for bit."""
+    n_r = rows.shape[0]
+    buf = np.empty(n_r)
+    for r in range(n_r):
+        w = rows[r]
+        v = dist[w, a] if b < 0 else min(off_a + dist[w, a], off_b + dist[w, b])
+        if not np.isfinite(v):
+            v = penalty
+        buf[r] = v
+    mean: float = _pairwise_sum(buf, 0, n_r) / n_r
+    return mean

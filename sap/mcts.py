@@ -27,7 +27,7 @@ from sap.actions import UgvAction, ugv_macro_actions
 from sap.belief import TeamState
 from sap.decision import Decision
 from sap.graph import RoadGraph
-from sap.kernels import prior_means
+from sap.kernels import position_cost_mean, prior_means
 from sap.paths import BatchedPaths
 from sap.speeds import Speeds
 from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
@@ -260,14 +260,25 @@ class TeamMCTS:
     def _leaf(self, node: _Node) -> float:
         if node._leaf is None:
             st = node.state
-            m = node.match
-            count = int(m.sum())
+            rows = np.flatnonzero(node.match)
+            pool = self.pool
+            g = self.graph
             terms = [0.0] * len(st.ugv_pos)
             for i, (pos, d) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
                 if d:
                     continue
-                c = self.pool.cost_to_go(i, pos)
-                terms[i] = float(c[m].mean()) if count else self.pool.penalty
+                if not rows.size:
+                    terms[i] = pool.penalty
+                    continue
+                a, b, off = pos
+                off_a = off_b = math.inf
+                if b >= 0:
+                    if g.has_edge(b, a):
+                        off_a = off
+                    if g.has_edge(a, b):
+                        off_b = g.length(a, b) - off
+                terms[i] = position_cost_mean(pool.dist[pool.goal_index[i]], rows, a, b, off_a,
+                                              off_b, float(pool.penalty))
             total = 0.0
             for i, d in enumerate(st.ugv_done):
                 if not d:

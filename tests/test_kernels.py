@@ -7,7 +7,7 @@ import pytest
 
 from networks.generators import generate
 from sap.graph import build_graph
-from sap.kernels import numpy_mean, prior_means
+from sap.kernels import numpy_mean, position_cost_mean, prior_means
 from sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
 from sap.scenario import scenario_from_dict
 from sap.worlds import sample_blocked
@@ -101,6 +101,26 @@ def test_prior_means_equal_numpy() -> None:
         if pbp[a] >= 0:
             c = np.where(blocked[rows, pbp[a]], back[a] + dist[rows, via[a]], c)
         assert got[a] == np.where(np.isfinite(c), c, 500.0).mean()
+
+
+def test_position_cost_mean_equals_numpy() -> None:
+    """The tree's leaf term: the mean over a node's particles of the distance from a position
+    (vertex, or inside an edge either way, or only one way) with the penalty for infinite ones."""
+    rng = np.random.default_rng(5)
+    g = build_graph(generate("random", 3, 1, 1))
+    dist = rng.random((300, g.n)) * 900
+    dist[rng.random((300, g.n)) < 0.1] = np.inf
+    rows = np.flatnonzero(rng.random(300) < 0.7)
+    a, b = int(g.hsrc[0]), int(g.hdst[0])
+    length = g.length(a, b)
+    for pos in [(a, -1, 0.0), (a, b, 0.3 * length), (b, a, 0.9 * length)]:
+        want = distance_from_position(g, dist, pos)
+        want = np.where(np.isfinite(want), want, 777.0)[rows].mean()
+        x, y, d = pos
+        off_x, off_y = (d, g.length(x, y) - d) if y >= 0 else (np.inf, np.inf)
+        assert position_cost_mean(dist, rows, x, y, off_x, off_y, 777.0) == want
+    one_way = np.where(np.isfinite(dist[:, b]), 4.0 + dist[:, b], 777.0)[rows].mean()
+    assert position_cost_mean(dist, rows, a, b, np.inf, 4.0, 777.0) == one_way
 
 
 def test_reachability_is_exactly_where_distances_are_finite() -> None:
