@@ -8,15 +8,17 @@ observation thus interrupts every robot's action (paper Fig. 4).  Costs in metre
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
-from sap.actions import check_route, ugv_macro_actions
+from sap.actions import check_route
 from sap.belief import TeamState, initial_state
 from sap.decision import Planner
 from sap.graph import RoadGraph
+from sap.paths import dijkstra, position_sources
 from sap.speeds import PLANNING_SPEEDS, Speeds
 from sap.status import BLOCKED, OPEN, UgvPos
 from sap.transition import XY, joint_step, settle_team
@@ -86,14 +88,19 @@ def _check_decision(graph: RoadGraph, state: TeamState, ugv_t: list[list[int] | 
 
 
 def _trapped(graph: RoadGraph, state: TeamState, ugv_t: list[list[int] | None]) -> str | None:
-    """Why the mission cannot go on: a UGV without an action that has none to take (a one-way
-    street led it into a part whose known-open roads do not reach its goal and no unknown road
-    is within reach); None otherwise."""
+    """Why the mission cannot go on: a UGV without an action that no road not known to be blocked
+    leads to its goal from (a one-way street led it into a part that every world still possible
+    cuts off; unknown roads it could still reach lead nowhere); None otherwise.  A UGV left without
+    an action that still has such a road is the planner's fault (:func:`_check_decision`)."""
+    known = state.status == BLOCKED
     for i, (pos, done, route) in enumerate(zip(state.ugv_pos, state.ugv_done, ugv_t, strict=True)):
-        if not done and route is None and not ugv_macro_actions(graph, pos, state.status,
-                                                                state.ugv_goal[i]):
-            return (f"UGV {i} is trapped: no known-open way to its goal and no unknown road within "
-                    f"reach")
+        if done or route is not None:
+            continue
+        goal = state.ugv_goal[i]
+        dist, _ = dijkstra(graph, position_sources(graph, pos, known), known, target=goal)
+        if not math.isfinite(dist[goal]):
+            return (f"UGV {i} is trapped: no road that is not known to be blocked leads to its "
+                    f"goal")
     return None
 
 

@@ -146,3 +146,23 @@ def test_a_ugv_trapped_behind_a_one_way_street_ends_the_mission() -> None:
     res = run_trial(g, pl, world, scn.ugvs, [], np.random.default_rng(0))
     assert not res.reached and res.error.startswith("UGV 0 is trapped")
     assert res.cost == pytest.approx(150.0)
+
+
+def test_a_ugv_whose_reachable_unknown_roads_lead_nowhere_is_trapped() -> None:
+    """As above, with an uncertain dead-end spur m - x as well: once m - g is found blocked the
+    UGV could still drive to the spur's PBP, but no road not known blocked leads from m to g, so
+    the mission ends there (it used to stop on 'illegal action' when the planner gave no route)."""
+    scn = scenario_from_dict({
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "m", "x": 100, "y": 0},
+                  {"id": "g", "x": 200, "y": 0}, {"id": "x", "x": 100, "y": 80}],
+        "edges": [{"u": "s", "v": "m", "oneway": True, "length": 100.0},
+                  {"u": "m", "v": "g", "p": 0.5, "length": 100.0},
+                  {"u": "m", "v": "x", "p": 0.5, "length": 80.0},
+                  {"u": "s", "v": "g", "length": 500.0}],
+        "ugvs": [{"start": "s", "goal": "g"}], "uavs": []})
+    g = build_graph(scn)
+    world = np.ones(g.n_pbps, dtype=bool)
+    pl = make_planner("optimistic", g, scn.ugvs, MCTSConfig(rollouts=10))
+    res = run_trial(g, pl, world, scn.ugvs, [], np.random.default_rng(0))
+    assert not res.reached and res.error.startswith("UGV 0 is trapped")
+    assert res.cost == pytest.approx(150.0)

@@ -101,8 +101,8 @@ class Mission:
                 continue
             self.control.cancel_turn_wait(u)
             if route is None:  # only possible on one-way streets that lead into a closed part
-                raise MissionError(f"{u.vid} is trapped: no known-open way to its goal and no "
-                                   f"unknown road within reach")
+                raise MissionError(f"{u.vid} is trapped: no road that is not known to be blocked "
+                                   f"leads to its goal")
             self.control.drive(u, pos, route, len(self.plan_times))
         n = self.g.n_vertices
         for uav, tgt in zip(self.uavs, dec.uav_targets, strict=True):
