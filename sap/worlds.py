@@ -26,6 +26,9 @@ from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 #: Cost in metres charged to a sampled world in which a UGV cannot reach its goal at all.  Worlds
 #: are resampled until solvable, so this only applies when rejection sampling gives up.
 UNREACHABLE_PENALTY = 500.0
+#: on graphs with one-way roads a sampled world in which a UGV is trapped costs this many times the
+#: longest finite distance to a goal in the pool (at least :data:`UNREACHABLE_PENALTY`)
+TRAP_PENALTY_FACTOR = 10.0
 #: a pool reuses the last decision's worlds on graphs with at least this many PBPs (below it every
 #: decision draws afresh, as the paper's small graphs always did)
 REUSE_MIN_PBPS = 64
@@ -185,7 +188,7 @@ class WorldPool:
         if graph.directed:
             finite = dist[np.isfinite(dist)]
             if finite.size:
-                self.penalty = max(UNREACHABLE_PENALTY, 10.0 * float(finite.max()))
+                self.penalty = max(UNREACHABLE_PENALTY, TRAP_PENALTY_FACTOR * float(finite.max()))
         self.unknown = status == UNKNOWN
 
     def _distances(self, paths: BatchedPaths, blocked: NDArray[np.bool_],
