@@ -359,3 +359,35 @@ def test_two_ugvs_turning_back_on_one_road_do_not_collide(tmp_path: Path) -> Non
                   np.random.default_rng(0)).run()
     assert res.reached and res.ugv_collisions == 0 and res.collisions == 0
     assert sum(ev.event == "turn_back" for ev in res.events) == 2
+
+
+@pytest.mark.parametrize("blocked", [True, False])
+def test_a_closed_road_of_a_few_metres_is_seen_from_the_lane_before(tmp_path: Path,
+                                                                    blocked: bool) -> None:
+    """s - a (100 m), a - b uncertain and 1.5 m long (OSM splits roads at every tag change), b - g
+    (100 m), and a certain detour s - m - g.  The barrier of a closed 1.5 m road fills it, so the
+    UGV cannot drive up to its midpoint: it sees the closure from the end of s - a (it stopped
+    there for good, 'no UGV moved', before), turns back because of it and takes the detour; an
+    open one it drives through."""
+    scn = scenario_from_dict({
+        "name": "short-pbp",
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "a", "x": 100, "y": 0},
+                  {"id": "b", "x": 101.5, "y": 0}, {"id": "g", "x": 201.5, "y": 0},
+                  {"id": "m", "x": 100, "y": -150}],
+        "edges": [{"u": "s", "v": "a"}, {"u": "a", "v": "b", "p": 0.3}, {"u": "b", "v": "g"},
+                  {"u": "s", "v": "m"}, {"u": "m", "v": "g"}],
+        "ugvs": [{"start": "s", "goal": "g"}]})
+    ng = read_net(scenario_to_net(scn, tmp_path / "short.net.xml"))
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([blocked]), team, [],
+                  np.random.default_rng(0), config=CosimConfig(stall_s=30.0)).run()
+    assert res.reached and not res.error
+    events = [(e.event, e.status) for e in res.events]
+    if blocked:
+        assert events == [("depart", ""), ("observe", "blocked"), ("turn_back", "pbp_blocked"),
+                          ("goal", "")]
+        detour = math.hypot(100.0, 150.0) + math.hypot(101.5, 150.0)
+        assert res.cost_per_ugv[0] == pytest.approx(2 * 100.0 + detour, abs=3.0)
+    else:
+        assert events == [("depart", ""), ("observe", "open"), ("goal", "")]
+        assert res.cost_per_ugv[0] == pytest.approx(201.5, abs=1.0)

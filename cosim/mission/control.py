@@ -260,11 +260,15 @@ class UgvControl(SumoUgvs):
 
     def _turn_reason(self, u: Ugv, edge: str) -> tuple[int, str]:
         """Why the UGV turns back on ``edge``: its road's PBP is known blocked (``pbp_blocked``,
-        with the PBP), or the new decision goes the other way (``replan``)."""
+        with the PBP), or it has just found the closed road in front of it blocked
+        (``u.blocked_ahead``, also ``pbp_blocked``), or the new decision goes the other way
+        (``replan``)."""
         slot = self.router.ng.edge_road.get(edge)
         k = self.router.pbp_of_road(slot.road) if slot is not None else -1
         if k >= 0 and self.status[k] == BLOCKED:
             return k, "pbp_blocked"
+        if u.blocked_ahead >= 0:
+            return u.blocked_ahead, "pbp_blocked"
         return -1, "replan"
 
     def _wait_for_room(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:

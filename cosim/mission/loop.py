@@ -16,7 +16,15 @@ from cosim.mission.placement import Placement
 from cosim.mission.records import CosimEvent, MissionError, MissionResult
 from cosim.mission.routing import POS_TOL, Router
 from cosim.mission.safety import SafetyMonitor
-from cosim.mission.scene import PBP_GREEN, PBP_RED, add_background, add_pois, place_barriers, start_sumo
+from cosim.mission.scene import (
+    PBP_GREEN,
+    PBP_RED,
+    add_background,
+    add_pois,
+    midpoint_reachable,
+    place_barriers,
+    start_sumo,
+)
 from cosim.mission.ugv import Ugv
 from cosim.uav import Uav
 from networks.sumo_net import NetGraph
@@ -104,6 +112,7 @@ class Mission:
                 raise MissionError(f"{u.vid} is trapped: no road that is not known to be blocked "
                                    f"leads to its goal")
             self.control.drive(u, pos, route, len(self.plan_times))
+            u.blocked_ahead = -1
         n = self.g.n_vertices
         for uav, tgt in zip(self.uavs, dec.uav_targets, strict=True):
             if tgt is None or self.status[tgt] != UNKNOWN:
@@ -297,6 +306,9 @@ class Mission:
                 before = prev_s if prev_edge == u.edge else 0.0
                 if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL and prev_edge != u.edge):
                     event |= self._reveal(k, u.vid, (float(x), float(y)))
+        if self._facing_barrier(u):  # a closed road of a few metres: seen from where it stopped
+            u.blocked_ahead = u.stop.pbp
+            event |= self._reveal(u.stop.pbp, u.vid, (float(x), float(y)))
         if u.turn_wait is not None:
             return event  # stopped for a turn-back: its old action's end is not the new one's
         if u.hop is not None and u.move is None and u.edge == u.stop.edge and (
@@ -310,6 +322,22 @@ class Mission:
             elif V.isStopped(u.vid) and u.stop.pbp < 0:
                 event = True  # finished an action that ends on a vertex
         return event
+
+    def _facing_barrier(self, u: Ugv) -> bool:
+        """Whether ``u``, driving to an unknown PBP whose closed lane is too short to drive up to
+        its midpoint (:func:`~cosim.mission.scene.midpoint_reachable`), has stopped behind that
+        lane's barrier: it has arrived at the PBP as far as it can and sees it closed.  (An open
+        short lane it enters, and stops on at the PBP, as on any other.)"""
+        k = u.stop.pbp
+        if k < 0 or self.status[k] != UNKNOWN or not self.world[k]:
+            return False
+        if midpoint_reachable(self.router.length(self.router.lane(u.stop.edge)), self.cfg):
+            return False
+        V = self.traci.vehicle
+        if V.getSpeed(u.vid) > 0.1:
+            return False
+        leader = V.getLeader(u.vid, 50.0)
+        return bool(leader) and str(leader[0]).startswith(f"barrier_{u.stop.edge}_")
 
     def _observe_uavs(self, dt: float) -> bool:
         """Fly the UAVs one step; True if one arrived or lost its target to another robot."""

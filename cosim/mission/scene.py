@@ -18,7 +18,7 @@ from typing import IO, Any
 import numpy as np
 
 from cosim.mission.config import CosimConfig
-from cosim.mission.routing import Router
+from cosim.mission.routing import POS_TOL, Router
 from cosim.uav import Uav
 from networks.sumo_tools import NetworkError, sumo_binary
 from sap.status import BLOCKED
@@ -27,6 +27,8 @@ UGV_TYPE = "sap_ugv"
 BARRIER_TYPE = "sap_barrier"
 BACKGROUND_TYPE = "sap_background"
 UGV_LENGTH = 3.0  # m
+UGV_MIN_GAP = 1.0  # m kept to the vehicle ahead
+BARRIER_LENGTH = 1.0  # m
 BACKGROUND_SPACING_M = 40.0  # m of passenger lane per background vehicle, at most
 PBP_GREY = (160, 160, 160, 255)
 PBP_RED = (220, 30, 30, 255)
@@ -91,14 +93,14 @@ def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Pat
     vt.setVehicleClass(UGV_TYPE, "passenger")
     vt.setMaxSpeed(UGV_TYPE, cfg.speeds.ugv_mps)
     vt.setLength(UGV_TYPE, UGV_LENGTH)
-    vt.setMinGap(UGV_TYPE, 1.0)
+    vt.setMinGap(UGV_TYPE, UGV_MIN_GAP)
     vt.setAccel(UGV_TYPE, cfg.ugv_accel_mps2)
     vt.setDecel(UGV_TYPE, cfg.ugv_decel_mps2)
     vt.setEmergencyDecel(UGV_TYPE, max(12.0, cfg.ugv_decel_mps2))
     vt.setColor(UGV_TYPE, (20, 90, 220, 255))
     vt.copy("DEFAULT_VEHTYPE", BARRIER_TYPE)
     vt.setVehicleClass(BARRIER_TYPE, "ignoring")
-    vt.setLength(BARRIER_TYPE, 1.0)
+    vt.setLength(BARRIER_TYPE, BARRIER_LENGTH)
     vt.setMinGap(BARRIER_TYPE, 0.0)
     vt.setColor(BARRIER_TYPE, PBP_RED)
 
@@ -111,6 +113,20 @@ def blocked_edges(router: Router, world: np.ndarray) -> list[str]:
     return out
 
 
+def barrier_front(lane_len: float, cfg: CosimConfig) -> float:
+    """Where on a closed lane of ``lane_len`` metres its barrier's front stands (metres from the
+    lane's start): ``barrier_offset_m`` past the midpoint, but on the lane."""
+    return round(min(0.5 * lane_len + cfg.barrier_offset_m, lane_len - 0.1), 2)
+
+
+def midpoint_reachable(lane_len: float, cfg: CosimConfig) -> bool:
+    """Whether a UGV can drive up to the midpoint of a closed lane of ``lane_len`` metres (its
+    front, ``UGV_MIN_GAP`` behind the barrier's rear, gets there): not on lanes of a few metres,
+    where the barrier fills the lane and the UGV sees it from the lane before."""
+    front = barrier_front(lane_len, cfg) - BARRIER_LENGTH - UGV_MIN_GAP
+    return front >= 0.5 * lane_len - POS_TOL
+
+
 def place_barriers(traci: Any, router: Router, world: np.ndarray, cfg: CosimConfig) -> None:
     """Close every blocked road of the hidden world: a stopped barrier on each lane of both
     directions, its front ``barrier_offset_m`` past the midpoint."""
@@ -119,7 +135,7 @@ def place_barriers(traci: Any, router: Router, world: np.ndarray, cfg: CosimConf
         traci.route.add(rid, [edge])
         for li in range(traci.edge.getLaneNumber(edge)):
             lane_len = router.length(f"{edge}_{li}")
-            pos = round(min(0.5 * lane_len + cfg.barrier_offset_m, lane_len - 0.1), 2)
+            pos = barrier_front(lane_len, cfg)
             vid = f"barrier_{edge}_{li}"
             traci.vehicle.add(vid, rid, typeID=BARRIER_TYPE, departPos=f"{pos:.2f}",
                               departSpeed="0", departLane=str(li))

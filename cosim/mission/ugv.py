@@ -73,6 +73,8 @@ class Ugv:
     and ``committed`` is the edge the junction leads it to.  Travel cost (m) is SUMO's driven
     distance ``distance_m`` plus ``base_m`` of earlier incarnations of the vehicle (re-inserted)
     minus ``jump_m``, the part of ``getDistance`` that comes from moves by ``moveToXY``.
+    ``blocked_ahead``: the PBP it has just found closed in front of it from the lane before (a
+    closed road of a few metres), until the next decision is applied; -1: none.
     """
 
     vid: str
@@ -93,6 +95,7 @@ class Ugv:
     move: PendingMove | None = None
     turn_wait: TurnWait | None = None
     reverse: Reverse | None = None
+    blocked_ahead: int = -1
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
