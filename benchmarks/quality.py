@@ -29,19 +29,21 @@ from sap.stats import mean_ci95
 from sap.worlds import trial_world
 
 
-def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int) -> dict:
+def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,
+            ucb: str = "value", top_k: int = 1) -> dict:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     scn = generate(env, seed, ugvs, uavs)
     g = build_graph(scn)
     world = trial_world(g, scn.ugvs, seed, 0)
-    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=rollouts), world=world)
+    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=rollouts, ucb_scale=ucb),
+                      top_k=top_k, world=world)
     res = run_trial(g, pl, world, scn.ugvs, [] if planner in NO_UAV else scn.uavs,
                     np.random.default_rng([seed, 1]))
     dist = BatchedPaths(g).to_targets(world[None], sorted({q for _, q in scn.ugvs}))
     goals = sorted({q for _, q in scn.ugvs})
     clair = sum(float(dist[goals.index(q)][0, s]) for s, q in scn.ugvs)
     return {"env": env, "seed": seed, "planner": planner, "ugvs": ugvs, "uavs": uavs,
-            "rollouts": rollouts, "cost": res.cost, "reached": res.reached, "steps": res.decisions,
+            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k, "cost": res.cost, "reached": res.reached, "steps": res.decisions,
             "plan_time_mean_s": res.plan_time_mean_s, "ap_time_mean_s": res.ap_time_mean_s,
             "clairvoyant": clair}
 
@@ -85,6 +87,8 @@ def main() -> None:
     ap.add_argument("--ugvs", type=int, default=1)
     ap.add_argument("--uavs", type=int, default=1)
     ap.add_argument("--rollouts", type=int, default=1000)
+    ap.add_argument("--ucb-scale", default="value", help="MCTSConfig.ucb_scale: value or spread")
+    ap.add_argument("--top-k", type=int, default=1, help="drone candidates per UAV (IAP/LIAP/DAP)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--out", default="runs/quality.jsonl")
     ap.add_argument("--summary-only", action="store_true")
@@ -92,11 +96,12 @@ def main() -> None:
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     rows = [json.loads(x) for x in out.read_text().splitlines()] if out.exists() else []
-    done = {(r["env"], r["seed"], r["planner"], r["ugvs"], r["uavs"], r["rollouts"]) for r in rows}
-    jobs = [(e, s, p, args.ugvs, args.uavs, args.rollouts)
+    done = {(r["env"], r["seed"], r["planner"], r["ugvs"], r["uavs"], r["rollouts"],
+             r.get("ucb_scale", "value"), r.get("top_k", 1)) for r in rows}
+    jobs = [(e, s, p, args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k)
             for s in range(args.seeds) for e in args.envs.split(",")
             for p in args.planners.split(",")
-            if (e, s, p, args.ugvs, args.uavs, args.rollouts) not in done]
+            if (e, s, p, args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k) not in done]
     if jobs and not args.summary_only:
         with ProcessPoolExecutor(args.workers) as pool, out.open("a") as fh:
             futs = [pool.submit(one_run, *j) for j in jobs]
@@ -108,7 +113,8 @@ def main() -> None:
                 if i % 20 == 0:
                     print(f"{i}/{len(jobs)} runs", flush=True)
     want = [r for r in rows if r["ugvs"] == args.ugvs and r["uavs"] == args.uavs
-            and r["rollouts"] == args.rollouts]
+            and r["rollouts"] == args.rollouts
+            and r.get("ucb_scale", "value") == args.ucb_scale and r.get("top_k", 1) == args.top_k]
     summarise(want)
 
 

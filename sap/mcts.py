@@ -61,6 +61,7 @@ class MCTSConfig:
     speeds: Speeds = field(default_factory=Speeds)
     particles: int | None = None
     prior_visits: int = 3
+    ucb_scale: str = "value"
 
 
 class _Node:
@@ -287,6 +288,20 @@ class TeamMCTS:
             node._leaf = total
         return node._leaf
 
+    def _ucb_scale(self, root: _Node) -> float:
+        """Metres the exploration constant is a fraction of: the root's estimated cost-to-go
+        (``ucb_scale == "value"``, the paper's), or the standard deviation of the team's
+        cost-to-go over the root's particles (``"spread"``: the spread of the returns that UCB has
+        to tell apart, which does not grow with the size of the team or the map)."""
+        if self.cfg.ucb_scale == "value":
+            return self._leaf(root)
+        st = root.state
+        total = np.zeros(self.pool.size)
+        for i, (pos, done) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
+            if not done:
+                total += self.pool.cost_to_go(i, pos)
+        return float(total.std())
+
     # -- search -------------------------------------------------------------------------------
     def _simulate(self, node: _Node, world: int, depth: int) -> float:
         if node.terminal:
@@ -386,7 +401,7 @@ class TeamMCTS:
         root = _Node(state.copy(), np.ones(self.pool.size, dtype=bool))
         self.last_root = root  # kept for inspection (tests, diagnostics)
         self.n_nodes = 1
-        self.c_ucb = cfg.exploration * max(self._leaf(root), 1.0)
+        self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
         root.visits = 1
         for sim in range(cfg.rollouts):
             self._simulate(root, sim % self.pool.size, 0)
