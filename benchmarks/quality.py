@@ -1,7 +1,8 @@
 """Travel-cost quality of the planners on the paper's environments (graph simulator).
 
     python benchmarks/quality.py --envs bridges,islands,random --seeds 50 \\
-        --planners ctp,sap,sap-dap,sap-iap --ugvs 1 --uavs 1 --out runs/quality.jsonl --workers 2
+        --planners ctp,sap,sap-dap,sap-iap --ugvs 1 --uavs 1 --out runs/quality.jsonl --workers 2 \\
+        [--ucb-scale value|spread] [--top-k K]
 
 Environment seed ``s`` gives one generated scenario and its hidden world (trial 0 of world seed
 ``s``), the same for every planner.  Rows are appended to ``--out`` as runs finish, and a rerun
@@ -43,7 +44,8 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     goals = sorted({q for _, q in scn.ugvs})
     clair = sum(float(dist[goals.index(q)][0, s]) for s, q in scn.ugvs)
     return {"env": env, "seed": seed, "planner": planner, "ugvs": ugvs, "uavs": uavs,
-            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k, "cost": res.cost, "reached": res.reached, "steps": res.decisions,
+            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k, "cost": res.cost,
+            "reached": res.reached, "steps": res.decisions,
             "plan_time_mean_s": res.plan_time_mean_s, "ap_time_mean_s": res.ap_time_mean_s,
             "clairvoyant": clair}
 

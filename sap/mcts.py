@@ -53,6 +53,9 @@ class MCTSConfig:
         particles: worlds in the pool (default: one per rollout, at most 2000).
         prior_visits: weight, in visits, of the hindsight estimate that UGV actions start from
             (0: plain UCT, every action tried once first).
+        ucb_scale: what ``exploration`` is a fraction of (:meth:`TeamMCTS._ucb_scale`):
+            ``"value"`` (the root's estimated cost-to-go; the paper's, and the default) or
+            ``"spread"`` (the standard deviation of the team's cost-to-go over the particles).
     """
 
     rollouts: int = 1000

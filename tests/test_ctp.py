@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from networks.generators import generate
+from sap.belief import initial_state
 from sap.exact import clairvoyant_cost
 from sap.graph import build_graph
 from sap.mcts import MCTSConfig
@@ -88,3 +89,20 @@ def test_several_ugvs_complete(env):
     res = run_trial(g, CTPPlanner(g, MCTSConfig(rollouts=150)), trial_world(g, scn.ugvs, 0, 0),
                     scn.ugvs, [], np.random.default_rng(0))
     assert res.reached and len(res.cost_per_ugv) == 3 and all(c > 0 for c in res.cost_per_ugv)
+
+
+def test_spread_scaled_exploration():
+    """``ucb_scale="spread"``: the exploration constant is a fraction of the standard deviation of
+    the team's cost-to-go over the particles.  On the two routes that cost is 10 m where the direct
+    road is open and 30 m where it is blocked, so the deviation is 20 sqrt(q (1 - q)) for a share q
+    of blocked particles; the planner still takes the optimal gamble world by world."""
+    scn, g = two_routes()
+    cfg = MCTSConfig(rollouts=300, ucb_scale="spread")
+    planner = CTPPlanner(g, cfg)
+    value, ex, ctp = paired_costs(scn, g, planner, 60)
+    assert value == pytest.approx(25.0)
+    assert np.allclose(ex, ctp)
+    planner.decide(initial_state(g, scn.ugvs, []), np.random.default_rng(0))
+    q = float(planner.mcts.pool.blocked[:, 0].mean())
+    assert 0.3 < q < 0.7
+    assert planner.mcts.c_ucb == pytest.approx(cfg.exploration * 20.0 * np.sqrt(q * (1.0 - q)))
