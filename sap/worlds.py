@@ -27,8 +27,12 @@ from sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node
 #: are resampled until solvable, so this only applies when rejection sampling gives up.
 UNREACHABLE_PENALTY = 500.0
 #: on graphs with one-way roads a sampled world in which a UGV is trapped costs this many times the
-#: longest finite distance to a goal in the pool (at least :data:`UNREACHABLE_PENALTY`)
-TRAP_PENALTY_FACTOR = 10.0
+#: longest finite distance to a goal in the pool (at least :data:`UNREACHABLE_PENALTY`): more than
+#: any route.  It was 10 until 2026-12-15; with 2, CTP on the Bad Hersfeld district (2 UGVs, every
+#: hazardous road uncertain, graph simulator, seeds 0-5) drove 24.0 km on average instead of 37.8
+#: km, with as many UGVs trapped (1 of 6), and SAP-LIAP was unchanged (seeds 0-3: 6.55 km, 6.59
+#: km with 10)
+TRAP_PENALTY_FACTOR = 2.0
 #: a pool reuses the last decision's worlds on graphs with at least this many PBPs (below it every
 #: decision draws afresh, as the paper's small graphs always did)
 REUSE_MIN_PBPS = 64
@@ -183,7 +187,8 @@ class WorldPool:
         self.blocked: NDArray[np.bool_] = blocked
         self.dist: NDArray[np.float64] = dist
         # On a graph with one-way roads a UGV can drive into a part it cannot leave when a road
-        # turns out blocked; that must weigh more than any detour, so the penalty grows with the map.
+        # turns out blocked; that must weigh more than any detour, so the penalty grows with the map
+        # (TRAP_PENALTY_FACTOR times the longest cost-to-go in the pool).
         self.penalty = UNREACHABLE_PENALTY
         if graph.directed:
             finite = dist[np.isfinite(dist)]
