@@ -169,8 +169,8 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     m, ci = mean_ci95(costs)
     med = float(np.median(plan_times)) if plan_times else 0.0
     ci_text = f"{ci:.1f}" if np.isfinite(ci) else "n/a"
-    click.echo(f"{planner} on {scn.name}: mean cost {m:.1f} m ± {ci_text} (95% CI, n={trials}), "
-               f"reached {reached}/{trials}, median decision {med:.3f} s -> {out}")
+    click.echo(f"{planner} on {scn.name}: mean cost {m:.1f} m ± {ci_text} (95% CI, Student's t, "
+               f"n={trials}), reached {reached}/{trials}, median decision {med:.3f} s -> {out}")
 
 
 @cli.command("train-gnn")

@@ -1,7 +1,8 @@
 """Reports from a batch's ``results.csv`` alone (``cosim report DIR``).
 
 - ``summary.csv``: per cell (env, mode, UGVs, UAVs, planner, rollouts): n, mean cost (m) with its 95%
-  CI, the paired reduction against CTP on the same seeds (%, with its 95% CI), mean plan and AP time
+  CI, the paired reduction against CTP on the same seeds (%, with its 95% CI; every interval is
+  Student's t with n - 1 degrees of freedom, :func:`sap.stats.mean_ci95`), mean plan and AP time
   (s), mean number of decisions, share of missions that reached, errors.
 - ``table.md``: the layout of the paper's Table 1 (sections by UGVs, rows by planner and UAVs,
   per environment: distance with the reduction, AP time, plan time, decisions), the paper's
@@ -26,7 +27,7 @@ import pandas as pd
 
 from cosim.results import parse_results
 from networks.sumo_tools import NetworkError
-from sap.stats import mean_ci95
+from sap.stats import CI_NAME, mean_ci95
 
 ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant"]
 NAMES = {"ctp": "CTP", "sap": "SAP", "sap-dap": "SAP-DAP", "sap-iap": "SAP-IAP",
@@ -131,7 +132,7 @@ def compare(df: pd.DataFrame, a: str, b: str) -> pd.DataFrame:
 def compare_md(tables: list[pd.DataFrame]) -> str:
     """Markdown tables of the paired cost difference between the planners of several studies."""
     lines = ["Paired travel-cost difference, 100 * mean(cost_A - cost_B) / mean(cost_B) on the "
-             "same seeds (positive: A drives further), ± 95% CI.", ""]
+             f"same seeds (positive: A drives further), ± {CI_NAME}.", ""]
     for t in tables:
         if t.empty:
             continue
@@ -155,7 +156,7 @@ def table_md(summary: pd.DataFrame) -> str:
     for (mode, rollouts), blk in summary.groupby(["mode", "rollouts"], sort=False):
         envs = list(dict.fromkeys(blk["env"]))
         lines.append(f"### {mode} simulator, {rollouts} rollouts\n")
-        lines.append("Distance = mean travel cost (m) ± 95% CI, (↓ reduction against CTP on the "
+        lines.append(f"Distance = mean travel cost (m) ± {CI_NAME}, (↓ reduction against CTP on the "
                      "same seeds; the paper's in brackets); AP and plan time in seconds per "
                      "decision; steps = decisions per mission; n = seeds.\n")
         head = "| UGVs | planner | UAVs | " + " | ".join(
@@ -203,7 +204,7 @@ def reductions_md(summary: pd.DataFrame) -> str:
             continue
         seeds = f"{int(n.min())}" if n.min() == n.max() else f"{int(n.min())}-{int(n.max())}"
         lines += [f"Travel-cost reduction against CTP, {mode} simulator, {rollouts} rollouts, "
-                  f"{seeds} paired seeds per cell: ours ± 95% CI (paper's Table 1)", "",
+                  f"{seeds} paired seeds per cell: ours ± {CI_NAME} (paper's Table 1)", "",
                   "| UGVs x UAVs | planner | " + " | ".join(envs) + " | seeds |",
                   "|" + "---|" * (3 + len(envs))]
         rows = blk[blk["planner"] != "ctp"].assign(order=blk["planner"].map(
@@ -260,7 +261,8 @@ def study_plots(summary: pd.DataFrame, out: Path) -> list[Path]:
                 ax.set_xticks(range(len(vals)), labels, rotation=30, fontsize=7)
                 ax.set_title(f"{env}: {ugvs} UGV, {uavs} UAV", fontsize=9)
                 ax.set_ylabel("travel distance (m)", fontsize=8)
-        fig.tight_layout()
+        fig.text(0.01, 0.005, f"error bars: {CI_NAME} of the mean", fontsize=7)
+        fig.tight_layout(rect=(0.0, 0.03, 1.0, 1.0))
         path = out / f"distance_{mode}.png"
         fig.savefig(path, dpi=110)
         plt.close(fig)
