@@ -37,6 +37,9 @@ from sap.worlds import WorldPool
 #: A robot's choice in the tree: a UGV route, a UAV's PBP index, or no action.
 Action = UgvAction | int | None
 
+#: the values of :attr:`MCTSConfig.ucb_scale`
+UCB_SCALES = ("value", "spread")
+
 #: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
 
@@ -134,6 +137,9 @@ class TeamMCTS:
                  drone_candidates: DroneCandidates | None = None) -> None:
         self.graph = graph
         self.cfg = config or MCTSConfig()
+        if self.cfg.ucb_scale not in UCB_SCALES:
+            raise ValueError(f"unknown ucb_scale {self.cfg.ucb_scale!r} (choose from "
+                             f"{', '.join(UCB_SCALES)})")
         self.paths = BatchedPaths(graph)
         self.drone_candidates = drone_candidates
         # load the compiled search kernels now (numba reads them from its cache on first use, about
