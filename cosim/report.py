@@ -7,6 +7,9 @@
 - ``table.md``: the layout of the paper's Table 1 (sections by UGVs, rows by planner and UAVs,
   per environment: distance with the reduction, AP time, plan time, decisions), the paper's
   reduction beside ours where the paper has that cell.
+- ``shares.md`` (with CTP and the clairvoyant bound in the results): each planner's share of the
+  bound's saving against CTP on the same seeds, with a paired bootstrap interval
+  (:mod:`cosim.shares`).
 - ``distance_<mode>.png``: mean travel distance by planner, per environment and team;
   ``decision_time_<mode>.png``: mean decision time per planner.
 
@@ -26,6 +29,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from cosim.results import parse_results
+from cosim.shares import bound_shares, shares_md
 from networks.sumo_tools import NetworkError
 from sap.stats import CI_NAME, mean_ci95
 
@@ -299,5 +303,9 @@ def build_report(out: str | Path) -> pd.DataFrame:
     pairs = [compare(df, a, b) for a, b in DEFAULT_PAIRS if a in planners and b in planners]
     if any(not t.empty for t in pairs):
         (out / "compare.md").write_text(compare_md(pairs))
+    if {"ctp", "clairvoyant"} <= planners:
+        shares = bound_shares(df)
+        if not shares.empty:
+            (out / "shares.md").write_text(shares_md(shares))
     study_plots(summary, out)
     return summary

@@ -1,0 +1,42 @@
+"""Share of the clairvoyant saving (``shares.md``): exact values on hand-made results."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from cosim.shares import bound_shares, share_interval, shares_md
+
+
+def _rows(planner: str, uavs: int, costs: list[float], ok: bool = True) -> list[dict]:
+    return [{"env": "bridges", "mode": "graph", "ugvs": 1, "uavs": uavs, "planner": planner,
+             "rollouts": 1000, "seed": s, "cost": c, "ok": ok} for s, c in enumerate(costs)]
+
+
+def test_share_is_the_ratio_of_paired_sums() -> None:
+    """Savings 3 of 4 m on every seed: 75% and a degenerate interval; unequal savings weigh by
+    what there was to save (sum 2 + 6 of 4 + 8 = 66.7%, not the mean of 50% and 75%)."""
+    rng = np.random.default_rng(0)
+    ctp, bound = np.array([10.0, 12, 14, 16]), np.array([6.0, 8, 10, 12])
+    assert share_interval(ctp, ctp - 3.0, bound, rng) == pytest.approx((75.0, 75.0, 75.0))
+    share, lo, hi = share_interval(np.array([10.0, 20]), np.array([8.0, 14]), np.array([6.0, 12]),
+                                   rng)
+    assert share == pytest.approx(100.0 * 8 / 12)
+    assert 50.0 <= lo <= share <= hi <= 75.0
+    assert math.isnan(share_interval(ctp, ctp, ctp, rng)[0])  # nothing to save
+
+
+def test_bound_shares_pairs_seeds_and_skips_failed_missions() -> None:
+    df = pd.DataFrame(_rows("ctp", 0, [10, 12, 14, 16]) + _rows("clairvoyant", 0, [6, 8, 10, 12])
+                      + _rows("sap-iap", 1, [7, 9, 11, 13])[:3]
+                      + [{**_rows("sap-iap", 1, [0, 0, 0, 100])[3], "ok": False}])
+    out = bound_shares(df)
+    assert len(out) == 1
+    row = out.iloc[0]
+    assert (row.planner, row.uavs, row.n) == ("sap-iap", 1, 3)
+    assert row.share_pct == 75.0 and row.saving_m == 3.0 and row.bound_saving_m == 4.0
+    text = shares_md(out)
+    assert "| 1 x 1 | SAP-IAP | 75 [75, 75] | 3 |" in text
