@@ -391,3 +391,42 @@ def test_a_closed_road_of_a_few_metres_is_seen_from_the_lane_before(tmp_path: Pa
     else:
         assert events == [("depart", ""), ("observe", "open"), ("goal", "")]
         assert res.cost_per_ugv[0] == pytest.approx(201.5, abs=1.0)
+
+
+def test_a_move_lands_on_its_road_where_another_road_runs_over_it(imported_district: Path) -> None:
+    """In Bad Hersfeld the residential Peterstor (25945947#0) runs beside and under the primary
+    Peterstor (23979550) for its first 30 m; SUMO maps a move's point to the nearest lane of the
+    whole network, so a turn-back onto the residential road landed on the primary one and failed
+    the mission ('the move onto 25945947#0 failed').  With the lane's heading the move lands on
+    its own road at every point of it."""
+    import libsumo
+
+    from cosim.mission.control import UgvControl
+    from cosim.mission.placement import Placement
+    from cosim.mission.scene import UGV_TYPE
+    from cosim.mission.ugv import Ugv
+
+    ng = read_net(imported_district / "district.net.xml")
+    m = Mission(ng, make_planner("optimistic", ng.graph, [(0, 1)]),
+                np.zeros(ng.graph.n_pbps, dtype=bool), [(0, 1)], [], np.random.default_rng(0))
+    start_sumo(libsumo, ng.path, m.cfg, 0, None, [])
+    try:
+        control = UgvControl(libsumo, m.router, Placement(libsumo, m.router, m.cfg, []), m.cfg,
+                             m.status, m.world, m._emit)
+        edge = "25945947#0"
+        length = libsumo.lane.getLength(f"{edge}_0")
+        spots = [2.0 * i for i in range(int(length / 2.0))]
+        for i, _ in enumerate(spots):
+            libsumo.route.add(f"r{i}", ["-25945947#1"])
+            libsumo.vehicle.add(f"u{i}", f"r{i}", typeID=UGV_TYPE, departPos="last",
+                                departSpeed="0")
+        libsumo.simulationStep()
+        for i, pos in enumerate(spots):
+            x, y = libsumo.simulation.convert2D(edge, pos, 0)
+            control.move_to(Ugv(f"u{i}", 0, 1), edge, 0, x, y, pos)
+        libsumo.simulationStep()
+        wrong = [(pos, libsumo.vehicle.getLaneID(f"u{i}")) for i, pos in enumerate(spots)
+                 if libsumo.vehicle.getRoadID(f"u{i}") != edge]
+        assert not wrong
+    finally:
+        libsumo.close()

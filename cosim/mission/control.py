@@ -191,7 +191,7 @@ class UgvControl(SumoUgvs):
         x0, y0 = self.traci.vehicle.getPosition(u.vid)
         turn = hop.driven_m + target if hop.driven_m is not None else math.hypot(x - x0, y - y0)
         u.jump_m -= turn  # the turn itself counts as driven
-        self.move_to(u, nxt, li, x, y)
+        self.move_to(u, nxt, li, x, y, target)
         u.move = PendingMove(rest, target, self.traci.vehicle.getDistance(u.vid))
         u.stop.edge, u.stop.pos_m = edge, pos
         k, why = self._turn_reason(u, u.edge) if event == "turn_back" else (-1, "")
@@ -241,7 +241,7 @@ class UgvControl(SumoUgvs):
         u.jump_m -= target - (1.0 - frac) * r.length(lane)  # counted as driven
         li = r.lane_index(new)
         x, y = self.traci.simulation.convert2D(new, target, li)
-        self.move_to(u, new, li, x, y)  # reversing starts from standstill
+        self.move_to(u, new, li, x, y, target)  # reversing starts from standstill
         u.move = PendingMove(legs, target, self.traci.vehicle.getDistance(u.vid))
         u.stop.edge, u.stop.pos_m = edge, pos
         k, why = self._turn_reason(u, u.edge)
@@ -346,6 +346,6 @@ class UgvControl(SumoUgvs):
             return
         self.place.claim(lane, front)
         x, y = traci.simulation.convert2D(u.edge, front, to)
-        self.move_to(u, u.edge, to, x, y)  # from standstill (released after the step of the move)
+        self.move_to(u, u.edge, to, x, y, front)  # from standstill (released after the move's step)
         self.crossed.add(u.vid)
         self.emit(u.vid, "cross", (float(x), float(y)), -1, "")

@@ -8,6 +8,7 @@ asked for a UGV route, so closures cannot leak into the plan.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from typing import Any
 
@@ -159,9 +160,19 @@ class SumoUgvs:
         self.traci.vehicle.setSpeedMode(vid, SPEED_MODE_DEFAULT)
         self.traci.vehicle.setSpeed(vid, -1.0)
 
-    def move_to(self, u: Ugv, edge: str, lane_index: int, x: float, y: float) -> None:
-        """Move the UGV, from standstill, to ``(x, y)`` (m) on ``edge``'s lane ``lane_index``
-        (SUMO carries it out in the next step)."""
+    def move_to(self, u: Ugv, edge: str, lane_index: int, x: float, y: float, pos: float) -> None:
+        """Move the UGV, from standstill, to ``(x, y)`` (m), ``pos`` m along ``edge``'s lane
+        ``lane_index`` (SUMO carries it out in the next step).
+
+        The move is given the lane's heading there: SUMO maps ``(x, y)`` to the nearest lane of
+        the whole network, and where another road crosses or runs over this one (OSM: a street
+        over or beside another of the same name) the heading tells them apart."""
         self.halt(u)  # a move starts from standstill
-        self.traci.vehicle.moveToXY(u.vid, edge, lane_index, x, y, keepRoute=2)
+        length = self.router.length(f"{edge}_{lane_index}")
+        a = max(min(pos, length) - 0.5, 0.0)
+        b = min(a + 1.0, length)
+        xa, ya = self.traci.simulation.convert2D(edge, a, lane_index)
+        xb, yb = self.traci.simulation.convert2D(edge, b, lane_index)
+        angle = (90.0 - math.degrees(math.atan2(yb - ya, xb - xa))) % 360.0  # SUMO: 0 = north
+        self.traci.vehicle.moveToXY(u.vid, edge, lane_index, x, y, angle=angle, keepRoute=2)
         self.place.record_move(u.vid)
