@@ -14,7 +14,7 @@ import math
 from cosim.mission.placement import PLACE_GAP_M
 from cosim.mission.records import MissionError
 from cosim.mission.routing import POS_TOL
-from cosim.mission.scene import UGV_LENGTH, UGV_TYPE
+from cosim.mission.scene import UGV_LENGTH, UGV_TYPE, midpoint_reachable
 from cosim.mission.ugv import Hop, PendingMove, Reverse, TurnWait, Ugv
 from cosim.mission.vehicles import SumoUgvs
 from sap.status import BLOCKED, UNKNOWN, UgvPos
@@ -70,6 +70,13 @@ class UgvControl(SumoUgvs):
         if vehicle.isStopped(u.vid):
             vehicle.resume(u.vid)
         nxt = u.committed if u.in_junction else self.too_close_to_turn(u)
+        if nxt in r.ng.edge_road and legs and nxt not in legs and self._filled_by_barrier(nxt):
+            # committed to a closed road its barrier fills (a few metres long): the UGV could
+            # only wait behind the barrier for good; it turns where it stands onto its new road
+            u.hop = Hop(list(legs), (legs[-1], final_pos))
+            if self.hop(u):
+                return
+            u.hop = None  # no room there yet: on as before (retried at the next decision)
         if nxt in r.ng.edge_road:
             # inside the junction, or too close to it to stop: the UGV goes on to the edge its
             # route leads to (SUMO wants [edge before the junction, edge it leads to, ...])
@@ -257,6 +264,15 @@ class UgvControl(SumoUgvs):
             return
         u.hop = saved
         self._wait_for_room(u, legs, edge, pos)
+
+    def _filled_by_barrier(self, edge: str) -> bool:
+        """Whether ``edge`` belongs to a road known to be closed whose barrier leaves no room to
+        drive up to its PBP (:func:`~cosim.mission.scene.midpoint_reachable`)."""
+        r = self.router
+        slot = r.ng.edge_road.get(edge)
+        k = r.pbp_of_road(slot.road) if slot is not None else -1
+        return (k >= 0 and self.status[k] == BLOCKED
+                and not midpoint_reachable(r.length(r.lane(edge)), self.cfg))
 
     def _turn_reason(self, u: Ugv, edge: str) -> tuple[int, str]:
         """Why the UGV turns back on ``edge``: its road's PBP is known blocked (``pbp_blocked``,

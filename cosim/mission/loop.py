@@ -285,8 +285,8 @@ class Mission:
         event = False
         prev_edge, prev_s = u.edge, u.s
         x, y = self.control.read(u, self.t)
-        if u.in_junction:
-            return False
+        if u.in_junction:  # (a closed road of a few metres may hold it up inside the junction)
+            return self._see_barrier(u, x, y)
         if u.move is not None:
             prev_edge, prev_s = u.edge, self.control.land(u)
         if u.reverse is not None:
@@ -306,9 +306,7 @@ class Mission:
                 before = prev_s if prev_edge == u.edge else 0.0
                 if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL and prev_edge != u.edge):
                     event |= self._reveal(k, u.vid, (float(x), float(y)))
-        if self._facing_barrier(u):  # a closed road of a few metres: seen from where it stopped
-            u.blocked_ahead = u.stop.pbp
-            event |= self._reveal(u.stop.pbp, u.vid, (float(x), float(y)))
+        event |= self._see_barrier(u, x, y)
         if u.turn_wait is not None:
             return event  # stopped for a turn-back: its old action's end is not the new one's
         if u.hop is not None and u.move is None and u.edge == u.stop.edge and (
@@ -322,6 +320,14 @@ class Mission:
             elif V.isStopped(u.vid) and u.stop.pbp < 0:
                 event = True  # finished an action that ends on a vertex
         return event
+
+    def _see_barrier(self, u: Ugv, x: float, y: float) -> bool:
+        """A closed road of a few metres is seen from where the UGV stopped behind its barrier
+        (:meth:`_facing_barrier`); True if that was a new observation."""
+        if not self._facing_barrier(u):
+            return False
+        u.blocked_ahead = u.stop.pbp
+        return self._reveal(u.stop.pbp, u.vid, (float(x), float(y)))
 
     def _facing_barrier(self, u: Ugv) -> bool:
         """Whether ``u``, driving to an unknown PBP whose closed lane is too short to drive up to
