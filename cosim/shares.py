@@ -75,7 +75,7 @@ def bound_shares(df: pd.DataFrame) -> pd.DataFrame:
 
 
 def _fmt(x: float) -> str:
-    return "—" if not math.isfinite(x) else f"{x:.0f}"
+    return "—" if not math.isfinite(x) else f"{round(x) + 0:.0f}"  # (+ 0: no "-0")
 
 
 def shares_md(shares: pd.DataFrame) -> str:

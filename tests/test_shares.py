@@ -40,3 +40,8 @@ def test_bound_shares_pairs_seeds_and_skips_failed_missions() -> None:
     assert row.share_pct == 75.0 and row.saving_m == 3.0 and row.bound_saving_m == 4.0
     text = shares_md(out)
     assert "| 1 x 1 | SAP-IAP | 75 [75, 75] | 3 |" in text
+
+
+def test_shares_print_without_minus_zero() -> None:
+    from cosim.shares import _fmt
+    assert (_fmt(-0.2), _fmt(-0.6), _fmt(math.nan)) == ("0", "-1", "—")
