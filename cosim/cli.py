@@ -22,6 +22,7 @@ from tqdm import tqdm
 
 from cosim.batch import run_batch
 from cosim.batch_config import load_config
+from cosim.maps import hazard_maps
 from cosim.mission import CosimConfig
 from cosim.pipeline import execute, prepare_run
 from cosim.report import build_report
@@ -376,7 +377,10 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
         summary = build_report(out_dir)
+        maps = hazard_maps(cfg, out_dir)
         msg += f"; {len(summary)} cells in summary.csv, table.md"
+        if maps:
+            msg += f", {len(maps)} hazard maps"
     click.echo(msg)
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import shutil
 from pathlib import Path
 
 import pandas as pd
@@ -13,8 +14,10 @@ from cosim.batch_config import ConfigError, load_config
 from cosim.cli import main
 from cosim.report import build_report, compare
 from cosim.results import KEY, TIMING, read_results
+from networks.generators import generate
 from networks.scenario_net import scenario_to_net
 from sap.scenario import scenario_from_dict
+from tests.conftest import OSM_FIXTURE
 
 GRID = """
 name = "tiny"
@@ -231,3 +234,24 @@ def test_osm_environments_take_an_uncertainty_cap_and_hazard_tables(tmp_path: Pa
         cfg.write_text(base + bad)
         with pytest.raises(ConfigError, match=words):
             load_config(cfg)
+
+
+def test_hazard_maps_of_the_real_environments(tmp_path: Path, imported_district: Path) -> None:
+    """A map per SUMO network (drawn with seed 0's hazard) and per imported OSM district (its
+    import preview); generated environments get none."""
+    from cosim.maps import hazard_maps
+
+    net = scenario_to_net(generate("bridges", 0), tmp_path / "b.net.xml")
+    cfg_path = tmp_path / "maps.toml"
+    cfg_path.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
+                        '[[environments]]\nfamily = "random"\n'
+                        f'[[environments]]\nnet = "{net}"\nlabel = "city"\n'
+                        f'[[environments]]\nosm = "{OSM_FIXTURE}"\nlabel = "cutout"\n')
+    cfg = load_config(cfg_path)
+    out = tmp_path / "batch"
+    shutil.copytree(imported_district, out / "districts" / "cutout")
+    written = hazard_maps(cfg, out)
+    assert written == [out / "map_city.png", out / "map_cutout.png"]
+    assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)
+    assert (out / "map_cutout.png").read_bytes() == (out / "districts" / "cutout"
+                                                     / "preview.png").read_bytes()
