@@ -22,6 +22,7 @@ moves them to ``results.damaged.csv`` before it appends.
 from __future__ import annotations
 
 import csv
+import gzip
 import hashlib
 import json
 import os
@@ -142,7 +143,8 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                 envs[e.label] += f"; max_uncertain {e.max_uncertain}"
             if e.hazard is not None:
                 envs[e.label] += f"; hazard sha256 {sha256_file(Path(e.hazard))}"
-            if e.kind == "net" and PBP_PARAM.encode() not in data:
+            text = gzip.decompress(data) if data[:2] == b"\x1f\x8b" else data  # .net.xml.gz
+            if e.kind == "net" and PBP_PARAM.encode() not in text:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)
                 envs[e.label] += (f"; default hazard 1 in {UNCERTAIN_SHARE_DEN}, "

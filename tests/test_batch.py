@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import gzip
 import shutil
 from pathlib import Path
 
@@ -214,6 +215,16 @@ def test_a_net_without_pbp_p_records_its_default_hazard_rule(tmp_path: Path) -> 
     envs = fingerprint(load_config(cfg))["environments"]
     assert envs["plain"].endswith("; default hazard 1 in 4, hazard rules 2")
     assert envs["hazard"].startswith("net sha256 ") and "default hazard" not in envs["hazard"]
+    # the same for gzipped networks (their pbp.p is inside the compressed bytes)
+    for name in list(nets):
+        gz = tmp_path / f"{name}.net.xml.gz"
+        gz.write_bytes(gzip.compress(nets[name].read_bytes()))
+        nets[f"{name}_gz"] = gz
+    cfg.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
+                   + "".join(f'[[environments]]\nnet = "{p}"\nlabel = "{n}"\n' for n, p in nets.items()))
+    envs = fingerprint(load_config(cfg))["environments"]
+    assert envs["plain_gz"].endswith("; default hazard 1 in 4, hazard rules 2")
+    assert "default hazard" not in envs["hazard_gz"]
 
 
 def test_osm_environments_take_an_uncertainty_cap_and_hazard_tables(tmp_path: Path) -> None:
