@@ -380,7 +380,7 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
         maps = hazard_maps(cfg, out_dir)
         msg += f"; {len(summary)} cells in summary.csv, table.md"
         if maps:
-            msg += f", {len(maps)} hazard maps"
+            msg += f", {len(maps)} hazard map{'s' if len(maps) > 1 else ''}"
     click.echo(msg)
 
 
