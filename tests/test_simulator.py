@@ -129,37 +129,24 @@ def test_clairvoyant_needs_the_world_and_no_planner_beats_it():
         assert bound <= ctp + 1e-9
 
 
-def test_a_ugv_trapped_behind_a_one_way_street_ends_the_mission() -> None:
+@pytest.mark.parametrize("spur", [False, True])
+def test_a_ugv_trapped_behind_a_one_way_street_ends_the_mission(spur: bool) -> None:
     """s -> m is one-way (100 m), m - g uncertain (100 m, blocked in this world), s - g a certain
     500 m detour: the optimistic planner drives to m, finds m - g blocked and has no way on; the
-    mission ends where it finds the PBP blocked, not arrived, after 100 m + 50 m."""
-    scn = scenario_from_dict({
-        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "m", "x": 100, "y": 0},
-                  {"id": "g", "x": 200, "y": 0}],
-        "edges": [{"u": "s", "v": "m", "oneway": True, "length": 100.0},
-                  {"u": "m", "v": "g", "p": 0.5, "length": 100.0},
-                  {"u": "s", "v": "g", "length": 500.0}],
-        "ugvs": [{"start": "s", "goal": "g"}], "uavs": []})
-    g = build_graph(scn)
-    world = np.ones(g.n_pbps, dtype=bool)
-    pl = make_planner("optimistic", g, scn.ugvs, MCTSConfig(rollouts=10))
-    res = run_trial(g, pl, world, scn.ugvs, [], np.random.default_rng(0))
-    assert not res.reached and res.error.startswith("UGV 0 is trapped")
-    assert res.cost == pytest.approx(150.0)
-
-
-def test_a_ugv_whose_reachable_unknown_roads_lead_nowhere_is_trapped() -> None:
-    """As above, with an uncertain dead-end spur m - x as well: once m - g is found blocked the
-    UGV could still drive to the spur's PBP, but no road not known blocked leads from m to g, so
-    the mission ends there (it used to stop on 'illegal action' when the planner gave no route)."""
-    scn = scenario_from_dict({
-        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "m", "x": 100, "y": 0},
-                  {"id": "g", "x": 200, "y": 0}, {"id": "x", "x": 100, "y": 80}],
-        "edges": [{"u": "s", "v": "m", "oneway": True, "length": 100.0},
-                  {"u": "m", "v": "g", "p": 0.5, "length": 100.0},
-                  {"u": "m", "v": "x", "p": 0.5, "length": 80.0},
-                  {"u": "s", "v": "g", "length": 500.0}],
-        "ugvs": [{"start": "s", "goal": "g"}], "uavs": []})
+    mission ends where it finds the PBP blocked, not arrived, after 100 m + 50 m.  With an
+    uncertain dead-end spur m - x as well (``spur``) the UGV could still drive to the spur's PBP,
+    but no road not known blocked leads from m to g, so the mission ends there too (it used to stop
+    on 'illegal action' when the planner gave no route)."""
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "m", "x": 100, "y": 0},
+             {"id": "g", "x": 200, "y": 0}]
+    edges = [{"u": "s", "v": "m", "oneway": True, "length": 100.0},
+             {"u": "m", "v": "g", "p": 0.5, "length": 100.0},
+             {"u": "s", "v": "g", "length": 500.0}]
+    if spur:
+        nodes.append({"id": "x", "x": 100, "y": 80})
+        edges.append({"u": "m", "v": "x", "p": 0.5, "length": 80.0})
+    scn = scenario_from_dict({"nodes": nodes, "edges": edges,
+                              "ugvs": [{"start": "s", "goal": "g"}], "uavs": []})
     g = build_graph(scn)
     world = np.ones(g.n_pbps, dtype=bool)
     pl = make_planner("optimistic", g, scn.ugvs, MCTSConfig(rollouts=10))
