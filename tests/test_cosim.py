@@ -393,6 +393,31 @@ def test_a_closed_road_of_a_few_metres_is_seen_from_the_lane_before(tmp_path: Pa
         assert res.cost_per_ugv[0] == pytest.approx(201.5, abs=1.0)
 
 
+def test_a_closed_road_of_a_few_metres_at_the_start_is_seen_from_the_start(tmp_path: Path) -> None:
+    """The UGV's first road, s - a, is uncertain, 1.5 m long and closed: its barrier fills the
+    lane SUMO would insert the UGV on (Bologna's a77cd, 0.2 m).  The UGV sees the closure from its
+    start junction without moving and takes the certain detour s - m - g; it waited to be inserted
+    for good before ('no UGV moved')."""
+    scn = scenario_from_dict({
+        "name": "short-first",
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "a", "x": 1.5, "y": 0},
+                  {"id": "g", "x": 101.5, "y": 0}, {"id": "m", "x": 50, "y": -150}],
+        "edges": [{"u": "s", "v": "a", "p": 0.3}, {"u": "a", "v": "g"},
+                  {"u": "s", "v": "m"}, {"u": "m", "v": "g"}],
+        "ugvs": [{"start": "s", "goal": "g"}]})
+    ng = read_net(scenario_to_net(scn, tmp_path / "first.net.xml"))
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                  np.random.default_rng(0), config=CosimConfig(stall_s=30.0)).run()
+    assert res.reached and not res.error
+    assert [(e.event, e.status) for e in res.events] == [
+        ("depart", ""), ("observe", "blocked"), ("goal", "")]
+    observe = res.events[1]
+    assert observe.time_s <= 0.5 and math.hypot(observe.x, observe.y) < 0.1  # at s
+    detour = math.hypot(50.0, 150.0) + math.hypot(51.5, 150.0)
+    assert res.cost_per_ugv[0] == pytest.approx(detour, abs=3.0)
+
+
 def test_a_move_lands_on_its_road_where_another_road_runs_over_it(imported_district: Path) -> None:
     """In Bad Hersfeld the residential Peterstor (25945947#0) runs beside and under the primary
     Peterstor (23979550) for its first 30 m; SUMO maps a move's point to the nearest lane of the
@@ -430,3 +455,66 @@ def test_a_move_lands_on_its_road_where_another_road_runs_over_it(imported_distr
         assert not wrong
     finally:
         libsumo.close()
+
+
+class _Scripted:
+    """A planner that gives UGV 0 the routes it is handed, one per decision, then plans as the
+    optimistic planner does (the scenario below needs a decision no planner makes reliably)."""
+
+    name = "scripted"
+
+    def __init__(self, graph, routes: list[list[int]]) -> None:
+        from sap.planners import OptimisticPlanner
+
+        self.after = OptimisticPlanner(graph)
+        self.routes = list(routes)
+
+    def decide(self, state, rng):
+        from sap.decision import Decision
+
+        if self.routes:
+            return Decision([self.routes.pop(0)], [None] * len(state.uav_xy), 0.0)
+        return self.after.decide(state, rng)
+
+
+def test_a_turn_back_past_a_short_lane_stops_at_the_pbp_behind_it(tmp_path: Path) -> None:
+    """s - j, then j - q uncertain and 0.4 m long, q - g; from j a 5.3 m uncertain spur j - p (OSM
+    has such pieces: Bad Hersfeld's Sandweg), no U-turns.  The UGV drives onto the short road,
+    observes its PBP at once and is sent back to the spur's PBP.  The short road's opposite lane
+    cannot hold it, so the turn lands on the spur: at the spur's PBP (2.65 m along), where it
+    observes it.  It used to land 4.5 m along (a UGV's length and gap), past the PBP unobserved
+    and past its stop, and SUMO drove it off the spur's end ("Vehicle 'ugv0' is not known")."""
+    nod = tmp_path / "t.nod.xml"
+    nod.write_text('<nodes><node id="s" x="0" y="0"/><node id="j" x="100" y="0"/>'
+                   '<node id="q" x="130" y="0"/><node id="g" x="230" y="0"/>'
+                   '<node id="p" x="100" y="30"/></nodes>')
+    pbp = '<param key="pbp.p" value="0.3"/>'
+    edges = "".join(
+        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="13.89"{ln}>{extra}</edge>'
+        f'<edge id="{v}{u}" from="{v}" to="{u}" numLanes="1" speed="13.89"{ln}>{extra}</edge>'
+        for u, v, ln, extra in (("s", "j", "", ""), ("j", "q", ' length="0.4"', pbp),
+                                ("q", "g", "", ""), ("j", "p", ' length="5.3"', pbp)))
+    edg = tmp_path / "t.edg.xml"
+    edg.write_text(f"<edges>{edges}</edges>")
+    net = tmp_path / "spur.net.xml"
+    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-o", str(net),
+                    "--no-turnarounds", "true"], check=True, capture_output=True)
+    ng = read_net(net, keep={"p"})
+    g, ids = ng.graph, ng.scenario.node_ids
+    k_jq = next(k for k in range(g.n_pbps) if {ids[v] for v in g.pbp_ends[k]} == {"j", "q"})
+    k_jp = 1 - k_jq
+    s, j = ng.vertex("s"), ng.vertex("j")
+    # to the short road's PBP; then back to j (the UGV is on the short road) and up the spur
+    routes = [[s, j, g.pbp_node(k_jq)], [j, g.pbp_node(k_jp)]]
+    team = [(s, ng.vertex("g"))]
+    m = Mission(ng, _Scripted(g, routes), np.zeros(2, dtype=bool), team, [],
+                np.random.default_rng(0), config=CosimConfig(stall_s=30.0))
+    res = m.run()
+    assert res.reached and not res.error
+    names = [m.router.pbp_name(k) for k in (k_jq, k_jp)]
+    assert [(e.event, e.pbp) for e in res.events][:4] == [
+        ("depart", ""), ("observe", names[0]), ("turn_back", ""), ("observe", names[1])]
+    spur = res.events[3]
+    assert math.hypot(spur.x - g.xy[g.pbp_node(k_jp)][0],
+                      spur.y - g.xy[g.pbp_node(k_jp)][1]) < 0.3  # at the spur's PBP
+    assert res.events[-1].event == "goal"

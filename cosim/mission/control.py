@@ -60,7 +60,7 @@ class UgvControl(SumoUgvs):
                 vehicle.remove(u.vid)  # also a vehicle still waiting for insertion
             vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                         departLane="best")
-            u.inserted = True
+            u.inserted, u.depart_route, u.waited = True, rid, 0
             u.edge, u.lane, u.s = legs[0], r.lane(legs[0]), 0.0
             self.set_final(u, fe, fp)
             if u.vid not in self._departed:
@@ -167,9 +167,30 @@ class UgvControl(SumoUgvs):
         self.traci.route.add(rid, route_now)
         self.traci.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                                departLane="best")
+        u.depart_route, u.waited = rid, 0
         u.edge, u.lane, u.s, u.committed = route_now[0], self.router.lane(route_now[0]), 0.0, ""
         self.set_final(u, fe, fp)
         self.emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0), -1, "")
+
+    def insert_further(self, u: Ugv) -> None:
+        """Insert again, its rear at the junction, a UGV that SUMO could not insert at the start
+        of its first road: inserted there, its rear would reach back over the junction onto the
+        roads into it, where something stands at their end (a closed road's barrier, another
+        UGV).  The metres it is put along count as driven; not past its stop."""
+        r = self.router
+        pos = min(UGV_LENGTH, r.length(u.lane) - 0.05)
+        if u.stop.edge == u.edge:
+            pos = min(pos, u.stop.pos_m)
+        if pos <= u.s + 0.1:
+            return
+        vehicle = self.traci.vehicle
+        with contextlib.suppress(self.traci.TraCIException):
+            vehicle.remove(u.vid)
+        vehicle.add(u.vid, u.depart_route, typeID=UGV_TYPE, departPos=f"{pos:.2f}",
+                    departSpeed="0", departLane=str(r.lane_index(u.edge)))
+        u.jump_m -= pos - u.s  # (the odometer starts at the new spot)
+        u.s = pos
+        self.set_final(u, u.stop.edge, u.stop.pos_m)
 
     def hop(self, u: Ugv, event: str = "turn", front: float = 0.5) -> bool:
         """Make a turn that the junction does not offer: onto the next leg, its front ``front`` m
@@ -184,6 +205,8 @@ class UgvControl(SumoUgvs):
                 u.hop.driven_m = None  # (the straight line of the move, the short lane included)
         nxt = u.hop.legs[0]
         target = min(front, r.length(r.lane(nxt)) - 0.05)
+        if u.hop.end[0] == nxt:  # never past the action's end (a PBP's midpoint on a short lane)
+            target = min(target, max(u.hop.end[1], 0.05))
         if not self.place.spot_clear(u.vid, r.lane(nxt), target):
             return False  # no room at the start of the next leg: wait at the end of this one
         hop = u.hop
@@ -240,6 +263,8 @@ class UgvControl(SumoUgvs):
                     return
                 target = clear
         target = min(target, r.length(lane) - 0.05)
+        if edge == new:  # never past the action's end (a PBP's midpoint on a short lane)
+            target = min(target, max(pos, 0.05))
         if not self.place.spot_clear(u.vid, lane, target):
             self._wait_for_room(u, legs, edge, pos)
             return

@@ -33,6 +33,9 @@ from sap.decision import Decision, Planner
 from sap.status import BLOCKED, OPEN, UNKNOWN
 
 STATUS_NAMES = {UNKNOWN: "unknown", OPEN: "open", BLOCKED: "blocked"}
+# steps a UGV waits to be inserted at the start of its first road before it is inserted with its
+# rear at the junction instead (:meth:`UgvControl.insert_further`)
+INSERT_RETRY_STEPS = 2
 
 
 def _sumo_lane_length(lane: str) -> float:
@@ -262,8 +265,14 @@ class Mission:
                 continue
             if present is None:
                 present = set(traci.vehicle.getIDList())
-            if u.vid not in present:
-                continue  # still waiting for insertion
+            if u.vid not in present:  # still waiting for insertion
+                if self._start_at_barrier(u):
+                    event = True
+                else:
+                    u.waited += 1
+                    if u.waited == INSERT_RETRY_STEPS:
+                        self.control.insert_further(u)
+                continue
             event |= self._observe_ugv(u, dt)
         return event
 
@@ -288,7 +297,11 @@ class Mission:
         if u.in_junction:  # (a closed road of a few metres may hold it up inside the junction)
             return self._see_barrier(u, x, y)
         if u.move is not None:
-            prev_edge, prev_s = u.edge, self.control.land(u)
+            landing = self.control.land(u)
+            if self._same_road(prev_edge, u.edge):
+                # turned back on its road: where it landed it has been already
+                prev_edge, prev_s = u.edge, landing
+            # (landed on another road: at or past that lane's midpoint it has reached the PBP)
         if u.reverse is not None:
             if self.control.reverse_step(u, dt):  # back at the junction: its action ends there
                 if u.stop.is_goal:
@@ -321,6 +334,11 @@ class Mission:
                 event = True  # finished an action that ends on a vertex
         return event
 
+    def _same_road(self, a: str, b: str) -> bool:
+        """Whether SUMO edges ``a`` and ``b`` belong to one road of the planning graph."""
+        sa, sb = self.ng.edge_road.get(a), self.ng.edge_road.get(b)
+        return a == b or (sa is not None and sb is not None and sa.road == sb.road)
+
     def _see_barrier(self, u: Ugv, x: float, y: float) -> bool:
         """A closed road of a few metres is seen from where the UGV stopped behind its barrier
         (:meth:`_facing_barrier`); True if that was a new observation."""
@@ -344,6 +362,17 @@ class Mission:
             return False
         leader = V.getLeader(u.vid, 50.0)
         return bool(leader) and str(leader[0]).startswith(f"barrier_{u.stop.edge}_")
+
+    def _start_at_barrier(self, u: Ugv) -> bool:
+        """A UGV whose first road is a closed road of a few metres cannot enter SUMO: the road's
+        barrier fills the lane it would be inserted on.  It stands at its start junction, at the
+        road's PBP as far as it can get, and sees it closed (True: a new observation)."""
+        k = u.stop.pbp
+        if (k < 0 or self.status[k] != UNKNOWN or not self.world[k] or u.edge != u.stop.edge
+                or midpoint_reachable(self.router.length(self.router.lane(u.edge)), self.cfg)):
+            return False
+        x, y = self.router.xy(u.start)
+        return self._reveal(k, u.vid, (float(x), float(y)))
 
     def _observe_uavs(self, dt: float) -> bool:
         """Fly the UAVs one step; True if one arrived or lost its target to another robot."""

@@ -75,6 +75,8 @@ class Ugv:
     minus ``jump_m``, the part of ``getDistance`` that comes from moves by ``moveToXY``.
     ``blocked_ahead``: the PBP it has just found closed in front of it from the lane before (a
     closed road of a few metres), until the next decision is applied; -1: none.
+    ``depart_route``: the SUMO route it was last inserted with, ``waited`` the steps it has waited
+    for that insertion so far.
     """
 
     vid: str
@@ -96,6 +98,8 @@ class Ugv:
     turn_wait: TurnWait | None = None
     reverse: Reverse | None = None
     blocked_ahead: int = -1
+    depart_route: str = ""
+    waited: int = 0
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
