@@ -22,9 +22,14 @@ in metres, times in seconds, speeds in m/s.  Layout:
 - :mod:`sap.exact`: the exact single-UGV CTP policy and the clairvoyant bound on small graphs;
 - :mod:`sap.folders`, :mod:`sap.processes`, :mod:`sap.stats`: output folders the commands own,
   child processes that die with their parent, means with confidence intervals;
-- :mod:`sap.gnn`: SAP-LIAP's value-change GNN (needs torch; imported only when asked for).
+- :mod:`sap.gnn`: SAP-LIAP's value-change GNN (needs torch; imported only when asked for);
+- :mod:`sap.api`: the public Python API (:class:`Problem`: a problem from a networkx graph, one
+  decision or a whole mission in the user's own node and road ids).
 """
 
+from importlib.metadata import PackageNotFoundError, version
+
+from sap.api import MissionOutcome, Plan, Problem, UgvStep
 from sap.belief import TeamState, initial_state
 from sap.decision import Decision, Planner
 from sap.errors import InputError, ScenarioError
@@ -38,6 +43,11 @@ from sap.simulator import TrialResult, run_trial
 from sap.status import BLOCKED, OPEN, UNKNOWN
 from sap.worlds import trial_world
 
+try:
+    __version__ = version("sap-cosim")
+except PackageNotFoundError:  # (run from a source tree that is not installed)
+    __version__ = "0+unknown"
+
 __all__ = [
     "BLOCKED",
     "OPEN",
@@ -47,8 +57,11 @@ __all__ = [
     "Decision",
     "InputError",
     "MCTSConfig",
+    "MissionOutcome",
     "OptimisticPlanner",
+    "Plan",
     "Planner",
+    "Problem",
     "RoadGraph",
     "SAPPlanner",
     "Scenario",
@@ -56,6 +69,8 @@ __all__ = [
     "TeamMCTS",
     "TeamState",
     "TrialResult",
+    "UgvStep",
+    "__version__",
     "build_graph",
     "initial_state",
     "load_scenario",

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from sap.errors import ScenarioError
+from sap.errors import InputError, ScenarioError
 from sap.scenario import Scenario
 from sap.status import BLOCKED, UNKNOWN
 
@@ -125,6 +125,9 @@ class RoadGraph:
 
 def build_graph(scn: Scenario) -> RoadGraph:
     """Build the augmented planning graph of a validated scenario."""
+    if not isinstance(scn, Scenario):
+        raise InputError("build_graph takes a sap.Scenario; for a networkx graph use "
+                         "sap.Problem.from_networkx(G, ugvs=[(start, goal)]) (its .graph)")
     n = len(scn.node_ids)
     pbp_roads = [i for i, e in enumerate(scn.edges) if e.p > 0.0]
     # hazard groups numbered by their first PBP

@@ -95,6 +95,15 @@ class Scenario:
             "uavs": [{"start": ids[s]} for s in self.uavs],
         }
 
+    @classmethod
+    def from_networkx(cls, G: Any, ugvs: list[tuple[Any, Any]], uavs: list[Any] | None = None,
+                      **attrs: str) -> Scenario:
+        """The scenario of a networkx graph (see :meth:`sap.api.Problem.from_networkx`, which
+        also keeps the user's node and edge ids; ``attrs`` name the attributes)."""
+        from sap.api import Problem
+
+        return Problem.from_networkx(G, ugvs, uavs or [], **attrs).scenario
+
     def with_team(self, ugvs: list[tuple[int, int]] | None = None,
                   uavs: list[int] | None = None) -> Scenario:
         """A copy with another team (vertex indices)."""

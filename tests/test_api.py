@@ -1,0 +1,151 @@
+"""The public Python API (sap.api, cosim.api), the README's examples included."""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import networkx as nx
+import numpy as np
+import pytest
+
+import sap
+from sap.api import Problem
+from sap.errors import InputError
+
+README = Path(__file__).resolve().parents[1] / "README.md"
+DETOUR = 2 * math.hypot(100.0, 150.0)
+
+
+def _example(marker: str) -> str:
+    text = README.read_text()
+    m = re.search(rf"<!-- {marker} -->\n```python\n(.*?)```\n<!-- /{marker} -->", text, re.S)
+    assert m, f"README has no {marker} block"
+    return m.group(1)
+
+
+def two_routes(graph: nx.Graph) -> nx.Graph:
+    graph.add_nodes_from([("s", {"x": 0, "y": 0}), ("m", {"x": 100, "y": -150}),
+                          ("g", {"x": 200, "y": 0})])
+    return graph
+
+
+def test_the_readme_example_runs(capsys: pytest.CaptureFixture[str]) -> None:
+    exec(compile(_example("api-example"), "README.md", "exec"), {})
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == "UgvStep(nodes=['s'], observe=('s', 'g')) ('s', 'g')"
+    assert float(lines[2]) == pytest.approx(DETOUR)
+
+
+def test_the_readme_sumo_example_runs(capsys: pytest.CaptureFixture[str]) -> None:
+    exec(compile(_example("api-sumo-example"), "README.md", "exec"), {})
+    out = capsys.readouterr().out.splitlines()
+    assert out[1].startswith("True ")
+
+
+def test_outcome_in_the_users_ids() -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5)
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    assert problem.uncertain_roads == [("s", "g")]
+    blocked = problem.simulate("optimistic", world={("s", "g"): True})
+    assert blocked.reached and blocked.blocked_found == [("s", "g")]
+    assert blocked.cost == pytest.approx(200.0 + DETOUR)  # to the PBP (100 m), back, detour
+    assert blocked.world == {("s", "g"): True}
+    open_ = problem.simulate("optimistic", world={("s", "g"): False})
+    assert open_.cost == pytest.approx(200.0) and open_.blocked_found == []
+    known = problem.plan("optimistic", known={("s", "g"): True})
+    assert known.ugvs[0] == sap.UgvStep(["s", "m", "g"], None)
+
+
+def test_a_digraph_two_way_streets_are_one_road_and_one_way_streets_stay_one_way() -> None:
+    G = two_routes(nx.DiGraph())
+    G.add_edge("s", "g", p=0.5, length=200.0)
+    G.add_edge("g", "s", p=0.5, length=200.0)  # the same street the other way
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")  # one-way detour s -> m -> g
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    edges = problem.scenario.edges
+    assert len(edges) == 3
+    assert [e.oneway for e in edges] == [False, True, True]
+    assert problem.uncertain_roads == [("s", "g")]
+    out = problem.simulate("optimistic", world={("s", "g"): True})
+    assert out.cost == pytest.approx(200.0 + DETOUR)
+
+
+def test_a_multigraph_keeps_parallel_roads_apart() -> None:
+    """Two roads between s and g: a certain 300 m one and an uncertain 200 m one (a helper vertex
+    splits the second; it never shows in what comes back)."""
+    G = two_routes(nx.MultiGraph())
+    k_long = G.add_edge("s", "g", length=300.0)
+    k_short = G.add_edge("s", "g", length=200.0, p=0.5)
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    assert problem.uncertain_roads == [("s", "g", k_short)]
+    blocked = problem.simulate("optimistic", world={("s", "g", k_short): True})
+    assert blocked.blocked_found == [("s", "g", k_short)]
+    assert blocked.cost == pytest.approx(2 * 50.0 + 300.0)  # the PBP sits 50 m along
+    plan = problem.plan("optimistic")
+    assert plan.ugvs[0] == sap.UgvStep(["s"], ("s", "g", k_short))
+    assert k_long != k_short
+
+
+def test_a_shared_hazard_is_one_status() -> None:
+    G = two_routes(nx.Graph())
+    G.add_node("h", x=100, y=10)
+    G.add_edge("s", "h", p=0.4, hazard="bridge")
+    G.add_edge("h", "g", p=0.4, hazard="bridge")
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    assert problem.graph.n_groups == 1
+    out = problem.simulate("optimistic", world={("h", "s"): True})  # either way round
+    assert len(out.world) == 2 and all(out.world.values())
+    assert out.cost == pytest.approx(2 * 0.5 * math.hypot(100, 10) + DETOUR)
+
+
+@pytest.mark.parametrize("build, message", [
+    (lambda G: G.nodes["m"].pop("x"), "node 'm' has no 'x'/'y' coordinates"),
+    (lambda G: G.graph.update(crs="epsg:4326"), "longitude/latitude"),
+    (lambda G: G.edges["s", "m"].update(p=1.5), "outside [0, 1]"),
+    (lambda G: G.edges["s", "m"].update(length="long"), "must be a number"),
+])
+def test_bad_graphs_are_one_clear_error(build, message: str) -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5)
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")
+    build(G)
+    with pytest.raises(InputError, match=re.escape(message)):
+        Problem.from_networkx(G, ugvs=[("s", "g")])
+
+
+def test_bad_calls_are_one_clear_error() -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5)
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")
+    with pytest.raises(InputError, match="UGV node 'x' is not in the graph"):
+        Problem.from_networkx(G, ugvs=[("x", "g")])
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    with pytest.raises(InputError, match="not an uncertain road"):
+        problem.simulate("optimistic", world={("s", "m"): True})
+    with pytest.raises(InputError, match="decide"):
+        problem.simulate(object())  # type: ignore[arg-type]
+    with pytest.raises(InputError, match="from_networkx"):
+        sap.build_graph(G)  # type: ignore[arg-type]
+    assert sap.Scenario.from_networkx(G, [("s", "g")]).node_ids == ["s", "m", "g"]
+
+
+def test_seeded_missions_repeat() -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5)
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")], uavs=["s"])
+    a = problem.simulate("sap-dap", seed=3, rollouts=100)
+    b = problem.simulate("sap-dap", seed=3, rollouts=100)
+    assert a.cost == b.cost and a.world == b.world
+    assert np.isfinite(a.cost)
