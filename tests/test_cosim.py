@@ -518,3 +518,50 @@ def test_a_turn_back_past_a_short_lane_stops_at_the_pbp_behind_it(tmp_path: Path
     assert math.hypot(spur.x - g.xy[g.pbp_node(k_jp)][0],
                       spur.y - g.xy[g.pbp_node(k_jp)][1]) < 0.3  # at the spur's PBP
     assert res.events[-1].event == "goal"
+
+
+def test_a_closed_lane_of_a_few_metres_is_seen_while_waiting_to_turn_onto_it(
+        tmp_path: Path) -> None:
+    """s - j, a one-way uncertain road j -> q (30 m), and from j a 0.47 m uncertain spur j - p
+    (Helsinki's Siltavuorenpenger); both closed.  The UGV finds j -> q closed at its PBP, reverses
+    up it to j and is sent to the spur's PBP: a turn onto the spur that it makes itself, for which
+    it waits at j for room.  The spur's barrier fills that lane, so the room never comes: the UGV
+    sees the closure from where it waits (it waited for good before, 'no UGV moved') and goes
+    round by the certain s - m - g."""
+    nod = tmp_path / "t.nod.xml"
+    nod.write_text('<nodes><node id="s" x="0" y="0"/><node id="j" x="100" y="0"/>'
+                   '<node id="q" x="130" y="0"/><node id="g" x="230" y="0"/>'
+                   '<node id="p" x="100" y="30"/><node id="m" x="115" y="-150"/></nodes>')
+    pbp = '<param key="pbp.p" value="0.3"/>'
+
+    def edge(u: str, v: str, extra: str = "", attrs: str = "") -> str:
+        return (f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="13.89"{attrs}>'
+                f'{extra}</edge>')
+
+    edges = (edge("s", "j") + edge("j", "s") + edge("j", "q", pbp)
+             + edge("q", "g") + edge("g", "q") + edge("j", "p", pbp, ' length="0.47"')
+             + edge("p", "j", pbp, ' length="0.47"') + edge("s", "m") + edge("m", "s")
+             + edge("m", "g") + edge("g", "m"))
+    edg = tmp_path / "t.edg.xml"
+    edg.write_text(f"<edges>{edges}</edges>")
+    net = tmp_path / "oneway.net.xml"
+    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-o", str(net),
+                    "--no-turnarounds", "true"], check=True, capture_output=True)
+    ng = read_net(net, keep={"s", "j", "p", "q", "g"})
+    g, ids = ng.graph, ng.scenario.node_ids
+    k_jq = next(k for k in range(g.n_pbps) if {ids[v] for v in g.pbp_ends[k]} == {"j", "q"})
+    k_jp = 1 - k_jq
+    assert g.pbp_oneway[k_jq] and not g.pbp_oneway[k_jp]
+    s, j = ng.vertex("s"), ng.vertex("j")
+    routes = [[s, j, g.pbp_node(k_jq)], [j, g.pbp_node(k_jp)]]
+    team = [(s, ng.vertex("g"))]
+    m = Mission(ng, _Scripted(g, routes), np.ones(2, dtype=bool), team, [],
+                np.random.default_rng(0), config=CosimConfig(stall_s=30.0))
+    res = m.run()
+    assert res.reached and not res.error
+    names = [m.router.pbp_name(k) for k in (k_jq, k_jp)]
+    got = [(e.event, e.pbp, e.status) for e in res.events]
+    assert got[:4] == [("depart", "", ""), ("observe", names[0], "blocked"),
+                       ("turn_back", names[0], "pbp_blocked"), ("observe", names[1], "blocked")]
+    assert got[-1][0] == "goal"
+    assert res.events[3].time_s - res.events[2].time_s < 5.0  # once back at j

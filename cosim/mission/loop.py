@@ -350,18 +350,23 @@ class Mission:
     def _facing_barrier(self, u: Ugv) -> bool:
         """Whether ``u``, driving to an unknown PBP whose closed lane is too short to drive up to
         its midpoint (:func:`~cosim.mission.scene.midpoint_reachable`), has stopped behind that
-        lane's barrier: it has arrived at the PBP as far as it can and sees it closed.  (An open
-        short lane it enters, and stops on at the PBP, as on any other.)"""
+        lane's barrier, or waits at the end of its leg for room to turn onto that lane itself (a
+        turn the junction does not offer, after reversing up a one-way road say): it has arrived
+        at the PBP as far as it can and sees it closed.  (An open short lane it enters, and stops
+        on at the PBP, as on any other.)"""
         k = u.stop.pbp
         if k < 0 or self.status[k] != UNKNOWN or not self.world[k]:
             return False
-        if midpoint_reachable(self.router.length(self.router.lane(u.stop.edge)), self.cfg):
+        end = u.hop.end[0] if u.hop is not None else u.stop.edge  # the PBP's lane
+        if midpoint_reachable(self.router.length(self.router.lane(end)), self.cfg):
             return False
         V = self.traci.vehicle
         if V.getSpeed(u.vid) > 0.1:
             return False
+        if u.hop is not None:  # waiting at the end of its leg to turn onto the closed lane itself
+            return u.hop.legs[:1] == [end] and u.edge == u.stop.edge
         leader = V.getLeader(u.vid, 50.0)
-        return bool(leader) and str(leader[0]).startswith(f"barrier_{u.stop.edge}_")
+        return bool(leader) and str(leader[0]).startswith(f"barrier_{end}_")
 
     def _start_at_barrier(self, u: Ugv) -> bool:
         """A UGV whose first road is a closed road of a few metres cannot enter SUMO: the road's
