@@ -6,7 +6,8 @@ Every run is keyed by (env, mode, planner, ugvs, uavs, rollouts, seed); seed ``s
 (and the same team) for every planner, so reductions against CTP are paired.  Rows are appended and
 flushed as runs end; a rerun skips the runs already in ``results.csv`` (a line cut short by a kill is
 dropped), and a run that raises, or whose worker process dies, is recorded with its error while the
-batch goes on; a rerun retries the error rows (unless ``retry_errors=False``).
+batch goes on; a rerun retries the error rows that are faults (unless ``retry_errors=False``; a
+mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, and stays).
 
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
@@ -40,7 +41,7 @@ from cosim.mission import CosimConfig
 from cosim.pipeline import execute, prepare_run
 from cosim.pool import run_pool
 from cosim.results import COLUMNS, KEY, error_row, parse_results, repair_results, run_key, write_atomic
-from cosim.rows import csv_row, result_row
+from cosim.rows import csv_row, is_fault, result_row
 from networks.generators import generate
 from networks.scenario_net import scenario_to_net
 from networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_net
@@ -240,7 +241,7 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
 
     ``max_seeds``: only the config's first N seeds this time; ``only_planners``: only these of
     the config's planners (the rest stay for a later run); ``retry_errors``: run again the runs
-    whose rows hold an error; ``force``: use an existing folder that is not a batch folder.
+    whose rows hold a fault (not a trapped UGV); ``force``: use an existing folder that is not a batch folder.
     """
     cfg_path, out = Path(cfg_path), Path(out)
     cfg = load_config(cfg_path)
@@ -262,7 +263,7 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
     results = out / "results.csv"
     prepare_out(cfg_path, cfg, out)
     parsed = parse_results(results)
-    done = {run_key(r) for r in parsed.rows if not (retry_errors and r.get("error"))}
+    done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
              and (not only_planners or t["planner"] in only_planners)]

@@ -361,7 +361,8 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
               help="Comma-separated planners of the config to run this time (the others stay "
                    "for a later run).")
 @click.option("--no-retry-errors", is_flag=True,
-              help="Keep the rows of runs that ended in an error (default: run them again).")
+              help="Keep the rows of runs that ended in a fault (default: run them again; a run whose "
+                   "planner trapped a UGV is an outcome and is kept either way).")
 @click.option("--force", is_flag=True,
               help="Use an existing folder that is not a batch folder (only the batch's own files "
                    "are written).")

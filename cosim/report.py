@@ -3,7 +3,8 @@
 - ``summary.csv``: per cell (env, mode, UGVs, UAVs, planner, rollouts): n, mean cost (m) with its 95%
   CI, the paired reduction against CTP on the same seeds (%, with its 95% CI; every interval is
   Student's t with n - 1 degrees of freedom, :func:`sap.stats.mean_ci95`), mean plan and AP time
-  (s), mean number of decisions, share of missions that reached, errors.
+  (s), mean number of decisions, share of missions that reached, runs that did not (``errors``) and,
+  of those, the ones whose planner trapped a UGV (``trapped``: an outcome, not a fault).
 - ``table.md``: the layout of the paper's Table 1 (sections by UGVs, rows by planner and UAVs,
   per environment: distance with the reduction, AP time, plan time, decisions), the paper's
   reduction beside ours where the paper has that cell.
@@ -29,6 +30,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from cosim.results import parse_results
+from cosim.rows import TRAPPED
 from cosim.shares import bound_shares, shares_md
 from networks.sumo_tools import NetworkError
 from sap.stats import CI_NAME, mean_ci95
@@ -101,6 +103,8 @@ def cell_table(df: pd.DataFrame) -> pd.DataFrame:
             "ap_time_mean_s": round(float(good["ap_time_mean_s"].mean()), 5),
             "decisions_mean": round(float(good["decisions"].mean()), 1),
             "reached_rate": round(len(good) / len(grp), 3), "errors": int((~grp["ok"]).sum()),
+            "trapped": int(grp["error"].fillna("").astype(str).str.contains(TRAPPED,
+                                                                           regex=False).sum()),
         })
     out = pd.DataFrame(rows)
     out["order"] = out["planner"].map(lambda p: ORDER.index(p) if p in ORDER else 99)

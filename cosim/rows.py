@@ -18,6 +18,17 @@ RESULT_COLUMNS = ["cost", "cost_per_ugv", "mission_time_s", "decisions", "plan_t
                   "plan_time_max_s", "ap_time_mean_s", "reached", "error"]
 
 
+#: what the ``error`` of a mission that ended with a UGV trapped says (both simulators): an outcome
+#: of the planner (one-way streets into a part cut off by blocked roads), not a fault
+TRAPPED = " is trapped: "
+
+
+def is_fault(error: str) -> bool:
+    """Whether a row's ``error`` is a fault that a rerun may not repeat (not a trapped UGV, which
+    the same seed traps again)."""
+    return bool(error) and TRAPPED not in error
+
+
 class Outcome(Protocol):
     """What a finished run reports (both simulators' results have these attributes)."""
 

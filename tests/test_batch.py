@@ -14,7 +14,7 @@ from cosim.batch import fingerprint, run_batch
 from cosim.batch_config import ConfigError, load_config
 from cosim.cli import main
 from cosim.report import build_report, compare
-from cosim.results import KEY, TIMING, read_results
+from cosim.results import COLUMNS, KEY, TIMING, read_results
 from networks.generators import generate
 from networks.scenario_net import scenario_to_net
 from sap.scenario import scenario_from_dict
@@ -118,6 +118,19 @@ def test_a_failing_run_is_recorded_and_the_batch_goes_on(tmp_path: Path) -> None
     bad = [r for r in rows if r["planner"] == "exact"]
     assert len(bad) == 2 and all("exactly one UGV" in r["error"] for r in bad)
     assert all(r["reached"] == "True" for r in rows if r["planner"] == "ctp")
+    # a rerun runs the faults again, not a mission whose UGV its planner trapped (an outcome: the
+    # same seed traps it again)
+    trapped = "UGV 0 is trapped: no road that is not known to be blocked leads to its goal"
+    text = (out / "results.csv").read_text().splitlines()
+    i = next(i for i, line in enumerate(text) if ",ctp," in line)
+    cells = text[i].split(",")
+    cells[COLUMNS.index("error")] = trapped
+    cells[COLUMNS.index("reached")] = "False"
+    text[i] = ",".join(cells)
+    (out / "results.csv").write_text("\n".join(text) + "\n")
+    assert run_batch(cfg, out, workers=1, progress=False)[0] == 2  # the two 'exact' rows
+    rows = read_results(out / "results.csv")
+    assert sum(r["error"] == trapped for r in rows) == 1 and len(rows) == 4
 
 
 @pytest.mark.parametrize("text, key", [
