@@ -276,7 +276,7 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
     bar = tqdm(total=len(tasks), desc=f"batch {cfg.name}", unit="run", file=sys.stderr,
                disable=not progress or None)
     with results.open("a", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
         if new_file:
             writer.writeheader()
             fh.flush()

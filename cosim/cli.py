@@ -145,7 +145,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     plan_times: list[float] = []
     reached = 0
     with out_path.open("w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=SIM_COLUMNS)
+        writer = csv.DictWriter(fh, fieldnames=SIM_COLUMNS, lineterminator="\n")
         writer.writeheader()
         fh.flush()
         bar = tqdm(range(trials), desc=f"{planner} on {scn.name}", unit="trial", file=sys.stderr,

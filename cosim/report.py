@@ -300,7 +300,7 @@ def build_report(out: str | Path) -> pd.DataFrame:
     if df.empty:
         raise NetworkError(f"{results} has no rows yet")
     summary = cell_table(df)
-    summary.to_csv(out / "summary.csv", index=False)
+    summary.to_csv(out / "summary.csv", index=False, lineterminator="\n")
     (out / "table.md").write_text(table_md(summary))
     (out / "reductions.md").write_text(reductions_md(summary))
     planners = set(df["planner"])

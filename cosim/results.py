@@ -62,7 +62,8 @@ class Results:
     def text(self) -> str:
         """The readable part as CSV text (header and rows, in file order)."""
         buf = io.StringIO()
-        w = csv.DictWriter(buf, fieldnames=self.header, extrasaction="ignore")
+        w = csv.DictWriter(buf, fieldnames=self.header, extrasaction="ignore",
+                           lineterminator="\n")
         w.writeheader()
         w.writerows(self.rows)
         return buf.getvalue()
@@ -133,7 +134,8 @@ def write_atomic(path: Path, text: str) -> None:
 
 def repair_results(path: Path, retry: set[tuple] | None = None,
                    res: Results | None = None) -> tuple[list[dict[str, str]], int, int]:
-    """Make ``results.csv`` exactly header + readable rows, without the error rows to run again.
+    """Make ``results.csv`` exactly header + readable rows, without the error rows to run again,
+    every line ending in ``\n``.
 
     ``retry``: keys whose error rows are dropped (they are run again now).  Damaged lines are
     appended to ``results.damaged.csv`` (nothing is lost).  Returns (rows kept, damaged lines,
@@ -152,7 +154,8 @@ def repair_results(path: Path, retry: set[tuple] | None = None,
         with path.with_name("results.damaged.csv").open("a") as fh:
             for n, line, why in res.bad:
                 fh.write(f"# line {n}: {why}\n{line}\n")
-    if res.bad or dropped:
+    crlf = b"\r\n" in path.read_bytes()  # (written by an earlier version: rows end in \n now)
+    if res.bad or dropped or crlf:
         write_atomic(path, Results(res.header, keep, []).text())
     return keep, len(res.bad), dropped
 

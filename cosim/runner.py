@@ -236,7 +236,7 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
                   summary: dict[str, Any]) -> None:
     """``events.csv``, ``summary.json``, ``trajectory.png`` and the sumo-gui replay files."""
     with (out / "events.csv").open("w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=EVENT_COLUMNS)
+        w = csv.DictWriter(fh, fieldnames=EVENT_COLUMNS, lineterminator="\n")
         w.writeheader()
         for ev in res.events:
             w.writerow(asdict(ev))

@@ -204,7 +204,7 @@ def _write_hazard_csv(path: Path, roads: list[RoadHazard], chosen: dict[str, Roa
         return ng.roads[slot.road].fwd
 
     with path.open("w", newline="") as fh:
-        w = csv.writer(fh)
+        w = csv.writer(fh, lineterminator="\n")
         w.writerow(["edge", "name", "reason", "p", "uncertain", "hazard"])
         rows = [chosen.get(r.edge, r) for r in roads]
         for r in sorted(rows, key=lambda r: (-r.p, pbp_id(r.edge))):

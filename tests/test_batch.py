@@ -55,6 +55,8 @@ def test_batch_runs_the_grid_and_reports(tmp_path: Path) -> None:
     assert (out / "config.toml").read_text() == cfg.read_text()
     for name in ("summary.csv", "table.md", "distance_graph.png", "decision_time_graph.png"):
         assert (out / name).exists(), name
+    for name in ("results.csv", "summary.csv"):  # files that join: \n line ends, as in SUMO's
+        assert b"\r" not in (out / name).read_bytes(), name
     summary = list(csv.DictReader((out / "summary.csv").open()))
     dap = next(r for r in summary if r["planner"] == "sap-dap")
     ctp = {r["seed"]: float(r["cost"]) for r in rows if r["planner"] == "ctp"}
@@ -84,6 +86,17 @@ def test_clairvoyant_bound_rows_and_report(tmp_path: Path) -> None:
     red = float(next(r for r in summary if r["planner"] == "clairvoyant")["reduction_pct"])
     assert red == pytest.approx(100 * (1 - sum(bound.values()) / sum(ctp.values())), abs=0.01)
     assert "| 1 x 0 | clairvoyant (bound) |" in (out / "reductions.md").read_text()
+
+
+def test_a_results_file_of_an_earlier_version_gets_unix_line_ends(tmp_path: Path) -> None:
+    """Earlier versions ended results.csv lines in \r\n; a rerun rewrites them (rows kept)."""
+    cfg = write(tmp_path, GRID)
+    out = tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    before = (out / "results.csv").read_bytes()
+    (out / "results.csv").write_bytes(before.replace(b"\n", b"\r\n"))
+    assert run_batch(cfg, out, workers=1, progress=False) == (0, 4)
+    assert (out / "results.csv").read_bytes() == before
 
 
 def test_resume_after_a_kill_loses_and_duplicates_nothing(tmp_path: Path) -> None:

@@ -30,6 +30,7 @@ def test_generate_sim_exact_end_to_end(tmp_path, capsys):
     assert "mean cost" in stdout and "95% CI" in stdout
     rows = list(csv.DictReader(out.open()))
     assert len(rows) == 2 and list(rows[0]) == SIM_COLUMNS
+    assert b"\r" not in out.read_bytes()  # \n line ends
     assert all(r["reached"] == "True" and float(r["cost"]) > 0 for r in rows)
     assert len(rows[0]["cost_per_ugv"].split(";")) == 2
     cfg = json.loads((tmp_path / "res" / "results.config.json").read_text())

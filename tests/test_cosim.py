@@ -181,6 +181,7 @@ def test_cli_run_writes_a_complete_run_folder(tmp_path: Path) -> None:
     config = json.loads((out / "config.json").read_text())
     assert summary["reached"] and summary["cost"] > 0 and summary["decisions"] >= 1
     assert config["rerun"].startswith("cosim run --net ")
+    assert b"\r" not in (out / "events.csv").read_bytes()  # \n line ends
     # the same configuration gives the same mission
     rc = main(["run", "--planner", "sap-liap", "--rollouts", "100", "--out", str(tmp_path / "b"),
                "--quiet"])

@@ -40,6 +40,7 @@ def test_import_writes_a_complete_folder(imported: Path) -> None:
 
 
 def test_hazard_csv_matches_the_network(imported: Path) -> None:
+    assert b"\r" not in (imported / "hazard.csv").read_bytes()  # \n line ends
     rows = list(csv.DictReader((imported / "hazard.csv").open()))
     assert list(rows[0]) == ["edge", "name", "reason", "p", "uncertain", "hazard"]
     chosen = {r["edge"]: float(r["p"]) for r in rows if r["uncertain"] == "1"}
