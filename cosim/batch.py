@@ -26,6 +26,7 @@ import csv
 import gzip
 import hashlib
 import json
+import logging
 import os
 import sys
 import time
@@ -54,6 +55,8 @@ from sap.mcts import MCTSConfig
 from sap.registry import make_planner
 from sap.scenario import load_scenario
 from sap.speeds import Speeds
+
+LOG = logging.getLogger(__name__)
 
 
 def _cached_net(scn: Any, cache: Path, name: str) -> Path:
@@ -269,8 +272,8 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
              and (not only_planners or t["planner"] in only_planners)]
     rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks}, parsed)
     if damaged or retried:
-        print(f"batch {cfg.name}: {damaged} damaged lines of results.csv moved to "
-              f"results.damaged.csv, {retried} error rows to run again", file=sys.stderr)
+        LOG.warning("batch %s: %d damaged lines of results.csv moved to results.damaged.csv, "
+                    "%d error rows to run again", cfg.name, damaged, retried)
     done = {run_key(r) for r in rows}
     new_file = not results.exists() or results.stat().st_size == 0
     bar = tqdm(total=len(tasks), desc=f"batch {cfg.name}", unit="run", file=sys.stderr,

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import csv
 import json
+import logging
+import shlex
 import signal
 import sys
 import threading
@@ -27,6 +29,8 @@ from cosim.mission import CosimConfig
 from cosim.pipeline import execute, prepare_run
 from cosim.report import build_report
 from cosim.rows import RESULT_COLUMNS, csv_row, result_row
+from cosim.run_config import configuration_option
+from cosim.run_config import save_configuration as save_configuration_file
 from cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
 from networks.generators import ENVIRONMENTS, generate
 from networks.scenario_net import scenario_to_net
@@ -53,13 +57,29 @@ def _on_sigterm(signum: int, frame: object) -> None:
     raise Terminated()
 
 
+class _EchoHandler(logging.Handler):
+    """Log records of the ``cosim`` loggers as ``cosim: ...`` lines on the current stderr."""
+
+    def emit(self, record: logging.LogRecord) -> None:
+        click.echo(f"cosim: {record.getMessage()}", err=True)
+
+
+def _setup_logging() -> None:
+    """Diagnostics (the ``cosim`` loggers) go to stderr: warnings always, info with --verbose."""
+    log = logging.getLogger("cosim")
+    if not any(isinstance(h, _EchoHandler) for h in log.handlers):
+        log.addHandler(_EchoHandler())
+        log.propagate = False
+    log.setLevel(logging.WARNING)
+
+
 #: one row per trial: the run schema of :mod:`cosim.rows` after the trial's key; ``steps`` repeats
 #: ``decisions`` (the name the design's contract gives it)
 SIM_COLUMNS = ["trial", "seed", "scenario", "planner", "ugvs", "uavs", "rollouts", *RESULT_COLUMNS,
                "blocked_found", "steps"]
 
 
-@click.group()
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
 @click.version_option(package_name="sap-cosim")
 def cli() -> None:
     """sap-cosim: scout-assisted planning and SUMO co-simulation for disaster response."""
@@ -100,7 +120,7 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 
 
 @cli.command("sim")
-@click.option("--scenario", type=str, default=None, help="Scenario JSON file.")
+@click.option("--scenario", type=click.Path(dir_okay=False), default=None, help="Scenario JSON file.")
 @click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
               help="Generate the scenario instead (seeded by --env-seed).")
 @click.option("--env-seed", type=SEED, default=0, show_default=True)
@@ -200,7 +220,8 @@ def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers
 
 
 @cli.command("exact")
-@click.option("--scenario", type=str, required=True, help="Scenario JSON file (first UGV).")
+@click.option("--scenario", type=click.Path(dir_okay=False), required=True,
+              help="Scenario JSON file (first UGV).")
 def exact_cmd(scenario: str) -> None:
     """Print the exact CTP optimum and the clairvoyant bound of the first UGV as JSON."""
     scn = load_scenario(scenario)
@@ -214,7 +235,7 @@ def exact_cmd(scenario: str) -> None:
 
 
 @cli.command("net")
-@click.option("--scenario", type=str, default=None, help="Scenario JSON file.")
+@click.option("--scenario", type=click.Path(dir_okay=False), default=None, help="Scenario JSON file.")
 @click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
               help="Generate the scenario instead (seeded by --env-seed).")
 @click.option("--env-seed", type=SEED, default=0, show_default=True)
@@ -233,8 +254,13 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 
 
 @cli.command("run")
-@click.option("--net", "net", type=str, default=None,
-              help="SUMO network (.net.xml); default: the bundled river city (bridges).")
+@configuration_option("cosim run")
+@click.option("--save-configuration", type=click.Path(dir_okay=False), default=None,
+              help="Write the options in effect to this new file (TOML; SUMO-style XML for "
+                   "*.xml) and stop, as SUMO's --save-configuration.")
+@click.option("--net", "net", type=click.Path(dir_okay=False), default=None,
+              help="SUMO network (.net.xml or .net.xml.gz); default: the bundled river city "
+                   "(bridges).")
 @click.option("--env", type=click.Choice(ENVIRONMENTS), default=None,
               help="Use the bundled network of this environment instead of --net.")
 @click.option("--planner", type=click.Choice(PLANNERS), default="sap-liap", show_default=True)
@@ -264,25 +290,54 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--force", is_flag=True,
               help="Write into an existing folder that is not a run folder (only the run's own "
                    "files are replaced).")
-@click.option("--hazard", type=str, default=None,
+@click.option("--hazard", type=click.Path(dir_okay=False), default=None,
               help="Hazard tables (TOML, as for import-osm) applied to a network converted from "
                    "OSM: its roads' uncertainty from their OSM tags (road class, bridge, tunnel, "
                    "ford; water needs import-osm), replacing any pbp.p it has.")
+@click.option("--routes", type=click.Path(dir_okay=False), multiple=True,
+              help="A SUMO route file of background traffic of your own (repeat for more; with "
+                   "or instead of --background-vehicles); it meets the closed roads as they are.")
+@click.option("--sumo-args", type=str, default=None,
+              help='More SUMO options, quoted as one: "--no-warnings false --lateral-resolution '
+                   '0.8" (they replace the co-simulation\'s defaults they name).')
+@click.option("--gui", is_flag=True, help="Watch the mission live in sumo-gui (needs a display).")
 @click.option("--quiet", is_flag=True, help="No live status lines.")
-def run_cmd(net: str | None, env: str | None, planner: str, ugvs: int, uavs: int, seed: int,
-            trial: int, starts: str | None, goals: str | None, rollouts: int, top_k: int,
-            max_depth: int, exploration: float, uav_speed_ratio: float, ugv_speed: float,
-            step_length: float, background_vehicles: int, out: str | None, force: bool,
-            hazard: str | None, quiet: bool) -> None:
+@click.option("--verbose", is_flag=True,
+              help="Also log the diagnostics: SUMO's command line, each decision's time.")
+def run_cmd(save_configuration: str | None, net: str | None, env: str | None, planner: str,
+            ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
+            rollouts: int, top_k: int, max_depth: int, exploration: float,
+            uav_speed_ratio: float, ugv_speed: float, step_length: float,
+            background_vehicles: int, out: str | None, force: bool, hazard: str | None,
+            routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
+            verbose: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
+    if save_configuration is not None:
+        ctx = click.get_current_context()
+        save_configuration_file(Path(save_configuration), dict(ctx.params))
+        click.echo(f"configuration -> {save_configuration}", err=True)
+        return
+    if quiet and verbose:
+        raise InputError("give at most one of --quiet and --verbose")
+    if verbose:
+        logging.getLogger("cosim").setLevel(logging.INFO)
     if net is not None and env is not None:
         raise InputError("give at most one of --net FILE or --env NAME")
+    for rf in routes:
+        if not Path(rf).is_file():
+            raise InputError(f"--routes: no route file {rf}")
+    try:
+        extra = tuple(shlex.split(sumo_args or ""))
+    except ValueError as exc:
+        raise InputError(f"--sumo-args: {exc}") from None
     net_path = net if net is not None else str(bundled_net(env or "bridges"))
     stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
     out_dir = Path(out) if out else Path("runs") / safe_name(f"{stem}-{planner}-s{seed}")
     check_claim(out_dir, "run", force=force, recognise=is_run_folder)  # before any work
     cosim_cfg = CosimConfig(speeds=Speeds(ugv_speed, uav_speed_ratio),
-                            step_length_s=step_length, background_vehicles=background_vehicles)
+                            step_length_s=step_length, background_vehicles=background_vehicles,
+                            route_files=tuple(str(Path(rf).resolve()) for rf in routes),
+                            sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg, hazard)
     prep = prepare(spec)
@@ -323,11 +378,12 @@ def _shared(ng: NetGraph) -> str:
 
 
 @cli.command("import-osm")
-@click.argument("osm_file", type=str)
+@click.argument("osm_file", type=click.Path(dir_okay=False))
 @click.option("--out", type=click.Path(file_okay=False), required=True,
               help="Output folder: new, empty or an earlier import (others need --force); its "
                    "files are replaced only once the import is complete.")
-@click.option("--hazard", type=str, default=None, help="TOML file overriding the hazard tables.")
+@click.option("--hazard", type=click.Path(dir_okay=False), default=None,
+              help="TOML file overriding the hazard tables.")
 @click.option("--max-uncertain", type=click.IntRange(min=0), default=None,
               help="Keep only the K most hazardous roads uncertain (default: every road with "
                    "p >= min_p, one-way roads too).")
@@ -346,7 +402,7 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
 
 
 @cli.command("batch")
-@click.argument("config", type=str)
+@click.argument("config", type=click.Path(dir_okay=False))
 @click.option("--out", type=click.Path(file_okay=False), default=None,
               help="Batch folder (default runs/batch-<config name>).")
 @click.option("--workers", type=click.IntRange(min=1), default=None,
@@ -404,6 +460,7 @@ def _os_error(exc: OSError) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``cosim`` console script (the one place that turns errors into exits)."""
+    _setup_logging()
     previous = signal.getsignal(signal.SIGTERM), signal.getsignal(signal.SIGINT)
     in_main = _is_main_thread()
     if in_main:  # (SIGINT too: a shell's background job would otherwise inherit it ignored)

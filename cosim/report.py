@@ -21,8 +21,8 @@ Rows of ``clairvoyant`` (the bound that reads the hidden world) are reported lik
 from __future__ import annotations
 
 import io
+import logging
 import math
-import sys
 from pathlib import Path
 
 import matplotlib
@@ -34,6 +34,8 @@ from cosim.rows import TRAPPED
 from cosim.shares import bound_shares, shares_md
 from networks.sumo_tools import NetworkError
 from sap.stats import CI_NAME, mean_ci95
+
+LOG = logging.getLogger(__name__)
 
 ORDER = ["ctp", "sap", "sap-dap", "sap-iap", "sap-liap", "optimistic", "exact", "clairvoyant"]
 NAMES = {"ctp": "CTP", "sap": "SAP", "sap-dap": "SAP-DAP", "sap-iap": "SAP-IAP",
@@ -64,8 +66,8 @@ def load(results: Path) -> pd.DataFrame:
     res = parse_results(results)
     if res.bad:
         first = res.bad[0]
-        print(f"cosim report: {results}: skipped {len(res.bad)} damaged lines (first: line "
-              f"{first[0]}, {first[2]})", file=sys.stderr)
+        LOG.warning("report: %s: skipped %d damaged lines (first: line %d, %s)", results,
+                    len(res.bad), first[0], first[2])
     df = pd.read_csv(io.StringIO(res.text()))
     if df.empty:
         return df

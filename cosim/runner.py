@@ -29,6 +29,7 @@ import importlib.metadata as md
 import json
 import math
 import re
+import shlex
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
@@ -141,6 +142,7 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
         # --hazard: the tables applied to the net's OSM tags ("hazard" is then "net")
         "hazard_tables": str(Path(spec.hazard).resolve()) if spec.hazard else None,
         "hazard_tables_sha256": sha256_file(Path(spec.hazard)) if spec.hazard else None,
+        "route_files_sha256": [sha256_file(Path(rf)) for rf in spec.cosim.route_files],
         "starts_resolved": [ids[s] for s, _ in prep.team],
         "goals_resolved": [ids[g] for _, g in prep.team],
         "uav_starts": [ids[s] for s in prep.uav_starts],
@@ -168,7 +170,13 @@ def _rerun_command(spec: MissionSpec) -> str:
         parts += ["--goals", spec.goals]
     if spec.hazard:
         parts += ["--hazard", str(Path(spec.hazard).resolve())]
-    return " ".join(parts)
+    for rf in c.route_files:
+        parts += ["--routes", rf]
+    if c.sumo_args:
+        parts += ["--sumo-args", shlex.join(c.sumo_args)]
+    if c.gui:
+        parts.append("--gui")
+    return shlex.join(parts)
 
 
 def is_run_folder(path: Path) -> bool:

@@ -30,6 +30,11 @@ class CosimConfig:
         background_vehicles: number of seeded random background trips.
         background_window_s: their departures are spread over this window.
         background_stuck_s: how long a background vehicle may wait in a jam before it leaves.
+        route_files: SUMO route files of the user's own background traffic (loaded as SUMO's
+            ``-r``; it meets the closed roads as they are).
+        sumo_args: more SUMO options, as on SUMO's command line (:func:`~cosim.mission.scene.
+            sumo_command` says which may be given and how they meet the co-simulation's own).
+        gui: run in sumo-gui (through TraCI; needs a display) instead of libsumo.
     """
 
     step_length_s: float = 0.25
@@ -43,12 +48,26 @@ class CosimConfig:
     background_vehicles: int = 0
     background_window_s: float = 60.0
     background_stuck_s: float = 120.0
+    route_files: tuple[str, ...] = ()
+    sumo_args: tuple[str, ...] = ()
+    gui: bool = False
 
     def __post_init__(self) -> None:
         if not isinstance(self.speeds, Speeds):
             raise InputError(f"co-simulation setting 'speeds' must be a Speeds, not {self.speeds!r}")
+        for name in ("route_files", "sumo_args"):
+            value = getattr(self, name)
+            if isinstance(value, list):
+                object.__setattr__(self, name, tuple(value))
+            elif not isinstance(value, tuple):
+                raise InputError(f"co-simulation setting {name!r} must be a list of strings, "
+                                 f"not {value!r}")
+            if not all(isinstance(v, str) for v in getattr(self, name)):
+                raise InputError(f"co-simulation setting {name!r} must be a list of strings")
+        if not isinstance(self.gui, bool):
+            raise InputError(f"co-simulation setting 'gui' must be true or false, not {self.gui!r}")
         for f in dataclasses.fields(self):
-            if f.name == "speeds":
+            if f.name in _NOT_NUMBERS:
                 continue
             value = getattr(self, f.name)
             whole = f.type in ("int", int)
@@ -72,5 +91,6 @@ class CosimConfig:
         return dataclasses.replace(self, **changes)
 
 
+_NOT_NUMBERS = {"speeds", "route_files", "sumo_args", "gui"}
 _MAY_BE_ZERO = {"background_vehicles", "background_window_s", "barrier_offset_m",
                 "decision_wait_steps"}

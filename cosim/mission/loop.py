@@ -3,6 +3,9 @@ event."""
 
 from __future__ import annotations
 
+import contextlib
+import logging
+import os
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -30,12 +33,28 @@ from cosim.uav import Uav
 from networks.sumo_net import NetGraph
 from sap.belief import TeamState
 from sap.decision import Decision, Planner
+from sap.errors import InputError
 from sap.status import BLOCKED, OPEN, UNKNOWN
 
+LOG = logging.getLogger(__name__)
 STATUS_NAMES = {UNKNOWN: "unknown", OPEN: "open", BLOCKED: "blocked"}
 # steps a UGV waits to be inserted at the start of its first road before it is inserted with its
 # rear at the junction instead (:meth:`UgvControl.insert_further`)
 INSERT_RETRY_STEPS = 2
+
+
+def sumo_api(gui: bool) -> Any:
+    """The SUMO binding of a mission: libsumo (in process), or TraCI driving sumo-gui, which needs
+    a display (an :class:`InputError` without one)."""
+    if not gui:
+        import libsumo
+
+        return libsumo
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise InputError("--gui needs a display (neither DISPLAY nor WAYLAND_DISPLAY is set)")
+    import traci
+
+    return traci
 
 
 def _sumo_lane_length(lane: str) -> float:
@@ -102,6 +121,8 @@ class Mission:
         dec = self.planner.decide(self._state(), self.rng)
         self.plan_times.append(dec.plan_time_s)
         self.ap_times.append(dec.ap_time_s)
+        LOG.info("decision %d at %.2f s: %.3f s (AP %.3f s)", len(self.plan_times), self.t,
+                 dec.plan_time_s, dec.ap_time_s)
         self._apply(dec)
 
     def _apply(self, dec: Decision) -> None:
@@ -126,30 +147,33 @@ class Mission:
     # ------------------------------------------------------------------ main loop
 
     def run(self) -> MissionResult:
-        """Run the mission in a fresh SUMO (libsumo: one per process) and report it."""
-        import libsumo
-
+        """Run the mission in a fresh SUMO (libsumo: one per process; sumo-gui through TraCI with
+        ``cfg.gui``) and report it."""
+        sumo = sumo_api(self.cfg.gui)
         wall0 = time.perf_counter()
-        self.traci = libsumo
-        start_sumo(libsumo, self.ng.path, self.cfg, self.seed, self.fcd_path,
+        self.traci = sumo
+        start_sumo(sumo, self.ng.path, self.cfg, self.seed, self.fcd_path,
                    [u.vid for u in self.ugvs])
-        self.safety = SafetyMonitor(libsumo, self.cfg)
-        self.place = Placement(libsumo, self.router, self.cfg, [])
-        self.control = UgvControl(libsumo, self.router, self.place, self.cfg, self.status,
+        self.safety = SafetyMonitor(sumo, self.cfg)
+        self.place = Placement(sumo, self.router, self.cfg, [])
+        self.control = UgvControl(sumo, self.router, self.place, self.cfg, self.status,
                                   self.world, self._emit)
         error = ""
         try:
-            place_barriers(libsumo, self.router, self.world, self.cfg)
-            add_pois(libsumo, self.router, self.status, self.uavs)
+            place_barriers(sumo, self.router, self.world, self.cfg)
+            add_pois(sumo, self.router, self.status, self.uavs)
             self.place.departures = self._add_background()
             self.background_added = len(self.place.departures)
             error = self._loop()
         except MissionError as exc:
             error = str(exc)
-        except libsumo.TraCIException as exc:  # SUMO refused a command: a failed mission, not a crash
+        except sumo.TraCIException as exc:  # SUMO refused a command: a failed mission, not a crash
             error = f"SUMO refused a command at {self.t:.2f} s: {exc}".replace("\n", " ")
+        except getattr(sumo, "FatalTraCIError", ()) as exc:  # (a bad route file; sumo-gui closed)
+            error = f"SUMO stopped at {self.t:.2f} s: {exc}".replace("\n", " ")
         finally:
-            libsumo.close()
+            with contextlib.suppress(Exception):
+                sumo.close()
         return self._result(error, time.perf_counter() - wall0)
 
     def _add_background(self) -> list[tuple[float, tuple[str, ...]]]:

@@ -8,7 +8,9 @@ names, the mission's :class:`~cosim.mission.routing.Router`.
 from __future__ import annotations
 
 import contextlib
+import logging
 import os
+import shlex
 import sys
 import tempfile
 from collections.abc import Iterator
@@ -21,7 +23,10 @@ from cosim.mission.config import CosimConfig
 from cosim.mission.routing import POS_TOL, Router
 from cosim.uav import Uav
 from networks.sumo_tools import NetworkError, sumo_binary
+from sap.errors import InputError
 from sap.status import BLOCKED
+
+LOG = logging.getLogger(__name__)
 
 UGV_TYPE = "sap_ugv"
 BARRIER_TYPE = "sap_barrier"
@@ -53,21 +58,84 @@ def _first_error(text: str) -> str:
     return lines[0].removeprefix("Error: ") if lines else ""
 
 
+#: SUMO options the co-simulation sets from its own settings: given in ``sumo_args`` they are an
+#: error naming the ``cosim run`` option to use (short forms as SUMO spells them)
+OWNED_OPTIONS = {"--net-file": "--net", "-n": "--net", "--step-length": "--step-length",
+                 "--seed": "--seed", "--configuration-file": "(none)", "-c": "(none)",
+                 "--fcd-output": "(the run folder's fcd.xml)", "--device.fcd.explicit": "(none)",
+                 "--time-to-teleport": "(none: UGVs never teleport)",
+                 "--time-to-teleport.remove": "(none)"}
+#: SUMO options whose files add to the co-simulation's own
+LIST_OPTIONS = {"-a": "--additional-files", "--additional-files": "--additional-files",
+                "-r": "--route-files", "--route-files": "--route-files"}
+SYNONYMS = {"-W": "--no-warnings", "--suppress-warnings": "--no-warnings", "-v": "--verbose",
+            "-b": "--begin", "-e": "--end"}
+
+
+def _user_options(args: tuple[str, ...]) -> list[tuple[str, str | None]]:
+    """``args`` (SUMO's command-line syntax) as (option, value or None) pairs."""
+    out: list[tuple[str, str | None]] = []
+    i = 0
+    while i < len(args):
+        opt = args[i]
+        if not opt.startswith("-"):
+            raise InputError(f"--sumo-args: {opt!r} is not a SUMO option (options start with -)")
+        if "=" in opt:
+            name, value = opt.split("=", 1)
+            out.append((name, value))
+            i += 1
+        elif i + 1 < len(args) and not args[i + 1].startswith("-"):
+            out.append((opt, args[i + 1]))
+            i += 2
+        else:
+            out.append((opt, None))  # a flag
+            i += 1
+    return out
+
+
 def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
                  fcd_vehicles: list[str], vtypes_file: str) -> list[str]:
-    """SUMO's command line for a mission (teleports off, collisions warned, seeded)."""
-    cmd = [sumo_binary("sumo"), "-n", str(net), "--step-length",
-           str(cfg.step_length_s), "--time-to-teleport", "-1", "--no-step-log", "true",
-           "--no-warnings", "true", "--collision.action", "warn",
-           "--collision.mingap-factor", "0", "--seed", str(seed),
-           "--default.speeddev", "0", "--ignore-junction-blocker", "5",
-           "--time-to-impatience", "10"]
+    """SUMO's command line for a mission (teleports off, collisions warned, seeded).
+
+    ``cfg.sumo_args`` come after: one of the co-simulation's defaults that they name is replaced
+    by theirs (``--no-warnings false`` brings SUMO's warnings back, say); additional and route
+    files add to the co-simulation's own (``cfg.route_files`` are route files too); the options
+    the co-simulation sets from its settings (:data:`OWNED_OPTIONS`) are an :class:`InputError`.
+    """
+    defaults: list[tuple[str, str]] = [
+        ("--no-step-log", "true"), ("--no-warnings", "true"), ("--collision.action", "warn"),
+        ("--collision.mingap-factor", "0"), ("--default.speeddev", "0"),
+        ("--ignore-junction-blocker", "5"), ("--time-to-impatience", "10")]
+    lists: dict[str, list[str]] = {"--additional-files": [vtypes_file],
+                                   "--route-files": list(cfg.route_files)}
+    extra: list[str] = []
+    for opt, value in _user_options(cfg.sumo_args):
+        name = SYNONYMS.get(opt, opt)
+        if name in OWNED_OPTIONS:
+            raise InputError(f"--sumo-args: {opt} is set by the co-simulation; use "
+                             f"{OWNED_OPTIONS[name]}")
+        if name in LIST_OPTIONS:
+            if not value:
+                raise InputError(f"--sumo-args: {opt} needs a value")
+            lists[LIST_OPTIONS[name]] += value.split(",")
+            continue
+        defaults = [(o, v) for o, v in defaults if o != name]
+        extra += [name] if value is None else [name, value]
     # only background vehicles may give up in a jam (their vType's timeToTeleport; UGVs keep the
     # global -1); they are then removed, never teleported, so nothing jumps along a road
-    cmd += ["-a", vtypes_file, "--time-to-teleport.remove", "true"]
+    cmd = [sumo_binary("sumo-gui" if cfg.gui else "sumo"), "-n", str(net), "--step-length",
+           str(cfg.step_length_s), "--time-to-teleport", "-1", "--time-to-teleport.remove", "true",
+           "--seed", str(seed)]
+    for opt, value in defaults:
+        cmd += [opt, value]
+    for opt, files in lists.items():
+        if files:
+            cmd += [opt, ",".join(files)]
     if fcd_path is not None:
         cmd += ["--fcd-output", str(fcd_path), "--device.fcd.explicit", ",".join(fcd_vehicles)]
-    return cmd
+    if cfg.gui:
+        cmd += ["--start", "true", "--quit-on-end", "true"]
+    return cmd + extra
 
 
 def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
@@ -78,6 +146,7 @@ def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Pat
         vtypes.write(f'<additional><vType id="{BACKGROUND_TYPE}" color="150,150,150" '
                      f'timeToTeleport="{float(cfg.background_stuck_s):g}"/></additional>')
     cmd = sumo_command(net, cfg, seed, fcd_path, fcd_vehicles, vtypes.name)
+    LOG.info("SUMO: %s", shlex.join(cmd))
     with tempfile.TemporaryFile("w+") as log:
         try:
             with _stderr_to(log):

@@ -1,0 +1,126 @@
+"""cosim run as a SUMO tool: configuration files, SUMO options, route files, -h, --gui."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+from cosim.mission import CosimConfig
+from cosim.mission.scene import sumo_command
+from networks.sumo_net import bundled_net
+from sap.errors import InputError
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    rc = main(list(argv))
+    out, err = capsys.readouterr()
+    return rc, out, err
+
+
+def test_save_configuration_then_run_from_it(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                             monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    cfg = tmp_path / "run.toml"
+    rc, _, _ = run(capsys, "run", "--planner", "ctp", "--uavs", "0", "--rollouts", "40",
+                   "--save-configuration", str(cfg))
+    assert rc == 0 and 'planner = "ctp"' in cfg.read_text() and "rollouts = 40" in cfg.read_text()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run.toml"]  # nothing run
+    # the same file again is never replaced
+    rc, _, err = run(capsys, "run", "--save-configuration", str(cfg))
+    assert rc == 2 and "exists" in err
+    # -c reads it; the command line overrides it
+    out = tmp_path / "r"
+    rc, _, _ = run(capsys, "run", "-c", str(cfg), "--seed", "1", "--out", str(out), "--quiet")
+    assert rc == 0
+    rec = json.loads((out / "config.json").read_text())
+    assert (rec["planner"], rec["rollouts"], rec["uavs"], rec["seed"]) == ("ctp", 40, 0, 1)
+
+
+def test_a_sumo_style_xml_configuration(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    cfg = tmp_path / "run.xml"
+    rc, _, _ = run(capsys, "run", "--planner", "ctp", "--uavs", "0", "--rollouts", "30",
+                   "--ugv-speed", "8", "--save-configuration", str(cfg))
+    assert rc == 0 and '<ugv-speed value="8.0" />' in cfg.read_text()
+    out = tmp_path / "r"
+    rc, _, _ = run(capsys, "run", "-c", str(cfg), "--out", str(out), "--quiet")
+    assert rc == 0
+    rec = json.loads((out / "config.json").read_text())
+    assert rec["cosim"]["speeds"]["ugv_mps"] == 8.0 and rec["rollouts"] == 30
+
+
+@pytest.mark.parametrize("text, name, message", [
+    ('planer = "ctp"\n', "bad.toml", "unknown option 'planer' (did you mean 'planner'?)"),
+    ("rollouts = [\n", "bad.toml", "not TOML"),
+    ('rollouts = "many"\n', "bad.toml", "rollouts"),
+    ("<configuration><seeds value='1'/></configuration>", "bad.xml", "unknown option 'seeds'"),
+])
+def test_bad_configuration_files(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
+                                 name: str, message: str) -> None:
+    cfg = tmp_path / name
+    cfg.write_text(text)
+    rc, _, err = run(capsys, "run", "-c", str(cfg), "--out", str(tmp_path / "r"))
+    assert rc == 2 and message in err and len(err.strip().splitlines()) == 1
+    assert not (tmp_path / "r").exists()
+
+
+def test_sumo_args_replace_the_defaults_they_name_and_add_files() -> None:
+    net = bundled_net("bridges")
+    cfg = CosimConfig(sumo_args=("--no-warnings", "false", "-a", "my.add.xml",
+                                 "--lateral-resolution=0.8"), route_files=("city.rou.xml",))
+    cmd = sumo_command(net, cfg, 3, None, [], "types.add.xml")
+    assert cmd.count("--no-warnings") == 1 and cmd[cmd.index("--no-warnings") + 1] == "false"
+    assert cmd[cmd.index("--additional-files") + 1] == "types.add.xml,my.add.xml"
+    assert cmd[cmd.index("--route-files") + 1] == "city.rou.xml"
+    assert cmd[-2:] == ["--lateral-resolution", "0.8"]
+    assert cmd[cmd.index("--seed") + 1] == "3"
+    for owned in (("--seed", "4"), ("-n", "x.net.xml"), ("--time-to-teleport", "300")):
+        with pytest.raises(InputError, match="set by the co-simulation"):
+            sumo_command(net, CosimConfig(sumo_args=owned), 0, None, [], "t.add.xml")
+    with pytest.raises(InputError, match="not a SUMO option"):
+        sumo_command(net, CosimConfig(sumo_args=("true",)), 0, None, [], "t.add.xml")
+    gui = sumo_command(net, CosimConfig(gui=True), 0, None, [], "t.add.xml")
+    assert Path(gui[0]).name.startswith("sumo-gui")
+
+
+def test_a_route_file_of_ones_own_background_traffic(tmp_path: Path,
+                                                     capsys: pytest.CaptureFixture[str]) -> None:
+    routes = tmp_path / "city.rou.xml"
+    routes.write_text('<routes><vehicle id="bus0" depart="0"><route edges="-e0 e1"/></vehicle>'
+                      '</routes>')
+    out = tmp_path / "r"
+    rc, _, err = run(capsys, "run", "--planner", "ctp", "--uavs", "0", "--rollouts", "30",
+                     "--routes", str(routes), "--sumo-args", "--no-warnings false",
+                     "--out", str(out), "--quiet", "--verbose")
+    assert rc == 2 and "at most one of --quiet and --verbose" in err
+    rc, _, err = run(capsys, "run", "--planner", "ctp", "--uavs", "0", "--rollouts", "30",
+                     "--routes", str(routes), "--sumo-args", "--no-warnings false",
+                     "--out", str(out), "--verbose")
+    assert rc == 0, err
+    sumo_line = next(ln for ln in err.splitlines() if ln.startswith("cosim: SUMO: "))
+    assert f"--route-files {routes.resolve()}" in sumo_line and "--no-warnings false" in sumo_line
+    assert "cosim: decision 1 at 0.00 s" in err
+    rec = json.loads((out / "config.json").read_text())
+    assert rec["cosim"]["route_files"] == [str(routes.resolve())]
+    assert "--routes" in rec["rerun"] and "--sumo-args" in rec["rerun"]
+    fcd = (out / "fcd.xml").read_text()
+    assert "ugv0" in fcd
+    rc, _, err = run(capsys, "run", "--routes", str(tmp_path / "none.rou.xml"),
+                     "--out", str(tmp_path / "r2"))
+    assert rc == 2 and "no route file" in err
+
+
+def test_gui_needs_a_display(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                             monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    rc, _, err = run(capsys, "run", "--gui", "--out", str(tmp_path / "r"))
+    assert rc == 2 and "--gui needs a display" in err
+
+
+def test_dash_h_is_help(capsys: pytest.CaptureFixture[str]) -> None:
+    for argv in (["-h"], ["run", "-h"], ["batch", "-h"]):
+        rc, out, _ = run(capsys, *argv)
+        assert rc == 0 and "Usage: cosim" in out
