@@ -11,8 +11,11 @@
 - ``shares.md`` (with CTP and the clairvoyant bound in the results): each planner's share of the
   bound's saving against CTP on the same seeds, with a paired bootstrap interval
   (:mod:`cosim.shares`).
-- ``distance_<mode>.png``: mean travel distance by planner, per environment and team;
-  ``decision_time_<mode>.png``: mean decision time per planner.
+- ``reduction_<mode>.png``: the headline, each scouting planner's paired reduction against CTP
+  with its CI per environment and team, the clairvoyant bound as a dashed line, the paper's
+  Table 1 value as a diamond; ``distance_<mode>.png``: mean travel distance by planner, per
+  environment and team; ``decision_time_<mode>.png``: mean decision time per planner with its CI
+  (every plot says what its error bars are).
 
 Rows of ``clairvoyant`` (the bound that reads the hidden world) are reported like a planner's, as
 ``clairvoyant (bound)``: its reduction against CTP is the most any scouting could save.
@@ -242,16 +245,34 @@ def reductions_md(summary: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def study_plots(summary: pd.DataFrame, out: Path) -> list[Path]:
-    """Bar plots of distance per planner (per environment and team) and of decision time."""
+def _teams(blk: pd.DataFrame) -> list[tuple[int, int]]:
+    """The (UGVs, UAVs) teams of a block of cells (CTP's UAV-less cells count with their UGVs)."""
+    return sorted({(int(u), int(m)) for u, m in zip(blk["ugvs"], blk["uavs"], strict=True)
+                   if m > 0}) or [(int(u), 0) for u in sorted(set(blk["ugvs"]))]
+
+
+def _cell(sel: pd.DataFrame, planner: str, uavs: int) -> pd.DataFrame:
+    no_uav = planner in ("ctp", "clairvoyant", "optimistic", "exact")
+    return sel[(sel["planner"] == planner) & ((sel["uavs"] == uavs) | no_uav)]
+
+
+def _finite(x: float) -> float:
+    return x if math.isfinite(x) else 0.0
+
+
+def study_plots(summary: pd.DataFrame, out: Path, rows: pd.DataFrame | None = None) -> list[Path]:
+    """The report's plots, per simulator mode: ``reduction_<mode>.png`` (the headline: each
+    scouting planner's reduction against CTP with its CI, the clairvoyant bound as a line, the
+    paper's value as a marker), ``distance_<mode>.png`` (mean travel distance) and
+    ``decision_time_<mode>.png`` (mean decision time over the runs, ``rows``, with its CI)."""
     matplotlib.use("Agg")
 
     written = []
     for mode, blk in summary.groupby("mode", sort=False):
         envs = list(dict.fromkeys(blk["env"]))
-        teams = sorted({(int(u), int(m)) for u, m in zip(blk["ugvs"], blk["uavs"], strict=True)
-                        if m > 0}) or [(int(u), 0) for u in sorted(set(blk["ugvs"]))]
+        teams = _teams(blk)
         planners = [p for p in ORDER if p in set(blk["planner"])]
+        written.append(_reduction_plot(blk, str(mode), envs, teams, planners, out))
         fig, axes = plt.subplots(len(teams), len(envs), figsize=(4.2 * len(envs),
                                  2.8 * len(teams)), squeeze=False)
         for i, (ugvs, uavs) in enumerate(teams):
@@ -260,12 +281,11 @@ def study_plots(summary: pd.DataFrame, out: Path) -> list[Path]:
                 sel = blk[(blk["env"] == env) & (blk["ugvs"] == ugvs)]
                 vals, errs, labels = [], [], []
                 for p in planners:
-                    c = sel[(sel["planner"] == p) & (sel["uavs"] == (0 if p == "ctp" else uavs))]
+                    c = _cell(sel, p, uavs)
                     if c.empty:
                         continue
                     vals.append(float(c["cost_mean"].iloc[0]))
-                    err = float(c["cost_ci95"].iloc[0])
-                    errs.append(err if math.isfinite(err) else 0.0)
+                    errs.append(_finite(float(c["cost_ci95"].iloc[0])))
                     labels.append(NAMES.get(p, p))
                 ax.bar(range(len(vals)), vals, yerr=errs, color="#4a7fc1", capsize=3)
                 ax.set_xticks(range(len(vals)), labels, rotation=30, fontsize=7)
@@ -277,19 +297,86 @@ def study_plots(summary: pd.DataFrame, out: Path) -> list[Path]:
         fig.savefig(path, dpi=110)
         plt.close(fig)
         written.append(path)
-        fig, ax = plt.subplots(figsize=(6, 3.5))
-        means = [float(blk[blk["planner"] == p]["plan_time_mean_s"].mean()) for p in planners]
-        ax.bar(range(len(planners)), means, color="#c1704a")
-        ax.set_xticks(range(len(planners)), [NAMES.get(p, p) for p in planners], rotation=20)
-        ax.set_ylabel("mean decision time (s)")
-        ax.set_yscale("log")
-        ax.set_title(f"decision time per planner ({mode} simulator)", fontsize=10)
-        fig.tight_layout()
-        path = out / f"decision_time_{mode}.png"
-        fig.savefig(path, dpi=110)
-        plt.close(fig)
-        written.append(path)
+        written.append(_decision_time_plot(blk, rows, str(mode), planners, out))
     return written
+
+
+def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[tuple[int, int]],
+                    planners: list[str], out: Path) -> Path:
+    scouts = [p for p in planners if p not in ("ctp", "clairvoyant")]
+    fig, axes = plt.subplots(len(envs), 1, figsize=(max(6.0, 0.35 * len(teams) * max(1, len(scouts))
+                                                        + 1.5), 2.4 * len(envs) + 0.8),
+                             squeeze=False, sharex=True)
+    width = 0.8 / max(1, len(scouts))
+    colours = plt.get_cmap("tab10")
+    for j, env in enumerate(envs):
+        ax = axes[j][0]
+        for t, (ugvs, uavs) in enumerate(teams):
+            sel = blk[(blk["env"] == env) & (blk["ugvs"] == ugvs)]
+            bound = _cell(sel, "clairvoyant", uavs)
+            if not bound.empty and math.isfinite(float(bound["reduction_pct"].iloc[0])):
+                ax.hlines(float(bound["reduction_pct"].iloc[0]), t - 0.45, t + 0.45, colors="k",
+                          linestyles="--", linewidth=1.2,
+                          label="clairvoyant bound" if t == 0 else None)
+            for k, p in enumerate(scouts):
+                c = _cell(sel, p, uavs)
+                if c.empty:
+                    continue
+                x = t - 0.4 + width * (k + 0.5)
+                ax.bar(x, float(c["reduction_pct"].iloc[0]), width,
+                       yerr=_finite(float(c["reduction_ci95"].iloc[0])), capsize=2,
+                       color=colours(k), label=NAMES.get(p, p) if t == 0 else None)
+                paper = PAPER_REDUCTION.get((ugvs, uavs, p))
+                if paper is not None and env in PAPER_ENVS:
+                    ax.plot(x, paper[PAPER_ENVS.index(env)], marker="D", color="k", markersize=4,
+                            markerfacecolor="white",
+                            linestyle="none", label="paper" if t == 0 and k == 0 else None)
+        ax.axhline(0.0, color="0.6", linewidth=0.8)
+        ax.set_xticks(range(len(teams)), [f"{u} UGV\n{m} UAV" for u, m in teams], fontsize=7)
+        ax.set_title(env, fontsize=9)
+        ax.set_ylabel("reduction vs CTP (%)", fontsize=8)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    if handles:
+        fig.legend(handles, labels, loc="upper center", ncol=min(6, len(handles)), fontsize=7,
+                   frameon=False)
+    fig.text(0.01, 0.005, f"bars: mean paired reduction against CTP on the same seeds; error bars: "
+             f"{CI_NAME}\ndashed: the clairvoyant bound's reduction; diamonds: the paper's Table 1",
+             fontsize=6)
+    fig.tight_layout(rect=(0.0, 0.05, 1.0, 1.0 - 0.35 / (2.4 * len(envs) + 0.8)))
+    path = out / f"reduction_{mode}.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _decision_time_plot(blk: pd.DataFrame, rows: pd.DataFrame | None, mode: str,
+                        planners: list[str], out: Path) -> Path:
+    shown = [p for p in planners if p != "clairvoyant"]  # (the bound does not decide)
+    means, errs = [], []
+    for p in shown:
+        if rows is not None:
+            sel = rows[(rows["mode"] == mode) & (rows["planner"] == p) & rows["ok"]]
+            m, ci = mean_ci95(sel["plan_time_mean_s"].dropna().tolist()) if len(sel) else (
+                math.nan, math.nan)
+        else:
+            m, ci = float(blk[blk["planner"] == p]["plan_time_mean_s"].mean()), math.nan
+        means.append(m)
+        errs.append(_finite(ci))
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    ax.bar(range(len(shown)), means, yerr=errs, capsize=3, color="#c1704a")
+    ax.set_xticks(range(len(shown)), [NAMES.get(p, p) for p in shown], rotation=20)
+    ax.set_ylabel("mean decision time (s)")
+    positive = [m for m in means if math.isfinite(m) and m > 0]
+    if positive and max(positive) > 20 * min(positive):
+        ax.set_yscale("log")  # (planners apart by orders of magnitude)
+    ax.set_title(f"decision time per planner ({mode} simulator)", fontsize=10)
+    fig.text(0.01, 0.005, f"bars: mean over the runs of each run's mean decision time\nerror "
+             f"bars: {CI_NAME}", fontsize=7)
+    fig.tight_layout(rect=(0.0, 0.07, 1.0, 1.0))
+    path = out / f"decision_time_{mode}.png"
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def build_report(out: str | Path) -> pd.DataFrame:
@@ -313,5 +400,5 @@ def build_report(out: str | Path) -> pd.DataFrame:
         shares = bound_shares(df)
         if not shares.empty:
             (out / "shares.md").write_text(shares_md(shares))
-    study_plots(summary, out)
+    study_plots(summary, out, df)
     return summary

@@ -53,7 +53,8 @@ def test_batch_runs_the_grid_and_reports(tmp_path: Path) -> None:
         ("ctp", "0", "0"), ("ctp", "0", "1"), ("sap-dap", "1", "0"), ("sap-dap", "1", "1")]
     assert all(r["reached"] == "True" and not r["error"] for r in rows)
     assert (out / "config.toml").read_text() == cfg.read_text()
-    for name in ("summary.csv", "table.md", "distance_graph.png", "decision_time_graph.png"):
+    for name in ("summary.csv", "table.md", "distance_graph.png", "decision_time_graph.png",
+                 "reduction_graph.png"):
         assert (out / name).exists(), name
     for name in ("results.csv", "summary.csv"):  # files that join: \n line ends, as in SUMO's
         assert b"\r" not in (out / name).read_bytes(), name
