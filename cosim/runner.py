@@ -47,7 +47,7 @@ from cosim.trajectory_plot import trajectory_png
 from networks.sumo_net import NetGraph, read_net
 from networks.sumo_tools import NetworkError, sha256_file
 from networks.team import choose_team, parse_junctions
-from osm_import.importer import rehazard
+from osm_import.importer import read_water, rehazard
 from sap.errors import InputError, UnsolvableError
 from sap.folders import staged_output
 from sap.mcts import MCTSConfig
@@ -252,7 +252,8 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
     title = (f"{spec.planner} on {Path(spec.net).name}: cost {res.cost:.0f} m, "
              f"{res.mission_time_s:.0f} s, {res.decisions} decisions")
     trajectory_png(prep.net, res.ugv_tracks, res.uav_tracks, res.pbp_status, prep.team,
-                   out / "trajectory.png", title, attribution=_attribution(Path(spec.net)))
+                   out / "trajectory.png", title, attribution=_attribution(Path(spec.net)),
+                   water=read_water(Path(spec.net)))
     write_replay(out, prep.net, res, spec.cosim.step_length_s)
 
 

@@ -10,11 +10,14 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.lines import Line2D
+from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
 from networks.sumo_net import NetGraph
 
 UGV_COLORS = ["#1f5fd6", "#d62f8b", "#2a9d3a", "#8a4fd6", "#d67a1f"]
 UAV_COLORS = ["#f0a000", "#00a5b5", "#b5651d", "#7f7f00"]
+#: PBPs not observed are labelled only on maps with at most this many PBPs
+MAX_UNSEEN_LABELS = 40
 STATUS_STYLE = {"open": ("#2ca02c", "o"), "blocked": ("#d62728", "X"), "unknown": ("#9a9a9a", "o")}
 
 
@@ -47,27 +50,93 @@ def _turns(track: list[tuple[float, float, float]]) -> np.ndarray:
     return pts[keep]
 
 
+def scale_length(extent_m: float) -> float:
+    """A round scale-bar length (1, 2 or 5 x 10^k m) near a fifth of ``extent_m``."""
+    target = max(extent_m / 5.0, 1.0)
+    k = math.floor(math.log10(target))
+    best = min((m * 10.0 ** e for e in (k - 1, k, k + 1) for m in (1, 2, 5)),
+               key=lambda v: abs(math.log(v / target)))
+    return float(best)
+
+
+def add_scale_bar(ax: plt.Axes, extent_m: float) -> None:
+    """A scale bar in the lower left corner of ``ax`` (data in metres)."""
+    length = scale_length(extent_m)
+    label = f"{length / 1000:g} km" if length >= 1000 else f"{length:g} m"
+    ax.add_artist(AnchoredSizeBar(ax.transData, length, label, "lower left", pad=0.5,
+                                  borderpad=0.6, sep=3, frameon=True, size_vertical=0,
+                                  fontproperties={"size": 7}))
+
+
+def label_where_room(fig: plt.Figure, ax: plt.Axes, points: list[tuple[float, float, str]],
+                     fontsize: float = 6.0) -> int:
+    """Write each ``(x, y, text)`` beside its point unless it would overlap a label already
+    written (first come, first written); returns how many were written."""
+    fig.canvas.draw()  # (the axes' final box, for the pixel positions)
+    to_px = ax.transData.transform
+    box = ax.get_window_extent()
+    taken: list[tuple[float, float, float, float]] = []
+    scale = fig.dpi / 72.0
+    written = 0
+    for x, y, text in points:
+        px, py = to_px((x, y))
+        w, h = 0.65 * fontsize * scale * len(text) + 2, 1.3 * fontsize * scale + 2
+        for side in (1, -1):  # right of the point, else left of it
+            x0 = px + 3 * scale if side > 0 else px - 3 * scale - w
+            y0 = py + 2 * scale
+            x1, y1 = x0 + w, y0 + h
+            if x0 < box.x0 or x1 > box.x1 or y1 > box.y1:
+                continue
+            if any(x0 < b[2] and b[0] < x1 and y0 < b[3] and b[1] < y1 for b in taken):
+                continue
+            taken.append((x0, y0, x1, y1))
+            ax.annotate(text, (x, y), xytext=(3 * side, 2), textcoords="offset points",
+                        fontsize=fontsize, color="#333333", zorder=7,
+                        ha="left" if side > 0 else "right", va="bottom")
+            written += 1
+            break
+    return written
+
+
 def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status: dict[str, str],
                    ugvs: list[tuple[int, int]], path: Path, title: str = "",
-                   attribution: str = "") -> None:
-    """Draw the mission as in the paper's behaviour figure and save it to ``path``."""
+                   attribution: str = "", water: list[np.ndarray] | None = None) -> None:
+    """Draw the mission as in the paper's behaviour figure and save it to ``path``.
+
+    One colour and legend entry per UGV (solid arrows; its start a square, its goal a star) and
+    per UAV (hollow dashed arrows); PBPs by status, with their ids where they fit (blocked, then
+    open ones; those not observed too on maps of at most :data:`MAX_UNSEEN_LABELS`); ``water``
+    lines (an imported district's) under the roads; a scale bar.
+    """
     matplotlib.use("Agg")
 
-    fig, ax = plt.subplots(figsize=(8, 8), dpi=110)
+    xs = np.concatenate([np.asarray(s)[:, 0] for s in ng.shapes.values()])
+    ys = np.concatenate([np.asarray(s)[:, 1] for s in ng.shapes.values()])
+    width, height = float(xs.max() - xs.min()), float(ys.max() - ys.min())
+    extent = max(width, height, 1.0)
+    aspect = min(max(height / max(width, 1.0), 0.35), 2.2)  # the map's own shape: no blank bands
+    fig, ax = plt.subplots(figsize=(6.2 + 2.4, 6.2 * aspect + 1.1), dpi=110)
+    pad = 0.03 * extent
+    for line in water or []:
+        ax.plot(line[:, 0], line[:, 1], color="#9cc3e6", lw=2.0, zorder=0)
     for shape in ng.shapes.values():
         xy = np.asarray(shape)
         ax.plot(xy[:, 0], xy[:, 1], color="#c8c8c8", lw=1.2, zorder=1, solid_capstyle="round")
-    xs = np.concatenate([np.asarray(s)[:, 0] for s in ng.shapes.values()])
-    ys = np.concatenate([np.asarray(s)[:, 1] for s in ng.shapes.values()])
-    extent = max(xs.max() - xs.min(), ys.max() - ys.min(), 1.0)
+    ax.set_xlim(xs.min() - pad, xs.max() + pad)  # the network, not the whole river
+    ax.set_ylim(ys.min() - pad, ys.max() + pad)
     spacing = extent / 25.0
     g = ng.graph
+    labels: list[tuple[int, float, float, str]] = []
     for k in range(g.n_pbps):
         name = ng.roads[g.road_of_pbp[k]].fwd
-        color, marker = STATUS_STYLE[pbp_status.get(name, "unknown")]
+        status = pbp_status.get(name, "unknown")
+        color, marker = STATUS_STYLE[status]
         x, y = g.xy[g.n_vertices + k]
         ax.scatter([x], [y], s=70 if marker == "X" else 40, c=color, marker=marker, zorder=4,
                    edgecolors="black", linewidths=0.5)
+        if status != "unknown" or g.n_pbps <= MAX_UNSEEN_LABELS:
+            labels.append(({"blocked": 0, "open": 1}.get(status, 2), float(x), float(y), name))
+    handles: list[Line2D] = []
     for i, track in enumerate(ugv_tracks):
         color = UGV_COLORS[i % len(UGV_COLORS)]
         pts = _thin(track, spacing)
@@ -80,6 +149,7 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
                    zorder=6)
         ax.scatter(g.xy[goal, 0], g.xy[goal, 1], s=180, marker="*", c=color, edgecolors="black",
                    zorder=6)
+        handles.append(Line2D([], [], color=color, lw=2, label=f"UGV {i}"))
     for j, track in enumerate(uav_tracks):
         color = UAV_COLORS[j % len(UAV_COLORS)]
         pts = _turns(track)
@@ -88,23 +158,26 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
                         arrowprops={"arrowstyle": "-|>", "facecolor": "white", "edgecolor": color,
                                     "lw": 1.3, "ls": "--", "shrinkA": 0, "shrinkB": 0,
                                     "mutation_scale": 16})
-    handles = [Line2D([], [], color=UGV_COLORS[0], lw=2, label="UGV path"),
-               Line2D([], [], color=UAV_COLORS[0], lw=1.3, ls="--", label="UAV path"),
-               Line2D([], [], ls="", marker="o", color=STATUS_STYLE["open"][0], label="PBP open"),
-               Line2D([], [], ls="", marker="X", color=STATUS_STYLE["blocked"][0],
-                      label="PBP blocked"),
-               Line2D([], [], ls="", marker="o", color=STATUS_STYLE["unknown"][0],
-                      label="PBP not observed"),
-               Line2D([], [], ls="", marker="s", color="black", label="start"),
-               Line2D([], [], ls="", marker="*", color="black", ms=10, label="goal")]
+        handles.append(Line2D([], [], color=color, lw=1.3, ls="--", label=f"UAV {j}"))
+    handles += [Line2D([], [], ls="", marker="o", color=STATUS_STYLE["open"][0], label="PBP open"),
+                Line2D([], [], ls="", marker="X", color=STATUS_STYLE["blocked"][0],
+                       label="PBP blocked"),
+                Line2D([], [], ls="", marker="o", color=STATUS_STYLE["unknown"][0],
+                       label="PBP not observed"),
+                Line2D([], [], ls="", marker="s", color="black", label="start"),
+                Line2D([], [], ls="", marker="*", color="black", ms=10, label="goal")]
+    if water:
+        handles.append(Line2D([], [], color="#9cc3e6", lw=2.0, label="water"))
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
+    add_scale_bar(ax, extent)
     if title:
         ax.set_title(title, fontsize=10)
     if attribution:
         fig.text(0.99, 0.01, attribution, ha="right", va="bottom", fontsize=7, color="#555555")
     fig.tight_layout()
-    fig.savefig(path)
+    label_where_room(fig, ax, [(x, y, t) for _, x, y, t in sorted(labels, key=lambda r: r[0])])
+    fig.savefig(path, bbox_inches="tight", pad_inches=0.08)  # (the legend in, no blank margins)
     plt.close(fig)

@@ -84,6 +84,26 @@ def _netconvert(osm: Path, work: Path) -> None:
                            f"{netconvert_message(proc.stderr or proc.stdout)}")
 
 
+#: the district's water lines in the network's frame (metres): JSON ``{"lines": [[[x, y], ...]]}``
+WATER_FILE = "water.json"
+
+
+def write_water(path: Path, water: list[np.ndarray]) -> None:
+    """Save the water lines (network frame, metres, to 0.1 m) for the run folders' maps."""
+    lines = [[[round(float(x), 1), round(float(y), 1)] for x, y in line] for line in water]
+    path.write_text(json.dumps({"lines": lines}, separators=(",", ":")) + "\n")
+
+
+def read_water(net: Path) -> list[np.ndarray]:
+    """The water lines saved beside ``net`` by its import (none when there is no readable
+    ``water.json``: a network that is not an import)."""
+    try:
+        doc = json.loads((net.parent / WATER_FILE).read_text(encoding="utf-8"))
+        return [np.asarray(line, dtype=float).reshape(-1, 2) for line in doc["lines"]]
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
+
+
 def water_xy(net_path: Path, water: list[list[tuple[float, float]]]) -> list[np.ndarray]:
     """Water polylines in the network's frame (metres)."""
     net = sumolib.net.readNet(str(net_path), withInternal=False, withPrograms=False)
@@ -279,6 +299,7 @@ def import_osm(src: str | Path, out: str | Path, hazard: str | Path | None = Non
         (work / "hazard.toml").write_text(_toml(cfg))
         ng = read_net(work / NET_NAME)
         _write_hazard_csv(work / "hazard.csv", roads, {r.edge: r for r in chosen}, hazards, ng)
+        write_water(work / WATER_FILE, water)
         preview_png(ng, water, work / "preview.png",
                     f"{src.name}: {ng.graph.n_pbps} uncertain roads of {len(ng.roads)}")
         (work / "ATTRIBUTION.txt").write_text(

@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parent.parent
 FIXTURE = ROOT / "tests" / "data" / "osm" / "bad_hersfeld_bridge.osm.gz"
 LINUX = sys.platform.startswith("linux")
 OWN_FILES = {"district.net.xml", "netconvert.netccfg", "netconvert.log", "hazard.csv", "hazard.toml",
-             "preview.png", "import.json", "ATTRIBUTION.txt"}
+             "preview.png", "import.json", "ATTRIBUTION.txt", "water.json"}
 
 
 def _cosim_cmd(args: tuple[str, ...]) -> tuple[list[str], dict[str, str]]:

@@ -34,6 +34,7 @@ def _run(net: Path, out: Path, ugv_speed: float = 10.0) -> tuple[Any, list[str]]
 
     def spy(*args: Any, **kwargs: Any) -> None:
         seen.append(kwargs.get("attribution", ""))
+        seen.append(f"water lines: {len(kwargs.get('water') or [])}")
         plot(*args, **kwargs)
 
     spec = MissionSpec(str(net), planner="sap-dap", ugvs=1, uavs=1, seed=0, rollouts=50,
@@ -94,7 +95,9 @@ def test_replay_on_a_shared_district(tmp_path: Path) -> None:
 
 def test_osm_run_keeps_the_attribution(osm_run: dict[str, Any]) -> None:
     out = osm_run["out"]
-    assert osm_run["attribution"] == ["© OpenStreetMap contributors"]  # trajectory.png
+    # trajectory.png: the attribution, and the water the import saved (the Geis)
+    assert osm_run["attribution"][0] == "© OpenStreetMap contributors"
+    assert osm_run["attribution"][1] != "water lines: 0"
     text = (out / "ATTRIBUTION.txt").read_text(encoding="utf-8")
     assert "© OpenStreetMap contributors" in text and "ODbL" in text
     assert "Source: bad_hersfeld_bridge.osm.gz" in text
@@ -105,7 +108,7 @@ def test_osm_run_keeps_the_attribution(osm_run: dict[str, Any]) -> None:
 def test_bundled_net_gets_no_attribution(tmp_path: Path) -> None:
     out = tmp_path / "run"
     _, seen = _run(bundled_net("bridges"), out)
-    assert seen == [""]
+    assert seen == ["", "water lines: 0"]
     assert not (out / "ATTRIBUTION.txt").exists()
     assert "ATTRIBUTION.txt" not in json.loads((out / MARKER).read_text())["files"]
     assert (out / "summary.json").is_file()
