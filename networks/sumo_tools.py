@@ -9,6 +9,7 @@ UGVs that start / end there, ``;``-separated).
 from __future__ import annotations
 
 import hashlib
+import os
 import shutil
 import signal
 import subprocess
@@ -72,6 +73,25 @@ def _release_signals(held: dict[int, _Handler], pending: list[tuple[int, FrameTy
     while pending:
         sig, frame = pending.pop(0)
         held[sig](sig, frame)
+
+
+def sumo_tool(name: str) -> Path:
+    """Path of one of SUMO's Python tools (``randomTrips.py``) in the eclipse-sumo wheel or under
+    ``$SUMO_HOME/tools``."""
+    homes: list[str] = []
+    try:
+        import sumo  # the eclipse-sumo wheel
+
+        homes.append(str(sumo.SUMO_HOME))
+    except ImportError:
+        pass
+    if os.environ.get("SUMO_HOME"):
+        homes.append(os.environ["SUMO_HOME"])
+    for home in homes:
+        cand = Path(home) / "tools" / name
+        if cand.is_file():
+            return cand
+    raise NetworkError(f"SUMO tool {name!r} not found (pip install eclipse-sumo)")
 
 
 def run_tool(cmd: list[str], cwd: str | Path) -> subprocess.CompletedProcess[str]:

@@ -13,6 +13,7 @@ import os
 import shlex
 import sys
 import tempfile
+import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from pathlib import Path
 from typing import IO, Any
@@ -22,7 +23,7 @@ import numpy as np
 from cosim.mission.config import CosimConfig
 from cosim.mission.routing import POS_TOL, Router
 from cosim.uav import Uav
-from networks.sumo_tools import NetworkError, sumo_binary
+from networks.sumo_tools import NetworkError, run_tool, sumo_binary, sumo_tool
 from sap.errors import InputError
 from sap.status import BLOCKED
 
@@ -225,9 +226,39 @@ def add_pois(traci: Any, router: Router, status: np.ndarray, uavs: list[Uav]) ->
         uav.track.append((0.0, uav.x, uav.y))
 
 
+def random_trips(net: Path, count: int, seed: int, window_s: float) -> list[tuple[str, str, float]]:
+    """``count`` random passenger trips (from edge, to edge, departure s) drawn by SUMO's
+    ``randomTrips.py`` (its default weighting of edges by length and lanes), seeded by ``seed``,
+    departing at random over ``window_s`` seconds."""
+    tool = sumo_tool("randomTrips.py")
+    with tempfile.TemporaryDirectory(prefix="cosim-trips-") as tmp:
+        out = Path(tmp) / "trips.xml"
+        cmd = [sys.executable, str(tool), "-n", str(net.resolve()), "-o", str(out), "--seed",
+               str(seed), "-b", "0", "-e", f"{window_s:g}", "--period",
+               f"{window_s / max(count, 1):g}", "--random-depart", "--vehicle-class", "passenger",
+               "--prefix", "bgtrip", "--min-distance", "50"]
+        saved = os.environ.get("SUMO_HOME")
+        os.environ["SUMO_HOME"] = str(tool.parents[1])  # (the tool finds sumolib there)
+        try:
+            proc = run_tool(cmd, tmp)
+        finally:
+            if saved is None:
+                os.environ.pop("SUMO_HOME", None)
+            else:
+                os.environ["SUMO_HOME"] = saved
+        if proc.returncode != 0 or not out.is_file():
+            last = (proc.stderr or proc.stdout).strip().splitlines()[-1:]
+            raise NetworkError(f"randomTrips.py failed on {net.name}: {' '.join(last)}")
+        root = ET.parse(out).getroot()
+    trips = [(t.get("from", ""), t.get("to", ""), float(t.get("depart", "0")))
+             for t in root.iter("trip")]
+    return [t for t in trips if t[0] and t[1]]
+
+
 def add_background(traci: Any, router: Router, world: np.ndarray, cfg: CosimConfig,
                    seed: int) -> list[tuple[float, tuple[str, ...]]]:
-    """Seeded random trips that know the closures (locals avoid the blocked roads).
+    """Seeded random background trips (SUMO's ``randomTrips.py``) that know the closures: each
+    trip is routed around the blocked roads (a trip with no such route is dropped).
 
     Returns each added trip's departure time (s) and its first two edges.
     """
@@ -237,25 +268,27 @@ def add_background(traci: Any, router: Router, world: np.ndarray, cfg: CosimConf
     # at most one vehicle per BACKGROUND_SPACING_M of lane: denser traffic gridlocks small towns
     lane_m = sum(router.length(lane) for lane in router.ng.passenger_lane.values())
     count = min(count, max(1, int(lane_m / BACKGROUND_SPACING_M)))
-    rng = np.random.default_rng([seed, 31337])
+    # five candidates per vehicle: some cannot be routed around the closures
+    trips = random_trips(router.ng.path, 5 * count, seed, float(cfg.background_window_s))
     closed = set(blocked_edges(router, world))
     for e in closed:
         traci.edge.adaptTraveltime(e, 1e7)
-    edges = sorted(router.ng.successors)
+    known = set(router.ng.successors)
     departures: list[tuple[float, tuple[str, ...]]] = []
-    for i in range(count * 5):
+    for i, (src, dst, depart) in enumerate(trips):
         if len(departures) >= count:
             break
-        a, b = rng.choice(len(edges), size=2, replace=False)
-        rt = traci.simulation.findRoute(edges[a], edges[b], vType=BACKGROUND_TYPE)
+        if src not in known or dst not in known or src == dst:
+            continue
+        rt = traci.simulation.findRoute(src, dst, vType=BACKGROUND_TYPE)
         if not rt.edges or rt.travelTime >= 1e6 or closed & set(rt.edges):
             continue
         rid = f"bg_route_{i}"
         traci.route.add(rid, list(rt.edges))
-        depart = float(rng.uniform(0.0, cfg.background_window_s))
         traci.vehicle.add(f"bg{i}", rid, typeID=BACKGROUND_TYPE, depart=f"{depart:.2f}",
                           departLane="best", departSpeed="max")
         departures.append((round(depart, 2), tuple(rt.edges[:2])))
     for e in closed:
         traci.edge.adaptTraveltime(e, -1.0)  # back to the default travel time
     return departures
+
