@@ -124,3 +124,12 @@ def test_dash_h_is_help(capsys: pytest.CaptureFixture[str]) -> None:
     for argv in (["-h"], ["run", "-h"], ["batch", "-h"]):
         rc, out, _ = run(capsys, *argv)
         assert rc == 0 and "Usage: cosim" in out
+
+
+def test_background_trips_are_randomtrips_draws_seeded() -> None:
+    from cosim.mission.scene import random_trips
+
+    net = bundled_net("bridges")
+    a = random_trips(net, 12, 5, 60.0)
+    assert a == random_trips(net, 12, 5, 60.0) != random_trips(net, 12, 6, 60.0)
+    assert len(a) == 12 and all(0.0 <= dep <= 60.0 and src != dst for src, dst, dep in a)
