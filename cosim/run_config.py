@@ -4,7 +4,8 @@ options in effect and stops.
 
 A file is TOML, one ``key = value`` per option (``planner = "ctp"``, ``ugv-speed = 5.0``;
 dashes or underscores), or SUMO-style XML (``<configuration><planner value="ctp"/>...``, in any
-sections, as ``sumo -C`` writes them).  An unknown key is an :class:`InputError` naming it.
+sections, as ``sumo -C`` writes them).  A relative path in it is relative to the file, as SUMO
+reads one.  An unknown key is an :class:`InputError` naming it.
 """
 
 from __future__ import annotations
@@ -60,8 +61,18 @@ def read_configuration(path: Path, command: click.Command) -> dict[str, Any]:
             raise InputError(f"{path}: unknown option {key!r}{hint}")
         if isinstance(param, click.Option) and param.multiple and isinstance(value, str):
             value = [v for v in value.split(",") if v]  # (XML: a comma-separated list)
+        if isinstance(param.type, click.Path):  # relative to the file, as SUMO reads them
+            value = ([_beside(path, v) for v in value] if isinstance(value, list)
+                     else _beside(path, value))
         out[name] = value
     return out
+
+
+def _beside(config: Path, value: Any) -> Any:
+    """A path option's value read from ``config``: relative to the file's folder."""
+    if not isinstance(value, str) or not value or Path(value).is_absolute():
+        return value
+    return str((config.parent / value).resolve())
 
 
 def _toml_value(value: Any) -> str:

@@ -16,6 +16,7 @@ named planner; it sees the belief in the planning graph's indices, which :meth:`
 
 from __future__ import annotations
 
+import math
 from collections.abc import Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -109,6 +110,7 @@ class _Road:
     oneway: bool
     hazard: str
     key: RoadKey
+    mate: RoadKey | None = None  # the edge the other way of a two-way street (directed graphs)
 
 
 def _roads_of(G: Any, length: str, p: str, hazard: str, xy: dict[Hashable, tuple[float, float]],
@@ -135,7 +137,9 @@ def _roads_of(G: Any, length: str, p: str, hazard: str, xy: dict[Hashable, tuple
         if not 0.0 <= pe <= 1.0:
             raise InputError(f"edge {key!r}: {p!r} = {pe} is outside [0, 1]")
         hz = data.get(hazard, "")
-        raw.append((u, v, key, ln, pe, "" if hz is None else str(hz)))
+        if hz is None or (isinstance(hz, float) and math.isnan(hz)):  # (NaN: a GeoDataFrame's none)
+            hz = ""
+        raw.append((u, v, key, ln, pe, str(hz)))
     if not directed:
         return [_Road(u, v, ln, pe, False, hz, key) for u, v, key, ln, pe, hz in raw]
     pending: dict[tuple[Hashable, Hashable], list[int]] = {}
@@ -149,10 +153,12 @@ def _roads_of(G: Any, length: str, p: str, hazard: str, xy: dict[Hashable, tuple
         used[i] = True
         mate = next((j for j in pending.get((v, u), []) if not used[j] and raw[j][4] == pe
                      and abs(raw[j][3] - ln) <= 0.01 * max(ln, raw[j][3])), None)
-        if mate is not None:
-            used[mate] = True
-        roads.append(_Road(u, v, min(ln, raw[mate][3]) if mate is not None else ln, pe,
-                           mate is None, hz, key))
+        if mate is None:
+            roads.append(_Road(u, v, ln, pe, True, hz, key))
+            continue
+        used[mate] = True
+        roads.append(_Road(u, v, min(ln, raw[mate][3]), pe, False, hz or raw[mate][5], key,
+                           raw[mate][2]))
     return roads
 
 
@@ -168,10 +174,13 @@ class Problem:
 
     def __init__(self, scenario: Scenario, nodes: Sequence[Hashable] | None = None,
                  roads: Sequence[RoadKey] | None = None, helpers: int = 0,
-                 graph: RoadGraph | None = None) -> None:
+                 graph: RoadGraph | None = None, aliases: Mapping[RoadKey, RoadKey] | None = None,
+                 reversed_names: bool = True) -> None:
         """``nodes``: the user's id of each vertex but the helpers (which come last), ``roads``
         the user's id of each scenario edge (default: the scenario's ids); ``graph``: the planning
-        graph of ``scenario`` when it is built already."""
+        graph of ``scenario`` when it is built already; ``aliases``: more ids of a road (another
+        id -> the id in ``roads``: the other direction of a two-way street); ``reversed_names``:
+        ``(v, u)`` names the two-way road ``(u, v)`` too (undirected input)."""
         self.scenario = scenario
         self.graph: RoadGraph = graph if graph is not None else build_graph(scenario)
         n_real = len(scenario.node_ids) - helpers
@@ -188,10 +197,14 @@ class Problem:
         self._pbp_of_key: dict[RoadKey, int] = {}
         for k, i in enumerate(self.graph.road_of_pbp):
             self._pbp_of_key.setdefault(self._roads[i], k)
-        for k, i in enumerate(self.graph.road_of_pbp):  # (v, u[, key]) names the road too
-            key = self._roads[i]
-            if isinstance(key, tuple) and len(key) in (2, 3):
-                self._pbp_of_key.setdefault((key[1], key[0], *key[2:]), k)
+        for other, key in (aliases or {}).items():
+            if key in self._pbp_of_key:
+                self._pbp_of_key.setdefault(other, self._pbp_of_key[key])
+        if reversed_names:
+            for k, i in enumerate(self.graph.road_of_pbp):  # (v, u[, key]) names it too
+                key = self._roads[i]
+                if isinstance(key, tuple) and len(key) in (2, 3) and not scenario.edges[i].oneway:
+                    self._pbp_of_key.setdefault((key[1], key[0], *key[2:]), k)
 
     # ------------------------------------------------------------------ construction
 
@@ -261,7 +274,9 @@ class Problem:
         for s in uavs:
             if s not in xy:
                 raise InputError(f"UAV node {s!r} is not in the graph")
-        return cls(scenario_from_dict(doc), order, keys, helper)
+        aliases = {r.mate: r.key for r in roads if r.mate is not None}
+        return cls(scenario_from_dict(doc), order, keys, helper, aliases=aliases,
+                   reversed_names=not G.is_directed())
 
     # ------------------------------------------------------------------ ids
 

@@ -149,3 +149,30 @@ def test_seeded_missions_repeat() -> None:
     b = problem.simulate("sap-dap", seed=3, rollouts=100)
     assert a.cost == b.cost and a.world == b.world
     assert np.isfinite(a.cost)
+
+
+def test_either_direction_of_a_two_way_street_names_it_and_nothing_else_does() -> None:
+    """osmnx: a two-way street is two edges, whose keys need not agree; a one-way street's
+    reverse is not the street (here it is another, certain, road)."""
+    G = two_routes(nx.MultiDiGraph())
+    G.add_edge("s", "g", key=0, p=0.5, length=200.0)
+    G.add_edge("g", "s", key=1, p=0.5, length=200.0)
+    G.add_edge("s", "m", key=0, p=0.3)  # one-way, uncertain
+    G.add_edge("m", "s", key=0, length=500.0)  # a certain road the other way
+    G.add_edge("m", "g", key=0)
+    G.add_edge("g", "m", key=0)
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    assert problem.pbp(("g", "s", 1)) == problem.pbp(("s", "g", 0))
+    with pytest.raises(InputError, match="not an uncertain road"):
+        problem.pbp(("m", "s", 0))
+    out = problem.simulate("optimistic", world={("g", "s", 1): True, ("s", "m", 0): False})
+    assert out.blocked_found == [("s", "g", 0)] and out.reached
+
+
+def test_a_nan_hazard_is_no_hazard() -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5, hazard=float("nan"))
+    G.add_edge("s", "m", p=0.5, hazard=float("nan"))
+    G.add_edge("m", "g")
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")])
+    assert problem.graph.n_groups == 2

@@ -133,3 +133,28 @@ def test_background_trips_are_randomtrips_draws_seeded() -> None:
     a = random_trips(net, 12, 5, 60.0)
     assert a == random_trips(net, 12, 5, 60.0) != random_trips(net, 12, 6, 60.0)
     assert len(a) == 12 and all(0.0 <= dep <= 60.0 and src != dst for src, dst, dep in a)
+
+
+def test_a_relative_path_in_a_configuration_is_relative_to_the_file(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    folder = tmp_path / "study"
+    folder.mkdir()
+    (folder / "city.net.xml").write_bytes(bundled_net("bridges").read_bytes())
+    (folder / "run.toml").write_text('net = "city.net.xml"\nplanner = "ctp"\nuavs = 0\n'
+                                     'rollouts = 20\n')
+    monkeypatch.chdir(tmp_path)  # (not the file's folder)
+    rc, _, err = run(capsys, "run", "-c", str(folder / "run.toml"), "--out", "r", "--quiet")
+    assert rc == 0, err
+    rec = json.loads((tmp_path / "r" / "config.json").read_text())
+    assert rec["net"] == str((folder / "city.net.xml").resolve())
+
+
+def test_gui_options_of_ones_own_replace_the_defaults() -> None:
+    net = bundled_net("bridges")
+    cmd = sumo_command(net, CosimConfig(gui=True, sumo_args=("--start", "false")), 0, None, [],
+                       "t.add.xml")
+    assert cmd.count("--start") == 1 and cmd[cmd.index("--start") + 1] == "false"
+    assert cmd.count("--quit-on-end") == 1
+    with pytest.raises(InputError, match="set by the co-simulation"):
+        sumo_command(net, CosimConfig(sumo_args=("--collision.action", "remove")), 0, None, [],
+                     "t.add.xml")

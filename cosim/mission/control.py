@@ -60,7 +60,7 @@ class UgvControl(SumoUgvs):
                 vehicle.remove(u.vid)  # also a vehicle still waiting for insertion
             vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                         departLane="best")
-            u.inserted, u.depart_route, u.waited = True, rid, 0
+            u.inserted, u.depart_route, u.waited, u.depart_offset_m = True, rid, 0, 0.0
             u.edge, u.lane, u.s = legs[0], r.lane(legs[0]), 0.0
             self.set_final(u, fe, fp)
             if u.vid not in self._departed:
@@ -167,7 +167,7 @@ class UgvControl(SumoUgvs):
         self.traci.route.add(rid, route_now)
         self.traci.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                                departLane="best")
-        u.depart_route, u.waited = rid, 0
+        u.depart_route, u.waited, u.depart_offset_m = rid, 0, 0.0
         u.edge, u.lane, u.s, u.committed = route_now[0], self.router.lane(route_now[0]), 0.0, ""
         self.set_final(u, fe, fp)
         self.emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0), -1, "")
@@ -181,15 +181,16 @@ class UgvControl(SumoUgvs):
         pos = min(UGV_LENGTH, r.length(u.lane) - 0.05)
         if u.stop.edge == u.edge:
             pos = min(pos, u.stop.pos_m)
-        if pos <= u.s + 0.1:
+        if pos <= 0.1:
             return
         vehicle = self.traci.vehicle
         with contextlib.suppress(self.traci.TraCIException):
             vehicle.remove(u.vid)
         vehicle.add(u.vid, u.depart_route, typeID=UGV_TYPE, departPos=f"{pos:.2f}",
                     departSpeed="0", departLane=str(r.lane_index(u.edge)))
-        u.jump_m -= pos - u.s  # (the odometer starts at the new spot)
-        u.s = pos
+        # until SUMO has inserted it the UGV stands at its start (u.s stays); then the metres it
+        # was put along count as driven (the odometer starts at the new spot)
+        u.depart_offset_m = pos
         self.set_final(u, u.stop.edge, u.stop.pos_m)
 
     def hop(self, u: Ugv, event: str = "turn", front: float = 0.5) -> bool:

@@ -289,6 +289,9 @@ class Mission:
                 continue
             if present is None:
                 present = set(traci.vehicle.getIDList())
+            if u.vid in present and u.depart_offset_m > 0.0:  # inserted along its first lane
+                u.jump_m -= u.depart_offset_m
+                u.depart_offset_m = 0.0
             if u.vid not in present:  # still waiting for insertion
                 if self._start_at_barrier(u):
                     event = True
@@ -388,7 +391,8 @@ class Mission:
         if V.getSpeed(u.vid) > 0.1:
             return False
         if u.hop is not None:  # waiting at the end of its leg to turn onto the closed lane itself
-            return u.hop.legs[:1] == [end] and u.edge == u.stop.edge
+            return (u.hop.legs[:1] == [end] and u.edge == u.stop.edge
+                    and u.s >= u.stop.pos_m - 0.5 - POS_TOL)
         leader = V.getLeader(u.vid, 50.0)
         return bool(leader) and str(leader[0]).startswith(f"barrier_{end}_")
 
@@ -400,8 +404,8 @@ class Mission:
         if (k < 0 or self.status[k] != UNKNOWN or not self.world[k] or u.edge != u.stop.edge
                 or midpoint_reachable(self.router.length(self.router.lane(u.edge)), self.cfg)):
             return False
-        x, y = self.router.xy(u.start)
-        return self._reveal(k, u.vid, (float(x), float(y)))
+        x, y = self.traci.simulation.convert2D(u.edge, 0.0, self.router.lane_index(u.edge))
+        return self._reveal(k, u.vid, (float(x), float(y)))  # (where its first lane starts)
 
     def _observe_uavs(self, dt: float) -> bool:
         """Fly the UAVs one step; True if one arrived or lost its target to another robot."""

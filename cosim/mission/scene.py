@@ -65,7 +65,9 @@ OWNED_OPTIONS = {"--net-file": "--net", "-n": "--net", "--step-length": "--step-
                  "--seed": "--seed", "--configuration-file": "(none)", "-c": "(none)",
                  "--fcd-output": "(the run folder's fcd.xml)", "--device.fcd.explicit": "(none)",
                  "--time-to-teleport": "(none: UGVs never teleport)",
-                 "--time-to-teleport.remove": "(none)"}
+                 "--time-to-teleport.remove": "(none)",
+                 "--collision.action": "(none: a UGV collision fails the mission)",
+                 "--random": "--seed", "--remote-port": "(none: TraCI's own)"}
 #: SUMO options whose files add to the co-simulation's own
 LIST_OPTIONS = {"-a": "--additional-files", "--additional-files": "--additional-files",
                 "-r": "--route-files", "--route-files": "--route-files"}
@@ -104,9 +106,11 @@ def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
     the co-simulation sets from its settings (:data:`OWNED_OPTIONS`) are an :class:`InputError`.
     """
     defaults: list[tuple[str, str]] = [
-        ("--no-step-log", "true"), ("--no-warnings", "true"), ("--collision.action", "warn"),
+        ("--no-step-log", "true"), ("--no-warnings", "true"),
         ("--collision.mingap-factor", "0"), ("--default.speeddev", "0"),
         ("--ignore-junction-blocker", "5"), ("--time-to-impatience", "10")]
+    if cfg.gui:  # (the user's own values of these replace them too)
+        defaults += [("--start", "true"), ("--quit-on-end", "true")]
     lists: dict[str, list[str]] = {"--additional-files": [vtypes_file],
                                    "--route-files": list(cfg.route_files)}
     extra: list[str] = []
@@ -126,7 +130,7 @@ def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
     # global -1); they are then removed, never teleported, so nothing jumps along a road
     cmd = [sumo_binary("sumo-gui" if cfg.gui else "sumo"), "-n", str(net), "--step-length",
            str(cfg.step_length_s), "--time-to-teleport", "-1", "--time-to-teleport.remove", "true",
-           "--seed", str(seed)]
+           "--seed", str(seed), "--collision.action", "warn"]
     for opt, value in defaults:
         cmd += [opt, value]
     for opt, files in lists.items():
@@ -134,8 +138,6 @@ def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
             cmd += [opt, ",".join(files)]
     if fcd_path is not None:
         cmd += ["--fcd-output", str(fcd_path), "--device.fcd.explicit", ",".join(fcd_vehicles)]
-    if cfg.gui:
-        cmd += ["--start", "true", "--quit-on-end", "true"]
     return cmd + extra
 
 

@@ -76,7 +76,8 @@ class Ugv:
     ``blocked_ahead``: the PBP it has just found closed in front of it from the lane before (a
     closed road of a few metres), until the next decision is applied; -1: none.
     ``depart_route``: the SUMO route it was last inserted with, ``waited`` the steps it has waited
-    for that insertion so far.
+    for that insertion so far, ``depart_offset_m`` how far along its first lane a retried
+    insertion puts it (counted as driven once SUMO has inserted it).
     """
 
     vid: str
@@ -100,6 +101,7 @@ class Ugv:
     blocked_ahead: int = -1
     depart_route: str = ""
     waited: int = 0
+    depart_offset_m: float = 0.0
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
