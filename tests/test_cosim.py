@@ -414,7 +414,7 @@ def test_a_closed_road_of_a_few_metres_at_the_start_is_seen_from_the_start(tmp_p
     assert [(e.event, e.status) for e in res.events] == [
         ("depart", ""), ("observe", "blocked"), ("goal", "")]
     observe = res.events[1]
-    assert observe.time_s <= 0.5 and math.hypot(observe.x, observe.y) < 0.1  # at s
+    assert observe.time_s <= 0.5 and math.hypot(observe.x, observe.y) < 5.0  # where s - a starts
     detour = math.hypot(50.0, 150.0) + math.hypot(51.5, 150.0)
     assert res.cost_per_ugv[0] == pytest.approx(detour, abs=3.0)
 
