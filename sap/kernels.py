@@ -468,3 +468,25 @@ def position_cost_mean(dist: NDArray[np.float64], rows: NDArray[np.intp], a: int
         buf[r] = v
     mean: float = _pairwise_sum(buf, 0, n_r) / n_r
     return mean
+
+
+@njit(cache=True, nogil=True)
+def route_through_pbps(from_pos: NDArray[np.float64], to_goal: NDArray[np.float64],
+                       us: NDArray[np.int64], vs: NDArray[np.int64], half: NDArray[np.float64],
+                       two_way: NDArray[np.bool_]) -> NDArray[np.float64]:
+    """``(W, U)`` shortest route (m) from the robot to the goal through each PBP ``c`` (road
+    ``us[c]``-``vs[c]``, half length ``half[c]``) in each world: ``from_pos[w, u] + 2 half +
+    to_goal[w, v]``, and the other way round on a two-way road, the smaller.  The same sums in
+    the same order as numpy's ``from_pos[:, us] + 2 * half + to_goal[:, vs]`` (bit for bit)."""
+    n_w, n_u = from_pos.shape[0], us.shape[0]
+    out = np.empty((n_w, n_u))
+    for w in range(n_w):
+        for c in range(n_u):
+            h2 = 2.0 * half[c]
+            best = from_pos[w, us[c]] + h2 + to_goal[w, vs[c]]
+            if two_way[c]:
+                other = from_pos[w, vs[c]] + h2 + to_goal[w, us[c]]
+                if other < best:
+                    best = other
+            out[w, c] = best
+    return out

@@ -15,6 +15,7 @@ from numpy.typing import NDArray
 
 from sap.belief import TeamState
 from sap.graph import RoadGraph
+from sap.kernels import route_through_pbps
 from sap.paths import CORE_MAX_PBPS, BatchedPaths, distance_from_position, from_position
 from sap.status import BLOCKED, UNKNOWN, UgvPos
 from sap.transition import ugv_xy
@@ -78,9 +79,9 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     half = np.asarray(graph.pbp_half, dtype=float)[unknown]
     two_way = ~graph.pbp_oneway[unknown]
     # (W, U) the shortest route through each unknown PBP (the same sums as one PBP at a time)
-    via = from_pos[:, us] + 2 * half + to_goal[:, vs]
-    back = from_pos[:, vs[two_way]] + 2 * half[two_way] + to_goal[:, us[two_way]]
-    via[:, two_way] = np.minimum(via[:, two_way], back)
+    via = route_through_pbps(np.ascontiguousarray(from_pos), np.ascontiguousarray(to_goal),
+                             np.ascontiguousarray(us), np.ascontiguousarray(vs),
+                             np.ascontiguousarray(half), np.ascontiguousarray(two_way))
     col = {int(k): c for c, k in enumerate(unknown)}
     if b >= 0:
         for node in (a, b):

@@ -144,3 +144,24 @@ def test_reachability_is_exactly_where_distances_are_finite() -> None:
                 pos = (a, b, 0.5 * g.length(a, b))
                 assert np.array_equal(reachable_from_position(g, reach[0], pos),
                                       np.isfinite(distance_from_position(g, dist[0], pos)))
+
+
+def test_route_through_pbps_equals_numpy_bit_for_bit() -> None:
+    """The value change's routes through each PBP, as the numpy expression it replaces gave them
+    (infinite distances included: a world where a PBP's end is cut off)."""
+    from sap.kernels import route_through_pbps
+
+    rng = np.random.default_rng(3)
+    w, n, u = 50, 40, 17
+    from_pos = rng.uniform(0, 900, (w, n))
+    to_goal = rng.uniform(0, 900, (w, n))
+    from_pos[rng.random((w, n)) < 0.1] = np.inf
+    to_goal[rng.random((w, n)) < 0.1] = np.inf
+    us, vs = rng.integers(0, n, u), rng.integers(0, n, u)
+    half = rng.uniform(1, 80, u)
+    two_way = rng.random(u) < 0.7
+    ref = from_pos[:, us] + 2 * half + to_goal[:, vs]
+    back = from_pos[:, vs[two_way]] + 2 * half[two_way] + to_goal[:, us[two_way]]
+    ref[:, two_way] = np.minimum(ref[:, two_way], back)
+    got = route_through_pbps(from_pos, to_goal, us, vs, half, two_way)
+    assert np.array_equal(got, ref)
