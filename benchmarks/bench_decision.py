@@ -20,12 +20,12 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from networks.generators import generate  # noqa: E402
-from sap.graph import build_graph  # noqa: E402
-from sap.mcts import MCTSConfig  # noqa: E402
-from sap.registry import make_planner  # noqa: E402
-from sap.simulator import run_trial  # noqa: E402
-from sap.worlds import trial_world  # noqa: E402
+from sapcosim.networks.generators import generate  # noqa: E402
+from sapcosim.sap.graph import build_graph  # noqa: E402
+from sapcosim.sap.mcts import MCTSConfig  # noqa: E402
+from sapcosim.sap.registry import make_planner  # noqa: E402
+from sapcosim.sap.simulator import run_trial  # noqa: E402
+from sapcosim.sap.worlds import trial_world  # noqa: E402
 
 
 def main() -> None:

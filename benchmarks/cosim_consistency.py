@@ -22,15 +22,15 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.mission import Mission
-from networks.generators import generate
-from networks.scenario_net import scenario_to_net
-from networks.sumo_net import read_net
-from sap.mcts import MCTSConfig
-from sap.registry import NO_UAV, make_planner
-from sap.simulator import run_trial
-from sap.stats import mean_ci95
-from sap.worlds import trial_world
+from sapcosim.cosim.mission import Mission
+from sapcosim.networks.generators import generate
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.registry import NO_UAV, make_planner
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.stats import mean_ci95
+from sapcosim.sap.worlds import trial_world
 
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,

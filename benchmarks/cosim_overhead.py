@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.mission import CosimConfig
-from cosim.runner import MissionSpec, run_mission
-from networks.sumo_net import bundled_net
+from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.runner import MissionSpec, run_mission
+from sapcosim.networks.sumo_net import bundled_net
 
 
 def main() -> None:

@@ -14,13 +14,13 @@ from pathlib import Path
 
 import numpy as np
 
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.planners import CTPPlanner, ExactPlanner
-from sap.scenario import load_scenario
-from sap.simulator import run_trial
-from sap.stats import mean_ci95
-from sap.worlds import trial_world
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.planners import CTPPlanner, ExactPlanner
+from sapcosim.sap.scenario import load_scenario
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.stats import mean_ci95
+from sapcosim.sap.worlds import trial_world
 
 FIXTURES = Path(__file__).resolve().parent.parent / "tests" / "data"
 

@@ -46,16 +46,16 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.stats import spearmanr
 
-from cosim.gnn_pipeline import mixed_sampler
-from sap.belief import TeamState
-from sap.gnn import LIAPPredictor
-from sap.gnn.data import delaunay_graph, group_leads
-from sap.graph import RoadGraph, build_graph
-from sap.paths import BatchedPaths, dijkstra
-from sap.pruning import iap_scores, value_change
-from sap.scenario import Scenario
-from sap.status import OPEN, UNKNOWN, at_node
-from sap.worlds import UNREACHABLE_PENALTY
+from sapcosim.cosim.gnn_pipeline import mixed_sampler
+from sapcosim.sap.belief import TeamState
+from sapcosim.sap.gnn import LIAPPredictor
+from sapcosim.sap.gnn.data import delaunay_graph, group_leads
+from sapcosim.sap.graph import RoadGraph, build_graph
+from sapcosim.sap.paths import BatchedPaths, dijkstra
+from sapcosim.sap.pruning import iap_scores, value_change
+from sapcosim.sap.scenario import Scenario
+from sapcosim.sap.status import OPEN, UNKNOWN, at_node
+from sapcosim.sap.worlds import UNREACHABLE_PENALTY
 
 #: the OSM extracts of the district mode (``<shared>/osm/<name>.osm.gz``)
 OSM_DISTRICTS = ("austin_downtown", "bad_hersfeld_centre", "helsinki_centre")
@@ -193,7 +193,7 @@ def _import(osm: Path, out: Path) -> Path:
     Imported afresh every time (a few seconds): an import cached from an earlier version of the
     importer could hold another hazard.
     """
-    subprocess.run([sys.executable, "-m", "cosim", "import-osm", str(osm), "--out", str(out),
+    subprocess.run([sys.executable, "-m", "sapcosim.cosim", "import-osm", str(osm), "--out", str(out),
                     "--force"], check=True, stdout=subprocess.DEVNULL)
     return out / "district.net.xml"
 
@@ -212,7 +212,7 @@ def _unpack(src: Path, cache: Path) -> Path:
 def district_graphs(shared: Path, cache: Path, minimum: int,
                     seed: int) -> list[tuple[str, RoadGraph, str]]:
     """``(name, planning graph, hazard text)`` of every district (see the module docstring)."""
-    from networks.sumo_net import read_net  # the planning core never imports networks
+    from sapcosim.networks.sumo_net import read_net  # the planning core never imports networks
 
     cache.mkdir(parents=True, exist_ok=True)
     nets = [(name, _import(shared / "osm" / f"{name}.osm.gz", cache / name))

@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.runner import MissionSpec, run_mission
-from osm_import.importer import import_osm
+from sapcosim.cosim.runner import MissionSpec, run_mission
+from sapcosim.osm_import.importer import import_osm
 
 
 def main() -> None:

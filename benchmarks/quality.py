@@ -20,14 +20,14 @@ from pathlib import Path
 
 import numpy as np
 
-from networks.generators import generate
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.paths import BatchedPaths
-from sap.registry import NO_UAV, make_planner
-from sap.simulator import run_trial
-from sap.stats import mean_ci95
-from sap.worlds import trial_world
+from sapcosim.networks.generators import generate
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.paths import BatchedPaths
+from sapcosim.sap.registry import NO_UAV, make_planner
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.stats import mean_ci95
+from sapcosim.sap.worlds import trial_world
 
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,

@@ -16,9 +16,9 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from cosim.batch import run_one
-from cosim.batch_config import expand, load_config
-from cosim.results import read_results, run_key
+from sapcosim.cosim.batch import run_one
+from sapcosim.cosim.batch_config import expand, load_config
+from sapcosim.cosim.results import read_results, run_key
 
 
 def main() -> None:

@@ -37,15 +37,15 @@ from typing import Any
 
 import numpy as np
 
-from networks.sumo_net import read_net
-from networks.team import choose_team
-from osm_import.importer import import_osm
-from sap.gnn.data import delaunay_graph
-from sap.graph import RoadGraph, build_graph
-from sap.mcts import MCTSConfig
-from sap.registry import NO_UAV, make_planner
-from sap.simulator import run_trial
-from sap.worlds import trial_world
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.networks.team import choose_team
+from sapcosim.osm_import.importer import import_osm
+from sapcosim.sap.gnn.data import delaunay_graph
+from sapcosim.sap.graph import RoadGraph, build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.registry import NO_UAV, make_planner
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.worlds import trial_world
 
 DEFAULT_SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 TEAMS = {"town400": (3, 2), "district": (3, 2), "brunswick": (5, 3)}

@@ -35,13 +35,13 @@ from typing import Any, NoReturn
 
 import numpy as np
 
-from cosim.mission import CosimConfig
-from cosim.pool import run_pool
-from cosim.runner import MissionSpec, run_mission
-from networks.sumo_net import bundled_net
-from osm_import.importer import NET_NAME, import_osm
-from sap.errors import InputError
-from sap.folders import claim
+from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.pool import run_pool
+from sapcosim.cosim.runner import MissionSpec, run_mission
+from sapcosim.networks.sumo_net import bundled_net
+from sapcosim.osm_import.importer import NET_NAME, import_osm
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.folders import claim
 
 PLANNERS = ("ctp", "sap-dap", "sap-iap", "sap-liap")
 BUNDLED = ("bridges", "islands", "random")

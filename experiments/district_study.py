@@ -33,7 +33,7 @@ def one_mission(net: str, district: str, ugvs: int, uavs: int, planner: str, see
     import torch
 
     torch.set_num_threads(1)
-    from cosim.runner import MissionSpec, run_mission
+    from sapcosim.cosim.runner import MissionSpec, run_mission
 
     run_dir = Path(out) / "missions" / f"{district}-{ugvs}x{uavs}-{planner}-s{seed}"
     spec = MissionSpec(net, planner, ugvs, uavs, seed, rollouts=rollouts)
@@ -53,7 +53,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default="runs/districts")
     args = ap.parse_args()
-    from osm_import.importer import import_osm
+    from sapcosim.osm_import.importer import import_osm
 
     out = Path(args.out)
     nets: dict[str, str] = {}

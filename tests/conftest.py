@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 
-from osm_import.importer import import_osm
+from sapcosim.osm_import.importer import import_osm
 from tests.helpers import DATA
 
 OSM_FIXTURE = DATA / "osm" / "bad_hersfeld_bridge.osm.gz"

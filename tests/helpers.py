@@ -5,8 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from sap.graph import RoadGraph, build_graph
-from sap.scenario import Scenario, load_scenario, scenario_from_dict
+from sapcosim.sap.graph import RoadGraph, build_graph
+from sapcosim.sap.scenario import Scenario, load_scenario, scenario_from_dict
 
 DATA = Path(__file__).parent / "data"
 

@@ -10,9 +10,9 @@ import networkx as nx
 import numpy as np
 import pytest
 
-import sap
-from sap.api import Problem
-from sap.errors import InputError
+from sapcosim import sap
+from sapcosim.sap.api import Problem
+from sapcosim.sap.errors import InputError
 
 README = Path(__file__).resolve().parents[1] / "README.md"
 DETOUR = 2 * math.hypot(100.0, 150.0)

@@ -10,14 +10,14 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from cosim.batch import fingerprint, run_batch
-from cosim.batch_config import ConfigError, load_config
-from cosim.cli import main
-from cosim.report import build_report, compare
-from cosim.results import COLUMNS, KEY, TIMING, read_results
-from networks.generators import generate
-from networks.scenario_net import scenario_to_net
-from sap.scenario import scenario_from_dict
+from sapcosim.cosim.batch import fingerprint, run_batch
+from sapcosim.cosim.batch_config import ConfigError, load_config
+from sapcosim.cosim.cli import main
+from sapcosim.cosim.report import build_report, compare
+from sapcosim.cosim.results import COLUMNS, KEY, TIMING, read_results
+from sapcosim.networks.generators import generate
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.sap.scenario import scenario_from_dict
 from tests.conftest import OSM_FIXTURE
 
 GRID = """
@@ -277,7 +277,7 @@ def test_osm_environments_take_an_uncertainty_cap_and_hazard_tables(tmp_path: Pa
 def test_hazard_maps_of_the_real_environments(tmp_path: Path, imported_district: Path) -> None:
     """A map per SUMO network (drawn with seed 0's hazard) and per imported OSM district (its
     import preview); generated environments get none."""
-    from cosim.maps import hazard_maps
+    from sapcosim.cosim.maps import hazard_maps
 
     net = scenario_to_net(generate("bridges", 0), tmp_path / "b.net.xml")
     cfg_path = tmp_path / "maps.toml"

@@ -9,20 +9,20 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from sap.gnn.data import delaunay_graph
-from sap.gnn.features import _dist
-from sap.graph import RoadGraph, build_graph
-from sap.paths import (
+from sapcosim.sap.gnn.data import delaunay_graph
+from sapcosim.sap.gnn.features import _dist
+from sapcosim.sap.graph import RoadGraph, build_graph
+from sapcosim.sap.paths import (
     CORE_MAX_PBPS,
     BatchedPaths,
     distance_from_position,
     from_position,
     halfedge_weights,
 )
-from sap.pruning import value_change
-from sap.scenario import scenario_from_dict
-from sap.status import at_node
-from sap.worlds import REUSE_MIN_PBPS, WorldPool, distinct_rows, sample_blocked
+from sapcosim.sap.pruning import value_change
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.status import at_node
+from sapcosim.sap.worlds import REUSE_MIN_PBPS, WorldPool, distinct_rows, sample_blocked
 
 
 def _with_spurs(nodes: list[dict[str, Any]], edges: list[dict[str, Any]], spurs: int,
@@ -183,9 +183,9 @@ def test_distinct_rows() -> None:
 def test_gnn_inputs_without_a_cost_cap() -> None:
     """Uncapped (penalty inf): the room below the cap is CAP wherever a route exists, never NaN,
     and every other input is the capped one's."""
-    from sap.gnn.features import CAP, path_features
-    from sap.gnn.model import graph_tensors
-    from sap.pruning import estimator_penalty
+    from sapcosim.sap.gnn.features import CAP, path_features
+    from sapcosim.sap.gnn.model import graph_tensors
+    from sapcosim.sap.pruning import estimator_penalty
 
     g, _ = _city()
     assert estimator_penalty(g) == float("inf")

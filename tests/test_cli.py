@@ -3,11 +3,11 @@ import json
 
 import pytest
 
-from cosim.cli import SIM_COLUMNS, main
-from sap.graph import build_graph
-from sap.paths import BatchedPaths
-from sap.scenario import load_scenario
-from sap.worlds import trial_world
+from sapcosim.cosim.cli import SIM_COLUMNS, main
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.paths import BatchedPaths
+from sapcosim.sap.scenario import load_scenario
+from sapcosim.sap.worlds import trial_world
 
 
 def run(capsys, *argv):

@@ -13,19 +13,19 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.cli import main
-from cosim.mission import CosimConfig, Mission
-from cosim.mission.scene import place_barriers, start_sumo
-from cosim.runner import MissionSpec, prepare, run_mission
-from networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
-from networks.generators import ENVIRONMENTS, generate
-from networks.scenario_net import scenario_to_net
-from networks.sumo_net import bundled_net, read_net
-from networks.sumo_tools import sumo_binary
-from sap.mcts import MCTSConfig
-from sap.registry import make_planner
-from sap.scenario import scenario_from_dict
-from sap.simulator import run_trial
+from sapcosim.cosim.cli import main
+from sapcosim.cosim.mission import CosimConfig, Mission
+from sapcosim.cosim.mission.scene import place_barriers, start_sumo
+from sapcosim.cosim.runner import MissionSpec, prepare, run_mission
+from sapcosim.networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
+from sapcosim.networks.generators import ENVIRONMENTS, generate
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import bundled_net, read_net
+from sapcosim.networks.sumo_tools import sumo_binary
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.registry import make_planner
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.simulator import run_trial
 
 DIRECT = 200.0  # m, the uncertain road s-g
 DETOUR = 2 * math.hypot(100.0, 150.0)  # m, the certain road s-m-g
@@ -427,10 +427,10 @@ def test_a_move_lands_on_its_road_where_another_road_runs_over_it(imported_distr
     its own road at every point of it."""
     import libsumo
 
-    from cosim.mission.control import UgvControl
-    from cosim.mission.placement import Placement
-    from cosim.mission.scene import UGV_TYPE
-    from cosim.mission.ugv import Ugv
+    from sapcosim.cosim.mission.control import UgvControl
+    from sapcosim.cosim.mission.placement import Placement
+    from sapcosim.cosim.mission.scene import UGV_TYPE
+    from sapcosim.cosim.mission.ugv import Ugv
 
     ng = read_net(imported_district / "district.net.xml")
     m = Mission(ng, make_planner("optimistic", ng.graph, [(0, 1)]),
@@ -465,13 +465,13 @@ class _Scripted:
     name = "scripted"
 
     def __init__(self, graph, routes: list[list[int]]) -> None:
-        from sap.planners import OptimisticPlanner
+        from sapcosim.sap.planners import OptimisticPlanner
 
         self.after = OptimisticPlanner(graph)
         self.routes = list(routes)
 
     def decide(self, state, rng):
-        from sap.decision import Decision
+        from sapcosim.sap.decision import Decision
 
         if self.routes:
             return Decision([self.routes.pop(0)], [None] * len(state.uav_xy), 0.0)

@@ -3,16 +3,16 @@
 import numpy as np
 import pytest
 
-from networks.generators import generate
-from sap.belief import initial_state
-from sap.exact import clairvoyant_cost
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.planners import CTPPlanner, ExactPlanner, OptimisticPlanner
-from sap.scenario import Edge
-from sap.simulator import run_trial
-from sap.stats import mean_ci95
-from sap.worlds import trial_world
+from sapcosim.networks.generators import generate
+from sapcosim.sap.belief import initial_state
+from sapcosim.sap.exact import clairvoyant_cost
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.planners import CTPPlanner, ExactPlanner, OptimisticPlanner
+from sapcosim.sap.scenario import Edge
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.stats import mean_ci95
+from sapcosim.sap.worlds import trial_world
 from tests.helpers import load, two_routes
 
 

@@ -1,10 +1,10 @@
 import pytest
 
-from networks.generators import generate
-from sap.errors import TooLargeError
-from sap.exact import ExactCTP, clairvoyant_cost, exact_values
-from sap.graph import build_graph
-from sap.scenario import scenario_from_dict
+from sapcosim.networks.generators import generate
+from sapcosim.sap.errors import TooLargeError
+from sapcosim.sap.exact import ExactCTP, clairvoyant_cost, exact_values
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.scenario import scenario_from_dict
 from tests.helpers import load, two_routes
 
 

@@ -17,12 +17,12 @@ from pathlib import Path
 
 import pytest
 
-from cosim.cli import main
-from cosim.results import COLUMNS, KEY, read_results
-from sap.folders import FolderLock
+from sapcosim.cosim.cli import main
+from sapcosim.cosim.results import COLUMNS, KEY, read_results
+from sapcosim.sap.folders import FolderLock
 
 ROOT = Path(__file__).resolve().parents[1]
-BRIDGES = ROOT / "networks" / "data" / "bridges.net.xml"
+BRIDGES = ROOT / "sapcosim" / "networks" / "data" / "bridges.net.xml"
 TINY = """name = "tiny"
 seeds = {seeds}
 planners = ["ctp"]
@@ -36,7 +36,7 @@ family = "random"
 
 def cosim(*args: str, cwd: Path | None = None, **kw) -> subprocess.Popen:
     env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONUNBUFFERED": "1"}
-    return subprocess.Popen([sys.executable, "-m", "cosim.cli", *args], cwd=cwd, env=env,
+    return subprocess.Popen([sys.executable, "-m", "sapcosim.cosim.cli", *args], cwd=cwd, env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
 

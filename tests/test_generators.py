@@ -3,9 +3,9 @@ import itertools
 import numpy as np
 import pytest
 
-from networks.generators import ENVIRONMENTS, generate
-from sap.errors import ScenarioError
-from sap.scenario import check_solvable, components
+from sapcosim.networks.generators import ENVIRONMENTS, generate
+from sapcosim.sap.errors import ScenarioError
+from sapcosim.sap.scenario import check_solvable, components
 
 SEEDS = range(6)
 

@@ -4,10 +4,10 @@ import numpy as np
 import pytest
 import torch
 
-from cosim.gnn_pipeline import train_gnn
-from sap.errors import InputError
-from sap.folders import MARKER
-from sap.gnn.data import (
+from sapcosim.cosim.gnn_pipeline import train_gnn
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.folders import MARKER
+from sapcosim.sap.gnn.data import (
     EXAMPLE_KEYS,
     delaunay_graph,
     generate_dataset,
@@ -16,8 +16,8 @@ from sap.gnn.data import (
     make_shard,
     save_shard,
 )
-from sap.gnn.features import path_features
-from sap.gnn.model import (
+from sapcosim.sap.gnn.features import path_features
+from sapcosim.sap.gnn.model import (
     PAPER_WEIGHTS,
     WEIGHTS,
     WEIGHTS_ENV,
@@ -30,13 +30,13 @@ from sap.gnn.model import (
     save_weights,
     start_vertex,
 )
-from sap.gnn.train import TrainConfig, evaluate, train
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.planners import SAPPlanner
-from sap.simulator import run_trial
-from sap.status import BLOCKED, OPEN, at_node
-from sap.worlds import trial_world
+from sapcosim.sap.gnn.train import TrainConfig, evaluate, train
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.planners import SAPPlanner
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.status import BLOCKED, OPEN, at_node
+from sapcosim.sap.worlds import trial_world
 from tests.helpers import load, two_routes
 
 

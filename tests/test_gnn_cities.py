@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import torch
 
-from sap.gnn.data import (
+from sapcosim.sap.gnn.data import (
     LAYOUT,
     generate_dataset,
     load_shard,
@@ -17,12 +17,12 @@ from sap.gnn.data import (
     sample_streets,
     street_graph,
 )
-from sap.gnn.features import path_features
-from sap.gnn.model import GNNConfig, LIAPPredictor, ValueChangeGNN, graph_tensors, save_weights
-from sap.gnn.train import with_model_inputs
-from sap.graph import build_graph
-from sap.scenario import Edge, Scenario, components, scenario_from_dict
-from sap.status import OPEN, UNKNOWN, at_node
+from sapcosim.sap.gnn.features import path_features
+from sapcosim.sap.gnn.model import GNNConfig, LIAPPredictor, ValueChangeGNN, graph_tensors, save_weights
+from sapcosim.sap.gnn.train import with_model_inputs
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.scenario import Edge, Scenario, components, scenario_from_dict
+from sapcosim.sap.status import OPEN, UNKNOWN, at_node
 from tests.helpers import ring
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -138,7 +138,7 @@ def test_street_examples_carry_one_way_roads_and_the_cap(tmp_path):
         # these (seeded) street networks have >= 64 PBPs: uncapped labels, the cap is inf
         assert float(ex["penalty"][0]) == float("inf")
     path = tmp_path / "city-0000.pt"
-    from sap.gnn.data import save_shard
+    from sapcosim.sap.gnn.data import save_shard
     save_shard(data, path)
     back = load_shard(path)
     assert all(set(a) == set(b) for a, b in zip(data, back, strict=True))
@@ -207,7 +207,7 @@ def test_top_up_prefers_two_way_roads_then_makes_one_way_ones_two_way():
 
 def test_district_mode_pieces_on_a_real_cut_out(imported_district):
     """The evaluation loop on an imported OSM cut-out, topped up to 20 uncertain roads."""
-    from networks.sumo_net import read_net
+    from sapcosim.networks.sumo_net import read_net
 
     le = _liap_eval()
     scn = read_net(imported_district / "district.net.xml").scenario
@@ -228,7 +228,7 @@ def test_district_mode_pieces_on_a_real_cut_out(imported_district):
 
 
 def test_shipped_weights_know_cities_and_carry_their_record():
-    from sap.gnn.model import WEIGHTS
+    from sapcosim.sap.gnn.model import WEIGHTS
 
     if not WEIGHTS.exists():
         pytest.skip("no shipped weights")

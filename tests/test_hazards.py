@@ -21,20 +21,20 @@ from typing import Any
 import numpy as np
 import pytest
 
-from cosim.mission import Mission
-from networks.scenario_net import scenario_to_net
-from networks.sumo_net import read_net
-from sap.belief import TeamState
-from sap.errors import ScenarioError
-from sap.exact import ExactCTP, clairvoyant_cost, exact_values
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.pruning import value_change
-from sap.registry import make_planner
-from sap.scenario import scenario_from_dict
-from sap.simulator import run_trial
-from sap.status import OPEN, at_node
-from sap.worlds import sample_blocked
+from sapcosim.cosim.mission import Mission
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.sap.belief import TeamState
+from sapcosim.sap.errors import ScenarioError
+from sapcosim.sap.exact import ExactCTP, clairvoyant_cost, exact_values
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.pruning import value_change
+from sapcosim.sap.registry import make_planner
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.status import OPEN, at_node
+from sapcosim.sap.worlds import sample_blocked
 
 
 def two_streets(shared: bool) -> dict[str, Any]:
@@ -247,9 +247,9 @@ def test_default_hazard_pairs_carriageways(tmp_path: Path) -> None:
 
 
 def test_world_pool_keeps_last_decisions_draws_on_large_graphs() -> None:
-    from sap.gnn.data import delaunay_graph
-    from sap.paths import BatchedPaths
-    from sap.worlds import REUSE_MIN_PBPS, WorldPool
+    from sapcosim.sap.gnn.data import delaunay_graph
+    from sapcosim.sap.paths import BatchedPaths
+    from sapcosim.sap.worlds import REUSE_MIN_PBPS, WorldPool
 
     scn = delaunay_graph(np.random.default_rng(3), 120)
     g = build_graph(scn)

@@ -5,12 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from networks.generators import generate
-from sap.graph import build_graph
-from sap.kernels import numpy_mean, position_cost_mean, prior_means
-from sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
-from sap.scenario import scenario_from_dict
-from sap.worlds import sample_blocked
+from sapcosim.networks.generators import generate
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.kernels import numpy_mean, position_cost_mean, prior_means
+from sapcosim.sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.worlds import sample_blocked
 from tests.helpers import ring
 
 
@@ -149,7 +149,7 @@ def test_reachability_is_exactly_where_distances_are_finite() -> None:
 def test_route_through_pbps_equals_numpy_bit_for_bit() -> None:
     """The value change's routes through each PBP, as the numpy expression it replaces gave them
     (infinite distances included: a world where a PBP's end is cut off)."""
-    from sap.kernels import route_through_pbps
+    from sapcosim.sap.kernels import route_through_pbps
 
     rng = np.random.default_rng(3)
     w, n, u = 50, 40, 17

@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+NAMESPACE = "sapcosim"
 PACKAGES = ["sap", "networks", "osm_import", "cosim"]  # each may import only those before it
 
 
@@ -20,7 +21,7 @@ def _module(path: Path) -> str:
 def _imports() -> dict[str, set[str]]:
     """Project module -> the project modules it imports at run time (``TYPE_CHECKING`` blocks and
     imports inside functions excluded: those are the lazy ones)."""
-    mods = {_module(p): p for pkg in PACKAGES for p in (ROOT / pkg).rglob("*.py")}
+    mods = {_module(p): p for pkg in PACKAGES for p in (ROOT / NAMESPACE / pkg).rglob("*.py")}
     out: dict[str, set[str]] = {}
     for name, path in mods.items():
         deps: set[str] = set()
@@ -57,15 +58,16 @@ def test_no_import_circles() -> None:
 
 def test_layers_import_only_the_layers_below() -> None:
     for mod, deps in _imports().items():
-        rank = PACKAGES.index(mod.split(".")[0])
-        above = sorted(d for d in deps if PACKAGES.index(d.split(".")[0]) > rank)
+        rank = PACKAGES.index(mod.split(".")[1])
+        above = sorted(d for d in deps if PACKAGES.index(d.split(".")[1]) > rank)
         assert not above, f"{mod} imports {above}"
 
 
 def test_planning_core_needs_neither_sumo_nor_torch() -> None:
-    code = ("import sys, sap, sap.registry, sap.simulator, sap.exact; "
-            "print(sorted(m for m in ('torch', 'libsumo', 'sumolib', 'traci', 'networks', 'cosim') "
-            "if m in sys.modules))")
+    code = ("import sys, sapcosim.sap, sapcosim.sap.registry, sapcosim.sap.simulator, "
+            "sapcosim.sap.exact, sapcosim.sap.api; "
+            "print(sorted(m for m in ('torch', 'libsumo', 'sumolib', 'traci', 'sapcosim.networks', "
+            "'sapcosim.cosim') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "[]"

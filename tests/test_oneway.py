@@ -7,16 +7,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.mission import Mission
-from networks.scenario_net import scenario_to_net
-from networks.sumo_net import read_net
-from sap.errors import ScenarioError
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.paths import BatchedPaths, dijkstra, from_position
-from sap.registry import make_planner
-from sap.scenario import scenario_from_dict
-from sap.simulator import run_trial
+from sapcosim.cosim.mission import Mission
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.sap.errors import ScenarioError
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.paths import BatchedPaths, dijkstra, from_position
+from sapcosim.sap.registry import make_planner
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.simulator import run_trial
 from tests.helpers import ring
 
 

@@ -10,10 +10,10 @@ from pathlib import Path
 import osmium
 import pytest
 
-from cosim.cli import main
-from networks.sumo_net import read_net
-from osm_import.importer import import_osm
-from osm_import.osm_read import is_water, read_osm
+from sapcosim.cosim.cli import main
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.osm_import.importer import import_osm
+from sapcosim.osm_import.osm_read import is_water, read_osm
 
 FIXTURE = Path(__file__).parent / "data" / "osm" / "bad_hersfeld_bridge.osm.gz"
 

@@ -22,14 +22,14 @@ from pathlib import Path
 
 import pytest
 
-from networks.scenario_net import scenario_to_net
-from networks.sumo_net import bundled_net, read_net
-from networks.sumo_tools import NetworkError, netconvert_message, sumo_binary
-from osm_import.hazard import load_hazard, select_uncertain
-from osm_import.importer import import_osm
-from sap.errors import InputError
-from sap.folders import MARKER, PARTIAL_PREFIX, is_complete
-from sap.scenario import scenario_from_dict
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import bundled_net, read_net
+from sapcosim.networks.sumo_tools import NetworkError, netconvert_message, sumo_binary
+from sapcosim.osm_import.hazard import load_hazard, select_uncertain
+from sapcosim.osm_import.importer import import_osm
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.folders import MARKER, PARTIAL_PREFIX, is_complete
+from sapcosim.sap.scenario import scenario_from_dict
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURE = ROOT / "tests" / "data" / "osm" / "bad_hersfeld_bridge.osm.gz"
@@ -39,7 +39,7 @@ OWN_FILES = {"district.net.xml", "netconvert.netccfg", "netconvert.log", "hazard
 
 
 def _cosim_cmd(args: tuple[str, ...]) -> tuple[list[str], dict[str, str]]:
-    cmd = [sys.executable, "-m", "cosim.cli", *args]
+    cmd = [sys.executable, "-m", "sapcosim.cosim.cli", *args]
     env = {**os.environ, "PYTHONPATH": str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", "")}
     return cmd, env
 

@@ -1,19 +1,19 @@
 import numpy as np
 import pytest
 
-from networks.generators import generate
-from sap.belief import TeamState, initial_state
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig, TeamMCTS
-from sap.planners import SAPPlanner
-from sap.pruning import dap_scores, iap_scores, team_value_change, top_k, value_change
-from sap.registry import make_planner
-from sap.scenario import scenario_from_dict
-from sap.simulator import run_trial
-from sap.stats import mean_ci95
-from sap.status import BLOCKED, OPEN, UNKNOWN
-from sap.transition import joint_step
-from sap.worlds import trial_world
+from sapcosim.networks.generators import generate
+from sapcosim.sap.belief import TeamState, initial_state
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
+from sapcosim.sap.planners import SAPPlanner
+from sapcosim.sap.pruning import dap_scores, iap_scores, team_value_change, top_k, value_change
+from sapcosim.sap.registry import make_planner
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.stats import mean_ci95
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN
+from sapcosim.sap.transition import joint_step
+from sapcosim.sap.worlds import trial_world
 from tests.helpers import load, two_routes
 
 

@@ -12,14 +12,14 @@ from typing import Any
 
 import pytest
 
-import cosim.runner as runner
-from cosim.mission import CosimConfig
-from cosim.runner import MissionSpec, run_mission
-from networks.sumo_net import bundled_net, read_net
-from networks.sumo_tools import sumo_binary
-from osm_import.importer import import_osm
-from sap.folders import MARKER
-from sap.speeds import Speeds
+import sapcosim.cosim.runner as runner
+from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.runner import MissionSpec, run_mission
+from sapcosim.networks.sumo_net import bundled_net, read_net
+from sapcosim.networks.sumo_tools import sumo_binary
+from sapcosim.osm_import.importer import import_osm
+from sapcosim.sap.folders import MARKER
+from sapcosim.sap.speeds import Speeds
 
 OSM = "OpenStreetMap"
 # SUMO reads an fcd replay file 2 x --route-steps (default 200 s) ahead; a mission that lasts

@@ -10,14 +10,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.mission import CosimConfig
-from cosim.mission.routing import Router
-from networks.scenario_net import scenario_to_net
-from networks.sumo_net import read_net
-from sap.errors import InputError
-from sap.scenario import scenario_from_dict
-from sap.speeds import Speeds
-from sap.status import BLOCKED, OPEN, UNKNOWN
+from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.mission.routing import Router
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.speeds import Speeds
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN
 
 
 def _router(tmp_path: Path) -> tuple[Router, dict[str, float]]:

@@ -7,11 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from cosim.cli import main
-from cosim.mission import CosimConfig
-from cosim.mission.scene import sumo_command
-from networks.sumo_net import bundled_net
-from sap.errors import InputError
+from sapcosim.cosim.cli import main
+from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.mission.scene import sumo_command
+from sapcosim.networks.sumo_net import bundled_net
+from sapcosim.sap.errors import InputError
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
@@ -127,7 +127,7 @@ def test_dash_h_is_help(capsys: pytest.CaptureFixture[str]) -> None:
 
 
 def test_background_trips_are_randomtrips_draws_seeded() -> None:
-    from cosim.mission.scene import random_trips
+    from sapcosim.cosim.mission.scene import random_trips
 
     net = bundled_net("bridges")
     a = random_trips(net, 12, 5, 60.0)

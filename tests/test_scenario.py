@@ -3,10 +3,10 @@ import json
 import numpy as np
 import pytest
 
-from sap.errors import ScenarioError
-from sap.graph import build_graph
-from sap.scenario import load_scenario, scenario_from_dict
-from sap.status import BLOCKED, UNKNOWN
+from sapcosim.sap.errors import ScenarioError
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.scenario import load_scenario, scenario_from_dict
+from sapcosim.sap.status import BLOCKED, UNKNOWN
 
 BASE = {
     "nodes": [{"id": "a", "x": 0, "y": 0}, {"id": "b", "x": 3, "y": 4}, {"id": "c", "x": 6, "y": 0}],

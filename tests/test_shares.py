@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from cosim.shares import bound_shares, share_interval, shares_md
+from sapcosim.cosim.shares import bound_shares, share_interval, shares_md
 
 
 def _rows(planner: str, uavs: int, costs: list[float], ok: bool = True) -> list[dict]:
@@ -43,5 +43,5 @@ def test_bound_shares_pairs_seeds_and_skips_failed_missions() -> None:
 
 
 def test_shares_print_without_minus_zero() -> None:
-    from cosim.shares import _fmt
+    from sapcosim.cosim.shares import _fmt
     assert (_fmt(-0.2), _fmt(-0.6), _fmt(math.nan)) == ("0", "-1", "—")

@@ -1,15 +1,15 @@
 import numpy as np
 import pytest
 
-from sap.belief import TeamState
-from sap.decision import Decision
-from sap.graph import build_graph
-from sap.mcts import MCTSConfig
-from sap.registry import make_planner
-from sap.scenario import scenario_from_dict
-from sap.simulator import run_trial
-from sap.status import BLOCKED, OPEN, at_node
-from sap.worlds import trial_world
+from sapcosim.sap.belief import TeamState
+from sapcosim.sap.decision import Decision
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.registry import make_planner
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.status import BLOCKED, OPEN, at_node
+from sapcosim.sap.worlds import trial_world
 from tests.helpers import load, two_routes
 
 

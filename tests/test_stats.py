@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from sap.stats import mean_ci95
+from sapcosim.sap.stats import mean_ci95
 
 
 @pytest.mark.parametrize("n", [2, 5, 20, 50])

@@ -1,0 +1,5 @@
+import sys
+
+from sapcosim.cosim.cli import main
+
+sys.exit(main())

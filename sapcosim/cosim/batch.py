@@ -1,0 +1,339 @@
+"""``cosim batch``: seeded experiment grids to ``results.csv``, on a process pool or on Ray.
+
+The config (TOML) and its keys: :mod:`cosim.batch_config`.
+
+Every run is keyed by (env, mode, planner, ugvs, uavs, rollouts, seed); seed ``s`` is the same world
+(and the same team) for every planner, so reductions against CTP are paired.  Rows are appended and
+flushed as runs end; a rerun skips the runs already in ``results.csv`` (a line cut short by a kill is
+dropped), and a run that raises, or whose worker process dies, is recorded with its error while the
+batch goes on; a rerun retries the error rows that are faults (unless ``retry_errors=False``; a
+mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, and stays).
+
+The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
+refused naming the holder), and only for one configuration: ``batch.json`` records the settings
+that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, and each environment's
+kind and content: the family name or the SHA-256 of its file, an OSM one's import options, and
+for a network without ``pbp.p`` the default hazard rule); a rerun whose settings differ is
+refused naming the differing keys (grow a study with more seeds, planners, teams, rollouts or
+modes; change the others in a new folder).  Lines of ``results.csv`` that cannot be read (cut
+short, a second header, wrong field count, a non-numeric cost) are skipped and reported; a batch
+moves them to ``results.damaged.csv`` before it appends.
+"""
+
+from __future__ import annotations
+
+import csv
+import gzip
+import hashlib
+import json
+import logging
+import os
+import sys
+import time
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from tqdm import tqdm
+
+from sapcosim.cosim.batch_config import BatchConfig, ConfigError, expand, load_config
+from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.pipeline import execute, prepare_run
+from sapcosim.cosim.pool import run_pool
+from sapcosim.cosim.results import (
+    COLUMNS,
+    KEY,
+    error_row,
+    parse_results,
+    repair_results,
+    run_key,
+    write_atomic,
+)
+from sapcosim.cosim.rows import csv_row, is_fault, result_row
+from sapcosim.networks.generators import generate
+from sapcosim.networks.scenario_net import scenario_to_net
+from sapcosim.networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_net
+from sapcosim.networks.sumo_tools import PBP_PARAM, sha256_file
+from sapcosim.networks.team import choose_team
+from sapcosim.osm_import.importer import import_osm
+from sapcosim.sap.folders import FolderLock, claim, is_complete
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.registry import make_planner
+from sapcosim.sap.scenario import load_scenario
+from sapcosim.sap.speeds import Speeds
+
+LOG = logging.getLogger(__name__)
+
+
+def _cached_net(scn: Any, cache: Path, name: str) -> Path:
+    """The scenario's SUMO network, built once (atomic rename: workers may race)."""
+    path = cache / f"{name}.net.xml"
+    if not path.exists():
+        cache.mkdir(parents=True, exist_ok=True)
+        tmp = cache / f".{name}.{os.getpid()}.net.xml"
+        scenario_to_net(scn, tmp)
+        os.replace(tmp, path)
+    return path
+
+
+def run_one(task: dict[str, Any]) -> dict[str, Any]:
+    """Run one grid cell and seed; never raises (errors go into the row)."""
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
+    t0 = time.perf_counter()
+    row: dict[str, Any] = {k: task[k] for k in KEY} | {"env_kind": task["env_kind"]}
+    try:
+        row |= _run(task)
+    except Exception as exc:  # recorded, the batch goes on
+        row = error_row(task, f"{type(exc).__name__}: {exc}")
+    row["wall_s"] = round(time.perf_counter() - t0, 3)
+    return row
+
+
+def _run(task: dict[str, Any]) -> dict[str, Any]:
+    import torch
+
+    torch.set_num_threads(1)
+
+    seed, ugvs, uavs = int(task["seed"]), int(task["ugvs"]), int(task["uavs"])
+    kind, value, mode = task["env_kind"], task["env_value"], task["mode"]
+    cache = Path(task["cache"])
+    ng = None
+    if kind == "family":
+        scn = generate(value, seed, ugvs, max(uavs, 1))
+        if mode == "sumo":
+            ng = read_net(_cached_net(scn, cache, f"{value}-s{seed}-n{ugvs}"))
+    elif kind == "scenario":
+        scn = load_scenario(value)
+        if len(scn.ugvs) < ugvs:
+            raise ValueError(f"the scenario defines only {len(scn.ugvs)} UGVs")
+        scn = scn.with_team(ugvs=scn.ugvs[:ugvs])
+        if mode == "sumo":
+            tag = hashlib.sha256(Path(value).read_bytes()).hexdigest()[:10]
+            ng = read_net(_cached_net(scn, cache, f"{Path(value).stem}-{tag}-n{ugvs}"))
+    else:
+        ng = read_net(value, hazard_seed=seed)
+        scn = None
+    if ng is not None:
+        graph = ng.graph
+        if kind == "net":
+            team = choose_team(ng, ugvs, seed)
+        else:
+            team = [(ng.vertex(ng.designated["starts"][i]), ng.vertex(ng.designated["goals"][i]))
+                    for i in range(ugvs)]
+    else:
+        assert scn is not None
+        graph = build_graph(scn)
+        team = scn.ugvs
+    # a scenario's own UAV starts are its vertices: they hold on the graph built from it only
+    listed = scn.uavs if scn is not None and ng is None else []
+    prep = prepare_run(graph, team, task["planner"], uavs, seed, 0, listed, ng)
+    speeds = Speeds(uav_ratio=float(task["uav_speed_ratio"]))  # (at the planners' scale)
+    cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds)
+    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
+                           world=prep.world)
+    rng = np.random.default_rng([seed, 0, 1])
+    base = CosimConfig()
+    cosim = None if mode == "graph" else base.replace(
+        speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
+    row = csv_row(result_row(execute(prep, planner, rng, speeds, cosim, seed)))
+    del row["blocked_found"]  # (results.csv keeps its columns)
+    return row
+
+
+def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
+    """The settings that decide a run's result besides its key (see the module docstring)."""
+    envs: dict[str, str] = {}
+    for e in cfg.environments:
+        if e.kind == "family":
+            envs[e.label] = f"family {e.value}"
+        else:
+            data = Path(e.value).read_bytes()
+            envs[e.label] = f"{e.kind} sha256 {hashlib.sha256(data).hexdigest()}"
+            if e.max_uncertain is not None:
+                envs[e.label] += f"; max_uncertain {e.max_uncertain}"
+            if e.hazard is not None:
+                envs[e.label] += f"; hazard sha256 {sha256_file(Path(e.hazard))}"
+            text = gzip.decompress(data) if data[:2] == b"\x1f\x8b" else data  # .net.xml.gz
+            if e.kind == "net" and PBP_PARAM.encode() not in text:
+                # its hazard comes from the default rule, which this records (a folder resumed
+                # under another rule is refused, never mixed)
+                envs[e.label] += (f"; default hazard 1 in {UNCERTAIN_SHARE_DEN}, "
+                                  f"hazard rules {HAZARD_RULES}")
+            elif e.kind == "osm":
+                envs[e.label] += f"; hazard rules {HAZARD_RULES}"
+    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio, "environments": envs}
+
+
+def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
+    out = [f"{k} ({old.get(k)!r} -> {new.get(k)!r})" for k in ("top_k", "uav_speed_ratio")
+           if old.get(k) != new.get(k)]
+    o_env, n_env = old.get("environments", {}), new.get("environments", {})
+    for label in sorted(set(o_env) & set(n_env)):
+        if o_env[label] != n_env[label]:
+            what = "content changed" if o_env[label].split()[0] == n_env[label].split()[0] else (
+                f"{o_env[label].split()[0]} -> {n_env[label].split()[0]}")
+            out.append(f"environments.{label} ({what})")
+    return out
+
+
+def _legacy_settings(out: Path) -> dict[str, Any] | None:
+    """Settings of a folder written before ``batch.json``, read from its copied ``config.toml``."""
+    try:
+        raw = tomllib.loads((out / "config.toml").read_text())
+    except (OSError, ValueError):
+        return None
+    ratio = raw.get("uav_speed_ratio", 3.0)
+    top_k = raw.get("top_k", 1)
+    return {"top_k": top_k[0] if isinstance(top_k, list) and top_k else top_k,
+            "uav_speed_ratio": float(ratio) if isinstance(ratio, (int, float)) else ratio}
+
+
+def is_batch_folder(path: Path) -> bool:
+    """A batch folder written before folders carried markers (``config.toml`` + ``results.csv``)."""
+    return (path / "config.toml").is_file() and (path / "results.csv").is_file()
+
+
+def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
+    """Refuse a config whose result-deciding settings differ from the folder's; returns them."""
+    new = fingerprint(cfg)
+    stored_file = out / "batch.json"
+    old: dict[str, Any] | None = None
+    if stored_file.exists():
+        try:
+            old = json.loads(stored_file.read_text())["settings"]
+            if not isinstance(old, dict) or not isinstance(old.get("environments", {}), dict) or \
+                    not all(isinstance(v, str) for v in old.get("environments", {}).values()):
+                raise TypeError
+        except (ValueError, KeyError, TypeError):
+            raise ConfigError(f"{stored_file}: unreadable; it records the settings of the rows in "
+                              f"results.csv (restore it, or use a new --out)") from None
+    elif (out / "results.csv").exists():
+        old = _legacy_settings(out)
+        if old is not None:  # an older folder: its environments' content was never recorded
+            old["environments"] = new["environments"]
+    if old is not None:
+        diff = _differences(old, new)
+        if diff:
+            raise ConfigError(f"{out} holds results of another configuration; differing: "
+                              f"{'; '.join(diff)} (use a new --out)")
+    return new
+
+
+def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
+    """Record the config in ``out`` and import the OSM districts it names (once).
+
+    Call it while holding the folder lock, after :func:`check_settings`.
+    """
+    settings = check_settings(cfg, out)
+    old: dict[str, Any] = {}
+    if (out / "batch.json").exists():
+        old = json.loads((out / "batch.json").read_text()).get("settings", {})
+    merged = {**settings, "environments": {**old.get("environments", {}),
+                                           **settings["environments"]}}
+    write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
+    target = out / "config.toml"
+    if not target.exists() or target.read_bytes() != cfg_path.read_bytes():
+        write_atomic(target, cfg_path.read_text())
+    for env in cfg.environments:
+        district = out / "districts" / env.label
+        done = is_complete(district, "import-osm") or (district / "import.json").is_file()
+        if env.kind == "osm" and not done:
+            import_osm(env.value, district, env.hazard, env.max_uncertain)
+
+
+def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
+              executor: str = "local", address: str | None = None,
+              progress: bool = True, max_seeds: int | None = None,
+              only_planners: list[str] | None = None, retry_errors: bool = True,
+              force: bool = False) -> tuple[int, int]:
+    """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped).
+
+    ``max_seeds``: only the config's first N seeds this time; ``only_planners``: only these of
+    the config's planners (the rest stay for a later run); ``retry_errors``: run again the runs
+    whose rows hold a fault (not a trapped UGV); ``force``: use an existing folder that is not a batch folder.
+    """
+    cfg_path, out = Path(cfg_path), Path(out)
+    cfg = load_config(cfg_path)
+    unknown = sorted(set(only_planners or []) - set(cfg.planners))
+    if unknown:
+        raise ConfigError(f"--only-planners: {', '.join(unknown)} not in the config's planners "
+                          f"({', '.join(cfg.planners)})")
+    if executor not in ("local", "ray"):
+        raise ConfigError(f"unknown executor {executor!r} (local or ray)")
+    claim(out, "batch", force=force, recognise=is_batch_folder)
+    with FolderLock(out, f"cosim batch {cfg.name}"):
+        return _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
+                           only_planners, retry_errors)
+
+
+def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None, executor: str,
+                address: str | None, progress: bool, max_seeds: int | None,
+                only_planners: list[str] | None, retry_errors: bool) -> tuple[int, int]:
+    results = out / "results.csv"
+    prepare_out(cfg_path, cfg, out)
+    parsed = parse_results(results)
+    done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
+    allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
+    tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
+             and (not only_planners or t["planner"] in only_planners)]
+    rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks}, parsed)
+    if damaged or retried:
+        LOG.warning("batch %s: %d damaged lines of results.csv moved to results.damaged.csv, "
+                    "%d error rows to run again", cfg.name, damaged, retried)
+    done = {run_key(r) for r in rows}
+    new_file = not results.exists() or results.stat().st_size == 0
+    bar = tqdm(total=len(tasks), desc=f"batch {cfg.name}", unit="run", file=sys.stderr,
+               disable=not progress or None)
+    with results.open("a", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore", lineterminator="\n")
+        if new_file:
+            writer.writeheader()
+            fh.flush()
+
+        def emit(row: dict[str, Any]) -> None:
+            writer.writerow(row)
+            fh.flush()
+            bar.update(1)
+
+        if executor == "ray":
+            _run_ray(tasks, emit, address)
+        else:
+            _run_local(tasks, emit, workers or os.cpu_count() or 1)
+    bar.close()
+    return len(tasks), len(done)
+
+
+def _run_local(tasks: list[dict], emit: Any, workers: int) -> None:
+    if workers <= 1:
+        for t in tasks:
+            emit(run_one(t))
+        return
+    run_pool(tasks, run_one, workers, emit, error_row)
+
+
+def _run_ray(tasks: list[dict], emit: Any, address: str | None) -> None:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--executor ray needs Ray: pip install 'sap-cosim[ray]'") from None
+    started = not ray.is_initialized()
+    if started:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False,
+                 configure_logging=False)
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=0)(run_one)
+        task_of = {ref: t for t in tasks for ref in [remote.remote(t)]}
+        pending = list(task_of)
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for ref in ready:
+                try:
+                    emit(ray.get(ref))
+                except ray.exceptions.RayError as exc:  # a worker that died: one error row
+                    first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
+                    emit(error_row(task_of[ref], f"{type(exc).__name__}: {first}"))
+    finally:
+        if started:
+            ray.shutdown()

@@ -1,0 +1,196 @@
+"""A batch config (TOML): parsed, checked (errors name the key) and expanded into the runs of its grid.
+
+Config (TOML)::
+
+    name = "smoke"
+    seeds = 3                    # seeds 0..2 (or a list of seeds; first_seed shifts the range)
+    planners = ["ctp", "sap-dap", "sap-liap"]
+    teams = [[1, 1], [2, 1]]     # [UGVs, UAVs]; planners without drones run once per UGV count
+    rollouts = 1000              # or a list
+    modes = ["graph"]            # "graph" (graph simulator) and/or "sumo" (co-simulation)
+    top_k = 1
+    uav_speed_ratio = 3.0
+
+    [[environments]]
+    family = "bridges"           # a generated environment; run seed s = environment seed s
+    [[environments]]
+    scenario = "city.json"       # a scenario file (its first N UGVs)
+    [[environments]]
+    net = "city.net.xml"         # a SUMO network (team drawn from the seed)
+    [[environments]]
+    osm = "district.osm.gz"      # an OSM extract, imported once into DIR/districts/
+    max_uncertain = 100          # (osm only, optional) keep the 100 most hazardous roads uncertain
+    hazard = "hazard.toml"       # (osm only, optional) the import's hazard tables
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from sapcosim.networks.generators import ENVIRONMENTS
+from sapcosim.sap.documents import check_keys, read_document
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.folders import check_name
+from sapcosim.sap.registry import NO_UAV, PLANNERS
+from sapcosim.sap.speeds import Speeds
+
+_TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
+        "uav_speed_ratio", "environments"}
+_ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
+
+
+class ConfigError(InputError):
+    """A malformed batch config; the message names the key."""
+
+
+@dataclass
+class Env:
+    """One environment of the grid: its label, its kind (family, scenario, net, osm) and the
+    family name or file path; an ``osm`` one may cap its uncertain roads (``max_uncertain``) and
+    name a hazard TOML (``hazard``) for its import."""
+
+    label: str
+    kind: str  # family | scenario | net | osm
+    value: str
+    max_uncertain: int | None = None
+    hazard: str | None = None
+
+
+@dataclass
+class BatchConfig:
+    """A parsed batch config (see the module docstring for its keys)."""
+
+    name: str
+    seeds: list[int]
+    planners: list[str]
+    teams: list[tuple[int, int]]
+    rollouts: list[int]
+    modes: list[str]
+    top_k: int
+    speeds: Speeds
+    environments: list[Env]
+
+
+def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
+    vals = value if isinstance(value, list) else [value]
+    if not vals or any(isinstance(v, bool) or not isinstance(v, int) or v < minimum for v in vals):
+        raise ConfigError(f"config: '{key}' must be an integer >= {minimum} or a list of them")
+    return vals
+
+
+def load_config(path: str | Path) -> BatchConfig:
+    """Parse and check a batch config; errors name the offending key."""
+    p = Path(path)
+    raw = check_keys(read_document(p, "config", "toml", ConfigError), _TOP, f"config {p.name}",
+                     ("environments", "planners", "seeds", "teams"), ConfigError)
+    first = _int_list(raw.get("first_seed", 0), "first_seed")[0]
+    seeds_raw = raw["seeds"]
+    if isinstance(seeds_raw, list):
+        seeds = _int_list(seeds_raw, "seeds")
+    else:
+        seeds = list(range(first, first + _int_list(seeds_raw, "seeds", 1)[0]))
+    planners = raw["planners"]
+    if not isinstance(planners, list) or not planners or any(x not in PLANNERS for x in planners):
+        raise ConfigError(f"config: 'planners' must be a list of {', '.join(PLANNERS)}")
+    teams = raw["teams"]
+    if (not isinstance(teams, list) or not teams
+            or any(not isinstance(t, list) or len(t) != 2 for t in teams)):
+        raise ConfigError("config: 'teams' must be a list of [ugvs, uavs] pairs")
+    team_pairs = []
+    for t in teams:
+        u, m = _int_list(t[0], "teams", 1)[0], _int_list(t[1], "teams", 0)[0]
+        team_pairs.append((u, m))
+    rollouts = _int_list(raw.get("rollouts", 1000), "rollouts", 1)
+    modes = raw.get("modes", ["graph"])
+    modes = modes if isinstance(modes, list) else [modes]
+    if not modes or any(m not in ("graph", "sumo") for m in modes):
+        raise ConfigError("config: 'modes' must be a list of \"graph\" and/or \"sumo\"")
+    top_k = _int_list(raw.get("top_k", 1), "top_k", 1)[0]
+    ratio = raw.get("uav_speed_ratio", 3.0)
+    if (isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or not math.isfinite(ratio)
+            or ratio <= 0):
+        raise ConfigError("config: 'uav_speed_ratio' must be a positive finite number")
+    envs_raw = raw["environments"]
+    if not isinstance(envs_raw, list) or not envs_raw:
+        raise ConfigError("config: 'environments' must be a non-empty array of tables")
+    envs: list[Env] = []
+    for i, e in enumerate(envs_raw):
+        check_keys(e, _ENV, f"config: environments[{i}]", error=ConfigError)
+        kinds = [k for k in ("family", "scenario", "net", "osm") if k in e]
+        if len(kinds) != 1:
+            raise ConfigError(f"config: environments[{i}] needs exactly one of family, scenario, "
+                              f"net, osm")
+        kind = kinds[0]
+        value = str(e[kind])
+        if kind == "family" and value not in ENVIRONMENTS:
+            raise ConfigError(f"config: environments[{i}].family must be one of "
+                              f"{', '.join(ENVIRONMENTS)}")
+        if kind != "family":
+            vp = (p.parent / value) if not Path(value).is_absolute() else Path(value)
+            if not vp.exists():
+                raise ConfigError(f"config: environments[{i}].{kind} file not found: {value}")
+            value = str(vp.resolve())
+        label = e.get("label", value if kind == "family" else Path(value).name.split(".")[0])
+        if not isinstance(label, str):
+            raise ConfigError(f"config: environments[{i}].label must be a string")
+        try:
+            check_name(label, f"config: environments[{i}].label")
+        except ValueError as exc:
+            raise ConfigError(f"{exc}{'' if 'label' in e else ' (set label)'}") from None
+        cap, hazard = e.get("max_uncertain"), e.get("hazard")
+        if (cap is not None or hazard is not None) and kind != "osm":
+            raise ConfigError(f"config: environments[{i}]: max_uncertain and hazard are for osm "
+                              f"environments only")
+        if cap is not None and (isinstance(cap, bool) or not isinstance(cap, int) or cap < 0):
+            raise ConfigError(f"config: environments[{i}].max_uncertain must be a whole number >= 0")
+        if hazard is not None:
+            hp = (p.parent / str(hazard)) if not Path(str(hazard)).is_absolute() else Path(str(hazard))
+            if not hp.is_file():
+                raise ConfigError(f"config: environments[{i}].hazard file not found: {hazard}")
+            hazard = str(hp.resolve())
+        envs.append(Env(label, kind, value, cap, hazard))
+    labels = [e.label for e in envs]
+    if len(set(labels)) != len(labels):
+        raise ConfigError("config: two environments have the same label (set 'label')")
+    name = raw.get("name", p.stem)
+    if not isinstance(name, str):
+        raise ConfigError("config: 'name' must be a string")
+    try:
+        check_name(name, "config: 'name'")
+    except ValueError as exc:
+        raise ConfigError(str(exc)) from None
+    return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
+                       Speeds(uav_ratio=float(ratio)), envs)
+
+
+def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
+    """Every run of the grid as a plain dict (the task sent to a worker)."""
+    runs: list[dict[str, Any]] = []
+    seen: set[tuple] = set()
+    # seed-major order: a batch stopped early has the same seeds done in every cell
+    for seed in cfg.seeds:
+        for env in cfg.environments:
+            value = env.value if env.kind != "osm" else str(out / "districts" / env.label /
+                                                            "district.net.xml")
+            kind = "net" if env.kind == "osm" else env.kind
+            for mode in cfg.modes:
+                for ugvs, uavs in cfg.teams:
+                    for planner in cfg.planners:
+                        m = 0 if planner in NO_UAV else uavs
+                        for rollouts in cfg.rollouts:
+                            key = (env.label, mode, planner, ugvs, m, rollouts, seed)
+                            if key in seen:
+                                continue
+                            seen.add(key)
+                            runs.append({"env": env.label, "mode": mode, "planner": planner,
+                                         "ugvs": ugvs, "uavs": m, "rollouts": rollouts,
+                                         "seed": seed, "env_kind": kind, "env_value": value,
+                                         "top_k": cfg.top_k,
+                                         "uav_speed_ratio": cfg.speeds.uav_ratio,
+                                         "cache": str(out / "nets")})
+    return runs
+
+

@@ -1,0 +1,39 @@
+"""Hazard maps of a batch's real environments: ``map_<label>.png`` beside its reports.
+
+An imported OSM district's is the import's own ``preview.png`` (roads, water, uncertain roads
+coloured by p); a SUMO network's is drawn the same way (no water) with the hazard of seed 0: a
+network without ``pbp.p`` draws its default hazard per seed, which the title says.  Generated and
+bundled environments (the paper's) get none.  Map data © OpenStreetMap contributors (ODbL), on
+every map.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from sapcosim.cosim.batch_config import BatchConfig
+from sapcosim.networks.sumo_net import read_net
+from sapcosim.osm_import.preview import preview_png
+
+
+def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
+    """Write ``out/map_<label>.png`` for every ``osm`` and ``net`` environment of ``cfg``; the
+    paths written (an OSM district not imported yet is skipped)."""
+    written: list[Path] = []
+    for env in cfg.environments:
+        path = out / f"map_{env.label}.png"
+        if env.kind == "osm":
+            preview = out / "districts" / env.label / "preview.png"
+            if preview.is_file():
+                shutil.copyfile(preview, path)
+                written.append(path)
+        elif env.kind == "net":
+            ng = read_net(Path(env.value), hazard_seed=0)
+            uncertain = sum(1 for r in ng.roads if r.p > 0.0)
+            title = f"{env.label}: {uncertain} uncertain roads of {len(ng.roads)}"
+            if ng.hazard != "net":
+                title += "\n(default hazard, drawn for seed 0; every seed draws its own)"
+            preview_png(ng, [], path, title)
+            written.append(path)
+    return written

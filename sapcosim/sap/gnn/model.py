@@ -1,0 +1,401 @@
+"""SAP-LIAP's value-change predictor: a GATv2 network over the road graph (paper Sec. "GNN Structure").
+
+Inputs for one UGV in one belief:
+- node features ``[is_start, is_goal]`` per regular vertex;
+- edge features ``[length / mean_length, p]`` per road, each road stored once (``u -> v``) and
+  reversed inside :meth:`ValueChangeGNN.forward`; ``p`` is the belief's blocking probability: the
+  prior for an unknown PBP, 0 for a road known open (or certain), 1 for one known blocked;
+- with ``features="paths"`` (an extension of the paper's inputs) the shortest-path features of
+  :mod:`sap.gnn.features` are appended to both; they drive a one-way road (stored in its driving
+  direction, :attr:`GraphTensors.oneway`) in that direction only;
+- with ``features="cities"`` (the default) also the room below the Monte Carlo estimator's cost
+  cap (:func:`sap.pruning.estimator_penalty`, in metres: the one input that is not scale-free;
+  500 m on the paper's graphs, where the labels saturate past it, and none, ``inf``, on graphs
+  with 64 PBPs or more, where the estimator is uncapped) and the detours of the optimistic route
+  (see :mod:`sap.gnn.features`).
+
+Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
+each followed by a residual connection and LayerNorm; an edge decoder MLP on
+``[h_u, h_v, e_uv]`` evaluated in both orientations and averaged (so that swapping a road's
+direction gives the same prediction), then Softplus.  Roads with ``p`` in {0, 1} are masked to
+exactly 0.  With ``gate`` the decoder has a second output, the logit of ``v_c > 0``, trained by
+cross-entropy beside the Huber loss; at prediction time a rejected road's value is exactly 0 (the
+Monte Carlo labels are 0 for almost half the unknown roads, and a regression alone ranks those
+arbitrarily).  The output is ``v_c / mean_length``; :meth:`LIAPPredictor.team_value_change`
+returns metres.
+
+Files: weights and training shards are read with ``torch.load(weights_only=True)`` only
+(:func:`load_tensor_file`), so a planted file cannot run code; they hold plain tensors, dicts,
+lists, strings and numbers.  The weights file is ``{"config": dict, "state_dict": tensors,
+"meta": dict}`` with ``meta`` also in a sidecar ``.json``.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import pickle
+import zipfile
+from dataclasses import asdict, dataclass, field, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+from torch import nn
+from torch_geometric.nn import GATv2Conv
+
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.gnn.features import CAP_EDGE_EXTRA, CAP_NODE_EXTRA, EDGE_EXTRA, NODE_EXTRA, path_features
+from sapcosim.sap.graph import RoadGraph
+from sapcosim.sap.pruning import estimator_penalty
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos
+
+WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
+#: the weights SAP-LIAP used before the city-trained ones (``reports/paper_table1`` and
+#: ``reports/liap_vs_iap`` were made with them); select them with ``SAP_LIAP_WEIGHTS``
+PAPER_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_paper.pt"
+#: environment variable naming the weights file SAP-LIAP loads when none is given
+WEIGHTS_ENV = "SAP_LIAP_WEIGHTS"
+#: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
+#: Monte Carlo labels are clipped at 0 and the Softplus output never reaches it.
+RESOLUTION = 0.02
+#: A slack below this (in units of the route length) puts a road on the route (rounding).
+ON_ROUTE = 1e-6
+
+
+#: the input sets and their extra (vertex, road) columns beside the paper's two
+_EXTRA = {"paper": (0, 0), "paths": (NODE_EXTRA, EDGE_EXTRA),
+          "cities": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA)}
+FEATURES = tuple(_EXTRA)
+
+
+@dataclass
+class GNNConfig:
+    """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer.
+
+    ``features``: ``"paper"`` (the paper's inputs alone), ``"paths"`` (plus the shortest-path
+    features of :mod:`sap.gnn.features`) or ``"cities"`` (plus the room below the estimator's
+    cost cap and the detours).  ``gate``: also predict whether ``v_c`` is positive at all
+    (almost half of the Monte Carlo labels are exactly 0 on small graphs, most on cities).
+    """
+
+    hidden: int = 64
+    layers: int = 4
+    heads: int = 4
+    features: str = "cities"
+    #: a second decoder output, the logit of ``v_c > 0``; predictions it rejects are exactly 0
+    gate: bool = True
+
+    @property
+    def node_dim(self) -> int:
+        """Width of the model's vertex input (2, plus the path features, plus the room)."""
+        return 2 + _EXTRA.get(self.features, (0, 0))[0]
+
+    @property
+    def edge_dim(self) -> int:
+        """Width of the model's road input (2, plus the path features, plus the room)."""
+        return 2 + _EXTRA.get(self.features, (0, 0))[1]
+
+
+class ValueChangeGNN(nn.Module):
+    """GATv2 edge regressor of the value change ``v_c`` (in units of the mean road length)."""
+
+    def __init__(self, cfg: GNNConfig | None = None) -> None:
+        super().__init__()
+        self.cfg = cfg or GNNConfig()
+        d, heads = self.cfg.hidden, self.cfg.heads
+        if self.cfg.features not in FEATURES:
+            raise ValueError(f"unknown GNN features {self.cfg.features!r}")
+        self.node_enc = nn.Linear(self.cfg.node_dim, d)
+        self.edge_enc = nn.Linear(self.cfg.edge_dim, d)
+        self.convs = nn.ModuleList(
+            GATv2Conv(d, d // heads, heads=heads, edge_dim=d, add_self_loops=False)
+            for _ in range(self.cfg.layers))
+        self.norms = nn.ModuleList(nn.LayerNorm(d) for _ in range(self.cfg.layers))
+        self.decoder = nn.Sequential(nn.Linear(3 * d, d), nn.ReLU(), nn.Linear(d, d // 2),
+                                     nn.ReLU(), nn.Linear(d // 2, 2 if self.cfg.gate else 1))
+        self.out = nn.Softplus()
+
+    def forward(self, x: torch.Tensor, edge_index: torch.Tensor, edge_attr: torch.Tensor,
+                with_gate: bool = False) -> torch.Tensor | tuple[torch.Tensor, torch.Tensor]:
+        """``(E,)`` predictions for ``E`` roads given once as ``edge_index`` ``(2, E)``.
+
+        ``with_gate``: also return the ``(E,)`` logits of ``v_c > 0`` (zeros without a gate);
+        the predictions themselves are never gated here.
+        """
+        n_e = edge_index.size(1)
+        both = torch.cat([edge_index, edge_index.flip(0)], dim=1)
+        e = torch.relu(self.edge_enc(torch.cat([edge_attr, edge_attr], dim=0)))
+        h = torch.relu(self.node_enc(x))
+        for conv, norm in zip(self.convs, self.norms, strict=True):
+            h = norm(h + conv(h, both, e))
+        e_sym = 0.5 * (e[:n_e] + e[n_e:])
+        hu, hv = h[edge_index[0]], h[edge_index[1]]
+        fwd = self.decoder(torch.cat([hu, hv, e_sym], dim=-1))
+        rev = self.decoder(torch.cat([hv, hu, e_sym], dim=-1))
+        both_dirs = 0.5 * (fwd + rev)
+        pred = self.out(both_dirs[:, 0])
+        p = edge_attr[:, 1]
+        uncertain = (p > 0) & (p < 1)
+        pred = torch.where(uncertain, pred, torch.zeros_like(pred))
+        if not with_gate:
+            return pred
+        logit = both_dirs[:, 1] if self.cfg.gate else torch.zeros_like(pred)
+        return pred, logit
+
+
+@dataclass
+class GraphTensors:
+    """The per-belief tensors of one road graph (node features filled per robot)."""
+
+    edge_index: torch.Tensor
+    edge_attr: torch.Tensor
+    scale: float
+    road_pbp: NDArray[np.int64]  # (E,) PBP index of each road, -1 for roads without one
+    #: (E,) roads drivable only from edge_index[0] to edge_index[1]
+    oneway: NDArray[np.bool_] = field(default_factory=lambda: np.zeros(0, dtype=bool))
+
+
+def _pbp_oneway(graph: RoadGraph) -> NDArray[np.bool_]:
+    """``(K,)`` whether each PBP's road is one-way (all False where the graph cannot say so)."""
+    flags = getattr(graph, "pbp_oneway", None)
+    if flags is None or len(flags) != graph.n_pbps:
+        return np.zeros(graph.n_pbps, dtype=bool)
+    return np.asarray(flags, dtype=bool)
+
+
+def graph_tensors(graph: RoadGraph, status: NDArray[np.int8]) -> GraphTensors:
+    """Road list, edge features and length scale of ``graph`` under belief ``status``.
+
+    Each road appears once, ``u -> v``; a one-way road in its driving direction (``oneway``).
+    """
+    n = graph.n_vertices
+    roads: list[tuple[int, int, float, float, int, bool]] = []
+    for a in range(n):
+        for b, length in graph.adj[a]:
+            if b < n and (a < b or not graph.has_edge(b, a)):  # each road once
+                roads.append((a, b, length, 0.0, -1, not graph.has_edge(b, a)))
+    pbp_oneway = _pbp_oneway(graph)
+    for k in range(graph.n_pbps):
+        u, v = (int(x) for x in graph.pbp_ends[k])
+        st = status[k]
+        p = graph.pbp_p[k] if st == UNKNOWN else (0.0 if st == OPEN else 1.0)
+        roads.append((u, v, 2.0 * float(graph.pbp_half[k]), float(p), k, bool(pbp_oneway[k])))
+    lengths = np.array([r[2] for r in roads])
+    scale = float(lengths.mean()) if lengths.size else 1.0
+    ei = torch.tensor([[r[0] for r in roads], [r[1] for r in roads]], dtype=torch.long)
+    ea = torch.tensor([[r[2] / scale, r[3]] for r in roads], dtype=torch.float32)
+    return GraphTensors(ei, ea.reshape(-1, 2), scale, np.array([r[4] for r in roads]),
+                        np.array([r[5] for r in roads], dtype=bool))
+
+
+def node_features(n: int, start: int, goal: int) -> torch.Tensor:
+    """The paper's ``(n, 2)`` vertex features ``[is_start, is_goal]`` of one robot."""
+    x = torch.zeros(n, 2)
+    x[start, 0] = 1.0
+    x[goal, 1] = 1.0
+    return x
+
+
+def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
+                 edge_attr: torch.Tensor,
+                 oneway: NDArray[np.bool_] | torch.Tensor | None = None,
+                 penalty: float | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+    """The model's ``(x, edge_attr)`` from the paper's inputs of one robot's graph.
+
+    ``x`` = ``[is_start, is_goal]``, ``edge_attr`` = ``[length, p]``; with ``"paths"`` the
+    shortest-path features are appended (``p`` stays column 1, the mask), computed with the
+    one-way roads ``oneway`` (``(E,)``, None: every road two-way) driven in their direction only;
+    with ``"cities"`` also the room below the cost cap ``penalty`` (in the unit of the lengths in
+    ``edge_attr``, required).
+    """
+    if features == "paper":
+        return x, edge_attr
+    start = int(torch.argmax(x[:, 0]))
+    goal = int(torch.argmax(x[:, 1]))
+    ea = edge_attr.numpy()
+    ow = None if oneway is None else np.asarray(oneway, dtype=bool)
+    if features == "cities" and penalty is None:
+        raise ValueError('the "cities" inputs need the cost cap (penalty)')
+    node, edge = path_features(x.size(0), edge_index.numpy(), ea[:, 0].astype(float),
+                               ea[:, 1].astype(float), start, goal, ow,
+                               penalty if features == "cities" else None)
+    return (torch.cat([x, torch.from_numpy(node)], dim=1),
+            torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
+
+
+def start_vertex(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8]) -> int:
+    """The regular vertex a UGV's prediction starts from: where it is, or the nearer road end.
+
+    A UGV on a PBP or inside a road is represented by the end of its road it is closest to (along
+    the road) that it can still reach.
+    """
+    a, b, d = pos
+    n = graph.n_vertices
+    if b < 0 and a < n:
+        return a
+    if b < 0:  # standing on an open PBP: the nearer end is either
+        return int(graph.pbp_ends[a - n][0])
+    ends: list[tuple[float, int]] = []
+    for node, off in ((a, d), (b, graph.length(a, b) - d)):
+        if node < n:
+            ends.append((off, node))
+        else:  # a PBP: continue to its road's far end, unless it is blocked
+            k = node - n
+            if status[k] == BLOCKED:
+                continue
+            u, v = (int(x) for x in graph.pbp_ends[k])
+            other = a if node == b else b
+            far = v if other == u else u
+            ends.append((off + float(graph.pbp_half[k]), far))
+    return min(ends)[1] if ends else (a if a < n else int(graph.pbp_ends[a - n][0]))
+
+
+def load_tensor_file(path: Path | str, hint: str = "") -> Any:
+    """``torch.load(path, weights_only=True)``; a file that is not plain tensors is InputError.
+
+    Nothing in the file is ever unpickled as code: a pickle that names any class or function
+    beyond torch's tensor allow-list is refused.  ``hint`` is appended to the one-line message.
+    """
+    reason = "not a readable torch tensor file (corrupt, truncated or another format)"
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        # a torch.save archive, or a pickle naming a class or function: code that was refused
+        if "GLOBAL" in str(exc) or "allowlisted" in str(exc) or zipfile.is_zipfile(path):
+            reason = "not a plain tensor file (refused to unpickle code)"
+    except OSError as exc:
+        reason = f"cannot read ({exc.strerror or exc})"
+    except Exception:  # torch raises many types for a corrupt or truncated file
+        pass
+    raise InputError(f"{path}: {reason}{hint}")
+
+
+def _check_weights(path: Path,
+                   blob: Any) -> tuple[GNNConfig, dict[str, torch.Tensor], dict[str, Any]]:
+    """The config, state dict and metadata of a loaded weights file, or InputError."""
+    bad = f"{path}: not a GNN weights file (expected config, state_dict and meta)"
+    if not isinstance(blob, dict) or not isinstance(blob.get("config"), dict) \
+            or not isinstance(blob.get("state_dict"), dict) \
+            or not isinstance(blob.get("meta", {}), dict):
+        raise InputError(bad)
+    state = blob["state_dict"]
+    if not all(isinstance(k, str) and isinstance(v, torch.Tensor) for k, v in state.items()):
+        raise InputError(bad)
+    known = {f.name for f in fields(GNNConfig)}
+    unknown = sorted(str(k) for k in blob["config"] if k not in known)
+    if unknown:
+        raise InputError(f"{path}: unknown GNN config keys {unknown}")
+    # weights saved before the feature option existed use the paper's inputs
+    cfg = GNNConfig(**{"features": "paper", "gate": False, **blob["config"]})
+    return cfg, state, blob.get("meta", {})
+
+
+def on_a_route(edge_attr: NDArray[np.floating[Any]]) -> NDArray[np.bool_]:
+    """``(E,)`` the uncertain roads that the ``"cities"`` inputs ``edge_attr`` put on the UGV's
+    optimistic route or on a detour of it (:mod:`sap.gnn.features`) with room below the cost cap.
+
+    The Monte Carlo estimator gives such a road a positive value whenever a sampled world has its
+    route open up to it; on city graphs this is almost exactly the set of roads with a value, and
+    :meth:`LIAPPredictor.team_value_change` never sets them to 0.
+    """
+    p = edge_attr[:, 1]
+    route = (edge_attr[:, 2] < ON_ROUTE) & (edge_attr[:, 2 + EDGE_EXTRA] > 0.0)
+    detour = (edge_attr[:, 3 + EDGE_EXTRA] < ON_ROUTE) & (edge_attr[:, 4 + EDGE_EXTRA] > 0.0)
+    out: NDArray[np.bool_] = (p > 0.0) & (p < 1.0) & (route | detour)
+    return out
+
+
+def _group_max(graph: RoadGraph, per: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(R, K)`` per-robot values with each hazard group's PBPs given the largest of them.
+
+    The Monte Carlo estimator blocks a hazard group (the two carriageways of a divided road, say)
+    as a whole; a UGV drives one of them, so the group is worth about what its best PBP is worth.
+    A graph whose PBPs share no hazard is returned as it is.
+    """
+    if not getattr(graph, "grouped", False):
+        return per
+    groups = np.asarray(graph.pbp_group, dtype=np.int64)
+    best = np.zeros((per.shape[0], int(groups.max()) + 1))
+    np.maximum.at(best, (np.arange(per.shape[0])[:, None], groups[None, :]), per)
+    grouped: NDArray[np.float64] = best[:, groups]
+    return grouped
+
+
+class LIAPPredictor:
+    """Loads the weights once (``path``, else the file ``$SAP_LIAP_WEIGHTS`` names, else the
+    shipped ones) and predicts ``v_c`` per PBP (metres)."""
+
+    def __init__(self, path: Path | str | None = None) -> None:
+        path = Path(path) if path else Path(os.environ.get(WEIGHTS_ENV) or WEIGHTS)
+        if not path.is_file():
+            raise FileNotFoundError(f"GNN weights not found: {path} (cosim train-gnn makes them)")
+        cfg, state, meta = _check_weights(path, load_tensor_file(path))
+        try:
+            self.model = ValueChangeGNN(cfg)
+            self.model.load_state_dict(state)
+        except (ValueError, TypeError, RuntimeError) as exc:
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise InputError(f"{path}: the weights do not fit their model config ({first})") \
+                from None
+        self.model.eval()
+        self.meta = meta
+        torch.set_num_threads(1)
+
+    @torch.no_grad()
+    def team_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
+                          robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
+        """``(K,)`` summed predicted ``v_c`` over ``robots`` = ``[(position, goal)]``, metres."""
+        out = np.zeros(graph.n_pbps)
+        if not robots or not (status == UNKNOWN).any():
+            return out
+        gt = graph_tensors(graph, status)
+        n = graph.n_vertices
+        feats = self.model.cfg.features
+        inputs = [model_inputs(feats, node_features(n, start_vertex(graph, pos, status), goal),
+                               gt.edge_index, gt.edge_attr, gt.oneway,
+                               estimator_penalty(graph) / gt.scale) for pos, goal in robots]
+        # one batched forward pass: the robots' copies of the graph side by side
+        r = len(inputs)
+        x = torch.cat([xi for xi, _ in inputs], dim=0)
+        ei = torch.cat([gt.edge_index + i * n for i in range(r)], dim=1)
+        ea = torch.cat([ai for _, ai in inputs], dim=0)
+        pred, logit = self.model(x, ei, ea, with_gate=True)
+        # the labels are clipped at 0: a prediction the gate rejects, or below the resolution,
+        # means "no change"
+        zero = (pred < RESOLUTION) | (logit < 0) if self.model.cfg.gate else pred < RESOLUTION
+        if feats == "cities":
+            # a road on the route or on a detour below the cap is worth something (see
+            # on_a_route): never "no change", at least the resolution
+            sure = torch.from_numpy(on_a_route(ea.numpy()))
+            zero &= ~sure
+            pred = torch.where(sure, torch.clamp(pred, min=RESOLUTION), pred)
+        pred = torch.where(zero, torch.zeros_like(pred), pred).reshape(r, -1).numpy()
+        has = gt.road_pbp >= 0
+        per = np.zeros((r, graph.n_pbps))
+        per[:, gt.road_pbp[has]] = pred[:, has] * gt.scale
+        total: NDArray[np.float64] = _group_max(graph, per).sum(0)
+        total[status != UNKNOWN] = 0.0
+        return total
+
+
+def save_weights(model: ValueChangeGNN, path: Path | str, meta: dict[str, Any]) -> None:
+    """Write the weights (plain tensors and JSON-able dicts, see :func:`load_tensor_file`).
+
+    ``meta`` goes through JSON first, so that only plain types reach the file (``torch.__version__``
+    is a ``str`` subclass that a weights-only load refuses); both files are replaced atomically.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(meta, indent=1) + "\n"
+    blob = {"config": asdict(model.cfg), "state_dict": model.state_dict(),
+            "meta": json.loads(text)}
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    torch.save(blob, tmp)
+    os.replace(tmp, path)
+    side = path.with_suffix(".json")
+    tmp = side.with_name(f".{side.name}.{os.getpid()}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, side)

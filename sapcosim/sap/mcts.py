@@ -1,0 +1,437 @@
+"""POMCP over high-level joint actions of UGVs and UAVs (paper Eq. 2-6).
+
+The tree alternates belief nodes and joint actions.  A joint action is chosen robot by robot inside
+the tree (UAVs first, as zero-cost choices, then UGVs), which keeps the policy space of the full
+outer product while letting UCB share statistics between joint actions with the same prefix.  After
+the last robot, the transition runs to the first finisher (:func:`sap.transition.joint_step`); the
+PBPs it reveals branch the tree by their status in the simulation's particle world.
+
+Particles are the worlds of a :class:`sap.worlds.WorldPool` drawn from the root belief.  A belief
+node keeps the mask of particles consistent with its observations; its leaf value is the mean
+shortest-path cost-to-go over those particles (hindsight estimate, the paper's "sampled shortest
+paths"), summed over the UGVs that have not arrived.  UCT minimises cost; the root action is the most
+visited one.  Costs are metres driven by the UGVs.
+"""
+
+from __future__ import annotations
+
+import gc
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sapcosim.sap.actions import UgvAction, ugv_macro_actions
+from sapcosim.sap.belief import TeamState
+from sapcosim.sap.decision import Decision
+from sapcosim.sap.graph import RoadGraph
+from sapcosim.sap.kernels import position_cost_mean, prior_means
+from sapcosim.sap.paths import BatchedPaths
+from sapcosim.sap.speeds import Speeds
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
+from sapcosim.sap.transition import XY, Route, joint_step, settle_team
+from sapcosim.sap.worlds import WorldPool
+
+#: A robot's choice in the tree: a UGV route, a UAV's PBP index, or no action.
+Action = UgvAction | int | None
+
+#: the values of :attr:`MCTSConfig.ucb_scale`
+UCB_SCALES = ("value", "spread")
+
+#: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
+DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
+
+
+@dataclass
+class MCTSConfig:
+    """Tree-search settings.
+
+    Attributes:
+        rollouts: simulations per decision.
+        max_depth: transitions below the root before the leaf estimate is used.
+        exploration: UCB constant as a fraction of the root's estimated cost-to-go (metres).
+        speeds: the team's speeds in the planning model (:class:`sap.speeds.Speeds`).
+        particles: worlds in the pool (default: one per rollout, at most 2000).
+        prior_visits: weight, in visits, of the hindsight estimate that UGV actions start from
+            (0: plain UCT, every action tried once first).
+        ucb_scale: what ``exploration`` is a fraction of (:meth:`TeamMCTS._ucb_scale`):
+            ``"value"`` (the root's estimated cost-to-go; the paper's, and the default) or
+            ``"spread"`` (the standard deviation of the team's cost-to-go over the particles).
+    """
+
+    rollouts: int = 1000
+    max_depth: int = 25
+    exploration: float = 0.5
+    speeds: Speeds = field(default_factory=Speeds)
+    particles: int | None = None
+    prior_visits: int = 3
+    ucb_scale: str = "value"
+
+
+class _Node:
+    """A belief node: the team state after a history, and the particles consistent with it."""
+
+    __slots__ = ("_leaf", "first_choice", "leaf_terms", "match", "state", "terminal", "terminal_cost",
+                 "ugv_acts", "visits")
+
+    def __init__(self, state: TeamState, match: NDArray[np.bool_]) -> None:
+        self.state = state
+        self.match = match
+        self.visits = 0
+        self.first_choice: _Choice | None = None  # the first robot's choice of the joint action
+        self.terminal = state.all_done
+        self.terminal_cost = 0.0
+        self._leaf: float | None = None
+        #: the leaf value's term of each UGV (metres; 0 for arrived UGVs), set with ``_leaf``
+        self.leaf_terms: list[float] = []
+        self.ugv_acts: dict[int, list[UgvAction]] = {}
+
+
+class _Choice:
+    """One robot's choice inside a joint action: UCB statistics over its candidate actions."""
+
+    __slots__ = ("actions", "children", "level", "n", "q", "untried", "visits")
+
+    def __init__(self, level: int, actions: list[Action], rng: np.random.Generator,
+                 prior: list[float] | None = None, prior_visits: int = 1) -> None:
+        self.level = level
+        self.actions = actions
+        self.children: list[_Choice | _Transition | None] = [None] * len(actions)
+        if prior is None:
+            self.n = [0] * len(actions)
+            self.q = [0.0] * len(actions)
+            self.visits = 0
+            order = list(range(len(actions)))
+            rng.shuffle(order)
+            self.untried = order
+        else:  # start from the hindsight estimate as if it had been visited prior_visits times
+            self.n = [prior_visits] * len(actions)
+            self.q = [prior_visits * v for v in prior]
+            self.visits = prior_visits * len(actions)
+            self.untried = []
+
+
+class _Transition:
+    """A complete joint action from a belief node: its duration, cost and successors."""
+
+    __slots__ = ("children", "cost", "counts", "outcomes", "reveal", "uav_xy", "ugv_pos")
+
+    def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY],
+                 reveal: list[int]) -> None:
+        self.cost = cost
+        self.ugv_pos = ugv_pos
+        self.uav_xy = uav_xy
+        self.reveal = reveal
+        self.children: dict[tuple[bool, ...], _Node] = {}
+        #: observation outcomes among the node's particles: (obs, probability, particle indices)
+        self.outcomes: list[tuple[tuple[bool, ...], float, NDArray[np.intp]]] = []
+        self.counts: list[int] = []
+
+
+class TeamMCTS:
+    """POMCP planner for a team of UGVs and UAVs on a :class:`RoadGraph`."""
+
+    def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None,
+                 drone_candidates: DroneCandidates | None = None) -> None:
+        self.graph = graph
+        self.cfg = config or MCTSConfig()
+        if self.cfg.ucb_scale not in UCB_SCALES:
+            raise ValueError(f"unknown ucb_scale {self.cfg.ucb_scale!r} (choose from "
+                             f"{', '.join(UCB_SCALES)})")
+        self.paths = BatchedPaths(graph)
+        self.drone_candidates = drone_candidates
+        # load the compiled search kernels now (numba reads them from its cache on first use, about
+        # half a second per process), so that the first decision is timed like the others
+        one = np.zeros((1, graph.n_pbps), dtype=bool)
+        self.paths.reach_targets(one, [0], [0])
+
+    # -- tree construction -------------------------------------------------------------------
+    def _ugv_actions(self, node: _Node, i: int) -> list[UgvAction]:
+        acts = node.ugv_acts.get(i)
+        if acts is None:
+            st = node.state
+            key = (st.ugv_pos[i], st.status.tobytes(), st.ugv_goal[i])
+            acts = self._macro_memo.get(key)
+            if acts is None:  # the same position and belief recur across the tree
+                acts = ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
+                self._macro_memo[key] = acts
+            node.ugv_acts[i] = acts
+        return acts
+
+    def _robots(self, state: TeamState) -> list[tuple[str, int]]:
+        robots: list[tuple[str, int]] = []
+        if self.drone_candidates is not None:
+            robots += [("uav", j) for j in range(len(state.uav_xy))]
+        robots += [("ugv", i) for i, d in enumerate(state.ugv_done) if not d]
+        return robots
+
+    def _actions(self, node: _Node, robots: list[tuple[str, int]], level: int,
+                 prefix: list[Action]) -> list[Action]:
+        kind, idx = robots[level]
+        st = node.state
+        if kind == "ugv":
+            acts: list[Action] = list(self._ugv_actions(node, idx))
+            return acts or [None]
+        assert self.drone_candidates is not None
+        taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
+                          if k == "uav" and a is not None and not isinstance(a, UgvAction))
+        cands: list[Action] = list(self.drone_candidates(st, idx, taken))
+        return cands or [None]
+
+    def _decision(self, node: _Node, robots: list[tuple[str, int]], level: int,
+                  prefix: list[Action]) -> _Choice:
+        acts = self._actions(node, robots, level, prefix)
+        kind, idx = robots[level]
+        prior = None
+        if kind == "ugv" and self.cfg.prior_visits > 0 and acts[0] is not None:
+            prior = self._ugv_prior(node, idx, self._ugv_actions(node, idx))
+        return _Choice(level, acts, self.rng, prior, self.cfg.prior_visits)
+
+    def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
+        """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
+        st = node.state
+        m = node.match
+        if not m.any():
+            return [0.0] * len(acts)
+        g = self.graph
+        nv = g.n_vertices
+        dist = self.pool.dist[self.pool.goal_index[i]]
+        rows = np.flatnonzero(m)
+        others = self._leaf(node) - node.leaf_terms[i]
+        n_a = len(acts)
+        targets = np.empty(n_a, dtype=np.int64)
+        scout_pbp = np.full(n_a, -1, dtype=np.int64)
+        scout_via = np.zeros(n_a, dtype=np.int64)
+        scout_back = np.zeros(n_a)
+        for col, act in enumerate(acts):
+            t = act.target
+            targets[col] = t
+            if pbp_has(nv, st.status, t, UNKNOWN):
+                if len(act.route) >= 2:
+                    via = act.route[-2]
+                else:  # it heads to t along its own edge: turned back, it returns to the other end
+                    a, b, _ = st.ugv_pos[i]
+                    via = b if t == a else a
+                scout_pbp[col] = t - nv
+                scout_via[col] = via
+                scout_back[col] = g.length(via, t)
+        means = prior_means(dist, rows, targets, scout_pbp, scout_via, scout_back,
+                            self.pool.blocked, float(self.pool.penalty)).tolist()
+        return [act.length + mean + others for act, mean in zip(acts, means, strict=True)]
+
+    def _transition(self, node: _Node, robots: list[tuple[str, int]],
+                    chosen: list[Action]) -> _Transition:
+        st = node.state
+        ugv_t: list[Route | None] = [None] * len(st.ugv_pos)
+        uav_t: list[int | None] = [None] * len(st.uav_xy)
+        for (kind, idx), a in zip(robots, chosen, strict=True):
+            if kind == "ugv":
+                ugv_t[idx] = a.route if isinstance(a, UgvAction) else None
+            else:
+                uav_t[idx] = a if isinstance(a, int) else None
+        step = joint_step(self.graph, st.status, st.ugv_pos, ugv_t, st.uav_xy, uav_t,
+                          self.cfg.speeds.ugv_mps, self.cfg.speeds.uav_mps)
+        tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
+        if tr.reveal:
+            rows = np.flatnonzero(node.match)
+            if rows.size:
+                # observation patterns as integers, first revealed PBP most significant: sorted
+                # codes are the patterns in lexicographic order (False before True)
+                r = len(tr.reveal)
+                shifts = list(range(r - 1, -1, -1))
+                if r == 1:
+                    codes = self.pool.blocked[rows, tr.reveal[0]].view(np.int8)
+                else:
+                    cols = np.asarray(tr.reveal, dtype=np.intp)
+                    codes = self.pool.blocked[np.ix_(rows, cols)].astype(np.int64) @ (
+                        1 << np.array(shifts, dtype=np.int64))
+                present = (np.flatnonzero(np.bincount(codes, minlength=2)).tolist() if r <= 16
+                           else np.unique(codes).tolist())
+                for code in present:
+                    members = rows[codes == code]
+                    self.rng.shuffle(members)
+                    tr.outcomes.append((tuple(bool((code >> b) & 1) for b in shifts),
+                                        members.size / rows.size, members))
+                tr.counts = [0] * len(tr.outcomes)
+        return tr
+
+    def _child(self, node: _Node, tr: _Transition, obs: tuple[bool, ...]) -> _Node:
+        st = node.state
+        status = st.status.copy()
+        match = node.match
+        for k, blk in zip(tr.reveal, obs, strict=True):
+            status[k] = BLOCKED if blk else OPEN
+            match = match & (self.pool.blocked[:, k] == blk)
+        pos, done = settle_team(self.graph, status, tr.ugv_pos, st.ugv_goal, st.ugv_done)
+        return _Node(TeamState(status, pos, list(st.ugv_goal), done, list(tr.uav_xy)), match)
+
+    def _leaf(self, node: _Node) -> float:
+        if node._leaf is None:
+            st = node.state
+            rows = np.flatnonzero(node.match)
+            pool = self.pool
+            g = self.graph
+            terms = [0.0] * len(st.ugv_pos)
+            for i, (pos, d) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
+                if d:
+                    continue
+                if not rows.size:
+                    terms[i] = pool.penalty
+                    continue
+                a, b, off = pos
+                off_a = off_b = math.inf
+                if b >= 0:
+                    if g.has_edge(b, a):
+                        off_a = off
+                    if g.has_edge(a, b):
+                        off_b = g.length(a, b) - off
+                terms[i] = position_cost_mean(pool.dist[pool.goal_index[i]], rows, a, b, off_a,
+                                              off_b, float(pool.penalty))
+            total = 0.0
+            for i, d in enumerate(st.ugv_done):
+                if not d:
+                    total += terms[i]
+            node.leaf_terms = terms
+            node._leaf = total
+        return node._leaf
+
+    def _ucb_scale(self, root: _Node) -> float:
+        """Metres the exploration constant is a fraction of: the root's estimated cost-to-go
+        (``ucb_scale == "value"``, the paper's), or the standard deviation of the team's
+        cost-to-go over the root's particles (``"spread"``: the spread of the returns that UCB has
+        to tell apart, which does not grow with the size of the team or the map)."""
+        if self.cfg.ucb_scale == "value":
+            return self._leaf(root)
+        st = root.state
+        total = np.zeros(self.pool.size)
+        for i, (pos, done) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
+            if not done:
+                total += self.pool.cost_to_go(i, pos)
+        return float(total.std())
+
+    # -- search -------------------------------------------------------------------------------
+    def _simulate(self, node: _Node, world: int, depth: int) -> float:
+        if node.terminal:
+            node.visits += 1
+            return node.terminal_cost
+        if node.visits == 0 or depth >= self.cfg.max_depth:
+            node.visits += 1
+            return self._leaf(node)
+        robots = self._robots(node.state)
+        if node.first_choice is None:
+            st = node.state
+            stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(node, i)]
+            if stuck:  # a UGV boxed in by blocked roads: only unsolvable particles lead here
+                node.terminal = True
+                node.terminal_cost = self.pool.penalty * len(stuck)
+                node.visits += 1
+                return node.terminal_cost
+            node.first_choice = self._decision(node, robots, 0, [])
+        dec = node.first_choice
+        trail: list[tuple[_Choice, int]] = []
+        chosen: list[Action] = []
+        c = self.c_ucb
+        while True:
+            if dec.untried:
+                i = dec.untried.pop()
+            else:
+                log_n = math.log(dec.visits)
+                best = math.inf
+                i = 0
+                q, n = dec.q, dec.n
+                for j in range(len(n)):
+                    s = q[j] / n[j] - c * math.sqrt(log_n / n[j])
+                    if s < best:
+                        best, i = s, j
+            trail.append((dec, i))
+            chosen.append(dec.actions[i])
+            child = dec.children[i]
+            if child is None:
+                lvl = dec.level + 1
+                if lvl < len(robots):
+                    child = self._decision(node, robots, lvl, chosen)
+                else:
+                    child = self._transition(node, robots, chosen)
+                dec.children[i] = child
+            if isinstance(child, _Transition):
+                break
+            dec = child
+        tr = child
+        blocked = self.pool.blocked
+        if tr.outcomes:
+            # low-discrepancy chance node: follow the outcome furthest below its probability,
+            # with a particle of that outcome
+            total = sum(tr.counts) + 1
+            j = max(range(len(tr.outcomes)),
+                    key=lambda o: tr.outcomes[o][1] * total - tr.counts[o])
+            obs, _, members = tr.outcomes[j]
+            world = int(members[tr.counts[j] % members.size])
+            tr.counts[j] += 1
+        else:
+            obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
+        nxt = tr.children.get(obs)
+        if nxt is None:
+            nxt = self._child(node, tr, obs)
+            tr.children[obs] = nxt
+            self.n_nodes += 1
+        cost = tr.cost + self._simulate(nxt, world, depth + 1)
+        for d, i in trail:
+            d.visits += 1
+            d.n[i] += 1
+            d.q[i] += cost
+        node.visits += 1
+        return cost
+
+    def plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """Search from ``state`` and return the most visited joint action (its ``info``: the root's
+        estimated cost-to-go ``value`` in metres and ``tree_nodes``; times are the caller's).
+
+        Python's cyclic garbage collector is paused for the search (the tree holds no cycles; a
+        full collection over its objects stalled city-scale decisions by 0.1-0.3 s) and runs
+        again after it."""
+        paused = gc.isenabled()
+        gc.disable()
+        try:
+            return self._plan(state, rng)
+        finally:
+            if paused:
+                gc.enable()
+
+    def _plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        cfg = self.cfg
+        self.rng = rng
+        self._macro_memo: dict[tuple[UgvPos, bytes, int], list[UgvAction]] = {}
+        count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
+        self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
+                              state.ugv_goal, [not d for d in state.ugv_done], count, rng,
+                              previous=getattr(self, "pool", None))
+        root = _Node(state.copy(), np.ones(self.pool.size, dtype=bool))
+        self.last_root = root  # kept for inspection (tests, diagnostics)
+        self.n_nodes = 1
+        self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
+        root.visits = 1
+        for sim in range(cfg.rollouts):
+            self._simulate(root, sim % self.pool.size, 0)
+        robots = self._robots(state)
+        ugv_t: list[list[int] | None] = [None] * len(state.ugv_pos)
+        uav_t: list[int | None] = [None] * len(state.uav_xy)
+        dec = root.first_choice
+        value = self._leaf(root)
+        level = 0
+        while isinstance(dec, _Choice):
+            visits, totals = dec.n, dec.q
+            i = max(range(len(visits)), key=lambda j: (visits[j], -totals[j]))
+            if level == 0 and dec.n[i]:
+                value = dec.q[i] / dec.n[i]
+            kind, idx = robots[dec.level]
+            act = dec.actions[i]
+            if kind == "ugv":
+                ugv_t[idx] = list(act.route) if isinstance(act, UgvAction) else None
+            else:
+                uav_t[idx] = act if isinstance(act, int) else None
+            nxt = dec.children[i]
+            dec = nxt if isinstance(nxt, _Choice) else None
+            level += 1
+        return Decision(ugv_t, uav_t, info={"value": value, "tree_nodes": self.n_nodes})

@@ -1,0 +1,231 @@
+"""The team planners: CTP (POMCP over UGV actions), SAP with its drone-action prunings (DAP, IAP,
+LIAP), the exact single-UGV CTP policy, and two references (optimistic, clairvoyant).
+
+Each implements :class:`sap.decision.Planner`; :mod:`sap.registry` builds them by name.  A planner
+sees only the shared belief (:class:`sap.belief.TeamState`), never the hidden world; the one
+exception is :class:`ClairvoyantPlanner`, a bound for reports rather than a planner.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sapcosim.sap.belief import TeamState
+from sapcosim.sap.decision import Decision
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.exact import ExactCTP
+from sapcosim.sap.graph import RoadGraph
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
+from sapcosim.sap.paths import dijkstra, path_to, position_sources
+from sapcosim.sap.pruning import PRUNINGS, dap_scores, flight_distance, iap_scores, team_value_change, top_k
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, pbp_has
+
+if TYPE_CHECKING:
+    from sapcosim.sap.gnn.model import LIAPPredictor
+
+
+class OptimisticPlanner:
+    """Free-space assumption: every unknown road is taken to be open; replan on every event.
+
+    Each UGV drives its optimistic shortest path up to the first unknown PBP on it (or the goal).
+
+    UAVs stay where they are.
+    """
+
+    name = "optimistic"
+
+    def __init__(self, graph: RoadGraph) -> None:
+        self.graph = graph
+
+    def _blocked(self, state: TeamState) -> NDArray[np.bool_]:
+        """``(K,)`` PBPs the routes avoid: those known to be blocked."""
+        known: NDArray[np.bool_] = state.status == BLOCKED
+        return known
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """Each active UGV's shortest route avoiding the PBPs known to be blocked (for the
+        clairvoyant bound, also those blocked in its world), cut at the first unknown PBP on it
+        (None for a UGV that no road not known blocked leads to its goal from: it is trapped);
+        the UAVs get no action and ``rng`` is not used."""
+        t0 = time.perf_counter()
+        blocked = self._blocked(state)
+        n = self.graph.n_vertices
+        routes: list[list[int] | None] = []
+        for pos, goal, done in zip(state.ugv_pos, state.ugv_goal, state.ugv_done, strict=True):
+            if done:
+                routes.append(None)
+                continue
+            src = position_sources(self.graph, pos, blocked)
+            _, prev = dijkstra(self.graph, src, blocked, target=goal)
+            path = path_to(prev, src, goal)
+            if not path:  # trapped (one-way streets into a part cut off): no action to take
+                routes.append(None)
+                continue
+            for i, x in enumerate(path):
+                if pbp_has(n, state.status, x, UNKNOWN) and not (i == 0 and pos[1] < 0):
+                    path = path[:i + 1]
+                    break
+            routes.append(path)
+        return Decision(routes, [None] * len(state.uav_xy), time.perf_counter() - t0)
+
+
+class ClairvoyantPlanner(OptimisticPlanner):
+    """The clairvoyant bound: each UGV drives its shortest route in the hidden ``world``.
+
+    It reads the world it is evaluated in (``(K,)`` bool, True = blocked), so no planner can drive
+    less on that world; reports show it as the most any scouting could save.  Routes still stop at
+    the first PBP not yet observed, so the simulators record the same events as for a planner.
+    UAVs stay where they are.
+    """
+
+    name = "clairvoyant"
+
+    def __init__(self, graph: RoadGraph, world: NDArray[np.bool_]) -> None:
+        super().__init__(graph)
+        world = np.asarray(world, dtype=bool)
+        if world.shape != (graph.n_pbps,):
+            raise InputError(f"the clairvoyant planner needs the hidden world of all "
+                             f"{graph.n_pbps} PBPs, got shape {world.shape}")
+        self.world = world
+
+    def _blocked(self, state: TeamState) -> NDArray[np.bool_]:
+        """``(K,)`` PBPs the routes avoid: those blocked in the hidden world or known blocked."""
+        avoid: NDArray[np.bool_] = self.world | (state.status == BLOCKED)
+        return avoid
+
+
+class CTPPlanner:
+    """The CTP baseline: POMCP over the UGVs' high-level actions, no drones (UAVs stay idle)."""
+
+    name = "ctp"
+
+    def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None) -> None:
+        self.mcts = TeamMCTS(graph, config)
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """The UGVs' most visited joint action after :attr:`mcts` searches ``state`` (UAVs never
+        enter the tree); every UAV gets ``None``."""
+        t0 = time.perf_counter()
+        dec = self.mcts.plan(state, rng)
+        dec.uav_targets = [None] * len(state.uav_xy)
+        dec.plan_time_s = time.perf_counter() - t0
+        return dec
+
+
+class ExactPlanner:
+    """The optimal single-UGV CTP policy of :class:`sap.exact.ExactCTP` (small graphs only)."""
+
+    name = "exact"
+
+    def __init__(self, graph: RoadGraph, start: int, goal: int) -> None:
+        self.graph = graph
+        self.solver = ExactCTP(graph, goal)
+        self.value = self.solver.value(start)
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """The optimal policy's next route for the one UGV: to the goal, or to the next PBP to
+        inspect, over roads known to be open.  Raises InputError for more than one UGV, or for a
+        UGV inside a road that is not turned back at a blocked PBP; ``rng`` is not used."""
+        t0 = time.perf_counter()
+        if len(state.ugv_pos) != 1:
+            raise InputError("the exact planner handles one UGV")
+        a, b, _ = state.ugv_pos[0]
+        n = self.graph.n_vertices
+        if b >= 0 and not pbp_has(n, state.status, b, BLOCKED):
+            raise InputError("the exact planner decides only on vertices and at blocked PBPs")
+        # at a blocked PBP the DP state is the vertex it came from (the way back is paid there)
+        target, via = self.solver.best_action(a, state.status)
+        blocked = state.status != OPEN
+        src = {a: 0.0}
+        _, prev = dijkstra(self.graph, src, blocked)
+        route = path_to(prev, src, target if via < 0 else via)
+        if via >= 0:
+            route = [*route, target]
+        return Decision([route], [None] * len(state.uav_xy), time.perf_counter() - t0)
+
+
+class SAPPlanner:
+    """Scout-Assisted Planning: POMCP over joint UGV + UAV actions with interruption.
+
+    ``pruning``: ``"none"`` (SAP, every unknown PBP is a UAV candidate), ``"dap"`` (SAP-DAP),
+    ``"iap"`` (SAP-IAP) or ``"liap"`` (SAP-LIAP: the GNN's predicted value change replaces the
+    sampled one); the pruned variants keep the ``top_k`` best PBPs per UAV in every tree node.
+    For IAP / LIAP the team value change is estimated once per decision at the root belief
+    (``iap_samples`` realisations, or one GNN pass); inside the tree it is re-ranked with each
+    node's UAV position and the PBPs still unknown there.  ``ap_time_s`` is the time spent
+    scoring drone actions.
+    """
+
+    def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
+                 top_k: int = 1, iap_samples: int = 1000, weights: str | None = None) -> None:
+        if pruning not in PRUNINGS:
+            raise InputError(f"unknown pruning {pruning!r} (choose from {', '.join(PRUNINGS)})")
+        self.graph = graph
+        self.cfg = config or MCTSConfig()
+        self.pruning = pruning
+        self.top_k = top_k
+        self.iap_samples = iap_samples
+        self.name = "sap" if pruning == "none" else f"sap-{pruning}"
+        self.predictor: LIAPPredictor | None = None
+        if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for
+            from sapcosim.sap.gnn import LIAPPredictor
+
+            self.predictor = LIAPPredictor(weights)
+        self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
+        self._ap = 0.0
+        self._vc: NDArray[np.float64] | None = None
+        #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
+        self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
+
+    def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
+        t0 = time.perf_counter()
+        g = self.graph
+        if g.grouped and taken:  # a PBP another UAV flies to observes its whole group
+            taken = frozenset(g.with_mates(list(taken)))
+        if self.pruning == "none":
+            out = [int(k) for k in np.flatnonzero(state.status == UNKNOWN) if int(k) not in taken]
+            if g.grouped:  # one target per hazard group: its PBP nearest to the UAV
+                dist = flight_distance(g, state, uav)
+                best: dict[int, int] = {}
+                for k in out:
+                    grp = int(g.pbp_group[k])
+                    if grp not in best or dist[k] < dist[best[grp]]:
+                        best[grp] = k
+                out = sorted(best.values())
+        elif self.pruning == "dap":
+            out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
+        else:  # iap / liap: scores from the value change estimated at the root
+            assert self._vc is not None
+            key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
+            memo = self._memo.get(key)
+            if memo is None:  # the same UAV place and belief recur across the tree
+                speed = self.cfg.speeds.uav_mps
+                dist = flight_distance(self.graph, state, uav)
+                memo = top_k(iap_scores(self.graph, state, uav, self._vc, speed, dist),
+                             state.status, taken, self.top_k, dist)
+                self._memo[key] = memo
+            out = list(memo)
+        self._ap += time.perf_counter() - t0
+        return out
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        """The most visited joint UGV + UAV action after :attr:`mcts` searches ``state``, the UAVs'
+        candidates pruned as :attr:`pruning` says (IAP / LIAP value change estimated first)."""
+        t0 = time.perf_counter()
+        self._ap = 0.0
+        self._memo = {}
+        if self.pruning == "iap":
+            self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
+            self._ap = time.perf_counter() - t0
+        elif self.predictor is not None:
+            robots = [(p, g) for p, g, d in zip(state.ugv_pos, state.ugv_goal, state.ugv_done,
+                                                 strict=True) if not d]
+            self._vc = self.predictor.team_value_change(self.graph, state.status, robots)
+            self._ap = time.perf_counter() - t0
+        dec = self.mcts.plan(state, rng)
+        dec.plan_time_s, dec.ap_time_s = time.perf_counter() - t0, self._ap
+        return dec

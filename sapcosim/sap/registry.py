@@ -1,0 +1,90 @@
+"""The one planner registry: every planner's CLI name, how it is built, whether it flies UAVs and
+its drone-action pruning.  ``PLANNERS``, ``NO_UAV``, ``SCOUTING`` and ``PRUNING_OF`` derive from it."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sapcosim.sap.decision import Planner
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.graph import RoadGraph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.planners import ClairvoyantPlanner, CTPPlanner, ExactPlanner, OptimisticPlanner, SAPPlanner
+
+#: ``build(graph, ugvs, config, top_k, world)``: ``ugvs`` are (start, goal) vertex pairs, ``world``
+#: the hidden world (read only by the clairvoyant bound)
+Factory = Callable[[RoadGraph, list[tuple[int, int]], MCTSConfig | None, int, NDArray[np.bool_] | None],
+                   Planner]
+
+
+@dataclass(frozen=True)
+class PlannerInfo:
+    """A registered planner: its factory, whether its runs fly UAVs, its pruning (SAP family) and a
+    one-line description."""
+
+    build: Factory
+    flies_uavs: bool
+    pruning: str | None
+    summary: str
+
+
+def _sap(pruning: str) -> Factory:
+    def build(graph: RoadGraph, ugvs: list[tuple[int, int]], config: MCTSConfig | None,
+              top_k: int, world: NDArray[np.bool_] | None) -> Planner:
+        return SAPPlanner(graph, config, pruning, top_k)
+    return build
+
+
+def _clairvoyant(graph: RoadGraph, ugvs: list[tuple[int, int]], config: MCTSConfig | None,
+                 top_k: int, world: NDArray[np.bool_] | None) -> Planner:
+    if world is None:
+        raise InputError("the clairvoyant planner needs the mission's hidden world")
+    return ClairvoyantPlanner(graph, world)
+
+
+def _exact(graph: RoadGraph, ugvs: list[tuple[int, int]], config: MCTSConfig | None, top_k: int,
+           world: NDArray[np.bool_] | None) -> Planner:
+    if len(ugvs) != 1:
+        raise InputError("the exact planner handles exactly one UGV")
+    return ExactPlanner(graph, *ugvs[0])
+
+
+REGISTRY: dict[str, PlannerInfo] = {
+    "ctp": PlannerInfo(lambda g, u, c, k, w: CTPPlanner(g, c), False, None,
+                       "CTP baseline: POMCP over UGV actions, no drones"),
+    "sap": PlannerInfo(_sap("none"), True, "none", "SAP: joint UGV + UAV actions, every unknown PBP"),
+    "sap-dap": PlannerInfo(_sap("dap"), True, "dap", "SAP with distance-based drone pruning"),
+    "sap-iap": PlannerInfo(_sap("iap"), True, "iap", "SAP with information-gain drone pruning"),
+    "sap-liap": PlannerInfo(_sap("liap"), True, "liap", "SAP-IAP with the GNN's predicted gain"),
+    "optimistic": PlannerInfo(lambda g, u, c, k, w: OptimisticPlanner(g), False, None,
+                              "free-space reference: unknown roads assumed open"),
+    "exact": PlannerInfo(_exact, False, None, "optimal single-UGV CTP policy (small graphs)"),
+    "clairvoyant": PlannerInfo(_clairvoyant, False, None,
+                               "bound: each UGV's shortest route in the hidden world"),
+}
+
+PLANNERS = tuple(REGISTRY)
+#: planners that never fly a UAV (their runs are recorded with 0 UAVs)
+NO_UAV = tuple(name for name, info in REGISTRY.items() if not info.flies_uavs)
+#: planners whose UAVs scout
+SCOUTING = tuple(name for name, info in REGISTRY.items() if info.flies_uavs)
+#: SAP-family planner name -> its drone-action pruning
+PRUNING_OF = {name: info.pruning for name, info in REGISTRY.items() if info.pruning is not None}
+
+
+def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
+                 config: MCTSConfig | None = None, top_k: int = 1,
+                 world: NDArray[np.bool_] | None = None) -> Planner:
+    """Build a planner by its CLI name (see :data:`PLANNERS`); an unknown name, or a planner that
+    cannot handle the mission, is an :class:`InputError`.
+
+    ``world``: the hidden world of the mission, read only by ``"clairvoyant"`` (which needs it).
+    """
+    info = REGISTRY.get(name)
+    if info is None:
+        raise InputError(f"unknown planner {name!r} (choose from {', '.join(PLANNERS)})")
+    return info.build(graph, ugvs, config, top_k, world)
