@@ -308,6 +308,7 @@ def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[t
                                                         + 1.5), 2.4 * len(envs) + 0.8),
                              squeeze=False, sharex=True)
     width = 0.8 / max(1, len(scouts))
+    diamonds = False  # (the paper's values, where it has the cell)
     colours = plt.get_cmap("tab10")
     for j, env in enumerate(envs):
         ax = axes[j][0]
@@ -329,8 +330,9 @@ def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[t
                 paper = PAPER_REDUCTION.get((ugvs, uavs, p))
                 if paper is not None and env in PAPER_ENVS:
                     ax.plot(x, paper[PAPER_ENVS.index(env)], marker="D", color="k", markersize=4,
-                            markerfacecolor="white",
-                            linestyle="none", label="paper" if t == 0 and k == 0 else None)
+                            markerfacecolor="white", linestyle="none",
+                            label=None if diamonds else "paper")
+                    diamonds = True
         ax.axhline(0.0, color="0.6", linewidth=0.8)
         ax.set_xticks(range(len(teams)), [f"{u} UGV\n{m} UAV" for u, m in teams], fontsize=7)
         ax.set_title(env, fontsize=9)
@@ -340,8 +342,8 @@ def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[t
         fig.legend(handles, labels, loc="upper center", ncol=min(6, len(handles)), fontsize=7,
                    frameon=False)
     fig.text(0.01, 0.005, f"bars: mean paired reduction against CTP on the same seeds; error bars: "
-             f"{CI_NAME}\ndashed: the clairvoyant bound's reduction; diamonds: the paper's Table 1",
-             fontsize=6)
+             f"{CI_NAME}\ndashed: the clairvoyant bound's reduction"
+             + ("; diamonds: the paper's Table 1" if diamonds else ""), fontsize=6)
     fig.tight_layout(rect=(0.0, 0.05, 1.0, 1.0 - 0.35 / (2.4 * len(envs) + 0.8)))
     path = out / f"reduction_{mode}.png"
     fig.savefig(path, dpi=110)
