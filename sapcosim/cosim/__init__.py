@@ -5,6 +5,8 @@
 - :mod:`cosim.pipeline`: the run pipeline shared by ``sim``, ``batch`` and ``run``;
 - :mod:`cosim.rows`: the one result-row schema of a run;
 - :mod:`cosim.runner`: ``cosim run``: a mission to a complete run folder;
+- :mod:`cosim.run_config`: ``cosim run``'s configuration files (``-c``, ``--save-configuration``);
+- :mod:`cosim.api`: the public Python API on a SUMO network (``sumo_problem``, ``run_sumo``);
 - :mod:`cosim.batch`: ``cosim batch``: seeded experiment grids to ``results.csv``;
 - :mod:`cosim.pool`: the process pool of the batch (Ray where a study outgrows one machine);
 - :mod:`cosim.report`: ``cosim report``: tables and plots of a batch;
