@@ -478,6 +478,36 @@ class _Scripted:
         return self.after.decide(state, rng)
 
 
+PBP_PARAM_XML = '<param key="pbp.p" value="0.3"/>'
+
+
+def _edge_xml(u: str, v: str, extra: str = "", attrs: str = "") -> str:
+    """One plain-XML edge ``uv`` from ``u`` to ``v`` (``attrs``: more attributes, ``extra``: its
+    children, a PBP's param say)."""
+    return (f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="13.89"{attrs}>'
+            f'{extra}</edge>')
+
+
+def _no_uturn_net(tmp_path: Path, name: str, nodes: dict[str, tuple[float, float]],
+                  edges: str) -> Path:
+    """netconvert of plain-XML ``nodes`` and ``edges`` with no U-turns (short OSM pieces)."""
+    nod = tmp_path / "t.nod.xml"
+    nod.write_text("<nodes>" + "".join(f'<node id="{k}" x="{x:g}" y="{y:g}"/>'
+                                       for k, (x, y) in nodes.items()) + "</nodes>")
+    edg = tmp_path / "t.edg.xml"
+    edg.write_text(f"<edges>{edges}</edges>")
+    net = tmp_path / name
+    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-o", str(net),
+                    "--no-turnarounds", "true"], check=True, capture_output=True)
+    return net
+
+
+def _pbp_between(ng, a: str, b: str) -> int:
+    """The PBP of the road between junctions ``a`` and ``b``."""
+    g, ids = ng.graph, ng.scenario.node_ids
+    return next(k for k in range(g.n_pbps) if {ids[v] for v in g.pbp_ends[k]} == {a, b})
+
+
 def test_a_turn_back_past_a_short_lane_stops_at_the_pbp_behind_it(tmp_path: Path) -> None:
     """s - j, then j - q uncertain and 0.4 m long, q - g; from j a 5.3 m uncertain spur j - p (OSM
     has such pieces: Bad Hersfeld's Sandweg), no U-turns.  The UGV drives onto the short road,
@@ -485,24 +515,15 @@ def test_a_turn_back_past_a_short_lane_stops_at_the_pbp_behind_it(tmp_path: Path
     cannot hold it, so the turn lands on the spur: at the spur's PBP (2.65 m along), where it
     observes it.  It used to land 4.5 m along (a UGV's length and gap), past the PBP unobserved
     and past its stop, and SUMO drove it off the spur's end ("Vehicle 'ugv0' is not known")."""
-    nod = tmp_path / "t.nod.xml"
-    nod.write_text('<nodes><node id="s" x="0" y="0"/><node id="j" x="100" y="0"/>'
-                   '<node id="q" x="130" y="0"/><node id="g" x="230" y="0"/>'
-                   '<node id="p" x="100" y="30"/></nodes>')
-    pbp = '<param key="pbp.p" value="0.3"/>'
-    edges = "".join(
-        f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="13.89"{ln}>{extra}</edge>'
-        f'<edge id="{v}{u}" from="{v}" to="{u}" numLanes="1" speed="13.89"{ln}>{extra}</edge>'
-        for u, v, ln, extra in (("s", "j", "", ""), ("j", "q", ' length="0.4"', pbp),
-                                ("q", "g", "", ""), ("j", "p", ' length="5.3"', pbp)))
-    edg = tmp_path / "t.edg.xml"
-    edg.write_text(f"<edges>{edges}</edges>")
-    net = tmp_path / "spur.net.xml"
-    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-o", str(net),
-                    "--no-turnarounds", "true"], check=True, capture_output=True)
+    pbp = PBP_PARAM_XML
+    edges = "".join(_edge_xml(u, v, extra, ln) + _edge_xml(v, u, extra, ln)
+                    for u, v, ln, extra in (("s", "j", "", ""), ("j", "q", ' length="0.4"', pbp),
+                                            ("q", "g", "", ""), ("j", "p", ' length="5.3"', pbp)))
+    net = _no_uturn_net(tmp_path, "spur.net.xml", {"s": (0, 0), "j": (100, 0), "q": (130, 0),
+                                                   "g": (230, 0), "p": (100, 30)}, edges)
     ng = read_net(net, keep={"p"})
-    g, ids = ng.graph, ng.scenario.node_ids
-    k_jq = next(k for k in range(g.n_pbps) if {ids[v] for v in g.pbp_ends[k]} == {"j", "q"})
+    g = ng.graph
+    k_jq = _pbp_between(ng, "j", "q")
     k_jp = 1 - k_jq
     s, j = ng.vertex("s"), ng.vertex("j")
     # to the short road's PBP; then back to j (the UGV is on the short road) and up the spur
@@ -529,28 +550,17 @@ def test_a_closed_lane_of_a_few_metres_is_seen_while_waiting_to_turn_onto_it(
     it waits at j for room.  The spur's barrier fills that lane, so the room never comes: the UGV
     sees the closure from where it waits (it waited for good before, 'no UGV moved') and goes
     round by the certain s - m - g."""
-    nod = tmp_path / "t.nod.xml"
-    nod.write_text('<nodes><node id="s" x="0" y="0"/><node id="j" x="100" y="0"/>'
-                   '<node id="q" x="130" y="0"/><node id="g" x="230" y="0"/>'
-                   '<node id="p" x="100" y="30"/><node id="m" x="115" y="-150"/></nodes>')
-    pbp = '<param key="pbp.p" value="0.3"/>'
-
-    def edge(u: str, v: str, extra: str = "", attrs: str = "") -> str:
-        return (f'<edge id="{u}{v}" from="{u}" to="{v}" numLanes="1" speed="13.89"{attrs}>'
-                f'{extra}</edge>')
-
+    pbp, edge = PBP_PARAM_XML, _edge_xml
     edges = (edge("s", "j") + edge("j", "s") + edge("j", "q", pbp)
              + edge("q", "g") + edge("g", "q") + edge("j", "p", pbp, ' length="0.47"')
              + edge("p", "j", pbp, ' length="0.47"') + edge("s", "m") + edge("m", "s")
              + edge("m", "g") + edge("g", "m"))
-    edg = tmp_path / "t.edg.xml"
-    edg.write_text(f"<edges>{edges}</edges>")
-    net = tmp_path / "oneway.net.xml"
-    subprocess.run([sumo_binary("netconvert"), "-n", str(nod), "-e", str(edg), "-o", str(net),
-                    "--no-turnarounds", "true"], check=True, capture_output=True)
+    net = _no_uturn_net(tmp_path, "oneway.net.xml",
+                        {"s": (0, 0), "j": (100, 0), "q": (130, 0), "g": (230, 0), "p": (100, 30),
+                         "m": (115, -150)}, edges)
     ng = read_net(net, keep={"s", "j", "p", "q", "g"})
-    g, ids = ng.graph, ng.scenario.node_ids
-    k_jq = next(k for k in range(g.n_pbps) if {ids[v] for v in g.pbp_ends[k]} == {"j", "q"})
+    g = ng.graph
+    k_jq = _pbp_between(ng, "j", "q")
     k_jp = 1 - k_jq
     assert g.pbp_oneway[k_jq] and not g.pbp_oneway[k_jp]
     s, j = ng.vertex("s"), ng.vertex("j")

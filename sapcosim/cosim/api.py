@@ -71,6 +71,7 @@ def sumo_problem(net: str | Path, ugvs: int | Sequence[tuple[str, str]] = 1,
     ``cosim run --hazard``).  A network without hazard parameters gets the default hazard of
     ``seed``.
     """
+    # (the planner named here only decides whether UAVs are placed: "sap" flies them)
     if isinstance(ugvs, int):
         spec = MissionSpec(net=str(net), planner="sap", ugvs=ugvs, uavs=uavs, seed=seed,
                            hazard=None if hazard is None else str(hazard))

@@ -94,8 +94,10 @@ def sumo_tool(name: str) -> Path:
     raise NetworkError(f"SUMO tool {name!r} not found (pip install eclipse-sumo)")
 
 
-def run_tool(cmd: list[str], cwd: str | Path) -> subprocess.CompletedProcess[str]:
-    """Run a SUMO tool, capturing its output as text; it never outlives the caller.
+def run_tool(cmd: list[str], cwd: str | Path,
+             env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    """Run a SUMO tool, capturing its output as text (``env``: its environment, default this
+    process's); it never outlives the caller.
 
     The child dies with this process (``PR_SET_PDEATHSIG``: SIGKILL included).  An exception while
     it runs (KeyboardInterrupt, or the exception the CLI raises on SIGTERM) kills and reaps it before
@@ -105,7 +107,7 @@ def run_tool(cmd: list[str], cwd: str | Path) -> subprocess.CompletedProcess[str
     pending: list[tuple[int, FrameType | None]] = []
     held = _hold_signals(pending)
     try:
-        proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                 text=True, preexec_fn=child_preexec())
     except BaseException:
         _release_signals(held, pending)

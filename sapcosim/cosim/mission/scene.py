@@ -239,15 +239,9 @@ def random_trips(net: Path, count: int, seed: int, window_s: float) -> list[tupl
                str(seed), "-b", "0", "-e", f"{window_s:g}", "--period",
                f"{window_s / max(count, 1):g}", "--random-depart", "--vehicle-class", "passenger",
                "--prefix", "bgtrip", "--min-distance", "50"]
-        saved = os.environ.get("SUMO_HOME")
-        os.environ["SUMO_HOME"] = str(tool.parents[1])  # (the tool finds sumolib there)
-        try:
-            proc = run_tool(cmd, tmp)
-        finally:
-            if saved is None:
-                os.environ.pop("SUMO_HOME", None)
-            else:
-                os.environ["SUMO_HOME"] = saved
+        # (the tool finds sumolib under SUMO_HOME: the child's, not this process's environment)
+        env = {**os.environ, "SUMO_HOME": str(tool.parents[1])}
+        proc = run_tool(cmd, tmp, env=env)
         if proc.returncode != 0 or not out.is_file():
             last = (proc.stderr or proc.stdout).strip().splitlines()[-1:]
             raise NetworkError(f"randomTrips.py failed on {net.name}: {' '.join(last)}")
