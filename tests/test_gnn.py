@@ -40,7 +40,7 @@ from sapcosim.sap.worlds import trial_world
 from tests.helpers import load, two_routes
 
 
-def _inputs(seed=0, features="cities"):
+def _inputs(seed=0, features=None):
     g = build_graph(delaunay_graph(np.random.default_rng(seed), 20))
     status = g.initial_status()
     status[:3] = [OPEN, BLOCKED, OPEN]
@@ -48,7 +48,8 @@ def _inputs(seed=0, features="cities"):
     x = torch.zeros(g.n_vertices, 2)
     x[0, 0] = 1
     x[5, 1] = 1
-    x, ea = model_inputs(features, x, gt.edge_index, gt.edge_attr, gt.oneway, 500.0 / gt.scale)
+    x, ea = model_inputs(features or GNNConfig().features, x, gt.edge_index, gt.edge_attr,
+                         gt.oneway, 500.0 / gt.scale)
     gt.edge_attr = ea
     return g, status, gt, x
 
@@ -102,7 +103,7 @@ def test_swapping_a_road_direction_gives_the_same_prediction():
     ei[:, ::2] = ei.flip(0)[:, ::2]
     base = gt.edge_attr[:, :2]
     # features recomputed on the swapped roads
-    x2, ea2 = model_inputs("cities", x[:, :2], ei, base, None, 500.0 / gt.scale)
+    x2, ea2 = model_inputs(GNNConfig().features, x[:, :2], ei, base, None, 500.0 / gt.scale)
     assert torch.equal(x2, x) and torch.allclose(ea2, gt.edge_attr)
     with torch.no_grad():
         a = model(x, gt.edge_index, gt.edge_attr)

@@ -142,7 +142,7 @@ def test_street_examples_carry_one_way_roads_and_the_cap(tmp_path):
     save_shard(data, path)
     back = load_shard(path)
     assert all(set(a) == set(b) for a, b in zip(data, back, strict=True))
-    inputs = with_model_inputs(back, "cities")
+    inputs = with_model_inputs(back, GNNConfig().features)
     model = ValueChangeGNN(GNNConfig(hidden=8, layers=1, heads=2))
     out = model(inputs[0]["x"], inputs[0]["edge_index"], inputs[0]["edge_attr"])
     assert out.shape == back[0]["y"].shape and torch.all(out >= 0)

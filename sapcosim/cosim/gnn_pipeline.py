@@ -3,8 +3,10 @@
 The graph mixture: ``examples`` examples on small graphs, half random Delaunay graphs of 10-60
 vertices, half the paper's three environment families (bridges, islands, random), each with a
 random seed (``shard-XXXX.pt``); and ``examples / CITY_SHARE`` more on city-like street networks
-of 100-400 junctions (:func:`sap.gnn.data.street_graph`, ``city-XXXX.pt``), so that the predictor
-knows graphs of the imported districts' size and make-up (none of the districts is trained on).
+of 100-400 junctions (:func:`sap.gnn.data.street_graph`, ``city-XXXX.pt``), and as many again on
+street networks whose one-way streets are uncertain too (``cityow-XXXX.pt``), so that the
+predictor knows graphs of the imported districts' size and make-up (none of the districts is
+trained on).
 
 The data folder (``--data-dir``) is this command's (:func:`sap.folders.claim`): a new or empty
 folder, one it wrote before, or one an earlier version wrote (it has ``shards.json`` or
@@ -24,7 +26,14 @@ import torch
 
 from sapcosim.networks.generators import generate
 from sapcosim.sap.folders import FolderLock, Staged, claim, mark_incomplete
-from sapcosim.sap.gnn.data import INDEX, generate_dataset, load_dataset, sample_delaunay, sample_streets
+from sapcosim.sap.gnn.data import (
+    INDEX,
+    generate_dataset,
+    load_dataset,
+    sample_delaunay,
+    sample_streets,
+    sample_streets_oneway,
+)
 from sapcosim.sap.gnn.model import WEIGHTS, save_weights
 from sapcosim.sap.gnn.train import TrainConfig, train
 from sapcosim.sap.scenario import Scenario
@@ -42,8 +51,12 @@ def mixed_sampler(rng: np.random.Generator) -> Scenario:
 CITY_SHARE = 4
 #: the street networks' shards are seeded apart from the small graphs' (see generate_dataset)
 CITY_OFFSET = 50_000
+#: ... and those with uncertain one-way streets apart from both
+CITY_ONEWAY_OFFSET = 70_000
 GRAPHS = ("Delaunay 10-60 vertices (1/2), bridges / islands / random families (1/2); plus 1 in "
-          f"{CITY_SHARE} as many on street networks of 100-400 junctions (sap.gnn.data.street_graph)")
+          f"{CITY_SHARE} as many on street networks of 100-400 junctions (sap.gnn.data.street_graph)"
+          ", and as many again on street networks with uncertain one-way streets "
+          "(street_graph(oneway_hazard=True))")
 COMMAND = "train-gnn"
 META = "meta.json"
 
@@ -59,7 +72,7 @@ def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, worker
     """Regenerate the data set and the weights from ``seed``; returns the recorded metadata.
 
     ``city_examples``: street-network examples beside the ``examples`` small ones (default
-    ``examples // CITY_SHARE``).
+    ``examples // CITY_SHARE``), of each of the two street-network families.
     """
     folder = claim(data_dir, COMMAND, force=force, recognise=is_data_dir, option="--data-dir")
     with FolderLock(folder, f"cosim {COMMAND}"), Staged(folder, COMMAND, META) as staged:
@@ -81,6 +94,9 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
     if cities:
         shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
                                    sampler=sample_streets, prefix="city", offset=CITY_OFFSET)
+        shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
+                                   sampler=sample_streets_oneway, prefix="cityow",
+                                   offset=CITY_ONEWAY_OFFSET)
     gen_s = time.perf_counter() - t0
     data = load_dataset(shards)
     if log:
@@ -97,9 +113,11 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
     meta = {
         "command": command,
         "seed": seed, "examples": len(data), "small_examples": examples, "city_examples": cities,
+        "city_oneway_examples": cities,
         "label_samples": 1000, "graphs": GRAPHS,
         "shard_seeds": f"small shard i: {seed} * 100003 + i; street-network shard i: "
-                       f"{seed} * 100003 + {CITY_OFFSET} + i (sap.gnn.data.make_shard)",
+                       f"{seed} * 100003 + {CITY_OFFSET} + i; with uncertain one-way streets: "
+                       f"{seed} * 100003 + {CITY_ONEWAY_OFFSET} + i (sap.gnn.data.make_shard)",
         "epochs_run": hist["epochs"], "best_val_loss": hist["best_val"],
         "stopped_by_time_cap": hist["seconds"] > cfg.seconds,
         "small_data_seconds": round(small_s, 1), "workers": workers,

@@ -490,3 +490,74 @@ def route_through_pbps(from_pos: NDArray[np.float64], to_goal: NDArray[np.float6
                     best = other
             out[w, c] = best
     return out
+
+
+@njit(cache=True)
+def road_bridges(n: int, u: NDArray[np.int64], v: NDArray[np.int64], keep: NDArray[np.bool_],
+                 root: int) -> NDArray[np.bool_]:
+    """``(E,)`` the bridges of the undirected graph of roads ``keep`` in ``root``'s component.
+
+    A bridge is a road whose removal disconnects its two ends (Tarjan's low-link test, an
+    iterative depth-first search; parallel roads are never bridges, since only the road a vertex
+    was reached by is skipped, not every road back to its parent).  Directions are ignored, so on
+    a graph with one-way roads a bridge between two vertices is a road that every route between
+    them takes, but not every such road is a bridge.
+    """
+    deg = np.zeros(n + 1, dtype=np.int64)
+    for e in range(u.size):
+        if keep[e] and u[e] != v[e]:
+            deg[u[e] + 1] += 1
+            deg[v[e] + 1] += 1
+    for i in range(n):
+        deg[i + 1] += deg[i]
+    fill = deg[:-1].copy()
+    nbr = np.empty(deg[n], dtype=np.int64)
+    eid = np.empty(deg[n], dtype=np.int64)
+    for e in range(u.size):
+        if keep[e] and u[e] != v[e]:
+            nbr[fill[u[e]]] = v[e]
+            eid[fill[u[e]]] = e
+            fill[u[e]] += 1
+            nbr[fill[v[e]]] = u[e]
+            eid[fill[v[e]]] = e
+            fill[v[e]] += 1
+    out = np.zeros(u.size, dtype=np.bool_)
+    disc = np.full(n, -1, dtype=np.int64)
+    low = np.zeros(n, dtype=np.int64)
+    stack = np.empty(n, dtype=np.int64)
+    via = np.empty(n, dtype=np.int64)  # the road each stacked vertex was reached by
+    nxt = np.empty(n, dtype=np.int64)  # its next adjacency slot
+    disc[root] = 0
+    low[root] = 0
+    clock = 1
+    stack[0] = root
+    via[0] = -1
+    nxt[0] = deg[root]
+    top = 1
+    while top > 0:
+        x = stack[top - 1]
+        j = nxt[top - 1]
+        if j < deg[x + 1]:
+            nxt[top - 1] = j + 1
+            y = nbr[j]
+            if eid[j] == via[top - 1]:
+                continue
+            if disc[y] < 0:
+                disc[y] = clock
+                low[y] = clock
+                clock += 1
+                stack[top] = y
+                via[top] = eid[j]
+                nxt[top] = deg[y]
+                top += 1
+            elif disc[y] < low[x]:
+                low[x] = disc[y]
+        else:
+            top -= 1
+            if top > 0:
+                p = stack[top - 1]
+                if low[x] < low[p]:
+                    low[p] = low[x]
+                if low[x] > disc[p]:
+                    out[via[top]] = True
+    return out

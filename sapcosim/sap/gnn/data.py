@@ -96,7 +96,7 @@ def _strongly_connected(n: int, edges: list[Edge]) -> bool:
     return int(count) == 1
 
 
-def street_graph(rng: np.random.Generator, n: int) -> Scenario:
+def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) -> Scenario:
     """A random city-like street network of about ``n`` junctions (a GNN training graph).
 
     Unlike :func:`delaunay_graph` (mean degree about 5) it has the make-up of the imported city
@@ -107,8 +107,10 @@ def street_graph(rng: np.random.Generator, n: int) -> Scenario:
     an extra junction part-way along; dead-end stubs are added; whole street lines (10-80% of them)
     become one-way in one direction, road by road as long as every junction can still reach every
     other.  Hazard: bridges p ~ U(0.3, 0.8); of the other two-way roads a share U(0.1, 0.6) is certain and
-    the rest has p ~ U(0.08, 0.3) (60%) or U(0.3, 0.75); one-way roads are certain.  Coordinates
-    and lengths in metres (a road 0-15% longer than the straight line).
+    the rest has p ~ U(0.08, 0.3) (60%) or U(0.3, 0.75); one-way roads are certain, unless
+    ``oneway_hazard``: then they are drawn as the two-way roads are (the imported districts have
+    uncertain one-way streets).  Coordinates and lengths in metres (a road 0-15% longer than the
+    straight line).
     """
     stub_share = rng.uniform(0.1, 0.35)
     split_share = rng.uniform(0.0, 0.1)
@@ -199,7 +201,7 @@ def street_graph(rng: np.random.Generator, n: int) -> Scenario:
     for e, (_, _, _, bridge) in zip(edges, roads, strict=True):
         if bridge:
             p = float(rng.uniform(0.3, 0.8))
-        elif e.oneway or rng.random() < certain:
+        elif (e.oneway and not oneway_hazard) or rng.random() < certain:
             p = 0.0
         else:
             p = float(rng.uniform(0.08, 0.3) if rng.random() < 0.6 else rng.uniform(0.3, 0.75))
@@ -223,6 +225,11 @@ def sample_streets(rng: np.random.Generator) -> Scenario:
     """The city graph sampler: a random street network (:func:`street_graph`) of 100-400
     junctions."""
     return street_graph(rng, int(rng.integers(100, 401)))
+
+
+def sample_streets_oneway(rng: np.random.Generator) -> Scenario:
+    """:func:`sample_streets` with uncertain one-way streets too (``oneway_hazard``)."""
+    return street_graph(rng, int(rng.integers(100, 401)), oneway_hazard=True)
 
 
 def group_leads(graph: RoadGraph) -> NDArray[np.int64] | None:

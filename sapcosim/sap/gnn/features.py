@@ -23,6 +23,13 @@ runs each): the road's smallest slack on any detour, and its largest room below 
 On a city most roads are worth nothing to a UGV: the ones that are lie on its route, on a detour,
 and below the cap.
 
+With ``cuts`` (the ``"cities2"`` inputs) two flags more per road, for the uncapped estimator,
+which values a road only over the worlds in which the UGV reaches its goal with the road blocked
+too: the *route cut* (the road is on every optimistic route: removing it cuts the start from the
+goal, so it is worth exactly 0 uncapped) and the *detour cut* (the road is on a detour, and on
+every detour it is on it is a bridge of the graph left, so in the worlds that send the UGV over it
+blocking it too leaves no way: it is worth little or nothing).
+
 All are in units of the optimistic start-goal distance ``D`` and capped at :data:`CAP` (also the
 value of an unreachable vertex).  Two-way roads are taken in both directions, as the GNN does, and
 each road feature is the minimum over its two orientations, so swapping a two-way road's direction
@@ -37,7 +44,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from sapcosim.sap.kernels import road_dijkstra
+from sapcosim.sap.kernels import road_bridges, road_dijkstra
 
 #: Cap of every distance feature, in units of the optimistic start-goal distance.
 CAP = 4.0
@@ -46,6 +53,8 @@ EDGE_EXTRA = 5
 #: the extra vertex and road columns with a cost cap (the room below it, the detours)
 CAP_NODE_EXTRA = 1
 CAP_EDGE_EXTRA = 3
+#: the extra road columns with ``cuts`` (route cut, detour cut)
+CUT_EDGE_EXTRA = 2
 
 
 def _dist(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
@@ -82,12 +91,13 @@ def _via(ds: NDArray[np.float64], dg: NDArray[np.float64], u: NDArray[np.int64],
 def _removal_deltas(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
                     keep: NDArray[np.bool_], start: int, goal: int, ds: NDArray[np.float64],
                     dg: NDArray[np.float64], cap: float,
-                    oneway: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
+                    oneway: NDArray[np.bool_] | None = None,
+                    cut: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
     """``(E,)`` how much longer the shortest start-goal route over ``keep`` gets without each road.
 
     Only roads on that route (``ds[u] + w + dg[v] == d``, or the other way round on a two-way
     road) can change it; each of those is removed in turn (one Dijkstra each).  Unreachable counts
-    ``cap``.
+    ``cap``, and is flagged in ``cut`` (``(E,)``, set in place) where given.
     """
     out = np.zeros(u.size)
     d = ds[goal]
@@ -101,20 +111,23 @@ def _removal_deltas(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArr
         keep_e[e] = False
         alt = _dist(n, u, v, w, keep_e, [start], oneway)[0, goal]
         out[e] = min(alt, cap) - d
+        if cut is not None and not np.isfinite(alt):
+            cut[e] = True
     return np.maximum(out, 0.0)
 
 
 def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.float64],
                   p: NDArray[np.float64], start: int, goal: int,
-                  oneway: NDArray[np.bool_] | None = None, penalty: float | None = None
-                  ) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+                  oneway: NDArray[np.bool_] | None = None, penalty: float | None = None,
+                  cuts: bool = False) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
     """``(n, 4)`` vertex and ``(E, 5)`` road features for one robot (see the module docstring).
 
     ``edge_index`` ``(2, E)`` lists each road once; ``length`` in any unit (it cancels out); ``p``
     the belief's blocking probability (0 known open or certain, 1 known blocked); ``oneway``
     ``(E,)``: roads drivable only from ``edge_index[0]`` to ``edge_index[1]`` (None: none).
     ``penalty``: the cost cap in the unit of ``length``; with it ``(n, 5)`` and ``(E, 8)``: the
-    room below the cap, then the detours' slack and room.
+    room below the cap, then the detours' slack and room; with ``cuts`` too ``(E, 10)``: the
+    route cut and the detour cut flags (1 or 0).
     """
     u, v = edge_index[0], edge_index[1]
     if oneway is not None and not oneway.any():
@@ -135,8 +148,9 @@ def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.floa
     gain = np.clip((pes[0, goal] - np.minimum(via_pes, cap)) / scale, 0.0, CAP)
     # removing each road from the optimistic route, and from the risk-weighted route (an unknown
     # road weighs length / (1 - p))
+    route_cut = np.zeros(u.size, dtype=bool)
     drop_opt = np.minimum(_removal_deltas(n, u, v, length, p < 1.0, start, goal, opt[0], opt[1],
-                                          cap, oneway) / scale, CAP)
+                                          cap, oneway, route_cut) / scale, CAP)
     w_exp = length / np.maximum(1.0 - p, 1e-3)
     exp = np.minimum(_dist(n, u, v, w_exp, p < 1.0, [start, goal], oneway), cap)
     via_exp = _via(exp[0], exp[1], u, v, w_exp, oneway)
@@ -147,11 +161,14 @@ def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.floa
     if penalty is not None:
         room = np.full((n, 1), _room(penalty, opt[0, goal], scale))
         node = np.concatenate([node, room], axis=1)
+        detour_cut = np.zeros(u.size, dtype=bool) if cuts else None
         detour_slack, detour_room = _detours(n, u, v, length, p, start, goal, via_opt,
                                              d_opt if reachable else np.inf, scale, penalty,
-                                             oneway)
+                                             oneway, detour_cut)
         edge = np.concatenate([edge, _room(penalty, via_opt, scale)[:, None],
                                detour_slack[:, None], detour_room[:, None]], axis=1)
+        if detour_cut is not None:
+            edge = np.concatenate([edge, route_cut[:, None], detour_cut[:, None]], axis=1)
     return node.astype(np.float32), edge.astype(np.float32)
 
 
@@ -167,21 +184,27 @@ def _room(penalty: float, cost: NDArray[np.float64] | float, scale: float) -> ND
 
 def _detours(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
              p: NDArray[np.float64], start: int, goal: int, via: NDArray[np.float64], d: float,
-             scale: float, penalty: float,
-             oneway: NDArray[np.bool_] | None) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+             scale: float, penalty: float, oneway: NDArray[np.bool_] | None,
+             cut: NDArray[np.bool_] | None = None
+             ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """``(E,)`` each road's smallest slack on a detour and its largest room below ``penalty`` there.
 
     A detour is the optimistic route once one uncertain road of the optimistic route (``via`` the
     route through each road, ``d`` its length) is blocked; slack and room are in units of
     ``scale`` and within ``[0, CAP]``; a road on no detour has slack ``CAP`` and room 0, and so
-    has the blocked road on its own detour.
+    has the blocked road on its own detour.  ``cut`` (``(E,)``, set in place where given): the
+    roads off the optimistic route that are on a detour and, on every detour they are on, a
+    bridge of the graph left (:func:`sap.kernels.road_bridges`, directions ignored).
     """
     slack = np.full(u.size, CAP)
     room = np.zeros(u.size)
     keep = p < 1.0
     if not np.isfinite(d):
         return slack, room
-    for r in np.flatnonzero(keep & (p > 0.0) & np.isclose(via, d)):
+    on_route = keep & np.isclose(via, d)
+    bridged = np.zeros(u.size, dtype=bool)
+    spanned = np.zeros(u.size, dtype=bool)
+    for r in np.flatnonzero(keep & (p > 0.0) & on_route):
         keep_r = keep.copy()
         keep_r[r] = False
         dist = _dist(n, u, v, w, keep_r, [start, goal], oneway)
@@ -192,4 +215,11 @@ def _detours(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.f
         via_r[r] = np.inf
         slack = np.minimum(slack, np.clip((via_r - d_r) / scale, 0.0, CAP))
         room = np.maximum(room, _room(penalty, via_r, scale))
+        if cut is not None:
+            on_detour = keep_r & np.isclose(via_r, d_r) & ~on_route
+            bridge = road_bridges(n, u, v, keep_r, start)
+            bridged |= on_detour & bridge
+            spanned |= on_detour & ~bridge
+    if cut is not None:
+        cut |= bridged & ~spanned
     return slack, room

@@ -8,11 +8,14 @@ Inputs for one UGV in one belief:
 - with ``features="paths"`` (an extension of the paper's inputs) the shortest-path features of
   :mod:`sap.gnn.features` are appended to both; they drive a one-way road (stored in its driving
   direction, :attr:`GraphTensors.oneway`) in that direction only;
-- with ``features="cities"`` (the default) also the room below the Monte Carlo estimator's cost
+- with ``features="cities"`` also the room below the Monte Carlo estimator's cost
   cap (:func:`sap.pruning.estimator_penalty`, in metres: the one input that is not scale-free;
   500 m on the paper's graphs, where the labels saturate past it, and none, ``inf``, on graphs
   with 64 PBPs or more, where the estimator is uncapped) and the detours of the optimistic route
-  (see :mod:`sap.gnn.features`).
+  (see :mod:`sap.gnn.features`);
+- with ``features="cities2"`` (the default) also the route-cut and detour-cut flags of
+  :mod:`sap.gnn.features`; the uncapped estimator gives a route cut exactly 0, and so does the
+  predictor.
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
@@ -47,7 +50,14 @@ from torch import nn
 from torch_geometric.nn import GATv2Conv
 
 from sapcosim.sap.errors import InputError
-from sapcosim.sap.gnn.features import CAP_EDGE_EXTRA, CAP_NODE_EXTRA, EDGE_EXTRA, NODE_EXTRA, path_features
+from sapcosim.sap.gnn.features import (
+    CAP_EDGE_EXTRA,
+    CAP_NODE_EXTRA,
+    CUT_EDGE_EXTRA,
+    EDGE_EXTRA,
+    NODE_EXTRA,
+    path_features,
+)
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.pruning import estimator_penalty
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos
@@ -67,7 +77,12 @@ ON_ROUTE = 1e-6
 
 #: the input sets and their extra (vertex, road) columns beside the paper's two
 _EXTRA = {"paper": (0, 0), "paths": (NODE_EXTRA, EDGE_EXTRA),
-          "cities": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA)}
+          "cities": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA),
+          "cities2": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA)}
+#: the input sets that take the estimator's cost cap
+CAPPED_INPUTS = ("cities", "cities2")
+#: the road column of the route-cut flag in the ``"cities2"`` inputs
+ROUTE_CUT = 2 + EDGE_EXTRA + CAP_EDGE_EXTRA
 FEATURES = tuple(_EXTRA)
 
 
@@ -76,15 +91,16 @@ class GNNConfig:
     """Model size: ``hidden`` = d, ``layers`` = L, ``heads`` attention heads per layer.
 
     ``features``: ``"paper"`` (the paper's inputs alone), ``"paths"`` (plus the shortest-path
-    features of :mod:`sap.gnn.features`) or ``"cities"`` (plus the room below the estimator's
-    cost cap and the detours).  ``gate``: also predict whether ``v_c`` is positive at all
+    features of :mod:`sap.gnn.features`), ``"cities"`` (plus the room below the estimator's
+    cost cap and the detours) or ``"cities2"`` (plus the route-cut and detour-cut flags).
+    ``gate``: also predict whether ``v_c`` is positive at all
     (almost half of the Monte Carlo labels are exactly 0 on small graphs, most on cities).
     """
 
     hidden: int = 64
     layers: int = 4
     heads: int = 4
-    features: str = "cities"
+    features: str = "cities2"
     #: a second decoder output, the logit of ``v_c > 0``; predictions it rejects are exactly 0
     gate: bool = True
 
@@ -209,7 +225,7 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     shortest-path features are appended (``p`` stays column 1, the mask), computed with the
     one-way roads ``oneway`` (``(E,)``, None: every road two-way) driven in their direction only;
     with ``"cities"`` also the room below the cost cap ``penalty`` (in the unit of the lengths in
-    ``edge_attr``, required).
+    ``edge_attr``, required); with ``"cities2"`` also the cut flags.
     """
     if features == "paper":
         return x, edge_attr
@@ -217,11 +233,12 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     goal = int(torch.argmax(x[:, 1]))
     ea = edge_attr.numpy()
     ow = None if oneway is None else np.asarray(oneway, dtype=bool)
-    if features == "cities" and penalty is None:
-        raise ValueError('the "cities" inputs need the cost cap (penalty)')
+    if features in CAPPED_INPUTS and penalty is None:
+        raise ValueError(f'the "{features}" inputs need the cost cap (penalty)')
     node, edge = path_features(x.size(0), edge_index.numpy(), ea[:, 0].astype(float),
                                ea[:, 1].astype(float), start, goal, ow,
-                               penalty if features == "cities" else None)
+                               penalty if features in CAPPED_INPUTS else None,
+                               cuts=features == "cities2")
     return (torch.cat([x, torch.from_numpy(node)], dim=1),
             torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
 
@@ -366,10 +383,18 @@ class LIAPPredictor:
         # the labels are clipped at 0: a prediction the gate rejects, or below the resolution,
         # means "no change"
         zero = (pred < RESOLUTION) | (logit < 0) if self.model.cfg.gate else pred < RESOLUTION
-        if feats == "cities":
+        if feats in CAPPED_INPUTS:
             # a road on the route or on a detour below the cap is worth something (see
             # on_a_route): never "no change", at least the resolution
             sure = torch.from_numpy(on_a_route(ea.numpy()))
+            if feats == "cities2" and not np.isfinite(estimator_penalty(graph)):
+                # ... except a route cut, which the uncapped estimator values at exactly 0 (from a
+                # vertex; a UGV inside a road may still turn back)
+                cut = torch.from_numpy(np.concatenate(
+                    [(ai[:, ROUTE_CUT] > 0.5).numpy() & (pos[1] < 0 and pos[0] < n)
+                     for (_, ai), (pos, _) in zip(inputs, robots, strict=True)]))
+                sure &= ~cut
+                zero |= cut
             zero &= ~sure
             pred = torch.where(sure, torch.clamp(pred, min=RESOLUTION), pred)
         pred = torch.where(zero, torch.zeros_like(pred), pred).reshape(r, -1).numpy()
