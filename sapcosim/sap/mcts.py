@@ -39,6 +39,8 @@ Action = UgvAction | int | None
 
 #: the values of :attr:`MCTSConfig.ucb_scale`
 UCB_SCALES = ("value", "spread")
+#: the values of :attr:`MCTSConfig.team`
+TEAM_MODES = ("decoupled", "joint")
 
 #: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
@@ -59,6 +61,10 @@ class MCTSConfig:
         ucb_scale: what ``exploration`` is a fraction of (:meth:`TeamMCTS._ucb_scale`):
             ``"value"`` (the root's estimated cost-to-go; the paper's, and the default) or
             ``"spread"`` (the standard deviation of the team's cost-to-go over the particles).
+        team: how the planners search for a team of several UGVs: ``"decoupled"`` (the default:
+            one tree of ``rollouts`` per UGV, the UAVs chosen for the whole team,
+            :mod:`sap.decoupled`) or ``"joint"`` (the paper's: one tree over the team's joint
+            actions).  A team of one UGV is searched the same way in both.
     """
 
     rollouts: int = 1000
@@ -68,6 +74,7 @@ class MCTSConfig:
     particles: int | None = None
     prior_visits: int = 3
     ucb_scale: str = "value"
+    team: str = "decoupled"
 
 
 class _Node:
@@ -134,13 +141,17 @@ class TeamMCTS:
     """POMCP planner for a team of UGVs and UAVs on a :class:`RoadGraph`."""
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None,
-                 drone_candidates: DroneCandidates | None = None) -> None:
+                 drone_candidates: DroneCandidates | None = None,
+                 paths: BatchedPaths | None = None) -> None:
         self.graph = graph
         self.cfg = config or MCTSConfig()
         if self.cfg.ucb_scale not in UCB_SCALES:
             raise ValueError(f"unknown ucb_scale {self.cfg.ucb_scale!r} (choose from "
                              f"{', '.join(UCB_SCALES)})")
-        self.paths = BatchedPaths(graph)
+        if self.cfg.team not in TEAM_MODES:
+            raise ValueError(f"unknown team planning {self.cfg.team!r} (choose from "
+                             f"{', '.join(TEAM_MODES)})")
+        self.paths = paths or BatchedPaths(graph)
         self.drone_candidates = drone_candidates
         # load the compiled search kernels now (numba reads them from its cache on first use, about
         # half a second per process), so that the first decision is timed like the others

@@ -16,12 +16,21 @@ from numpy.typing import NDArray
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
+from sapcosim.sap.decoupled import PerUgvTrees, vote
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import ExactCTP
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
-from sapcosim.sap.pruning import PRUNINGS, dap_scores, flight_distance, iap_scores, team_value_change, top_k
+from sapcosim.sap.pruning import (
+    PRUNINGS,
+    dap_scores,
+    flight_distance,
+    iap_scores,
+    team_value_change,
+    top_k,
+    value_change,
+)
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, pbp_has
 
 if TYPE_CHECKING:
@@ -98,20 +107,32 @@ class ClairvoyantPlanner(OptimisticPlanner):
         return avoid
 
 
+def _decoupled(cfg: MCTSConfig, state: TeamState) -> bool:
+    """Whether ``state`` is planned by one tree per UGV (:mod:`sap.decoupled`)."""
+    return cfg.team == "decoupled" and len(state.ugv_pos) > 1
+
+
 class CTPPlanner:
-    """The CTP baseline: POMCP over the UGVs' high-level actions, no drones (UAVs stay idle)."""
+    """The CTP baseline: POMCP over the UGVs' high-level actions, no drones (UAVs stay idle); a
+    team of several UGVs is planned as :attr:`MCTSConfig.team` says."""
 
     name = "ctp"
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None) -> None:
         self.mcts = TeamMCTS(graph, config)
+        self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths)
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
-        """The UGVs' most visited joint action after :attr:`mcts` searches ``state`` (UAVs never
-        enter the tree); every UAV gets ``None``."""
+        """The UGVs' most visited action(s) after searching ``state`` (UAVs never enter a tree);
+        every UAV gets ``None``."""
         t0 = time.perf_counter()
-        dec = self.mcts.plan(state, rng)
-        dec.uav_targets = [None] * len(state.uav_xy)
+        if _decoupled(self.mcts.cfg, state):
+            plan = self.team.plan(state, rng)
+            dec = Decision(plan.ugv_routes, [None] * len(state.uav_xy),
+                           info={"value": plan.value, "tree_nodes": plan.tree_nodes})
+        else:
+            dec = self.mcts.plan(state, rng)
+            dec.uav_targets = [None] * len(state.uav_xy)
         dec.plan_time_s = time.perf_counter() - t0
         return dec
 
@@ -158,6 +179,12 @@ class SAPPlanner:
     (``iap_samples`` realisations, or one GNN pass); inside the tree it is re-ranked with each
     node's UAV position and the PBPs still unknown there.  ``ap_time_s`` is the time spent
     scoring drone actions.
+
+    A team of several UGVs with :attr:`MCTSConfig.team` ``"decoupled"`` (the default) is planned
+    by one tree per UGV (:mod:`sap.decoupled`), in which the UAVs' candidates are scored with that
+    UGV's own value change; the UAVs' root targets are then the team's candidates (the team value
+    change, as in the joint tree), the one most trees chose where the pruning keeps several.
+    ``"joint"`` is the paper's single tree over the joint actions.
     """
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
@@ -176,6 +203,7 @@ class SAPPlanner:
 
             self.predictor = LIAPPredictor(weights)
         self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
+        self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths, self._candidates)
         self._ap = 0.0
         self._vc: NDArray[np.float64] | None = None
         #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
@@ -218,6 +246,8 @@ class SAPPlanner:
         t0 = time.perf_counter()
         self._ap = 0.0
         self._memo = {}
+        if _decoupled(self.cfg, state):
+            return self._decide_decoupled(state, rng, t0)
         if self.pruning == "iap":
             self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
             self._ap = time.perf_counter() - t0
@@ -229,3 +259,42 @@ class SAPPlanner:
         dec = self.mcts.plan(state, rng)
         dec.plan_time_s, dec.ap_time_s = time.perf_counter() - t0, self._ap
         return dec
+
+    def _robot_value_changes(self, state: TeamState,
+                             rng: np.random.Generator) -> dict[int, NDArray[np.float64]]:
+        """Each active UGV's value change (metres; IAP: Monte Carlo in UGV order, as
+        :func:`team_value_change` draws them; LIAP: one batched GNN pass); {} without either."""
+        active = [i for i, d in enumerate(state.ugv_done) if not d]
+        if self.pruning == "iap":
+            return {i: value_change(self.graph, state.status, state.ugv_pos[i], state.ugv_goal[i],
+                                    rng, self.iap_samples, self.mcts.paths) for i in active}
+        if self.predictor is not None:
+            rows = self.predictor.robot_value_change(
+                self.graph, state.status, [(state.ugv_pos[i], state.ugv_goal[i]) for i in active])
+            return {i: rows[r] for r, i in enumerate(active)}
+        return {}
+
+    def _decide_decoupled(self, state: TeamState, rng: np.random.Generator,
+                          t0: float) -> Decision:
+        vcs = self._robot_value_changes(state, rng)
+        self._ap = time.perf_counter() - t0
+
+        def before(i: int, sub: TeamState) -> None:
+            if vcs:  # that UGV's tree scores drone actions with its own value change
+                self._vc = vcs[i]
+                self._memo = {}
+
+        plan = self.team.plan(state, rng, before)
+        if vcs:
+            self._vc = np.sum(list(vcs.values()), axis=0)
+        self._memo = {}
+        targets: list[int | None] = []
+        taken: set[int] = set()
+        for u in range(len(state.uav_xy)):
+            cands = self._candidates(state, u, frozenset(taken))
+            target = vote(cands, [v[u] for v in plan.uav_votes])
+            targets.append(target)
+            if target is not None:
+                taken.add(target)
+        return Decision(plan.ugv_routes, targets, time.perf_counter() - t0, self._ap,
+                        info={"value": plan.value, "tree_nodes": plan.tree_nodes})

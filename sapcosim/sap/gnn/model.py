@@ -361,11 +361,18 @@ class LIAPPredictor:
         self.meta = meta
         torch.set_num_threads(1)
 
-    @torch.no_grad()
     def team_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
                           robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
         """``(K,)`` summed predicted ``v_c`` over ``robots`` = ``[(position, goal)]``, metres."""
-        out = np.zeros(graph.n_pbps)
+        total: NDArray[np.float64] = self.robot_value_change(graph, status, robots).sum(0)
+        return total
+
+    @torch.no_grad()
+    def robot_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
+                           robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
+        """``(R, K)`` predicted ``v_c`` of each of ``robots`` = ``[(position, goal)]``, metres
+        (one batched pass; 0 for known PBPs)."""
+        out = np.zeros((len(robots), graph.n_pbps))
         if not robots or not (status == UNKNOWN).any():
             return out
         gt = graph_tensors(graph, status)
@@ -401,9 +408,9 @@ class LIAPPredictor:
         has = gt.road_pbp >= 0
         per = np.zeros((r, graph.n_pbps))
         per[:, gt.road_pbp[has]] = pred[:, has] * gt.scale
-        total: NDArray[np.float64] = _group_max(graph, per).sum(0)
-        total[status != UNKNOWN] = 0.0
-        return total
+        grouped: NDArray[np.float64] = _group_max(graph, per)
+        grouped[:, status != UNKNOWN] = 0.0
+        return grouped
 
 
 def save_weights(model: ValueChangeGNN, path: Path | str, meta: dict[str, Any]) -> None:
