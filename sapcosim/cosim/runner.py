@@ -10,6 +10,8 @@ Run folder (``--out DIR``):
   (PBPs by status, UAV flights), ``replay-fcd.xml`` (the FCD cut into legs SUMO can route: a UGV
   that turned back is a new replay vehicle ``ugv0.1`` after it) and ``gui-settings.xml`` to
   replay the mission in sumo-gui: ``sumo-gui -c DIR/replay.sumocfg``;
+- ``replay.html``: the mission in a web browser, one file that needs no server, no network and
+  no SUMO (:mod:`cosim.replay_page`);
 - ``ATTRIBUTION.txt``: the ODbL notice (and source extract), only for networks imported from
   OpenStreetMap.
 
@@ -39,9 +41,11 @@ from typing import Any
 
 import numpy as np
 
+from sapcosim.cosim.fcd import read_fcd
 from sapcosim.cosim.mission import UGV_TYPE, CosimConfig, CosimEvent, MissionResult
 from sapcosim.cosim.pipeline import Prepared, execute, prepare_run
 from sapcosim.cosim.replay_fcd import split_legs
+from sapcosim.cosim.replay_page import write_replay_page
 from sapcosim.cosim.rows import result_row
 from sapcosim.cosim.trajectory_plot import trajectory_png
 from sapcosim.networks.sumo_net import NetGraph, read_net
@@ -242,7 +246,8 @@ def mission_summary(spec: MissionSpec, prep: Prepared, res: MissionResult) -> di
 
 def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResult,
                   summary: dict[str, Any]) -> None:
-    """``events.csv``, ``summary.json``, ``trajectory.png`` and the sumo-gui replay files."""
+    """``events.csv``, ``summary.json``, ``trajectory.png``, the sumo-gui replay files and
+    ``replay.html``."""
     with (out / "events.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=EVENT_COLUMNS, lineterminator="\n")
         w.writeheader()
@@ -251,10 +256,18 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
     (out / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
     title = (f"{spec.planner} on {Path(spec.net).name}: cost {res.cost:.0f} m, "
              f"{res.mission_time_s:.0f} s, {res.decisions} decisions")
+    attribution, water = _attribution(Path(spec.net)), read_water(Path(spec.net))
     trajectory_png(prep.net, res.ugv_tracks, res.uav_tracks, res.pbp_status, prep.team,
-                   out / "trajectory.png", title, attribution=_attribution(Path(spec.net)),
-                   water=read_water(Path(spec.net)))
+                   out / "trajectory.png", title, attribution=attribution, water=water)
     write_replay(out, prep.net, res, spec.cosim.step_length_s)
+    fcd = out / "fcd.xml"
+    write_replay_page(out / REPLAY_PAGE, prep.net, res, summary, prep.team,
+                      read_fcd(fcd) if fcd.is_file() else {}, spec.cosim.step_length_s, title,
+                      water, attribution)
+
+
+#: the run folder's page for a web browser (:mod:`cosim.replay_page`)
+REPLAY_PAGE = "replay.html"
 
 
 OSM_ATTRIBUTION = "© OpenStreetMap contributors"

@@ -93,6 +93,7 @@ class Mission:
         self.events: list[CosimEvent] = []
         self.t = 0.0
         self.blocked_found: list[str] = []
+        self.cost_tracks: list[list[tuple[float, float]]] = [[(0.0, 0.0)] for _ in self.ugvs]
         self.observations = 0
         self.plan_times: list[float] = []
         self.ap_times: list[float] = []
@@ -214,6 +215,7 @@ class Mission:
             new_event = self._observe_ugvs(dt)
             new_event = self._observe_uavs(dt) or new_event
             new_event = self.control.retry_turns(self.ugvs) or new_event
+            self._record_costs()
             moved = sum(u.cost for u in self.ugvs)
             if moved > last_moved + 1e-6 or new_event:
                 last_moved, last_move_t = moved, self.t
@@ -255,7 +257,16 @@ class Mission:
             ugv_collisions=self.safety.ugv_collisions,
             emergency_braking=self.safety.emergency_braking,
             background_removed=self.background_removed,
+            cost_tracks=self.cost_tracks,
         )
+
+    def _record_costs(self) -> None:
+        """Add ``(time_s, cost_m)`` to each UGV's cost track where its cost changed (the
+        replay page's running cost)."""
+        for u, track in zip(self.ugvs, self.cost_tracks, strict=True):
+            cost = u.cost
+            if abs(cost - track[-1][1]) > 1e-6:
+                track.append((self.t, cost))
 
     # ------------------------------------------------------------------ observations
 

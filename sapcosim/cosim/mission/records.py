@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 
 class MissionError(RuntimeError):
@@ -48,6 +48,8 @@ class MissionResult:
     ugv_collisions: int = 0  # collisions with a UGV as collider or victim
     emergency_braking: int = 0  # UGV emergency-braking episodes
     background_removed: int = 0  # background vehicles that gave up in a jam (removed by SUMO)
+    # per UGV, its travel cost so far (m) at the steps where it changed: (time_s, cost_m)
+    cost_tracks: list[list[tuple[float, float]]] = field(default_factory=list)
 
     @property
     def cost(self) -> float:
