@@ -18,6 +18,10 @@ refused naming the differing keys (grow a study with more seeds, planners, teams
 modes; change the others in a new folder).  Lines of ``results.csv`` that cannot be read (cut
 short, a second header, wrong field count, a non-numeric cost) are skipped and reported; a batch
 moves them to ``results.damaged.csv`` before it appends.
+
+With ``keep_runs = true`` each SUMO run the batch runs is also written as a ``cosim run`` folder,
+``DIR/runs/<env>-<planner>-<UGVs>x<UAVs>-r<rollouts>-s<seed>/`` (the same mission: its
+``replay.html`` is linked from the batch's ``index.html``); runs done before keep no folder.
 """
 
 from __future__ import annotations
@@ -51,6 +55,7 @@ from sapcosim.cosim.results import (
     write_atomic,
 )
 from sapcosim.cosim.rows import csv_row, is_fault, result_row
+from sapcosim.cosim.runner import MissionSpec, run_mission
 from sapcosim.networks.generators import generate
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_net
@@ -130,14 +135,21 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     listed = scn.uavs if scn is not None and ng is None else []
     prep = prepare_run(graph, team, task["planner"], uavs, seed, 0, listed, ng)
     speeds = Speeds(uav_ratio=float(task["uav_speed_ratio"]))  # (at the planners' scale)
-    cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds)
-    planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
-                           world=prep.world)
-    rng = np.random.default_rng([seed, 0, 1])
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
-    row = csv_row(result_row(execute(prep, planner, rng, speeds, cosim, seed)))
+    if cosim is not None and task.get("keep_run"):
+        # the same mission (planner, settings, generators) written as a `cosim run` folder
+        spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
+                           rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim)
+        outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
+    else:
+        cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds)
+        planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
+                               world=prep.world)
+        rng = np.random.default_rng([seed, 0, 1])
+        outcome = execute(prep, planner, rng, speeds, cosim, seed)
+    row = csv_row(result_row(outcome))
     del row["blocked_found"]  # (results.csv keeps its columns)
     return row
 

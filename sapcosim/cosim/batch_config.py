@@ -10,6 +10,7 @@ Config (TOML)::
     modes = ["graph"]            # "graph" (graph simulator) and/or "sumo" (co-simulation)
     top_k = 1
     uav_speed_ratio = 3.0
+    keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -38,7 +39,7 @@ from sapcosim.sap.registry import NO_UAV, PLANNERS
 from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
-        "uav_speed_ratio", "environments"}
+        "uav_speed_ratio", "environments", "keep_runs"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -72,6 +73,7 @@ class BatchConfig:
     top_k: int
     speeds: Speeds
     environments: list[Env]
+    keep_runs: bool = False  # each SUMO run writes its run folder into DIR/runs/ (replay.html...)
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -162,8 +164,20 @@ def load_config(path: str | Path) -> BatchConfig:
         check_name(name, "config: 'name'")
     except ValueError as exc:
         raise ConfigError(str(exc)) from None
+    keep = raw.get("keep_runs", False)
+    if not isinstance(keep, bool):
+        raise ConfigError("config: 'keep_runs' must be true or false")
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
-                       Speeds(uav_ratio=float(ratio)), envs)
+                       Speeds(uav_ratio=float(ratio)), envs, keep)
+
+
+#: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
+KEPT_RUNS = "runs"
+
+
+def kept_run_name(env: str, planner: str, ugvs: int, uavs: int, rollouts: int, seed: int) -> str:
+    """The folder name of a kept SUMO run (one safe path component: labels and planners are)."""
+    return f"{env}-{planner}-{ugvs}x{uavs}-r{rollouts}-s{seed}"
 
 
 def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
@@ -185,12 +199,16 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                             if key in seen:
                                 continue
                             seen.add(key)
+                            keep = ""
+                            if cfg.keep_runs and mode == "sumo":
+                                keep = str(out / KEPT_RUNS / kept_run_name(
+                                    env.label, planner, ugvs, m, rollouts, seed))
                             runs.append({"env": env.label, "mode": mode, "planner": planner,
                                          "ugvs": ugvs, "uavs": m, "rollouts": rollouts,
                                          "seed": seed, "env_kind": kind, "env_value": value,
                                          "top_k": cfg.top_k,
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
-                                         "cache": str(out / "nets")})
+                                         "cache": str(out / "nets"), "keep_run": keep})
     return runs
 
 

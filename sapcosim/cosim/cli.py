@@ -24,6 +24,7 @@ from tqdm import tqdm
 
 from sapcosim.cosim.batch import run_batch
 from sapcosim.cosim.batch_config import load_config
+from sapcosim.cosim.index_page import INDEX_PAGE
 from sapcosim.cosim.maps import hazard_maps
 from sapcosim.cosim.mission import CosimConfig
 from sapcosim.cosim.pipeline import execute, prepare_run
@@ -31,7 +32,14 @@ from sapcosim.cosim.report import build_report
 from sapcosim.cosim.rows import RESULT_COLUMNS, csv_row, result_row
 from sapcosim.cosim.run_config import configuration_option
 from sapcosim.cosim.run_config import save_configuration as save_configuration_file
-from sapcosim.cosim.runner import MissionSpec, format_event, is_run_folder, prepare, run_mission
+from sapcosim.cosim.runner import (
+    REPLAY_PAGE,
+    MissionSpec,
+    format_event,
+    is_run_folder,
+    prepare,
+    run_mission,
+)
 from sapcosim.networks.generators import ENVIRONMENTS, generate
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import NetGraph, bundled_net
@@ -360,6 +368,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                f"{summary['mission_time_s']:.1f} s, {summary['decisions']} decisions, plan "
                f"{summary['plan_time_total_s']:.2f} s, wall {summary['wall_s']:.2f} s, "
                f"{summary['blocked_found']} blocked found -> {out_dir}")
+    click.echo(f"replay in a web browser: open {(out_dir / REPLAY_PAGE).resolve()}")
     if not res.reached:
         raise click.exceptions.Exit(1)
 
@@ -433,11 +442,12 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
                              only_planners=only, retry_errors=not no_retry_errors, force=force)
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
+        maps = hazard_maps(cfg, out_dir)  # (before the report: its index.html shows them)
         summary = build_report(out_dir)
-        maps = hazard_maps(cfg, out_dir)
         msg += f"; {len(summary)} cells in summary.csv, table.md"
         if maps:
             msg += f", {len(maps)} hazard map{'s' if len(maps) > 1 else ''}"
+        msg += f"; open {(out_dir / INDEX_PAGE).resolve()}"
     click.echo(msg)
 
 
@@ -446,7 +456,8 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
 def report_cmd(batch_dir: str) -> None:
     """Rebuild summary.csv, table.md and the plots of a batch folder from its results.csv."""
     summary = build_report(batch_dir)
-    click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots")
+    click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots; "
+               f"open {(Path(batch_dir) / INDEX_PAGE).resolve()}")
 
 
 def _one_line(text: str) -> str:

@@ -15,7 +15,10 @@
   with its CI per environment and team, the clairvoyant bound as a dashed line, the paper's
   Table 1 value as a diamond; ``distance_<mode>.png``: mean travel distance by planner, per
   environment and team; ``decision_time_<mode>.png``: mean decision time per planner with its CI
-  (every plot says what its error bars are).
+  (every plot says what its error bars are);
+- ``index.html``: all of it in a web browser, one self-contained file (:mod:`cosim.index_page`):
+  the summary table with the reductions and shares, the plots and hazard maps, links to the
+  replay pages of the SUMO runs the batch kept.
 
 Rows of ``clairvoyant`` (the bound that reads the hidden world) are reported like a planner's, as
 ``clairvoyant (bound)``: its reduction against CTP is the most any scouting could save.
@@ -32,6 +35,7 @@ import matplotlib
 import matplotlib.pyplot as plt
 import pandas as pd
 
+from sapcosim.cosim.index_page import write_index_page
 from sapcosim.cosim.results import parse_results
 from sapcosim.cosim.rows import TRAPPED
 from sapcosim.cosim.shares import bound_shares, shares_md
@@ -382,7 +386,8 @@ def _decision_time_plot(blk: pd.DataFrame, rows: pd.DataFrame | None, mode: str,
 
 
 def build_report(out: str | Path) -> pd.DataFrame:
-    """Rebuild ``summary.csv``, ``table.md`` and the plots of a batch folder from results.csv."""
+    """Rebuild ``summary.csv``, ``table.md``, the plots and ``index.html`` of a batch folder from
+    results.csv."""
     out = Path(out)
     results = out / "results.csv"
     if not results.exists():
@@ -398,9 +403,11 @@ def build_report(out: str | Path) -> pd.DataFrame:
     pairs = [compare(df, a, b) for a, b in DEFAULT_PAIRS if a in planners and b in planners]
     if any(not t.empty for t in pairs):
         (out / "compare.md").write_text(compare_md(pairs))
+    shares = None
     if {"ctp", "clairvoyant"} <= planners:
         shares = bound_shares(df)
         if not shares.empty:
             (out / "shares.md").write_text(shares_md(shares))
     study_plots(summary, out, df)
+    write_index_page(out, summary, shares)
     return summary

@@ -140,13 +140,14 @@
     li.setAttribute("data-pbp", e.pbp);
     li.setAttribute("tabindex", "0");
     var what = e.event.replace("_", " ") + (e.pbp ? " " + e.pbp : "");
-    li.innerHTML = '<span class="time"></span> <span class="robot"></span> ' +
-      '<span class="what"></span> <span class="status"></span>';
+    li.innerHTML = '<span class="time"></span><span class="text"><span class="robot"></span> ' +
+      '<span class="what"></span> <span class="status"></span></span>';
+    var text = li.children[1];
     li.children[0].textContent = fmt(e.t, 2) + " s";
-    li.children[1].textContent = e.robot;
-    li.children[2].textContent = what;
-    li.children[3].textContent = e.status.replace("_", " ");
-    li.children[3].className = "status " + e.status;
+    text.children[0].textContent = e.robot;
+    text.children[1].textContent = what;
+    text.children[2].textContent = e.status.replace("_", " ");
+    text.children[2].className = "status " + e.status;
     li.addEventListener("click", function () { setPlaying(false); setTime(e.t); });
     li.addEventListener("keydown", function (k) {
       if (k.key === "Enter") { setPlaying(false); setTime(e.t); }
