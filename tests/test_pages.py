@@ -310,3 +310,17 @@ def test_keep_runs_must_be_true_or_false(tmp_path: Path,
     assert main(["batch", str(cfg), "--out", str(tmp_path / "b")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "keep_runs" in err[0]
+
+
+def test_browser_tests_skip_without_chromium_but_fail_where_it_is_required(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import tests.browser as browser
+
+    monkeypatch.setattr(browser.shutil, "which", lambda name: None)
+    assert browser.missing_browser()  # (selenium missing, or no Chromium)
+    monkeypatch.delenv(browser.REQUIRE_ENV, raising=False)
+    with pytest.raises(pytest.skip.Exception):
+        browser.require_browser()
+    monkeypatch.setenv(browser.REQUIRE_ENV, "1")
+    with pytest.raises(pytest.fail.Exception, match="SAP_REQUIRE_BROWSER=1 but "):
+        browser.require_browser()

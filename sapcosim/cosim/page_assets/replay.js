@@ -148,14 +148,22 @@
     text.children[1].textContent = what;
     text.children[2].textContent = e.status.replace("_", " ");
     text.children[2].className = "status " + e.status;
-    li.addEventListener("click", function () { setPlaying(false); setTime(e.t); });
-    li.addEventListener("keydown", function (k) {
-      if (k.key === "Enter") { setPlaying(false); setTime(e.t); }
-    });
+    li.addEventListener("click", function () { jumpTo(li, e.t); });
+    li.addEventListener("keydown", function (k) { if (k.key === "Enter") { jumpTo(li, e.t); } });
     eventList.appendChild(li);
     return li;
   });
   var pastEvents = 0;
+  var selected = null;
+
+  // an event clicked: the slider goes to its time, the event is marked
+  function jumpTo(li, t) {
+    setPlaying(false);
+    if (selected) { selected.classList.remove("selected"); }
+    selected = li;
+    li.classList.add("selected");
+    setTime(t);
+  }
 
   function markEvents(t) {
     var n = before(eventTimes, t) + 1;
