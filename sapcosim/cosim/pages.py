@@ -15,12 +15,13 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-_ASSETS = "sapcosim.cosim.page_assets"
+#: the assets' folder inside the package (shipped as package data)
+_ASSETS = "page_assets"
 
 
 def asset(name: str) -> str:
     """The text of a page asset (``replay.js``, ``replay.css``, ``index.css``...)."""
-    return resources.files(_ASSETS).joinpath(name).read_text(encoding="utf-8")
+    return resources.files("sapcosim.cosim").joinpath(_ASSETS, name).read_text(encoding="utf-8")
 
 
 def finite(obj: Any) -> Any:

@@ -330,5 +330,9 @@
   window.replay = { setTime: setTime, time: function () { return now; },
                     play: function () { setPlaying(true); },
                     pause: function () { setPlaying(false); } };
+  window.replayReadyMs = performance.now();  // (ms since the navigation started)
+  window.requestAnimationFrame(function () {  // (the next frame: the first one drawn)
+    window.requestAnimationFrame(function () { window.replayDrawnMs = performance.now(); });
+  });
   window.replayReady = true;
 }());
