@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import base64
 import csv
+import gzip
 import json
 import math
 import re
@@ -17,6 +18,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+import sapcosim.cosim.runner as runner
 from sapcosim.cosim.batch import run_batch
 from sapcosim.cosim.cli import main
 from sapcosim.cosim.fcd import read_fcd
@@ -190,6 +192,27 @@ def test_an_osm_district_page_shows_its_water_and_the_attribution(
     assert "Map data © OpenStreetMap contributors, ODbL" in html
     water = re.search(r'<path id="water" d="([^"]*)"', html)
     assert water and len(water.group(1)) > 100
+
+
+def test_a_gzipped_osm_network_edited_after_its_import_is_attributed(
+        imported_district: Path, tmp_path: Path) -> None:
+    """SUMO's published OSM scenarios (the shared Brunswick network) are gzipped, edited by
+    netedit (no ``<osm-files>``), their first OSM road type megabytes into the file."""
+    text = (imported_district / "district.net.xml").read_text(encoding="utf-8")
+    head, body = text.split("\n", 1)  # (a long comment after the XML declaration, no type table)
+    text = head + "\n<!-- " + "x" * 300_000 + " -->\n" + body.replace('id="highway.', 'id="road.')
+    assert "osm-files" not in text and text.index('highway.') > 300_000
+    net = tmp_path / "city.net.xml.gz"
+    with gzip.open(net, "wt", encoding="utf-8") as fh:
+        fh.write(text)
+    assert runner._osm_origin(net) == ""
+    assert runner._attribution(net) == "© OpenStreetMap contributors"
+    plain = tmp_path / "plain.net.xml.gz"
+    with gzip.open(plain, "wt", encoding="utf-8") as fh:
+        fh.write(text.replace('type="highway.', 'type="road.'))
+    assert runner._osm_origin(plain) is None
+    (tmp_path / "broken.net.xml.gz").write_bytes(b"\x1f\x8b not gzip")
+    assert runner._osm_origin(tmp_path / "broken.net.xml.gz") is None
 
 
 def test_a_bundled_network_page_has_no_attribution_and_no_water(run: dict[str, Any]) -> None:

@@ -197,10 +197,13 @@ def replay_html(ng: NetGraph, res: MissionResult, summary: dict[str, Any],
     body = f"""<header><h1>{esc(title)}</h1></header>
 <main>
 <section id="mapbox">
+<svg id="ground" xmlns="http://www.w3.org/2000/svg" viewBox="{view}"
+ preserveAspectRatio="xMidYMid meet" aria-hidden="true">
+<g transform="scale(0.1,-0.1)"><path id="water" d="{water_d}"/><path id="roads" d="{roads_d}"/></g>
+</svg>
 <svg id="map" xmlns="http://www.w3.org/2000/svg" viewBox="{view}" data-view="{view}"
  preserveAspectRatio="xMidYMid meet">
 <g id="world" transform="scale(1,-1)">
-<g transform="scale(0.1)"><path id="water" d="{water_d}"/><path id="roads" d="{roads_d}"/></g>
 <g id="trails"></g><g id="marks"></g><g id="pbps"></g><g id="robots"></g>
 </g>
 </svg>

@@ -27,6 +27,7 @@ from __future__ import annotations
 import atexit
 import contextlib
 import csv
+import gzip
 import importlib.metadata as md
 import json
 import math
@@ -35,6 +36,7 @@ import shlex
 import shutil
 import tempfile
 import xml.etree.ElementTree as ET
+import zlib
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -302,14 +304,30 @@ def _osm_origin(net: Path) -> str | None:
         found = re.search(r"^Source: (.+)$", note, re.MULTILINE)
         return found.group(1).strip() if found else ""
     try:
-        with net.open("r", encoding="utf-8", errors="replace") as fh:
-            head = fh.read(1 << 16)
-    except OSError:
+        return _osm_in_net(net)
+    except (OSError, EOFError, zlib.error):
         return None
-    found = _OSM_FILES.search(head)
-    if found:
-        return ", ".join(Path(f).name for f in found.group(1).split(",") if f.strip())
-    return "" if 'id="highway.' in head or 'type="highway.' in head else None
+
+
+def _osm_in_net(net: Path) -> str | None:
+    """:func:`_osm_origin`'s evidence in the network file itself (gzipped or not): netconvert's
+    ``<osm-files>`` in its header, else an OSM road type anywhere in it (a network edited after
+    its import, e.g. SUMO's published scenarios, has them far down the file)."""
+    with net.open("rb") as raw:
+        gz = raw.read(2) == b"\x1f\x8b"
+    opener: Any = gzip.open if gz else open
+    with opener(net, "rt", encoding="utf-8", errors="replace") as fh:
+        text = fh.read(1 << 16)
+        found = _OSM_FILES.search(text)
+        if found:
+            return ", ".join(Path(f).name for f in found.group(1).split(",") if f.strip())
+        while text:
+            if 'id="highway.' in text or 'type="highway.' in text:
+                return ""
+            text = text[-32:] + fh.read(1 << 20)  # (a match across two reads is kept)
+            if len(text) <= 32:
+                break
+    return None
 
 
 def _attribution(net: Path) -> str:

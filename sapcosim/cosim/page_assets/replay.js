@@ -285,8 +285,12 @@
     scaleLabel.textContent = length >= 1000 ? length / 1000 + " km" : length + " m";
   }
 
+  var ground = document.getElementById("ground");
+
   function setView(x, y, w, h) {
-    svg.setAttribute("viewBox", [x, y, w, h].map(function (v) { return fmt(v, 2); }).join(" "));
+    var box = [x, y, w, h].map(function (v) { return fmt(v, 2); }).join(" ");
+    svg.setAttribute("viewBox", box);
+    ground.setAttribute("viewBox", box);
     resize();
   }
 
