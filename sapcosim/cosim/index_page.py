@@ -104,7 +104,8 @@ def summary_table(summary: pd.DataFrame, shares: pd.DataFrame | None) -> str:
             f"<td>{_num(r.plan_time_mean_s, 3)}</td><td>{_num(r.ap_time_mean_s, 4)}</td>"
             f"<td>{_num(r.decisions_mean, 1)}</td><td>{_num(100 * float(r.reached_rate), 0)}%</td>"
             f"<td>{esc(r.errors)}</td></tr>")
-    return f'<table id="summary"><thead>{head}</thead><tbody>{"".join(rows)}</tbody></table>'
+    return (f'<div class="scroll"><table id="summary"><thead>{head}</thead>'
+            f'<tbody>{"".join(rows)}</tbody></table></div>')
 
 
 def kept_runs(out: Path) -> list[tuple[str, dict[str, Any]]]:

@@ -11,7 +11,10 @@ so is the mission's data (JSON in ``<script type="application/json" id="replay-d
   status;
 - the events, each UGV's running cost (m), the mission's ``summary.json``.
 
-The page moves the robots along their trajectories with a time slider (play, pause, speed), lists
+The map is three SVG layers with one viewBox: the roads and water (``#ground``), what changes
+seldom (``#plan``: the whole trajectories, starts and goals, the PBPs) and what moves (``#map``:
+the robots and the part of each trajectory already driven), so that playing repaints only the
+last.  The page moves the robots along their trajectories with a time slider (play, pause, speed), lists
 the events (a click moves the slider to the event's time), colours each PBP by its status known at
 the slider's time (unknown ones by p) and shows the running cost per UGV and the summary.  The DOM
 is readable by tests: robots are ``<circle class="robot" data-id data-x data-y>`` (network
@@ -201,11 +204,13 @@ def replay_html(ng: NetGraph, res: MissionResult, summary: dict[str, Any],
  preserveAspectRatio="xMidYMid meet" aria-hidden="true">
 <g transform="scale(0.1,-0.1)"><path id="water" d="{water_d}"/><path id="roads" d="{roads_d}"/></g>
 </svg>
+<svg id="plan" xmlns="http://www.w3.org/2000/svg" viewBox="{view}"
+ preserveAspectRatio="xMidYMid meet">
+<g transform="scale(1,-1)"><g id="trails"></g><g id="marks"></g><g id="pbps"></g></g>
+</svg>
 <svg id="map" xmlns="http://www.w3.org/2000/svg" viewBox="{view}" data-view="{view}"
  preserveAspectRatio="xMidYMid meet">
-<g id="world" transform="scale(1,-1)">
-<g id="trails"></g><g id="marks"></g><g id="pbps"></g><g id="robots"></g>
-</g>
+<g id="world" transform="scale(1,-1)"><g id="progress"></g><g id="robots"></g></g>
 </svg>
 <div id="scalebar"><div id="scalebar-bar"></div><span id="scalebar-label"></span></div>
 {note}

@@ -52,6 +52,7 @@
 
   // ------------------------------------------------------------------ robots and their trails
   var trails = document.getElementById("trails");
+  var progress = document.getElementById("progress");
   var robotLayer = document.getElementById("robots");
   var marks = document.getElementById("marks");
   var legend = document.getElementById("robot-legend");
@@ -67,7 +68,7 @@
     var path = make("polyline", { points: points, class: "trail " + r.kind,
                                   stroke: r.color }, trails);
     var done = make("polyline", { points: points, class: "trail-done " + r.kind,
-                                  stroke: r.color, "data-id": r.id }, trails);
+                                  stroke: r.color, "data-id": r.id }, progress);
     if (r.start) {
       markNodes.push(make("path", { d: "M-0.7,-0.7H0.7V0.7H-0.7Z", class: "start",
                                      fill: r.color, "data-x": r.start[0], "data-y": r.start[1] },
@@ -285,12 +286,12 @@
     scaleLabel.textContent = length >= 1000 ? length / 1000 + " km" : length + " m";
   }
 
-  var ground = document.getElementById("ground");
+  var layers = [document.getElementById("ground"), document.getElementById("plan"), svg];
+  var mapbox = document.getElementById("mapbox");
 
   function setView(x, y, w, h) {
     var box = [x, y, w, h].map(function (v) { return fmt(v, 2); }).join(" ");
-    svg.setAttribute("viewBox", box);
-    ground.setAttribute("viewBox", box);
+    layers.forEach(function (layer) { layer.setAttribute("viewBox", box); });
     resize();
   }
 
@@ -301,7 +302,8 @@
     return pt.matrixTransform(svg.getScreenCTM().inverse());
   }
 
-  svg.addEventListener("wheel", function (e) {
+  // (the layer on top lets the pointer through: PBPs show their titles; the box pans and zooms)
+  mapbox.addEventListener("wheel", function (e) {
     e.preventDefault();
     var vb = svg.viewBox.baseVal, f = Math.exp(Math.max(Math.min(e.deltaY, 200), -200) * 0.002);
     var p = userPoint(e.clientX, e.clientY);
@@ -309,19 +311,20 @@
   }, { passive: false });
 
   var drag = null;
-  svg.addEventListener("pointerdown", function (e) {
+  mapbox.addEventListener("pointerdown", function (e) {
+    if (e.target.closest && e.target.closest("button")) { return; }
     var vb = svg.viewBox.baseVal;
     drag = { x: e.clientX, y: e.clientY, vx: vb.x, vy: vb.y };
-    svg.setPointerCapture(e.pointerId);
+    mapbox.setPointerCapture(e.pointerId);
   });
-  svg.addEventListener("pointermove", function (e) {
+  mapbox.addEventListener("pointermove", function (e) {
     if (!drag) { return; }
     var vb = svg.viewBox.baseVal, s = pxPerMetre();
     setView(drag.vx - (e.clientX - drag.x) / s, drag.vy - (e.clientY - drag.y) / s,
             vb.width, vb.height);
   });
-  svg.addEventListener("pointerup", function () { drag = null; });
-  svg.addEventListener("pointercancel", function () { drag = null; });
+  mapbox.addEventListener("pointerup", function () { drag = null; });
+  mapbox.addEventListener("pointercancel", function () { drag = null; });
   document.getElementById("fit").addEventListener("click", function () {
     var v = svg.getAttribute("data-view").split(" ").map(Number);
     setView(v[0], v[1], v[2], v[3]);
