@@ -11,6 +11,9 @@
 - :mod:`cosim.pool`: the process pool of the batch (Ray where a study outgrows one machine);
 - :mod:`cosim.report`: ``cosim report``: tables and plots of a batch;
 - :mod:`cosim.trajectory_plot`: the figure of one mission;
+- :mod:`cosim.replay_page`, :mod:`cosim.index_page`: ``replay.html`` of a run folder and
+  ``index.html`` of a batch, self-contained browser pages (:mod:`cosim.pages`: what they share;
+  :mod:`cosim.page_geometry`: their simplified geometry; :mod:`cosim.fcd`: SUMO's FCD read);
 - :mod:`cosim.uav`: UAV flight kinematics of the co-simulation;
 - :mod:`cosim.gnn_pipeline`: ``cosim train-gnn``: the GNN's data and training.
 """
