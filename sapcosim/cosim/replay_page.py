@@ -121,12 +121,12 @@ def replay_data(ng: NetGraph, res: MissionResult, summary: dict[str, Any],
     pbps = []
     for k in range(g.n_pbps):
         name = ng.roads[g.road_of_pbp[k]].fwd
-        t_obs, status, robot = first_seen.get(name, (None, res.pbp_status.get(name, "unknown"), ""))
+        t_obs, status, robot = first_seen.get(name, (None, "unknown", ""))  # (never observed)
         p = float(g.pbp_p[k])
         x, y = g.xy[g.n_vertices + k]
         pbps.append({"id": name, "x": round(float(x), 1), "y": round(float(y), 1),
-                     "p": round(p, 4), "t": t_obs, "status": status if t_obs is not None
-                     else "unknown", "by": robot, "color": p_color(p)})
+                     "p": round(p, 4), "t": t_obs, "status": status, "by": robot,
+                     "color": p_color(p)})
     robots: list[dict[str, Any]] = []
     for i, (start, goal) in enumerate(team):
         vid = f"ugv{i}"
