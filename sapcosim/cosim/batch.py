@@ -135,16 +135,18 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     listed = scn.uavs if scn is not None and ng is None else []
     prep = prepare_run(graph, team, task["planner"], uavs, seed, 0, listed, ng)
     speeds = Speeds(uav_ratio=float(task["uav_speed_ratio"]))  # (at the planners' scale)
+    team_planning = str(task.get("team_planning", "decoupled"))
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
     if cosim is not None and task.get("keep_run"):
         # the same mission (planner, settings, generators) written as a `cosim run` folder
         spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
-                           rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim)
+                           rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim,
+                           team_planning=team_planning)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
-        cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds)
+        cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning)
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -175,12 +177,17 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                                   f"hazard rules {HAZARD_RULES}")
             elif e.kind == "osm":
                 envs[e.label] += f"; hazard rules {HAZARD_RULES}"
-    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio, "environments": envs}
+    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
+            "team_planning": cfg.team_planning, "environments": envs}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
     out = [f"{k} ({old.get(k)!r} -> {new.get(k)!r})" for k in ("top_k", "uav_speed_ratio")
            if old.get(k) != new.get(k)]
+    # a folder from before team_planning was planned by the joint tree
+    team_old, team_new = old.get("team_planning", "joint"), new.get("team_planning", "joint")
+    if team_old != team_new:
+        out.append(f"team_planning ({team_old!r} -> {team_new!r})")
     o_env, n_env = old.get("environments", {}), new.get("environments", {})
     for label in sorted(set(o_env) & set(n_env)):
         if o_env[label] != n_env[label]:

@@ -11,6 +11,7 @@ Config (TOML)::
     top_k = 1
     uav_speed_ratio = 3.0
     keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
+    team_planning = "decoupled"  # or "joint": the paper's one tree over the team's joint actions
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -35,11 +36,12 @@ from sapcosim.networks.generators import ENVIRONMENTS
 from sapcosim.sap.documents import check_keys, read_document
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.folders import check_name
+from sapcosim.sap.mcts import TEAM_MODES
 from sapcosim.sap.registry import NO_UAV, PLANNERS
 from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
-        "uav_speed_ratio", "environments", "keep_runs"}
+        "uav_speed_ratio", "environments", "keep_runs", "team_planning"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -74,6 +76,8 @@ class BatchConfig:
     speeds: Speeds
     environments: list[Env]
     keep_runs: bool = False  # each SUMO run writes its run folder into DIR/runs/ (replay.html...)
+    #: how the planners search for a team of several UGVs (:attr:`sap.mcts.MCTSConfig.team`)
+    team_planning: str = "decoupled"
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -167,8 +171,12 @@ def load_config(path: str | Path) -> BatchConfig:
     keep = raw.get("keep_runs", False)
     if not isinstance(keep, bool):
         raise ConfigError("config: 'keep_runs' must be true or false")
+    team = raw.get("team_planning", "decoupled")
+    if team not in TEAM_MODES:
+        raise ConfigError(f"config: 'team_planning' must be one of "
+                          f"{', '.join(repr(m) for m in TEAM_MODES)}")
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
-                       Speeds(uav_ratio=float(ratio)), envs, keep)
+                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team))
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -207,6 +215,7 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "ugvs": ugvs, "uavs": m, "rollouts": rollouts,
                                          "seed": seed, "env_kind": kind, "env_value": value,
                                          "top_k": cfg.top_k,
+                                         "team_planning": cfg.team_planning,
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

@@ -48,7 +48,7 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.mcts import TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import PLANNERS, make_planner
 from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
@@ -147,17 +147,21 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True,
               help="UCB constant as a fraction of the root cost-to-go.")
+@click.option("--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
+              show_default=True,
+              help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
+                   "over the team's joint actions (joint).")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
-            out: str) -> None:
+            team_planning: str, out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
-                     speeds=speeds)
+                     speeds=speeds, team=team_planning)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool))
@@ -167,6 +171,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     config = {"command": "sim", "scenario": scn.to_dict(), "planner": planner, "trials": trials,
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
+              "team_planning": team_planning,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     out_path.with_suffix(".config.json").write_text(json.dumps(config, indent=1) + "\n")
     costs: list[float] = []
@@ -284,6 +289,10 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True)
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True)
+@click.option("--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
+              show_default=True,
+              help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
+                   "over the team's joint actions (joint).")
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed / UGV maximum speed.")
 @click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
@@ -314,7 +323,7 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
               help="Also log the diagnostics: SUMO's command line, each decision's time.")
 def run_cmd(save_configuration: str | None, net: str | None, env: str | None, planner: str,
             ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
-            rollouts: int, top_k: int, max_depth: int, exploration: float,
+            rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
             uav_speed_ratio: float, ugv_speed: float, step_length: float,
             background_vehicles: int, out: str | None, force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
@@ -347,7 +356,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             route_files=tuple(str(Path(rf).resolve()) for rf in routes),
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
-                       max_depth, exploration, cosim_cfg, hazard)
+                       max_depth, exploration, cosim_cfg, hazard, team_planning)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

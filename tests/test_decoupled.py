@@ -1,0 +1,120 @@
+"""Decoupled team planning (sap.decoupled): one tree per UGV, the UAVs' root targets for the team,
+and the paper's joint tree kept as ``MCTSConfig(team="joint")``."""
+
+import numpy as np
+import pytest
+
+from sapcosim.cosim.batch import _differences
+from sapcosim.cosim.batch_config import ConfigError, load_config
+from sapcosim.networks.generators import generate
+from sapcosim.sap.belief import initial_state
+from sapcosim.sap.decoupled import sub_state, vote
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
+from sapcosim.sap.planners import CTPPlanner, SAPPlanner
+from sapcosim.sap.pruning import flight_distance, iap_scores, team_value_change, top_k
+from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.worlds import trial_world
+
+
+def _two_choices():
+    """Two UGVs, each between an uncertain short road and a certain detour: UGV 0's short road
+    (10 m) is almost surely open (p 0.05) beside a 40 m detour, UGV 1's (10 m) almost surely
+    blocked (p 0.95) beside a 12 m detour."""
+    nodes = [{"id": k, "x": x, "y": y} for k, x, y in
+             (("s0", 0, 0), ("g0", 10, 0), ("m0", 5, -15),
+              ("s1", 0, 100), ("g1", 10, 100), ("m1", 5, 103))]
+    edges = [{"u": "s0", "v": "g0", "p": 0.05}, {"u": "s0", "v": "m0", "length": 20.0},
+             {"u": "m0", "v": "g0", "length": 20.0},
+             {"u": "s1", "v": "g1", "p": 0.95}, {"u": "s1", "v": "m1", "length": 6.0},
+             {"u": "m1", "v": "g1", "length": 6.0},
+             {"u": "g0", "v": "s1", "length": 100.0}]  # (one connected map)
+    scn = scenario_from_dict({"nodes": nodes, "edges": edges,
+                              "ugvs": [{"start": "s0", "goal": "g0"},
+                                       {"start": "s1", "goal": "g1"}],
+                              "uavs": [{"start": "s0"}]})
+    return scn, build_graph(scn)
+
+
+def test_vote_takes_the_most_chosen_candidate():
+    assert vote([4, 7, 9], [7, 9, 7]) == 7
+    assert vote([4, 7, 9], [9, 7]) == 7  # a tie: the earlier candidate
+    assert vote([4, 7], [None, 3]) == 4  # no tree chose a candidate: the first one
+    assert vote([], [1]) is None
+
+
+def test_sub_state_keeps_one_ugv_and_every_uav():
+    _, g = _two_choices()
+    st = initial_state(g, [(0, 1), (3, 4)], [0, 3])
+    sub = sub_state(st, 1)
+    assert sub.ugv_pos == [st.ugv_pos[1]] and sub.ugv_goal == [4] and sub.ugv_done == [False]
+    assert sub.uav_xy == st.uav_xy and np.array_equal(sub.status, st.status)
+    sub.status[0] = 2
+    assert st.status[0] == 0  # a copy
+
+
+def test_each_ugv_gets_its_own_right_route():
+    scn, g = _two_choices()
+    st = initial_state(g, scn.ugvs, [])
+    dec = CTPPlanner(g, MCTSConfig(rollouts=300)).decide(st, np.random.default_rng(0))
+    n = g.n_vertices
+    # UGV 0 drives towards its short road's PBP; UGV 1 takes its certain detour over m1
+    assert dec.ugv_routes[0][1] >= n
+    assert dec.ugv_routes[1][:2] == [3, 5]
+    assert dec.info["tree_nodes"] > 2 and dec.uav_targets == []
+
+
+def test_the_joint_variant_is_the_papers_single_tree():
+    scn, g = _two_choices()
+    st = initial_state(g, scn.ugvs, [])
+    cfg = MCTSConfig(rollouts=200, team="joint")
+    dec = CTPPlanner(g, cfg).decide(st, np.random.default_rng(3))
+    ref = TeamMCTS(g, cfg).plan(st, np.random.default_rng(3))
+    assert dec.ugv_routes == ref.ugv_routes and dec.info == ref.info
+    with pytest.raises(ValueError, match="team planning"):
+        TeamMCTS(g, MCTSConfig(team="both"))
+
+
+def test_the_uavs_root_target_is_the_teams_iap_top_one():
+    scn = generate("bridges", 4, 2, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    cfg = MCTSConfig(rollouts=150)
+    planner = SAPPlanner(g, cfg, "iap", iap_samples=300)
+    dec = planner.decide(st, np.random.default_rng(11))
+    # the team value change draws the same worlds, UGV by UGV, from the same generator
+    vc = team_value_change(g, st, np.random.default_rng(11), 300, planner.mcts.paths)
+    dist = flight_distance(g, st, 0)
+    expected = top_k(iap_scores(g, st, 0, vc, cfg.speeds.uav_mps, dist), st.status, frozenset(),
+                     1, dist)
+    assert dec.uav_targets == expected and len(expected) == 1
+    assert all(r is not None for r in dec.ugv_routes) and dec.ap_time_s > 0.0
+
+
+def test_a_decoupled_team_mission_arrives_and_repeats():
+    scn = generate("islands", 2, 3, 2)
+    g = build_graph(scn)
+    world = trial_world(g, scn.ugvs, 2, 0)
+    runs = []
+    for _ in range(2):
+        planner = SAPPlanner(g, MCTSConfig(rollouts=60), "dap")
+        res = run_trial(g, planner, world, scn.ugvs, scn.uavs, np.random.default_rng(5))
+        runs.append(res)
+    assert runs[0].reached and runs[0].cost_per_ugv == runs[1].cost_per_ugv
+    assert len(runs[0].cost_per_ugv) == 3
+
+
+def test_batch_team_planning_is_a_checked_setting(tmp_path):
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[2, 1]]\nteam_planning = "joint"\n'
+                        '[[environments]]\nfamily = "bridges"\n')
+    assert load_config(cfg_file).team_planning == "joint"
+    cfg_file.write_text(cfg_file.read_text().replace('"joint"', '"shared"'))
+    with pytest.raises(ConfigError, match="team_planning"):
+        load_config(cfg_file)
+    # a folder from before the setting was planned by the joint tree
+    old = {"top_k": 1, "uav_speed_ratio": 3.0, "environments": {}}
+    new = dict(old, team_planning="decoupled")
+    assert _differences(old, new) == ["team_planning ('joint' -> 'decoupled')"]
+    assert _differences(old, dict(old, team_planning="joint")) == []
