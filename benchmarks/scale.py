@@ -3,6 +3,7 @@
     python benchmarks/scale.py [--cases town400,district,brunswick] [--planners sap-liap,sap-iap,ctp]
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
+                               [--team-planning decoupled|joint]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
@@ -42,7 +43,7 @@ from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.gnn.data import delaunay_graph
 from sapcosim.sap.graph import RoadGraph, build_graph
-from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.mcts import TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import NO_UAV, make_planner
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
@@ -96,16 +97,17 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int]) -> dict[str, Any]:
+def measure(job: tuple[str, str, int, int, str, str, int, str]) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
-    case, planner, rollouts, max_decisions, shared, cache, profile = job
+    case, planner, rollouts, max_decisions, shared, cache, profile, team_planning = job
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
     uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
     world = trial_world(graph, team, 0, 0)
     t0 = time.perf_counter()
-    pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts), world=world)
+    pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts, team=team_planning),
+                      world=world)
     build_s = time.perf_counter() - t0
     prof = cProfile.Profile() if profile else None
     if prof is not None:
@@ -137,8 +139,11 @@ def main() -> None:
     ap.add_argument("--cache", type=Path, default=Path("runs/scale"))
     ap.add_argument("--profile", type=int, default=0, metavar="N",
                     help="print each mission's N costliest functions (cProfile)")
+    ap.add_argument("--team-planning", choices=TEAM_MODES, default="decoupled",
+                    help="one search tree per UGV (decoupled) or the paper's joint tree")
     args = ap.parse_args()
-    jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile)
+    jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
+             args.team_planning)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",

@@ -18,6 +18,7 @@ from sapcosim.sap.gnn.data import (
 )
 from sapcosim.sap.gnn.features import path_features
 from sapcosim.sap.gnn.model import (
+    CITIES_WEIGHTS,
     PAPER_WEIGHTS,
     WEIGHTS,
     WEIGHTS_ENV,
@@ -141,8 +142,10 @@ def test_paper_weights_are_selected_by_the_environment(monkeypatch):
     assert old.model.cfg.features == "paths"
     assert old.meta["examples"] == json.loads(PAPER_WEIGHTS.with_suffix(".json").read_text())[
         "examples"]
+    monkeypatch.setenv(WEIGHTS_ENV, str(CITIES_WEIGHTS))
+    assert LIAPPredictor().model.cfg.features == "cities"  # the district study's weights
     monkeypatch.delenv(WEIGHTS_ENV)
-    assert LIAPPredictor().model.cfg.features == "cities"
+    assert LIAPPredictor().model.cfg.features == "cities2"
 
 
 @pytest.mark.skipif(not WEIGHTS.exists(), reason="no shipped weights")

@@ -66,6 +66,9 @@ WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
 #: the weights SAP-LIAP used before the city-trained ones (``reports/paper_table1`` and
 #: ``reports/liap_vs_iap`` were made with them); select them with ``SAP_LIAP_WEIGHTS``
 PAPER_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_paper.pt"
+#: the weights shipped before those with the cut flags (inputs ``"cities"``): the SAP-LIAP rows of
+#: ``reports/districts`` were made with them
+CITIES_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_cities.pt"
 #: environment variable naming the weights file SAP-LIAP loads when none is given
 WEIGHTS_ENV = "SAP_LIAP_WEIGHTS"
 #: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
