@@ -1,7 +1,7 @@
 """Decision-time benchmark: median wall-clock seconds per decision, one core.
 
     python benchmarks/bench_decision.py [--env random] [--planners ctp] [--rollouts 1000]
-        [--scenarios 5] [--trials 2]
+        [--scenarios 5] [--trials 2] [--ugvs 1] [--uavs 1] [--team-planning decoupled|joint]
 
 Decisions are collected over whole missions (graph simulator) on ``--scenarios`` generated
 environments x ``--trials`` worlds each, so early (large-tree) and late decisions both count.
@@ -22,7 +22,7 @@ import numpy as np  # noqa: E402
 
 from sapcosim.networks.generators import generate  # noqa: E402
 from sapcosim.sap.graph import build_graph  # noqa: E402
-from sapcosim.sap.mcts import MCTSConfig  # noqa: E402
+from sapcosim.sap.mcts import TEAM_MODES, MCTSConfig  # noqa: E402
 from sapcosim.sap.registry import make_planner  # noqa: E402
 from sapcosim.sap.simulator import run_trial  # noqa: E402
 from sapcosim.sap.worlds import trial_world  # noqa: E402
@@ -37,6 +37,8 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=2)
     ap.add_argument("--ugvs", type=int, default=1)
     ap.add_argument("--uavs", type=int, default=1)
+    ap.add_argument("--team-planning", choices=TEAM_MODES, default="decoupled",
+                    help="several UGVs: one tree per UGV (decoupled) or the paper's joint tree")
     args = ap.parse_args()
     with contextlib.suppress(AttributeError, OSError):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
@@ -48,7 +50,8 @@ def main() -> None:
         for s in range(args.scenarios):
             scn = generate(args.env, s, args.ugvs, args.uavs)
             g = build_graph(scn)
-            pl = make_planner(name, g, scn.ugvs, MCTSConfig(rollouts=args.rollouts))
+            pl = make_planner(name, g, scn.ugvs,
+                              MCTSConfig(rollouts=args.rollouts, team=args.team_planning))
             uavs = scn.uavs if name != "ctp" else []
             for t in range(args.trials):
                 res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, t), scn.ugvs, uavs,
@@ -57,7 +60,8 @@ def main() -> None:
                 ap_times += res.ap_times_s
         x = np.asarray(times)
         medians[name] = float(np.median(x))
-        print(f"{name:>10} on {args.env} ({args.ugvs} UGV, {args.uavs} UAV, {args.rollouts} rollouts): "
+        print(f"{name:>10} on {args.env} ({args.ugvs} UGV, {args.uavs} UAV, {args.rollouts} rollouts, "
+              f"{args.team_planning}): "
               f"median {np.median(x):.3f} s, p90 {np.percentile(x, 90):.3f} s, "
               f"mean {x.mean():.3f} s, max {x.max():.3f} s over {x.size} decisions; "
               f"median AP {np.median(ap_times):.4f} s; wall {time.perf_counter() - t0:.1f} s")
