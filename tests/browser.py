@@ -9,10 +9,12 @@ they fail.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import shutil
 import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -49,19 +51,28 @@ def require_browser() -> None:
         pytest.skip(why)
 
 
-def headless_chromium(width: int = 1400, height: int = 900) -> Any:
-    """A new headless Chromium (Selenium ``WebDriver``) with a fresh profile, the browser's
-    console log kept (``driver.get_log("browser")``)."""
+@contextlib.contextmanager
+def chromium(width: int = 1400, height: int = 900) -> Iterator[Any]:
+    """A new headless Chromium (Selenium ``WebDriver``) with a fresh profile in a temporary
+    folder, the browser's console log kept (``driver.get_log("browser")``); on leaving, the
+    browser quits and its profile folder is removed."""
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 
-    options = webdriver.ChromeOptions()
-    options.binary_location = next(p for p in map(shutil.which, BROWSERS) if p)
-    for flag in [*FLAGS, f"--window-size={width},{height}",
-                 f"--user-data-dir={tempfile.mkdtemp(prefix='sap-chromium-')}"]:
-        options.add_argument(flag)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    return webdriver.Chrome(options=options, service=Service(shutil.which("chromedriver")))
+    profile = tempfile.mkdtemp(prefix="sap-chromium-")
+    try:
+        options = webdriver.ChromeOptions()
+        options.binary_location = next(p for p in map(shutil.which, BROWSERS) if p)
+        for flag in [*FLAGS, f"--window-size={width},{height}", f"--user-data-dir={profile}"]:
+            options.add_argument(flag)
+        options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+        driver = webdriver.Chrome(options=options, service=Service(shutil.which("chromedriver")))
+        try:
+            yield driver
+        finally:
+            driver.quit()
+    finally:
+        shutil.rmtree(profile, ignore_errors=True)
 
 
 def open_page(driver: Any, path: Path, ready: str = "window.replayReady === true",

@@ -2,6 +2,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -27,3 +28,32 @@ def imported_district(tmp_path_factory: pytest.TempPathFactory) -> Path:
     out = tmp_path_factory.mktemp("imported") / "district"
     import_osm(OSM_FIXTURE, out)
     return out
+
+
+@pytest.fixture(scope="session")
+def replay_folder(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
+    """:func:`tests.page_runs.replay_run`'s run folder, run once for the session (the page tests
+    of ``test_pages.py`` and ``test_browser.py`` only read it): ``out``, ``res``, ``summary``."""
+    from tests.page_runs import replay_run
+
+    out = tmp_path_factory.mktemp("replay") / "run"
+    res, summary = replay_run(out)
+    return {"out": out, "res": res, "summary": summary}
+
+
+@pytest.fixture(scope="session")
+def osm_replay_folder(imported_district: Path, tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """:func:`tests.page_runs.osm_run`'s run folder on ``imported_district``, run once."""
+    from tests.page_runs import osm_run
+
+    out = tmp_path_factory.mktemp("osm-replay") / "run"
+    osm_run(imported_district / "district.net.xml", out)
+    return out
+
+
+@pytest.fixture(scope="session")
+def kept_batch(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """:data:`tests.page_runs.SUMO_GRID` with ``keep_runs = true``, run and reported once."""
+    from tests.page_runs import sumo_batch
+
+    return sumo_batch(tmp_path_factory.mktemp("kept"), keep=True)

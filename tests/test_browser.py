@@ -1,8 +1,9 @@
 """The pages in a real headless browser (Chromium from the distribution, driven by Selenium).
 
 Skipped without Chromium, chromedriver or selenium; failed instead when ``SAP_REQUIRE_BROWSER=1``
-(``.ci/run`` sets it).  Expected positions come from the run folder's own ``fcd.xml`` at its
-recorded times; everything else from its ``events.csv`` and ``summary.json``.
+(``.ci/run`` sets it).  Expected positions come from the run folder's own ``fcd.xml`` (on the
+mission's clock: one step after its recorded times, see :mod:`cosim.fcd`) and ``events.csv``;
+everything else from its ``events.csv`` and ``summary.json``.
 """
 
 from __future__ import annotations
@@ -20,12 +21,12 @@ import numpy as np
 import pytest
 from matplotlib import image as mpimg
 
-from sapcosim.cosim.batch import run_batch
 from sapcosim.cosim.fcd import read_fcd
+from sapcosim.cosim.mission import MissionResult
 from sapcosim.cosim.replay_page import STATUS_COLORS, p_color
-from sapcosim.cosim.report import build_report
-from tests.browser import console_problems, headless_chromium, open_page, require_browser
-from tests.page_runs import osm_run, replay_run
+from sapcosim.networks.sumo_net import bundled_net, read_net
+from tests.browser import chromium, console_problems, open_page, require_browser
+from tests.page_runs import AT_THE_UGV, INJECTION, STEP_S, edge_pages
 
 #: the page shows every recorded position within this (m): simplification 0.05 m, rounding 0.1 m
 POSITION_TOL_M = 0.15
@@ -34,21 +35,22 @@ POSITION_TOL_M = 0.15
 @pytest.fixture(scope="module")
 def driver() -> Iterator[Any]:
     require_browser()
-    d = headless_chromium()
-    try:
+    with chromium() as d:
         yield d
-    finally:
-        d.quit()
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
-    out = tmp_path_factory.mktemp("browser") / "run"
-    res, summary = replay_run(out)
+def run(replay_folder: dict[str, Any]) -> dict[str, Any]:
+    out = replay_folder["out"]
     with (out / "events.csv").open() as fh:
         events = list(csv.DictReader(fh))
-    return {"out": out, "page": out / "replay.html", "res": res, "summary": summary,
-            "fcd": read_fcd(out / "fcd.xml"), "events": events}
+    return {**replay_folder, "page": out / "replay.html", "fcd": read_fcd(out / "fcd.xml"),
+            "events": events}
+
+
+@pytest.fixture(scope="module")
+def edges(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, MissionResult]]:
+    return edge_pages(tmp_path_factory.mktemp("edges"))
 
 
 @pytest.fixture
@@ -80,7 +82,7 @@ def slider_value(driver: Any) -> float:
 def test_the_replay_page_loads_without_console_errors(driver: Any, run: dict[str, Any]) -> None:
     seconds = open_page(driver, run["page"])
     assert console_problems(driver) == []
-    assert seconds < 3.0
+    assert seconds < 15.0  # (generous for a loaded CI machine: benchmarks/page_size.py times it)
     dots = driver.find_elements("css selector", "circle.robot")
     assert sorted(d.get_attribute("data-id") for d in dots) == ["uav0", "ugv0", "ugv1"]
     pbps = driver.find_elements("css selector", "circle.pbp")
@@ -96,7 +98,7 @@ def test_the_slider_puts_every_robot_where_the_fcd_has_it(page: Any, run: dict[s
     checked = 0
     for vid, points in run["fcd"].items():
         for t, x, y in [*points[:: max(1, len(points) // 12)], points[-1]]:
-            set_time(page, t)
+            set_time(page, t + STEP_S)  # (the FCD's time is the start of the step: see cosim.fcd)
             px, py = robot_at(page, vid)
             assert math.hypot(px - x, py - y) <= POSITION_TOL_M, (vid, t, (px, py), (x, y))
             checked += 1
@@ -124,17 +126,32 @@ def test_clicking_an_event_moves_the_slider_there(page: Any, run: dict[str, Any]
         assert slider_value(page) == pytest.approx(t)
         classes = li.get_attribute("class").split()
         assert "selected" in classes and "past" in classes
-        # the robot is where the FCD has it at that time (a UGV's goal comes after its last
-        # FCD point: SUMO records no vehicle in the step it arrives)
-        at = [(x, y) for ft, x, y in run["fcd"].get(li.get_attribute("data-robot"), [])
-              if ft == pytest.approx(t)]
-        if at:
-            px, py = robot_at(page, li.get_attribute("data-robot"))
+        # the UGV is where the event says it was, as the FCD has it one step earlier (the step
+        # that ended at the event's time); a goal is at its junction, after the last FCD point
+        rid = li.get_attribute("data-robot")
+        e = next(e for e in run["events"] if float(e["time_s"]) == t and e["robot"] == rid
+                 and e["event"] == li.get_attribute("data-event"))
+        if rid.startswith("ugv") and e["event"] in AT_THE_UGV:
+            px, py = robot_at(page, rid)
+            assert math.hypot(px - float(e["x"]), py - float(e["y"])) <= POSITION_TOL_M
+            at = [(x, y) for ft, x, y in run["fcd"][rid] if ft == pytest.approx(t - STEP_S)]
             assert math.hypot(px - at[0][0], py - at[0][1]) <= POSITION_TOL_M
             checked += 1
     assert checked >= 1
     past = [li for li in items if "past" in li.get_attribute("class").split()]
     assert len(past) == len(items)  # at the last event every event has happened
+
+
+def test_every_ugv_event_is_where_the_page_shows_the_ugv(page: Any, run: dict[str, Any]) -> None:
+    checked = set()
+    for e in run["events"]:
+        if e["robot"].startswith("ugv") and e["event"] in AT_THE_UGV:
+            set_time(page, float(e["time_s"]))
+            px, py = robot_at(page, e["robot"])
+            assert math.hypot(px - float(e["x"]), py - float(e["y"])) <= POSITION_TOL_M, e
+            checked.add(e["event"])
+    assert checked == {"observe", "turn_back"}
+    assert console_problems(page) == []
 
 
 def test_pbp_colours_change_when_their_observation_time_passes(page: Any,
@@ -226,11 +243,9 @@ def test_a_screenshot_of_the_map_is_not_blank(page: Any, run: dict[str, Any]) ->
     assert (pixels == 255).all(axis=1).mean() > 0.3  # mostly the white ground
 
 
-def test_an_osm_district_page_shows_its_attribution(driver: Any, imported_district: Path,
-                                                    tmp_path: Path) -> None:
-    out = tmp_path / "osm"
-    osm_run(imported_district / "district.net.xml", out)
-    open_page(driver, out / "replay.html")
+def test_an_osm_district_page_shows_its_attribution(driver: Any,
+                                                    osm_replay_folder: Path) -> None:
+    open_page(driver, osm_replay_folder / "replay.html")
     assert console_problems(driver) == []
     note = driver.find_element("id", "attribution")
     assert note.is_displayed() and note.text == "Map data © OpenStreetMap contributors, ODbL"
@@ -239,14 +254,8 @@ def test_an_osm_district_page_shows_its_attribution(driver: Any, imported_distri
     assert min(box) > 0
 
 
-def test_the_index_page_of_a_batch_links_its_replay_pages(driver: Any, tmp_path: Path) -> None:
-    cfg = tmp_path / "grid.toml"
-    cfg.write_text('name = "seen"\nseeds = 1\nplanners = ["ctp", "sap-dap"]\nteams = [[1, 1]]\n'
-                   'rollouts = 40\nmodes = ["sumo"]\nkeep_runs = true\n'
-                   '[[environments]]\nfamily = "bridges"\n')
-    out = tmp_path / "b"
-    run_batch(cfg, out, workers=1, progress=False)
-    build_report(out)
+def test_the_index_page_of_a_batch_links_its_replay_pages(driver: Any, kept_batch: Path) -> None:
+    out = kept_batch
     open_page(driver, out / "index.html", ready="document.readyState === 'complete'")
     assert console_problems(driver) == []
     assert len(driver.find_elements("css selector", "tr.cell")) == 2
@@ -254,7 +263,7 @@ def test_the_index_page_of_a_batch_links_its_replay_pages(driver: Any, tmp_path:
                                    "function (i) { return [i.complete, i.naturalWidth]; });")
     assert len(images) == 3 and all(done and w > 100 for done, w in images)
     links = driver.find_elements("css selector", "a.replay")
-    assert [a.text for a in links] == ["bridges-ctp-1x0-r40-s0", "bridges-sap-dap-1x1-r40-s0"]
+    assert [a.text for a in links] == ["random-ctp-1x0-r40-s0", "random-sap-dap-1x1-r40-s0"]
     links[1].click()
     deadline = time.perf_counter() + 10
     while not driver.execute_script("return window.replayReady === true;"):
@@ -268,3 +277,85 @@ def test_the_index_page_of_a_batch_links_its_replay_pages(driver: Any, tmp_path:
 def links_text(driver: Any) -> str:
     """The run folder's name of the replay page the browser shows."""
     return str(Path(driver.current_url).parent.name)
+
+
+# ---------------------------------------------------------------------- edge cases
+
+
+@pytest.mark.parametrize("name", ["empty", "injected", "idle", "unplaced"])
+def test_hand_made_edge_case_pages_load_and_play_without_console_errors(
+        driver: Any, edges: dict[str, tuple[Path, MissionResult]], name: str) -> None:
+    page, res = edges[name]
+    open_page(driver, page)
+    assert console_problems(driver) == []
+    t_end = float(driver.find_element("id", "slider").get_attribute("max"))
+    assert t_end == pytest.approx(res.mission_time_s)
+    driver.find_element("css selector", '#speed option[value="50"]').click()
+    play = driver.find_element("id", "play")
+    play.click()
+    deadline = time.perf_counter() + 10  # (50x: every page's mission is over in 0.25 s)
+    while play.text != "play":
+        assert time.perf_counter() < deadline, "playing did not stop at the end"
+        time.sleep(0.02)
+    assert slider_value(driver) == pytest.approx(t_end)
+    costs = driver.find_elements("css selector", "#costs tr[data-id] td.cost")
+    assert [float(c.get_attribute("data-cost")) for c in costs] == pytest.approx(
+        res.cost_per_ugv, abs=0.05)  # (the idle page's ugv0: its final 9 m, not the 5 m recorded)
+    dots = driver.find_elements("css selector", "circle.robot")
+    assert len(dots) == len(res.cost_per_ugv) + len(res.uav_tracks) - (name == "unplaced")
+    pbps = 0 if name == "empty" else read_net(bundled_net("bridges")).graph.n_pbps
+    assert len(driver.find_elements("css selector", "circle.pbp")) == pbps
+    assert (pbps == 0) == (name == "empty")
+    assert len(driver.find_elements("css selector", "li.event")) == len(res.events)
+    assert console_problems(driver) == []
+
+
+def test_the_edge_case_pages_show_what_did_not_happen(
+        driver: Any, edges: dict[str, tuple[Path, MissionResult]]) -> None:
+    open_page(driver, edges["empty"][0])
+    error = driver.find_element("css selector", '#summary tr[data-key="error"] td')
+    assert error.text == "ugv0 left the network before its goal"
+    assert robot_at(driver, "ugv0") == tuple(page_data_of(driver)["robots"][0]["start"])
+    legend = [li.text for li in driver.find_elements("css selector", "#robot-legend li")]
+    assert legend == ["UGV 0 (not in SUMO's FCD: at its start)"]
+    open_page(driver, edges["idle"][0])
+    legend = [li.text for li in driver.find_elements("css selector", "#robot-legend li")]
+    assert legend == ["UGV 0 (from SUMO's FCD)", "UGV 1 (not in SUMO's FCD: at its start)",
+                      "UAV 0 (its flight)", "UAV 1 (did not fly: at its start)"]
+    open_page(driver, edges["unplaced"][0])
+    assert driver.find_element("css selector", '#robot-legend li.unplaced[data-id="uav1"]'
+                               ).text == "UAV 1 (no flight recorded)"
+    assert console_problems(driver) == []
+
+
+def test_text_from_the_run_injects_no_element(
+        driver: Any, edges: dict[str, tuple[Path, MissionResult]]) -> None:
+    open_page(driver, edges["injected"][0])
+    assert console_problems(driver) == []
+    assert driver.execute_script("return document.querySelectorAll('img, b').length;") == 0
+    assert driver.execute_script("return window.sapInjected === undefined;")
+    assert driver.find_element("css selector", "h1").text == INJECTION
+    assert driver.title == INJECTION
+    assert driver.find_element("css selector", '#summary tr[data-key="net"] td').text == INJECTION
+    assert driver.find_element("css selector", '#summary tr[data-key="error"] td'
+                               ).text == INJECTION
+    event = driver.find_element("css selector", "li.event")
+    assert event.get_attribute("data-pbp") == INJECTION
+    assert event.find_element("css selector", ".status").text == INJECTION
+    assert event.find_element("css selector", ".what").text == f"turn back {INJECTION}"
+    assert page_data_of(driver)["summary"]["net"] == INJECTION
+
+
+def page_data_of(driver: Any) -> dict[str, Any]:
+    """The page's data as its script reads it."""
+    data: dict[str, Any] = driver.execute_script(
+        "return JSON.parse(document.getElementById('replay-data').textContent);")
+    return data
+
+
+def test_the_browser_leaves_no_profile_folder_behind() -> None:
+    require_browser()
+    with chromium() as d:
+        profile = Path(d.capabilities["chrome"]["userDataDir"])
+        assert profile.is_dir() and profile.name.startswith("sap-chromium-")
+    assert not profile.exists()

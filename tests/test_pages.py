@@ -12,32 +12,57 @@ import gzip
 import json
 import math
 import re
+from html import escape as html_escape
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import sapcosim.cosim.runner as runner
-from sapcosim.cosim.batch import run_batch
+from sapcosim.cosim.batch_config import expand, load_config
 from sapcosim.cosim.cli import main
 from sapcosim.cosim.fcd import read_fcd
+from sapcosim.cosim.index_page import index_html, summary_table, write_index_page
+from sapcosim.cosim.mission import MissionResult
+from sapcosim.cosim.mission.loop import Mission
+from sapcosim.cosim.mission.records import MissionError
 from sapcosim.cosim.page_geometry import hold_gaps, simplify_line, simplify_track, svg_path
+from sapcosim.cosim.replay_page import STATUS_COLORS, UGV_COLORS, _clip, write_replay_page
 from sapcosim.cosim.report import build_report
 from sapcosim.cosim.results import read_results
+from sapcosim.networks.sumo_net import bundled_net, read_net
 from sapcosim.networks.sumo_tools import NetworkError
-from tests.page_runs import osm_run, page_data, replay_run, robot, value_at
+from tests.page_runs import (
+    AT_THE_UGV,
+    INJECTION,
+    STEP_S,
+    SUMO_GRID,
+    edge_pages,
+    no_pbp_net,
+    page_data,
+    robot,
+    sumo_batch,
+    value_at,
+)
 
 #: the page shows every recorded position within this (m): simplification 0.05 m, rounding 0.1 m
 POSITION_TOL_M = 0.15
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Any]:
-    out = tmp_path_factory.mktemp("pages") / "run"
-    res, summary = replay_run(out)
+def run(replay_folder: dict[str, Any]) -> dict[str, Any]:
+    out = replay_folder["out"]
     html = (out / "replay.html").read_text(encoding="utf-8")
-    return {"out": out, "res": res, "summary": summary, "html": html, "data": page_data(html)}
+    with (out / "events.csv").open() as fh:
+        events = list(csv.DictReader(fh))
+    return {**replay_folder, "html": html, "data": page_data(html), "events": events}
+
+
+@pytest.fixture(scope="module")
+def edges(tmp_path_factory: pytest.TempPathFactory) -> dict[str, tuple[Path, MissionResult]]:
+    return edge_pages(tmp_path_factory.mktemp("edges"))
 
 
 # ---------------------------------------------------------------------- geometry
@@ -131,15 +156,42 @@ def test_every_run_folder_gets_a_self_contained_replay_page(run: dict[str, Any])
     assert len(html.encode()) < 60_000  # the bundled city with two UGVs and a UAV
 
 
-def test_ugvs_follow_the_fcd_at_every_recorded_time(run: dict[str, Any]) -> None:
+def test_ugvs_follow_the_fcd_one_step_later_on_the_mission_clock(run: dict[str, Any]) -> None:
+    """SUMO stamps a step's FCD with the time the step began: the position under ``<timestep
+    time=T>`` is the one the mission read at T + step (its own track says so), and the page
+    shows it there."""
     fcd = read_fcd(run["out"] / "fcd.xml")
     assert sorted(fcd) == ["ugv0", "ugv1"]
-    for vid, points in fcd.items():
+    step = run["data"]["step_s"]
+    assert step == STEP_S
+    for i, (vid, points) in enumerate(sorted(fcd.items())):
         r = robot(run["data"], vid)
         assert len(r["t"]) < len(points)  # simplified (speeding up and braking keep most)
         for t, x, y in points:
+            px, py = value_at(r["t"], r["x"], t + step), value_at(r["t"], r["y"], t + step)
+            assert math.hypot(px - x, py - y) <= POSITION_TOL_M, (vid, t, (px, py), (x, y))
+        own = run["res"].ugv_tracks[i]  # (what the mission read after each step)
+        assert len(own) > 20
+        far = 0
+        for t, x, y in own:
             px, py = value_at(r["t"], r["x"], t), value_at(r["t"], r["y"], t)
             assert math.hypot(px - x, py - y) <= POSITION_TOL_M, (vid, t, (px, py), (x, y))
+            unshifted = [(fx, fy) for ft, fx, fy in points if abs(ft - t) < 1e-6]
+            far += bool(unshifted) and math.hypot(unshifted[0][0] - x, unshifted[0][1] - y) > 1.0
+        assert far > len(own) / 4  # (the FCD at the same time stamp is a step ahead: metres off)
+
+
+def test_each_ugv_event_is_where_the_page_shows_the_ugv(run: dict[str, Any]) -> None:
+    checked = set()
+    for e in run["events"]:
+        if not e["robot"].startswith("ugv") or e["event"] not in AT_THE_UGV:
+            continue
+        r = robot(run["data"], e["robot"])
+        t = float(e["time_s"])
+        px, py = value_at(r["t"], r["x"], t), value_at(r["t"], r["y"], t)
+        assert math.hypot(px - float(e["x"]), py - float(e["y"])) <= POSITION_TOL_M, e
+        checked.add(e["event"])
+    assert checked == {"observe", "turn_back"}
 
 
 def test_the_uav_follows_its_flight_and_pbps_turn_at_their_observation(
@@ -184,9 +236,8 @@ def test_running_cost_grows_to_the_summary_cost(run: dict[str, Any]) -> None:
 
 
 def test_an_osm_district_page_shows_its_water_and_the_attribution(
-        imported_district: Path, tmp_path: Path) -> None:
-    out = tmp_path / "run"
-    osm_run(imported_district / "district.net.xml", out)
+        osm_replay_folder: Path) -> None:
+    out = osm_replay_folder
     html = (out / "replay.html").read_text(encoding="utf-8")
     assert (out / "ATTRIBUTION.txt").is_file()
     assert "Map data © OpenStreetMap contributors, ODbL" in html
@@ -288,32 +339,16 @@ def test_a_report_writes_index_html_with_the_tables_and_plots(
     assert (out / "index.html").read_text(encoding="utf-8") == html
 
 
-SUMO_GRID = """
-name = "kept"
-seeds = 1
-planners = ["ctp", "sap-dap"]
-teams = [[1, 1]]
-rollouts = 40
-modes = ["sumo"]
-{keep}
-[[environments]]
-family = "random"
-"""
-
-
-def test_a_batch_keeps_its_sumo_runs_with_their_replay_pages(tmp_path: Path) -> None:
+def test_a_batch_keeps_its_sumo_runs_with_their_replay_pages(kept_batch: Path,
+                                                            tmp_path: Path) -> None:
+    unkept = sumo_batch(tmp_path, keep=False)
     rows = {}
-    for keep in ("", "keep_runs = true"):
-        cfg = tmp_path / f"grid{len(keep)}.toml"
-        cfg.write_text(SUMO_GRID.format(keep=keep))
-        out = tmp_path / f"b{len(keep)}"
-        run_batch(cfg, out, workers=1, progress=False)
-        build_report(out)
-        rows[bool(keep)] = {(r["planner"], r["seed"]): (r["cost"], r["decisions"], r["reached"])
-                            for r in read_results(out / "results.csv")}
+    for keep, out in ((False, unkept), (True, kept_batch)):
+        rows[keep] = {(r["planner"], r["seed"]): (r["cost"], r["decisions"], r["reached"])
+                      for r in read_results(out / "results.csv")}
     assert rows[True] == rows[False]  # keeping the run changes nothing of it
-    assert not (tmp_path / "b0" / "runs").exists()
-    out = tmp_path / f"b{len('keep_runs = true')}"
+    assert not (unkept / "runs").exists()
+    out = kept_batch
     kept = sorted(p.name for p in (out / "runs").iterdir())
     assert kept == ["random-ctp-1x0-r40-s0", "random-sap-dap-1x1-r40-s0"]
     html = (out / "index.html").read_text(encoding="utf-8")
@@ -347,3 +382,190 @@ def test_browser_tests_skip_without_chromium_but_fail_where_it_is_required(
     monkeypatch.setenv(browser.REQUIRE_ENV, "1")
     with pytest.raises(pytest.fail.Exception, match="SAP_REQUIRE_BROWSER=1 but "):
         browser.require_browser()
+
+
+# ---------------------------------------------------------------------- edge cases
+
+
+def test_a_failed_mission_ends_its_running_cost_at_its_final_cost(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A UGV that left the network before its goal drives to its lane's end (metres added to its
+    cost) and then fails the mission mid-step, before the step's cost record."""
+    observe = Mission._observe_ugvs
+
+    def leaves_early(self: Mission, dt: float) -> bool:
+        event = observe(self, dt)
+        if self.t >= 3.0:
+            self.ugvs[0].distance_m += 7.5  # (what _arrived adds before it raises)
+            raise MissionError("ugv0 left the network before its goal")
+        return event
+
+    monkeypatch.setattr(Mission, "_observe_ugvs", leaves_early)
+    out = tmp_path / "failed"
+    res, summary = runner.run_mission(runner.MissionSpec(str(bundled_net("bridges")), "ctp", ugvs=1,
+                                                         uavs=0, seed=0), out)
+    assert summary["error"] == "ugv0 left the network before its goal" and not res.reached
+    assert res.cost_tracks[0][-1] == (res.mission_time_s, pytest.approx(res.cost_per_ugv[0]))
+    data = page_data((out / "replay.html").read_text(encoding="utf-8"))
+    r = robot(data, "ugv0")
+    assert value_at(r["cost_t"], r["cost"], data["t_end"]) == pytest.approx(r["final_cost"],
+                                                                            abs=0.05)
+    assert value_at(r["cost_t"], r["cost"], data["t_end"] - 1.0) < r["final_cost"] - 5.0
+
+
+def test_a_cost_record_that_ends_short_ends_at_the_final_cost_on_the_page(
+        edges: dict[str, tuple[Path, MissionResult]]) -> None:
+    page, res = edges["idle"]
+    data = page_data(page.read_text(encoding="utf-8"))
+    r = robot(data, "ugv0")
+    assert res.cost_tracks[0][-1][1] == 5.0 and res.cost_per_ugv[0] == 9.0
+    assert value_at(r["cost_t"], r["cost"], 1.0) == pytest.approx(5.0)
+    assert value_at(r["cost_t"], r["cost"], data["t_end"]) == pytest.approx(9.0)
+    assert value_at(r["cost_t"], r["cost"], data["t_end"] - 1.0) == pytest.approx(5.0)  # (held)
+
+
+def test_a_page_of_nothing_happening_on_a_network_without_pbps(
+        edges: dict[str, tuple[Path, MissionResult]]) -> None:
+    page, res = edges["empty"]
+    html = page.read_text(encoding="utf-8")
+    data = page_data(html)
+    assert data["pbps"] == [] and data["events"] == [] and data["unplaced"] == []
+    assert [r["id"] for r in data["robots"]] == ["ugv0"]  # (no UAV)
+    r = data["robots"][0]
+    assert not r["recorded"] and r["t"] == [0.0] and [r["x"][0], r["y"][0]] == r["start"]
+    assert r["cost"] == [0.0] and data["t_end"] == res.mission_time_s == 12.5
+    error = re.search(r'<tr data-key="error"><th>error</th><td>([^<]*)</td>', html)
+    assert error and error.group(1) == "ugv0 left the network before its goal"
+
+
+def test_text_from_the_run_is_data_on_the_page_never_markup(
+        edges: dict[str, tuple[Path, MissionResult]]) -> None:
+    html = edges["injected"][0].read_text(encoding="utf-8")
+    data = page_data(html)  # (the data element is whole: the text did not end it)
+    assert data["title"] == data["summary"]["net"] == data["summary"]["error"] == INJECTION
+    assert (data["events"][0]["pbp"], data["events"][0]["status"]) == (INJECTION, INJECTION)
+    assert INJECTION not in html and "<img" not in html and "<b>" not in html
+    assert html.count("</script>") == 2  # (the data's and the page script's own)
+    assert f"<h1>{html_escape(INJECTION)}</h1>" in html
+
+
+def test_a_uav_that_never_flew_stands_at_its_start_or_is_named(
+        edges: dict[str, tuple[Path, MissionResult]]) -> None:
+    g = read_net(bundled_net("bridges")).graph
+    data = page_data(edges["idle"][0].read_text(encoding="utf-8"))
+    assert [r["id"] for r in data["robots"]] == ["ugv0", "ugv1", "uav0", "uav1"]
+    flew, idle = robot(data, "uav0"), robot(data, "uav1")
+    assert flew["recorded"] and not idle["recorded"]
+    assert (flew["t"][0], flew["x"][0], flew["y"][0]) == (0.0, *np.round(g.xy[3], 1))
+    assert idle["t"] == [0.0] and [idle["x"][0], idle["y"][0]] == list(np.round(g.xy[2], 1))
+    assert not robot(data, "ugv1")["recorded"] and robot(data, "ugv0")["recorded"]
+    unplaced = page_data(edges["unplaced"][0].read_text(encoding="utf-8"))
+    assert [r["id"] for r in unplaced["robots"]] == ["ugv0", "ugv1", "uav0"]
+    assert unplaced["unplaced"] == ["uav1"]
+
+
+def test_ugvs_are_never_drawn_in_a_pbp_status_colour() -> None:
+    def rgb(c: str) -> np.ndarray:
+        return np.array([int(c[i:i + 2], 16) for i in (1, 3, 5)])
+
+    for ugv in UGV_COLORS:
+        for status in STATUS_COLORS.values():
+            assert np.abs(rgb(ugv) - rgb(status)).max() > 60, (ugv, status)
+
+
+def test_water_crossing_the_margin_without_a_vertex_inside_is_kept() -> None:
+    box = (0.0, 0.0, 100.0, 100.0)
+    across = np.array([[-50.0, 50.0], [150.0, 50.0]])  # (both ends outside)
+    outside = np.array([[-50.0, -50.0], [-10.0, -60.0]])
+    # in through the left edge, out through the top, then across the top right corner with no
+    # vertex inside ((10, 50) is dropped as collinear; the rest of the line is away from the box)
+    wiggle = np.array([[-20.0, 50.0], [-10.0, 50.0], [10.0, 50.0], [20.0, 50.0], [30.0, 200.0],
+                       [70.0, 120.0], [120.0, 70.0], [140.0, 200.0], [150.0, 300.0]])
+    kept = _clip([across, outside, wiggle], box)
+    assert [k.tolist() for k in kept] == [across.tolist(), wiggle[[1, 3, 4]].tolist(),
+                                          wiggle[[5, 6]].tolist()]
+
+
+def test_replay_and_index_pages_are_replaced_in_one_rename(
+        edges: dict[str, tuple[Path, MissionResult]], tmp_path: Path,
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    from sapcosim.cosim import results
+
+    res = edges["empty"][1]
+    (tmp_path / "replay.html").write_text("old page")
+    (tmp_path / "index.html").write_text("old index")
+
+    def killed(fd: int) -> None:  # (a kill after the page is written, before the rename)
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(results.os, "fsync", killed)
+    summary = pd.DataFrame()
+    with pytest.raises(KeyboardInterrupt):
+        write_index_page(tmp_path, summary, None)
+    ng = read_net(no_pbp_net(tmp_path))
+    with pytest.raises(KeyboardInterrupt):
+        write_replay_page(tmp_path / "replay.html", ng, res, {}, [(0, 1)], {}, STEP_S, "t")
+    assert (tmp_path / "index.html").read_text() == "old index"
+    assert (tmp_path / "replay.html").read_text() == "old page"
+    monkeypatch.undo()
+    write_index_page(tmp_path, summary, None)
+    assert (tmp_path / "index.html").read_text(encoding="utf-8").startswith("<!DOCTYPE html>")
+
+
+def test_the_osm_evidence_of_a_network_file_is_read_once(tmp_path: Path) -> None:
+    net = tmp_path / "city.net.xml"
+    net.write_text('<net><type id="highway.residential"/></net>')
+    runner._osm_in_file.cache_clear()
+    assert runner._osm_in_net(net) == "" and runner._osm_in_net(net) == ""
+    assert (runner._osm_in_file.cache_info().misses, runner._osm_in_file.cache_info().hits) == (1, 1)
+    net.write_text('<net><type id="road.residential"/></net>')  # (written again: read again)
+    assert runner._osm_in_net(net) is None
+    assert runner._osm_in_file.cache_info().misses == 2
+
+
+def test_expand_gives_absolute_paths_whatever_the_working_directory(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    cfg_path = tmp_path / "grid.toml"
+    cfg_path.write_text(SUMO_GRID.format(keep="keep_runs = true"))
+    monkeypatch.chdir(tmp_path)
+    tasks = expand(load_config(cfg_path), Path("b"))
+    assert tasks and all(t["keep_run"] for t in tasks)
+    for t in tasks:
+        for key in ("cache", "keep_run"):
+            assert Path(t[key]).is_absolute(), (key, t[key])
+            assert Path(t[key]).is_relative_to(tmp_path / "b")
+
+
+INDEX_ROW = {"env": "random", "mode": "sumo", "ugvs": 1, "uavs": 1, "planner": "sap-dap",
+             "rollouts": 40, "n": 0, "cost_mean": math.nan, "cost_ci95": math.nan,
+             "reduction_pct": math.nan, "reduction_ci95": math.nan, "n_paired": 0,
+             "plan_time_mean_s": math.nan, "ap_time_mean_s": math.nan,
+             "decisions_mean": math.nan, "reached_rate": math.nan, "errors": 2}
+
+
+def test_a_cell_without_runs_that_reached_shows_dashes_not_counts() -> None:
+    html = summary_table(pd.DataFrame([INDEX_ROW, {**INDEX_ROW, "n": 3, "reduction_pct": 12.34,
+                                                   "reduction_ci95": 2.0, "n_paired": 3,
+                                                   "reached_rate": 1.0}]), None)
+    rows = re.findall(r'<tr class="cell" [^>]*>(.*?)</tr>', html)
+    cells = [dict(re.findall(r'<td class="(reduction|paired|reached)">([^<]*)</td>', r))
+             for r in rows]
+    assert cells == [{"reduction": "–", "paired": "", "reached": "–"},
+                     {"reduction": "12.3 ± 2.0", "paired": "3", "reached": "100%"}]
+
+
+@pytest.mark.parametrize(("config", "says"), [
+    ('name = "g"\nmodes = ["graph"]\n', "set <code>keep_runs = true</code>"),
+    ('name = "g"\nmodes = ["graph"]\nkeep_runs = true\n', "only SUMO runs are kept"),
+    ('name = "g"\nkeep_runs = true\n', "only SUMO runs are kept"),  # (graph by default)
+    ('name = "g"\nmodes = ["graph", "sumo"]\nkeep_runs = true\n', "no SUMO run has finished"),
+])
+def test_the_index_page_says_why_it_has_no_replay_pages(tmp_path: Path, config: str,
+                                                        says: str) -> None:
+    (tmp_path / "config.toml").write_text(config)
+    html = index_html(tmp_path, pd.DataFrame(), None)
+    note = re.search(r"<h2>Kept SUMO runs</h2><p>(.*?)</p>", html, re.S)
+    assert note and says in note.group(1)
+    others = {"set <code>keep_runs = true</code>", "only SUMO runs are kept",
+              "no SUMO run has finished"} - {says}
+    assert not any(o in note.group(1) for o in others)

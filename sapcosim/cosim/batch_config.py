@@ -189,7 +189,10 @@ def kept_run_name(env: str, planner: str, ugvs: int, uavs: int, rollouts: int, s
 
 
 def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
-    """Every run of the grid as a plain dict (the task sent to a worker)."""
+    """Every run of the grid as a plain dict (the task sent to a worker).  Its paths (``cache``,
+    ``keep_run``, an OSM district's net) are absolute: a worker in another working directory (a
+    Ray worker) writes into the batch folder ``out`` all the same."""
+    out = out.resolve()
     runs: list[dict[str, Any]] = []
     seen: set[tuple] = set()
     # seed-major order: a batch stopped early has the same seeds done in every cell

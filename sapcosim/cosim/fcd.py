@@ -3,6 +3,12 @@
 SUMO writes one ``<timestep time="...">`` per step with one ``<vehicle id x y .../>`` per vehicle it
 records (the UGVs of a mission: ``--device.fcd.explicit``).  Times are seconds, positions metres
 in the network frame.
+
+SUMO stamps a step's output with the time the step *began*: the positions written under
+``<timestep time="T">`` are those the vehicles have after the step from T to T + step length,
+which TraCI reports once ``simulation.getTime()`` is T + step length.  The mission's clock (its
+events, the UAVs' flights, the running cost, ``mission_time_s``) is ``getTime()`` after each step,
+so FCD times are one step behind it; :func:`on_mission_clock` moves them onto it.
 """
 
 from __future__ import annotations
@@ -36,3 +42,9 @@ def read_fcd(path: Path) -> dict[str, Track]:
     except (ET.ParseError, ValueError) as exc:
         raise NetworkError(f"{path}: not readable as SUMO FCD ({exc})") from None
     return tracks
+
+
+def on_mission_clock(tracks: dict[str, Track], step_s: float) -> dict[str, Track]:
+    """``tracks`` of :func:`read_fcd` on the mission's clock: every time one SUMO step (``step_s``,
+    s) later, the time at which the mission read that position (see the module docstring)."""
+    return {vid: [(t + step_s, x, y) for t, x, y in points] for vid, points in tracks.items()}

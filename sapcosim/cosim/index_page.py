@@ -25,6 +25,7 @@ import pandas as pd
 
 from sapcosim.cosim.batch_config import KEPT_RUNS
 from sapcosim.cosim.pages import asset, esc, page, png_data_uri
+from sapcosim.cosim.results import write_atomic
 from sapcosim.sap.stats import CI_NAME
 
 #: the page's name in a batch folder
@@ -53,18 +54,32 @@ def _num(x: Any, digits: int) -> str:
     return f"{v:.{digits}f}" if math.isfinite(v) else "–"
 
 
+def _percent(x: Any) -> float:
+    """A share (0 to 1) in %; NaN for a missing value."""
+    try:
+        return 100.0 * float(x)
+    except (TypeError, ValueError):
+        return math.nan
+
+
 def _pm(mean: Any, ci: Any, digits: int) -> str:
     text = _num(mean, digits)
     half = _num(ci, digits)
     return text if text == "–" or half == "–" else f"{text} ± {half}"
 
 
+def _batch_config(out: Path) -> dict[str, Any]:
+    """The batch's ``config.toml`` as read (empty when missing or unreadable)."""
+    try:
+        raw = tomllib.loads((out / "config.toml").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    return raw if isinstance(raw, dict) else {}
+
+
 def _batch_name(out: Path) -> str:
     """The batch's ``name`` from its ``config.toml``, else the folder's name."""
-    try:
-        name = tomllib.loads((out / "config.toml").read_text(encoding="utf-8")).get("name")
-    except (OSError, ValueError):
-        name = None
+    name = _batch_config(out).get("name")
     return name if isinstance(name, str) and name else out.resolve().name
 
 
@@ -94,15 +109,18 @@ def summary_table(summary: pd.DataFrame, shares: pd.DataFrame | None) -> str:
     for r in summary.itertuples(index=False):
         attrs = " ".join(f'data-{k}="{esc(getattr(r, k))}"' for k in _CELL)
         red = "" if r.planner == "ctp" else _pm(r.reduction_pct, r.reduction_ci95, 1)
+        paired = _num(r.n_paired, 0) if red not in ("", "–") else ""  # (no reduction: no count)
+        reached = _num(_percent(r.reached_rate), 0)
         rows.append(
             f'<tr class="cell" {attrs}><td>{esc(r.mode)}</td><td>{esc(r.env)}</td>'
             f"<td>{esc(r.ugvs)}</td><td>{esc(r.uavs)}</td>"
             f"<td>{esc(NAMES.get(str(r.planner), r.planner))}</td><td>{esc(r.rollouts)}</td>"
             f"<td>{esc(r.n)}</td><td class=\"distance\">{_pm(r.cost_mean, r.cost_ci95, 1)}</td>"
-            f'<td class="reduction">{red}</td><td>{esc(r.n_paired) if red else ""}</td>'
+            f'<td class="reduction">{red}</td><td class="paired">{paired}</td>'
             f'<td class="share">{esc(_share_of(shares, r))}</td>'
             f"<td>{_num(r.plan_time_mean_s, 3)}</td><td>{_num(r.ap_time_mean_s, 4)}</td>"
-            f"<td>{_num(r.decisions_mean, 1)}</td><td>{_num(100 * float(r.reached_rate), 0)}%</td>"
+            f"<td>{_num(r.decisions_mean, 1)}</td>"
+            f'<td class="reached">{reached}{"%" if reached != "–" else ""}</td>'
             f"<td>{esc(r.errors)}</td></tr>")
     return (f'<div class="scroll"><table id="summary"><thead>{head}</thead>'
             f'<tbody>{"".join(rows)}</tbody></table></div>')
@@ -123,12 +141,28 @@ def kept_runs(out: Path) -> list[tuple[str, dict[str, Any]]]:
     return found
 
 
+def _no_runs_note(out: Path) -> str:
+    """Why a batch folder has no replay pages, and what would give it some."""
+    cfg = _batch_config(out)
+    modes = cfg.get("modes", ["graph"])
+    modes = modes if isinstance(modes, list) else [modes]
+    if cfg.get("keep_runs") is True and "sumo" not in modes:
+        return ("<p>No replay pages: <code>keep_runs</code> is set, but only SUMO runs are kept "
+                "(<code>modes</code> with <code>\"sumo\"</code>) and this batch has only "
+                "graph runs.</p>")
+    if cfg.get("keep_runs") is True:
+        return ("<p>No replay pages yet: <code>keep_runs</code> is set, but no SUMO run has "
+                f"finished into <code>{KEPT_RUNS}/</code> (runs done before it was set are not "
+                "run again to keep them).</p>")
+    return ("<p>No replay pages: set <code>keep_runs = true</code> in the batch config to keep "
+            "each SUMO run's folder, with its <code>replay.html</code>, in "
+            f"<code>{KEPT_RUNS}/</code>.</p>")
+
+
 def _runs_section(out: Path) -> str:
     runs = kept_runs(out)
     if not runs:
-        return ("<p>No replay pages: set <code>keep_runs = true</code> in the batch config to keep "
-                "each SUMO run's folder, with its <code>replay.html</code>, in "
-                f"<code>{KEPT_RUNS}/</code>.</p>")
+        return _no_runs_note(out)
     rows = []
     for link, s in runs:
         name = link.split("/")[1]
@@ -175,7 +209,8 @@ brackets its 95% paired bootstrap interval.</p>
 
 
 def write_index_page(out: Path, summary: pd.DataFrame, shares: pd.DataFrame | None) -> Path:
-    """Write :func:`index_html` to ``out/index.html``; returns its path."""
+    """Write :func:`index_html` to ``out/index.html`` in one rename (a kill leaves the old page or
+    the new one, never part of one); returns its path."""
     path = out / INDEX_PAGE
-    path.write_text(index_html(out, summary, shares), encoding="utf-8")
+    write_atomic(path, index_html(out, summary, shares))
     return path

@@ -6,10 +6,16 @@ OpenStreetMap), its script and styles are inlined (``page_assets/replay.js``, ``
 so is the mission's data (JSON in ``<script type="application/json" id="replay-data">``):
 
 - every UGV's trajectory from SUMO's FCD (``fcd.xml``) and every UAV's flight (its track in the
-  co-simulation), each simplified in space and time to :data:`TRACK_TOL_M` and rounded to 0.1 m;
+  co-simulation, from its start), each simplified in space and time to :data:`TRACK_TOL_M` and
+  rounded to 0.1 m.  Everything on the page is on the mission's clock (TraCI's time after each
+  step: the events, the flights, the running cost, ``mission_time_s``), SUMO's FCD one step behind
+  it (:mod:`cosim.fcd`): the page shows the FCD's positions one step length later than their
+  ``<timestep time>``, where the mission read them and its events say the UGV was.  A UGV missing
+  from the FCD stands at its start; a UAV that never flew at its start (when the page knows it);
 - every PBP with its p, the time its status became known (the first ``observe`` event) and that
   status;
-- the events, each UGV's running cost (m), the mission's ``summary.json``.
+- the events, each UGV's running cost (m; at the mission's end its final cost, also after a
+  failure the loop did not record), the mission's ``summary.json``.
 
 The map is three SVG layers with one viewBox: the roads and water (``#ground``), what changes
 seldom (``#plan``: the whole trajectories, starts and goals, the PBPs) and what moves (``#map``:
@@ -31,11 +37,12 @@ from typing import Any
 import numpy as np
 from matplotlib import colormaps
 
-from sapcosim.cosim.fcd import Track
+from sapcosim.cosim.fcd import Track, on_mission_clock
 from sapcosim.cosim.mission import MissionResult
 from sapcosim.cosim.page_geometry import hold_gaps, simplify_line, simplify_track, svg_path
 from sapcosim.cosim.pages import asset, esc, json_script, page
-from sapcosim.cosim.trajectory_plot import UAV_COLORS, UGV_COLORS
+from sapcosim.cosim.results import write_atomic
+from sapcosim.cosim.trajectory_plot import UAV_COLORS
 from sapcosim.networks.sumo_net import NetGraph
 
 #: a trajectory point dropped by the simplification lies within this of the page's position (m)
@@ -45,6 +52,9 @@ LINE_TOL_M = 0.25
 #: water farther than this share of the network's extent outside it is left out
 WATER_MARGIN = 0.25
 STATUS_COLORS = {"open": "#2ca02c", "blocked": "#d62728"}
+#: the UGVs' colours on the page (``trajectory_plot``'s, with a dark grey for its green, which a
+#: UGV would share with the open PBPs)
+UGV_COLORS = ["#1f5fd6", "#d62f8b", "#4a4a4a", "#8a4fd6", "#d67a1f"]
 #: colours of PBPs whose status is not known yet, by p (0 -> 1)
 P_CMAP = "Purples"
 P_RANGE = (0.3, 1.0)
@@ -91,28 +101,50 @@ def road_lines(ng: NetGraph) -> list[np.ndarray]:
 
 
 def _clip(lines: list[np.ndarray], box: tuple[float, float, float, float]) -> list[np.ndarray]:
-    """The parts of ``lines`` with a point inside ``box`` (xmin, ymin, xmax, ymax) or next to one."""
+    """The parts of ``lines`` (m) near ``box`` (xmin, ymin, xmax, ymax): every run of consecutive
+    segments whose bounding box meets the box (a segment that crosses the box with both ends
+    outside it stays), simplified to :data:`LINE_TOL_M`."""
     x0, y0, x1, y1 = box
     out = []
     for line in lines:
         xy = np.asarray(line, dtype=float).reshape(-1, 2)
-        inside = (xy[:, 0] >= x0) & (xy[:, 0] <= x1) & (xy[:, 1] >= y0) & (xy[:, 1] <= y1)
-        near = inside.copy()
-        near[1:] |= inside[:-1]
-        near[:-1] |= inside[1:]
-        idx = np.flatnonzero(near)
+        if len(xy) < 2:
+            continue
+        a, b = xy[:-1], xy[1:]
+        meets = ((np.minimum(a[:, 0], b[:, 0]) <= x1) & (np.maximum(a[:, 0], b[:, 0]) >= x0)
+                 & (np.minimum(a[:, 1], b[:, 1]) <= y1) & (np.maximum(a[:, 1], b[:, 1]) >= y0))
+        idx = np.flatnonzero(meets)  # (segment i runs from point i to point i + 1)
         if not len(idx):
             continue
         for run in np.split(idx, np.flatnonzero(np.diff(idx) > 1) + 1):
-            if len(run) >= 2:
-                out.append(simplify_line(xy[run], LINE_TOL_M))
+            out.append(simplify_line(xy[run[0]:run[-1] + 2], LINE_TOL_M))
     return out
+
+
+def _cost_record(res: MissionResult, i: int) -> list[tuple[float, float]]:
+    """UGV ``i``'s running cost, ``(time_s, cost_m)``, ending at ``(mission_time_s, its final
+    cost)`` where the recorded track ends elsewhere (a failure mid-step the loop did not record:
+    the page's cost at the end is the summary's)."""
+    final = float(res.cost_per_ugv[i])
+    costs = list(res.cost_tracks[i]) if i < len(res.cost_tracks) else []
+    if not costs:  # (no record of it: the cost at the end only)
+        costs = [(0.0, 0.0)]
+    if abs(costs[-1][1] - final) > 1e-6:
+        costs.append((max(float(res.mission_time_s), costs[-1][0]), final))
+    return costs
 
 
 def replay_data(ng: NetGraph, res: MissionResult, summary: dict[str, Any],
                 team: list[tuple[int, int]], fcd: dict[str, Track], step_s: float,
-                title: str, attribution: str) -> dict[str, Any]:
-    """The page's data (see the module docstring); ``step_s`` is SUMO's step (s)."""
+                title: str, attribution: str,
+                uav_starts: list[int] | None = None) -> dict[str, Any]:
+    """The page's data (see the module docstring).
+
+    ``fcd``: :func:`cosim.fcd.read_fcd`'s tracks as SUMO wrote them (put on the mission's clock
+    here, one ``step_s`` later); ``step_s``: SUMO's step length (s); ``team``: the UGVs' (start,
+    goal) vertices; ``uav_starts``: the UAVs' start vertices (None: not known, a UAV that never
+    flew is then only named in the legend).
+    """
     g = ng.graph
     first_seen: dict[str, tuple[float, str, str]] = {}
     for ev in res.events:
@@ -127,32 +159,37 @@ def replay_data(ng: NetGraph, res: MissionResult, summary: dict[str, Any],
         pbps.append({"id": name, "x": round(float(x), 1), "y": round(float(y), 1),
                      "p": round(p, 4), "t": t_obs, "status": status, "by": robot,
                      "color": p_color(p)})
+    fcd = on_mission_clock(fcd, step_s)
     robots: list[dict[str, Any]] = []
     for i, (start, goal) in enumerate(team):
         vid = f"ugv{i}"
         points = fcd.get(vid) or [(0.0, float(g.xy[start, 0]), float(g.xy[start, 1]))]
-        costs = res.cost_tracks[i] if i < len(res.cost_tracks) else []
-        if not costs:  # (no record of it: the cost at the end only)
-            costs = [(0.0, 0.0), (res.mission_time_s, res.cost_per_ugv[i])]
-        cost = simplify_track(np.asarray(hold_gaps(costs, step_s), dtype=float), TRACK_TOL_M)
+        cost = simplify_track(np.asarray(hold_gaps(_cost_record(res, i), step_s), dtype=float),
+                              TRACK_TOL_M)
         robots.append({"id": vid, "kind": "ugv", "color": UGV_COLORS[i % len(UGV_COLORS)],
-                       **_round_track(_track(points, step_s)),
+                       "recorded": vid in fcd, **_round_track(_track(points, step_s)),
                        "cost_t": [round(float(v), 3) for v in cost[:, 0]],
                        "cost": [round(float(v), 1) for v in cost[:, 1]],
                        "final_cost": round(float(res.cost_per_ugv[i]), 1),
                        "start": [round(float(v), 1) for v in g.xy[start]],
                        "goal": [round(float(v), 1) for v in g.xy[goal]]})
+    unplaced = []
     for j, flight in enumerate(res.uav_tracks):
-        if not flight:
+        points = list(flight)
+        if uav_starts is not None and j < len(uav_starts) and (not points or points[0][0] > 0.0):
+            sx, sy = g.xy[uav_starts[j]]
+            points.insert(0, (0.0, float(sx), float(sy)))  # (its track starts after a step)
+        if not points:  # (never flew, its start not known: the legend says so)
+            unplaced.append(f"uav{j}")
             continue
         robots.append({"id": f"uav{j}", "kind": "uav", "color": UAV_COLORS[j % len(UAV_COLORS)],
-                       **_round_track(_track(flight, step_s))})
+                       "recorded": bool(flight), **_round_track(_track(points, step_s))})
     t_end = max([float(res.mission_time_s), *(r["t"][-1] for r in robots)])
     events = [{"t": ev.time_s, "robot": ev.robot, "event": ev.event, "pbp": ev.pbp,
                "status": ev.status, "x": ev.x, "y": ev.y} for ev in res.events]
     return {"title": title, "attribution": attribution, "t_end": round(t_end, 3),
-            "step_s": step_s, "pbps": pbps, "robots": robots, "events": events,
-            "summary": summary}
+            "step_s": step_s, "pbps": pbps, "robots": robots, "unplaced": unplaced,
+            "events": events, "summary": summary}
 
 
 def _extent(ng: NetGraph) -> tuple[float, float, float, float]:
@@ -181,10 +218,12 @@ def _summary_rows(summary: dict[str, Any]) -> str:
 
 def replay_html(ng: NetGraph, res: MissionResult, summary: dict[str, Any],
                 team: list[tuple[int, int]], fcd: dict[str, Track], step_s: float, title: str,
-                water: list[np.ndarray] | None = None, attribution: str = "") -> str:
-    """The whole page (see the module docstring); ``water``: an imported district's water lines
-    (m), ``attribution``: the map data's notice (an OpenStreetMap network's), shown on the map."""
-    data = replay_data(ng, res, summary, team, fcd, step_s, title, attribution)
+                water: list[np.ndarray] | None = None, attribution: str = "",
+                uav_starts: list[int] | None = None) -> str:
+    """The whole page (see the module docstring and :func:`replay_data`); ``water``: an imported
+    district's water lines (m), ``attribution``: the map data's notice (an OpenStreetMap
+    network's), shown on the map."""
+    data = replay_data(ng, res, summary, team, fcd, step_s, title, attribution, uav_starts)
     x0, y0, x1, y1 = _extent(ng)
     extent = max(x1 - x0, y1 - y0, 1.0)
     pad = 0.03 * extent
@@ -248,8 +287,9 @@ known yet, by p (0 to 1)</li>
 def write_replay_page(path: Path, ng: NetGraph, res: MissionResult, summary: dict[str, Any],
                       team: list[tuple[int, int]], fcd: dict[str, Track], step_s: float,
                       title: str, water: list[np.ndarray] | None = None,
-                      attribution: str = "") -> Path:
-    """Write :func:`replay_html` to ``path``; returns ``path``."""
-    path.write_text(replay_html(ng, res, summary, team, fcd, step_s, title, water, attribution),
-                    encoding="utf-8")
+                      attribution: str = "", uav_starts: list[int] | None = None) -> Path:
+    """Write :func:`replay_html` to ``path`` in one rename (a kill leaves no partial page);
+    returns ``path``."""
+    write_atomic(path, replay_html(ng, res, summary, team, fcd, step_s, title, water,
+                                   attribution, uav_starts))
     return path

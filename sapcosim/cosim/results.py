@@ -123,9 +123,10 @@ def parse_results(path: Path) -> Results:
 
 
 def write_atomic(path: Path, text: str) -> None:
-    """Replace ``path`` by ``text`` in one rename (a kill leaves the old file or the new one)."""
+    """Replace ``path`` by ``text`` (UTF-8) in one rename (a kill leaves the old file or the new
+    one)."""
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with tmp.open("w", newline="") as fh:
+    with tmp.open("w", encoding="utf-8", newline="") as fh:
         fh.write(text)
         fh.flush()
         os.fsync(fh.fileno())

@@ -27,6 +27,7 @@ from __future__ import annotations
 import atexit
 import contextlib
 import csv
+import functools
 import gzip
 import importlib.metadata as md
 import json
@@ -268,7 +269,7 @@ def write_outputs(out: Path, spec: MissionSpec, prep: Prepared, res: MissionResu
     fcd = out / "fcd.xml"
     write_replay_page(out / REPLAY_PAGE, prep.net, res, summary, prep.team,
                       read_fcd(fcd) if fcd.is_file() else {}, spec.cosim.step_length_s, title,
-                      water, attribution)
+                      water, attribution, prep.uav_starts)
 
 
 #: the run folder's page for a web browser (:mod:`cosim.replay_page`)
@@ -315,7 +316,17 @@ def _osm_origin(net: Path) -> str | None:
 def _osm_in_net(net: Path) -> str | None:
     """:func:`_osm_origin`'s evidence in the network file itself (gzipped or not): netconvert's
     ``<osm-files>`` in its header, else an OSM road type anywhere in it (a network edited after
-    its import, e.g. SUMO's published scenarios, has them far down the file)."""
+    its import, e.g. SUMO's published scenarios, has them far down the file).  Remembered per
+    file (path, size, modification time): a run asks twice, and a large network is read once."""
+    st = net.stat()
+    return _osm_in_file(str(net.resolve()), st.st_size, st.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=16)
+def _osm_in_file(path: str, size: int, mtime_ns: int) -> str | None:
+    """:func:`_osm_in_net` of the file at ``path`` of that ``size`` and ``mtime_ns`` (the cache's
+    key: a file written again is read again)."""
+    net = Path(path)
     with net.open("rb") as raw:
         gz = raw.read(2) == b"\x1f\x8b"
     opener: Any = gzip.open if gz else open

@@ -234,6 +234,9 @@ class Mission:
         return ""
 
     def _result(self, error: str, wall_s: float) -> MissionResult:
+        # (a failure mid-step, e.g. a UGV that left the network after driving to its lane's end,
+        # skips the step's own record: the cost tracks end at the final cost all the same)
+        self._record_costs()
         return MissionResult(
             cost_per_ugv=[u.cost for u in self.ugvs],
             mission_time_s=self.t,

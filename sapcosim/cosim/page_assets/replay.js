@@ -82,11 +82,19 @@
     var li = document.createElement("li");
     li.innerHTML = '<span class="swatch ' + (r.kind === "uav" ? "uav" : "dot") + '"></span>';
     li.firstChild.style.background = r.color;
-    li.appendChild(document.createTextNode(r.kind.toUpperCase() + " " + r.id.slice(3) +
-      (r.kind === "uav" ? " (its flight)" : " (from SUMO's FCD)")));
+    var source = r.kind === "uav" ? (r.recorded ? " (its flight)" : " (did not fly: at its start)")
+      : (r.recorded ? " (from SUMO's FCD)" : " (not in SUMO's FCD: at its start)");
+    li.appendChild(document.createTextNode(r.kind.toUpperCase() + " " + r.id.slice(3) + source));
     legend.appendChild(li);
     var arrived = D.events.some(function (e) { return e.robot === r.id && e.event === "goal"; });
     return { data: r, dot: dot, path: path, done: done, dist: dist, arrived: arrived };
+  });
+  (D.unplaced || []).forEach(function (id) {  // (UAVs with no flight and no known start)
+    var li = document.createElement("li");
+    li.className = "unplaced";
+    li.setAttribute("data-id", id);
+    li.textContent = id.slice(0, 3).toUpperCase() + " " + id.slice(3) + " (no flight recorded)";
+    legend.appendChild(li);
   });
 
   function placeRobots(t) {
@@ -140,14 +148,14 @@
     li.setAttribute("data-event", e.event);
     li.setAttribute("data-pbp", e.pbp);
     li.setAttribute("tabindex", "0");
-    var what = e.event.replace("_", " ") + (e.pbp ? " " + e.pbp : "");
+    var what = e.event.replace(/_/g, " ") + (e.pbp ? " " + e.pbp : "");
     li.innerHTML = '<span class="time"></span><span class="text"><span class="robot"></span> ' +
       '<span class="what"></span> <span class="status"></span></span>';
     var text = li.children[1];
     li.children[0].textContent = fmt(e.t, 2) + " s";
     text.children[0].textContent = e.robot;
     text.children[1].textContent = what;
-    text.children[2].textContent = e.status.replace("_", " ");
+    text.children[2].textContent = e.status.replace(/_/g, " ");
     text.children[2].className = "status " + e.status;
     li.addEventListener("click", function () { jumpTo(li, e.t); });
     li.addEventListener("keydown", function (k) { if (k.key === "Enter") { jumpTo(li, e.t); } });
