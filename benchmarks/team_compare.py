@@ -9,7 +9,8 @@ complete in both folders: the share of the bound's saving (100 x sum(CTP - plann
 sum(CTP - bound), the bound's runs being the same in both) of each scouting planner planned
 decoupled, measured against the decoupled CTP and against the joint CTP, the same planner planned
 jointly (against the joint CTP), and what the decoupled CTP itself saves of the bound's saving
-over the joint CTP.
+over the joint CTP.  Then, per cell and planner, the mean seconds per decision (``plan_time_mean_s``)
+decoupled over joint on those seeds, and the median and largest of these ratios.
 """
 
 from __future__ import annotations
@@ -23,12 +24,32 @@ ROOT = Path(__file__).resolve().parents[1]
 PLANNERS = ("sap-iap", "sap-liap")
 
 
-def _costs(folder: Path) -> pd.DataFrame:
-    """``(env, ugvs, seed) x (planner, uavs)`` mission costs (metres) of a batch's error-free rows."""
+def _costs(folder: Path, value: str = "cost") -> pd.DataFrame:
+    """``(env, ugvs, seed) x (planner, uavs)`` of a column of a batch's error-free rows with several
+    UGVs (default the mission cost, metres)."""
     rows = pd.read_csv(folder / "results.csv")
     rows = rows[rows["error"].isna() & (rows["ugvs"] > 1)]
     return rows.pivot_table(index=["env", "ugvs", "seed"], columns=["planner", "uavs"],
-                            values="cost")
+                            values=value)
+
+
+def time_ratios(decoupled: Path, joint: Path) -> str:
+    """Mean seconds per decision, decoupled over joint, per cell and planner (the seeds both have)."""
+    dec, jnt = _costs(decoupled, "plan_time_mean_s"), _costs(joint, "plan_time_mean_s")
+    lines = ["| env | UGVs | planner | UAVs | decoupled s | joint s | ratio |", "|" + "---|" * 7]
+    ratios = []
+    for col in dec.columns:
+        if col not in jnt.columns or col[0] == "clairvoyant":
+            continue
+        both = dec[[col]].join(jnt[[col]], rsuffix="_joint", how="inner").dropna()
+        for (env, ugvs), cell in both.groupby(level=[0, 1]):
+            d, j = float(cell.iloc[:, 0].mean()), float(cell.iloc[:, 1].mean())
+            ratios.append(d / j)
+            lines.append(f"| {env} | {ugvs} | {col[0]} | {col[1]} | {d:.3f} | {j:.3f} | "
+                         f"{d / j:.2f} |")
+    if ratios:
+        lines.append(f"\nratio median {pd.Series(ratios).median():.2f}, largest {max(ratios):.2f}")
+    return "\n".join(lines)
 
 
 def _share(ctp: pd.Series, planner: pd.Series, bound: pd.Series) -> float:
@@ -71,6 +92,8 @@ def main() -> None:
     ap.add_argument("--joint", type=Path, default=ROOT / "reports" / "paper_table1")
     args = ap.parse_args()
     print(table(args.decoupled, args.joint))
+    print()
+    print(time_ratios(args.decoupled, args.joint))
 
 
 if __name__ == "__main__":

@@ -27,9 +27,9 @@ from sapcosim.sap.pruning import (
     dap_scores,
     flight_distance,
     iap_scores,
+    robot_value_changes,
     team_value_change,
     top_k,
-    value_change,
 )
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, pbp_has
 
@@ -262,12 +262,11 @@ class SAPPlanner:
 
     def _robot_value_changes(self, state: TeamState,
                              rng: np.random.Generator) -> dict[int, NDArray[np.float64]]:
-        """Each active UGV's value change (metres; IAP: Monte Carlo in UGV order, as
-        :func:`team_value_change` draws them; LIAP: one batched GNN pass); {} without either."""
-        active = [i for i, d in enumerate(state.ugv_done) if not d]
+        """Each active UGV's value change (metres; IAP: Monte Carlo,
+        :func:`robot_value_changes`; LIAP: one batched GNN pass); {} without either."""
         if self.pruning == "iap":
-            return {i: value_change(self.graph, state.status, state.ugv_pos[i], state.ugv_goal[i],
-                                    rng, self.iap_samples, self.mcts.paths) for i in active}
+            return robot_value_changes(self.graph, state, rng, self.iap_samples, self.mcts.paths)
+        active = [i for i, d in enumerate(state.ugv_done) if not d]
         if self.predictor is not None:
             rows = self.predictor.robot_value_change(
                 self.graph, state.status, [(state.ugv_pos[i], state.ugv_goal[i]) for i in active])

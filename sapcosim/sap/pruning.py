@@ -137,14 +137,22 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     return out
 
 
+def robot_value_changes(graph: RoadGraph, state: TeamState, rng: np.random.Generator,
+                        samples: int = 1000,
+                        paths: BatchedPaths | None = None) -> dict[int, NDArray[np.float64]]:
+    """``{i: v_c^i}`` (metres) of every UGV ``i`` that has not arrived, drawn in UGV order."""
+    paths = paths or BatchedPaths(graph)
+    return {i: value_change(graph, state.status, pos, goal, rng, samples, paths)
+            for i, (pos, goal, done) in enumerate(zip(state.ugv_pos, state.ugv_goal,
+                                                      state.ugv_done, strict=True)) if not done}
+
+
 def team_value_change(graph: RoadGraph, state: TeamState, rng: np.random.Generator,
                       samples: int = 1000, paths: BatchedPaths | None = None) -> NDArray[np.float64]:
     """``sum_i v_c^i`` over the UGVs that have not arrived (paper Eq. 9), metres."""
-    paths = paths or BatchedPaths(graph)
     total = np.zeros(graph.n_pbps)
-    for pos, goal, done in zip(state.ugv_pos, state.ugv_goal, state.ugv_done, strict=True):
-        if not done:
-            total += value_change(graph, state.status, pos, goal, rng, samples, paths)
+    for vc in robot_value_changes(graph, state, rng, samples, paths).values():
+        total += vc
     return total
 
 
