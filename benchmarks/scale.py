@@ -3,7 +3,7 @@
     python benchmarks/scale.py [--cases town400,district,brunswick] [--planners sap-liap,sap-iap,ctp]
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
-                               [--team-planning decoupled|joint]
+                               [--team-planning decoupled|joint] [--no-settle]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
@@ -97,16 +97,17 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int, str]) -> dict[str, Any]:
+def measure(job: tuple[str, str, int, int, str, str, int, str, bool]) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
-    case, planner, rollouts, max_decisions, shared, cache, profile, team_planning = job
+    case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle = job
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
     uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
     world = trial_world(graph, team, 0, 0)
     t0 = time.perf_counter()
-    pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts, team=team_planning),
+    pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts, team=team_planning,
+                                                           settle=settle),
                       world=world)
     build_s = time.perf_counter() - t0
     prof = cProfile.Profile() if profile else None
@@ -141,9 +142,11 @@ def main() -> None:
                     help="print each mission's N costliest functions (cProfile)")
     ap.add_argument("--team-planning", choices=TEAM_MODES, default="decoupled",
                     help="one search tree per UGV (decoupled) or the paper's joint tree")
+    ap.add_argument("--no-settle", action="store_true",
+                    help="run every rollout even once the decision is settled (MCTSConfig.settle)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
-             args.team_planning)
+             args.team_planning, not args.no_settle)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",

@@ -36,7 +36,7 @@ def replay_run(out: Path) -> tuple[MissionResult, dict[str, Any]]:
     to replan (38.5 s of SUMO time).  The team plans jointly (the paper's single tree), the
     planning this mission was chosen under."""
     spec = MissionSpec(str(bundled_net("bridges")), planner="sap-dap", ugvs=2, uavs=1, seed=2,
-                       rollouts=50, team_planning="joint")
+                       rollouts=50, team_planning="joint", settle=False)
     return run_mission(spec, out)
 
 

@@ -11,13 +11,13 @@ mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, 
 
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
-that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, and each environment's
-kind and content: the family name or the SHA-256 of its file, an OSM one's import options, and
-for a network without ``pbp.p`` the default hazard rule); a rerun whose settings differ is
-refused naming the differing keys (grow a study with more seeds, planners, teams, rollouts or
-modes; change the others in a new folder).  Lines of ``results.csv`` that cannot be read (cut
-short, a second header, wrong field count, a non-numeric cost) are skipped and reported; a batch
-moves them to ``results.damaged.csv`` before it appends.
+that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
+``settle``, and each environment's kind and content: the family name or the SHA-256 of its file,
+an OSM one's import options, and for a network without ``pbp.p`` the default hazard rule); a
+rerun whose settings differ is refused naming the differing keys (grow a study with more seeds,
+planners, teams, rollouts or modes; change the others in a new folder).  Lines of
+``results.csv`` that cannot be read (cut short, a second header, wrong field count, a non-numeric
+cost) are skipped and reported; a batch moves them to ``results.damaged.csv`` before it appends.
 
 With ``keep_runs = true`` each SUMO run the batch runs is also written as a ``cosim run`` folder,
 ``DIR/runs/<env>-<planner>-<UGVs>x<UAVs>-r<rollouts>-s<seed>/`` (the same mission: its
@@ -136,6 +136,7 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     prep = prepare_run(graph, team, task["planner"], uavs, seed, 0, listed, ng)
     speeds = Speeds(uav_ratio=float(task["uav_speed_ratio"]))  # (at the planners' scale)
     team_planning = str(task.get("team_planning", "decoupled"))
+    settle = bool(task.get("settle", True))
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -143,10 +144,11 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         # the same mission (planner, settings, generators) written as a `cosim run` folder
         spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
                            rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim,
-                           team_planning=team_planning)
+                           team_planning=team_planning, settle=settle)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
-        cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning)
+        cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
+                         settle=settle)
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -178,7 +180,7 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
             elif e.kind == "osm":
                 envs[e.label] += f"; hazard rules {HAZARD_RULES}"
     return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
-            "team_planning": cfg.team_planning, "environments": envs}
+            "team_planning": cfg.team_planning, "settle": cfg.settle, "environments": envs}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
@@ -188,6 +190,10 @@ def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
     team_old, team_new = old.get("team_planning", "joint"), new.get("team_planning", "joint")
     if team_old != team_new:
         out.append(f"team_planning ({team_old!r} -> {team_new!r})")
+    # and every search ran all its rollouts
+    settle_old, settle_new = old.get("settle", False), new.get("settle", False)
+    if settle_old != settle_new:
+        out.append(f"settle ({settle_old!r} -> {settle_new!r})")
     o_env, n_env = old.get("environments", {}), new.get("environments", {})
     for label in sorted(set(o_env) & set(n_env)):
         if o_env[label] != n_env[label]:

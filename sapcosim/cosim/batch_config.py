@@ -12,6 +12,7 @@ Config (TOML)::
     uav_speed_ratio = 3.0
     keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
     team_planning = "decoupled"  # or "joint": the paper's one tree over the team's joint actions
+    settle = true                # false: every search runs all its rollouts (runs before 2026-12-15)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -41,7 +42,8 @@ from sapcosim.sap.registry import NO_UAV, PLANNERS
 from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
-        "uav_speed_ratio", "environments", "keep_runs", "team_planning"}
+        "uav_speed_ratio", "environments", "keep_runs", "team_planning",
+        "settle"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -78,6 +80,8 @@ class BatchConfig:
     keep_runs: bool = False  # each SUMO run writes its run folder into DIR/runs/ (replay.html...)
     #: how the planners search for a team of several UGVs (:attr:`sap.mcts.MCTSConfig.team`)
     team_planning: str = "decoupled"
+    #: a search stops once its decision is settled (:attr:`sap.mcts.MCTSConfig.settle`)
+    settle: bool = True
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -175,8 +179,11 @@ def load_config(path: str | Path) -> BatchConfig:
     if team not in TEAM_MODES:
         raise ConfigError(f"config: 'team_planning' must be one of "
                           f"{', '.join(repr(m) for m in TEAM_MODES)}")
+    settle = raw.get("settle", True)
+    if not isinstance(settle, bool):
+        raise ConfigError("config: 'settle' must be true or false")
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
-                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team))
+                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle)
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -219,6 +226,7 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "seed": seed, "env_kind": kind, "env_value": value,
                                          "top_k": cfg.top_k,
                                          "team_planning": cfg.team_planning,
+                                         "settle": cfg.settle,
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

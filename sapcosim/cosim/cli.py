@@ -151,17 +151,21 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
               show_default=True,
               help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
                    "over the team's joint actions (joint).")
+@click.option("--settle/--no-settle", default=True, show_default=True,
+              help="Stop a search once its decision is settled (no use of the remaining rollouts "
+                   "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
+                   "did.")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
-            team_planning: str, out: str) -> None:
+            team_planning: str, settle: bool, out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
-                     speeds=speeds, team=team_planning)
+                     speeds=speeds, team=team_planning, settle=settle)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool))
@@ -171,7 +175,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     config = {"command": "sim", "scenario": scn.to_dict(), "planner": planner, "trials": trials,
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
-              "team_planning": team_planning,
+              "team_planning": team_planning, "settle": settle,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     out_path.with_suffix(".config.json").write_text(json.dumps(config, indent=1) + "\n")
     costs: list[float] = []
@@ -293,6 +297,10 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
               show_default=True,
               help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
                    "over the team's joint actions (joint).")
+@click.option("--settle/--no-settle", default=True, show_default=True,
+              help="Stop a search once its decision is settled (no use of the remaining rollouts "
+                   "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
+                   "did.")
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed / UGV maximum speed.")
 @click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
@@ -324,7 +332,7 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 def run_cmd(save_configuration: str | None, net: str | None, env: str | None, planner: str,
             ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
-            uav_speed_ratio: float, ugv_speed: float, step_length: float,
+            settle: bool, uav_speed_ratio: float, ugv_speed: float, step_length: float,
             background_vehicles: int, out: str | None, force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
@@ -356,7 +364,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             route_files=tuple(str(Path(rf).resolve()) for rf in routes),
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
-                       max_depth, exploration, cosim_cfg, hazard, team_planning)
+                       max_depth, exploration, cosim_cfg, hazard, team_planning, settle)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

@@ -84,6 +84,8 @@ class MissionSpec:
     hazard: str | None = None  # hazard tables (TOML) applied to the net's OSM tags
     #: how the planner searches for several UGVs (:attr:`sap.mcts.MCTSConfig.team`)
     team_planning: str = "decoupled"
+    #: a search stops once its decision is settled (:attr:`sap.mcts.MCTSConfig.settle`)
+    settle: bool = True
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -173,7 +175,8 @@ def _rerun_command(spec: MissionSpec) -> str:
              str(spec.exploration), "--uav-speed-ratio", str(c.speeds.uav_ratio),
              "--ugv-speed", str(c.speeds.ugv_mps), "--step-length", str(c.step_length_s),
              "--background-vehicles", str(c.background_vehicles),
-             "--team-planning", spec.team_planning]
+             "--team-planning", spec.team_planning,
+             "--settle" if spec.settle else "--no-settle"]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -213,7 +216,7 @@ def run_mission(spec: MissionSpec, out: Path | None = None, prep: Prepared | Non
 def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
          on_event: Any) -> tuple[MissionResult, dict[str, Any]]:
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
-                     exploration=spec.exploration, team=spec.team_planning,
+                     exploration=spec.exploration, team=spec.team_planning, settle=spec.settle,
                      speeds=spec.cosim.speeds.planning())
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
                            world=prep.world)

@@ -65,6 +65,12 @@ class MCTSConfig:
             one tree of ``rollouts`` per UGV, the UAVs chosen for the whole team,
             :mod:`sap.decoupled`) or ``"joint"`` (the paper's: one tree over the team's joint
             actions).  A team of one UGV is searched the same way in both.
+        settle: stop a search once its decision is settled, i.e. once no way of spending the
+            remaining rollouts could change the most visited action at any level of the returned
+            joint action (:meth:`TeamMCTS._settled`).  The decision is exactly the one the full
+            budget would return; only the random stream after it differs, so a mission's later
+            decisions are other draws of the same law.  False reproduces the runs made before
+            the setting existed (2026-12-15).
     """
 
     rollouts: int = 1000
@@ -75,6 +81,11 @@ class MCTSConfig:
     prior_visits: int = 3
     ucb_scale: str = "value"
     team: str = "decoupled"
+    settle: bool = True
+
+
+#: rollouts between two checks of :meth:`TeamMCTS._settled`
+SETTLE_EVERY = 20
 
 
 class _Node:
@@ -395,6 +406,30 @@ class TeamMCTS:
         node.visits += 1
         return cost
 
+    @staticmethod
+    def _settled(root: _Node, remaining: int) -> bool:
+        """Whether ``remaining`` more rollouts could not change the returned joint action: at every
+        level of it the most visited action leads the next by more than ``remaining`` visits (a
+        rollout adds one visit to one action per level, and ties go by the totals), or is the
+        only one.  A root not yet expanded is settled only where it is terminal."""
+        dec = root.first_choice
+        if dec is None:
+            return root.terminal
+        while isinstance(dec, _Choice):
+            n, q = dec.n, dec.q
+            if len(n) > 1:
+                i = max(range(len(n)), key=lambda j: (n[j], -q[j]))
+                second = max(n[j] for j in range(len(n)) if j != i)
+                if n[i] - second <= remaining:
+                    return False
+            else:
+                i = 0
+            nxt = dec.children[i]
+            if nxt is None:  # the next level is not built yet: its actions are unknown
+                return False
+            dec = nxt if isinstance(nxt, _Choice) else None
+        return True
+
     def plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
         """Search from ``state`` and return the most visited joint action (its ``info``: the root's
         estimated cost-to-go ``value`` in metres and ``tree_nodes``; times are the caller's).
@@ -423,7 +458,11 @@ class TeamMCTS:
         self.n_nodes = 1
         self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
         root.visits = 1
+        self.rollouts_run = cfg.rollouts
         for sim in range(cfg.rollouts):
+            if cfg.settle and sim % SETTLE_EVERY == 0 and self._settled(root, cfg.rollouts - sim):
+                self.rollouts_run = sim
+                break
             self._simulate(root, sim % self.pool.size, 0)
         robots = self._robots(state)
         ugv_t: list[list[int] | None] = [None] * len(state.ugv_pos)
@@ -445,4 +484,5 @@ class TeamMCTS:
             nxt = dec.children[i]
             dec = nxt if isinstance(nxt, _Choice) else None
             level += 1
-        return Decision(ugv_t, uav_t, info={"value": value, "tree_nodes": self.n_nodes})
+        return Decision(ugv_t, uav_t, info={"value": value, "tree_nodes": self.n_nodes,
+                                             "rollouts": self.rollouts_run})
