@@ -15,7 +15,7 @@ import pytest
 
 from sapcosim.cosim.cli import main
 from sapcosim.cosim.mission import CosimConfig, Mission
-from sapcosim.cosim.mission.scene import place_barriers, start_sumo
+from sapcosim.cosim.mission.scene import midpoint_reachable, place_barriers, start_sumo
 from sapcosim.cosim.runner import MissionSpec, prepare, run_mission
 from sapcosim.networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
 from sapcosim.networks.generators import ENVIRONMENTS, generate
@@ -362,23 +362,44 @@ def test_two_ugvs_turning_back_on_one_road_do_not_collide(tmp_path: Path) -> Non
     assert sum(ev.event == "turn_back" for ev in res.events) == 2
 
 
+def test_a_ugv_drives_up_to_a_closed_roads_midpoint_only_where_it_fits_before_the_barrier():
+    """The barrier's front stands 2.5 m past the midpoint (at most 0.1 m before the lane's end),
+    1 m long; the UGV keeps 1 m to it and is 3 m long.  On a 4.46 m lane its front would get past
+    the midpoint (2.36 m), but it would not fit on the lane (3 m)."""
+    cfg = CosimConfig()
+    assert not midpoint_reachable(1.5, cfg)
+    assert not midpoint_reachable(4.46, cfg)
+    assert not midpoint_reachable(5.0, cfg)
+    assert midpoint_reachable(5.2, cfg)  # front 3.1 m
+    assert midpoint_reachable(28.49, cfg)
+
+
 @pytest.mark.parametrize("blocked", [True, False])
+@pytest.mark.parametrize(("length", "internal"), [(1.5, False), (4.5, True)])
 def test_a_closed_road_of_a_few_metres_is_seen_from_the_lane_before(tmp_path: Path,
-                                                                    blocked: bool) -> None:
-    """s - a (100 m), a - b uncertain and 1.5 m long (OSM splits roads at every tag change), b - g
-    (100 m), and a certain detour s - m - g.  The barrier of a closed 1.5 m road fills it, so the
-    UGV cannot drive up to its midpoint: it sees the closure from the end of s - a (it stopped
-    there for good, 'no UGV moved', before), turns back because of it and takes the detour; an
-    open one it drives through."""
+                                                                    blocked: bool,
+                                                                    length: float,
+                                                                    internal: bool) -> None:
+    """s - a (100 m), a - b uncertain and ``length`` m long (OSM splits roads at every tag
+    change), b - g (100 m), and a certain detour s - m - g.  The barrier of a closed 1.5 m road
+    fills it, so the UGV cannot drive up to its midpoint: it sees the closure from the end of
+    s - a (it stopped there for good, 'no UGV moved', before), turns back because of it and takes
+    the detour; an open one it drives through.  On a 4.5 m road the UGV's front could reach the
+    midpoint, but the UGV (3 m and its gap) does not fit in front of the barrier, and SUMO does
+    not let a vehicle into a junction (with internal lanes, as on OSM networks) it cannot leave:
+    it waited at the end of s - a for good too (Brunswick's 10571561#7, 4.46 m, CTP 2 x 1 seed 0
+    under the joint tree)."""
     scn = scenario_from_dict({
         "name": "short-pbp",
         "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "a", "x": 100, "y": 0},
-                  {"id": "b", "x": 101.5, "y": 0}, {"id": "g", "x": 201.5, "y": 0},
-                  {"id": "m", "x": 100, "y": -150}],
+                  {"id": "b", "x": 100 + length, "y": 0}, {"id": "g", "x": 200 + length, "y": 0},
+                  {"id": "m", "x": 100, "y": -150},
+                  {"id": "n", "x": 100, "y": 60}, {"id": "o", "x": 100, "y": -60}],
         "edges": [{"u": "s", "v": "a"}, {"u": "a", "v": "b", "p": 0.3}, {"u": "b", "v": "g"},
-                  {"u": "s", "v": "m"}, {"u": "m", "v": "g"}],
+                  {"u": "s", "v": "m"}, {"u": "m", "v": "g"},
+                  {"u": "a", "v": "n"}, {"u": "a", "v": "o"}],  # a cross street at a
         "ugvs": [{"start": "s", "goal": "g"}]})
-    ng = read_net(scenario_to_net(scn, tmp_path / "short.net.xml"))
+    ng = read_net(scenario_to_net(scn, tmp_path / "short.net.xml", internal_links=internal))
     team = [(ng.vertex("s"), ng.vertex("g"))]
     res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([blocked]), team, [],
                   np.random.default_rng(0), config=CosimConfig(stall_s=30.0)).run()
@@ -387,11 +408,15 @@ def test_a_closed_road_of_a_few_metres_is_seen_from_the_lane_before(tmp_path: Pa
     if blocked:
         assert events == [("depart", ""), ("observe", "blocked"), ("turn_back", "pbp_blocked"),
                           ("goal", "")]
-        detour = math.hypot(100.0, 150.0) + math.hypot(101.5, 150.0)
-        assert res.cost_per_ugv[0] == pytest.approx(2 * 100.0 + detour, abs=3.0)
+        assert res.events[1].x <= 100.0 + 0.5  # from the lane before the short road
+        detour = math.hypot(100.0, 150.0) + math.hypot(100.0 + length, 150.0)
+        # (a junction's internal lanes are driven too: about 22 m more in all here)
+        assert res.cost_per_ugv[0] == pytest.approx(2 * 100.0 + detour + 11.0 * internal,
+                                                    abs=11.0 * internal + 3.0)
     else:
         assert events == [("depart", ""), ("observe", "open"), ("goal", "")]
-        assert res.cost_per_ugv[0] == pytest.approx(201.5, abs=1.0)
+        assert res.cost_per_ugv[0] == pytest.approx(200.0 + length + 5.0 * internal,
+                                                    abs=5.0 * internal + 1.0)
 
 
 def test_a_closed_road_of_a_few_metres_at_the_start_is_seen_from_the_start(tmp_path: Path) -> None:

@@ -63,11 +63,14 @@ def _edge_xml(scn: Scenario, speed: float) -> ET.Element:
     return root
 
 
-def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED) -> Path:
+def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED,
+                    internal_links: bool = False) -> Path:
     """Write ``scn`` as a SUMO network through netconvert; returns the ``.net.xml`` path.
 
     ``speed`` is every lane's speed limit in m/s.  Coordinates are kept as they are (no offset), so the
-    network's frame is the scenario's frame (metres).
+    network's frame is the scenario's frame (metres).  ``internal_links``: junctions get internal
+    lanes, as on networks from OSM (where SUMO lets no vehicle into a junction it cannot leave);
+    the bundled networks have none.
     """
     out = Path(out)
     for nid in scn.node_ids:  # netconvert would only say "Invalid node id" on stderr
@@ -82,7 +85,8 @@ def scenario_to_net(scn: Scenario, out: str | Path, speed: float = DEFAULT_SPEED
                "--output-file", out.name, "--offset.disable-normalization", "true",
                "--no-turnarounds", "false", "--no-turnarounds.geometry", "false",
                "--junctions.corner-detail", "0", "--no-warnings", "true",
-               "--default.junctions.radius", "1", "--no-internal-links", "true"]
+               "--default.junctions.radius", "1",
+               "--no-internal-links", "false" if internal_links else "true"]
         proc = run_tool(cmd, tmp)
         if proc.returncode != 0 or not (Path(tmp) / out.name).exists():
             msg = netconvert_message(proc.stderr or proc.stdout)

@@ -192,11 +192,13 @@ def barrier_front(lane_len: float, cfg: CosimConfig) -> float:
 
 
 def midpoint_reachable(lane_len: float, cfg: CosimConfig) -> bool:
-    """Whether a UGV can drive up to the midpoint of a closed lane of ``lane_len`` metres (its
-    front, ``UGV_MIN_GAP`` behind the barrier's rear, gets there): not on lanes of a few metres,
-    where the barrier fills the lane and the UGV sees it from the lane before."""
+    """Whether a UGV can drive up to the midpoint of a closed lane of ``lane_len`` metres: its
+    front, ``UGV_MIN_GAP`` behind the barrier's rear, gets there, and the whole UGV fits on the
+    lane in front of the barrier (SUMO lets no vehicle into a junction it cannot leave: one that
+    did not fit waited before the junction for good).  Not on lanes of a few metres (below about
+    5 m), where the UGV sees the closure from the lane before."""
     front = barrier_front(lane_len, cfg) - BARRIER_LENGTH - UGV_MIN_GAP
-    return front >= 0.5 * lane_len - POS_TOL
+    return front >= max(0.5 * lane_len, UGV_LENGTH) - POS_TOL
 
 
 def place_barriers(traci: Any, router: Router, world: np.ndarray, cfg: CosimConfig) -> None:
