@@ -15,7 +15,12 @@ import pytest
 
 from sapcosim.cosim.cli import main
 from sapcosim.cosim.mission import CosimConfig, Mission
-from sapcosim.cosim.mission.scene import midpoint_reachable, place_barriers, start_sumo
+from sapcosim.cosim.mission.scene import (
+    barrier_length,
+    midpoint_reachable,
+    place_barriers,
+    start_sumo,
+)
 from sapcosim.cosim.runner import MissionSpec, prepare, run_mission
 from sapcosim.networks.bundle import BUNDLE_SEED, BUNDLE_UGVS
 from sapcosim.networks.generators import ENVIRONMENTS, generate
@@ -360,6 +365,46 @@ def test_two_ugvs_turning_back_on_one_road_do_not_collide(tmp_path: Path) -> Non
                   np.random.default_rng(0)).run()
     assert res.reached and res.ugv_collisions == 0 and res.collisions == 0
     assert sum(ev.event == "turn_back" for ev in res.events) == 2
+
+
+def test_the_barrier_of_a_closed_road_shorter_than_it_stays_on_its_lane(tmp_path: Path) -> None:
+    """s - j (100 m), then j - k straight on, uncertain and 0.2 m long (closed), and the UGV's way,
+    j - r - g, turning right at j.  A 1 m barrier on the 0.2 m lane reached back into j and held
+    the UGV inside the junction for good ('no UGV moved'; Bologna's a53[1][1][0], SAP-DAP 3 x 2
+    seed 11); the barrier is as short as its lane needs and the UGV drives through."""
+    scn = scenario_from_dict({
+        "name": "tiny-closed",
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "j", "x": 100, "y": 0},
+                  {"id": "k", "x": 100.2, "y": 0}, {"id": "e", "x": 200, "y": 0},
+                  {"id": "r", "x": 100, "y": -100}, {"id": "g", "x": 200, "y": -100}],
+        "edges": [{"u": "s", "v": "j"}, {"u": "j", "v": "k", "p": 0.5}, {"u": "k", "v": "e"},
+                  {"u": "j", "v": "r"}, {"u": "r", "v": "g"}],
+        "ugvs": [{"start": "s", "goal": "g"}]})
+    ng = read_net(scenario_to_net(scn, tmp_path / "tiny.net.xml", internal_links=True))
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    cfg = CosimConfig(stall_s=30.0)
+    assert barrier_length(0.2, cfg) == pytest.approx(0.09)
+    import libsumo
+
+    m = optimistic_mission(ng, "s", "g")  # (its world: the short road closed)
+    start_sumo(libsumo, ng.path, m.cfg, 0, None, [])
+    try:
+        place_barriers(libsumo, m.router, m.world, m.cfg)
+        libsumo.simulationStep()
+        barriers = [v for v in libsumo.vehicle.getIDList() if v.startswith("barrier_")]
+        assert len(barriers) == 2  # one per direction
+        for v in barriers:
+            lane_len = libsumo.lane.getLength(libsumo.vehicle.getLaneID(v))
+            assert lane_len < 0.5
+            rear = libsumo.vehicle.getLanePosition(v) - libsumo.vehicle.getLength(v)
+            assert rear >= 0.0  # nothing of it in the junction
+    finally:
+        libsumo.close()
+    res = Mission(ng, make_planner("optimistic", ng.graph, team), np.array([True]), team, [],
+                  np.random.default_rng(0), config=cfg).run()
+    assert res.reached and not res.error
+    assert [e.event for e in res.events] == ["depart", "goal"]
+    assert res.cost_per_ugv[0] == pytest.approx(300.0, abs=12.0)  # (and the junctions' lanes)
 
 
 def test_a_ugv_drives_up_to_a_closed_roads_midpoint_only_where_it_fits_before_the_barrier():

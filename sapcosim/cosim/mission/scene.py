@@ -191,13 +191,20 @@ def barrier_front(lane_len: float, cfg: CosimConfig) -> float:
     return round(min(0.5 * lane_len + cfg.barrier_offset_m, lane_len - 0.1), 2)
 
 
+def barrier_length(lane_len: float, cfg: CosimConfig) -> float:
+    """The length (metres) of a closed lane's barrier: :data:`BARRIER_LENGTH`, shorter on a lane
+    too short to hold it in front of its front (a barrier reaching back into the junction would
+    block the junction's crossing movements for good: Bologna's a53[1][1][0], 0.2 m)."""
+    return round(min(BARRIER_LENGTH, max(barrier_front(lane_len, cfg) - 0.01, 0.01)), 2)
+
+
 def midpoint_reachable(lane_len: float, cfg: CosimConfig) -> bool:
     """Whether a UGV can drive up to the midpoint of a closed lane of ``lane_len`` metres: its
     front, ``UGV_MIN_GAP`` behind the barrier's rear, gets there, and the whole UGV fits on the
     lane in front of the barrier (SUMO lets no vehicle into a junction it cannot leave: one that
     did not fit waited before the junction for good).  Not on lanes of a few metres (below about
     5 m), where the UGV sees the closure from the lane before."""
-    front = barrier_front(lane_len, cfg) - BARRIER_LENGTH - UGV_MIN_GAP
+    front = barrier_front(lane_len, cfg) - barrier_length(lane_len, cfg) - UGV_MIN_GAP
     return front >= max(0.5 * lane_len, UGV_LENGTH) - POS_TOL
 
 
@@ -214,6 +221,9 @@ def place_barriers(traci: Any, router: Router, world: np.ndarray, cfg: CosimConf
             traci.vehicle.add(vid, rid, typeID=BARRIER_TYPE, departPos=f"{pos:.2f}",
                               departSpeed="0", departLane=str(li))
             traci.vehicle.setStop(vid, edge, pos=pos, laneIndex=li, duration=1e9)
+            length = barrier_length(lane_len, cfg)
+            if length < BARRIER_LENGTH:  # all of it on its lane
+                traci.vehicle.setLength(vid, length)
 
 
 def add_pois(traci: Any, router: Router, status: np.ndarray, uavs: list[Uav]) -> None:
