@@ -9,20 +9,24 @@ with that UGV and every UAV in it (the UAVs, if the planner flies them, serve th
 tree), and keeps the tree's world pool from one decision to the next.
 
 The UAVs' targets at the root are chosen for the team: :class:`PerUgvTrees` returns every tree's
-UAV choices and the planner picks from its team-wide candidates (SAP-IAP / SAP-LIAP: the team
-value change ``sum_i v_c^i`` of Eq. 9 in Eq. 11, the paper's), see :func:`vote`.
+UAV choices with the share of the tree's visits each candidate got, and the planner picks from its
+team-wide candidates (SAP-IAP / SAP-LIAP: the team value change ``sum_i v_c^i`` of Eq. 9 in Eq. 11,
+the paper's; SAP-DAP: Eq. 7 over the whole team) the one with the largest summed share
+(:func:`vote_by_visits`).  Inside UGV i's tree the UAVs are scored as at the root, for the team
+(the team value change; DAP with UGV i where the tree has it and its teammates where they are), so
+that each tree expects of the drones what they will do.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS
+from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS, uav_visit_shares
 from sapcosim.sap.paths import BatchedPaths
 
 
@@ -42,6 +46,9 @@ class TeamPlan:
     uav_votes: list[list[int | None]]
     value: float
     tree_nodes: int
+    #: per planned UGV, per UAV: the share of that tree's visits each of the UAV's candidates got
+    #: (at the tree's own choices of the UAVs before it)
+    uav_visits: list[list[dict[int, float]]] = field(default_factory=list)
 
 
 class PerUgvTrees:
@@ -61,6 +68,7 @@ class PerUgvTrees:
         e.g. to set the drone scores of that tree)."""
         routes: list[list[int] | None] = [None] * len(state.ugv_pos)
         votes: list[list[int | None]] = []
+        visits: list[list[dict[int, float]]] = []
         value = 0.0
         nodes = 0
         for i, done in enumerate(state.ugv_done):
@@ -76,9 +84,23 @@ class PerUgvTrees:
             dec = tree.plan(sub, rng)
             routes[i] = dec.ugv_routes[0]
             votes.append(dec.uav_targets)
+            visits.append(uav_visit_shares(tree.last_root, len(state.uav_xy)))
             value += float(dec.info.get("value", 0.0))
             nodes += int(dec.info.get("tree_nodes", 0))
-        return TeamPlan(routes, votes, value, nodes)
+        return TeamPlan(routes, votes, value, nodes, visits)
+
+
+def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:
+    """A UAV's root target: the candidate with the largest summed share of the trees' visits
+    (ties: the earlier candidate), None where there is none.  With one candidate, that one."""
+    if not candidates:
+        return None
+    total = {c: 0.0 for c in candidates}
+    for tree in shares:
+        for c, s in tree.items():
+            if c in total:
+                total[c] += s
+    return max(candidates, key=lambda c: (total[c], -candidates.index(c)))
 
 
 def vote(candidates: list[int], choices: list[int | None]) -> int | None:

@@ -88,6 +88,30 @@ class MCTSConfig:
 SETTLE_EVERY = 20
 
 
+def uav_visit_shares(root: _Node, n_uavs: int) -> list[dict[int, float]]:
+    """For each of the first ``n_uavs`` levels of ``root``'s joint action (the UAVs', when the
+    tree flies them), the share of that choice's visits each PBP target got, following the most
+    visited action from level to level (as :meth:`TeamMCTS.plan` returns it); ``{}`` for a level
+    the tree did not search or one that is not a UAV's."""
+    out: list[dict[int, float]] = []
+    dec = root.first_choice
+    for _ in range(n_uavs):
+        if not isinstance(dec, _Choice):
+            out.append({})
+            continue
+        total = sum(dec.n)
+        shares: dict[int, float] = {}
+        for a, n in zip(dec.actions, dec.n, strict=True):
+            if isinstance(a, int) and not isinstance(a, bool) and total:
+                shares[a] = n / total
+        out.append(shares)
+        vis, tot = dec.n, dec.q
+        i = max(range(len(vis)), key=lambda j: (vis[j], -tot[j]))
+        nxt = dec.children[i]
+        dec = nxt if isinstance(nxt, _Choice) else None
+    return out
+
+
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 

@@ -16,7 +16,7 @@ from numpy.typing import NDArray
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
-from sapcosim.sap.decoupled import PerUgvTrees, vote
+from sapcosim.sap.decoupled import PerUgvTrees, vote_by_visits
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import ExactCTP
 from sapcosim.sap.graph import RoadGraph
@@ -31,7 +31,7 @@ from sapcosim.sap.pruning import (
     team_value_change,
     top_k,
 )
-from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, pbp_has
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
 
 if TYPE_CHECKING:
     from sapcosim.sap.gnn.model import LIAPPredictor
@@ -206,6 +206,8 @@ class SAPPlanner:
         self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths, self._candidates)
         self._ap = 0.0
         self._vc: NDArray[np.float64] | None = None
+        #: the teammates' positions that DAP adds inside a decoupled UGV's tree (sap.decoupled)
+        self._dap_others: list[UgvPos] = []
         #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
         self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
 
@@ -225,7 +227,8 @@ class SAPPlanner:
                         best[grp] = k
                 out = sorted(best.values())
         elif self.pruning == "dap":
-            out = top_k(dap_scores(self.graph, state), state.status, taken, self.top_k)
+            out = top_k(dap_scores(self.graph, state, self._dap_others), state.status, taken,
+                        self.top_k)
         else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
@@ -276,22 +279,28 @@ class SAPPlanner:
     def _decide_decoupled(self, state: TeamState, rng: np.random.Generator,
                           t0: float) -> Decision:
         vcs = self._robot_value_changes(state, rng)
+        team_vc = np.sum(list(vcs.values()), axis=0) if vcs else None
         self._ap = time.perf_counter() - t0
+        active = [i for i, d in enumerate(state.ugv_done) if not d]
 
         def before(i: int, sub: TeamState) -> None:
-            if vcs:  # that UGV's tree scores drone actions with its own value change
-                self._vc = vcs[i]
-                self._memo = {}
+            # UGV i's tree scores the drones' actions as the team's root does, so that it expects
+            # of them what they will do: the team value change, DAP over the whole team
+            self._vc = team_vc
+            self._dap_others = [state.ugv_pos[j] for j in active if j != i]
+            self._memo = {}
 
-        plan = self.team.plan(state, rng, before)
-        if vcs:
-            self._vc = np.sum(list(vcs.values()), axis=0)
+        try:
+            plan = self.team.plan(state, rng, before)
+        finally:
+            self._dap_others = []
+        self._vc = team_vc
         self._memo = {}
         targets: list[int | None] = []
         taken: set[int] = set()
         for u in range(len(state.uav_xy)):
             cands = self._candidates(state, u, frozenset(taken))
-            target = vote(cands, [v[u] for v in plan.uav_votes])
+            target = vote_by_visits(cands, [v[u] for v in plan.uav_visits])
             targets.append(target)
             if target is not None:
                 taken.add(target)

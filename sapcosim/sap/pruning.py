@@ -10,6 +10,8 @@ The pruned planners keep the top-K PBPs per UAV (default K = 1).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -172,14 +174,17 @@ def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: NDArray[np
     return score
 
 
-def dap_scores(graph: RoadGraph, state: TeamState) -> NDArray[np.float64]:
-    """``(K,)`` DAP priority of each PBP (Eq. 7): inverse summed distance to the active UGVs."""
+def dap_scores(graph: RoadGraph, state: TeamState,
+               others: Sequence[UgvPos] = ()) -> NDArray[np.float64]:
+    """``(K,)`` DAP priority of each PBP (Eq. 7): inverse summed distance (metres) to the active
+    UGVs, and to the UGVs at ``others`` (a decoupled tree's UGV's teammates, where the search
+    began: :mod:`sap.decoupled`)."""
     pxy = graph.xy[graph.n_vertices:]
     total = np.zeros(graph.n_pbps)
-    for pos, done in zip(state.ugv_pos, state.ugv_done, strict=True):
-        if not done:
-            qx, qy = ugv_xy(graph, pos)
-            total += np.hypot(pxy[:, 0] - qx, pxy[:, 1] - qy)
+    active = [p for p, done in zip(state.ugv_pos, state.ugv_done, strict=True) if not done]
+    for pos in [*active, *others]:
+        qx, qy = ugv_xy(graph, pos)
+        total += np.hypot(pxy[:, 0] - qx, pxy[:, 1] - qy)
     return 1.0 / np.maximum(total, 1e-9)
 
 
