@@ -8,11 +8,17 @@ from sapcosim.cosim.batch import _differences
 from sapcosim.cosim.batch_config import ConfigError, load_config
 from sapcosim.networks.generators import generate
 from sapcosim.sap.belief import initial_state
-from sapcosim.sap.decoupled import sub_state, vote
+from sapcosim.sap.decoupled import sub_state, vote, vote_by_visits
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, uav_visit_shares
 from sapcosim.sap.planners import CTPPlanner, SAPPlanner
-from sapcosim.sap.pruning import flight_distance, iap_scores, team_value_change, top_k
+from sapcosim.sap.pruning import (
+    dap_scores,
+    flight_distance,
+    iap_scores,
+    team_value_change,
+    top_k,
+)
 from sapcosim.sap.scenario import scenario_from_dict
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
@@ -90,6 +96,69 @@ def test_the_uavs_root_target_is_the_teams_iap_top_one():
                      1, dist)
     assert dec.uav_targets == expected and len(expected) == 1
     assert all(r is not None for r in dec.ugv_routes) and dec.ap_time_s > 0.0
+
+
+def _root_uav_candidates(planner: SAPPlanner) -> list[list[object]]:
+    """Each UGV tree's candidates for UAV 0 at its root (the tree's first choice)."""
+    out = []
+    for _, tree in sorted(planner.team.trees.items()):
+        first = tree.last_root.first_choice
+        assert first is not None
+        out.append(list(first.actions))
+    return out
+
+
+@pytest.mark.parametrize("pruning", ["iap", "dap"])
+def test_every_ugvs_tree_expects_of_the_uav_what_the_team_root_does(pruning):
+    """Inside UGV i's tree the UAV is scored as at the team's root (the team value change; DAP over
+    UGV i and its teammates where they are), so every tree's root candidate for the UAV is the
+    team's top-1, the target the UAV is sent to."""
+    scn = generate("islands", 3, 2, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    planner = SAPPlanner(g, MCTSConfig(rollouts=120), pruning, iap_samples=300)
+    dec = planner.decide(st, np.random.default_rng(5))
+    if pruning == "dap":
+        expected = top_k(dap_scores(g, st), st.status, frozenset(), 1)
+    else:
+        vc = team_value_change(g, st, np.random.default_rng(5), 300, planner.mcts.paths)
+        dist = flight_distance(g, st, 0)
+        expected = top_k(iap_scores(g, st, 0, vc, MCTSConfig().speeds.uav_mps, dist), st.status,
+                         frozenset(), 1, dist)
+    assert dec.uav_targets == expected
+    assert _root_uav_candidates(planner) == [expected, expected]
+    assert planner._dap_others == []  # (only while the trees search)
+
+
+def test_dap_adds_the_teammates_where_they_are():
+    scn, g = _two_choices()
+    st = initial_state(g, scn.ugvs, [])
+    full = dap_scores(g, st)
+    one = dap_scores(g, sub_state(st, 0), others=[st.ugv_pos[1]])
+    assert one == pytest.approx(full)
+    pxy = g.xy[g.n_vertices:]
+    d0 = np.hypot(pxy[:, 0] - g.xy[0, 0], pxy[:, 1] - g.xy[0, 1])
+    assert dap_scores(g, sub_state(st, 0)) == pytest.approx(1.0 / d0)
+
+
+def test_the_uavs_root_target_has_the_most_tree_visits():
+    assert vote_by_visits([4, 7, 9], [{4: 0.5, 7: 0.3}, {7: 0.4, 9: 0.2}]) == 7  # 0.7
+    assert vote_by_visits([4, 7], [{4: 0.5}, {7: 0.5}]) == 4  # a tie: the earlier candidate
+    assert vote_by_visits([4, 7], [{3: 1.0}]) == 4  # no visits for either: the first
+    assert vote_by_visits([], [{1: 1.0}]) is None
+
+
+def test_visit_shares_follow_the_returned_joint_action():
+    scn = generate("bridges", 1, 1, 2)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    planner = SAPPlanner(g, MCTSConfig(rollouts=200), "none")
+    dec = planner.decide(st, np.random.default_rng(2))
+    shares = uav_visit_shares(planner.mcts.last_root, 2)
+    assert len(shares) == 2
+    for u, share in enumerate(shares):
+        assert sum(share.values()) == pytest.approx(1.0)
+        assert max(share, key=lambda k: share[k]) == dec.uav_targets[u]
 
 
 def test_a_decoupled_team_mission_arrives_and_repeats():
