@@ -1,6 +1,8 @@
 """Decoupled team planning (sap.decoupled): one tree per UGV, the UAVs' root targets for the team,
 and the paper's joint tree kept as ``MCTSConfig(team="joint")``."""
 
+from typing import Any
+
 import numpy as np
 import pytest
 
@@ -98,7 +100,7 @@ def test_the_uavs_root_target_is_the_teams_iap_top_one():
     assert all(r is not None for r in dec.ugv_routes) and dec.ap_time_s > 0.0
 
 
-def _root_uav_candidates(planner: SAPPlanner) -> list[list[object]]:
+def _root_uav_candidates(planner: SAPPlanner) -> list[list[Any]]:
     """Each UGV tree's candidates for UAV 0 at its root (the tree's first choice)."""
     out = []
     for _, tree in sorted(planner.team.trees.items()):
