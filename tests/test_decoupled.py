@@ -10,7 +10,7 @@ from sapcosim.cosim.batch import _differences
 from sapcosim.cosim.batch_config import ConfigError, load_config
 from sapcosim.networks.generators import generate
 from sapcosim.sap.belief import initial_state
-from sapcosim.sap.decoupled import sub_state, vote, vote_by_visits
+from sapcosim.sap.decoupled import sub_state, vote_by_visits
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, uav_visit_shares
 from sapcosim.sap.planners import CTPPlanner, SAPPlanner
@@ -43,13 +43,6 @@ def _two_choices():
                                        {"start": "s1", "goal": "g1"}],
                               "uavs": [{"start": "s0"}]})
     return scn, build_graph(scn)
-
-
-def test_vote_takes_the_most_chosen_candidate():
-    assert vote([4, 7, 9], [7, 9, 7]) == 7
-    assert vote([4, 7, 9], [9, 7]) == 7  # a tie: the earlier candidate
-    assert vote([4, 7], [None, 3]) == 4  # no tree chose a candidate: the first one
-    assert vote([], [1]) is None
 
 
 def test_sub_state_keeps_one_ugv_and_every_uav():

@@ -101,16 +101,3 @@ def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int
             if c in total:
                 total[c] += s
     return max(candidates, key=lambda c: (total[c], -candidates.index(c)))
-
-
-def vote(candidates: list[int], choices: list[int | None]) -> int | None:
-    """A UAV's root target: the candidate the most trees chose (ties: the earlier candidate), the
-    first candidate where no tree chose one of them, None where there is none."""
-    if not candidates:
-        return None
-    counts = {c: 0 for c in candidates}
-    for c in choices:
-        if c is not None and c in counts:
-            counts[c] += 1
-    best = max(candidates, key=lambda c: (counts[c], -candidates.index(c)))
-    return best
