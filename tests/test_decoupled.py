@@ -12,7 +12,7 @@ from sapcosim.networks.generators import generate
 from sapcosim.sap.belief import initial_state
 from sapcosim.sap.decoupled import sub_state, vote_by_visits
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, uav_visit_shares
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.planners import CTPPlanner, SAPPlanner
 from sapcosim.sap.pruning import (
     dap_scores,
@@ -125,15 +125,20 @@ def test_every_ugvs_tree_expects_of_the_uav_what_the_team_root_does(pruning):
     assert planner._dap_others == []  # (only while the trees search)
 
 
-def test_dap_adds_the_teammates_where_they_are():
-    scn, g = _two_choices()
-    st = initial_state(g, scn.ugvs, [])
+def test_dap_in_a_tree_sums_the_team_as_the_root_does():
+    """A tree's UGV among its teammates where the search began: the same distances, added in the
+    same (team) order, so the scores are equal to the last bit."""
+    scn = generate("random", 1, 3, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
     full = dap_scores(g, st)
-    one = dap_scores(g, sub_state(st, 0), others=[st.ugv_pos[1]])
-    assert one == pytest.approx(full)
+    for i in range(3):
+        team = [p if j != i else None for j, p in enumerate(st.ugv_pos)]
+        assert np.array_equal(dap_scores(g, sub_state(st, i), team=team), full)
     pxy = g.xy[g.n_vertices:]
-    d0 = np.hypot(pxy[:, 0] - g.xy[0, 0], pxy[:, 1] - g.xy[0, 1])
-    assert dap_scores(g, sub_state(st, 0)) == pytest.approx(1.0 / d0)
+    x0, y0 = g.xy[scn.ugvs[0][0]]
+    assert dap_scores(g, sub_state(st, 0)) == pytest.approx(1.0 / np.hypot(pxy[:, 0] - x0,
+                                                                           pxy[:, 1] - y0))
 
 
 def test_the_uavs_root_target_has_the_most_tree_visits():
@@ -149,11 +154,43 @@ def test_visit_shares_follow_the_returned_joint_action():
     st = initial_state(g, scn.ugvs, scn.uavs)
     planner = SAPPlanner(g, MCTSConfig(rollouts=200), "none")
     dec = planner.decide(st, np.random.default_rng(2))
-    shares = uav_visit_shares(planner.mcts.last_root, 2)
-    assert len(shares) == 2
-    for u, share in enumerate(shares):
-        assert sum(share.values()) == pytest.approx(1.0)
-        assert max(share, key=lambda k: share[k]) == dec.uav_targets[u]
+    choice = planner.mcts.last_root.first_choice
+    for u in range(2):
+        share = visit_shares(choice)
+        assert choice is not None and sum(share.values()) == pytest.approx(1.0)
+        best = max(range(len(choice.n)), key=lambda j: (choice.n[j], -choice.q[j]))
+        assert choice.actions[best] == dec.uav_targets[u]
+        choice = below(choice, dec.uav_targets[u])
+    assert visit_shares(None) == {} and below(None, 3) is None
+
+
+def test_several_candidates_two_uavs_the_team_votes_uav_by_uav():
+    """Unpruned SAP, 2 UGVs, 2 UAVs: UAV 0 goes where the trees' summed visit shares are largest;
+    UAV 1 by the trees' shares under UAV 0's target.  Trees whose UAVs have several actions run
+    every rollout (their shares are read)."""
+    scn = generate("islands", 1, 2, 2)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    planner = SAPPlanner(g, MCTSConfig(rollouts=150), "none")
+    dec = planner.decide(st, np.random.default_rng(4))
+    trees = [t for _, t in sorted(planner.team.trees.items())]
+    assert all(t.rollouts_run == 150 for t in trees)
+    firsts = [t.last_root.first_choice for t in trees]
+    unknown = [int(k) for k in np.flatnonzero(st.status == 0)]
+    groups = {int(g.pbp_group[k]) for k in unknown} if g.grouped else set(unknown)
+    assert len(groups) > 2  # several candidates
+    total0: dict[int, float] = {}
+    for c in firsts:
+        for k, v in visit_shares(c).items():
+            total0[k] = total0.get(k, 0.0) + v
+    assert dec.uav_targets[0] == max(total0, key=lambda k: total0[k])
+    seconds = [below(c, dec.uav_targets[0]) for c in firsts]
+    total1: dict[int, float] = {}
+    for c in seconds:
+        for k, v in visit_shares(c).items():
+            total1[k] = total1.get(k, 0.0) + v
+    if total1:
+        assert dec.uav_targets[1] == max(total1, key=lambda k: total1[k])
 
 
 def test_a_decoupled_team_mission_arrives_and_repeats():

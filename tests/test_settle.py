@@ -44,7 +44,8 @@ def test_a_settled_search_returns_the_full_searchs_decision(planner, family, ugv
         early, runs = _decisions(planner, family, seed, ugvs, uavs, team, settle=True)
         if team == "decoupled" and ugvs > 1:
             # the trees search one after the other from one random stream: the first tree's route
-            # is the full search's, the later trees draw from where an earlier one stopped
+            # is the full search's, the later trees draw from where an earlier one stopped (other
+            # draws of the same law)
             assert early[0][0] == full[0][0], seed
         else:
             assert early == full, seed
@@ -54,7 +55,7 @@ def test_a_settled_search_returns_the_full_searchs_decision(planner, family, ugv
     assert stopped_early > 0  # the rule does fire on these problems
 
 
-def test_a_ugv_with_one_route_settles_at_the_first_check():
+def test_a_ugv_with_one_route_settles_at_the_first_check_after_its_root_is_expanded():
     scn = scenario_from_dict({"nodes": [{"id": "a", "x": 0, "y": 0}, {"id": "b", "x": 10, "y": 0}],
                               "edges": [{"u": "a", "v": "b"}],
                               "ugvs": [{"start": "a", "goal": "b"}]})

@@ -21,12 +21,13 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS, uav_visit_shares
+from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS
 from sapcosim.sap.paths import BatchedPaths
 
 
@@ -46,9 +47,9 @@ class TeamPlan:
     uav_votes: list[list[int | None]]
     value: float
     tree_nodes: int
-    #: per planned UGV, per UAV: the share of that tree's visits each of the UAV's candidates got
-    #: (at the tree's own choices of the UAVs before it)
-    uav_visits: list[list[dict[int, float]]] = field(default_factory=list)
+    #: per planned UGV, its tree's choice of the first UAV's target (None: not searched); the
+    #: next UAVs' choices are below it (:func:`sap.mcts.below`)
+    uav_levels: list[Any] = field(default_factory=list)
 
 
 class PerUgvTrees:
@@ -68,7 +69,7 @@ class PerUgvTrees:
         e.g. to set the drone scores of that tree)."""
         routes: list[list[int] | None] = [None] * len(state.ugv_pos)
         votes: list[list[int | None]] = []
-        visits: list[list[dict[int, float]]] = []
+        levels: list[Any] = []
         value = 0.0
         nodes = 0
         for i, done in enumerate(state.ugv_done):
@@ -77,6 +78,7 @@ class PerUgvTrees:
             tree = self.trees.get(i)
             if tree is None:
                 tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths)
+                tree.uav_shares_used = True
                 self.trees[i] = tree
             sub = sub_state(state, i)
             if before is not None:
@@ -84,10 +86,10 @@ class PerUgvTrees:
             dec = tree.plan(sub, rng)
             routes[i] = dec.ugv_routes[0]
             votes.append(dec.uav_targets)
-            visits.append(uav_visit_shares(tree.last_root, len(state.uav_xy)))
+            levels.append(tree.last_root.first_choice if state.uav_xy else None)
             value += float(dec.info.get("value", 0.0))
             nodes += int(dec.info.get("tree_nodes", 0))
-        return TeamPlan(routes, votes, value, nodes, visits)
+        return TeamPlan(routes, votes, value, nodes, levels)
 
 
 def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:

@@ -67,10 +67,12 @@ class MCTSConfig:
             actions).  A team of one UGV is searched the same way in both.
         settle: stop a search once its decision is settled, i.e. once no way of spending the
             remaining rollouts could change the most visited action at any level of the returned
-            joint action (:meth:`TeamMCTS._settled`).  The decision is exactly the one the full
-            budget would return; only the random stream after it differs, so a mission's later
-            decisions are other draws of the same law.  False reproduces the runs made before
-            the setting existed (2026-12-15).
+            joint action (:meth:`TeamMCTS._settled`).  A tree's decision is exactly the one its
+            full budget would return; only the random stream after it differs, so the next
+            tree of a decoupled team and a mission's later decisions are other draws of the same
+            law.  A decoupled tree whose UAVs have several candidates (their visit shares are
+            voted on) runs every rollout.  False reproduces the runs made before the setting
+            existed (2026-12-15).
     """
 
     rollouts: int = 1000
@@ -86,30 +88,6 @@ class MCTSConfig:
 
 #: rollouts between two checks of :meth:`TeamMCTS._settled`
 SETTLE_EVERY = 20
-
-
-def uav_visit_shares(root: _Node, n_uavs: int) -> list[dict[int, float]]:
-    """For each of the first ``n_uavs`` levels of ``root``'s joint action (the UAVs', when the
-    tree flies them), the share of that choice's visits each PBP target got, following the most
-    visited action from level to level (as :meth:`TeamMCTS.plan` returns it); ``{}`` for a level
-    the tree did not search or one that is not a UAV's."""
-    out: list[dict[int, float]] = []
-    dec = root.first_choice
-    for _ in range(n_uavs):
-        if not isinstance(dec, _Choice):
-            out.append({})
-            continue
-        total = sum(dec.n)
-        shares: dict[int, float] = {}
-        for a, n in zip(dec.actions, dec.n, strict=True):
-            if isinstance(a, int) and not isinstance(a, bool) and total:
-                shares[a] = n / total
-        out.append(shares)
-        vis, tot = dec.n, dec.q
-        i = max(range(len(vis)), key=lambda j: (vis[j], -tot[j]))
-        nxt = dec.children[i]
-        dec = nxt if isinstance(nxt, _Choice) else None
-    return out
 
 
 class _Node:
@@ -172,6 +150,25 @@ class _Transition:
         self.counts: list[int] = []
 
 
+def visit_shares(choice: _Choice | None) -> dict[int, float]:
+    """The share of ``choice``'s visits each of its PBP targets got (a UAV's choice; ``{}`` for
+    None)."""
+    if choice is None:
+        return {}
+    total = sum(choice.n)
+    return {a: n / total for a, n in zip(choice.actions, choice.n, strict=True)
+            if isinstance(a, int) and total}
+
+
+def below(choice: _Choice | None, action: Action) -> _Choice | None:
+    """The choice of the next robot under ``action`` of ``choice`` (None where the tree did not
+    search it, or where the joint action is complete there)."""
+    if choice is None or action not in choice.actions:
+        return None
+    nxt = choice.children[choice.actions.index(action)]
+    return nxt if isinstance(nxt, _Choice) else None
+
+
 class TeamMCTS:
     """POMCP planner for a team of UGVs and UAVs on a :class:`RoadGraph`."""
 
@@ -188,6 +185,9 @@ class TeamMCTS:
                              f"{', '.join(TEAM_MODES)})")
         self.paths = paths or BatchedPaths(graph)
         self.drone_candidates = drone_candidates
+        #: the caller reads the UAVs' visit shares, not only the most visited targets
+        #: (:mod:`sap.decoupled`): a search then settles only where every UAV has one action
+        self.uav_shares_used = False
         # load the compiled search kernels now (numba reads them from its cache on first use, about
         # half a second per process), so that the first decision is timed like the others
         one = np.zeros((1, graph.n_pbps), dtype=bool)
@@ -431,16 +431,20 @@ class TeamMCTS:
         return cost
 
     @staticmethod
-    def _settled(root: _Node, remaining: int) -> bool:
+    def _settled(root: _Node, remaining: int, shared: int = 0) -> bool:
         """Whether ``remaining`` more rollouts could not change the returned joint action: at every
         level of it the most visited action leads the next by more than ``remaining`` visits (a
         rollout adds one visit to one action per level, and ties go by the totals), or is the
-        only one.  A root not yet expanded is settled only where it is terminal."""
+        only one.  A root not yet expanded is settled only where it is terminal.  The first
+        ``shared`` levels (the UAVs', whose visit shares the caller reads) are settled only with
+        a single action."""
         dec = root.first_choice
         if dec is None:
             return root.terminal
         while isinstance(dec, _Choice):
             n, q = dec.n, dec.q
+            if len(n) > 1 and dec.level < shared:
+                return False
             if len(n) > 1:
                 i = max(range(len(n)), key=lambda j: (n[j], -q[j]))
                 second = max(n[j] for j in range(len(n)) if j != i)
@@ -483,8 +487,10 @@ class TeamMCTS:
         self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
         root.visits = 1
         self.rollouts_run = cfg.rollouts
+        shared = len(state.uav_xy) if self.uav_shares_used and self.drone_candidates else 0
         for sim in range(cfg.rollouts):
-            if cfg.settle and sim % SETTLE_EVERY == 0 and self._settled(root, cfg.rollouts - sim):
+            if (cfg.settle and sim % SETTLE_EVERY == 0
+                    and self._settled(root, cfg.rollouts - sim, shared)):
                 self.rollouts_run = sim
                 break
             self._simulate(root, sim % self.pool.size, 0)

@@ -20,7 +20,7 @@ from sapcosim.sap.decoupled import PerUgvTrees, vote_by_visits
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import ExactCTP
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
     PRUNINGS,
@@ -181,10 +181,11 @@ class SAPPlanner:
     scoring drone actions.
 
     A team of several UGVs with :attr:`MCTSConfig.team` ``"decoupled"`` (the default) is planned
-    by one tree per UGV (:mod:`sap.decoupled`), in which the UAVs' candidates are scored with that
-    UGV's own value change; the UAVs' root targets are then the team's candidates (the team value
-    change, as in the joint tree), the one most trees chose where the pruning keeps several.
-    ``"joint"`` is the paper's single tree over the joint actions.
+    by one tree per UGV (:mod:`sap.decoupled`), in which the UAVs' candidates are scored as the
+    team's root scores them (the team value change; DAP over the whole team); the UAVs' root
+    targets are the team's candidates, the one with the largest summed share of the trees'
+    visits where the pruning keeps several.  ``"joint"`` is the paper's single tree over the
+    joint actions.
     """
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
@@ -206,8 +207,9 @@ class SAPPlanner:
         self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths, self._candidates)
         self._ap = 0.0
         self._vc: NDArray[np.float64] | None = None
-        #: the teammates' positions that DAP adds inside a decoupled UGV's tree (sap.decoupled)
-        self._dap_others: list[UgvPos] = []
+        #: the team's positions that DAP sums inside a decoupled UGV's tree, None in that UGV's
+        #: slot (sap.decoupled)
+        self._dap_others: list[UgvPos | None] = []
         #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
         self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
 
@@ -287,8 +289,7 @@ class SAPPlanner:
             # UGV i's tree scores the drones' actions as the team's root does, so that it expects
             # of them what they will do: the team value change, DAP over the whole team
             self._vc = team_vc
-            self._dap_others = [state.ugv_pos[j] for j in active if j != i]
-            self._memo = {}
+            self._dap_others = [state.ugv_pos[j] if j != i else None for j in active]
 
         try:
             plan = self.team.plan(state, rng, before)
@@ -298,11 +299,14 @@ class SAPPlanner:
         self._memo = {}
         targets: list[int | None] = []
         taken: set[int] = set()
+        levels = list(plan.uav_levels)  # each tree's choice of the UAV being chosen
         for u in range(len(state.uav_xy)):
             cands = self._candidates(state, u, frozenset(taken))
-            target = vote_by_visits(cands, [v[u] for v in plan.uav_visits])
+            target = vote_by_visits(cands, [visit_shares(c) for c in levels])
             targets.append(target)
             if target is not None:
                 taken.add(target)
+            # the next UAV as each tree saw it after this UAV's target (none where it did not)
+            levels = [below(c, target) for c in levels]
         return Decision(plan.ugv_routes, targets, time.perf_counter() - t0, self._ap,
                         info={"value": plan.value, "tree_nodes": plan.tree_nodes})

@@ -175,14 +175,18 @@ def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: NDArray[np
 
 
 def dap_scores(graph: RoadGraph, state: TeamState,
-               others: Sequence[UgvPos] = ()) -> NDArray[np.float64]:
+               team: Sequence[UgvPos | None] = ()) -> NDArray[np.float64]:
     """``(K,)`` DAP priority of each PBP (Eq. 7): inverse summed distance (metres) to the active
-    UGVs, and to the UGVs at ``others`` (a decoupled tree's UGV's teammates, where the search
-    began: :mod:`sap.decoupled`)."""
+    UGVs.  ``team``: the whole team's positions in UGV order, ``None`` in the slot of the state's
+    own UGVs (a decoupled tree's UGV among its teammates where the search began,
+    :mod:`sap.decoupled`): the distances are then summed in the team's order, as at the team's
+    root, so that equal scores stay equal."""
     pxy = graph.xy[graph.n_vertices:]
     total = np.zeros(graph.n_pbps)
     active = [p for p, done in zip(state.ugv_pos, state.ugv_done, strict=True) if not done]
-    for pos in [*active, *others]:
+    if team:
+        active = [q for slot in team for q in ([slot] if slot is not None else active)]
+    for pos in active:
         qx, qy = ugv_xy(graph, pos)
         total += np.hypot(pxy[:, 0] - qx, pxy[:, 1] - qy)
     return 1.0 / np.maximum(total, 1e-9)
