@@ -79,6 +79,8 @@ def test_settled_needs_a_lead_larger_than_the_remaining_rollouts():
     root.first_choice = dec
     assert TeamMCTS._settled(root, 9)
     assert not TeamMCTS._settled(root, 10)  # the second could draw level (ties go by totals)
+    # a UAV's level (level 0 < shared) whose visit shares are read: settled only with one action
+    assert not TeamMCTS._settled(root, 9, shared=1)
     dec.children = [None, None, None]
     assert not TeamMCTS._settled(root, 0)  # the next level is not built yet
     deeper = _Choice(1, [None, None], rng)
