@@ -39,12 +39,10 @@ def sub_state(state: TeamState, i: int) -> TeamState:
 
 @dataclass
 class TeamPlan:
-    """What the per-UGV trees chose: each UGV's route (None for one that has arrived), each tree's
-    UAV targets (one list per planned UGV, in UGV order), the summed estimated cost-to-go (metres)
-    and the trees' nodes."""
+    """What the per-UGV trees chose: each UGV's route (None for one that has arrived), the summed
+    estimated cost-to-go (metres), the trees' nodes, and each tree's choice of the UAVs."""
 
     ugv_routes: list[list[int] | None]
-    uav_votes: list[list[int | None]]
     value: float
     tree_nodes: int
     #: per planned UGV, its tree's choice of the first UAV's target (None: not searched); the
@@ -68,7 +66,6 @@ class PerUgvTrees:
         """Search each UGV's tree from :func:`sub_state` in UGV order (``before(i, sub)`` runs first,
         e.g. to set the drone scores of that tree)."""
         routes: list[list[int] | None] = [None] * len(state.ugv_pos)
-        votes: list[list[int | None]] = []
         levels: list[Any] = []
         value = 0.0
         nodes = 0
@@ -85,11 +82,10 @@ class PerUgvTrees:
                 before(i, sub)
             dec = tree.plan(sub, rng)
             routes[i] = dec.ugv_routes[0]
-            votes.append(dec.uav_targets)
             levels.append(tree.last_root.first_choice if state.uav_xy else None)
             value += float(dec.info.get("value", 0.0))
             nodes += int(dec.info.get("tree_nodes", 0))
-        return TeamPlan(routes, votes, value, nodes, levels)
+        return TeamPlan(routes, value, nodes, levels)
 
 
 def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:
