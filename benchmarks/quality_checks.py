@@ -1,0 +1,134 @@
+"""Issue 16's quality targets, checked cell by cell on a batch folder of the paper's grid.
+
+    python benchmarks/quality_checks.py reports/table1 [--against reports/paper_table1]
+
+Reads ``DIR/results.csv`` (graph simulator rows; every planner and the clairvoyant bound on the
+same seeds) and prints, over the seeds each cell has:
+
+- the share of the bound's saving against CTP of SAP-IAP and SAP-LIAP (100 x sum(CTP - planner) /
+  sum(CTP - bound), :func:`cosim.shares.bound_shares`) against the floors, 85% with one UGV and
+  80% with two or three;
+- SAP-LIAP within 2 points of SAP-IAP (or above it);
+- the order SAP-IAP > SAP-DAP > SAP of the shares;
+- each scouting planner against CTP: its paired 95% CI of the reduction (Student's t,
+  :func:`cosim.report.cell_table`) above 0 (better than CTP), or at least not below 0 (not worse);
+- with ``--against``: the mean seconds per decision of each cell and planner over the same cell
+  of another folder, on the seeds both have (median and largest ratio per planner).
+
+A line per target says in how many cells it holds and lists the cells where it does not.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Iterable
+from pathlib import Path
+
+import pandas as pd
+
+from sapcosim.cosim.report import cell_table, load
+from sapcosim.cosim.shares import bound_shares
+
+#: the scouting planners, in the order the paper ranks them (worst first)
+SCOUTS = ("sap", "sap-dap", "sap-iap", "sap-liap")
+#: issue 16's floors of the share of the bound's saving (%), by number of UGVs
+FLOORS = {1: 85.0, 2: 80.0, 3: 80.0}
+#: how far SAP-LIAP may fall below SAP-IAP (percentage points)
+LIAP_SLACK = 2.0
+
+
+def _label(env: str, ugvs: int, uavs: int) -> str:
+    return f"{env} {ugvs}x{uavs}"
+
+
+def _line(what: str, fails: list[str], total: int) -> str:
+    held = total - len(fails)
+    text = f"- {what}: {held} of {total} cells"
+    return text + (f"; not in {', '.join(fails)}" if fails else "")
+
+
+def share_checks(shares: pd.DataFrame) -> list[str]:
+    """The lines of the share targets (floors, SAP-LIAP against SAP-IAP, the order)."""
+    wide = shares.pivot_table(index=["env", "ugvs", "uavs"], columns="planner",
+                              values="share_pct")
+    cells = [c for c in wide.index if all(p in wide.columns and pd.notna(wide.loc[c, p])
+                                          for p in SCOUTS)]
+    out = []
+    for planner in ("sap-iap", "sap-liap"):
+        fails = [f"{_label(*c)} ({wide.loc[c, planner]:.0f})" for c in cells
+                 if wide.loc[c, planner] < FLOORS.get(int(c[1]), 80.0)]
+        out.append(_line(f"{planner} at its floor (85% 1 UGV, 80% 2-3 UGVs)", fails, len(cells)))
+    fails = [f"{_label(*c)} ({wide.loc[c, 'sap-liap']:.0f} vs {wide.loc[c, 'sap-iap']:.0f})"
+             for c in cells if wide.loc[c, "sap-liap"] < wide.loc[c, "sap-iap"] - LIAP_SLACK]
+    out.append(_line(f"sap-liap within {LIAP_SLACK:.0f} points of sap-iap", fails, len(cells)))
+    for hi, lo in (("sap-iap", "sap-dap"), ("sap-dap", "sap")):
+        fails = [f"{_label(*c)} ({wide.loc[c, hi]:.0f} vs {wide.loc[c, lo]:.0f})" for c in cells
+                 if not wide.loc[c, hi] > wide.loc[c, lo]]
+        out.append(_line(f"{hi} > {lo}", fails, len(cells)))
+    return out
+
+
+def ctp_checks(summary: pd.DataFrame) -> list[str]:
+    """The lines of "every scouting planner at least as good as CTP", per planner."""
+    out = []
+    rows = summary[summary["planner"].isin(SCOUTS) & (summary["uavs"] > 0)]
+    for planner in SCOUTS:
+        sel = rows[rows["planner"] == planner]
+        lo = sel["reduction_pct"] - sel["reduction_ci95"]
+        hi = sel["reduction_pct"] + sel["reduction_ci95"]
+        labels = [_label(e, int(u), int(m)) for e, u, m in
+                  zip(sel["env"], sel["ugvs"], sel["uavs"], strict=True)]
+        below = [f"{lab} ({r:.1f} ± {ci:.1f})" for lab, r, ci, x in
+                 zip(labels, sel["reduction_pct"], sel["reduction_ci95"], lo, strict=True)
+                 if not x > 0]
+        worse = [lab for lab, x in zip(labels, hi, strict=True) if x < 0]
+        out.append(_line(f"{planner}: CI of the reduction against CTP above 0", below, len(sel)))
+        out.append(_line(f"{planner}: CI not below 0 (not worse than CTP)", worse, len(sel)))
+    return out
+
+
+def _mean_times(df: pd.DataFrame, seeds: Iterable[tuple]) -> pd.Series:
+    keep = df.set_index(["env", "ugvs", "seed"]).index.isin(list(seeds))
+    sel = df[keep & df["ok"] & df["planner"].isin(SCOUTS)]
+    return sel.groupby(["env", "ugvs", "uavs", "planner"])["plan_time_mean_s"].mean()
+
+
+def time_checks(df: pd.DataFrame, ref: pd.DataFrame) -> list[str]:
+    """Median and largest ratio of the mean decision time per cell against ``ref``'s."""
+    ours = set(zip(df["env"], df["ugvs"], df["seed"], strict=True))
+    theirs = set(zip(ref["env"], ref["ugvs"], ref["seed"], strict=True))
+    common = ours & theirs
+    ratio = (_mean_times(df, common) / _mean_times(ref, common)).dropna()
+    out = []
+    for planner in SCOUTS:
+        r = ratio.xs(planner, level="planner") if planner in ratio.index.get_level_values(
+            "planner") else pd.Series(dtype=float)
+        if len(r):
+            out.append(f"- {planner}: mean decision time {r.median():.2f}x the reference's "
+                       f"(median over {len(r)} cells), {r.max():.2f}x at most")
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("batch_dir", type=Path)
+    ap.add_argument("--against", type=Path, default=None,
+                    help="a batch folder of the same grid to compare decision times with")
+    args = ap.parse_args()
+    df = load(args.batch_dir / "results.csv")
+    df = df[df["mode"] == "graph"]
+    seeds = df.groupby(["env", "ugvs", "uavs", "planner"])["seed"].nunique()
+    print(f"{args.batch_dir}: {len(df)} graph runs, {int(df['ok'].sum())} reached without a "
+          f"fault; {seeds.min()}-{seeds.max()} seeds per cell")
+    print("\nShares of the bound's saving:")
+    print("\n".join(share_checks(bound_shares(df))))
+    print("\nAgainst CTP (paired reductions):")
+    print("\n".join(ctp_checks(cell_table(df))))
+    if args.against is not None:
+        ref = load(args.against / "results.csv")
+        print(f"\nDecision time against {args.against}:")
+        print("\n".join(time_checks(df, ref[ref["mode"] == "graph"])))
+
+
+if __name__ == "__main__":
+    main()
