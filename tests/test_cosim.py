@@ -27,6 +27,7 @@ from sapcosim.networks.generators import ENVIRONMENTS, generate
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import bundled_net, read_net
 from sapcosim.networks.sumo_tools import sumo_binary
+from sapcosim.sap.gnn.model import weights_record
 from sapcosim.sap.mcts import MCTSConfig
 from sapcosim.sap.registry import make_planner
 from sapcosim.sap.scenario import scenario_from_dict
@@ -186,6 +187,7 @@ def test_cli_run_writes_a_complete_run_folder(tmp_path: Path) -> None:
     config = json.loads((out / "config.json").read_text())
     assert summary["reached"] and summary["cost"] > 0 and summary["decisions"] >= 1
     assert config["rerun"].startswith("cosim run --net ")
+    assert config["liap_weights"] == weights_record()  # the predictor's weights, by digest
     assert b"\r" not in (out / "events.csv").read_bytes()  # \n line ends
     # the same configuration gives the same mission
     rc = main(["run", "--planner", "sap-liap", "--rollouts", "100", "--out", str(tmp_path / "b"),

@@ -13,7 +13,9 @@ The batch folder is this batch's alone: one process at a time (an ``flock``; a s
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
 ``settle``, and each environment's kind and content: the family name or the SHA-256 of its file,
-an OSM one's import options, and for a network without ``pbp.p`` the default hazard rule); a
+an OSM one's import options, and for a network without ``pbp.p`` the default hazard rule; with
+SAP-LIAP in the grid, the SHA-256 of the predictor's weights, ``liap_weights_sha256``, checked
+where the folder recorded it); a
 rerun whose settings differ is refused naming the differing keys (grow a study with more seeds,
 planners, teams, rollouts or modes; change the others in a new folder).  Lines of
 ``results.csv`` that cannot be read (cut short, a second header, wrong field count, a non-numeric
@@ -179,8 +181,14 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                                   f"hazard rules {HAZARD_RULES}")
             elif e.kind == "osm":
                 envs[e.label] += f"; hazard rules {HAZARD_RULES}"
-    return {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
-            "team_planning": cfg.team_planning, "settle": cfg.settle, "environments": envs}
+    out: dict[str, Any] = {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
+                           "team_planning": cfg.team_planning, "settle": cfg.settle,
+                           "environments": envs}
+    if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
+        from sapcosim.sap.gnn.model import weights_record
+
+        out["liap_weights_sha256"] = weights_record()["sha256"]
+    return out
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
@@ -194,6 +202,12 @@ def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
     settle_old, settle_new = old.get("settle", False), new.get("settle", False)
     if settle_old != settle_new:
         out.append(f"settle ({settle_old!r} -> {settle_new!r})")
+    # (a folder from before the weights were recorded holds rows of weights nobody recorded: it
+    # is continued with today's, as it always was)
+    w_old, w_new = old.get("liap_weights_sha256"), new.get("liap_weights_sha256")
+    if w_old is not None and w_new is not None and w_old != w_new:
+        out.append(f"liap_weights_sha256 ({w_old[:12]} -> {w_new[:12]}; SAP_LIAP_WEIGHTS names "
+                   f"the weights)")
     o_env, n_env = old.get("environments", {}), new.get("environments", {})
     for label in sorted(set(o_env) & set(n_env)):
         if o_env[label] != n_env[label]:

@@ -177,6 +177,10 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
+    if planner == "sap-liap":  # the predictor's weights decide its drone actions
+        from sapcosim.sap.gnn.model import weights_record
+
+        config["liap_weights"] = weights_record()
     out_path.with_suffix(".config.json").write_text(json.dumps(config, indent=1) + "\n")
     costs: list[float] = []
     plan_times: list[float] = []

@@ -163,6 +163,10 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
         "rerun": _rerun_command(spec),
         "versions": {d: version(d) for d in ("sap-cosim", "eclipse-sumo", "libsumo", "torch")},
     })
+    if spec.planner == "sap-liap":  # the predictor's weights decide its drone actions
+        from sapcosim.sap.gnn.model import weights_record
+
+        rec["liap_weights"] = weights_record()
     return rec
 
 

@@ -30,6 +30,18 @@ goal, so it is worth exactly 0 uncapped) and the *detour cut* (the road is on a 
 every detour it is on it is a bridge of the graph left, so in the worlds that send the UGV over it
 blocking it too leaves no way: it is worth little or nothing).
 
+With ``samples`` (the ``"cities3"`` inputs) three columns more per road, from ``samples`` worlds
+drawn from the belief (every unknown road blocked with its ``p``, independently, from a generator
+seeded by the start, the goal and the graph's size, so the same belief always gets the same
+worlds): the road's *route share*, the fraction of the worlds in which the UGV can reach its goal
+whose shortest route the road is on (open, and no longer than that route through it), its
+*sampled slack*, the mean over those worlds of how much longer the best route through the road is
+(capped; a world that blocks the road counts the cap), and its *least sampled slack*, the smallest
+of them (how close the road comes to a route in any world).  The Monte Carlo estimator values a road
+only in worlds whose shortest route it is on; on a city most roads are on none, and neither the
+optimistic nor the pessimistic graph tells which.  (The worlds block the roads of a hazard group
+independently: the inputs see roads, not groups.)
+
 All are in units of the optimistic start-goal distance ``D`` and capped at :data:`CAP` (also the
 value of an unreachable vertex).  Two-way roads are taken in both directions, as the GNN does, and
 each road feature is the minimum over its two orientations, so swapping a two-way road's direction
@@ -55,6 +67,10 @@ CAP_NODE_EXTRA = 1
 CAP_EDGE_EXTRA = 3
 #: the extra road columns with ``cuts`` (route cut, detour cut)
 CUT_EDGE_EXTRA = 2
+#: the extra road columns with ``samples`` (route share, sampled slack, least sampled slack)
+SAMPLED_EDGE_EXTRA = 3
+#: the worlds the ``"cities3"`` inputs draw per robot
+ROUTE_SAMPLES = 128
 
 
 def _dist(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
@@ -119,7 +135,8 @@ def _removal_deltas(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArr
 def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.float64],
                   p: NDArray[np.float64], start: int, goal: int,
                   oneway: NDArray[np.bool_] | None = None, penalty: float | None = None,
-                  cuts: bool = False) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
+                  cuts: bool = False,
+                  samples: int = 0) -> tuple[NDArray[np.float32], NDArray[np.float32]]:
     """``(n, 4)`` vertex and ``(E, 5)`` road features for one robot (see the module docstring).
 
     ``edge_index`` ``(2, E)`` lists each road once; ``length`` in any unit (it cancels out); ``p``
@@ -127,7 +144,8 @@ def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.floa
     ``(E,)``: roads drivable only from ``edge_index[0]`` to ``edge_index[1]`` (None: none).
     ``penalty``: the cost cap in the unit of ``length``; with it ``(n, 5)`` and ``(E, 8)``: the
     room below the cap, then the detours' slack and room; with ``cuts`` too ``(E, 10)``: the
-    route cut and the detour cut flags (1 or 0).
+    route cut and the detour cut flags (1 or 0); with ``samples`` > 0 too ``(E, 13)``: the route
+    share, the sampled slack and the least sampled slack over that many sampled worlds.
     """
     u, v = edge_index[0], edge_index[1]
     if oneway is not None and not oneway.any():
@@ -169,7 +187,43 @@ def path_features(n: int, edge_index: NDArray[np.int64], length: NDArray[np.floa
                                detour_slack[:, None], detour_room[:, None]], axis=1)
         if detour_cut is not None:
             edge = np.concatenate([edge, route_cut[:, None], detour_cut[:, None]], axis=1)
+    if samples > 0:
+        edge = np.concatenate([edge, sampled_routes(n, u, v, length, p, start, goal, scale,
+                                                    samples, oneway)], axis=1)
     return node.astype(np.float32), edge.astype(np.float32)
+
+
+def sampled_routes(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
+                   p: NDArray[np.float64], start: int, goal: int, scale: float, samples: int,
+                   oneway: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
+    """``(E, 3)`` each road's route share, sampled slack and least sampled slack over ``samples``
+    sampled worlds (see the module docstring; the slacks in units of ``scale``, capped at
+    :data:`CAP`).
+
+    A world in which the goal cannot be reached is left out; where none can, the share is 0 and
+    the slacks :data:`CAP`.  The worlds come from a generator seeded by ``(start, goal, n, E)``.
+    """
+    rng = np.random.default_rng([start, goal, n, u.size])
+    uncertain = (p > 0.0) & (p < 1.0)
+    share = np.zeros(u.size)
+    slack = np.zeros(u.size)
+    least = np.full(u.size, CAP)
+    worlds = 0
+    for _ in range(samples):
+        keep = (p <= 0.0) | (uncertain & (rng.random(u.size) >= p))
+        d = _dist(n, u, v, w, keep, [start, goal], oneway)
+        best = d[0, goal]
+        if not np.isfinite(best):
+            continue
+        worlds += 1
+        via = np.where(keep, _via(d[0], d[1], u, v, w, oneway), np.inf)
+        share += via <= best * (1.0 + 1e-9)
+        rel = np.minimum((via - best) / scale, CAP)
+        slack += rel
+        np.minimum(least, rel, out=least)
+    if worlds == 0:
+        return np.stack([share, least, least], axis=1)
+    return np.stack([share / worlds, slack / worlds, least], axis=1)
 
 
 def _room(penalty: float, cost: NDArray[np.float64] | float, scale: float) -> NDArray[np.float64]:

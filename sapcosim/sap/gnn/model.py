@@ -35,6 +35,7 @@ lists, strings and numbers.  The weights file is ``{"config": dict, "state_dict"
 
 from __future__ import annotations
 
+import hashlib
 import json
 import os
 import pickle
@@ -56,6 +57,8 @@ from sapcosim.sap.gnn.features import (
     CUT_EDGE_EXTRA,
     EDGE_EXTRA,
     NODE_EXTRA,
+    ROUTE_SAMPLES,
+    SAMPLED_EDGE_EXTRA,
     path_features,
 )
 from sapcosim.sap.graph import RoadGraph
@@ -81,9 +84,13 @@ ON_ROUTE = 1e-6
 #: the input sets and their extra (vertex, road) columns beside the paper's two
 _EXTRA = {"paper": (0, 0), "paths": (NODE_EXTRA, EDGE_EXTRA),
           "cities": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA),
-          "cities2": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA)}
+          "cities2": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA),
+          "cities3": (NODE_EXTRA + CAP_NODE_EXTRA,
+                      EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA + SAMPLED_EDGE_EXTRA)}
 #: the input sets that take the estimator's cost cap
-CAPPED_INPUTS = ("cities", "cities2")
+CAPPED_INPUTS = ("cities", "cities2", "cities3")
+#: the input sets with the route-cut and detour-cut flags
+CUT_INPUTS = ("cities2", "cities3")
 #: the road column of the route-cut flag in the ``"cities2"`` inputs
 ROUTE_CUT = 2 + EDGE_EXTRA + CAP_EDGE_EXTRA
 FEATURES = tuple(_EXTRA)
@@ -241,7 +248,8 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     node, edge = path_features(x.size(0), edge_index.numpy(), ea[:, 0].astype(float),
                                ea[:, 1].astype(float), start, goal, ow,
                                penalty if features in CAPPED_INPUTS else None,
-                               cuts=features == "cities2")
+                               cuts=features in CUT_INPUTS,
+                               samples=ROUTE_SAMPLES if features == "cities3" else 0)
     return (torch.cat([x, torch.from_numpy(node)], dim=1),
             torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
 
@@ -344,12 +352,30 @@ def _group_max(graph: RoadGraph, per: NDArray[np.float64]) -> NDArray[np.float64
     return grouped
 
 
+def weights_file(path: Path | str | None = None) -> Path:
+    """The weights file SAP-LIAP loads: ``path``, else the file ``$SAP_LIAP_WEIGHTS`` names, else
+    the shipped one."""
+    return Path(path) if path else Path(os.environ.get(WEIGHTS_ENV) or WEIGHTS)
+
+
+def weights_record(path: Path | str | None = None) -> dict[str, str]:
+    """``{"file", "sha256"}`` of the weights :func:`weights_file` names (what a run folder records,
+    so that its SAP-LIAP rows can be told from those of other weights); a file that is missing
+    records ``"sha256": "missing"``."""
+    file = weights_file(path).resolve()
+    try:
+        digest = hashlib.sha256(file.read_bytes()).hexdigest()
+    except OSError:
+        digest = "missing"
+    return {"file": str(file), "sha256": digest}
+
+
 class LIAPPredictor:
     """Loads the weights once (``path``, else the file ``$SAP_LIAP_WEIGHTS`` names, else the
     shipped ones) and predicts ``v_c`` per PBP (metres)."""
 
     def __init__(self, path: Path | str | None = None) -> None:
-        path = Path(path) if path else Path(os.environ.get(WEIGHTS_ENV) or WEIGHTS)
+        path = weights_file(path)
         if not path.is_file():
             raise FileNotFoundError(f"GNN weights not found: {path} (cosim train-gnn makes them)")
         cfg, state, meta = _check_weights(path, load_tensor_file(path))
@@ -397,7 +423,7 @@ class LIAPPredictor:
             # a road on the route or on a detour below the cap is worth something (see
             # on_a_route): never "no change", at least the resolution
             sure = torch.from_numpy(on_a_route(ea.numpy()))
-            if feats == "cities2" and not np.isfinite(estimator_penalty(graph)):
+            if feats in CUT_INPUTS and not np.isfinite(estimator_penalty(graph)):
                 # ... except a route cut, which the uncapped estimator values at exactly 0 (from a
                 # vertex; a UGV inside a road may still turn back)
                 cut = torch.from_numpy(np.concatenate(
