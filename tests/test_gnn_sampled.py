@@ -7,6 +7,7 @@ import torch
 from sapcosim.sap.gnn.features import CAP, ROUTE_SAMPLES, path_features, sampled_routes
 from sapcosim.sap.gnn.model import GNNConfig, LIAPPredictor, ValueChangeGNN, save_weights
 from sapcosim.sap.graph import build_graph
+from sapcosim.sap.kernels import road_dijkstra, road_dijkstra_worlds
 from sapcosim.sap.scenario import scenario_from_dict
 from sapcosim.sap.status import at_node
 
@@ -76,3 +77,19 @@ def test_a_cities3_predictor_predicts(tmp_path):
     vc = LIAPPredictor(tmp_path / "w.pt").team_value_change(g, g.initial_status(),
                                                              [(at_node(0), 2)])
     assert vc.shape == (2,) and np.all(vc >= 0.0)
+
+
+def test_the_many_world_dijkstra_is_the_one_world_one_in_each_world():
+    rng = np.random.default_rng(5)
+    for _ in range(30):
+        n, m = int(rng.integers(2, 30)), int(rng.integers(1, 60))
+        u, v = rng.integers(0, n, m).astype(np.int64), rng.integers(0, n, m).astype(np.int64)
+        w = rng.uniform(0.5, 10.0, m)
+        two_way = rng.random(m) < 0.7
+        keep = rng.random((6, m)) < 0.8
+        src = int(rng.integers(n))
+        for backward in (False, True):
+            many = road_dijkstra_worlds(n, u, v, w, keep, two_way, src, backward)
+            for i in range(keep.shape[0]):
+                one = road_dijkstra(n, u, v, w, keep[i], two_way, src, backward)
+                assert np.array_equal(many[i], one)

@@ -344,6 +344,57 @@ def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray
 
 
 @njit(cache=True)
+def road_dijkstra_worlds(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
+                         w: NDArray[np.float64], keep: NDArray[np.bool_],
+                         two_way: NDArray[np.bool_], source: int,
+                         backward: bool) -> NDArray[np.float64]:
+    """``(W, n)``: :func:`road_dijkstra` in each of ``W`` worlds, world ``i`` over the roads
+    ``keep[i]`` (``(W, E)``); the adjacency is built once for all of them."""
+    deg = np.zeros(n + 1, dtype=np.int64)
+    for e in range(u.size):
+        a, b = (v[e], u[e]) if backward else (u[e], v[e])
+        deg[a + 1] += 1
+        if two_way[e]:
+            deg[b + 1] += 1
+    for i in range(n):
+        deg[i + 1] += deg[i]
+    fill = deg[:-1].copy()
+    nbr = np.empty(deg[n], dtype=np.int64)
+    road = np.empty(deg[n], dtype=np.int64)
+    for e in range(u.size):
+        a, b = (v[e], u[e]) if backward else (u[e], v[e])
+        nbr[fill[a]] = b
+        road[fill[a]] = e
+        fill[a] += 1
+        if two_way[e]:
+            nbr[fill[b]] = a
+            road[fill[b]] = e
+            fill[b] += 1
+    out = np.full((keep.shape[0], n), INF)
+    done = np.zeros(n, dtype=np.bool_)
+    for i in range(keep.shape[0]):
+        dist = out[i]
+        done[:] = False
+        dist[source] = 0.0
+        heap = [(0.0, source)]
+        while heap:
+            d, x = heapq.heappop(heap)
+            if done[x]:
+                continue
+            done[x] = True
+            for j in range(deg[x], deg[x + 1]):
+                e = road[j]
+                if not keep[i, e]:
+                    continue
+                y = nbr[j]
+                c = d + w[e]
+                if c < dist[y]:
+                    dist[y] = c
+                    heapq.heappush(heap, (c, y))
+    return out
+
+
+@njit(cache=True)
 def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float64],
                               indptr: NDArray[np.int64], nbr: NDArray[np.int64],
                               arc: NDArray[np.int64], arc_pbp: NDArray[np.int64], goal: int,

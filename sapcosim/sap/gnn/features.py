@@ -56,7 +56,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from sapcosim.sap.kernels import road_bridges, road_dijkstra
+from sapcosim.sap.kernels import road_bridges, road_dijkstra, road_dijkstra_worlds
 
 #: Cap of every distance feature, in units of the optimistic start-goal distance.
 CAP = 4.0
@@ -205,25 +205,25 @@ def sampled_routes(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArra
     """
     rng = np.random.default_rng([start, goal, n, u.size])
     uncertain = (p > 0.0) & (p < 1.0)
-    share = np.zeros(u.size)
-    slack = np.zeros(u.size)
-    least = np.full(u.size, CAP)
-    worlds = 0
-    for _ in range(samples):
-        keep = (p <= 0.0) | (uncertain & (rng.random(u.size) >= p))
-        d = _dist(n, u, v, w, keep, [start, goal], oneway)
-        best = d[0, goal]
-        if not np.isfinite(best):
-            continue
-        worlds += 1
-        via = np.where(keep, _via(d[0], d[1], u, v, w, oneway), np.inf)
-        share += via <= best * (1.0 + 1e-9)
-        rel = np.minimum((via - best) / scale, CAP)
-        slack += rel
-        np.minimum(least, rel, out=least)
-    if worlds == 0:
-        return np.stack([share, least, least], axis=1)
-    return np.stack([share / worlds, slack / worlds, least], axis=1)
+    keep = (p <= 0.0) | (uncertain & (rng.random((samples, u.size)) >= p))
+    wk = np.maximum(w, 1e-9)
+    two_way = np.ones(u.size, dtype=bool) if oneway is None else ~oneway
+    ds = road_dijkstra_worlds(n, u, v, wk, keep, two_way, start, False)
+    dg = road_dijkstra_worlds(n, u, v, wk, keep, two_way, goal, oneway is not None)
+    best = ds[:, goal]
+    ok = np.isfinite(best)
+    if not ok.any():
+        return np.stack([np.zeros(u.size), np.full(u.size, CAP), np.full(u.size, CAP)], axis=1)
+    ds, dg, keep, best = ds[ok], dg[ok], keep[ok], best[ok, None]
+    via = ds[:, u] + wk + dg[:, v]
+    if oneway is None:
+        via = np.minimum(via, ds[:, v] + wk + dg[:, u])
+    else:
+        via = np.where(oneway, via, np.minimum(via, ds[:, v] + wk + dg[:, u]))
+    via = np.where(keep, via, np.inf)
+    share = (via <= best * (1.0 + 1e-9)).mean(axis=0)
+    rel = np.minimum((via - best) / scale, CAP)
+    return np.stack([share, rel.mean(axis=0), rel.min(axis=0)], axis=1)
 
 
 def _room(penalty: float, cost: NDArray[np.float64] | float, scale: float) -> NDArray[np.float64]:
