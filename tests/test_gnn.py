@@ -18,6 +18,7 @@ from sapcosim.sap.gnn.data import (
 )
 from sapcosim.sap.gnn.features import path_features
 from sapcosim.sap.gnn.model import (
+    CITIES2_WEIGHTS,
     CITIES_WEIGHTS,
     PAPER_WEIGHTS,
     WEIGHTS,
@@ -144,8 +145,10 @@ def test_paper_weights_are_selected_by_the_environment(monkeypatch):
         "examples"]
     monkeypatch.setenv(WEIGHTS_ENV, str(CITIES_WEIGHTS))
     assert LIAPPredictor().model.cfg.features == "cities"  # the district study's weights
+    monkeypatch.setenv(WEIGHTS_ENV, str(CITIES2_WEIGHTS))
+    assert LIAPPredictor().model.cfg.features == "cities2"  # reports/table1's weights
     monkeypatch.delenv(WEIGHTS_ENV)
-    assert LIAPPredictor().model.cfg.features == "cities2"
+    assert LIAPPredictor().model.cfg.features == "cities3"
 
 
 @pytest.mark.skipif(not WEIGHTS.exists(), reason="no shipped weights")

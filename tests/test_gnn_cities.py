@@ -233,7 +233,7 @@ def test_shipped_weights_know_cities_and_carry_their_record():
     if not WEIGHTS.exists():
         pytest.skip("no shipped weights")
     pred = LIAPPredictor()
-    assert pred.model.cfg.features == "cities2"
+    assert pred.model.cfg.features == "cities3"
     meta = json.loads(WEIGHTS.with_suffix(".json").read_text())
     assert meta == pred.meta
     assert meta["command"].startswith("cosim train-gnn --seed ") and meta["city_examples"] > 0

@@ -13,9 +13,12 @@ Inputs for one UGV in one belief:
   500 m on the paper's graphs, where the labels saturate past it, and none, ``inf``, on graphs
   with 64 PBPs or more, where the estimator is uncapped) and the detours of the optimistic route
   (see :mod:`sap.gnn.features`);
-- with ``features="cities2"`` (the default) also the route-cut and detour-cut flags of
+- with ``features="cities2"`` also the route-cut and detour-cut flags of
   :mod:`sap.gnn.features`; the uncapped estimator gives a route cut exactly 0, and so does the
-  predictor.
+  predictor;
+- with ``features="cities3"`` (the default) also each road's route share, sampled slack and least
+  sampled slack over :data:`~sap.gnn.features.ROUTE_SAMPLES` worlds drawn from the belief (how
+  often, and how nearly, the road is on the UGV's shortest route).
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
@@ -72,6 +75,9 @@ PAPER_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_paper.pt"
 #: the weights shipped before those with the cut flags (inputs ``"cities"``): the SAP-LIAP rows of
 #: ``reports/districts`` were made with them
 CITIES_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_cities.pt"
+#: the weights shipped before those with the sampled routes (inputs ``"cities2"``): the SAP-LIAP
+#: rows of ``reports/table1`` and ``reports/team_grid`` were made with them
+CITIES2_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_cities2.pt"
 #: environment variable naming the weights file SAP-LIAP loads when none is given
 WEIGHTS_ENV = "SAP_LIAP_WEIGHTS"
 #: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
@@ -102,7 +108,8 @@ class GNNConfig:
 
     ``features``: ``"paper"`` (the paper's inputs alone), ``"paths"`` (plus the shortest-path
     features of :mod:`sap.gnn.features`), ``"cities"`` (plus the room below the estimator's
-    cost cap and the detours) or ``"cities2"`` (plus the route-cut and detour-cut flags).
+    cost cap and the detours), ``"cities2"`` (plus the route-cut and detour-cut flags) or
+    ``"cities3"`` (plus the sampled routes).
     ``gate``: also predict whether ``v_c`` is positive at all
     (almost half of the Monte Carlo labels are exactly 0 on small graphs, most on cities).
     """
@@ -110,7 +117,7 @@ class GNNConfig:
     hidden: int = 64
     layers: int = 4
     heads: int = 4
-    features: str = "cities2"
+    features: str = "cities3"
     #: a second decoder output, the logit of ``v_c > 0``; predictions it rejects are exactly 0
     gate: bool = True
 
@@ -235,7 +242,8 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     shortest-path features are appended (``p`` stays column 1, the mask), computed with the
     one-way roads ``oneway`` (``(E,)``, None: every road two-way) driven in their direction only;
     with ``"cities"`` also the room below the cost cap ``penalty`` (in the unit of the lengths in
-    ``edge_attr``, required); with ``"cities2"`` also the cut flags.
+    ``edge_attr``, required); with ``"cities2"`` also the cut flags; with ``"cities3"`` also the
+    sampled routes.
     """
     if features == "paper":
         return x, edge_attr
