@@ -96,12 +96,13 @@ def _dist(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.floa
 def _via(ds: NDArray[np.float64], dg: NDArray[np.float64], u: NDArray[np.int64],
          v: NDArray[np.int64], w: NDArray[np.float64],
          oneway: NDArray[np.bool_] | None) -> NDArray[np.float64]:
-    """``(E,)`` the shortest start-goal route through each road (``ds`` from the start, ``dg`` to
-    the goal); a one-way road only from ``u`` to ``v``."""
-    fwd = ds[u] + w + dg[v]
+    """``(..., E)`` the shortest start-goal route through each road (``ds`` from the start, ``dg``
+    to the goal, vertices on the last axis, any leading world axes); a one-way road only from
+    ``u`` to ``v``."""
+    fwd = ds[..., u] + w + dg[..., v]
     if oneway is None:
-        return np.minimum(fwd, ds[v] + w + dg[u])
-    return np.where(oneway, fwd, np.minimum(fwd, ds[v] + w + dg[u]))
+        return np.minimum(fwd, ds[..., v] + w + dg[..., u])
+    return np.where(oneway, fwd, np.minimum(fwd, ds[..., v] + w + dg[..., u]))
 
 
 def _removal_deltas(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
@@ -215,12 +216,7 @@ def sampled_routes(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArra
     if not ok.any():
         return np.stack([np.zeros(u.size), np.full(u.size, CAP), np.full(u.size, CAP)], axis=1)
     ds, dg, keep, best = ds[ok], dg[ok], keep[ok], best[ok, None]
-    via = ds[:, u] + wk + dg[:, v]
-    if oneway is None:
-        via = np.minimum(via, ds[:, v] + wk + dg[:, u])
-    else:
-        via = np.where(oneway, via, np.minimum(via, ds[:, v] + wk + dg[:, u]))
-    via = np.where(keep, via, np.inf)
+    via = np.where(keep, _via(ds, dg, u, v, wk, oneway), np.inf)
     share = (via <= best * (1.0 + 1e-9)).mean(axis=0)
     rel = np.minimum((via - best) / scale, CAP)
     return np.stack([share, rel.mean(axis=0), rel.min(axis=0)], axis=1)
