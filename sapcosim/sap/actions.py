@@ -55,22 +55,24 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
     if not sources:
         return acts
     closed = status != OPEN
-    dist, prev = dijkstra(graph, sources, closed)
+    reached: list[int] = []
+    dist, prev = dijkstra(graph, sources, closed, settled=reached)
     if math.isfinite(dist[goal]):
         acts.append(UgvAction(tuple(path_to(prev, sources, goal)), dist[goal]))
     on_road = {act.route[0] for act in acts if len(act.route) == 1}  # PBPs on its own road
     routes: dict[int, tuple[int, ...]] = {s: (s,) for s in sources if prev[s] < 0}
-    for k in np.flatnonzero(status == UNKNOWN).tolist():
+    # the unknown PBPs entered from a reached junction, in PBP order and each PBP's entries' order
+    unknown = (status == UNKNOWN).tolist()
+    frontier = sorted((k, i, w) for w in reached if w < n for k, i in graph.entered_from(w)
+                      if unknown[k])
+    for k, _, w in frontier:
         node = n + k
         if node in on_road:
             continue
-        for w in graph.entries(k):
-            if dist[w] == math.inf:
-                continue
-            route = _route(prev, routes, w)
-            if goal in route:
-                continue  # it would stop at its goal on the way
-            acts.append(UgvAction((*route, node), dist[w] + float(graph.pbp_half[k])))
+        route = _route(prev, routes, w)
+        if goal in route:
+            continue  # it would stop at its goal on the way
+        acts.append(UgvAction((*route, node), dist[w] + float(graph.pbp_half[k])))
     return acts
 
 

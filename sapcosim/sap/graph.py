@@ -65,6 +65,7 @@ class RoadGraph:
     n_groups: int = 0
     _mates: list[list[int]] = field(default_factory=list, repr=False)
     _entries: list[list[int]] = field(default_factory=list, repr=False)
+    _entered: list[list[tuple[int, int]]] = field(default_factory=list, repr=False)
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
     _arcs: set[tuple[int, int]] = field(default_factory=set, repr=False)
 
@@ -107,6 +108,16 @@ class RoadGraph:
             self._entries = [[int(u)] if one else [int(u), int(v)]
                              for (u, v), one in zip(self.pbp_ends, self.pbp_oneway, strict=True)]
         return self._entries[k]
+
+    def entered_from(self, w: int) -> list[tuple[int, int]]:
+        """``(k, i)`` for every PBP ``k`` whose :meth:`entries` ``[i]`` is vertex ``w``."""
+        if len(self._entered) != self.n_vertices:  # built once
+            entered: list[list[tuple[int, int]]] = [[] for _ in range(self.n_vertices)]
+            for k in range(self.n_pbps):
+                for i, u in enumerate(self.entries(k)):
+                    entered[u].append((k, i))
+            self._entered = entered
+        return self._entered[w]
 
     def length(self, a: int, b: int) -> float:
         """Length in metres of the augmented edge ``a``-``b`` (either direction)."""

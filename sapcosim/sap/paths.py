@@ -51,10 +51,13 @@ def position_sources(graph: RoadGraph, pos: UgvPos, blocked: NDArray[np.bool_]) 
 
 
 def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: NDArray[np.bool_],
-             target: int | None = None) -> tuple[list[float], list[int]]:
+             target: int | None = None,
+             settled: list[int] | None = None) -> tuple[list[float], list[int]]:
     """Single-world Dijkstra from several sources; ``blocked`` is a ``(K,)`` bool mask.
 
     Returns ``(dist, prev)`` over augmented vertices; stops early once ``target`` is settled.
+    ``settled``: a list the vertices are appended to as they are settled (each once; without a
+    target, every vertex of finite distance).
     """
     n = graph.n_vertices
     dist = [INF] * graph.n
@@ -71,6 +74,8 @@ def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: NDArray[np.bo
         d, x = heapq.heappop(heap)
         if d > dist[x]:
             continue
+        if settled is not None:
+            settled.append(x)
         if x == target:
             break
         if x >= n and mask[x - n]:
