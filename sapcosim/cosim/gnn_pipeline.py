@@ -4,9 +4,10 @@ The graph mixture: ``examples`` examples on small graphs, half random Delaunay g
 vertices, half the paper's three environment families (bridges, islands, random), each with a
 random seed (``shard-XXXX.pt``); and ``examples / CITY_SHARE`` more on city-like street networks
 of 100-400 junctions (:func:`sap.gnn.data.street_graph`, ``city-XXXX.pt``), and as many again on
-street networks whose one-way streets are uncertain too (``cityow-XXXX.pt``), so that the
-predictor knows graphs of the imported districts' size and make-up (none of the districts is
-trained on).
+street networks whose one-way streets are uncertain too (``cityow-XXXX.pt``), and as many again
+on street networks of 100-600 junctions with the hazard ``cosim import-osm`` gives
+(:func:`osm_street_hazard`, ``cityosm-XXXX.pt``), so that the predictor knows graphs of the
+imported districts' size, make-up and hazard (none of the districts is trained on).
 
 The data folder (``--data-dir``) is this command's (:func:`sap.folders.claim`): a new or empty
 folder, one it wrote before, or one an earlier version wrote (it has ``shards.json`` or
@@ -20,19 +21,23 @@ import json
 import platform
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
 
 from sapcosim.networks.generators import generate
+from sapcosim.osm_import.hazard import hazard_tables, road_hazard
 from sapcosim.sap.folders import FolderLock, Staged, claim, mark_incomplete
 from sapcosim.sap.gnn.data import (
     INDEX,
+    StreetRoad,
     generate_dataset,
     load_dataset,
     sample_delaunay,
     sample_streets,
     sample_streets_oneway,
+    street_graph,
 )
 from sapcosim.sap.gnn.model import WEIGHTS, save_weights
 from sapcosim.sap.gnn.train import TrainConfig, train
@@ -47,16 +52,82 @@ def mixed_sampler(rng: np.random.Generator) -> Scenario:
     return generate(kind, int(rng.integers(0, 2**31 - 1)), 1, 0)
 
 
+#: OSM road classes of a street line: the minor ones (most of them uncertain under the default
+#: hazard tables) and the major ones (certain under them), with their shares
+MINOR_CLASSES = {"residential": 0.6, "unclassified": 0.15, "living_street": 0.05, "service": 0.15,
+                 "track": 0.05}
+MAJOR_CLASSES = {"tertiary": 0.4, "secondary": 0.3, "primary": 0.2, "trunk": 0.1}
+
+
+def osm_street_hazard(rng: np.random.Generator, roads: list[StreetRoad]) -> list[float]:
+    """The hazard ``cosim import-osm`` would give a :func:`sap.gnn.data.street_graph` network.
+
+    Half the networks use the default tables (:func:`osm_import.hazard.hazard_tables`: most
+    uncertain roads p = 0.12, the district imports' make-up), the other half tables with every
+    probability scaled by U(0.6, 1.6) (at most 0.95) and the water distance by U(0.5, 3), as a
+    user's hazard file might have; then :func:`street_class_hazard`.
+    """
+    cfg = hazard_tables()
+    if rng.random() < 0.5:
+        for table in ("road_class", "features"):
+            cfg[table] = {k: min(0.95, v * rng.uniform(0.6, 1.6)) for k, v in cfg[table].items()}
+        cfg["water"]["p"] = min(0.95, cfg["water"]["p"] * rng.uniform(0.6, 1.6))
+        cfg["water"]["distance_m"] *= rng.uniform(0.5, 3.0)
+    return street_class_hazard(rng, roads, cfg)
+
+
+def street_class_hazard(rng: np.random.Generator, roads: list[StreetRoad],
+                        cfg: dict[str, Any]) -> list[float]:
+    """p of every road under the hazard tables ``cfg`` (those of :func:`osm_import.hazard`).
+
+    Every street line gets an OSM road class: a minor one (:data:`MINOR_CLASSES`) with probability
+    U(0.3, 0.85) per network, else a major one (:data:`MAJOR_CLASSES`); a diagonal draws its own, a
+    dead-end stub is ``service`` (60%) or ``residential``.  A road's p combines its class,
+    ``bridge`` on bridges and closeness to the river as :func:`osm_import.hazard.road_hazard` does;
+    roads below ``min_p`` are certain (0), one-way roads alike.
+    """
+    minor = rng.uniform(0.3, 0.85)
+
+    def draw_class() -> str:
+        table = MINOR_CLASSES if rng.random() < minor else MAJOR_CLASSES
+        return str(rng.choice(list(table), p=list(table.values())))
+
+    line_class: dict[tuple[str, int], str] = {}
+    probs = []
+    for road in roads:
+        if road.stub:
+            klass = "service" if rng.random() < 0.6 else "residential"
+        elif road.line is None:
+            klass = draw_class()
+        else:
+            if road.line not in line_class:
+                line_class[road.line] = draw_class()
+            klass = line_class[road.line]
+        tags = {"bridge": "yes"} if road.bridge else {}
+        p = road_hazard("", "", klass, tags, road.water_m, not road.oneway, cfg).p
+        probs.append(p if p >= cfg["selection"]["min_p"] else 0.0)
+    return probs
+
+
+def sample_streets_osm(rng: np.random.Generator) -> Scenario:
+    """A street network of 100-600 junctions with the hazard of an OSM import
+    (:func:`osm_street_hazard`)."""
+    return street_graph(rng, int(rng.integers(100, 601)), hazard=osm_street_hazard)
+
+
 #: one street-network example per this many small-graph examples
 CITY_SHARE = 4
 #: the street networks' shards are seeded apart from the small graphs' (see generate_dataset)
 CITY_OFFSET = 50_000
 #: ... and those with uncertain one-way streets apart from both
 CITY_ONEWAY_OFFSET = 70_000
+#: ... and those with the hazard of an OSM import apart from all three
+CITY_OSM_OFFSET = 90_000
 GRAPHS = ("Delaunay 10-60 vertices (1/2), bridges / islands / random families (1/2); plus 1 in "
           f"{CITY_SHARE} as many on street networks of 100-400 junctions (sap.gnn.data.street_graph)"
-          ", and as many again on street networks with uncertain one-way streets "
-          "(street_graph(oneway_hazard=True))")
+          ", as many again on street networks with uncertain one-way streets "
+          "(street_graph(oneway_hazard=True)), and as many again on street networks of 100-600 "
+          "junctions with the hazard of an OSM import (cosim.gnn_pipeline.osm_street_hazard)")
 COMMAND = "train-gnn"
 META = "meta.json"
 
@@ -97,6 +168,9 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
         shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
                                    sampler=sample_streets_oneway, prefix="cityow",
                                    offset=CITY_ONEWAY_OFFSET)
+        shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
+                                   sampler=sample_streets_osm, prefix="cityosm",
+                                   offset=CITY_OSM_OFFSET)
     gen_s = time.perf_counter() - t0
     data = load_dataset(shards)
     if log:
@@ -113,11 +187,12 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
     meta = {
         "command": command,
         "seed": seed, "examples": len(data), "small_examples": examples, "city_examples": cities,
-        "city_oneway_examples": cities,
+        "city_oneway_examples": cities, "city_osm_examples": cities,
         "label_samples": 1000, "graphs": GRAPHS,
         "shard_seeds": f"small shard i: {seed} * 100003 + i; street-network shard i: "
                        f"{seed} * 100003 + {CITY_OFFSET} + i; with uncertain one-way streets: "
-                       f"{seed} * 100003 + {CITY_ONEWAY_OFFSET} + i (sap.gnn.data.make_shard)",
+                       f"{seed} * 100003 + {CITY_ONEWAY_OFFSET} + i; with an OSM import's hazard: "
+                       f"{seed} * 100003 + {CITY_OSM_OFFSET} + i (sap.gnn.data.make_shard)",
         "epochs_run": hist["epochs"], "best_val_loss": hist["best_val"],
         "stopped_by_time_cap": hist["seconds"] > cfg.seconds,
         "small_data_seconds": round(small_s, 1), "workers": workers,

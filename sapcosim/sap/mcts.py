@@ -93,8 +93,8 @@ SETTLE_EVERY = 20
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "first_choice", "leaf_terms", "match", "state", "terminal", "terminal_cost",
-                 "ugv_acts", "visits")
+    __slots__ = ("_leaf", "_rows", "first_choice", "leaf_terms", "match", "state", "terminal",
+                 "terminal_cost", "ugv_acts", "visits")
 
     def __init__(self, state: TeamState, match: NDArray[np.bool_]) -> None:
         self.state = state
@@ -107,6 +107,14 @@ class _Node:
         #: the leaf value's term of each UGV (metres; 0 for arrived UGVs), set with ``_leaf``
         self.leaf_terms: list[float] = []
         self.ugv_acts: dict[int, list[UgvAction]] = {}
+        self._rows: NDArray[np.intp] | None = None
+
+    @property
+    def rows(self) -> NDArray[np.intp]:
+        """The indices of the particles consistent with the node (``flatnonzero(match)``, kept)."""
+        if self._rows is None:
+            self._rows = np.flatnonzero(self.match)
+        return self._rows
 
 
 class _Choice:
@@ -238,13 +246,12 @@ class TeamMCTS:
     def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
         """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
         st = node.state
-        m = node.match
-        if not m.any():
+        rows = node.rows
+        if not rows.size:
             return [0.0] * len(acts)
         g = self.graph
         nv = g.n_vertices
         dist = self.pool.dist[self.pool.goal_index[i]]
-        rows = np.flatnonzero(m)
         others = self._leaf(node) - node.leaf_terms[i]
         n_a = len(acts)
         targets = np.empty(n_a, dtype=np.int64)
@@ -281,7 +288,7 @@ class TeamMCTS:
                           self.cfg.speeds.ugv_mps, self.cfg.speeds.uav_mps)
         tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
         if tr.reveal:
-            rows = np.flatnonzero(node.match)
+            rows = node.rows
             if rows.size:
                 # observation patterns as integers, first revealed PBP most significant: sorted
                 # codes are the patterns in lexicographic order (False before True)
@@ -316,7 +323,7 @@ class TeamMCTS:
     def _leaf(self, node: _Node) -> float:
         if node._leaf is None:
             st = node.state
-            rows = np.flatnonzero(node.match)
+            rows = node.rows
             pool = self.pool
             g = self.graph
             terms = [0.0] * len(st.ugv_pos)

@@ -34,6 +34,7 @@ import os
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import torch
@@ -96,7 +97,27 @@ def _strongly_connected(n: int, edges: list[Edge]) -> bool:
     return int(count) == 1
 
 
-def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) -> Scenario:
+class StreetRoad(NamedTuple):
+    """What a hazard model may know of one road of :func:`street_graph` (distances in metres).
+
+    ``line``: the street line it belongs to (``("h", row)`` / ``("v", column)``), None for a
+    diagonal or a dead-end stub; ``stub``: a dead-end stub; ``bridge``: it crosses the river;
+    ``water_m``: distance of its midpoint to the river (inf without one); ``oneway``.
+    """
+
+    line: tuple[str, int] | None
+    stub: bool
+    bridge: bool
+    water_m: float
+    oneway: bool
+
+
+#: a hazard model of :func:`street_graph`: p of every road (0 = certain) from the roads
+StreetHazard = Callable[[np.random.Generator, list[StreetRoad]], list[float]]
+
+
+def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False,
+                 hazard: StreetHazard | None = None) -> Scenario:
     """A random city-like street network of about ``n`` junctions (a GNN training graph).
 
     Unlike :func:`delaunay_graph` (mean degree about 5) it has the make-up of the imported city
@@ -109,8 +130,9 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) 
     other.  Hazard: bridges p ~ U(0.3, 0.8); of the other two-way roads a share U(0.1, 0.6) is certain and
     the rest has p ~ U(0.08, 0.3) (60%) or U(0.3, 0.75); one-way roads are certain, unless
     ``oneway_hazard``: then they are drawn as the two-way roads are (the imported districts have
-    uncertain one-way streets).  Coordinates and lengths in metres (a road 0-15% longer than the
-    straight line).
+    uncertain one-way streets).  ``hazard``: another hazard model, given the roads as
+    :class:`StreetRoad` (``oneway_hazard`` is then ignored).  Coordinates and lengths in metres (a
+    road 0-15% longer than the straight line).
     """
     stub_share = rng.uniform(0.1, 0.35)
     split_share = rng.uniform(0.0, 0.1)
@@ -145,6 +167,7 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) 
     drop = rng.uniform(0.1, 0.35)
     streets = [st for st in streets if rng.random() >= drop]
     bridges: set[tuple[int, int]] = set()
+    river: tuple[float, float] | None = None
     if rng.random() < 0.5 and rows >= 4:
         cut = int(rng.integers(rows // 3, max(rows // 3 + 1, 2 * rows // 3)))  # between cut, cut+1
         crossing = [st for st in streets if (st[0] // cols <= cut) != (st[1] // cols <= cut)]
@@ -153,7 +176,9 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) 
         ] if crossing else []
         bridges = {crossing[int(k)][:2] for k in keep}
         streets = [st for st in streets if st not in crossing or st[:2] in bridges]
-        xy[ii.ravel() > cut, 1] += rng.uniform(40.0, 150.0)
+        width = rng.uniform(40.0, 150.0)
+        xy[ii.ravel() > cut, 1] += width
+        river = ((cut + 0.5) * dy + 0.5 * width, 0.5 * width)  # its middle (y) and half-width
     # the largest connected part only
     labels = np.array(components(len(xy), [(a, b) for a, b, _ in streets]))
     big = int(np.bincount(labels).argmax())
@@ -173,6 +198,7 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) 
         else:
             split.append((a, b, line, bridge))
     roads = split
+    n_streets = len(roads)
     for v in rng.choice(len(keep_v), size=round(stub_share * len(keep_v)), replace=False):
         angle = rng.uniform(0.0, 2 * np.pi)
         pts.append(pts[int(v)] + rng.uniform(0.3, 1.0) * dx * np.array([np.cos(angle),
@@ -196,8 +222,20 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) 
         trial = [*edges[:k], Edge(u, v, lengths[k], 0.0, True), *edges[k + 1:]]
         if _strongly_connected(len(pos), trial):
             edges = trial
+    if hazard is not None:
+        mids = [0.5 * (pos[e.u] + pos[e.v]) for e in edges]
+        water = [max(0.0, abs(float(m[1]) - river[0]) - river[1]) if river else float("inf")
+                 for m in mids]
+        info = [StreetRoad(line, k >= n_streets, bridge, w, e.oneway)
+                for k, ((_, _, line, bridge), w, e) in enumerate(zip(roads, water, edges,
+                                                                      strict=True))]
+        probs = hazard(rng, info)
+        edges = [Edge(e.u, e.v, e.length, round(float(p), 4), e.oneway)
+                 for e, p in zip(edges, probs, strict=True)]
+        return Scenario(f"streets-{len(pos)}", [f"v{i}" for i in range(len(pos))], pos, edges,
+                        [(0, 1)], [])
     certain = rng.uniform(0.1, 0.6)
-    hazard = []
+    hazard_edges = []
     for e, (_, _, _, bridge) in zip(edges, roads, strict=True):
         if bridge:
             p = float(rng.uniform(0.3, 0.8))
@@ -205,8 +243,8 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False) 
             p = 0.0
         else:
             p = float(rng.uniform(0.08, 0.3) if rng.random() < 0.6 else rng.uniform(0.3, 0.75))
-        hazard.append(Edge(e.u, e.v, e.length, round(p, 4), e.oneway))
-    return Scenario(f"streets-{len(pos)}", [f"v{i}" for i in range(len(pos))], pos, hazard,
+        hazard_edges.append(Edge(e.u, e.v, e.length, round(p, 4), e.oneway))
+    return Scenario(f"streets-{len(pos)}", [f"v{i}" for i in range(len(pos))], pos, hazard_edges,
                     [(0, 1)], [])
 
 
