@@ -216,12 +216,14 @@ def graph_tensors(graph: RoadGraph, status: NDArray[np.int8]) -> GraphTensors:
         st = status[k]
         p = graph.pbp_p[k] if st == UNKNOWN else (0.0 if st == OPEN else 1.0)
         roads.append((u, v, 2.0 * float(graph.pbp_half[k]), float(p), k, bool(pbp_oneway[k])))
-    lengths = np.array([r[2] for r in roads])
+    # the columns as arrays (no tensor built from nested lists)
+    cols: list[tuple[Any, ...]] = list(zip(*roads, strict=True)) if roads else [()] * 6
+    src, dst, road_pbp = (np.array(cols[i], dtype=np.int64) for i in (0, 1, 4))
+    lengths, p_col = (np.array(cols[i], dtype=np.float64) for i in (2, 3))
     scale = float(lengths.mean()) if lengths.size else 1.0
-    ei = torch.tensor([[r[0] for r in roads], [r[1] for r in roads]], dtype=torch.long)
-    ea = torch.tensor([[r[2] / scale, r[3]] for r in roads], dtype=torch.float32)
-    return GraphTensors(ei, ea.reshape(-1, 2), scale, np.array([r[4] for r in roads]),
-                        np.array([r[5] for r in roads], dtype=bool))
+    ei = torch.from_numpy(np.stack([src, dst]))
+    ea = torch.from_numpy(np.stack([lengths / scale, p_col], axis=1).astype(np.float32))
+    return GraphTensors(ei, ea.reshape(-1, 2), scale, road_pbp, np.array(cols[5], dtype=bool))
 
 
 def node_features(n: int, start: int, goal: int) -> torch.Tensor:
