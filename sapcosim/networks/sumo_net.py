@@ -15,6 +15,7 @@ traceback (:mod:`networks.net_check`).
 
 from __future__ import annotations
 
+import gc
 import math
 import re
 from collections import Counter
@@ -190,8 +191,18 @@ def read_net(path: str | Path, hazard_seed: int = 0, keep: set[str] | None = Non
     """Read a SUMO network into the planning graph (see the module docstring).
 
     ``keep``: junction ids that must stay vertices (a mission's starts and goals).
+
+    sumolib's network is a web of reference cycles (edges, nodes, lanes and connections point at
+    each other: 180,000 objects for Brunswick), so only the cyclic garbage collector frees it; it
+    is collected here, once the network is read, rather than by the first full collection that
+    happens to come, which fell in the first decision of a mission (0.5 s on Brunswick).
     """
-    path = Path(path)
+    graph = _read_net(Path(path), hazard_seed, keep)
+    gc.collect()
+    return graph
+
+
+def _read_net(path: Path, hazard_seed: int, keep: set[str] | None) -> NetGraph:
     net = _read_sumolib(path)
     edges = [e for e in net.getEdges(withInternal=False)
              if e.getFunction() == "" and e.allows(VCLASS) and _passenger_lane(e) is not None]
