@@ -93,8 +93,8 @@ SETTLE_EVERY = 20
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "_rows", "first_choice", "leaf_terms", "match", "state", "terminal",
-                 "terminal_cost", "ugv_acts", "visits")
+    __slots__ = ("_leaf", "_rows", "first_choice", "leaf_terms", "match", "robots", "state",
+                 "terminal", "terminal_cost", "ugv_acts", "visits")
 
     def __init__(self, state: TeamState, match: NDArray[np.bool_]) -> None:
         self.state = state
@@ -108,6 +108,8 @@ class _Node:
         self.leaf_terms: list[float] = []
         self.ugv_acts: dict[int, list[UgvAction]] = {}
         self._rows: NDArray[np.intp] | None = None
+        #: the robots that choose at this node, in order (:meth:`TeamMCTS._robots`), once asked
+        self.robots: list[tuple[str, int]] | None = None
 
     @property
     def rows(self) -> NDArray[np.intp]:
@@ -372,7 +374,9 @@ class TeamMCTS:
         if node.visits == 0 or depth >= self.cfg.max_depth:
             node.visits += 1
             return self._leaf(node)
-        robots = self._robots(node.state)
+        robots = node.robots
+        if robots is None:
+            robots = node.robots = self._robots(node.state)
         if node.first_choice is None:
             st = node.state
             stuck = [i for i, d in enumerate(st.ugv_done) if not d and not self._ugv_actions(node, i)]
