@@ -3,6 +3,7 @@ search against a plain reference (every unknown PBP side of finite distance) on 
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -77,7 +78,7 @@ def test_settled_lists_every_reached_vertex_once_in_distance_order():
     settled: list[int] = []
     dist, _ = dijkstra(g, {0: 0.0}, blocked, settled=settled)
     assert sorted(settled) == [v for v in range(g.n) if math.isfinite(dist[v])]
-    assert all(dist[x] <= dist[y] for x, y in zip(settled, settled[1:], strict=False))
+    assert all(dist[x] <= dist[y] for x, y in itertools.pairwise(settled))
     # entered_from is entries() turned around
     pairs = {(k, i, w) for w in range(g.n_vertices) for k, i in g.entered_from(w)}
     assert pairs == {(k, i, w) for k in range(g.n_pbps) for i, w in enumerate(g.entries(k))}
