@@ -5,12 +5,15 @@ import numpy as np
 import pytest
 
 from sapcosim.cosim.gnn_pipeline import (
+    CITY_OSM_OFFSET,
     osm_street_hazard,
     sample_streets_osm,
     street_class_hazard,
+    train_gnn,
 )
 from sapcosim.osm_import.hazard import hazard_tables
 from sapcosim.sap.gnn.data import StreetRoad, make_shard, street_graph
+from sapcosim.sap.gnn.train import TrainConfig
 
 
 def _recorded(seed: int, n: int) -> tuple[list[StreetRoad], list]:
@@ -112,3 +115,21 @@ def test_the_scaled_tables_are_drawn_from_the_generator():
     assert len(draws) > 2  # classes and tables vary with the seed
     assert osm_street_hazard(np.random.default_rng(1), roads) == osm_street_hazard(
         np.random.default_rng(1), roads)
+
+
+def test_the_osm_hazard_family_is_trained_on_only_when_asked(tmp_path):
+    """``--osm-hazard-cities`` adds the cityosm shards and says so in the record; without it the
+    mixture (and the command that regenerates the shipped weights) is the one they were made with."""
+    cfg = TrainConfig(epochs=1, batch_size=4)
+    plain = train_gnn(0, 4, tmp_path / "plain", tmp_path / "plain.pt", 1, cfg, log=False,
+                      city_examples=1)
+    assert not list((tmp_path / "plain").glob("cityosm-*.pt"))
+    assert plain["city_osm_examples"] == 0 and "OSM import" not in plain["graphs"]
+    assert plain["command"] == "cosim train-gnn --seed 0 --examples 4 --epochs 1"
+    assert str(CITY_OSM_OFFSET) not in plain["shard_seeds"]
+    osm = train_gnn(0, 4, tmp_path / "osm", tmp_path / "osm.pt", 1, cfg, log=False,
+                    city_examples=1, osm_hazard=True)
+    assert [p.name for p in (tmp_path / "osm").glob("cityosm-*.pt")] == ["cityosm-0000.pt"]
+    assert osm["city_osm_examples"] == 1 and osm["examples"] == plain["examples"] + 1
+    assert osm["command"] == "cosim train-gnn --seed 0 --examples 4 --epochs 1 --osm-hazard-cities"
+    assert str(CITY_OSM_OFFSET) in osm["shard_seeds"]

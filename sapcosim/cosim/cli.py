@@ -228,15 +228,19 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               help="Weights file (default: the package's shipped weights).")
 @click.option("--force", is_flag=True,
               help="Use a --data-dir that train-gnn did not create (only its own files are written).")
+@click.option("--osm-hazard-cities", is_flag=True,
+              help="Add street networks of 100-600 junctions with the hazard of an OSM import "
+                   "(as many as each street-network family).")
 def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers: int,
-                  data_dir: str, out: str | None, force: bool) -> None:
+                  data_dir: str, out: str | None, force: bool, osm_hazard_cities: bool) -> None:
     """Regenerate SAP-LIAP's training data and GNN weights from a seed."""
     # these need torch: imported only for this command
     from sapcosim.cosim.gnn_pipeline import train_gnn
     from sapcosim.sap.gnn.train import TrainConfig
 
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
-                     TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force)
+                     TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force,
+                     osm_hazard=osm_hazard_cities)
     click.echo(json.dumps(meta))
 
 

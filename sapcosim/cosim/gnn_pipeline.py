@@ -4,10 +4,13 @@ The graph mixture: ``examples`` examples on small graphs, half random Delaunay g
 vertices, half the paper's three environment families (bridges, islands, random), each with a
 random seed (``shard-XXXX.pt``); and ``examples / CITY_SHARE`` more on city-like street networks
 of 100-400 junctions (:func:`sap.gnn.data.street_graph`, ``city-XXXX.pt``), and as many again on
-street networks whose one-way streets are uncertain too (``cityow-XXXX.pt``), and as many again
-on street networks of 100-600 junctions with the hazard ``cosim import-osm`` gives
-(:func:`osm_street_hazard`, ``cityosm-XXXX.pt``), so that the predictor knows graphs of the
-imported districts' size, make-up and hazard (none of the districts is trained on).
+street networks whose one-way streets are uncertain too (``cityow-XXXX.pt``), so that the
+predictor knows graphs of the imported districts' size and make-up (none of the districts is
+trained on).  ``--osm-hazard-cities`` adds as many again on street networks of 100-600 junctions
+with the hazard ``cosim import-osm`` gives (:func:`osm_street_hazard`, ``cityosm-XXXX.pt``); it
+is off by default: weights trained with it (2026-12-22, 42,000 examples) ranked the districts'
+roads no better than the shipped ones (``benchmarks/liap_eval.py --districts``: Spearman 0.804
+against 0.803, top-1 65.0% against 66.2%).
 
 The data folder (``--data-dir``) is this command's (:func:`sap.folders.claim`): a new or empty
 folder, one it wrote before, or one an earlier version wrote (it has ``shards.json`` or
@@ -125,9 +128,11 @@ CITY_ONEWAY_OFFSET = 70_000
 CITY_OSM_OFFSET = 90_000
 GRAPHS = ("Delaunay 10-60 vertices (1/2), bridges / islands / random families (1/2); plus 1 in "
           f"{CITY_SHARE} as many on street networks of 100-400 junctions (sap.gnn.data.street_graph)"
-          ", as many again on street networks with uncertain one-way streets "
-          "(street_graph(oneway_hazard=True)), and as many again on street networks of 100-600 "
-          "junctions with the hazard of an OSM import (cosim.gnn_pipeline.osm_street_hazard)")
+          ", and as many again on street networks with uncertain one-way streets "
+          "(street_graph(oneway_hazard=True))")
+#: what :data:`GRAPHS` gains with ``--osm-hazard-cities``
+OSM_GRAPHS = (", and as many again on street networks of 100-600 junctions with the hazard of an "
+              "OSM import (cosim.gnn_pipeline.osm_street_hazard)")
 COMMAND = "train-gnn"
 META = "meta.json"
 
@@ -139,11 +144,12 @@ def is_data_dir(folder: Path) -> bool:
 
 def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, workers: int,
               cfg: TrainConfig, log: bool = True, force: bool = False,
-              city_examples: int | None = None) -> dict:
+              city_examples: int | None = None, osm_hazard: bool = False) -> dict:
     """Regenerate the data set and the weights from ``seed``; returns the recorded metadata.
 
     ``city_examples``: street-network examples beside the ``examples`` small ones (default
-    ``examples // CITY_SHARE``), of each of the two street-network families.
+    ``examples // CITY_SHARE``), of each of the street-network families; ``osm_hazard``: a third
+    family, with the hazard of an OSM import (:func:`osm_street_hazard`).
     """
     folder = claim(data_dir, COMMAND, force=force, recognise=is_data_dir, option="--data-dir")
     with FolderLock(folder, f"cosim {COMMAND}"), Staged(folder, COMMAND, META) as staged:
@@ -151,14 +157,14 @@ def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, worker
         mark_incomplete(folder, COMMAND)
         (folder / META).unlink(missing_ok=True)
         cities = examples // CITY_SHARE if city_examples is None else city_examples
-        meta = _train(seed, examples, cities, folder, out, workers, cfg, log)
+        meta = _train(seed, examples, cities, folder, out, workers, cfg, log, osm_hazard)
         (staged.work / META).write_text(json.dumps(meta, indent=1) + "\n")
         staged.commit()
     return meta
 
 
 def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | None, workers: int,
-           cfg: TrainConfig, log: bool) -> dict:
+           cfg: TrainConfig, log: bool, osm_hazard: bool = False) -> dict:
     t0 = time.perf_counter()
     shards = generate_dataset(data_dir, examples, seed, workers, sampler=mixed_sampler)
     small_s = time.perf_counter() - t0
@@ -168,9 +174,10 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
         shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
                                    sampler=sample_streets_oneway, prefix="cityow",
                                    offset=CITY_ONEWAY_OFFSET)
-        shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
-                                   sampler=sample_streets_osm, prefix="cityosm",
-                                   offset=CITY_OSM_OFFSET)
+        if osm_hazard:
+            shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
+                                       sampler=sample_streets_osm, prefix="cityosm",
+                                       offset=CITY_OSM_OFFSET)
     gen_s = time.perf_counter() - t0
     data = load_dataset(shards)
     if log:
@@ -180,19 +187,23 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
     command = f"cosim train-gnn --seed {seed} --examples {examples} --epochs {cfg.epochs}"
     if cfg.seconds != TrainConfig().seconds:
         command += f" --minutes {cfg.seconds / 60:g}"
+    if osm_hazard:
+        command += " --osm-hazard-cities"
     if cities != examples // CITY_SHARE:  # not the CLI's mixture
         command = (f"cosim.gnn_pipeline.train_gnn(seed={seed}, examples={examples}, "
                    f"city_examples={cities}, cfg=TrainConfig(epochs={cfg.epochs}, "
-                   f"seconds={cfg.seconds:g}))")
+                   f"seconds={cfg.seconds:g}), osm_hazard={osm_hazard})")
+    seeds = (f"small shard i: {seed} * 100003 + i; street-network shard i: "
+             f"{seed} * 100003 + {CITY_OFFSET} + i; with uncertain one-way streets: "
+             f"{seed} * 100003 + {CITY_ONEWAY_OFFSET} + i")
+    if osm_hazard:
+        seeds += f"; with an OSM import's hazard: {seed} * 100003 + {CITY_OSM_OFFSET} + i"
     meta = {
         "command": command,
         "seed": seed, "examples": len(data), "small_examples": examples, "city_examples": cities,
-        "city_oneway_examples": cities, "city_osm_examples": cities,
-        "label_samples": 1000, "graphs": GRAPHS,
-        "shard_seeds": f"small shard i: {seed} * 100003 + i; street-network shard i: "
-                       f"{seed} * 100003 + {CITY_OFFSET} + i; with uncertain one-way streets: "
-                       f"{seed} * 100003 + {CITY_ONEWAY_OFFSET} + i; with an OSM import's hazard: "
-                       f"{seed} * 100003 + {CITY_OSM_OFFSET} + i (sap.gnn.data.make_shard)",
+        "city_oneway_examples": cities, "city_osm_examples": cities if osm_hazard else 0,
+        "label_samples": 1000, "graphs": GRAPHS + (OSM_GRAPHS if osm_hazard else ""),
+        "shard_seeds": f"{seeds} (sap.gnn.data.make_shard)",
         "epochs_run": hist["epochs"], "best_val_loss": hist["best_val"],
         "stopped_by_time_cap": hist["seconds"] > cfg.seconds,
         "small_data_seconds": round(small_s, 1), "workers": workers,
