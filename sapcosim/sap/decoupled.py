@@ -19,7 +19,6 @@ that each tree expects of the drones what they will do.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -29,9 +28,7 @@ import numpy as np
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS
-from sapcosim.sap.paths import BatchedPaths, dijkstra, path_to, position_sources
-from sapcosim.sap.status import BLOCKED, UNKNOWN
-from sapcosim.sap.transition import route_length
+from sapcosim.sap.paths import BatchedPaths
 
 
 def sub_state(state: TeamState, i: int) -> TeamState:
@@ -81,9 +78,6 @@ class PerUgvTrees:
                 tree.uav_shares_used = True
                 self.trees[i] = tree
             sub = sub_state(state, i)
-            tree.teammate_reveals = (teammate_reveals(self.graph, state, i, routes,
-                                                      self.cfg.speeds.ugv_mps)
-                                     if self.cfg.teammates else [])
             if before is not None:
                 before(i, sub)
             dec = tree.plan(sub, rng)
@@ -92,43 +86,6 @@ class PerUgvTrees:
             value += float(dec.info.get("value", 0.0))
             nodes += int(dec.info.get("tree_nodes", 0))
         return TeamPlan(routes, value, nodes, levels)
-
-
-def teammate_reveals(graph: RoadGraph, state: TeamState, i: int,
-                     routes: list[list[int] | None], ugv_speed: float) -> list[tuple[float, int]]:
-    """What UGV ``i``'s tree expects its teammates to observe (:attr:`MCTSConfig.teammates`):
-    ``(t, k)``, teammate j reaches unknown PBP ``k`` after ``t`` seconds (``ugv_speed`` in m/s),
-    sorted by ``t``.
-
-    A teammate's route is its action of this decision where its tree has chosen one (``routes[j]``,
-    the trees run in UGV order), else its shortest route to its goal with the unknown roads taken
-    as open; its PBP is the first unknown one on that route (none: it observes nothing).  What it
-    sees next depends on what it finds there, so only that one counts.
-    """
-    nv = graph.n_vertices
-    closed = state.status == BLOCKED
-    out: list[tuple[float, int]] = []
-    for j, (pos, goal, done) in enumerate(zip(state.ugv_pos, state.ugv_goal, state.ugv_done,
-                                              strict=True)):
-        if j == i or done:
-            continue
-        route = routes[j]
-        if route is not None:
-            t = route[-1]
-            if t >= nv and state.status[t - nv] == UNKNOWN:
-                out.append((route_length(graph, pos, route) / ugv_speed, t - nv))
-            continue
-        sources = position_sources(graph, pos, closed)
-        if not sources:
-            continue
-        dist, prev = dijkstra(graph, sources, closed, target=goal)
-        if not math.isfinite(dist[goal]):
-            continue
-        for x in path_to(prev, sources, goal):
-            if x >= nv and state.status[x - nv] == UNKNOWN:
-                out.append((dist[x] / ugv_speed, x - nv))
-                break
-    return sorted(out)
 
 
 def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:

@@ -73,12 +73,6 @@ class MCTSConfig:
             law.  A decoupled tree whose UAVs have several candidates (their visit shares are
             voted on) runs every rollout.  False reproduces the runs made before the setting
             existed (2026-12-15).
-        teammates: in a decoupled team (:mod:`sap.decoupled`), UGV i's tree expects what its
-            teammates will observe: each teammate's next unknown PBP (its action of this
-            decision where its tree has already chosen, else the first unknown PBP on its
-            shortest route with unknown roads open) is revealed when it gets there, a
-            transition being cut at that moment (:attr:`TeamMCTS.teammate_reveals`).  Off by
-            default: the committed studies were made without it.
     """
 
     rollouts: int = 1000
@@ -90,7 +84,6 @@ class MCTSConfig:
     ucb_scale: str = "value"
     team: str = "decoupled"
     settle: bool = True
-    teammates: bool = False
 
 
 #: rollouts between two checks of :meth:`TeamMCTS._settled`
@@ -100,14 +93,12 @@ SETTLE_EVERY = 20
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "_rows", "elapsed", "first_choice", "leaf_terms", "match", "robots",
-                 "state", "terminal", "terminal_cost", "ugv_acts", "visits")
+    __slots__ = ("_leaf", "_rows", "first_choice", "leaf_terms", "match", "robots", "state",
+                 "terminal", "terminal_cost", "ugv_acts", "visits")
 
-    def __init__(self, state: TeamState, match: NDArray[np.bool_], elapsed: float = 0.0) -> None:
+    def __init__(self, state: TeamState, match: NDArray[np.bool_]) -> None:
         self.state = state
         self.match = match
-        #: seconds from the root to this node (the transitions' durations summed)
-        self.elapsed = elapsed
         self.visits = 0
         self.first_choice: _Choice | None = None  # the first robot's choice of the joint action
         self.terminal = state.all_done
@@ -155,12 +146,11 @@ class _Choice:
 class _Transition:
     """A complete joint action from a belief node: its duration, cost and successors."""
 
-    __slots__ = ("children", "cost", "counts", "dt", "outcomes", "reveal", "uav_xy", "ugv_pos")
+    __slots__ = ("children", "cost", "counts", "outcomes", "reveal", "uav_xy", "ugv_pos")
 
     def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY],
-                 reveal: list[int], dt: float = 0.0) -> None:
+                 reveal: list[int]) -> None:
         self.cost = cost
-        self.dt = dt  # seconds
         self.ugv_pos = ugv_pos
         self.uav_xy = uav_xy
         self.reveal = reveal
@@ -208,9 +198,6 @@ class TeamMCTS:
         #: the caller reads the UAVs' visit shares, not only the most visited targets
         #: (:mod:`sap.decoupled`): a search then settles only where every UAV has one action
         self.uav_shares_used = False
-        #: ``(t, k)``: PBP ``k`` is observed ``t`` seconds after the root by a robot outside the
-        #: tree (a teammate, :attr:`MCTSConfig.teammates`), in increasing ``t``; set by the caller
-        self.teammate_reveals: list[tuple[float, int]] = []
         # load the compiled search kernels now (numba reads them from its cache on first use, about
         # half a second per process), so that the first decision is timed like the others
         one = np.zeros((1, graph.n_pbps), dtype=bool)
@@ -299,17 +286,9 @@ class TeamMCTS:
                 ugv_t[idx] = a.route if isinstance(a, UgvAction) else None
             else:
                 uav_t[idx] = a if isinstance(a, int) else None
-        cap, due = math.inf, -1
-        for t, k in self.teammate_reveals:  # the next teammate observation still to come
-            if t > node.elapsed and st.status[k] == UNKNOWN:
-                cap, due = t - node.elapsed, k
-                break
         step = joint_step(self.graph, st.status, st.ugv_pos, ugv_t, st.uav_xy, uav_t,
-                          self.cfg.speeds.ugv_mps, self.cfg.speeds.uav_mps, cap)
-        reveal = step.reveal
-        if due >= 0 and step.dt >= cap - 1e-9:
-            reveal = self.graph.with_mates(sorted({*reveal, due}))
-        tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, reveal, step.dt)
+                          self.cfg.speeds.ugv_mps, self.cfg.speeds.uav_mps)
+        tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
         if tr.reveal:
             rows = node.rows
             if rows.size:
@@ -341,8 +320,7 @@ class TeamMCTS:
             status[k] = BLOCKED if blk else OPEN
             match = match & (self.pool.blocked[:, k] == blk)
         pos, done = settle_team(self.graph, status, tr.ugv_pos, st.ugv_goal, st.ugv_done)
-        return _Node(TeamState(status, pos, list(st.ugv_goal), done, list(tr.uav_xy)), match,
-                     node.elapsed + tr.dt)
+        return _Node(TeamState(status, pos, list(st.ugv_goal), done, list(tr.uav_xy)), match)
 
     def _leaf(self, node: _Node) -> float:
         if node._leaf is None:

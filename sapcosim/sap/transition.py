@@ -119,13 +119,12 @@ class Step:
 def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos],
                ugv_routes: Sequence[Route | None], uav_xy: list[XY],
                uav_targets: Sequence[int | None],
-               ugv_speed: float, uav_speed: float, max_dt: float = math.inf) -> Step:
-    """Advance every robot until the first one completes its action (``None``: no action), or for
-    ``max_dt`` seconds where that comes first (then no robot finishes unless it is due then).
+               ugv_speed: float, uav_speed: float) -> Step:
+    """Advance every robot until the first one completes its action (``None``: no action).
 
     A UGV's action is a route (see :mod:`sap.actions`), a UAV's the index of the PBP it flies to
     in a straight line; ``ugv_speed`` and ``uav_speed`` in m/s.  Raises ValueError when no robot
-    has an action and ``max_dt`` is infinite.
+    has an action.
     """
     times: list[float] = []
     rem_ugv: list[float] = []
@@ -144,7 +143,7 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
             r = math.hypot(tx - x, ty - y)
         rem_uav.append(r)
         times.append(r / uav_speed)
-    dt = min(min(times) if times else math.inf, max_dt)
+    dt = min(times) if times else math.inf
     if not math.isfinite(dt):
         raise ValueError("no robot has an action")
     reveal: set[int] = set()
