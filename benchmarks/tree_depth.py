@@ -31,21 +31,18 @@ from sapcosim.sap.mcts import MCTSConfig, _Choice, _Node, _Transition  # noqa: E
 from sapcosim.sap.registry import make_planner  # noqa: E402
 
 
-def _root_actions(root: _Node) -> tuple[int, float]:
-    """Joint actions expanded below ``root`` and the most visited one's share of the visits."""
-    counts: list[int] = []
-
-    def walk(choice: _Choice) -> None:
+def _transitions(node: _Node) -> list[tuple[int, _Transition]]:
+    """The joint actions expanded below ``node``: each with its visits at the last robot's level."""
+    out: list[tuple[int, _Transition]] = []
+    todo = [node.first_choice] if node.first_choice is not None else []
+    while todo:
+        choice = todo.pop()
         for n, child in zip(choice.n, choice.children, strict=True):
             if isinstance(child, _Choice):
-                walk(child)
+                todo.append(child)
             elif isinstance(child, _Transition):
-                counts.append(n)
-
-    if isinstance(root.first_choice, _Choice):
-        walk(root.first_choice)
-    total = sum(counts)
-    return len(counts), (max(counts) / total if total else 0.0)
+                out.append((n, child))
+    return out
 
 
 def tree_stats(root: _Node) -> dict[str, float]:
@@ -62,17 +59,12 @@ def tree_stats(root: _Node) -> dict[str, float]:
         if depth:
             weighted += depth * node.visits
             visits += node.visits
-        todo = [node.first_choice] if node.first_choice is not None else []
-        while todo:
-            choice = todo.pop()
-            for child in choice.children:
-                if isinstance(child, _Choice):
-                    todo.append(child)
-                elif isinstance(child, _Transition):
-                    stack += [(nxt, depth + 1) for nxt in child.children.values()]
-    n_root, share = _root_actions(root)
+        for _, tr in _transitions(node):
+            stack += [(nxt, depth + 1) for nxt in tr.children.values()]
+    counts = [n for n, _ in _transitions(root)]
+    total = sum(counts)
     return {"nodes": nodes, "deepest": deepest, "mean_depth": weighted / max(visits, 1),
-            "root_actions": n_root, "top_share": share}
+            "root_actions": len(counts), "top_share": max(counts) / total if total else 0.0}
 
 
 def _roots(planner: Any, decoupled: bool) -> list[_Node]:

@@ -230,20 +230,20 @@ def street_graph(rng: np.random.Generator, n: int, oneway_hazard: bool = False,
                 for k, ((_, _, line, bridge), w, e) in enumerate(zip(roads, water, edges,
                                                                       strict=True))]
         probs = hazard(rng, info)
-        edges = [Edge(e.u, e.v, e.length, round(float(p), 4), e.oneway)
-                 for e, p in zip(edges, probs, strict=True)]
-        return Scenario(f"streets-{len(pos)}", [f"v{i}" for i in range(len(pos))], pos, edges,
-                        [(0, 1)], [])
-    certain = rng.uniform(0.1, 0.6)
-    hazard_edges = []
-    for e, (_, _, _, bridge) in zip(edges, roads, strict=True):
-        if bridge:
-            p = float(rng.uniform(0.3, 0.8))
-        elif (e.oneway and not oneway_hazard) or rng.random() < certain:
-            p = 0.0
-        else:
-            p = float(rng.uniform(0.08, 0.3) if rng.random() < 0.6 else rng.uniform(0.3, 0.75))
-        hazard_edges.append(Edge(e.u, e.v, e.length, round(p, 4), e.oneway))
+    else:
+        certain = rng.uniform(0.1, 0.6)
+        probs = []
+        for e, (_, _, _, bridge) in zip(edges, roads, strict=True):
+            if bridge:
+                p = float(rng.uniform(0.3, 0.8))
+            elif (e.oneway and not oneway_hazard) or rng.random() < certain:
+                p = 0.0
+            else:
+                p = float(rng.uniform(0.08, 0.3) if rng.random() < 0.6
+                          else rng.uniform(0.3, 0.75))
+            probs.append(p)
+    hazard_edges = [Edge(e.u, e.v, e.length, round(float(p), 4), e.oneway)
+                    for e, p in zip(edges, probs, strict=True)]
     return Scenario(f"streets-{len(pos)}", [f"v{i}" for i in range(len(pos))], pos, hazard_edges,
                     [(0, 1)], [])
 
