@@ -1,0 +1,95 @@
+"""``benchmarks/loss_sources.py``: who found a blocked road, and the oracle's decisive PBPs."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+from types import ModuleType
+
+import numpy as np
+import pytest
+
+import sapcosim.sap.planners as planners_module
+from sapcosim.sap.belief import TeamState, initial_state
+from sapcosim.sap.decision import Decision
+from sapcosim.sap.graph import RoadGraph, build_graph
+from sapcosim.sap.planners import OptimisticPlanner
+from sapcosim.sap.scenario import Scenario, scenario_from_dict
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.status import UNKNOWN
+from tests.helpers import two_routes
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _module() -> ModuleType:
+    spec = importlib.util.spec_from_file_location("loss_sources",
+                                                  ROOT / "benchmarks" / "loss_sources.py")
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+class Recorded:
+    """The optimistic UGV, and the UAV sent to the one PBP while it is unknown (or kept home)."""
+
+    name = "recorded"
+
+    def __init__(self, planner: OptimisticPlanner, fly: bool) -> None:
+        self.planner = planner
+        self.fly = fly
+        self.decisions: list[Decision] = []
+
+    def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
+        dec = self.planner.decide(state, rng)
+        if self.fly and state.status[0] == UNKNOWN:
+            dec.uav_targets = [0]
+        self.decisions.append(dec)
+        return dec
+
+
+@pytest.mark.parametrize("fly", [False, True])
+def test_a_blocked_road_is_the_ugvs_find_unless_the_drone_got_there(fly: bool) -> None:
+    loss = _module()
+    scn, g = two_routes(p=0.5, detour=30.0)
+    pl = Recorded(OptimisticPlanner(g), fly)
+    world = np.array([True])
+    res = run_trial(g, pl, world, scn.ugvs, scn.uavs, np.random.default_rng(0),
+                    record_events=True)
+    found = loss.ugv_found_blocked(g, res, pl.decisions)
+    # the UAV (3 m/s) reaches the PBP 5 m away in 1.7 s, the UGV (1 m/s) in 5 s
+    assert found == ([] if fly else [0])
+    # the UGV turns back where it is when the road is seen blocked (1.7 m in with the drone, at
+    # the PBP 5 m in without), then drives the 30 m detour
+    assert res.cost == pytest.approx(30.0 + 2 * (5.0 / 3.0 if fly else 5.0))
+
+
+def _three_roads() -> tuple[Scenario, RoadGraph]:
+    """s-g over one of three parallel roads a, b, c (uncertain, 20, 22 and 40 m)."""
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 20, "y": 0},
+             {"id": "a", "x": 10, "y": 0}, {"id": "b", "x": 10, "y": 3},
+             {"id": "c", "x": 10, "y": -15}]
+    edges = []
+    for mid, half, p in (("a", 10.0, 0.5), ("b", 11.0, 0.3), ("c", 20.0, 0.2)):
+        edges += [{"u": "s", "v": mid, "length": half, "p": p},
+                  {"u": mid, "v": "g", "length": half}]
+    scn = scenario_from_dict({"nodes": nodes, "edges": edges,
+                              "ugvs": [{"start": "s", "goal": "g"}], "uavs": [{"start": "s"}]})
+    return scn, build_graph(scn)
+
+
+def test_oracle_keeps_the_true_route_and_the_blocked_optimistic_roads_and_restores() -> None:
+    loss = _module()
+    scn, g = _three_roads()
+    state = initial_state(g, scn.ugvs, [0])
+    # road a (the optimistic route) blocked, b open: the UGV's true route is b; c does not matter
+    pa, pb, pc = (int(np.flatnonzero(np.isclose(g.pbp_p, p))[0]) for p in (0.5, 0.3, 0.2))
+    world = np.zeros(g.n_pbps, dtype=bool)
+    world[pa] = True
+    name = "robot_value_changes"  # the planners' module's estimator, which the oracle replaces
+    before = getattr(planners_module, name)
+    with loss.oracle_targets(world):
+        vcs = getattr(planners_module, name)(g, state, np.random.default_rng(0), 200)
+    assert getattr(planners_module, name) is before
+    assert vcs[0][pa] > 0 and vcs[0][pb] > 0 and vcs[0][pc] == 0
