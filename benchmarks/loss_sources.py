@@ -2,7 +2,7 @@
 
     python benchmarks/loss_sources.py --envs bridges,islands,random --teams 1x1,2x1,3x1 \\
         --seeds 20 [--planner sap-iap] [--fast 10] [--out runs/loss_sources.jsonl] [--workers 2] \\
-        [--summary-only]
+        [--oracle] [--summary-only]
 
 For every cell and seed (the same generated world for every run, as in ``benchmarks/quality.py``)
 it runs CTP, the planner, and the planner with drones ``--fast`` times as fast (in the planner's
@@ -54,10 +54,11 @@ from sapcosim.sap.worlds import trial_world
 
 def ugv_found_blocked(graph: RoadGraph, res: TrialResult, decisions: list[Decision]) -> list[int]:
     """The blocked PBPs of a recorded mission that no UAV reached in the step that revealed them
-    (a UGV drove to them).  ``decisions[d]`` is the decision whose step produced event ``d``."""
+    (a UGV drove to them).  ``decisions[d]`` is the decision whose step produced event ``d``; a
+    mission that ended on a trapped UGV has one decision more, with no step."""
     nv = graph.n_vertices
     out: list[int] = []
-    for ev, dec in zip(res.events, decisions, strict=True):
+    for ev, dec in zip(res.events, decisions[:len(res.events)], strict=True):
         by_uav: set[int] = set()
         for tgt, xy in zip(dec.uav_targets, ev.uav_xy, strict=True):
             if tgt is not None and np.hypot(*(np.asarray(xy) - graph.xy[nv + tgt])) < 1e-6:
