@@ -16,12 +16,14 @@ model and in the world alike), graph simulator, 1000 rollouts, and prints per ce
   from the hidden world: the unknown PBPs on each UGV's route in that world, and the blocked ones
   on its optimistic route (unknown roads open).  The value changes of the others are set to 0, so
   the drones still go by Eq. 11, among the roads that matter.  What it adds is the part of the gap
-  lost to *wrong targets*.
+  lost to *wrong targets*.  Next to each of these two shares, its gain over the planner's in
+  points, with a 95% paired bootstrap interval (the seeds resampled together).
 - the blocked PBPs the UGVs found themselves per mission (a turn-back that no drone prevented),
   with and without fast drones, and the metres those turn-backs cost at least (into the road to
   its midpoint and back out: twice the PBP's half-length), as a share of the gap to the bound.
 
-Rows are appended to ``--out`` as runs finish, and a rerun skips the finished ones.
+A cell's figures are over the seeds on which every one of its runs reached the goals.  Rows are
+appended to ``--out`` as runs finish, and a rerun skips the finished ones.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ from typing import Any
 import numpy as np
 
 import sapcosim.sap.planners as planners_module
-from sapcosim.cosim.shares import share_interval
+from sapcosim.cosim.shares import RESAMPLES, share_interval
 from sapcosim.networks.generators import generate
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
@@ -54,8 +56,9 @@ from sapcosim.sap.worlds import trial_world
 
 def ugv_found_blocked(graph: RoadGraph, res: TrialResult, decisions: list[Decision]) -> list[int]:
     """The blocked PBPs of a recorded mission that no UAV reached in the step that revealed them
-    (a UGV drove to them).  ``decisions[d]`` is the decision whose step produced event ``d``; a
-    mission that ended on a trapped UGV has one decision more, with no step."""
+    (a UGV drove to them), one per hazard group.  ``decisions[d]`` is the decision whose step
+    produced event ``d``; a mission that ended on a trapped UGV has one decision more, with no
+    step."""
     nv = graph.n_vertices
     out: list[int] = []
     for ev, dec in zip(res.events, decisions[:len(res.events)], strict=True):
@@ -63,7 +66,10 @@ def ugv_found_blocked(graph: RoadGraph, res: TrialResult, decisions: list[Decisi
         for tgt, xy in zip(dec.uav_targets, ev.uav_xy, strict=True):
             if tgt is not None and np.hypot(*(np.asarray(xy) - graph.xy[nv + tgt])) < 1e-6:
                 by_uav.update(graph.with_mates([tgt]))
-        out += [k for k, blk in ev.revealed if blk and k not in by_uav]
+        for k, blk in ev.revealed:
+            # a hazard group's mates are revealed with the PBP the UGV drove to: one turn-back
+            if blk and k not in by_uav and not set(graph.mates(k)) & set(out):
+                out.append(k)
     return out
 
 
@@ -156,12 +162,37 @@ def _key(r: dict[str, Any]) -> tuple[str, float, bool]:
     return r["planner"], r["fast"], r.get("oracle", False)
 
 
+def share_gain(ctp: np.ndarray, base: np.ndarray, other: np.ndarray, bound: np.ndarray,
+               rng: np.random.Generator, resamples: int = RESAMPLES) -> tuple[float, float, float]:
+    """``(gain, low, high)``: how many points of the bound's saving ``other`` gets above ``base``
+    on the same seeds (metres per seed), with a 95% paired percentile bootstrap interval (the
+    seeds resampled together for all four)."""
+    possible = ctp - bound
+
+    def share(cost: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        den = possible[idx].sum(axis=-1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return np.where(den > 0, 100.0 * (ctp - cost)[idx].sum(axis=-1) / den, np.nan)
+
+    every = np.arange(ctp.size)
+    gain = float(share(other, every) - share(base, every))
+    idx = rng.integers(0, ctp.size, size=(resamples, ctp.size))
+    boot = share(other, idx) - share(base, idx)
+    if np.isnan(boot).all():
+        return gain, float("nan"), float("nan")
+    lo, hi = np.nanpercentile(boot, [2.5, 97.5])
+    return gain, float(lo), float(hi)
+
+
 def summarise(rows: list[dict[str, Any]], planner: str, fast: float, oracle: bool) -> str:
-    """The Markdown table of the module docstring, one row per cell with every run it needs."""
-    lines = ["| env | team | n | CTP m | bound m | share | share, drones x"
-             f"{fast:g} |" + (" share, oracle targets |" if oracle else "")
-             + f" UGV-found blocked / mission (x{fast:g}) | turn-backs, % of gap |",
-             "|" + "---|" * (10 if oracle else 9)]
+    """The Markdown table of the module docstring, one row per cell over the seeds on which every
+    run of the cell reached its goals."""
+    cols = ["env", "team", "n", "CTP m", "bound m", "share", f"share, drones x{fast:g}",
+            "gain"]
+    if oracle:
+        cols += ["share, oracle targets", "gain"]
+    cols += [f"UGV-found blocked / mission (x{fast:g})", "turn-backs, % of gap"]
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
     rng = np.random.default_rng(0)
     cells = sorted({(r["env"], r["ugvs"], r["uavs"]) for r in rows})
     keys = [("ctp", 1.0, False), (planner, 1.0, False), (planner, fast, False)]
@@ -174,20 +205,26 @@ def summarise(rows: list[dict[str, Any]], planner: str, fast: float, oracle: boo
                 by.setdefault(_key(r), {})[r["seed"]] = r
         if not all(k in by for k in keys):
             continue
-        seeds = sorted(set.intersection(*(set(by[k]) for k in keys)))
+        seeds = sorted(s for s in set.intersection(*(set(by[k]) for k in keys))
+                       if all(by[k][s]["reached"] for k in keys))
+        if not seeds:
+            continue
         runs = [[by[k][s] for s in seeds] for k in keys]
         ctp = np.array([r["cost"] for r in runs[0]])
         bound = np.array([r["bound"] for r in runs[0]])
         cost = np.array([r["cost"] for r in runs[1]])
-        shares = []
-        for col in runs[1:]:
-            sh, lo, hi = share_interval(ctp, np.array([r["cost"] for r in col]), bound, rng)
-            shares.append(f"{sh:.0f} [{lo:.0f}, {hi:.0f}]")
+        sh, lo, hi = share_interval(ctp, cost, bound, rng)
+        cells_out = [f"{sh:.0f} [{lo:.0f}, {hi:.0f}]"]
+        for col in runs[2:]:
+            other = np.array([r["cost"] for r in col])
+            sh, lo, hi = share_interval(ctp, other, bound, rng)
+            gain, glo, ghi = share_gain(ctp, cost, other, bound, rng)
+            cells_out += [f"{sh:.0f} [{lo:.0f}, {hi:.0f}]", f"{gain:+.0f} [{glo:+.0f}, {ghi:+.0f}]"]
         gap = float((cost - bound).sum())
         turn = sum(r["turnback_m"] for r in runs[1])
         lines.append(
             f"| {env} | {u} x {a} | {len(seeds)} | {ctp.mean():.1f} | {bound.mean():.1f} | "
-            + " | ".join(shares) + " | "
+            + " | ".join(cells_out) + " | "
             f"{np.mean([r['ugv_found_blocked'] for r in runs[1]]):.2f} "
             f"({np.mean([r['ugv_found_blocked'] for r in runs[2]]):.2f}) | "
             f"{100.0 * turn / gap if gap > 0 else float('nan'):.0f} |")
@@ -210,6 +247,9 @@ def main() -> None:
     ap.add_argument("--summary-only", action="store_true", help="print the table of the rows in "
                     "--out without running the missing ones")
     args = ap.parse_args()
+    if args.oracle and args.planner != "sap-iap":
+        ap.exit(2, f"loss_sources.py: --oracle replaces SAP-IAP's Monte Carlo value change; "
+                   f"{args.planner} does not use it\n")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     rows = [json.loads(x) for x in out.read_text().splitlines()] if out.exists() else []

@@ -93,3 +93,28 @@ def test_oracle_keeps_the_true_route_and_the_blocked_optimistic_roads_and_restor
         vcs = getattr(planners_module, name)(g, state, np.random.default_rng(0), 200)
     assert getattr(planners_module, name) is before
     assert vcs[0][pa] > 0 and vcs[0][pb] > 0 and vcs[0][pc] == 0
+
+
+def test_share_gain_is_the_difference_of_the_shares_on_the_same_seeds() -> None:
+    loss = _module()
+    ctp, bound = np.array([100.0, 120.0]), np.array([50.0, 70.0])  # 50 m to save on each seed
+    base, other = np.array([75.0, 95.0]), np.array([60.0, 80.0])    # 50% and 80% of it
+    gain, lo, hi = loss.share_gain(ctp, base, other, bound, np.random.default_rng(0))
+    assert (gain, lo, hi) == pytest.approx((30.0, 30.0, 30.0))
+
+
+def test_a_cell_counts_only_the_seeds_on_which_every_run_reached() -> None:
+    loss = _module()
+    rows = []
+    for seed, fast_reached in ((0, True), (1, False)):
+        for planner, fast, cost, reached in (("ctp", 1.0, 100.0, True),
+                                             ("sap-iap", 1.0, 80.0, True),
+                                             ("sap-iap", 10.0, 60.0, fast_reached)):
+            rows.append({"env": "bridges", "ugvs": 1, "uavs": 1, "seed": seed,
+                         "planner": planner, "fast": fast, "cost": cost, "reached": reached,
+                         "bound": 50.0, "ugv_found_blocked": 0, "turnback_m": 0.0})
+    table = loss.summarise(rows, "sap-iap", 10.0, oracle=False)
+    row = table.splitlines()[2].split(" | ")
+    # seed 1 is left out: n = 1; 20 of the 50 m saved (40%), 40 with the fast drones (80%)
+    assert row[2:4] == ["1", "100.0"] and row[5].startswith("40 ") and row[6].startswith("80 ")
+    assert row[7].startswith("+40 ")
