@@ -33,7 +33,7 @@ import json
 import os
 from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
 from pathlib import Path
 from typing import Any
 
@@ -122,11 +122,6 @@ def oracle_targets(world: np.ndarray) -> Iterator[None]:
             setattr(planners_module, name, fn)
 
 
-@contextmanager
-def _nothing() -> Iterator[None]:
-    yield
-
-
 def one_run(env: str, seed: int, ugvs: int, uavs: int, planner: str, fast: float,
             rollouts: int, oracle: bool = False) -> dict[str, Any]:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -145,7 +140,7 @@ def one_run(env: str, seed: int, ugvs: int, uavs: int, planner: str, fast: float
         return dec
 
     pl.decide = decide  # type: ignore[method-assign]
-    with oracle_targets(world) if oracle else _nothing():
+    with oracle_targets(world) if oracle else nullcontext():
         res = run_trial(g, pl, world, scn.ugvs, [] if planner == "ctp" else scn.uavs,
                         np.random.default_rng([seed, 1]), speeds=speeds, record_events=True)
     goals = sorted({q for _, q in scn.ugvs})
