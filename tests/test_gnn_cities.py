@@ -1,9 +1,7 @@
 """The GNN on city graphs: one-way roads in the path features, the room below the estimator's cost
 cap, the street-network training graphs, and the district mode of ``benchmarks/liap_eval.py``."""
 
-import importlib.util
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -23,18 +21,11 @@ from sapcosim.sap.gnn.train import with_model_inputs
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.scenario import Edge, Scenario, components, scenario_from_dict
 from sapcosim.sap.status import OPEN, UNKNOWN, at_node
-from tests.helpers import ring
+from tests.helpers import benchmark, ring
 
-ROOT = Path(__file__).resolve().parents[1]
 D = 100.0 * np.sqrt(2.0) + 100.0  # ring(): c -> a over the chord, then a -> b
 
 
-def _liap_eval():
-    spec = importlib.util.spec_from_file_location("liap_eval", ROOT / "benchmarks" / "liap_eval.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
 
 
 def _ring_roads():
@@ -186,7 +177,7 @@ def _grid() -> Scenario:
 
 
 def test_top_up_prefers_two_way_roads_then_makes_one_way_ones_two_way():
-    le = _liap_eval()
+    le = benchmark("liap_eval")
     scn = _grid()  # 12 roads: 1 uncertain, 9 certain two-way, 2 one-way
     out, counts = le.top_up(scn, 5, np.random.default_rng(0), oneway_pbps=False)
     assert counts == {"own": 1, "two_way": 4, "one_way": 0}
@@ -209,7 +200,7 @@ def test_district_mode_pieces_on_a_real_cut_out(imported_district):
     """The evaluation loop on an imported OSM cut-out, topped up to 20 uncertain roads."""
     from sapcosim.networks.sumo_net import read_net
 
-    le = _liap_eval()
+    le = benchmark("liap_eval")
     scn = read_net(imported_district / "district.net.xml").scenario
     topped, counts = le.top_up(scn, 20, np.random.default_rng(1))
     g = build_graph(topped)

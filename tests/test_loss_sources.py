@@ -2,10 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-from types import ModuleType
-
 import numpy as np
 import pytest
 
@@ -17,18 +13,7 @@ from sapcosim.sap.planners import OptimisticPlanner
 from sapcosim.sap.scenario import Scenario, scenario_from_dict
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.status import UNKNOWN
-from tests.helpers import two_routes
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _module() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("loss_sources",
-                                                  ROOT / "benchmarks" / "loss_sources.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+from tests.helpers import benchmark, two_routes
 
 
 class Recorded:
@@ -51,7 +36,7 @@ class Recorded:
 
 @pytest.mark.parametrize("fly", [False, True])
 def test_a_blocked_road_is_the_ugvs_find_unless_the_drone_got_there(fly: bool) -> None:
-    loss = _module()
+    loss = benchmark("loss_sources")
     scn, g = two_routes(p=0.5, detour=30.0)
     pl = Recorded(OptimisticPlanner(g), fly)
     world = np.array([True])
@@ -80,7 +65,7 @@ def _three_roads() -> tuple[Scenario, RoadGraph]:
 
 
 def test_oracle_keeps_the_true_route_and_the_blocked_optimistic_roads_and_restores() -> None:
-    loss = _module()
+    loss = benchmark("loss_sources")
     scn, g = _three_roads()
     state = initial_state(g, scn.ugvs, [0])
     # road a (the optimistic route) blocked, b open: the UGV's true route is b; c does not matter
@@ -96,7 +81,7 @@ def test_oracle_keeps_the_true_route_and_the_blocked_optimistic_roads_and_restor
 
 
 def test_share_gain_is_the_difference_of_the_shares_on_the_same_seeds() -> None:
-    loss = _module()
+    loss = benchmark("loss_sources")
     ctp, bound = np.array([100.0, 120.0]), np.array([50.0, 70.0])  # 50 m to save on each seed
     base, other = np.array([75.0, 95.0]), np.array([60.0, 80.0])    # 50% and 80% of it
     gain, lo, hi = loss.share_gain(ctp, base, other, bound, np.random.default_rng(0))
@@ -104,7 +89,7 @@ def test_share_gain_is_the_difference_of_the_shares_on_the_same_seeds() -> None:
 
 
 def test_a_cell_counts_only_the_seeds_on_which_every_run_reached() -> None:
-    loss = _module()
+    loss = benchmark("loss_sources")
     rows = []
     for seed, fast_reached in ((0, True), (1, False)):
         for planner, fast, cost, reached in (("ctp", 1.0, 100.0, True),

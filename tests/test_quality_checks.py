@@ -2,25 +2,11 @@
 
 from __future__ import annotations
 
-import importlib.util
-from pathlib import Path
-from types import ModuleType
-
 import pandas as pd
 
 from sapcosim.cosim.report import cell_table
 from sapcosim.cosim.shares import bound_shares
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _checks() -> ModuleType:
-    spec = importlib.util.spec_from_file_location("quality_checks",
-                                                  ROOT / "benchmarks" / "quality_checks.py")
-    assert spec is not None and spec.loader is not None
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+from tests.helpers import benchmark
 
 
 def _frame(costs: dict[tuple[str, int], list[float]], ugvs: int = 1) -> pd.DataFrame:
@@ -40,7 +26,7 @@ CELL = {("ctp", 0): [100.0, 100.0, 100.0], ("clairvoyant", 0): [50.0, 50.0, 50.0
 
 
 def test_share_targets_name_the_cells_that_miss_them() -> None:
-    lines = _checks().share_checks(bound_shares(_frame(CELL)))
+    lines = benchmark("quality_checks").share_checks(bound_shares(_frame(CELL)))
     assert lines[0] == "- sap-iap at its floor (85% 1 UGV, 80% 2-3 UGVs): 1 of 1 cells"
     assert lines[1] == ("- sap-liap at its floor (85% 1 UGV, 80% 2-3 UGVs): 0 of 1 cells; not in "
                         "bridges 1x1 (80)")
@@ -50,18 +36,18 @@ def test_share_targets_name_the_cells_that_miss_them() -> None:
 
 
 def test_the_floor_is_80_percent_with_several_ugvs() -> None:
-    lines = _checks().share_checks(bound_shares(_frame(CELL, ugvs=2)))
+    lines = benchmark("quality_checks").share_checks(bound_shares(_frame(CELL, ugvs=2)))
     assert lines[1] == "- sap-liap at its floor (85% 1 UGV, 80% 2-3 UGVs): 1 of 1 cells"
 
 
 def test_ctp_checks_tell_better_from_not_worse() -> None:
     """SAP's reductions -1%, -1%, -3%... of CTP's mean: its CI straddles 0, so it is not better
     than CTP and not worse either; a planner that drives further on every seed is worse."""
-    lines = _checks().ctp_checks(cell_table(_frame(CELL)))
+    lines = benchmark("quality_checks").ctp_checks(cell_table(_frame(CELL)))
     assert lines[0].startswith("- sap: CI of the reduction against CTP above 0: 0 of 1 cells; "
                                "not in bridges 1x1 (-1.0 ± ")
     assert lines[1] == "- sap: CI not below 0 (not worse than CTP): 1 of 1 cells"
     assert lines[2] == "- sap-dap: CI of the reduction against CTP above 0: 1 of 1 cells"
     worse = dict(CELL) | {("sap", 1): [110.0, 111.0, 112.0]}
-    assert _checks().ctp_checks(cell_table(_frame(worse)))[1] == (
+    assert benchmark("quality_checks").ctp_checks(cell_table(_frame(worse)))[1] == (
         "- sap: CI not below 0 (not worse than CTP): 0 of 1 cells; not in bridges 1x1")
