@@ -70,7 +70,7 @@ def test_a_ugv_with_one_route_settles_at_the_first_check_after_its_root_is_expan
 def test_settled_needs_a_lead_larger_than_the_remaining_rollouts():
     scn = generate("random", 0, 1, 0)
     g = build_graph(scn)
-    root = _Node(initial_state(g, scn.ugvs, []), np.ones(4, dtype=bool))
+    root = _Node(initial_state(g, scn.ugvs, []), np.arange(4))
     assert not TeamMCTS._settled(root, 10)  # not expanded yet
     rng = np.random.default_rng(0)
     dec = _Choice(0, [None, None, None], rng)

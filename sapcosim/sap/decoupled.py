@@ -27,7 +27,7 @@ import numpy as np
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS
+from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS, gc_paused
 from sapcosim.sap.paths import BatchedPaths
 
 
@@ -69,22 +69,23 @@ class PerUgvTrees:
         levels: list[Any] = []
         value = 0.0
         nodes = 0
-        for i, done in enumerate(state.ugv_done):
-            if done:
-                continue
-            tree = self.trees.get(i)
-            if tree is None:
-                tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths)
-                tree.uav_shares_used = True
-                self.trees[i] = tree
-            sub = sub_state(state, i)
-            if before is not None:
-                before(i, sub)
-            dec = tree.plan(sub, rng)
-            routes[i] = dec.ugv_routes[0]
-            levels.append(tree.last_root.first_choice if state.uav_xy else None)
-            value += float(dec.info.get("value", 0.0))
-            nodes += int(dec.info.get("tree_nodes", 0))
+        with gc_paused():  # one pause for all the trees, not a collection between them
+            for i, done in enumerate(state.ugv_done):
+                if done:
+                    continue
+                tree = self.trees.get(i)
+                if tree is None:
+                    tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths)
+                    tree.uav_shares_used = True
+                    self.trees[i] = tree
+                sub = sub_state(state, i)
+                if before is not None:
+                    before(i, sub)
+                dec = tree.plan(sub, rng)
+                routes[i] = dec.ugv_routes[0]
+                levels.append(tree.last_root.first_choice if state.uav_xy else None)
+                value += float(dec.info.get("value", 0.0))
+                nodes += int(dec.info.get("tree_nodes", 0))
         return TeamPlan(routes, value, nodes, levels)
 
 

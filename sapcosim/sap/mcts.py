@@ -17,7 +17,8 @@ from __future__ import annotations
 
 import gc
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -86,6 +87,20 @@ class MCTSConfig:
     settle: bool = True
 
 
+@contextmanager
+def gc_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector (a search tree holds no cycles, and a collection
+    over its objects stalls a city-scale decision by 0.1-0.3 s); it runs again after, unless it
+    was paused already (nested searches pause it once)."""
+    paused = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if paused:
+            gc.enable()
+
+
 #: rollouts between two checks of :meth:`TeamMCTS._settled`
 SETTLE_EVERY = 20
 
@@ -93,12 +108,13 @@ SETTLE_EVERY = 20
 class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
-    __slots__ = ("_leaf", "_rows", "first_choice", "leaf_terms", "match", "robots", "state",
-                 "terminal", "terminal_cost", "ugv_acts", "visits")
+    __slots__ = ("_leaf", "first_choice", "leaf_terms", "robots", "rows", "state", "terminal",
+                 "terminal_cost", "ugv_acts", "visits")
 
-    def __init__(self, state: TeamState, match: NDArray[np.bool_]) -> None:
+    def __init__(self, state: TeamState, rows: NDArray[np.intp]) -> None:
         self.state = state
-        self.match = match
+        #: the indices of the pool's particles consistent with the node, in increasing order
+        self.rows = rows
         self.visits = 0
         self.first_choice: _Choice | None = None  # the first robot's choice of the joint action
         self.terminal = state.all_done
@@ -107,16 +123,9 @@ class _Node:
         #: the leaf value's term of each UGV (metres; 0 for arrived UGVs), set with ``_leaf``
         self.leaf_terms: list[float] = []
         self.ugv_acts: dict[int, list[UgvAction]] = {}
-        self._rows: NDArray[np.intp] | None = None
         #: the robots that choose at this node, in order (:meth:`TeamMCTS._robots`), once asked
         self.robots: list[tuple[str, int]] | None = None
 
-    @property
-    def rows(self) -> NDArray[np.intp]:
-        """The indices of the particles consistent with the node (``flatnonzero(match)``, kept)."""
-        if self._rows is None:
-            self._rows = np.flatnonzero(self.match)
-        return self._rows
 
 
 class _Choice:
@@ -146,7 +155,8 @@ class _Choice:
 class _Transition:
     """A complete joint action from a belief node: its duration, cost and successors."""
 
-    __slots__ = ("children", "cost", "counts", "outcomes", "reveal", "uav_xy", "ugv_pos")
+    __slots__ = ("children", "cost", "counts", "outcome_rows", "outcomes", "reveal", "uav_xy",
+                 "ugv_pos")
 
     def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY],
                  reveal: list[int]) -> None:
@@ -157,6 +167,8 @@ class _Transition:
         self.children: dict[tuple[bool, ...], _Node] = {}
         #: observation outcomes among the node's particles: (obs, probability, particle indices)
         self.outcomes: list[tuple[tuple[bool, ...], float, NDArray[np.intp]]] = []
+        #: each outcome's particles in increasing order (the rows of its child node)
+        self.outcome_rows: list[NDArray[np.intp]] = []
         self.counts: list[int] = []
 
 
@@ -292,35 +304,65 @@ class TeamMCTS:
         if tr.reveal:
             rows = node.rows
             if rows.size:
-                # observation patterns as integers, first revealed PBP most significant: sorted
-                # codes are the patterns in lexicographic order (False before True)
-                r = len(tr.reveal)
-                shifts = list(range(r - 1, -1, -1))
-                if r == 1:
-                    codes = self.pool.blocked[rows, tr.reveal[0]].view(np.int8)
-                else:
-                    cols = np.asarray(tr.reveal, dtype=np.intp)
-                    codes = self.pool.blocked[np.ix_(rows, cols)].astype(np.int64) @ (
-                        1 << np.array(shifts, dtype=np.int64))
-                present = (np.flatnonzero(np.bincount(codes, minlength=2)).tolist() if r <= 16
-                           else np.unique(codes).tolist())
-                for code in present:
-                    members = rows[codes == code]
-                    self.rng.shuffle(members)
-                    tr.outcomes.append((tuple(bool((code >> b) & 1) for b in shifts),
-                                        members.size / rows.size, members))
-                tr.counts = [0] * len(tr.outcomes)
+                self._split(tr, rows)
         return tr
 
-    def _child(self, node: _Node, tr: _Transition, obs: tuple[bool, ...]) -> _Node:
+    def _split(self, tr: _Transition, rows: NDArray[np.intp]) -> None:
+        """Fill ``tr.outcomes``: the observation patterns of ``tr.reveal`` among the particles
+        ``rows``, in lexicographic order (False before True), each with its probability and its
+        particles (shuffled; in increasing order in ``tr.outcome_rows``).  The PBPs of one
+        hazard group share their status in every particle, so a pattern is read from each
+        group's first revealed PBP."""
+        blocked = self.pool.blocked
+        reveal = tr.reveal
+        g = self.graph
+        cols = reveal
+        spread: list[int] | None = None  # for each revealed PBP, its column among ``cols``
+        if g.grouped and len(reveal) > 1:
+            first: dict[int, int] = {}
+            spread = [first.setdefault(int(g.pbp_group[k]), len(first)) for k in reveal]
+            if len(first) < len(reveal):
+                cols = [reveal[spread.index(c)] for c in range(len(first))]
+            else:
+                spread = None
+        r = len(cols)
+        if r == 1:
+            col = blocked[rows, cols[0]]
+            n_blocked = int(np.count_nonzero(col))
+            if n_blocked == 0:
+                parts = [(0, rows)]
+            elif n_blocked == rows.size:
+                parts = [(1, rows)]
+            else:
+                parts = [(0, rows[~col]), (1, rows[col])]
+        else:
+            # patterns as integers, the first column most significant: sorted codes are the
+            # patterns in lexicographic order
+            shifts = np.arange(r - 1, -1, -1, dtype=np.int64)
+            codes = blocked[np.ix_(rows, np.asarray(cols, dtype=np.intp))].astype(np.int64) @ (
+                np.int64(1) << shifts)
+            present = (np.flatnonzero(np.bincount(codes, minlength=2)).tolist() if r <= 16
+                       else np.unique(codes).tolist())
+            parts = [(code, rows[codes == code]) for code in present]
+        size = rows.size
+        for code, members in parts:
+            shuffled = members.copy()
+            self.rng.shuffle(shuffled)
+            bits = tuple(bool((code >> b) & 1) for b in range(r - 1, -1, -1))
+            obs = bits if spread is None else tuple(bits[c] for c in spread)
+            tr.outcomes.append((obs, members.size / size, shuffled))
+            tr.outcome_rows.append(members)
+        tr.counts = [0] * len(tr.outcomes)
+
+    def _child(self, node: _Node, tr: _Transition, obs: tuple[bool, ...],
+               rows: NDArray[np.intp]) -> _Node:
+        """The belief node after ``tr`` with observation ``obs``, whose particles are ``rows``."""
         st = node.state
         status = st.status.copy()
-        match = node.match
         for k, blk in zip(tr.reveal, obs, strict=True):
             status[k] = BLOCKED if blk else OPEN
-            match = match & (self.pool.blocked[:, k] == blk)
         pos, done = settle_team(self.graph, status, tr.ugv_pos, st.ugv_goal, st.ugv_done)
-        return _Node(TeamState(status, pos, list(st.ugv_goal), done, list(tr.uav_xy)), match)
+        return _Node(TeamState(status, pos, list(st.ugv_goal), done, list(tr.uav_xy)), rows)
 
     def _leaf(self, node: _Node) -> float:
         if node._leaf is None:
@@ -393,6 +435,8 @@ class TeamMCTS:
         while True:
             if dec.untried:
                 i = dec.untried.pop()
+            elif len(dec.n) == 1:
+                i = 0
             else:
                 log_n = math.log(dec.visits)
                 best = math.inf
@@ -420,17 +464,23 @@ class TeamMCTS:
         if tr.outcomes:
             # low-discrepancy chance node: follow the outcome furthest below its probability,
             # with a particle of that outcome
-            total = sum(tr.counts) + 1
-            j = max(range(len(tr.outcomes)),
-                    key=lambda o: tr.outcomes[o][1] * total - tr.counts[o])
-            obs, _, members = tr.outcomes[j]
+            counts = tr.counts
+            outcomes = tr.outcomes
+            total = sum(counts) + 1
+            j = 0
+            lead = outcomes[0][1] * total - counts[0]
+            for o in range(1, len(outcomes)):
+                gap = outcomes[o][1] * total - counts[o]
+                if gap > lead:
+                    lead, j = gap, o
+            obs, _, members = outcomes[j]
             world = int(members[tr.counts[j] % members.size])
             tr.counts[j] += 1
         else:
             obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
         nxt = tr.children.get(obs)
         if nxt is None:
-            nxt = self._child(node, tr, obs)
+            nxt = self._child(node, tr, obs, tr.outcome_rows[j] if tr.outcomes else node.rows)
             tr.children[obs] = nxt
             self.n_nodes += 1
         cost = tr.cost + self._simulate(nxt, world, depth + 1)
@@ -476,13 +526,8 @@ class TeamMCTS:
         Python's cyclic garbage collector is paused for the search (the tree holds no cycles; a
         full collection over its objects stalled city-scale decisions by 0.1-0.3 s) and runs
         again after it."""
-        paused = gc.isenabled()
-        gc.disable()
-        try:
+        with gc_paused():
             return self._plan(state, rng)
-        finally:
-            if paused:
-                gc.enable()
 
     def _plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
         cfg = self.cfg
@@ -492,7 +537,7 @@ class TeamMCTS:
         self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
                               state.ugv_goal, [not d for d in state.ugv_done], count, rng,
                               previous=getattr(self, "pool", None))
-        root = _Node(state.copy(), np.ones(self.pool.size, dtype=bool))
+        root = _Node(state.copy(), np.arange(self.pool.size, dtype=np.intp))
         self.last_root = root  # kept for inspection (tests, diagnostics)
         self.n_nodes = 1
         self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
