@@ -16,6 +16,7 @@ visited one.  Costs are metres driven by the UGVs.
 from __future__ import annotations
 
 import gc
+import itertools
 import math
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -87,18 +88,34 @@ class MCTSConfig:
     settle: bool = True
 
 
+#: one search in this many hands its objects back to the cyclic garbage collector (:func:`gc_paused`)
+FULL_GC_EVERY = 10
+_searches = itertools.count(1)
+
+
 @contextmanager
 def gc_paused() -> Iterator[None]:
-    """Pause Python's cyclic garbage collector (a search tree holds no cycles, and a collection
-    over its objects stalls a city-scale decision by 0.1-0.3 s); it runs again after, unless it
-    was paused already (nested searches pause it once)."""
-    paused = gc.isenabled()
+    """Pause Python's cyclic garbage collector for a search, unless it is paused already (nested
+    searches pause it once).
+
+    A search tree holds no cycles; its objects are freed by reference counting when the next
+    search replaces the tree.  A collection traversing them (a full one stalled city-scale
+    decisions by 0.1-0.3 s; the first after the pause visits every object the search made) finds
+    nothing, so after a search every object alive is frozen out of the collector's view
+    (:func:`gc.freeze`), except after every :data:`FULL_GC_EVERY`-th search, which unfreezes them
+    all: any cyclic garbage frozen with them is collected within that many searches."""
+    if not gc.isenabled():
+        yield
+        return
     gc.disable()
     try:
         yield
     finally:
-        if paused:
-            gc.enable()
+        if next(_searches) % FULL_GC_EVERY:
+            gc.freeze()
+        else:
+            gc.unfreeze()
+        gc.enable()
 
 
 #: rollouts between two checks of :meth:`TeamMCTS._settled`

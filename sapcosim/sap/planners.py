@@ -26,7 +26,7 @@ from sapcosim.sap.pruning import (
     PRUNINGS,
     dap_scores,
     flight_distance,
-    iap_scores,
+    iap_priority,
     robot_value_changes,
     team_value_change,
     top_k,
@@ -212,6 +212,9 @@ class SAPPlanner:
         self._dap_others: list[UgvPos | None] = []
         #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
         self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
+        #: IAP / LIAP in one decision: a UAV place's flight distances and Eq. 11 before the
+        #: known PBPs are zeroed (the value change is the decision's)
+        self._flights: dict[tuple[float, ...], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
         t0 = time.perf_counter()
@@ -236,10 +239,16 @@ class SAPPlanner:
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
             memo = self._memo.get(key)
             if memo is None:  # the same UAV place and belief recur across the tree
-                speed = self.cfg.speeds.uav_mps
-                dist = flight_distance(self.graph, state, uav)
-                memo = top_k(iap_scores(self.graph, state, uav, self._vc, speed, dist),
-                             state.status, taken, self.top_k, dist)
+                place = self._flights.get(key[1])
+                if place is None:  # and the same places with other beliefs
+                    dist = flight_distance(self.graph, state, uav)
+                    place = (dist, iap_priority(self.graph, self._vc, self.cfg.speeds.uav_mps,
+                                                dist))
+                    self._flights[key[1]] = place
+                dist, score = place
+                score = score.copy()
+                score[state.status != UNKNOWN] = 0.0  # as iap_scores
+                memo = top_k(score, state.status, taken, self.top_k, dist)
                 self._memo[key] = memo
             out = list(memo)
         self._ap += time.perf_counter() - t0
@@ -251,6 +260,7 @@ class SAPPlanner:
         t0 = time.perf_counter()
         self._ap = 0.0
         self._memo = {}
+        self._flights = {}
         if _decoupled(self.cfg, state):
             return self._decide_decoupled(state, rng, t0)
         if self.pruning == "iap":

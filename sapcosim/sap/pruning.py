@@ -167,11 +167,19 @@ def iap_scores(graph: RoadGraph, state: TeamState, uav: int, team_vc: NDArray[np
     """
     if dist is None:
         dist = flight_distance(graph, state, uav)
-    t = dist / uav_speed
-    p = graph.pbp_p
-    score = p * (1.0 - p) * team_vc / np.maximum(t, 1e-6)
+    score = iap_priority(graph, team_vc, uav_speed, dist)
     score[state.status != UNKNOWN] = 0.0
     return score
+
+
+def iap_priority(graph: RoadGraph, team_vc: NDArray[np.float64], uav_speed: float,
+                 dist: NDArray[np.float64]) -> NDArray[np.float64]:
+    """``(K,)`` Eq. 11 for every PBP, known or not, from a UAV whose flight distances (metres) to
+    them are ``dist``: ``p (1 - p) team_vc / t_uav`` (a new array)."""
+    t = dist / uav_speed
+    p = graph.pbp_p
+    out: NDArray[np.float64] = p * (1.0 - p) * team_vc / np.maximum(t, 1e-6)
+    return out
 
 
 def dap_scores(graph: RoadGraph, state: TeamState,
