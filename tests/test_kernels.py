@@ -7,7 +7,7 @@ import pytest
 
 from sapcosim.networks.generators import generate
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.kernels import numpy_mean, position_cost_mean, prior_means
+from sapcosim.sap.kernels import numpy_mean, position_cost_mean, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
 from sapcosim.sap.scenario import scenario_from_dict
 from sapcosim.sap.worlds import sample_blocked
@@ -165,3 +165,16 @@ def test_route_through_pbps_equals_numpy_bit_for_bit() -> None:
     ref[:, two_way] = np.minimum(ref[:, two_way], back)
     got = route_through_pbps(from_pos, to_goal, us, vs, half, two_way)
     assert np.array_equal(got, ref)
+
+
+def test_split_rows_is_the_two_masks() -> None:
+    rng = np.random.default_rng(3)
+    blocked = rng.random((300, 7)) < 0.4
+    for size in (0, 1, 50, 300):
+        rows = np.sort(rng.choice(300, size, replace=False)).astype(np.intp)
+        for k in range(7):
+            opened, closed = split_rows(blocked, rows, k)
+            col = blocked[rows, k]
+            assert opened.dtype == rows.dtype and closed.dtype == rows.dtype
+            assert np.array_equal(opened, rows[~col])
+            assert np.array_equal(closed, rows[col])

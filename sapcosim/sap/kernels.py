@@ -146,6 +146,31 @@ def numpy_mean(a: NDArray[np.float64]) -> float:
 
 
 @njit(cache=True)
+def split_rows(blocked: NDArray[np.bool_], rows: NDArray[np.intp],
+               k: int) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """The particles ``rows`` in which PBP ``k`` is open and those in which it is blocked (each in
+    the order of ``rows``): ``rows[~blocked[rows, k]]`` and ``rows[blocked[rows, k]]``."""
+    n_r = rows.shape[0]
+    is_blocked = np.empty(n_r, dtype=np.bool_)
+    n_b = 0
+    for r in range(n_r):
+        b = blocked[rows[r], k]
+        is_blocked[r] = b
+        n_b += b
+    opened = np.empty(n_r - n_b, dtype=rows.dtype)
+    closed = np.empty(n_b, dtype=rows.dtype)
+    i = j = 0
+    for r in range(n_r):
+        if is_blocked[r]:
+            closed[j] = rows[r]
+            j += 1
+        else:
+            opened[i] = rows[r]
+            i += 1
+    return opened, closed
+
+
+@njit(cache=True)
 def prior_means(dist: NDArray[np.float64], rows: NDArray[np.intp], targets: NDArray[np.int64],
                 scout_pbp: NDArray[np.int64], scout_via: NDArray[np.int64],
                 scout_back: NDArray[np.float64], blocked: NDArray[np.bool_],

@@ -29,7 +29,7 @@ from sapcosim.sap.actions import UgvAction, ugv_macro_actions
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.kernels import position_cost_mean, prior_means
+from sapcosim.sap.kernels import position_cost_mean, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths
 from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
@@ -344,14 +344,13 @@ class TeamMCTS:
                 spread = None
         r = len(cols)
         if r == 1:
-            col = blocked[rows, cols[0]]
-            n_blocked = int(np.count_nonzero(col))
-            if n_blocked == 0:
+            opened, closed = split_rows(blocked, rows, cols[0])
+            if not closed.size:
                 parts = [(0, rows)]
-            elif n_blocked == rows.size:
+            elif not opened.size:
                 parts = [(1, rows)]
             else:
-                parts = [(0, rows[~col]), (1, rows[col])]
+                parts = [(0, opened), (1, closed)]
         else:
             # patterns as integers, the first column most significant: sorted codes are the
             # patterns in lexicographic order
