@@ -40,13 +40,22 @@ def test_cyclic_garbage_of_a_search_is_collected_within_full_gc_every_searches()
         a.other, b.other = b, a
         ref = weakref.ref(a)
         del a, b
-    searches = 1
-    while gc.get_freeze_count():  # frozen after the search: a collection does not see it
-        gc.collect()
-        assert ref() is not None
+    for _ in range(FULL_GC_EVERY - 1):  # no explicit collection: the searches must see to it
         with gc_paused():
             pass
-        searches += 1
-    assert searches <= FULL_GC_EVERY
-    gc.collect()
     assert ref() is None
+
+
+def test_a_frozen_cycle_survives_a_collection_until_its_turn() -> None:
+    for _ in range(FULL_GC_EVERY):  # start right after a full collection
+        with gc_paused():
+            pass
+        if gc.get_freeze_count() == 0:
+            break
+    with gc_paused():
+        a, b = _Cell(), _Cell()
+        a.other, b.other = b, a
+        ref = weakref.ref(a)
+        del a, b
+    gc.collect()  # frozen: a full collection does not see it
+    assert ref() is not None

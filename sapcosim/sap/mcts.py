@@ -88,7 +88,7 @@ class MCTSConfig:
     settle: bool = True
 
 
-#: one search in this many hands its objects back to the cyclic garbage collector (:func:`gc_paused`)
+#: every this many searches the collector sees every object again and runs (:func:`gc_paused`)
 FULL_GC_EVERY = 10
 _searches = itertools.count(1)
 
@@ -102,8 +102,9 @@ def gc_paused() -> Iterator[None]:
     search replaces the tree.  A collection traversing them (a full one stalled city-scale
     decisions by 0.1-0.3 s; the first after the pause visits every object the search made) finds
     nothing, so after a search every object alive is frozen out of the collector's view
-    (:func:`gc.freeze`), except after every :data:`FULL_GC_EVERY`-th search, which unfreezes them
-    all: any cyclic garbage frozen with them is collected within that many searches."""
+    (:func:`gc.freeze`).  After every :data:`FULL_GC_EVERY`-th search they are all unfrozen and a
+    full collection runs, so any cyclic garbage (a discarded planner is one) is freed within
+    that many searches.  Freezing is process-wide: objects the caller froze are unfrozen too."""
     if not gc.isenabled():
         yield
         return
@@ -115,6 +116,7 @@ def gc_paused() -> Iterator[None]:
             gc.freeze()
         else:
             gc.unfreeze()
+            gc.collect()
         gc.enable()
 
 
