@@ -541,9 +541,8 @@ class TeamMCTS:
         """Search from ``state`` and return the most visited joint action (its ``info``: the root's
         estimated cost-to-go ``value`` in metres and ``tree_nodes``; times are the caller's).
 
-        Python's cyclic garbage collector is paused for the search (the tree holds no cycles; a
-        full collection over its objects stalled city-scale decisions by 0.1-0.3 s) and runs
-        again after it."""
+        Python's cyclic garbage collector is paused for the search, and the objects alive after
+        it are frozen out of its view (:func:`gc_paused`)."""
         with gc_paused():
             return self._plan(state, rng)
 
