@@ -16,8 +16,8 @@ visited one.  Costs are metres driven by the UGVs.
 from __future__ import annotations
 
 import gc
-import itertools
 import math
+import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -88,35 +88,55 @@ class MCTSConfig:
     settle: bool = True
 
 
-#: every this many searches the collector sees every object again and runs (:func:`gc_paused`)
+#: searches between two full collections, at least (:func:`gc_paused`)
 FULL_GC_EVERY = 10
-_searches = itertools.count(1)
+#: and at least this many times the last full collection's duration of search time between them
+FULL_GC_SPACING = 20.0
+
+
+class _Collector:
+    """When :func:`gc_paused` last ran a full collection: searches and search seconds since, and
+    how long it took."""
+
+    searches = 0
+    search_s = 0.0
+    last_s = 0.0
 
 
 @contextmanager
 def gc_paused() -> Iterator[None]:
     """Pause Python's cyclic garbage collector for a search, unless it is paused already (nested
-    searches pause it once).
+    searches, such as a team's trees, pause it once).
 
     A search tree holds no cycles; its objects are freed by reference counting when the next
-    search replaces the tree.  A collection traversing them (a full one stalled city-scale
-    decisions by 0.1-0.3 s; the first after the pause visits every object the search made) finds
-    nothing, so after a search every object alive is frozen out of the collector's view
-    (:func:`gc.freeze`).  After every :data:`FULL_GC_EVERY`-th search they are all unfrozen and a
-    full collection runs, so any cyclic garbage (a discarded planner is one) is freed within
-    that many searches.  Freezing is process-wide: objects the caller froze are unfrozen too."""
+    search replaces the tree.  A collection traversing them finds nothing (the first after a
+    pause visits every object the search made: 4-5% of a city-scale decision; a full one stalled
+    decisions by 0.1-0.3 s), so after a search every object alive is frozen out of the
+    collector's view (:func:`gc.freeze`).  Once at least :data:`FULL_GC_EVERY` searches and
+    :data:`FULL_GC_SPACING` times the last full collection's duration of search time have
+    passed, they are all unfrozen and a full collection runs instead: cyclic garbage (a
+    discarded planner is some) is freed, and full collections take at most about 1/20 of the
+    search time, however many objects the process holds.  Freezing is process-wide: objects
+    the caller froze are unfrozen then too."""
     if not gc.isenabled():
         yield
         return
     gc.disable()
+    t0 = time.perf_counter()
     try:
         yield
     finally:
-        if next(_searches) % FULL_GC_EVERY:
-            gc.freeze()
-        else:
+        c = _Collector
+        c.searches += 1
+        c.search_s += time.perf_counter() - t0
+        if c.searches >= FULL_GC_EVERY and c.search_s >= FULL_GC_SPACING * c.last_s:
+            t1 = time.perf_counter()
             gc.unfreeze()
             gc.collect()
+            c.last_s = time.perf_counter() - t1
+            c.searches, c.search_s = 0, 0.0
+        else:
+            gc.freeze()
         gc.enable()
 
 
