@@ -512,8 +512,8 @@ class TeamMCTS:
                 if gap > lead:
                     lead, j = gap, o
             obs, _, members = outcomes[j]
-            world = int(members[tr.counts[j] % members.size])
-            tr.counts[j] += 1
+            world = int(members[counts[j] % members.size])
+            counts[j] += 1
         else:
             obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
         nxt = tr.children.get(obs)
