@@ -3,6 +3,7 @@ change, and the compiled searches against their references, at exact values wher
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 import numpy as np
@@ -18,7 +19,9 @@ from sapcosim.sap.paths import (
     distance_from_position,
     from_position,
     halfedge_weights,
+    position_sources,
 )
+from sapcosim.sap.paths import dijkstra as world_dijkstra
 from sapcosim.sap.pruning import value_change
 from sapcosim.sap.scenario import scenario_from_dict
 from sapcosim.sap.status import at_node
@@ -201,3 +204,74 @@ def test_gnn_inputs_without_a_cost_cap() -> None:
     assert np.array_equal(edge[:, :5], capped_edge[:, :5])
     assert np.array_equal(edge[:, 6], capped_edge[:, 6])  # the detours' slack
     assert set(np.unique(edge[:, 5])) <= {0.0, np.float32(CAP)}
+
+
+def _one_way_city() -> tuple[RoadGraph, int]:
+    """A 120-vertex Delaunay town at city scale (>= 64 PBPs) with hazards of p = 0.6, every fifth
+    uncertain road one way and every fifth a divided road: two one-way carriageways sharing one
+    hazard; and a goal vertex of least degree whose roads are all uncertain (so that in many
+    sampled worlds it cannot be reached)."""
+    scn = delaunay_graph(np.random.default_rng(3), 120)
+    degree = np.bincount([x for e in scn.edges for x in (e.u, e.v)], minlength=len(scn.xy))
+    goal = int(np.argmin(degree))
+    edges, n_unc = [], 0
+    for e in scn.edges:
+        if 0.0 < e.p < 1.0 or goal in (e.u, e.v):
+            n_unc += 1
+            if n_unc % 5 == 1:
+                edges.append(replace(e, p=0.6, oneway=True))
+            elif n_unc % 5 == 2:
+                edges.append(replace(e, p=0.6, oneway=True, hazard=f"h{n_unc}"))
+                edges.append(replace(e, u=e.v, v=e.u, p=0.6, oneway=True, hazard=f"h{n_unc}"))
+            else:
+                edges.append(replace(e, p=0.6))
+        else:
+            edges.append(e)
+    return build_graph(replace(scn, edges=edges)), goal
+
+
+def _value_change_by_hand(g: RoadGraph, worlds: np.ndarray, pos: Any, goal: int) -> np.ndarray:
+    """The uncapped estimator one world and one hazard at a time: for each hazard, the mean over
+    the worlds in which the UGV reaches its goal both ways of its cost with the hazard blocked
+    minus its cost with it open (single-world Dijkstra), clipped at 0."""
+    out = np.zeros(g.n_pbps)
+    for k in range(g.n_pbps):
+        mates = list(g.mates(k))
+        if mates[0] != k:
+            continue
+        diffs = []
+        for blk in worlds:
+            cost = []
+            for state in (False, True):
+                b = blk.copy()
+                b[mates] = state
+                dist, _ = world_dijkstra(g, position_sources(g, pos, b), b, target=goal)
+                cost.append(dist[goal])
+            if np.isfinite(cost).all():
+                diffs.append(cost[1] - cost[0])
+        out[mates] = max(0.0, float(np.mean(diffs))) if diffs else 0.0
+    return out
+
+
+def test_uncapped_value_change_equals_the_estimator_by_hand() -> None:
+    """The batched estimator (worlds where the goal is out of reach skipped, forced worlds
+    searched by A* bounded by their own world's distances) against the definition, on one-way
+    roads and shared hazards, from a vertex and from inside a road."""
+    g, goal = _one_way_city()
+    assert g.n_pbps >= CORE_MAX_PBPS and g.pbp_oneway.any()
+    assert any(len(g.mates(k)) > 1 for k in range(g.n_pbps))
+    paths = BatchedPaths(g)
+    status = g.initial_status()
+    start = int(np.argmax(np.hypot(*(g.xy[:g.n_vertices] - g.xy[goal]).T)))
+    h = int(np.flatnonzero((g.hpbp < 0) & (g.hsrc == start))[0])
+    dead = 0
+    for pos in (at_node(start), (start, int(g.hdst[h]), 0.4 * float(g.hlen[h]))):
+        worlds = sample_blocked(g, status, np.random.default_rng(1), 40)
+        got = value_change(g, status, pos, goal, np.random.default_rng(1), 40, paths,
+                           capped=False)
+        want = _value_change_by_hand(g, worlds, pos, goal)
+        assert np.allclose(got, want, rtol=1e-9, atol=1e-9), np.abs(got - want).max()
+        assert (want > 0).sum() >= 5
+        dead += int((~np.isfinite(distance_from_position(
+            g, paths.to_targets(worlds, [goal])[0], pos))).sum())
+    assert dead >= 10  # the worlds that count neither way are there to be skipped

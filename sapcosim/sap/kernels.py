@@ -423,15 +423,18 @@ def road_dijkstra_worlds(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
 def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float64],
                               indptr: NDArray[np.int64], nbr: NDArray[np.int64],
                               arc: NDArray[np.int64], arc_pbp: NDArray[np.int64], goal: int,
-                              lower: NDArray[np.float64], ends: NDArray[np.int64],
+                              lower: NDArray[np.float64], lower_row: NDArray[np.int64],
+                              ends: NDArray[np.int64],
                               offsets: NDArray[np.float64]) -> NDArray[np.float64]:
     """``(W,)`` shortest distance from a UGV position to ``goal`` in each world of ``blocked``.
 
     Per world an A* search backwards from ``goal`` over the *reversed* arcs (``indptr``, ``nbr``,
     ``arc`` as :meth:`BatchedPaths._arcs` with ``reverse``; arc ``j`` has length ``hlen[arc[j]]``
     and is unusable where it touches a PBP blocked in the world, ``arc_pbp[j]``), guided by
-    ``lower[x]``, a lower bound of the distance from the position to vertex ``x`` in every world
-    (``inf``: unreachable from it), and stopped once no vertex can improve the best total.  The
+    ``lower[lower_row[w], x]``, a lower bound of the distance from the position to vertex ``x`` in
+    world ``w`` (``inf``: unreachable from it; ``lower`` ``(R, n)``: one row shared by every world,
+    or for each world the distances in a world with fewer PBPs blocked), and stopped once no
+    vertex can improve the best total.  The
     position is left through ``ends[i]`` at ``offsets[i]`` metres (``inf``: not that way), so a
     world's value is ``min_i offsets[i] + dist(ends[i], goal)``: the sums of a full backward
     search from ``goal``, added in the same order.
@@ -447,13 +450,14 @@ def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float
     out = np.full(n_w, INF)
     for w in range(n_w):
         b = blocked[w]
+        low = lower[lower_row[w]]
         n_t = 0
         g[goal] = 0.0
         touched[n_t] = goal
         n_t += 1
         size = 0
-        if lower[goal] < INF:
-            size = _heap_push(keys, vals, size, lower[goal], goal)
+        if low[goal] < INF:
+            size = _heap_push(keys, vals, size, low[goal], goal)
         best = INF
         while size > 0:
             f = keys[0]
@@ -481,8 +485,8 @@ def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float
                         touched[n_t] = y
                         n_t += 1
                     g[y] = ng
-                    if lower[y] < INF:
-                        size = _heap_push(keys, vals, size, ng + lower[y], y)
+                    if low[y] < INF:
+                        size = _heap_push(keys, vals, size, ng + low[y], y)
         out[w] = best
         for t in range(n_t):
             g[touched[t]] = INF

@@ -248,14 +248,17 @@ class BatchedPaths:
         return out
 
     def position_to_target(self, blocked: NDArray[np.bool_], pos: UgvPos, target: int,
-                           lower: NDArray[np.float64]) -> NDArray[np.float64]:
+                           lower: NDArray[np.float64],
+                           lower_row: NDArray[np.intp] | None = None) -> NDArray[np.float64]:
         """``(W,)`` metres from UGV position ``pos`` to ``target`` in each world: the value of
         :func:`distance_from_position` on :meth:`to_targets_bf`'s distances (the same sums), by
         an A* search per world that stops at the position.
 
         ``lower`` ``(n,)``: a lower bound of the distance from ``pos`` to every vertex in all the
         worlds (e.g. :func:`from_position` in a world where only the PBPs blocked in all of them are
-        blocked).
+        blocked); or ``(R, n)`` with ``lower_row`` ``(W,)``: world ``w``'s bound is row
+        ``lower_row[w]`` (e.g. :func:`from_position` in a world that blocks a subset of its PBPs).
+        The tighter the bound, the fewer vertices a search visits.
         """
         blocked = np.ascontiguousarray(np.atleast_2d(blocked), dtype=bool)
         g = self.graph
@@ -270,10 +273,12 @@ class BatchedPaths:
             length = g.length(a, b)
             ends = [a, b]
             offsets = [d if g.has_edge(b, a) else INF, (length - d) if g.has_edge(a, b) else INF]
+        low = np.ascontiguousarray(np.atleast_2d(lower), dtype=float)
+        rows = (np.zeros(blocked.shape[0], dtype=np.int64) if lower_row is None
+                else np.ascontiguousarray(lower_row, dtype=np.int64))
         out: NDArray[np.float64] = multi_world_goal_distance(
             blocked, np.ascontiguousarray(g.hlen, dtype=float), indptr, nbr, arc, arc_pbp, target,
-            np.ascontiguousarray(lower, dtype=float), np.asarray(ends, dtype=np.int64),
-            np.asarray(offsets, dtype=float))
+            low, rows, np.asarray(ends, dtype=np.int64), np.asarray(offsets, dtype=float))
         return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:

@@ -18,8 +18,14 @@ from numpy.typing import NDArray
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.kernels import route_through_pbps
-from sapcosim.sap.paths import CORE_MAX_PBPS, BatchedPaths, distance_from_position, from_position
-from sapcosim.sap.status import BLOCKED, UNKNOWN, UgvPos
+from sapcosim.sap.paths import (
+    CORE_MAX_PBPS,
+    BatchedPaths,
+    distance_from_position,
+    from_position,
+    reachable_from_position,
+)
+from sapcosim.sap.status import UNKNOWN, UgvPos
 from sapcosim.sap.transition import ugv_xy
 from sapcosim.sap.worlds import UNREACHABLE_PENALTY, sample_blocked
 
@@ -72,9 +78,19 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
         return out
     n = graph.n_vertices
     worlds = sample_blocked(graph, status, rng, samples)
+    if not capped:
+        # a world in which the UGV cannot reach its goal counts neither way (only pairs of finite
+        # costs do, and blocking a PBP never reconnects): found by a walk, the others are searched
+        a, b, _ = pos
+        reach = paths.reach_targets(worlds, [goal], need=[a] if b < 0 else [a, b])[0]
+        live = reachable_from_position(graph, reach, pos)
+        if not live.any():
+            return out
+        if not live.all():
+            worlds = worlds[live]
     to_goal = paths.to_targets(worlds, [goal])[0]
-    from_pos = from_position(paths, worlds, pos)
     sp = distance_from_position(graph, to_goal, pos)
+    from_pos = from_position(paths, worlds, pos)
     a, b, d = pos
     ends = np.asarray(graph.pbp_ends, dtype=np.int64).reshape(-1, 2)[unknown]
     us, vs = ends[:, 0], ends[:, 1]
@@ -118,8 +134,9 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
             if sel.any():
                 forced[np.ix_(np.flatnonzero(sel), np.asarray(graph.mates(k)))] = True
         if graph.n_pbps >= CORE_MAX_PBPS:  # city scale: a search per world that stops at pos
-            lower = from_position(paths, status == BLOCKED, pos)[0]
-            again = paths.position_to_target(forced, pos, goal, lower)
+            # a forced world blocks what its world does and more: that world's distances from
+            # the UGV bound its own from below
+            again = paths.position_to_target(forced, pos, goal, from_pos, wcols)
             sp_rows = sp[wcols]
             # blocking a PBP never shortens the route; a tie within rounding is no change at all
             again = np.where(again <= sp_rows + 1e-9 * np.maximum(sp_rows, 1.0), sp_rows, again)
