@@ -10,6 +10,7 @@ from sapcosim.sap.graph import build_graph
 from sapcosim.sap.kernels import numpy_mean, position_cost_mean, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
 from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.status import at_node
 from sapcosim.sap.worlds import sample_blocked
 from tests.helpers import ring
 
@@ -144,6 +145,29 @@ def test_reachability_is_exactly_where_distances_are_finite() -> None:
                 pos = (a, b, 0.5 * g.length(a, b))
                 assert np.array_equal(reachable_from_position(g, reach[0], pos),
                                       np.isfinite(distance_from_position(g, dist[0], pos)))
+
+
+def test_walk_from_both_ends_is_exactly_reachability() -> None:
+    """``position_reaches`` (a walk from the UGV and one from the target, in turns) against the
+    backward walk from the target, from every vertex (PBP vertices included) and from inside every
+    road both ways, on one-way roads and in worlds where many PBPs are blocked."""
+    rng = np.random.default_rng(4)
+    for g in graphs():
+        paths = BatchedPaths(g)
+        blocked = sample_blocked(g, g.initial_status(), rng, 120)
+        blocked[:60] |= rng.random((60, g.n_pbps)) < 0.6
+        for target in (0, g.n_vertices - 1):
+            reach = paths.reach_targets(blocked, [target])[0]
+            positions = [at_node(x) for x in range(g.n)]
+            positions += [(int(x), int(y), 0.3 * float(h))
+                          for x, y, h in zip(g.hsrc, g.hdst, g.hlen, strict=True)]
+            seen = set()
+            for pos in positions:
+                got = paths.position_reaches(blocked, pos, target)
+                want = reachable_from_position(g, reach, pos)
+                assert np.array_equal(got, want), (pos, target)
+                seen |= set(want.tolist())
+            assert seen == {False, True}
 
 
 def test_route_through_pbps_equals_numpy_bit_for_bit() -> None:

@@ -319,6 +319,80 @@ def multi_world_reach(reach: NDArray[np.bool_], blocked: NDArray[np.bool_],
 
 
 @njit(cache=True)
+def multi_world_connected(blocked: NDArray[np.bool_], f_indptr: NDArray[np.int64],
+                          f_nbr: NDArray[np.int64], f_pbp: NDArray[np.int64],
+                          r_indptr: NDArray[np.int64], r_nbr: NDArray[np.int64],
+                          r_pbp: NDArray[np.int64], sources: NDArray[np.int64], target: int,
+                          n_vertices: int) -> NDArray[np.bool_]:
+    """``(W,)`` whether some vertex of ``sources`` reaches ``target`` in each world of ``blocked``.
+
+    Per world a walk forward from the sources (arcs ``f_*`` as :func:`multi_world_reach`'s, an arc
+    unusable where the PBP it touches is blocked there) and one backward from ``target`` (the
+    reversed arcs ``r_*``) take a step each in turn, until one reaches a vertex the other has, or
+    one of them has nothing left to visit.  Where the target's part of a world is small or the
+    sources' is, the walk stops after about twice the smaller.  A source that is a PBP vertex
+    (index ``n_vertices + k``) blocked in the world is not one there (no arc leaves it).
+    """
+    n_w = blocked.shape[0]
+    n = f_indptr.shape[0] - 1
+    fmark = np.zeros(n, dtype=np.int64)  # the world (+1) whose walk last visited a vertex
+    bmark = np.zeros(n, dtype=np.int64)
+    fstack = np.empty(n, dtype=np.int64)
+    bstack = np.empty(n, dtype=np.int64)
+    out = np.zeros(n_w, dtype=np.bool_)
+    for w in range(n_w):
+        b = blocked[w]
+        stamp = w + 1
+        bmark[target] = stamp
+        bstack[0] = target
+        bs = 1
+        fs = 0
+        found = False
+        for s in sources:
+            if s >= n_vertices and b[s - n_vertices]:
+                continue
+            if s == target:
+                found = True
+            elif fmark[s] != stamp:
+                fmark[s] = stamp
+                fstack[fs] = s
+                fs += 1
+        while not found and fs > 0 and bs > 0:
+            fs -= 1
+            x = fstack[fs]
+            for j in range(f_indptr[x], f_indptr[x + 1]):
+                k = f_pbp[j]
+                if k >= 0 and b[k]:
+                    continue
+                y = f_nbr[j]
+                if fmark[y] != stamp:
+                    if bmark[y] == stamp:
+                        found = True
+                        break
+                    fmark[y] = stamp
+                    fstack[fs] = y
+                    fs += 1
+            if found or fs == 0:
+                break
+            bs -= 1
+            x = bstack[bs]
+            for j in range(r_indptr[x], r_indptr[x + 1]):
+                k = r_pbp[j]
+                if k >= 0 and b[k]:
+                    continue
+                y = r_nbr[j]
+                if bmark[y] != stamp:
+                    if fmark[y] == stamp:
+                        found = True
+                        break
+                    bmark[y] = stamp
+                    bstack[bs] = y
+                    bs += 1
+        out[w] = found
+    return out
+
+
+@njit(cache=True)
 def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
                   keep: NDArray[np.bool_], two_way: NDArray[np.bool_], source: int,
                   backward: bool) -> NDArray[np.float64]:
@@ -424,8 +498,8 @@ def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float
                               indptr: NDArray[np.int64], nbr: NDArray[np.int64],
                               arc: NDArray[np.int64], arc_pbp: NDArray[np.int64], goal: int,
                               lower: NDArray[np.float64], lower_row: NDArray[np.int64],
-                              ends: NDArray[np.int64],
-                              offsets: NDArray[np.float64]) -> NDArray[np.float64]:
+                              ends: NDArray[np.int64], offsets: NDArray[np.float64],
+                              n_vertices: int) -> NDArray[np.float64]:
     """``(W,)`` shortest distance from a UGV position to ``goal`` in each world of ``blocked``.
 
     Per world an A* search backwards from ``goal`` over the *reversed* arcs (``indptr``, ``nbr``,
@@ -437,10 +511,14 @@ def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float
     vertex can improve the best total.  The
     position is left through ``ends[i]`` at ``offsets[i]`` metres (``inf``: not that way), so a
     world's value is ``min_i offsets[i] + dist(ends[i], goal)``: the sums of a full backward
-    search from ``goal``, added in the same order.
+    search from ``goal``, added in the same order.  A PBP vertex (index ``n_vertices`` and up)
+    that is not one of ``ends`` is passed through as in :func:`multi_world_dijkstra_blocked`.
     """
     n_w = blocked.shape[0]
     n = indptr.shape[0] - 1
+    is_end = np.zeros(n, dtype=np.bool_)
+    for i in range(ends.shape[0]):
+        is_end[ends[i]] = True
     g = np.full(n, INF)
     settled = np.zeros(n, dtype=np.bool_)
     touched = np.empty(n, dtype=np.int64)
@@ -485,8 +563,24 @@ def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float
                         touched[n_t] = y
                         n_t += 1
                     g[y] = ng
-                    if low[y] < INF:
+                    if low[y] == INF:
+                        continue
+                    if y < n_vertices or is_end[y]:
                         size = _heap_push(keys, vals, size, ng + low[y], y)
+                        continue
+                    for i in range(indptr[y], indptr[y + 1]):  # through the PBP
+                        k2 = arc_pbp[i]
+                        if k2 >= 0 and b[k2]:
+                            continue
+                        z = nbr[i]
+                        nz = ng + hlen[arc[i]]
+                        if nz < g[z]:
+                            if g[z] == INF:
+                                touched[n_t] = z
+                                n_t += 1
+                            g[z] = nz
+                            if low[z] < INF:
+                                size = _heap_push(keys, vals, size, nz + low[z], z)
         out[w] = best
         for t in range(n_t):
             g[touched[t]] = INF
@@ -498,10 +592,16 @@ def multi_world_goal_distance(blocked: NDArray[np.bool_], hlen: NDArray[np.float
 def multi_world_dijkstra_blocked(dist: NDArray[np.float64], blocked: NDArray[np.bool_],
                                  hlen: NDArray[np.float64], indptr: NDArray[np.int64],
                                  nbr: NDArray[np.int64], arc: NDArray[np.int64],
-                                 arc_pbp: NDArray[np.int64]) -> None:
+                                 arc_pbp: NDArray[np.int64], n_vertices: int) -> None:
     """:func:`multi_world_dijkstra` with the weights of each world implied: arc ``j`` has length
     ``hlen[arc[j]]`` and is unusable in world ``w`` where it touches a PBP blocked there
-    (``arc_pbp[j]``, -1: none; ``blocked`` (W, K)); the same sums, without a (W, H) weight array."""
+    (``arc_pbp[j]``, -1: none; ``blocked`` (W, K)); the same sums, without a (W, H) weight array.
+
+    A PBP vertex (index ``n_vertices`` and up) has no arcs but to its road's ends, so it is
+    passed through rather than queued: whenever its distance falls, its arcs are relaxed at
+    once, with the sums its settling would add (the same distances, with half the heap work on
+    a city whose every other vertex is a PBP).  One that starts finite is queued as any other.
+    """
     n_w, n = dist.shape
     cap = n + arc.shape[0] + 1
     keys = np.empty(cap)
@@ -527,7 +627,18 @@ def multi_world_dijkstra_blocked(dist: NDArray[np.float64], blocked: NDArray[np.
                 y = nbr[j]
                 if nd < d[y]:
                     d[y] = nd
-                    size = _heap_push(keys, vals, size, nd, y)
+                    if y < n_vertices:
+                        size = _heap_push(keys, vals, size, nd, y)
+                        continue
+                    for i in range(indptr[y], indptr[y + 1]):  # through the PBP
+                        k2 = arc_pbp[i]
+                        if k2 >= 0 and b[k2]:
+                            continue
+                        nz = nd + hlen[arc[i]]
+                        z = nbr[i]
+                        if nz < d[z]:
+                            d[z] = nz
+                            size = _heap_push(keys, vals, size, nz, z)
 
 
 @njit(cache=True)

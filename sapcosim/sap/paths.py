@@ -21,6 +21,7 @@ from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.kernels import (
     core_pbp_distances,
     core_vertex_distances,
+    multi_world_connected,
     multi_world_dijkstra,
     multi_world_dijkstra_blocked,
     multi_world_goal_distance,
@@ -202,7 +203,7 @@ class BatchedPaths:
             cache[key] = np.ascontiguousarray(g.hpbp[arc], dtype=np.int64)
         hlen: NDArray[np.float64] = np.ascontiguousarray(g.hlen, dtype=float)
         multi_world_dijkstra_blocked(dist, np.ascontiguousarray(blocked, dtype=bool), hlen,
-                                     indptr, nbr, arc, cache[key])
+                                     indptr, nbr, arc, cache[key], g.n_vertices)
         return dist
 
     def relax_bf(self, dist: NDArray[np.float64], weights: NDArray[np.float64],
@@ -247,6 +248,26 @@ class BatchedPaths:
             multi_world_reach(out[i], blocked, indptr, nbr, arc_pbp, wanted)
         return out
 
+    def position_reaches(self, blocked: NDArray[np.bool_], pos: UgvPos,
+                         target: int) -> NDArray[np.bool_]:
+        """``(W,)`` whether a UGV at ``pos`` can reach ``target`` in each world: exactly
+        :func:`reachable_from_position` on :meth:`reach_targets` (where the distance is finite),
+        by a walk from both ends at once that stops as soon as they meet or either runs out."""
+        blocked = np.ascontiguousarray(np.atleast_2d(blocked), dtype=bool)
+        g = self.graph
+        a, b, _ = pos
+        ways = [(a, True)] if b < 0 else [(a, g.has_edge(b, a)), (b, g.has_edge(a, b))]
+        sources = [v for v, ok in ways if ok]
+        if g.hsrc.size == 0 or not sources:
+            return np.full(blocked.shape[0], target in sources)
+        f_indptr, f_nbr, f_arc = self._arcs(False)
+        r_indptr, r_nbr, r_arc = self._arcs(True)
+        out: NDArray[np.bool_] = multi_world_connected(
+            blocked, f_indptr, f_nbr, np.ascontiguousarray(g.hpbp[f_arc], dtype=np.int64),
+            r_indptr, r_nbr, np.ascontiguousarray(g.hpbp[r_arc], dtype=np.int64),
+            np.asarray(sources, dtype=np.int64), target, g.n_vertices)
+        return out
+
     def position_to_target(self, blocked: NDArray[np.bool_], pos: UgvPos, target: int,
                            lower: NDArray[np.float64],
                            lower_row: NDArray[np.intp] | None = None) -> NDArray[np.float64]:
@@ -278,7 +299,8 @@ class BatchedPaths:
                 else np.ascontiguousarray(lower_row, dtype=np.int64))
         out: NDArray[np.float64] = multi_world_goal_distance(
             blocked, np.ascontiguousarray(g.hlen, dtype=float), indptr, nbr, arc, arc_pbp, target,
-            low, rows, np.asarray(ends, dtype=np.int64), np.asarray(offsets, dtype=float))
+            low, rows, np.asarray(ends, dtype=np.int64), np.asarray(offsets, dtype=float),
+            g.n_vertices)
         return out
 
     def to_targets(self, blocked: NDArray[np.bool_], targets: list[int]) -> NDArray[np.float64]:

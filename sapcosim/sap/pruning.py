@@ -23,7 +23,6 @@ from sapcosim.sap.paths import (
     BatchedPaths,
     distance_from_position,
     from_position,
-    reachable_from_position,
 )
 from sapcosim.sap.status import UNKNOWN, UgvPos
 from sapcosim.sap.transition import ugv_xy
@@ -81,9 +80,7 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     if not capped:
         # a world in which the UGV cannot reach its goal counts neither way (only pairs of finite
         # costs do, and blocking a PBP never reconnects): found by a walk, the others are searched
-        a, b, _ = pos
-        reach = paths.reach_targets(worlds, [goal], need=[a] if b < 0 else [a, b])[0]
-        live = reachable_from_position(graph, reach, pos)
+        live = paths.position_reaches(worlds, pos, goal)
         if not live.any():
             return out
         if not live.all():

@@ -288,18 +288,22 @@ class WorldPool:
 
     def _solvable(self, paths: BatchedPaths, fresh: NDArray[np.bool_]) -> NDArray[np.bool_]:
         """Which worlds let every active UGV reach its goal: goal by goal, only among the worlds
-        still solvable, each search stopping once the UGVs' edge ends are reached."""
+        still solvable, each search stopping once the UGVs' edge ends are reached (one UGV: once
+        the walks from it and from its goal meet, or either runs out)."""
         ok = np.ones(fresh.shape[0], dtype=bool)
         for gi, goal in enumerate(self.goals):
             checks = [pos for pos, g in self._check if g == gi]
             idx = np.flatnonzero(ok)
             if not checks or idx.size == 0:
                 continue
-            need = sorted({v for a, b, _ in checks for v in (a, b) if v >= 0})
-            reach = paths.reach_targets(fresh[idx], [goal], need)[0]
-            good = np.ones(idx.size, dtype=bool)
-            for pos in checks:
-                good &= reachable_from_position(self.graph, reach, pos)
+            if len(checks) == 1:  # a walk from each end, which stops where either runs out
+                good = paths.position_reaches(fresh[idx], checks[0], goal)
+            else:
+                need = sorted({v for a, b, _ in checks for v in (a, b) if v >= 0})
+                reach = paths.reach_targets(fresh[idx], [goal], need)[0]
+                good = np.ones(idx.size, dtype=bool)
+                for pos in checks:
+                    good &= reachable_from_position(self.graph, reach, pos)
             ok[idx[~good]] = False
         return ok
 
