@@ -197,14 +197,19 @@ class BatchedPaths:
         if g.hsrc.size == 0:
             return dist
         indptr, nbr, arc = self._arcs(reverse)
+        hlen: NDArray[np.float64] = np.ascontiguousarray(g.hlen, dtype=float)
+        multi_world_dijkstra_blocked(dist, np.ascontiguousarray(blocked, dtype=bool), hlen,
+                                     indptr, nbr, arc, self._arc_pbps(reverse), g.n_vertices)
+        return dist
+
+    def _arc_pbps(self, reverse: bool) -> NDArray[np.int64]:
+        """The PBP each arc of :meth:`_arcs` touches (-1: none)."""
         key = "pbp_rev" if reverse else "pbp_fwd"
         cache: dict[str, NDArray[np.int64]] = self.__dict__.setdefault("_arc_pbp_cache", {})
         if key not in cache:
-            cache[key] = np.ascontiguousarray(g.hpbp[arc], dtype=np.int64)
-        hlen: NDArray[np.float64] = np.ascontiguousarray(g.hlen, dtype=float)
-        multi_world_dijkstra_blocked(dist, np.ascontiguousarray(blocked, dtype=bool), hlen,
-                                     indptr, nbr, arc, cache[key], g.n_vertices)
-        return dist
+            cache[key] = np.ascontiguousarray(self.graph.hpbp[self._arcs(reverse)[2]],
+                                              dtype=np.int64)
+        return cache[key]
 
     def relax_bf(self, dist: NDArray[np.float64], weights: NDArray[np.float64],
                  reverse: bool = False) -> NDArray[np.float64]:
@@ -260,12 +265,11 @@ class BatchedPaths:
         sources = [v for v, ok in ways if ok]
         if g.hsrc.size == 0 or not sources:
             return np.full(blocked.shape[0], target in sources)
-        f_indptr, f_nbr, f_arc = self._arcs(False)
-        r_indptr, r_nbr, r_arc = self._arcs(True)
+        f_indptr, f_nbr, _ = self._arcs(False)
+        r_indptr, r_nbr, _ = self._arcs(True)
         out: NDArray[np.bool_] = multi_world_connected(
-            blocked, f_indptr, f_nbr, np.ascontiguousarray(g.hpbp[f_arc], dtype=np.int64),
-            r_indptr, r_nbr, np.ascontiguousarray(g.hpbp[r_arc], dtype=np.int64),
-            np.asarray(sources, dtype=np.int64), target, g.n_vertices)
+            blocked, f_indptr, f_nbr, self._arc_pbps(False), r_indptr, r_nbr,
+            self._arc_pbps(True), np.asarray(sources, dtype=np.int64), target, g.n_vertices)
         return out
 
     def position_to_target(self, blocked: NDArray[np.bool_], pos: UgvPos, target: int,
