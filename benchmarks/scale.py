@@ -4,6 +4,7 @@
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
                                [--team-planning decoupled|joint] [--no-settle]
+                               [--iap-particles N]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
@@ -69,12 +70,15 @@ def _far_pairs(xy: np.ndarray, n: int, rng: np.random.Generator) -> list[tuple[i
     return pairs
 
 
-def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple[int, int]], int]:
-    """The planning graph of a case, its team and its junction count."""
-    ugvs, _ = TEAMS[case]
+def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
+            team_seed: int = 0) -> tuple[RoadGraph, list[tuple[int, int]], int]:
+    """The planning graph of a case, its team (``ugvs`` UGVs, default the case's, drawn with
+    ``team_seed``) and its junction count."""
+    ugvs = ugvs or TEAMS[case][0]
     if case == "town400":
         scn = delaunay_graph(np.random.default_rng(0), 400)
-        return build_graph(scn), _far_pairs(scn.xy, ugvs, np.random.default_rng(1)), 400
+        return (build_graph(scn), _far_pairs(scn.xy, ugvs, np.random.default_rng(1 + team_seed)),
+                400)
     if case == "district":
         out = cache / "bad_hersfeld_centre"
         meta = out / "import.json"
@@ -82,7 +86,7 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
         if old.get("max_uncertain") is not None or "hazards" not in old:  # capped, or old rules
             import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out, force=True)
         ng = read_net(out / "district.net.xml")
-        return ng.graph, choose_team(ng, ugvs, 0), len(ng.scenario.node_ids)
+        return ng.graph, choose_team(ng, ugvs, team_seed), len(ng.scenario.node_ids)
     if case == "brunswick":
         net = cache / "brunswick_port.net.xml"
         if not net.exists():
@@ -93,13 +97,14 @@ def problem(case: str, shared: Path, cache: Path) -> tuple[RoadGraph, list[tuple
                 shutil.copyfileobj(src, dst)
             os.replace(part, net)  # a killed copy never looks complete
         ng = read_net(net)  # its default hazard: 1 in 4 roads, divided roads as one
-        return ng.graph, choose_team(ng, ugvs, 0), 6024
+        return ng.graph, choose_team(ng, ugvs, team_seed), 6024
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int, str, bool]) -> dict[str, Any]:
+def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int]) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
-    case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle = job
+    (case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle,
+     iap_particles) = job
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
@@ -109,6 +114,8 @@ def measure(job: tuple[str, str, int, int, str, str, int, str, bool]) -> dict[st
     pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts, team=team_planning,
                                                            settle=settle),
                       world=world)
+    if iap_particles and planner == "sap-iap":
+        pl.iap_particles = iap_particles  # type: ignore[attr-defined]
     build_s = time.perf_counter() - t0
     prof = cProfile.Profile() if profile else None
     if prof is not None:
@@ -144,9 +151,12 @@ def main() -> None:
                     help="one search tree per UGV (decoupled) or the paper's joint tree")
     ap.add_argument("--no-settle", action="store_true",
                     help="run every rollout even once the decision is settled (MCTSConfig.settle)")
+    ap.add_argument("--iap-particles", type=int, default=0, metavar="N",
+                    help="SAP-IAP: value changes over the first N particles of its trees "
+                         "(SAPPlanner.iap_particles; 0: 1000 fresh draws)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
-             args.team_planning, not args.no_settle)
+             args.team_planning, not args.no_settle, args.iap_particles)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",

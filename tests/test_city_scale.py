@@ -275,3 +275,59 @@ def test_uncapped_value_change_equals_the_estimator_by_hand() -> None:
         dead += int((~np.isfinite(distance_from_position(
             g, paths.to_targets(worlds, [goal])[0], pos))).sum())
     assert dead >= 10  # the worlds that count neither way are there to be skipped
+
+
+def test_value_change_over_given_worlds_is_the_estimator_on_them() -> None:
+    """``worlds`` (and their distances to the goal) in place of fresh draws: the same values as
+    the estimator that drew exactly those worlds."""
+    g, goal = _one_way_city()
+    paths = BatchedPaths(g)
+    status = g.initial_status()
+    start = int(np.argmax(np.hypot(*(g.xy[:g.n_vertices] - g.xy[goal]).T)))
+    drawn = value_change(g, status, at_node(start), goal, np.random.default_rng(4), 60, paths,
+                         capped=False)
+    worlds = sample_blocked(g, status, np.random.default_rng(4), 60)
+    given = value_change(g, status, at_node(start), goal, np.random.default_rng(99), 60, paths,
+                         capped=False, worlds=worlds)
+    known = value_change(g, status, at_node(start), goal, np.random.default_rng(99), 60, paths,
+                         capped=False, worlds=worlds, to_goal=paths.to_targets(worlds, [goal])[0])
+    assert (drawn > 0).sum() >= 3
+    assert np.array_equal(drawn, given) and np.array_equal(drawn, known)
+
+
+def test_sap_iap_on_a_city_estimates_over_the_trees_particles(monkeypatch: Any) -> None:
+    """SAP-IAP with ``iap_particles``: each UGV's value change is the estimator over the first
+    particles of the tree that then searches exactly them; a whole mission runs."""
+    from sapcosim.sap.belief import initial_state
+    from sapcosim.sap.mcts import MCTSConfig
+    from sapcosim.sap.planners import SAPPlanner
+    from sapcosim.sap.simulator import run_trial
+    from sapcosim.sap.worlds import trial_world
+
+    g, goal = _one_way_city()
+    far = np.argsort(np.hypot(*(g.xy[:g.n_vertices] - g.xy[goal]).T))
+    team = [(int(far[-1]), goal), (int(far[-2]), goal)]
+    cfg = MCTSConfig(rollouts=60)
+    pl = SAPPlanner(g, cfg, "iap", iap_particles=40)
+    state = initial_state(g, team, [team[0][0]])
+    seen: dict[int, object] = {}
+    real = pl._particle_value_changes
+
+    def spy(state_: Any, rng: Any, pools: Any) -> Any:
+        out = real(state_, rng, pools)
+        for i, (pool, gi) in pools.items():
+            seen[i] = pool
+            want = value_change(g, state_.status, state_.ugv_pos[i], state_.ugv_goal[i],
+                                np.random.default_rng(0), 40, pl.mcts.paths,
+                                worlds=pool.blocked[:40], to_goal=pool.dist[gi][:40])
+            assert np.array_equal(out[i], want)
+        return out
+
+    monkeypatch.setattr(pl, "_particle_value_changes", spy)
+    dec = pl.decide(state, np.random.default_rng(1))
+    assert len(dec.ugv_routes) == 2 and set(seen) == {0, 1}
+    assert all(pl.team.trees[i].pool is seen[i] for i in (0, 1))  # the trees searched them
+    world = trial_world(g, team, 0, 0)
+    res = run_trial(g, SAPPlanner(g, cfg, "iap", iap_particles=40), world, team,
+                    [team[0][0]], np.random.default_rng(0), max_decisions=40)
+    assert res.decisions > 0

@@ -29,6 +29,7 @@ from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS, gc_paused
 from sapcosim.sap.paths import BatchedPaths
+from sapcosim.sap.worlds import WorldPool
 
 
 def sub_state(state: TeamState, i: int) -> TeamState:
@@ -60,6 +61,29 @@ class PerUgvTrees:
         self.paths = paths
         self.drone_candidates = drone_candidates
         self.trees: dict[int, TeamMCTS] = {}
+        #: the team belief :meth:`prepare` drew for, and its UGVs' sub-beliefs
+        self._prepared: tuple[TeamState, dict[int, TeamState]] | None = None
+
+    def _tree(self, i: int) -> TeamMCTS:
+        tree = self.trees.get(i)
+        if tree is None:
+            tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths)
+            tree.uav_shares_used = True
+            self.trees[i] = tree
+        return tree
+
+    def prepare(self, state: TeamState, rng: np.random.Generator) -> dict[int, WorldPool]:
+        """Each UGV's tree that :meth:`plan` would search draws its particles for ``state`` now,
+        in UGV order (``{UGV: its world pool}``); the next :meth:`plan` of this very state object
+        searches them."""
+        subs: dict[int, TeamState] = {}
+        pools: dict[int, WorldPool] = {}
+        for i, done in enumerate(state.ugv_done):
+            if not done:
+                subs[i] = sub_state(state, i)
+                pools[i] = self._tree(i).prepare(subs[i], rng)
+        self._prepared = (state, subs)
+        return pools
 
     def plan(self, state: TeamState, rng: np.random.Generator,
              before: Callable[[int, TeamState], None] | None = None) -> TeamPlan:
@@ -69,16 +93,14 @@ class PerUgvTrees:
         levels: list[Any] = []
         value = 0.0
         nodes = 0
+        prepared = self._prepared[1] if self._prepared and self._prepared[0] is state else {}
+        self._prepared = None
         with gc_paused():  # one pause for all the trees, not a collection between them
             for i, done in enumerate(state.ugv_done):
                 if done:
                     continue
-                tree = self.trees.get(i)
-                if tree is None:
-                    tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths)
-                    tree.uav_shares_used = True
-                    self.trees[i] = tree
-                sub = sub_state(state, i)
+                tree = self._tree(i)
+                sub = prepared[i] if i in prepared else sub_state(state, i)
                 if before is not None:
                     before(i, sub)
                 dec = tree.plan(sub, rng)

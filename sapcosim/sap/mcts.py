@@ -566,14 +566,26 @@ class TeamMCTS:
         with gc_paused():
             return self._plan(state, rng)
 
+    def prepare(self, state: TeamState, rng: np.random.Generator) -> WorldPool:
+        """Draw the particles of the search of ``state`` now: the next :meth:`plan` of this very
+        state object searches them (a caller may read them first, e.g. to estimate with them)."""
+        self.pool = self._draw_pool(state, rng)
+        self._prepared: TeamState | None = state
+        return self.pool
+
+    def _draw_pool(self, state: TeamState, rng: np.random.Generator) -> WorldPool:
+        count = self.cfg.particles or min(max(self.cfg.rollouts, 1), 2000)
+        return WorldPool(self.graph, self.paths, state.status, state.ugv_pos, state.ugv_goal,
+                         [not d for d in state.ugv_done], count, rng,
+                         previous=getattr(self, "pool", None))
+
     def _plan(self, state: TeamState, rng: np.random.Generator) -> Decision:
         cfg = self.cfg
         self.rng = rng
         self._macro_memo: dict[tuple[UgvPos, bytes, int], list[UgvAction]] = {}
-        count = cfg.particles or min(max(cfg.rollouts, 1), 2000)
-        self.pool = WorldPool(self.graph, self.paths, state.status, state.ugv_pos,
-                              state.ugv_goal, [not d for d in state.ugv_done], count, rng,
-                              previous=getattr(self, "pool", None))
+        if getattr(self, "_prepared", None) is not state:
+            self.pool = self._draw_pool(state, rng)
+        self._prepared = None
         root = _Node(state.copy(), np.arange(self.pool.size, dtype=np.intp))
         self.last_root = root  # kept for inspection (tests, diagnostics)
         self.n_nodes = 1

@@ -24,14 +24,17 @@ from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
     PRUNINGS,
+    capped_estimator,
     dap_scores,
     flight_distance,
     iap_priority,
     robot_value_changes,
     team_value_change,
     top_k,
+    value_change,
 )
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
+from sapcosim.sap.worlds import WorldPool
 
 if TYPE_CHECKING:
     from sapcosim.sap.gnn.model import LIAPPredictor
@@ -189,7 +192,8 @@ class SAPPlanner:
     """
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
-                 top_k: int = 1, iap_samples: int = 1000, weights: str | None = None) -> None:
+                 top_k: int = 1, iap_samples: int = 1000, weights: str | None = None,
+                 iap_particles: int = 0) -> None:
         if pruning not in PRUNINGS:
             raise InputError(f"unknown pruning {pruning!r} (choose from {', '.join(PRUNINGS)})")
         self.graph = graph
@@ -197,6 +201,9 @@ class SAPPlanner:
         self.pruning = pruning
         self.top_k = top_k
         self.iap_samples = iap_samples
+        #: SAP-IAP with the uncapped estimator: value changes over this many of the trees'
+        #: particles (0: ``iap_samples`` fresh draws)
+        self.iap_particles = iap_particles
         self.name = "sap" if pruning == "none" else f"sap-{pruning}"
         self.predictor: LIAPPredictor | None = None
         if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for
@@ -263,7 +270,13 @@ class SAPPlanner:
         self._flights = {}
         if _decoupled(self.cfg, state):
             return self._decide_decoupled(state, rng, t0)
-        if self.pruning == "iap":
+        if self._on_particles():
+            pool = self.mcts.prepare(state, rng)
+            shared = {i: (pool, pool.goal_index[i]) for i, d in enumerate(state.ugv_done) if not d}
+            self._vc = np.sum(list(self._particle_value_changes(state, rng, shared).values())
+                              or [np.zeros(self.graph.n_pbps)], axis=0)
+            self._ap = time.perf_counter() - t0
+        elif self.pruning == "iap":
             self._vc = team_value_change(self.graph, state, rng, self.iap_samples, self.mcts.paths)
             self._ap = time.perf_counter() - t0
         elif self.predictor is not None:
@@ -288,9 +301,33 @@ class SAPPlanner:
             return {i: rows[r] for r, i in enumerate(active)}
         return {}
 
+    def _on_particles(self) -> bool:
+        """Whether SAP-IAP estimates over the trees' particles (:attr:`iap_particles`, uncapped)."""
+        return (self.pruning == "iap" and self.iap_particles > 0
+                and not capped_estimator(self.graph))
+
+    def _particle_value_changes(self, state: TeamState, rng: np.random.Generator,
+                                pools: dict[int, tuple[WorldPool, int]]
+                                ) -> dict[int, NDArray[np.float64]]:
+        """SAP-IAP on a city (the uncapped estimator): each active UGV ``i``'s value change
+        (metres) over the first :attr:`iap_particles` particles of the tree about to search for
+        it, ``pools[i]`` = (world pool, the index of UGV i's goal in it): the belief conditioned
+        on the UGVs reaching their goals, with their distances to them.  Of fresh draws most may
+        be worlds a UGV cannot finish in (62-98% at a Brunswick or Bad Hersfeld mission's
+        start), which count for nothing."""
+        n = self.iap_particles
+        return {i: value_change(self.graph, state.status, state.ugv_pos[i], state.ugv_goal[i], rng,
+                                n, self.mcts.paths, worlds=pool.blocked[:n],
+                                to_goal=pool.dist[gi][:n])
+                for i, (pool, gi) in pools.items()}
+
     def _decide_decoupled(self, state: TeamState, rng: np.random.Generator,
                           t0: float) -> Decision:
-        vcs = self._robot_value_changes(state, rng)
+        if self._on_particles():
+            own = {i: (pool, 0) for i, pool in self.team.prepare(state, rng).items()}
+            vcs = self._particle_value_changes(state, rng, own)
+        else:
+            vcs = self._robot_value_changes(state, rng)
         team_vc = np.sum(list(vcs.values()), axis=0) if vcs else None
         self._ap = time.perf_counter() - t0
         active = [i for i, d in enumerate(state.ugv_done) if not d]

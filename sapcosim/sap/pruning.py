@@ -49,7 +49,9 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
                  rng: np.random.Generator, samples: int = 1000,
                  paths: BatchedPaths | None = None,
                  penalty: float = UNREACHABLE_PENALTY,
-                 capped: bool | None = None) -> NDArray[np.float64]:
+                 capped: bool | None = None,
+                 worlds: NDArray[np.bool_] | None = None,
+                 to_goal: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
     """``(K,)`` value change ``v_c`` (metres) of every PBP for one UGV at ``pos`` heading to ``goal``.
 
     ``V(b | e blocked)`` and ``V(b | e open)`` are means over ``samples`` realisations of the other
@@ -67,6 +69,10 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     both ways of the cost difference (a world in which it does not is not one the mission can be
     in).  ``None``: capped on graphs with fewer than :data:`~sap.paths.CORE_MAX_PBPS` PBPs (the
     paper's), uncapped from there on.
+
+    ``worlds`` ``(W, K)``: the realisations to use instead of ``samples`` fresh draws (then
+    ``rng`` is not used), e.g. a planner's particles; ``to_goal`` ``(W, n)``: their distances to
+    ``goal`` where already known (:attr:`sap.worlds.WorldPool.dist`).
     """
     paths = paths or BatchedPaths(graph)
     if capped is None:
@@ -76,16 +82,20 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     if unknown.size == 0 or samples <= 0:
         return out
     n = graph.n_vertices
-    worlds = sample_blocked(graph, status, rng, samples)
+    if worlds is None:
+        worlds = sample_blocked(graph, status, rng, samples)
     if not capped:
         # a world in which the UGV cannot reach its goal counts neither way (only pairs of finite
         # costs do, and blocking a PBP never reconnects): found by a walk, the others are searched
-        live = paths.position_reaches(worlds, pos, goal)
+        live = (paths.position_reaches(worlds, pos, goal) if to_goal is None
+                else np.isfinite(distance_from_position(graph, to_goal, pos)))
         if not live.any():
             return out
         if not live.all():
             worlds = worlds[live]
-    to_goal = paths.to_targets(worlds, [goal])[0]
+            to_goal = None if to_goal is None else to_goal[live]
+    if to_goal is None:
+        to_goal = paths.to_targets(worlds, [goal])[0]
     sp = distance_from_position(graph, to_goal, pos)
     from_pos = from_position(paths, worlds, pos)
     a, b, d = pos
