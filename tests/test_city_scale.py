@@ -331,3 +331,11 @@ def test_sap_iap_on_a_city_estimates_over_the_trees_particles(monkeypatch: Any) 
     res = run_trial(g, SAPPlanner(g, cfg, "iap", iap_particles=40), world, team,
                     [team[0][0]], np.random.default_rng(0), max_decisions=40)
     assert res.decisions > 0
+    # one UGV (the single tree): its value change is the estimator over that tree's particles
+    one = SAPPlanner(g, cfg, "iap", iap_particles=40)
+    solo = initial_state(g, team[:1], [team[0][0]])
+    one.decide(solo, np.random.default_rng(2))
+    pool = one.mcts.pool
+    want = value_change(g, solo.status, solo.ugv_pos[0], goal, np.random.default_rng(0), 40,
+                        one.mcts.paths, worlds=pool.blocked[:40], to_goal=pool.dist[0][:40])
+    assert one._vc is not None and np.array_equal(one._vc, want)
