@@ -358,38 +358,36 @@ def multi_world_connected(blocked: NDArray[np.bool_], f_indptr: NDArray[np.int64
                 fstack[fs] = s
                 fs += 1
         while not found and fs > 0 and bs > 0:
-            fs -= 1
-            x = fstack[fs]
-            for j in range(f_indptr[x], f_indptr[x + 1]):
-                k = f_pbp[j]
-                if k >= 0 and b[k]:
-                    continue
-                y = f_nbr[j]
-                if fmark[y] != stamp:
-                    if bmark[y] == stamp:
-                        found = True
-                        break
-                    fmark[y] = stamp
-                    fstack[fs] = y
-                    fs += 1
+            fs, found = _walk_step(fstack, fs, fmark, bmark, stamp, f_indptr, f_nbr, f_pbp, b)
             if found or fs == 0:
                 break
-            bs -= 1
-            x = bstack[bs]
-            for j in range(r_indptr[x], r_indptr[x + 1]):
-                k = r_pbp[j]
-                if k >= 0 and b[k]:
-                    continue
-                y = r_nbr[j]
-                if bmark[y] != stamp:
-                    if fmark[y] == stamp:
-                        found = True
-                        break
-                    bmark[y] = stamp
-                    bstack[bs] = y
-                    bs += 1
+            bs, found = _walk_step(bstack, bs, bmark, fmark, stamp, r_indptr, r_nbr, r_pbp, b)
         out[w] = found
     return out
+
+
+@njit(cache=True)
+def _walk_step(stack: NDArray[np.int64], size: int, mark: NDArray[np.int64],
+               other: NDArray[np.int64], stamp: int, indptr: NDArray[np.int64],
+               nbr: NDArray[np.int64], pbp: NDArray[np.int64],
+               b: NDArray[np.bool_]) -> tuple[int, bool]:
+    """One step of a walk of :func:`multi_world_connected`: pop a vertex off ``stack`` and push
+    its unvisited neighbours over arcs usable in the world ``b`` (marking them ``stamp`` in
+    ``mark``); ``(new size, whether a neighbour is one the other walk has)``."""
+    size -= 1
+    x = stack[size]
+    for j in range(indptr[x], indptr[x + 1]):
+        k = pbp[j]
+        if k >= 0 and b[k]:
+            continue
+        y = nbr[j]
+        if mark[y] != stamp:
+            if other[y] == stamp:
+                return size, True
+            mark[y] = stamp
+            stack[size] = y
+            size += 1
+    return size, False
 
 
 @njit(cache=True)

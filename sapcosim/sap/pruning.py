@@ -84,19 +84,20 @@ def value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: 
     n = graph.n_vertices
     if worlds is None:
         worlds = sample_blocked(graph, status, rng, samples)
+    sp = None if to_goal is None else distance_from_position(graph, to_goal, pos)
     if not capped:
         # a world in which the UGV cannot reach its goal counts neither way (only pairs of finite
         # costs do, and blocking a PBP never reconnects): found by a walk, the others are searched
-        live = (paths.position_reaches(worlds, pos, goal) if to_goal is None
-                else np.isfinite(distance_from_position(graph, to_goal, pos)))
+        live = paths.position_reaches(worlds, pos, goal) if sp is None else np.isfinite(sp)
         if not live.any():
             return out
         if not live.all():
             worlds = worlds[live]
-            to_goal = None if to_goal is None else to_goal[live]
-    if to_goal is None:
+            if to_goal is not None and sp is not None:
+                to_goal, sp = to_goal[live], sp[live]
+    if to_goal is None or sp is None:
         to_goal = paths.to_targets(worlds, [goal])[0]
-    sp = distance_from_position(graph, to_goal, pos)
+        sp = distance_from_position(graph, to_goal, pos)
     from_pos = from_position(paths, worlds, pos)
     a, b, d = pos
     ends = np.asarray(graph.pbp_ends, dtype=np.int64).reshape(-1, 2)[unknown]
