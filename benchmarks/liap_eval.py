@@ -25,6 +25,10 @@ Carlo IAP score of the predictor's top-1 over the best one (mean; 100% where the
 mean unknown PBPs, median predictor time; ``--ceiling`` also compares a second, independent Monte
 Carlo estimate with the first (the agreement the estimator has with itself, an upper bound of
 what a predictor can show).  ``--json F`` writes the figures to ``F``.
+
+``--input-estimate``: evaluate, in place of the network, the small Monte Carlo estimate that the
+``"cities4"`` inputs hand it (:func:`sap.gnn.model.mc_estimate`: the same worlds, the same seed),
+so that what the network adds to its own input can be read off.
 """
 
 from __future__ import annotations
@@ -50,11 +54,12 @@ from sapcosim.cosim.gnn_pipeline import mixed_sampler
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.gnn import LIAPPredictor
 from sapcosim.sap.gnn.data import delaunay_graph, group_leads
+from sapcosim.sap.gnn.model import MC_SAMPLES, MC_SEED, start_vertex
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.paths import BatchedPaths, dijkstra
 from sapcosim.sap.pruning import iap_scores, value_change
 from sapcosim.sap.scenario import Scenario
-from sapcosim.sap.status import OPEN, UNKNOWN, at_node
+from sapcosim.sap.status import OPEN, UNKNOWN, UgvPos, at_node
 from sapcosim.sap.worlds import UNREACHABLE_PENALTY
 
 #: the OSM extracts of the district mode (``<shared>/osm/<name>.osm.gz``)
@@ -66,6 +71,27 @@ P_RANGE = (0.1, 0.6)
 
 #: one evaluation graph drawn by a generator: the planning graph and its batched paths
 GraphDraw = Callable[[np.random.Generator], tuple[RoadGraph, BatchedPaths]]
+
+
+class InputEstimate:
+    """The ``"cities4"`` inputs' Monte Carlo estimate alone, as a predictor (metres per PBP):
+    :func:`sap.pruning.value_change` over :data:`~sap.gnn.model.MC_SAMPLES` worlds seeded as
+    :func:`sap.gnn.model.mc_estimate` seeds them."""
+
+    def __init__(self) -> None:
+        self._paths: tuple[RoadGraph, BatchedPaths] | None = None
+
+    def team_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
+                          robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
+        """``(K,)`` the summed estimate over ``robots`` = ``[(position, goal)]``, metres."""
+        if self._paths is None or self._paths[0] is not graph:
+            self._paths = (graph, BatchedPaths(graph))
+        out = np.zeros(graph.n_pbps)
+        for pos, goal in robots:
+            rng = np.random.default_rng([graph.n_vertices, start_vertex(graph, pos, status), goal,
+                                         MC_SEED])
+            out += value_change(graph, status, pos, goal, rng, MC_SAMPLES, self._paths[1])
+        return out
 
 
 def from_sampler(sampler: Callable[[np.random.Generator], Scenario]) -> GraphDraw:
@@ -96,7 +122,8 @@ def _agreement(g: RoadGraph, status: NDArray[np.int8], s: int, goal: int, uav: i
     return (0.0 if np.isnan(rho) else float(rho)), top_a == top_b, ratio
 
 
-def run(draw: GraphDraw, beliefs: int, rng: np.random.Generator, pred: LIAPPredictor,
+def run(draw: GraphDraw, beliefs: int, rng: np.random.Generator,
+        pred: LIAPPredictor | InputEstimate,
         ceiling: np.random.Generator | None = None,
         penalty: float = UNREACHABLE_PENALTY) -> dict:
     """Predictor against Monte Carlo on ``beliefs`` random beliefs of graphs from ``draw``.
@@ -243,7 +270,8 @@ def _line(label: str, r: dict) -> str:
     return text
 
 
-def districts(args: argparse.Namespace, pred: LIAPPredictor) -> dict[str, dict]:
+def districts(args: argparse.Namespace,
+              pred: LIAPPredictor | InputEstimate) -> dict[str, dict]:
     """The district mode: one line per district, then the overall figures (returned too)."""
     results: dict[str, dict] = {}
     graphs = district_graphs(args.shared, args.cache, args.min_uncertain, args.seed)
@@ -292,8 +320,11 @@ def main() -> None:
     ap.add_argument("--penalty", type=float, default=UNREACHABLE_PENALTY,
                     help="the Monte Carlo estimator's cost cap in metres (value_change's penalty)")
     ap.add_argument("--json", type=Path, default=None, help="write the figures to this file")
+    ap.add_argument("--input-estimate", action="store_true",
+                    help="evaluate the network's Monte Carlo input alone, not the network")
     args = ap.parse_args()
-    pred = LIAPPredictor(args.weights)
+    pred: LIAPPredictor | InputEstimate = (InputEstimate() if args.input_estimate
+                                           else LIAPPredictor(args.weights))
     if args.districts:
         res = districts(args, pred)
         if args.json:

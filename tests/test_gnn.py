@@ -19,7 +19,9 @@ from sapcosim.sap.gnn.data import (
 from sapcosim.sap.gnn.features import path_features
 from sapcosim.sap.gnn.model import (
     CITIES2_WEIGHTS,
+    CITIES3_WEIGHTS,
     CITIES_WEIGHTS,
+    MC_INPUTS,
     PAPER_WEIGHTS,
     WEIGHTS,
     WEIGHTS_ENV,
@@ -27,6 +29,7 @@ from sapcosim.sap.gnn.model import (
     LIAPPredictor,
     ValueChangeGNN,
     graph_tensors,
+    mc_estimate,
     model_inputs,
     node_features,
     save_weights,
@@ -50,9 +53,12 @@ def _inputs(seed=0, features=None):
     x = torch.zeros(g.n_vertices, 2)
     x[0, 0] = 1
     x[5, 1] = 1
-    x, ea = model_inputs(features or GNNConfig().features, x, gt.edge_index, gt.edge_attr,
-                         gt.oneway, 500.0 / gt.scale)
+    features = features or GNNConfig().features
+    mc = mc_estimate(g, status, at_node(0), 5, gt) if features in MC_INPUTS else None
+    x, ea = model_inputs(features, x, gt.edge_index, gt.edge_attr, gt.oneway, 500.0 / gt.scale,
+                         mc)
     gt.edge_attr = ea
+    gt.mc = mc
     return g, status, gt, x
 
 
@@ -105,7 +111,8 @@ def test_swapping_a_road_direction_gives_the_same_prediction():
     ei[:, ::2] = ei.flip(0)[:, ::2]
     base = gt.edge_attr[:, :2]
     # features recomputed on the swapped roads
-    x2, ea2 = model_inputs(GNNConfig().features, x[:, :2], ei, base, None, 500.0 / gt.scale)
+    x2, ea2 = model_inputs(GNNConfig().features, x[:, :2], ei, base, None, 500.0 / gt.scale,
+                           gt.mc)
     assert torch.equal(x2, x) and torch.allclose(ea2, gt.edge_attr)
     with torch.no_grad():
         a = model(x, gt.edge_index, gt.edge_attr)
@@ -147,8 +154,11 @@ def test_paper_weights_are_selected_by_the_environment(monkeypatch):
     assert LIAPPredictor().model.cfg.features == "cities"  # the district study's weights
     monkeypatch.setenv(WEIGHTS_ENV, str(CITIES2_WEIGHTS))
     assert LIAPPredictor().model.cfg.features == "cities2"  # reports/table1's weights
+    monkeypatch.setenv(WEIGHTS_ENV, str(CITIES3_WEIGHTS))
+    three = LIAPPredictor()  # reports/team5x3_settled's weights, from before the residual
+    assert three.model.cfg.features == "cities3" and not three.model.residual
     monkeypatch.delenv(WEIGHTS_ENV)
-    assert LIAPPredictor().model.cfg.features == "cities3"
+    assert LIAPPredictor().model.cfg.features == "cities4"
 
 
 @pytest.mark.skipif(not WEIGHTS.exists(), reason="no shipped weights")

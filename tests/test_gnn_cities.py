@@ -224,15 +224,17 @@ def test_shipped_weights_know_cities_and_carry_their_record():
     if not WEIGHTS.exists():
         pytest.skip("no shipped weights")
     pred = LIAPPredictor()
-    assert pred.model.cfg.features == "cities3"
+    assert pred.model.cfg.features == "cities4" and pred.model.residual
     meta = json.loads(WEIGHTS.with_suffix(".json").read_text())
     assert meta == pred.meta
     assert meta["command"].startswith("cosim train-gnn --seed ") and meta["city_examples"] > 0
     assert "shard_seeds" in meta and not meta["stopped_by_time_cap"]
     ev = meta["evaluation"]
-    # measured against the uncapped city labels (issue 15's target, 0.85 / 70%, is not reached
-    # yet): better than the weights before them, short of the estimator against itself
+    # measured against the uncapped city labels: issue 15's floor (0.85 / 70%), better than the
+    # weights before them, short of the estimator against itself, and (recorded as it is) short
+    # of the network's own Monte Carlo input ranked alone
     overall, before = ev["districts"]["overall"], ev["previous_weights"]["districts_overall"]
-    assert before["spearman"] < overall["spearman"] < ev["districts"]["monte_carlo_against_itself"][
-        "spearman"]
-    assert before["top1"] < overall["top1"]
+    assert before["spearman"] < 0.85 <= overall["spearman"] < ev["districts"][
+        "monte_carlo_against_itself"]["spearman"]
+    assert before["top1"] < 0.70 <= overall["top1"]
+    assert overall["spearman"] < ev["input_estimate_alone"]["districts"]["overall"]["spearman"]

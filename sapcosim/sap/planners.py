@@ -282,7 +282,8 @@ class SAPPlanner:
         elif self.predictor is not None:
             robots = [(p, g) for p, g, d in zip(state.ugv_pos, state.ugv_goal, state.ugv_done,
                                                  strict=True) if not d]
-            self._vc = self.predictor.team_value_change(self.graph, state.status, robots)
+            self._vc = self.predictor.team_value_change(self.graph, state.status, robots,
+                                                        self.mcts.paths)
             self._ap = time.perf_counter() - t0
         dec = self.mcts.plan(state, rng)
         dec.plan_time_s, dec.ap_time_s = time.perf_counter() - t0, self._ap
@@ -297,7 +298,8 @@ class SAPPlanner:
         active = [i for i, d in enumerate(state.ugv_done) if not d]
         if self.predictor is not None:
             rows = self.predictor.robot_value_change(
-                self.graph, state.status, [(state.ugv_pos[i], state.ugv_goal[i]) for i in active])
+                self.graph, state.status, [(state.ugv_pos[i], state.ugv_goal[i]) for i in active],
+                self.mcts.paths)
             return {i: rows[r] for r, i in enumerate(active)}
         return {}
 

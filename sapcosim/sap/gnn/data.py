@@ -17,8 +17,10 @@ Files under the data folder: ``shard-XXXX.pt`` (and ``city-XXXX.pt`` for the str
 a ``torch.save`` of a list of examples, an example a dict of plain tensors (``x``, ``edge_index``,
 ``edge_attr``, ``y``, ``penalty``: the estimator's cost cap in units of the mean road length, shape
 ``(1,)``, ``inf`` where the labels are uncapped (graphs with 64 PBPs or more,
-:func:`sap.pruning.estimator_penalty`; layout 3 on), and ``oneway``, the one-way roads, on
-graphs that have any), read back with ``weights_only=True`` (nothing is unpickled as code);
+:func:`sap.pruning.estimator_penalty`; layout 3 on), ``oneway``, the one-way roads, on
+graphs that have any, and ``mc``, the ``"cities4"`` inputs' Monte Carlo estimate per road
+(:func:`sap.gnn.model.mc_estimate`; layout 4 on)), read back with ``weights_only=True``
+(nothing is unpickled as code);
 ``shards.json``, the JSON index ``{"shard-0000.pt": [shard_seed, count, samples, layout], ...}``
 that says which shards can be reused (``layout`` is :data:`LAYOUT`; an entry of another layout,
 or without one, from before the layout had ``penalty``, is regenerated).
@@ -44,7 +46,7 @@ from scipy.sparse.csgraph import connected_components
 from scipy.spatial import Delaunay
 
 from sapcosim.sap.errors import InputError
-from sapcosim.sap.gnn.model import graph_tensors, load_tensor_file, node_features
+from sapcosim.sap.gnn.model import graph_tensors, load_tensor_file, mc_estimate, node_features
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.paths import BatchedPaths, dijkstra
 from sapcosim.sap.processes import die_with_parent
@@ -56,9 +58,9 @@ Example = dict[str, torch.Tensor]
 #: the tensors every example has, as stored in a shard
 EXAMPLE_KEYS = ("x", "edge_index", "edge_attr", "y")
 #: tensors an example may have as well (see the module docstring)
-OPTIONAL_KEYS = ("penalty", "oneway")
+OPTIONAL_KEYS = ("penalty", "oneway", "mc")
 #: the layout of the examples this version writes (the index's fourth number)
-LAYOUT = 3
+LAYOUT = 4
 INDEX = "shards.json"
 _REGENERATE = "; delete it to regenerate the shard data"
 
@@ -302,7 +304,8 @@ def sample_example(rng: np.random.Generator, scn: Scenario, g: RoadGraph, paths:
     y[has] = vc[gt.road_pbp[has]] / gt.scale
     ex = {"x": node_features(n, start, goal), "edge_index": gt.edge_index,
           "edge_attr": gt.edge_attr, "y": torch.tensor(y, dtype=torch.float32),
-          "penalty": torch.tensor([estimator_penalty(g) / gt.scale], dtype=torch.float64)}
+          "penalty": torch.tensor([estimator_penalty(g) / gt.scale], dtype=torch.float64),
+          "mc": torch.from_numpy(mc_estimate(g, status, at_node(start), goal, gt, paths))}
     if gt.oneway.any():
         ex["oneway"] = torch.from_numpy(gt.oneway)
     return ex

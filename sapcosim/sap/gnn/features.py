@@ -69,7 +69,7 @@ CAP_EDGE_EXTRA = 3
 CUT_EDGE_EXTRA = 2
 #: the extra road columns with ``samples`` (route share, sampled slack, least sampled slack)
 SAMPLED_EDGE_EXTRA = 3
-#: the worlds the ``"cities3"`` inputs draw per robot
+#: the worlds the ``"cities3"`` (and ``"cities4"``) inputs draw per robot
 ROUTE_SAMPLES = 128
 
 

@@ -16,9 +16,17 @@ Inputs for one UGV in one belief:
 - with ``features="cities2"`` also the route-cut and detour-cut flags of
   :mod:`sap.gnn.features`; the uncapped estimator gives a route cut exactly 0, and so does the
   predictor;
-- with ``features="cities3"`` (the default) also each road's route share, sampled slack and least
+- with ``features="cities3"`` also each road's route share, sampled slack and least
   sampled slack over :data:`~sap.gnn.features.ROUTE_SAMPLES` worlds drawn from the belief (how
-  often, and how nearly, the road is on the UGV's shortest route).
+  often, and how nearly, the road is on the UGV's shortest route);
+- with ``features="cities4"`` (the default) also a small Monte Carlo estimate of the label itself:
+  :func:`sap.pruning.value_change` over :data:`MC_SAMPLES` worlds of the belief, drawn from a
+  generator seeded by the robot's start, its goal and the graph's size (:func:`mc_estimate`), as
+  ``log1p(v / mean_length)`` and a flag ``v > 0``.  On a city that estimate is cheap (3-10 ms per
+  robot on the districts of ``benchmarks/liap_eval.py``, since the uncapped estimator skips the
+  worlds in which the robot cannot reach its goal) and ranks the roads better than any network
+  trained on the earlier inputs; with ``residual`` the network corrects it.  It needs the graph
+  and the belief, not only the tensors: the training shards carry it (key ``"mc"``).
 
 Architecture: linear encoders to ``d`` dimensions with ReLU; ``L`` GATv2 layers with edge features,
 each followed by a residual connection and LayerNorm; an edge decoder MLP on
@@ -65,7 +73,8 @@ from sapcosim.sap.gnn.features import (
     path_features,
 )
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.pruning import estimator_penalty
+from sapcosim.sap.paths import BatchedPaths
+from sapcosim.sap.pruning import estimator_penalty, value_change
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos
 
 WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2.pt"
@@ -78,6 +87,9 @@ CITIES_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_cities.pt"
 #: the weights shipped before those with the sampled routes (inputs ``"cities2"``): the SAP-LIAP
 #: rows of ``reports/table1`` and ``reports/team_grid`` were made with them
 CITIES2_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_cities2.pt"
+#: the weights shipped before those with the Monte Carlo input (inputs ``"cities3"``): the SAP-LIAP
+#: rows of ``reports/liap_cities3_1ugv`` and ``reports/team5x3_settled`` were made with them
+CITIES3_WEIGHTS = Path(__file__).parent / "weights" / "liap_gatv2_cities3.pt"
 #: environment variable naming the weights file SAP-LIAP loads when none is given
 WEIGHTS_ENV = "SAP_LIAP_WEIGHTS"
 #: Predicted value changes below this (in units of the mean road length) count as exactly 0: the
@@ -87,16 +99,31 @@ RESOLUTION = 0.02
 ON_ROUTE = 1e-6
 
 
+#: the worlds of the ``"cities4"`` inputs' own Monte Carlo estimate, per robot
+MC_SAMPLES = 256
+#: the road columns of that estimate (``log1p`` of it, and whether it is positive)
+MC_EDGE_EXTRA = 2
+#: the last entry of that estimate's generator seed (the others: graph size, start, goal)
+MC_SEED = 1717
+
 #: the input sets and their extra (vertex, road) columns beside the paper's two
 _EXTRA = {"paper": (0, 0), "paths": (NODE_EXTRA, EDGE_EXTRA),
           "cities": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA),
           "cities2": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA),
           "cities3": (NODE_EXTRA + CAP_NODE_EXTRA,
-                      EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA + SAMPLED_EDGE_EXTRA)}
+                      EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA + SAMPLED_EDGE_EXTRA),
+          "cities4": (NODE_EXTRA + CAP_NODE_EXTRA, EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA
+                      + SAMPLED_EDGE_EXTRA + MC_EDGE_EXTRA)}
 #: the input sets that take the estimator's cost cap
-CAPPED_INPUTS = ("cities", "cities2", "cities3")
+CAPPED_INPUTS = ("cities", "cities2", "cities3", "cities4")
 #: the input sets with the route-cut and detour-cut flags
-CUT_INPUTS = ("cities2", "cities3")
+CUT_INPUTS = ("cities2", "cities3", "cities4")
+#: the input sets with the sampled routes
+SAMPLED_INPUTS = ("cities3", "cities4")
+#: the input sets with the Monte Carlo estimate (:func:`mc_estimate`)
+MC_INPUTS = ("cities4",)
+#: the road column of ``log1p`` of that estimate (the next one flags it positive)
+MC_COLUMN = 2 + EDGE_EXTRA + CAP_EDGE_EXTRA + CUT_EDGE_EXTRA + SAMPLED_EDGE_EXTRA
 #: the road column of the route-cut flag in the ``"cities2"`` inputs
 ROUTE_CUT = 2 + EDGE_EXTRA + CAP_EDGE_EXTRA
 FEATURES = tuple(_EXTRA)
@@ -108,8 +135,9 @@ class GNNConfig:
 
     ``features``: ``"paper"`` (the paper's inputs alone), ``"paths"`` (plus the shortest-path
     features of :mod:`sap.gnn.features`), ``"cities"`` (plus the room below the estimator's
-    cost cap and the detours), ``"cities2"`` (plus the route-cut and detour-cut flags) or
-    ``"cities3"`` (plus the sampled routes).
+    cost cap and the detours), ``"cities2"`` (plus the route-cut and detour-cut flags),
+    ``"cities3"`` (plus the sampled routes) or ``"cities4"`` (plus a small Monte Carlo estimate,
+    :func:`mc_estimate`).
     ``gate``: also predict whether ``v_c`` is positive at all
     (almost half of the Monte Carlo labels are exactly 0 on small graphs, most on cities).
     """
@@ -117,9 +145,13 @@ class GNNConfig:
     hidden: int = 64
     layers: int = 4
     heads: int = 4
-    features: str = "cities3"
+    features: str = "cities4"
     #: a second decoder output, the logit of ``v_c > 0``; predictions it rejects are exactly 0
     gate: bool = True
+    #: with the ``"cities4"`` inputs (ignored with the others): the decoder corrects the Monte
+    #: Carlo estimate (the prediction is ``softplus(estimate + decoder output)``) instead of
+    #: predicting afresh
+    residual: bool = True
 
     @property
     def node_dim(self) -> int:
@@ -141,6 +173,8 @@ class ValueChangeGNN(nn.Module):
         d, heads = self.cfg.hidden, self.cfg.heads
         if self.cfg.features not in FEATURES:
             raise ValueError(f"unknown GNN features {self.cfg.features!r}")
+        #: whether the decoder corrects the Monte Carlo input (``residual`` with those inputs)
+        self.residual = self.cfg.residual and self.cfg.features in MC_INPUTS
         self.node_enc = nn.Linear(self.cfg.node_dim, d)
         self.edge_enc = nn.Linear(self.cfg.edge_dim, d)
         self.convs = nn.ModuleList(
@@ -169,7 +203,10 @@ class ValueChangeGNN(nn.Module):
         fwd = self.decoder(torch.cat([hu, hv, e_sym], dim=-1))
         rev = self.decoder(torch.cat([hv, hu, e_sym], dim=-1))
         both_dirs = 0.5 * (fwd + rev)
-        pred = self.out(both_dirs[:, 0])
+        raw = both_dirs[:, 0]
+        if self.residual:
+            raw = raw + torch.expm1(edge_attr[:, MC_COLUMN])
+        pred = self.out(raw)
         p = edge_attr[:, 1]
         uncertain = (p > 0) & (p < 1)
         pred = torch.where(uncertain, pred, torch.zeros_like(pred))
@@ -237,7 +274,9 @@ def node_features(n: int, start: int, goal: int) -> torch.Tensor:
 def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
                  edge_attr: torch.Tensor,
                  oneway: NDArray[np.bool_] | torch.Tensor | None = None,
-                 penalty: float | None = None) -> tuple[torch.Tensor, torch.Tensor]:
+                 penalty: float | None = None,
+                 mc: NDArray[np.floating[Any]] | torch.Tensor | None = None
+                 ) -> tuple[torch.Tensor, torch.Tensor]:
     """The model's ``(x, edge_attr)`` from the paper's inputs of one robot's graph.
 
     ``x`` = ``[is_start, is_goal]``, ``edge_attr`` = ``[length, p]``; with ``"paths"`` the
@@ -245,7 +284,8 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     one-way roads ``oneway`` (``(E,)``, None: every road two-way) driven in their direction only;
     with ``"cities"`` also the room below the cost cap ``penalty`` (in the unit of the lengths in
     ``edge_attr``, required); with ``"cities2"`` also the cut flags; with ``"cities3"`` also the
-    sampled routes.
+    sampled routes; with ``"cities4"`` also the Monte Carlo estimate ``mc`` (``(E,)`` per road, in
+    units of the mean road length, :func:`mc_estimate`; required).
     """
     if features == "paper":
         return x, edge_attr
@@ -255,13 +295,38 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     ow = None if oneway is None else np.asarray(oneway, dtype=bool)
     if features in CAPPED_INPUTS and penalty is None:
         raise ValueError(f'the "{features}" inputs need the cost cap (penalty)')
+    if features in MC_INPUTS and mc is None:
+        raise ValueError(f'the "{features}" inputs need the Monte Carlo estimate (mc)')
     node, edge = path_features(x.size(0), edge_index.numpy(), ea[:, 0].astype(float),
                                ea[:, 1].astype(float), start, goal, ow,
                                penalty if features in CAPPED_INPUTS else None,
                                cuts=features in CUT_INPUTS,
-                               samples=ROUTE_SAMPLES if features == "cities3" else 0)
-    return (torch.cat([x, torch.from_numpy(node)], dim=1),
-            torch.cat([edge_attr, torch.from_numpy(edge)], dim=1))
+                               samples=ROUTE_SAMPLES if features in SAMPLED_INPUTS else 0)
+    cols = [edge_attr, torch.from_numpy(edge)]
+    if features in MC_INPUTS:
+        v = torch.as_tensor(np.asarray(mc, dtype=np.float32)).reshape(-1, 1)
+        cols.append(torch.cat([torch.log1p(torch.clamp(v, min=0.0)), (v > 0).float()], dim=1))
+    return torch.cat([x, torch.from_numpy(node)], dim=1), torch.cat(cols, dim=1)
+
+
+def mc_estimate(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
+                gt: GraphTensors, paths: BatchedPaths | None = None) -> NDArray[np.float32]:
+    """``(E,)`` the ``"cities4"`` inputs' Monte Carlo value change of each road of ``gt`` (in
+    units of its mean road length, 0 on roads without a PBP) for one robot at ``pos``.
+
+    :func:`sap.pruning.value_change` (capped or not as the graph says) over :data:`MC_SAMPLES`
+    worlds from a generator seeded by the graph's size, the robot's start vertex
+    (:func:`start_vertex`), its goal and :data:`MC_SEED`: the same belief always gets the same
+    estimate, independent of any generator of the caller's (the training labels are drawn apart
+    from it).
+    """
+    start = start_vertex(graph, pos, status)
+    rng = np.random.default_rng([graph.n_vertices, start, goal, MC_SEED])
+    vc = value_change(graph, status, pos, goal, rng, MC_SAMPLES, paths)
+    out = np.zeros(gt.road_pbp.size, dtype=np.float32)
+    has = gt.road_pbp >= 0
+    out[has] = vc[gt.road_pbp[has]] / gt.scale
+    return out
 
 
 def start_vertex(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8]) -> int:
@@ -327,7 +392,8 @@ def _check_weights(path: Path,
     if unknown:
         raise InputError(f"{path}: unknown GNN config keys {unknown}")
     # weights saved before the feature option existed use the paper's inputs
-    cfg = GNNConfig(**{"features": "paper", "gate": False, **blob["config"]})
+    # (and before the Monte Carlo input, no residual)
+    cfg = GNNConfig(**{"features": "paper", "gate": False, "residual": False, **blob["config"]})
     return cfg, state, blob.get("meta", {})
 
 
@@ -398,28 +464,44 @@ class LIAPPredictor:
                 from None
         self.model.eval()
         self.meta = meta
+        #: the batched paths of the last graph an estimate was made on (``"cities4"`` inputs)
+        self._paths: tuple[RoadGraph, BatchedPaths] | None = None
         torch.set_num_threads(1)
 
+    def _paths_of(self, graph: RoadGraph, paths: BatchedPaths | None) -> BatchedPaths:
+        """``paths`` where given, else those of ``graph``, built once while it is the last one."""
+        if paths is not None:
+            return paths
+        if self._paths is None or self._paths[0] is not graph:
+            self._paths = (graph, BatchedPaths(graph))
+        return self._paths[1]
+
     def team_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
-                          robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
+                          robots: list[tuple[UgvPos, int]],
+                          paths: BatchedPaths | None = None) -> NDArray[np.float64]:
         """``(K,)`` summed predicted ``v_c`` over ``robots`` = ``[(position, goal)]``, metres."""
-        total: NDArray[np.float64] = self.robot_value_change(graph, status, robots).sum(0)
+        total: NDArray[np.float64] = self.robot_value_change(graph, status, robots, paths).sum(0)
         return total
 
     @torch.no_grad()
     def robot_value_change(self, graph: RoadGraph, status: NDArray[np.int8],
-                           robots: list[tuple[UgvPos, int]]) -> NDArray[np.float64]:
+                           robots: list[tuple[UgvPos, int]],
+                           paths: BatchedPaths | None = None) -> NDArray[np.float64]:
         """``(R, K)`` predicted ``v_c`` of each of ``robots`` = ``[(position, goal)]``, metres
-        (one batched pass; 0 for known PBPs)."""
+        (one batched pass; 0 for known PBPs).  ``paths``: the graph's batched paths, for the
+        ``"cities4"`` inputs' estimate (built here, once per graph, where not given)."""
         out = np.zeros((len(robots), graph.n_pbps))
         if not robots or not (status == UNKNOWN).any():
             return out
         gt = graph_tensors(graph, status)
         n = graph.n_vertices
         feats = self.model.cfg.features
+        bp = self._paths_of(graph, paths) if feats in MC_INPUTS else None
         inputs = [model_inputs(feats, node_features(n, start_vertex(graph, pos, status), goal),
                                gt.edge_index, gt.edge_attr, gt.oneway,
-                               estimator_penalty(graph) / gt.scale) for pos, goal in robots]
+                               estimator_penalty(graph) / gt.scale,
+                               mc_estimate(graph, status, pos, goal, gt, bp)
+                               if feats in MC_INPUTS else None) for pos, goal in robots]
         # one batched forward pass: the robots' copies of the graph side by side
         r = len(inputs)
         x = torch.cat([xi for xi, _ in inputs], dim=0)
@@ -431,8 +513,10 @@ class LIAPPredictor:
         zero = (pred < RESOLUTION) | (logit < 0) if self.model.cfg.gate else pred < RESOLUTION
         if feats in CAPPED_INPUTS:
             # a road on the route or on a detour below the cap is worth something (see
-            # on_a_route): never "no change", at least the resolution
-            sure = torch.from_numpy(on_a_route(ea.numpy()))
+            # on_a_route): never "no change", at least the resolution; the inputs with a Monte
+            # Carlo estimate know better (where that estimate is 0, most such roads are worth 0)
+            sure = torch.from_numpy(on_a_route(ea.numpy()) if feats not in MC_INPUTS
+                                    else np.zeros(ea.shape[0], dtype=bool))
             if feats in CUT_INPUTS and not np.isfinite(estimator_penalty(graph)):
                 # ... except a route cut, which the uncapped estimator values at exactly 0 (from a
                 # vertex; a UGV inside a road may still turn back)

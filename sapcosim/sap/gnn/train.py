@@ -14,8 +14,9 @@ from typing import NotRequired, TypedDict
 import numpy as np
 import torch
 
+from sapcosim.sap.errors import InputError
 from sapcosim.sap.gnn.data import Example
-from sapcosim.sap.gnn.model import GNNConfig, ValueChangeGNN, model_inputs
+from sapcosim.sap.gnn.model import MC_INPUTS, GNNConfig, ValueChangeGNN, model_inputs
 
 
 @dataclass
@@ -64,11 +65,14 @@ def with_model_inputs(data: list[Example], features: str) -> list[Example]:
     """Examples as the model takes them (the shards store the paper's inputs alone)."""
     if features == "paper":
         return data
+    if features in MC_INPUTS and data and "mc" not in data[0]:
+        raise InputError(f'the "{features}" inputs need shards with the Monte Carlo estimate '
+                         '("mc"), which shards of earlier versions lack: regenerate them')
     out = []
     for ex in data:
         cap = ex.get("penalty")
         x, ea = model_inputs(features, ex["x"], ex["edge_index"], ex["edge_attr"],
-                             ex.get("oneway"), None if cap is None else float(cap))
+                             ex.get("oneway"), None if cap is None else float(cap), ex.get("mc"))
         out.append({**ex, "x": x, "edge_attr": ea})
     return out
 
