@@ -88,6 +88,8 @@ def test_shards_carry_the_estimate_of_their_belief():
     old = [{k: v for k, v in ex.items() if k != "mc"} for ex in data]
     with pytest.raises(InputError, match="regenerate"):
         with_model_inputs(old, "cities4")
+    with pytest.raises(InputError, match="regenerate"):  # a new shard beside an old one
+        with_model_inputs([data[0], old[1]], "cities4")
 
 
 def test_a_cities4_predictor_predicts_the_same_with_or_without_paths(tmp_path):

@@ -65,7 +65,7 @@ def with_model_inputs(data: list[Example], features: str) -> list[Example]:
     """Examples as the model takes them (the shards store the paper's inputs alone)."""
     if features == "paper":
         return data
-    if features in MC_INPUTS and data and "mc" not in data[0]:
+    if features in MC_INPUTS and any("mc" not in ex for ex in data):
         raise InputError(f'the "{features}" inputs need shards with the Monte Carlo estimate '
                          '("mc"), which shards of earlier versions lack: regenerate them')
     out = []
