@@ -54,7 +54,7 @@ from sapcosim.cosim.gnn_pipeline import mixed_sampler
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.gnn import LIAPPredictor
 from sapcosim.sap.gnn.data import delaunay_graph, group_leads
-from sapcosim.sap.gnn.model import MC_SAMPLES, MC_SEED, start_vertex
+from sapcosim.sap.gnn.model import mc_value_change
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.paths import BatchedPaths, dijkstra
 from sapcosim.sap.pruning import iap_scores, value_change
@@ -74,9 +74,8 @@ GraphDraw = Callable[[np.random.Generator], tuple[RoadGraph, BatchedPaths]]
 
 
 class InputEstimate:
-    """The ``"cities4"`` inputs' Monte Carlo estimate alone, as a predictor (metres per PBP):
-    :func:`sap.pruning.value_change` over :data:`~sap.gnn.model.MC_SAMPLES` worlds seeded as
-    :func:`sap.gnn.model.mc_estimate` seeds them."""
+    """The ``"cities4"`` inputs' Monte Carlo estimate alone, as a predictor (metres per PBP,
+    :func:`sap.gnn.model.mc_value_change`)."""
 
     def __init__(self) -> None:
         self._paths: tuple[RoadGraph, BatchedPaths] | None = None
@@ -88,9 +87,7 @@ class InputEstimate:
             self._paths = (graph, BatchedPaths(graph))
         out = np.zeros(graph.n_pbps)
         for pos, goal in robots:
-            rng = np.random.default_rng([graph.n_vertices, start_vertex(graph, pos, status), goal,
-                                         MC_SEED])
-            out += value_change(graph, status, pos, goal, rng, MC_SAMPLES, self._paths[1])
+            out += mc_value_change(graph, status, pos, goal, self._paths[1])
         return out
 
 

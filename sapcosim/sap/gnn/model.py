@@ -309,10 +309,10 @@ def model_inputs(features: str, x: torch.Tensor, edge_index: torch.Tensor,
     return torch.cat([x, torch.from_numpy(node)], dim=1), torch.cat(cols, dim=1)
 
 
-def mc_estimate(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
-                gt: GraphTensors, paths: BatchedPaths | None = None) -> NDArray[np.float32]:
-    """``(E,)`` the ``"cities4"`` inputs' Monte Carlo value change of each road of ``gt`` (in
-    units of its mean road length, 0 on roads without a PBP) for one robot at ``pos``.
+def mc_value_change(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
+                    paths: BatchedPaths | None = None) -> NDArray[np.float64]:
+    """``(K,)`` the ``"cities4"`` inputs' Monte Carlo value change of every PBP (metres) for one
+    robot at ``pos``.
 
     :func:`sap.pruning.value_change` (capped or not as the graph says) over :data:`MC_SAMPLES`
     worlds from a generator seeded by the graph's size, the robot's start vertex
@@ -322,7 +322,14 @@ def mc_estimate(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: i
     """
     start = start_vertex(graph, pos, status)
     rng = np.random.default_rng([graph.n_vertices, start, goal, MC_SEED])
-    vc = value_change(graph, status, pos, goal, rng, MC_SAMPLES, paths)
+    return value_change(graph, status, pos, goal, rng, MC_SAMPLES, paths)
+
+
+def mc_estimate(graph: RoadGraph, status: NDArray[np.int8], pos: UgvPos, goal: int,
+                gt: GraphTensors, paths: BatchedPaths | None = None) -> NDArray[np.float32]:
+    """``(E,)`` :func:`mc_value_change` on each road of ``gt`` (in units of its mean road length,
+    0 on roads without a PBP), as the ``"cities4"`` inputs take it."""
+    vc = mc_value_change(graph, status, pos, goal, paths)
     out = np.zeros(gt.road_pbp.size, dtype=np.float32)
     has = gt.road_pbp >= 0
     out[has] = vc[gt.road_pbp[has]] / gt.scale
