@@ -12,10 +12,10 @@ mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, 
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
-``settle``, and each environment's kind and content: the family name or the SHA-256 of its file,
-an OSM one's import options, and for a network without ``pbp.p`` the default hazard rule; with
-SAP-LIAP in the grid, the SHA-256 of the predictor's weights, ``liap_weights_sha256``, checked
-where the folder recorded it); a
+``settle``, ``hold_cost`` where set, and each environment's kind and content: the family name or
+the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
+default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
+``liap_weights_sha256``, checked where the folder recorded it); a
 rerun whose settings differ is refused naming the differing keys (grow a study with more seeds,
 planners, teams, rollouts or modes; change the others in a new folder).  Lines of
 ``results.csv`` that cannot be read (cut short, a second header, wrong field count, a non-numeric
@@ -149,8 +149,9 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
                            team_planning=team_planning, settle=settle)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
+        hold = task.get("hold_cost")
         cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
-                         settle=settle)
+                         settle=settle, hold_cost=None if hold is None else float(hold))
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -184,6 +185,8 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
     out: dict[str, Any] = {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
                            "team_planning": cfg.team_planning, "settle": cfg.settle,
                            "environments": envs}
+    if cfg.hold_cost is not None:  # (absent: UGVs never hold, as in every folder before it)
+        out["hold_cost"] = cfg.hold_cost
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 
@@ -202,6 +205,8 @@ def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
     settle_old, settle_new = old.get("settle", False), new.get("settle", False)
     if settle_old != settle_new:
         out.append(f"settle ({settle_old!r} -> {settle_new!r})")
+    if old.get("hold_cost") != new.get("hold_cost"):
+        out.append(f"hold_cost ({old.get('hold_cost')!r} -> {new.get('hold_cost')!r})")
     # (a folder from before the weights were recorded holds rows of weights nobody recorded: it
     # is continued with today's, as it always was)
     w_old, w_new = old.get("liap_weights_sha256"), new.get("liap_weights_sha256")

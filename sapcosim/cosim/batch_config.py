@@ -13,6 +13,8 @@ Config (TOML)::
     keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
     team_planning = "decoupled"  # or "joint": the paper's one tree over the team's joint actions
     settle = true                # false: every search runs all its rollouts (runs before 2026-12-15)
+    hold_cost = 0.5              # (optional) UGVs may hold for the next observation, each second
+                                 # held charged this many metres in the search (graph mode only)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -43,7 +45,7 @@ from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
         "uav_speed_ratio", "environments", "keep_runs", "team_planning",
-        "settle"}
+        "settle", "hold_cost"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -82,6 +84,9 @@ class BatchConfig:
     team_planning: str = "decoupled"
     #: a search stops once its decision is settled (:attr:`sap.mcts.MCTSConfig.settle`)
     settle: bool = True
+    #: metres a search charges per second a UGV holds (:attr:`sap.mcts.MCTSConfig.hold_cost`;
+    #: None: UGVs never hold)
+    hold_cost: float | None = None
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -182,8 +187,17 @@ def load_config(path: str | Path) -> BatchConfig:
     settle = raw.get("settle", True)
     if not isinstance(settle, bool):
         raise ConfigError("config: 'settle' must be true or false")
+    hold = raw.get("hold_cost")
+    if hold is not None:
+        if isinstance(hold, bool) or not isinstance(hold, int | float) or not hold >= 0 \
+                or not math.isfinite(hold):
+            raise ConfigError("config: 'hold_cost' must be a number >= 0 (metres per second held)")
+        if "sumo" in modes:
+            raise ConfigError("config: 'hold_cost' applies to the graph simulator only (the "
+                              "co-simulation does not hold a UGV yet); drop 'sumo' from 'modes'")
+        hold = float(hold)
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
-                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle)
+                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold)
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -227,6 +241,7 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "top_k": cfg.top_k,
                                          "team_planning": cfg.team_planning,
                                          "settle": cfg.settle,
+                                         "hold_cost": cfg.hold_cost,
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

@@ -155,17 +155,22 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
               help="Stop a search once its decision is settled (no use of the remaining rollouts "
                    "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
                    "did.")
+@click.option("--hold-cost", type=click.FloatRange(min=0), default=None,
+              help="Let a UGV hold where it is until the next observation, each second held "
+                   "charged this many metres in the search (the UGV's speed: as much as a second "
+                   "driven); a mission's cost stays the metres driven.  Default: UGVs never hold "
+                   "(the paper's model).")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
-            team_planning: str, settle: bool, out: str) -> None:
+            team_planning: str, settle: bool, hold_cost: float | None, out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
-                     speeds=speeds, team=team_planning, settle=settle)
+                     speeds=speeds, team=team_planning, settle=settle, hold_cost=hold_cost)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool))
@@ -175,7 +180,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     config = {"command": "sim", "scenario": scn.to_dict(), "planner": planner, "trials": trials,
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
-              "team_planning": team_planning, "settle": settle,
+              "team_planning": team_planning, "settle": settle, "hold_cost": hold_cost,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record

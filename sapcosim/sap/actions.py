@@ -34,6 +34,18 @@ class UgvAction:
         """The vertex or PBP (augmented vertex) the action ends at."""
         return self.route[-1]
 
+    @property
+    def holds(self) -> bool:
+        """Whether this is the hold action: stay where it is until the next observation
+        (:data:`HOLD`, an empty route; :attr:`sap.mcts.MCTSConfig.hold_cost`)."""
+        return not self.route
+
+
+#: Hold in place until some robot's action ends (the next observation).  Only offered where
+#: :attr:`sap.mcts.MCTSConfig.hold_cost` is set and another robot acts; as a decision's route it is
+#: the empty list.
+HOLD = UgvAction((), 0.0)
+
 
 def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
                       goal: int) -> list[UgvAction]:
@@ -97,9 +109,10 @@ def check_route(graph: RoadGraph, pos: UgvPos, route: list[int] | tuple[int, ...
 
     A legal route leaves along the UGV's current edge (or from its vertex), follows augmented
     edges, and passes only PBPs known to be open; only its last vertex may be an unknown PBP.
+    The empty route is the hold action (:data:`HOLD`) and is legal anywhere.
     """
     if not route:
-        return "empty route"
+        return None  # the hold action: stay where it is (another robot's action ends the step)
     n = graph.n_vertices
     a, b, _ = pos
     if b < 0:

@@ -43,7 +43,8 @@ RoadKey = Hashable
 class UgvStep:
     """One UGV's action: drive ``nodes`` (the user's node ids, from where it stands), then, when
     ``observe`` is set, on along that road to its midpoint, where it sees whether it is blocked;
-    ``None`` for a UGV that is done (or trapped)."""
+    ``None`` for a UGV that is done (or trapped).  No ``nodes`` and no ``observe``: it holds where
+    it is until the next observation (``MCTSConfig.hold_cost``)."""
 
     nodes: list[Hashable]
     observe: RoadKey | None = None
@@ -360,8 +361,11 @@ class Problem:
         n = self.graph.n_vertices
         steps: list[UgvStep | None] = []
         for route in dec.ugv_routes:
-            if not route:
+            if route is None:
                 steps.append(None)
+                continue
+            if not route:  # it holds where it is
+                steps.append(UgvStep([], None))
                 continue
             nodes = [self._nodes[v] for v in route if v < len(self._nodes)]
             last = route[-1]

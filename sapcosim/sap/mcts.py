@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from sapcosim.sap.actions import UgvAction, ugv_macro_actions
+from sapcosim.sap.actions import HOLD, UgvAction, ugv_macro_actions
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
 from sapcosim.sap.graph import RoadGraph
@@ -75,6 +75,12 @@ class MCTSConfig:
             law.  A decoupled tree whose UAVs have several candidates (their visit shares are
             voted on) runs every rollout.  False reproduces the runs made before the setting
             existed (2026-12-15).
+        hold_cost: metres charged per second that a UGV holds in place (the hold action,
+            :data:`sap.actions.HOLD`: stay until the next robot finishes, i.e. the next
+            observation); None, the paper's model and the default: UGVs never hold.  A held
+            second is not driven, so a mission's cost (metres driven) does not include it; the
+            charge keeps the search from trading unbounded time for distance (with the UGV's
+            speed, a second held weighs as much as a second driven).
     """
 
     rollouts: int = 1000
@@ -86,6 +92,7 @@ class MCTSConfig:
     ucb_scale: str = "value"
     team: str = "decoupled"
     settle: bool = True
+    hold_cost: float | None = None
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
@@ -280,12 +287,31 @@ class TeamMCTS:
         st = node.state
         if kind == "ugv":
             acts: list[Action] = list(self._ugv_actions(node, idx))
+            if acts and self.cfg.hold_cost is not None and self._hold_time(node, robots, prefix) \
+                    < math.inf:
+                acts.append(HOLD)
             return acts or [None]
         assert self.drone_candidates is not None
         taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
                           if k == "uav" and a is not None and not isinstance(a, UgvAction))
         cands: list[Action] = list(self.drone_candidates(st, idx, taken))
         return cands or [None]
+
+    def _hold_time(self, node: _Node, robots: list[tuple[str, int]], prefix: list[Action]) -> float:
+        """Seconds until the first of the robots that chose before (``prefix``) finishes its action:
+        how long a UGV choosing now would hold (inf: none of them acts, so it may not hold)."""
+        st = node.state
+        sp = self.cfg.speeds
+        g = self.graph
+        best = math.inf
+        for (kind, idx), a in zip(robots, prefix, strict=False):
+            if kind == "uav" and isinstance(a, int):
+                x, y = st.uav_xy[idx]
+                tx, ty = g.xy[g.n_vertices + a]
+                best = min(best, math.hypot(tx - x, ty - y) / sp.uav_mps)
+            elif isinstance(a, UgvAction) and not a.holds:
+                best = min(best, a.length / sp.ugv_mps)
+        return best
 
     def _decision(self, node: _Node, robots: list[tuple[str, int]], level: int,
                   prefix: list[Action]) -> _Choice:
@@ -294,6 +320,10 @@ class TeamMCTS:
         prior = None
         if kind == "ugv" and self.cfg.prior_visits > 0 and acts[0] is not None:
             prior = self._ugv_prior(node, idx, self._ugv_actions(node, idx))
+            if acts[-1] is HOLD:  # hold: its charge, then the node's hindsight cost-to-go
+                assert self.cfg.hold_cost is not None
+                prior.append(self.cfg.hold_cost * self._hold_time(node, robots, prefix)
+                             + self._leaf(node))
         return _Choice(level, acts, self.rng, prior, self.cfg.prior_visits)
 
     def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
@@ -339,7 +369,10 @@ class TeamMCTS:
                 uav_t[idx] = a if isinstance(a, int) else None
         step = joint_step(self.graph, st.status, st.ugv_pos, ugv_t, st.uav_xy, uav_t,
                           self.cfg.speeds.ugv_mps, self.cfg.speeds.uav_mps)
-        tr = _Transition(sum(step.moved), step.ugv_pos, step.uav_xy, step.reveal)
+        cost = sum(step.moved)
+        if self.cfg.hold_cost is not None:
+            cost += self.cfg.hold_cost * sum(step.held)
+        tr = _Transition(cost, step.ugv_pos, step.uav_xy, step.reveal)
         if tr.reveal:
             rows = node.rows
             if rows.size:

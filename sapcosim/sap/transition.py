@@ -103,6 +103,7 @@ class Step:
         ugv_pos: UGV positions after ``dt`` (finishers exactly at their targets, not yet settled).
         uav_xy: UAV positions after ``dt``.
         moved: metres driven by each UGV during the step.
+        held: seconds each UGV held in place during the step (the empty route; 0 otherwise).
         reveal: PBPs that finishers reached while UNKNOWN, with the other PBPs of their hazard
             groups, in increasing order.
         uav_arrived: for each UAV, the PBP it reached at the end of the step, or -1.
@@ -114,6 +115,7 @@ class Step:
     moved: list[float]
     reveal: list[int]
     uav_arrived: list[int]
+    held: list[float]
 
 
 def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos],
@@ -122,14 +124,15 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
                ugv_speed: float, uav_speed: float) -> Step:
     """Advance every robot until the first one completes its action (``None``: no action).
 
-    A UGV's action is a route (see :mod:`sap.actions`), a UAV's the index of the PBP it flies to
-    in a straight line; ``ugv_speed`` and ``uav_speed`` in m/s.  Raises ValueError when no robot
-    has an action.
+    A UGV's action is a route (see :mod:`sap.actions`; the empty route holds it where it is until
+    another robot finishes), a UAV's the index of the PBP it flies to in a straight line;
+    ``ugv_speed`` and ``uav_speed`` in m/s.  Raises ValueError when no robot has an action other
+    than holding.
     """
     times: list[float] = []
     rem_ugv: list[float] = []
     for pos, route in zip(ugv_pos, ugv_routes, strict=True):
-        r = route_length(graph, pos, route) if route is not None else math.inf
+        r = route_length(graph, pos, route) if route else math.inf
         rem_ugv.append(r)
         times.append(r / ugv_speed)
     rem_uav: list[float] = []
@@ -149,8 +152,10 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
     reveal: set[int] = set()
     new_ugv: list[UgvPos] = []
     moved: list[float] = []
+    held: list[float] = []
     for pos, route, r in zip(ugv_pos, ugv_routes, rem_ugv, strict=True):
-        if route is None:
+        held.append(dt if route is not None and not route else 0.0)
+        if not route:
             new_ugv.append(pos)
             moved.append(0.0)
             continue
@@ -179,7 +184,7 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
             f = uav_speed * dt / r
             new_uav.append((x + f * (tx - x), y + f * (ty - y)))
             arrived.append(-1)
-    return Step(dt, new_ugv, new_uav, moved, graph.with_mates(list(reveal)), arrived)
+    return Step(dt, new_ugv, new_uav, moved, graph.with_mates(list(reveal)), arrived, held)
 
 
 def settle_team(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos],
