@@ -78,7 +78,7 @@ def test_hold_is_the_empty_route() -> None:
     assert HOLD.holds and HOLD.route == () and HOLD.length == 0.0
 
 
-def test_batch_hold_cost_is_a_checked_graph_only_setting(tmp_path) -> None:
+def test_batch_hold_cost_is_a_checked_setting(tmp_path) -> None:
     from sapcosim.cosim.batch import _differences, fingerprint
     from sapcosim.cosim.batch_config import ConfigError, expand, load_config
 
@@ -92,8 +92,7 @@ def test_batch_hold_cost_is_a_checked_graph_only_setting(tmp_path) -> None:
     cfg = load_config(cfg_file)
     assert cfg.hold_cost == 0.5 and fingerprint(cfg)["hold_cost"] == 0.5
     assert [t["hold_cost"] for t in expand(cfg, tmp_path / "out")] == [0.5]
-    for bad, words in (("hold_cost = -1\n", "hold_cost"), ('hold_cost = "yes"\n', "hold_cost"),
-                       ('hold_cost = 0.5\nmodes = ["sumo"]\n', "graph simulator only")):
+    for bad, words in (("hold_cost = -1\n", "hold_cost"), ('hold_cost = "yes"\n', "hold_cost")):
         cfg_file.write_text(bad + grid)
         with pytest.raises(ConfigError, match=words):
             load_config(cfg_file)
@@ -101,3 +100,96 @@ def test_batch_hold_cost_is_a_checked_graph_only_setting(tmp_path) -> None:
     old = fingerprint(cfg)
     old.pop("hold_cost")
     assert _differences(old, dict(old, hold_cost=0.5)) == ["hold_cost (None -> 0.5)"]
+
+
+# -- the co-simulation (real libsumo) ----------------------------------------------------------
+
+def _sumo_mission(tmp_path, planner, world, uav_start="s", extra_road=False):
+    from sapcosim.cosim.mission import Mission
+    from sapcosim.networks.scenario_net import scenario_to_net
+    from sapcosim.networks.sumo_net import read_net
+    from sapcosim.sap.scenario import scenario_from_dict
+
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 200, "y": 0},
+             {"id": "m", "x": 100, "y": -150}]
+    edges = [{"u": "s", "v": "g", "p": 0.5}, {"u": "s", "v": "m"}, {"u": "m", "v": "g"}]
+    if extra_road:  # a second uncertain road, off every route
+        nodes.append({"id": "h", "x": 200, "y": 300})
+        edges.append({"u": "g", "v": "h", "p": 0.5})
+    scn = scenario_from_dict({"nodes": nodes, "edges": edges,
+                              "ugvs": [{"start": "s", "goal": "g"}]})
+    ng = read_net(scenario_to_net(scn, tmp_path / "two.net.xml"))
+    team = [(ng.vertex("s"), ng.vertex("g"))]
+    pl = planner(ng) if callable(planner) else make_planner(
+        planner, ng.graph, team, MCTSConfig(rollouts=300, hold_cost=0.5))
+    m = Mission(ng, pl, np.array(world), team, [ng.vertex(uav_start)],
+                np.random.default_rng(0), seed=0)
+    return ng, m.run()
+
+
+DIRECT = 200.0  # m, the two-route net's uncertain road s-g (PBP at 100 m)
+DETOUR = 2 * 180.27756377319946  # m, its certain road s-m-g
+
+
+@pytest.mark.parametrize(("blocked", "metres"), [(True, DETOUR), (False, DIRECT)])
+def test_in_sumo_the_ugv_holds_at_its_start_until_the_uav_has_seen_the_road(
+        tmp_path, blocked: bool, metres: float) -> None:
+    """SAP-IAP with holds on the two-route net: the UGV waits at its start (not yet on the
+    network) while the UAV flies 100 m at 30 m/s, then drives what the UAV saw."""
+    _, res = _sumo_mission(tmp_path, "sap-iap", [blocked])
+    assert res.reached, res.error
+    assert res.cost_per_ugv[0] == pytest.approx(metres, abs=1.0)
+    kinds = [(e.robot, e.event) for e in res.events]
+    assert kinds.index(("ugv0", "hold")) < kinds.index(("uav0", "observe")) < kinds.index(
+        ("ugv0", "depart"))
+    depart = next(e.time_s for e in res.events if e.event == "depart")
+    assert depart >= 100.0 / 30.0 - 0.3
+
+
+class _HoldOnce:
+    """Drive the detour s-m-g while the UAV flies to the s-g road's PBP; at that observation hold
+    while it flies on to the g-h road's; then drive on as the optimistic planner does (back and
+    along s-g, seen open)."""
+
+    name = "scripted"
+
+    def __init__(self, ng) -> None:
+        from sapcosim.sap.paths import dijkstra, path_to
+        from sapcosim.sap.planners import OptimisticPlanner
+
+        ids = ng.scenario.node_ids
+        g = ng.graph
+        self.pbp = {frozenset(ids[v] for v in g.pbp_ends[k]): k for k in range(g.n_pbps)}
+        avoid = np.zeros(g.n_pbps, dtype=bool)
+        avoid[self.pbp[frozenset("sg")]] = True  # the detour, s-m-g (one road of the net)
+        s, goal = ng.vertex("s"), ng.vertex("g")
+        self.detour = path_to(dijkstra(g, {s: 0.0}, avoid, target=goal)[1], {s: 0.0}, goal)
+        self.after = OptimisticPlanner(g)
+        self.calls = 0
+
+    def decide(self, state, rng):
+        from sapcosim.sap.decision import Decision
+
+        self.calls += 1
+        if self.calls == 1:
+            return Decision([self.detour], [self.pbp[frozenset("sg")]], 0.0)
+        if self.calls == 2:
+            return Decision([[]], [self.pbp[frozenset("gh")]], 0.0)
+        return self.after.decide(state, rng)
+
+
+def test_in_sumo_a_held_ugv_brakes_and_stands_until_the_next_observation(tmp_path) -> None:
+    _, res = _sumo_mission(tmp_path, _HoldOnce, [False, False], extra_road=True)
+    assert res.reached, res.error
+    hold = next(e.time_s for e in res.events if e.event == "hold")
+    seen = [e.time_s for e in res.events if e.robot == "uav0" and e.event == "observe"]
+    assert len(seen) == 2 and seen[0] == pytest.approx(hold)
+    # the cost track: it brakes, then stands still until the second observation
+    track = res.cost_tracks[0]
+    before = [c for t, c in track if t <= hold]
+    during = [c for t, c in track if hold < t <= seen[1]]
+    assert during and max(during) - before[-1] < 12.0  # braking from at most 10 m/s
+    standing = [t for t, c in track if hold < t <= seen[1] and c == max(during)]
+    assert seen[1] - min(standing) > 2.0
+    # the s-g road was seen open: from where it stood it turns back and drives it
+    assert res.cost_per_ugv[0] == pytest.approx(2 * max(during) + DIRECT, abs=2.0)

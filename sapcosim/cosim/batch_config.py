@@ -13,8 +13,8 @@ Config (TOML)::
     keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
     team_planning = "decoupled"  # or "joint": the paper's one tree over the team's joint actions
     settle = true                # false: every search runs all its rollouts (runs before 2026-12-15)
-    hold_cost = 0.5              # (optional) UGVs may hold for the next observation, each second
-                                 # held charged this many metres in the search (graph mode only)
+    hold_cost = 0.25             # (optional) UGVs may hold for the next observation, each second
+                                 # held charged this many metres in the search (UGV at 1 m/s)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -192,9 +192,6 @@ def load_config(path: str | Path) -> BatchConfig:
         if isinstance(hold, bool) or not isinstance(hold, int | float) or not hold >= 0 \
                 or not math.isfinite(hold):
             raise ConfigError("config: 'hold_cost' must be a number >= 0 (metres per second held)")
-        if "sumo" in modes:
-            raise ConfigError("config: 'hold_cost' applies to the graph simulator only (the "
-                              "co-simulation does not hold a UGV yet); drop 'sumo' from 'modes'")
         hold = float(hold)
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
                        Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold)

@@ -156,10 +156,10 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
                    "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
                    "did.")
 @click.option("--hold-cost", type=click.FloatRange(min=0), default=None,
-              help="Let a UGV hold where it is until the next observation, each second held "
-                   "charged this many metres in the search (the UGV's speed: as much as a second "
-                   "driven); a mission's cost stays the metres driven.  Default: UGVs never hold "
-                   "(the paper's model).")
+help="Let a UGV hold where it is until the next observation, each second held "
+                   "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
+                   "1 weighs a second held as a second driven); a mission's cost stays the metres "
+                   "driven.  Default: UGVs never hold (the paper's model).")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
@@ -314,6 +314,11 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
               help="Stop a search once its decision is settled (no use of the remaining rollouts "
                    "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
                    "did.")
+@click.option("--hold-cost", type=click.FloatRange(min=0), default=None,
+              help="Let a UGV hold where it is until the next observation, each second held "
+                   "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
+                   "1 weighs a second held as a second driven); a mission's cost stays the metres "
+                   "driven.  Default: UGVs never hold (the paper's model).")
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed / UGV maximum speed.")
 @click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
@@ -345,8 +350,8 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 def run_cmd(save_configuration: str | None, net: str | None, env: str | None, planner: str,
             ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
-            settle: bool, uav_speed_ratio: float, ugv_speed: float, step_length: float,
-            background_vehicles: int, out: str | None, force: bool, hazard: str | None,
+            settle: bool, hold_cost: float | None, uav_speed_ratio: float, ugv_speed: float,
+            step_length: float, background_vehicles: int, out: str | None, force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
@@ -377,7 +382,8 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             route_files=tuple(str(Path(rf).resolve()) for rf in routes),
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
-                       max_depth, exploration, cosim_cfg, hazard, team_planning, settle)
+                       max_depth, exploration, cosim_cfg, hazard, team_planning, settle,
+                       hold_cost)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

@@ -86,6 +86,9 @@ class MissionSpec:
     team_planning: str = "decoupled"
     #: a search stops once its decision is settled (:attr:`sap.mcts.MCTSConfig.settle`)
     settle: bool = True
+    #: metres charged per second a UGV holds, at the planners' scale (UGV at 1 m/s;
+    #: :attr:`sap.mcts.MCTSConfig.hold_cost`); None: UGVs never hold
+    hold_cost: float | None = None
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -181,6 +184,8 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--background-vehicles", str(c.background_vehicles),
              "--team-planning", spec.team_planning,
              "--settle" if spec.settle else "--no-settle"]
+    if spec.hold_cost is not None:
+        parts += ["--hold-cost", str(spec.hold_cost)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -221,7 +226,7 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
          on_event: Any) -> tuple[MissionResult, dict[str, Any]]:
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration, team=spec.team_planning, settle=spec.settle,
-                     speeds=spec.cosim.speeds.planning())
+                     speeds=spec.cosim.speeds.planning(), hold_cost=spec.hold_cost)
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
                            world=prep.world)
     fcd = None

@@ -16,7 +16,7 @@ from sapcosim.cosim.mission.records import MissionError
 from sapcosim.cosim.mission.routing import POS_TOL
 from sapcosim.cosim.mission.scene import UGV_LENGTH, UGV_TYPE, midpoint_reachable
 from sapcosim.cosim.mission.ugv import Hop, PendingMove, Reverse, TurnWait, Ugv
-from sapcosim.cosim.mission.vehicles import SumoUgvs
+from sapcosim.cosim.mission.vehicles import SPEED_MODE_DEFAULT, SumoUgvs
 from sapcosim.sap.status import BLOCKED, UNKNOWN, UgvPos
 
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
@@ -31,6 +31,10 @@ class UgvControl(SumoUgvs):
         """Send the UGV, now at ``pos``, along the planner's ``route`` (decision number
         ``decision``)."""
         vehicle = self.traci.vehicle
+        if u.held:  # the hold ends: SUMO drives it on
+            u.held = False
+            if u.inserted and u.move is None:
+                self.release(u.vid)
         r = self.router
         legs, pbp = r.legs(pos, route)
         reverses = u.inserted and not u.in_junction and r.reverses(pos, route)
@@ -99,6 +103,26 @@ class UgvControl(SumoUgvs):
             self.turn_back(u, route_now, fe, fp)
         else:
             self.reroute(u, route_now, fe, fp)
+
+    def hold(self, u: Ugv) -> None:
+        """Hold the UGV where it is until the next decision (the planner's hold action, the empty
+        route).  One not yet on the network stays at its start; one on a lane brakes to a
+        standstill at SUMO's maximum deceleration (the metres it brakes are driven) and stands
+        there.  A reversal or a turn the junction does not offer is given up where the UGV
+        stands (the next decision starts from there); a move SUMO carries out in the next step
+        lands first.  A ``hold`` event marks where a hold begins."""
+        if not u.held:
+            x, y = (self.router.xy(u.start) if not u.inserted
+                    else self.traci.vehicle.getPosition(u.vid))
+            self.emit(u.vid, "hold", (float(x), float(y)), -1, "")
+        u.held = True
+        if not u.inserted:
+            return
+        u.hop = None
+        u.reverse = None  # (each step of a reversal stands the UGV still: it stays so)
+        if u.move is None:
+            self.traci.vehicle.setSpeedMode(u.vid, SPEED_MODE_DEFAULT)
+            self.traci.vehicle.setSpeed(u.vid, 0.0)
 
     def start_reverse(self, u: Ugv, legs: list[str], end: tuple[str, float]) -> None:
         """Reverse the UGV up its one-way road to the junction it entered from, then drive on
@@ -340,7 +364,10 @@ class UgvControl(SumoUgvs):
         mv, u.move = u.move, None
         driven = max(u.s - mv.landing_m, 0.0) if u.edge == mv.legs[0] else 0.0
         u.jump_m += max(u.distance_m - mv.odometer0_m - driven, 0.0)
-        self.release(u.vid)
+        if u.held:  # it stands where it landed until the next decision
+            self.traci.vehicle.setSpeedMode(u.vid, SPEED_MODE_DEFAULT)
+        else:
+            self.release(u.vid)
         if u.edge != mv.legs[0]:
             raise MissionError(f"{u.vid}: the move onto {mv.legs[0]} failed (it is on {u.edge})")
         if u.hop is None:  # after a turn-back the route is connected already

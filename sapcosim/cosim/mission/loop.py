@@ -136,7 +136,13 @@ class Mission:
             if route is None:  # only possible on one-way streets that lead into a closed part
                 raise MissionError(f"{u.vid} is trapped: no road that is not known to be blocked "
                                    f"leads to its goal")
-            self.control.drive(u, pos, route, len(self.plan_times))
+            if not route:  # the hold action: it stays until the next decision
+                if not any(t is not None and self.status[t] == UNKNOWN for t in dec.uav_targets):
+                    raise MissionError(f"{u.vid} was told to hold while no UAV flies to an "
+                                       f"unknown PBP (nothing would end the hold)")
+                self.control.hold(u)
+            else:
+                self.control.drive(u, pos, route, len(self.plan_times))
             u.blocked_ahead = -1
         n = self.g.n_vertices
         for uav, tgt in zip(self.uavs, dec.uav_targets, strict=True):
@@ -217,7 +223,10 @@ class Mission:
             new_event = self.control.retry_turns(self.ugvs) or new_event
             self._record_costs()
             moved = sum(u.cost for u in self.ugvs)
-            if moved > last_moved + 1e-6 or new_event:
+            # (UGVs held for a UAV's observation stand by plan while it flies)
+            holding = any(u.held and not u.done for u in self.ugvs) and any(
+                uav.goal_xy is not None for uav in self.uavs)
+            if moved > last_moved + 1e-6 or new_event or holding:
                 last_moved, last_move_t = moved, self.t
             elif self.t - last_move_t > self.cfg.stall_s:
                 return f"no UGV moved for {self.cfg.stall_s:.0f} s (gridlock)"
@@ -361,8 +370,9 @@ class Mission:
                 if before < half - POS_TOL <= u.s or (u.s >= half - POS_TOL and prev_edge != u.edge):
                     event |= self._reveal(k, u.vid, (float(x), float(y)))
         event |= self._see_barrier(u, x, y)
-        if u.turn_wait is not None:
-            return event  # stopped for a turn-back: its old action's end is not the new one's
+        if u.turn_wait is not None or u.held:
+            # stopped for a turn-back, or held: its old action's end is not the new one's
+            return event
         if u.hop is not None and u.move is None and u.edge == u.stop.edge and (
                 u.s + V.getSpeed(u.vid) * dt >= u.stop.pos_m - 0.5):
             self.control.hop(u)  # at (or one step before) the end of the leg before the gap

@@ -78,6 +78,7 @@ class Ugv:
     ``depart_route``: the SUMO route it was last inserted with, ``waited`` the steps it has waited
     for that insertion so far, ``depart_offset_m`` how far along its first lane a retried
     insertion puts it (counted as driven once SUMO has inserted it).
+    ``held``: its last decision held it where it was (the planner's hold action) until the next.
     """
 
     vid: str
@@ -102,6 +103,7 @@ class Ugv:
     depart_route: str = ""
     waited: int = 0
     depart_offset_m: float = 0.0
+    held: bool = False
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
