@@ -40,6 +40,8 @@ def main() -> None:
     ap.add_argument("--uavs", type=int, default=1)
     ap.add_argument("--team-planning", choices=TEAM_MODES, default="decoupled",
                     help="several UGVs: one tree per UGV (decoupled) or the paper's joint tree")
+    ap.add_argument("--hold-cost", type=float, default=None,
+                    help="let UGVs hold for the next observation (MCTSConfig.hold_cost, m per s)")
     ap.add_argument("--no-settle", action="store_true",
                     help="run every rollout even once the decision is settled (MCTSConfig.settle)")
     args = ap.parse_args()
@@ -55,7 +57,8 @@ def main() -> None:
             g = build_graph(scn)
             pl = make_planner(name, g, scn.ugvs,
                               MCTSConfig(rollouts=args.rollouts, team=args.team_planning,
-                                         settle=not args.no_settle))
+                                         settle=not args.no_settle,
+                                         hold_cost=args.hold_cost))
             uavs = scn.uavs if name != "ctp" else []
             for t in range(args.trials):
                 res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, t), scn.ugvs, uavs,
@@ -65,7 +68,8 @@ def main() -> None:
         x = np.asarray(times)
         medians[name] = float(np.median(x))
         print(f"{name:>10} on {args.env} ({args.ugvs} UGV, {args.uavs} UAV, {args.rollouts} rollouts, "
-              f"{args.team_planning}{'' if not args.no_settle else ', no settle'}): "
+              f"{args.team_planning}{'' if not args.no_settle else ', no settle'}"
+              f"{'' if args.hold_cost is None else f', hold cost {args.hold_cost:g}'}): "
               f"median {np.median(x):.3f} s, p90 {np.percentile(x, 90):.3f} s, "
               f"mean {x.mean():.3f} s, max {x.max():.3f} s over {x.size} decisions; "
               f"median AP {np.median(ap_times):.4f} s; wall {time.perf_counter() - t0:.1f} s")
