@@ -193,3 +193,20 @@ def test_in_sumo_a_held_ugv_brakes_and_stands_until_the_next_observation(tmp_pat
     assert seen[1] - min(standing) > 2.0
     # the s-g road was seen open: from where it stood it turns back and drives it
     assert res.cost_per_ugv[0] == pytest.approx(2 * max(during) + DIRECT, abs=2.0)
+
+
+def test_the_python_api_plans_and_simulates_with_holds() -> None:
+    import networkx as nx
+
+    from sapcosim.sap.api import Problem, UgvStep
+
+    G = nx.Graph()
+    G.add_nodes_from([("s", {"x": 0, "y": 0}), ("g", {"x": 10, "y": 0}),
+                      ("m", {"x": 5, "y": -10})])
+    G.add_edge("s", "g", p=0.5)
+    G.add_edge("s", "m", length=15.0)
+    G.add_edge("m", "g", length=15.0)
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")], uavs=["s"])
+    assert problem.plan("sap", hold_cost=0.5).ugvs[0] == UgvStep([], None)
+    out = problem.simulate("sap-iap", hold_cost=0.5, world={("s", "g"): True})
+    assert out.cost == pytest.approx(30.0) and out.mission_time_s == pytest.approx(30 + FLIGHT_S)

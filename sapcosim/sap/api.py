@@ -330,15 +330,18 @@ class Problem:
         return out
 
     def planner(self, planner: str | Planner, *, rollouts: int = 1000,
-                world: NDArray[np.bool_] | None = None) -> Planner:
+                world: NDArray[np.bool_] | None = None,
+                hold_cost: float | None = None) -> Planner:
         """A planner by name (``"sap-liap"``, ``"ctp"``, ... as ``cosim`` takes them) with
-        ``rollouts`` per decision, or ``planner`` itself when it is an object with ``decide``."""
+        ``rollouts`` per decision (``hold_cost``: UGVs may hold for the next observation, each
+        second held charged that many metres, :attr:`sap.mcts.MCTSConfig.hold_cost`), or
+        ``planner`` itself when it is an object with ``decide``."""
         if not isinstance(planner, str):
             if not callable(getattr(planner, "decide", None)):
                 raise InputError("a planner is a name or an object with a decide(state, rng) method")
             return planner
-        return make_planner(planner, self.graph, self.team, MCTSConfig(rollouts=rollouts),
-                            world=world)
+        return make_planner(planner, self.graph, self.team,
+                            MCTSConfig(rollouts=rollouts, hold_cost=hold_cost), world=world)
 
     def state(self, known: Mapping[RoadKey, bool] | None = None) -> TeamState:
         """The belief at the start, with the roads of ``known`` (road -> blocked) observed."""
@@ -349,10 +352,11 @@ class Problem:
         return st
 
     def plan(self, planner: str | Planner = "sap-liap", *, seed: int = 0, rollouts: int = 1000,
-             known: Mapping[RoadKey, bool] | None = None) -> Plan:
+             known: Mapping[RoadKey, bool] | None = None,
+             hold_cost: float | None = None) -> Plan:
         """One decision of ``planner`` at the start of the mission (``known``: roads already seen,
-        road -> blocked), seeded by ``seed``."""
-        pl = self.planner(planner, rollouts=rollouts)
+        road -> blocked), seeded by ``seed`` (``hold_cost``: as for :meth:`planner`)."""
+        pl = self.planner(planner, rollouts=rollouts, hold_cost=hold_cost)
         dec = pl.decide(self.state(known), np.random.default_rng(seed))
         return self.translate(dec)
 
@@ -374,14 +378,16 @@ class Problem:
         return Plan(steps, uavs, dec.plan_time_s, dec)
 
     def simulate(self, planner: str | Planner = "sap-liap", *, seed: int = 0,
-                 rollouts: int = 1000, world: Mapping[RoadKey, bool] | None = None) -> MissionOutcome:
+                 rollouts: int = 1000, world: Mapping[RoadKey, bool] | None = None,
+                 hold_cost: float | None = None) -> MissionOutcome:
         """A whole mission of ``planner`` in the graph simulator.
 
         The hidden world is ``world`` (road -> blocked; roads not named are open) or, without it,
-        drawn from ``seed`` as ``cosim sim`` draws trial 0 (the same world for every planner).
+        drawn from ``seed`` as ``cosim sim`` draws trial 0 (the same world for every planner);
+        ``hold_cost``: as for :meth:`planner`.
         """
         w = self._world(world, seed)
-        pl = self.planner(planner, rollouts=rollouts, world=w)
+        pl = self.planner(planner, rollouts=rollouts, world=w, hold_cost=hold_cost)
         res = run_trial(self.graph, pl, w, self.team, self.uav_starts, np.random.default_rng(seed))
         truth: dict[RoadKey, bool] = {}
         for k in range(self.graph.n_pbps):

@@ -137,9 +137,11 @@ class Mission:
                 raise MissionError(f"{u.vid} is trapped: no road that is not known to be blocked "
                                    f"leads to its goal")
             if not route:  # the hold action: it stays until the next decision
-                if not any(t is not None and self.status[t] == UNKNOWN for t in dec.uav_targets):
-                    raise MissionError(f"{u.vid} was told to hold while no UAV flies to an "
-                                       f"unknown PBP (nothing would end the hold)")
+                if not any(t is not None and self.status[t] == UNKNOWN for t in dec.uav_targets) \
+                        and not any(r for v, r in zip(self.ugvs, dec.ugv_routes, strict=True)
+                                    if not v.done):
+                    raise MissionError(f"{u.vid} was told to hold while no other robot acts "
+                                       f"(nothing would end the hold)")
                 self.control.hold(u)
             else:
                 self.control.drive(u, pos, route, len(self.plan_times))
