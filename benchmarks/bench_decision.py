@@ -23,7 +23,7 @@ import numpy as np  # noqa: E402
 
 from sapcosim.networks.generators import generate  # noqa: E402
 from sapcosim.sap.graph import build_graph  # noqa: E402
-from sapcosim.sap.mcts import TEAM_MODES, MCTSConfig  # noqa: E402
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig  # noqa: E402
 from sapcosim.sap.registry import make_planner  # noqa: E402
 from sapcosim.sap.simulator import run_trial  # noqa: E402
 from sapcosim.sap.worlds import trial_world  # noqa: E402
@@ -40,11 +40,14 @@ def main() -> None:
     ap.add_argument("--uavs", type=int, default=1)
     ap.add_argument("--team-planning", choices=TEAM_MODES, default="decoupled",
                     help="several UGVs: one tree per UGV (decoupled) or the paper's joint tree")
-    ap.add_argument("--hold-cost", type=float, default=None,
-                    help="let UGVs hold for the next observation (MCTSConfig.hold_cost, m per s)")
+    ap.add_argument("--hold-cost", type=float, default=DEFAULT_HOLD_COST,
+                    help="metres per second a UGV holds for the next observation "
+                         "(MCTSConfig.hold_cost)")
+    ap.add_argument("--no-hold", action="store_true", help="UGVs never hold (the paper's model)")
     ap.add_argument("--no-settle", action="store_true",
                     help="run every rollout even once the decision is settled (MCTSConfig.settle)")
     args = ap.parse_args()
+    hold = None if args.no_hold else args.hold_cost
     with contextlib.suppress(AttributeError, OSError):
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     medians: dict[str, float] = {}
@@ -58,7 +61,7 @@ def main() -> None:
             pl = make_planner(name, g, scn.ugvs,
                               MCTSConfig(rollouts=args.rollouts, team=args.team_planning,
                                          settle=not args.no_settle,
-                                         hold_cost=args.hold_cost))
+                                         hold_cost=hold))
             uavs = scn.uavs if name != "ctp" else []
             for t in range(args.trials):
                 res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, t), scn.ugvs, uavs,
@@ -69,7 +72,7 @@ def main() -> None:
         medians[name] = float(np.median(x))
         print(f"{name:>10} on {args.env} ({args.ugvs} UGV, {args.uavs} UAV, {args.rollouts} rollouts, "
               f"{args.team_planning}{'' if not args.no_settle else ', no settle'}"
-              f"{'' if args.hold_cost is None else f', hold cost {args.hold_cost:g}'}): "
+              f"{', no hold' if hold is None else f', hold cost {hold:g}'}): "
               f"median {np.median(x):.3f} s, p90 {np.percentile(x, 90):.3f} s, "
               f"mean {x.mean():.3f} s, max {x.max():.3f} s over {x.size} decisions; "
               f"median AP {np.median(ap_times):.4f} s; wall {time.perf_counter() - t0:.1f} s")

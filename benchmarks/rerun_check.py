@@ -12,6 +12,7 @@ each run is single-threaded).
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -30,7 +31,12 @@ def main() -> None:
     args = ap.parse_args()
     old = {run_key(r): r for r in read_results(args.batch_dir / "results.csv")
            if int(r["seed"]) == args.seed and (not args.env or r["env"] in args.env)}
-    tasks = [t for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
+    # the folder's own hold cost (batch.json; none recorded: made before UGVs could hold), not
+    # today's default, which its copy of the config leaves unsaid
+    settings_file = args.batch_dir / "batch.json"
+    settings = json.loads(settings_file.read_text())["settings"] if settings_file.exists() else {}
+    tasks = [t | {"hold_cost": settings.get("hold_cost")}
+             for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
              if run_key(t) in old]
     t0 = time.perf_counter()
     differ, wall_old, wall_new = 0, 0.0, 0.0

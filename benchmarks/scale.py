@@ -44,7 +44,7 @@ from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.gnn.data import delaunay_graph
 from sapcosim.sap.graph import RoadGraph, build_graph
-from sapcosim.sap.mcts import TEAM_MODES, MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import NO_UAV, make_planner
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
@@ -101,19 +101,19 @@ def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int]) -> dict[str, Any]:
+def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool]) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
     (case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle,
-     iap_particles) = job
+     iap_particles, hold) = job
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
     uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
     world = trial_world(graph, team, 0, 0)
     t0 = time.perf_counter()
-    pl = make_planner(planner, graph, team, MCTSConfig(rollouts=rollouts, team=team_planning,
-                                                           settle=settle),
-                      world=world)
+    pl = make_planner(planner, graph, team, MCTSConfig(
+        rollouts=rollouts, team=team_planning, settle=settle,
+        hold_cost=DEFAULT_HOLD_COST if hold else None), world=world)
     if iap_particles and planner == "sap-iap":
         pl.iap_particles = iap_particles  # type: ignore[attr-defined]
     build_s = time.perf_counter() - t0
@@ -149,6 +149,8 @@ def main() -> None:
                     help="print each mission's N costliest functions (cProfile)")
     ap.add_argument("--team-planning", choices=TEAM_MODES, default="decoupled",
                     help="one search tree per UGV (decoupled) or the paper's joint tree")
+    ap.add_argument("--no-hold", action="store_true",
+                    help="UGVs never hold for an observation (MCTSConfig.hold_cost None)")
     ap.add_argument("--no-settle", action="store_true",
                     help="run every rollout even once the decision is settled (MCTSConfig.settle)")
     ap.add_argument("--iap-particles", type=int, default=0, metavar="N",
@@ -156,7 +158,7 @@ def main() -> None:
                          "(SAPPlanner.iap_particles; 0: 1000 fresh draws)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
-             args.team_planning, not args.no_settle, args.iap_particles)
+             args.team_planning, not args.no_settle, args.iap_particles, not args.no_hold)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",

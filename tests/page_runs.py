@@ -33,10 +33,10 @@ INJECTION = "</script><img src=x onerror=window.sapInjected=1><b>"
 def replay_run(out: Path) -> tuple[MissionResult, dict[str, Any]]:
     """A mission on the bundled river city with everything a page shows, run into the run folder
     ``out``: two UGVs (one finds a blocked PBP and turns back), a UAV that observes, turn-backs
-    to replan (38.5 s of SUMO time).  The team plans jointly (the paper's single tree), the
-    planning this mission was chosen under."""
+    to replan (38.5 s of SUMO time).  The team plans jointly (the paper's single tree) and never
+    holds (the paper's model), the planning this mission was chosen under."""
     spec = MissionSpec(str(bundled_net("bridges")), planner="sap-dap", ugvs=2, uavs=1, seed=2,
-                       rollouts=50, team_planning="joint", settle=False)
+                       rollouts=50, team_planning="joint", settle=False, hold_cost=None)
     return run_mission(spec, out)
 
 

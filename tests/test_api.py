@@ -34,7 +34,7 @@ def two_routes(graph: nx.Graph) -> nx.Graph:
 def test_the_readme_example_runs(capsys: pytest.CaptureFixture[str]) -> None:
     exec(compile(_example("api-example"), "README.md", "exec"), {})
     lines = capsys.readouterr().out.splitlines()
-    assert lines[0] == "UgvStep(nodes=['s'], observe=('s', 'g')) ('s', 'g')"
+    assert lines[0] == "UgvStep(nodes=[], observe=None) ('s', 'g')"  # it holds
     assert float(lines[2]) == pytest.approx(DETOUR)
 
 

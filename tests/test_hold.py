@@ -9,12 +9,14 @@ holding is worth it for a charge below about 1 m/s and not at 2 m/s.
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pytest
 
 from sapcosim.sap.actions import HOLD, check_route
 from sapcosim.sap.belief import initial_state
-from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import make_planner
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.status import at_node
@@ -51,7 +53,7 @@ def test_the_tree_holds_where_the_uav_is_about_to_see_the_road(hold_cost: float)
 
 
 @pytest.mark.parametrize("hold_cost", [None, 2.0])
-def test_no_hold_without_the_option_or_when_it_costs_more(hold_cost: float | None) -> None:
+def test_no_hold_in_the_papers_model_or_when_it_costs_more(hold_cost: float | None) -> None:
     route = _first_decision(hold_cost)
     assert route  # it drives
 
@@ -87,16 +89,21 @@ def test_batch_hold_cost_is_a_checked_setting(tmp_path) -> None:
     cfg_file = tmp_path / "b.toml"
     cfg_file.write_text(grid)
     cfg = load_config(cfg_file)
+    assert cfg.hold_cost == DEFAULT_HOLD_COST == fingerprint(cfg)["hold_cost"]
+    cfg_file.write_text("hold_cost = false\n" + grid)  # the paper's model: never hold
+    cfg = load_config(cfg_file)
     assert cfg.hold_cost is None and "hold_cost" not in fingerprint(cfg)
+    assert [t["hold_cost"] for t in expand(cfg, tmp_path / "out")] == [None]
     cfg_file.write_text("hold_cost = 0.5\n" + grid)
     cfg = load_config(cfg_file)
     assert cfg.hold_cost == 0.5 and fingerprint(cfg)["hold_cost"] == 0.5
     assert [t["hold_cost"] for t in expand(cfg, tmp_path / "out")] == [0.5]
-    for bad, words in (("hold_cost = -1\n", "hold_cost"), ('hold_cost = "yes"\n', "hold_cost")):
+    for bad, words in (("hold_cost = -1\n", "hold_cost"), ('hold_cost = "yes"\n', "hold_cost"),
+                       ("hold_cost = true\n", "or false")):
         cfg_file.write_text(bad + grid)
         with pytest.raises(ConfigError, match=words):
             load_config(cfg_file)
-    # a folder made without it never held: continuing it with holds is refused
+    # a folder made before holds never held: continuing it with holds is refused
     old = fingerprint(cfg)
     old.pop("hold_cost")
     assert _differences(old, dict(old, hold_cost=0.5)) == ["hold_cost (None -> 0.5)"]
@@ -210,3 +217,19 @@ def test_the_python_api_plans_and_simulates_with_holds() -> None:
     assert problem.plan("sap", hold_cost=0.5).ugvs[0] == UgvStep([], None)
     out = problem.simulate("sap-iap", hold_cost=0.5, world={("s", "g"): True})
     assert out.cost == pytest.approx(30.0) and out.mission_time_s == pytest.approx(30 + FLIGHT_S)
+
+
+def test_holding_is_the_default_and_no_hold_the_papers_model(tmp_path) -> None:
+    from sapcosim.cosim.cli import main
+
+    assert MCTSConfig().hold_cost == DEFAULT_HOLD_COST
+    assert _first_decision(DEFAULT_HOLD_COST) == []
+    scn_file = tmp_path / "two.json"
+    scn, _ = two_routes()
+    scn_file.write_text(json.dumps(scn.to_dict()))
+    for extra, held in (([], True), (["--no-hold"], False)):
+        out = tmp_path / f"r{len(extra)}.csv"
+        main(["sim", "--scenario", str(scn_file), "--planner", "sap-iap", "--trials", "3",
+              "--rollouts", "300", "--out", str(out), *extra])
+        config = json.loads(out.with_suffix(".config.json").read_text())
+        assert config["hold_cost"] == (DEFAULT_HOLD_COST if held else None)

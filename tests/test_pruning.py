@@ -165,11 +165,12 @@ def test_sap_iap_beats_exact_ctp_and_respects_clairvoyant_bound(data_dir, refere
 
 
 def test_planners_accept_a_position_expressed_from_the_pbp_side() -> None:
-    """The co-simulation may express a UGV between an unknown PBP and a vertex as (pbp, v, d)."""
+    """The co-simulation may express a UGV between an unknown PBP and a vertex as (pbp, v, d)
+    (UGVs that never hold: a route is asked for)."""
     scn, g = two_routes(0.5)
     pbp = g.n_vertices
     for name in ("ctp", "sap-iap", "sap-liap"):
-        pl = make_planner(name, g, scn.ugvs, MCTSConfig(rollouts=200))
+        pl = make_planner(name, g, scn.ugvs, MCTSConfig(rollouts=200, hold_cost=None))
         uavs = [] if name == "ctp" else [(0.0, 0.0)]
         st = TeamState(g.initial_status(), [(pbp, 0, 1.0)], [1], [False], uavs)
         route = pl.decide(st, np.random.default_rng(0)).ugv_routes[0]

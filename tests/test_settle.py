@@ -1,6 +1,7 @@
 """A search stops once its decision is settled (``MCTSConfig.settle``), and returns exactly the
 decision that the full budget of rollouts would have returned from the same random stream."""
 
+import itertools
 from typing import Any
 
 import numpy as np
@@ -12,16 +13,17 @@ from sapcosim.cosim.runner import MissionSpec, _rerun_command
 from sapcosim.networks.generators import generate
 from sapcosim.sap.belief import initial_state
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import SETTLE_EVERY, MCTSConfig, TeamMCTS, _Choice, _Node
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, SETTLE_EVERY, MCTSConfig, TeamMCTS, _Choice, _Node
 from sapcosim.sap.registry import make_planner
 from sapcosim.sap.scenario import scenario_from_dict
 
 
 def _decisions(planner: str, family: str, seed: int, ugvs: int, uavs: int, team: str,
-               settle: bool) -> tuple[list[object], list[int]]:
+               settle: bool, hold: bool = True) -> tuple[list[object], list[int]]:
     scn = generate(family, seed, ugvs, uavs)
     g = build_graph(scn)
-    cfg = MCTSConfig(rollouts=400, team=team, settle=settle)
+    cfg = MCTSConfig(rollouts=400, team=team, settle=settle,
+                     hold_cost=DEFAULT_HOLD_COST if hold else None)
     pl: Any = make_planner(planner, g, scn.ugvs, cfg)
     st = initial_state(g, scn.ugvs, scn.uavs if planner != "ctp" else [])
     dec = pl.decide(st, np.random.default_rng(seed))
@@ -38,10 +40,12 @@ def _decisions(planner: str, family: str, seed: int, ugvs: int, uavs: int, team:
     ("sap-iap", "bridges", 2, 1, "decoupled"),
 ])
 def test_a_settled_search_returns_the_full_searchs_decision(planner, family, ugvs, uavs, team):
+    """With UGVs that may hold (the default) and without (the paper's model; with holds the rule
+    fires less often on these small problems, where holding and driving are near ties)."""
     stopped_early = 0
-    for seed in range(4):
-        full, runs_full = _decisions(planner, family, seed, ugvs, uavs, team, settle=False)
-        early, runs = _decisions(planner, family, seed, ugvs, uavs, team, settle=True)
+    for seed, hold in itertools.product(range(4), (True, False)):
+        full, runs_full = _decisions(planner, family, seed, ugvs, uavs, team, False, hold)
+        early, runs = _decisions(planner, family, seed, ugvs, uavs, team, True, hold)
         if team == "decoupled" and ugvs > 1:
             # the trees search one after the other from one random stream: the first tree's route
             # is the full search's, the later trees draw from where an earlier one stopped (other

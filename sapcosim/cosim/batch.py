@@ -12,7 +12,7 @@ mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, 
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
-``settle``, ``hold_cost`` where set, and each environment's kind and content: the family name or
+``settle``, ``hold_cost`` where UGVs may hold, and each environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
 ``liap_weights_sha256``, checked where the folder recorded it); a

@@ -13,8 +13,9 @@ Config (TOML)::
     keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
     team_planning = "decoupled"  # or "joint": the paper's one tree over the team's joint actions
     settle = true                # false: every search runs all its rollouts (runs before 2026-12-15)
-    hold_cost = 0.25             # (optional) UGVs may hold for the next observation, each second
-                                 # held charged this many metres in the search (UGV at 1 m/s)
+    hold_cost = 0.25             # UGVs may hold for the next observation, each second held charged
+                                 # this many metres in the search (UGV at 1 m/s; the default);
+                                 # false: they never hold (the paper's model, runs before 2026-12-23)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -39,7 +40,7 @@ from sapcosim.networks.generators import ENVIRONMENTS
 from sapcosim.sap.documents import check_keys, read_document
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.folders import check_name
-from sapcosim.sap.mcts import TEAM_MODES
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES
 from sapcosim.sap.registry import NO_UAV, PLANNERS
 from sapcosim.sap.speeds import Speeds
 
@@ -86,7 +87,7 @@ class BatchConfig:
     settle: bool = True
     #: metres a search charges per second a UGV holds (:attr:`sap.mcts.MCTSConfig.hold_cost`;
     #: None: UGVs never hold)
-    hold_cost: float | None = None
+    hold_cost: float | None = DEFAULT_HOLD_COST
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -187,11 +188,14 @@ def load_config(path: str | Path) -> BatchConfig:
     settle = raw.get("settle", True)
     if not isinstance(settle, bool):
         raise ConfigError("config: 'settle' must be true or false")
-    hold = raw.get("hold_cost")
-    if hold is not None:
-        if isinstance(hold, bool) or not isinstance(hold, int | float) or not hold >= 0 \
-                or not math.isfinite(hold):
-            raise ConfigError("config: 'hold_cost' must be a number >= 0 (metres per second held)")
+    hold = raw.get("hold_cost", DEFAULT_HOLD_COST)
+    if hold is False:
+        hold = None  # UGVs never hold
+    elif isinstance(hold, bool) or not isinstance(hold, int | float) or not hold >= 0 \
+            or not math.isfinite(hold):
+        raise ConfigError("config: 'hold_cost' must be a number >= 0 (metres per second held) "
+                          "or false (UGVs never hold)")
+    else:
         hold = float(hold)
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
                        Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold)

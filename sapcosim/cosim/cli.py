@@ -48,7 +48,7 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import TEAM_MODES, MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import PLANNERS, make_planner
 from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
@@ -155,22 +155,27 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
               help="Stop a search once its decision is settled (no use of the remaining rollouts "
                    "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
                    "did.")
-@click.option("--hold-cost", type=click.FloatRange(min=0), default=None,
-help="Let a UGV hold where it is until the next observation, each second held "
+@click.option("--hold-cost", type=click.FloatRange(min=0), default=DEFAULT_HOLD_COST,
+              show_default=True,
+              help="A UGV may hold where it is until the next observation, each second held "
                    "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
                    "1 weighs a second held as a second driven); a mission's cost stays the metres "
-                   "driven.  Default: UGVs never hold (the paper's model).")
+                   "driven.")
+@click.option("--no-hold", is_flag=True,
+              help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
-            team_planning: str, settle: bool, hold_cost: float | None, out: str) -> None:
+            team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
+            out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
+    hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
-                     speeds=speeds, team=team_planning, settle=settle, hold_cost=hold_cost)
+                     speeds=speeds, team=team_planning, settle=settle, hold_cost=hold)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool))
@@ -180,7 +185,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     config = {"command": "sim", "scenario": scn.to_dict(), "planner": planner, "trials": trials,
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
-              "team_planning": team_planning, "settle": settle, "hold_cost": hold_cost,
+              "team_planning": team_planning, "settle": settle, "hold_cost": hold,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record
@@ -314,11 +319,14 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
               help="Stop a search once its decision is settled (no use of the remaining rollouts "
                    "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
                    "did.")
-@click.option("--hold-cost", type=click.FloatRange(min=0), default=None,
-              help="Let a UGV hold where it is until the next observation, each second held "
+@click.option("--hold-cost", type=click.FloatRange(min=0), default=DEFAULT_HOLD_COST,
+              show_default=True,
+              help="A UGV may hold where it is until the next observation, each second held "
                    "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
                    "1 weighs a second held as a second driven); a mission's cost stays the metres "
-                   "driven.  Default: UGVs never hold (the paper's model).")
+                   "driven.")
+@click.option("--no-hold", is_flag=True,
+              help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed / UGV maximum speed.")
 @click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
@@ -350,7 +358,7 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 def run_cmd(save_configuration: str | None, net: str | None, env: str | None, planner: str,
             ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
-            settle: bool, hold_cost: float | None, uav_speed_ratio: float, ugv_speed: float,
+            settle: bool, hold_cost: float, no_hold: bool, uav_speed_ratio: float, ugv_speed: float,
             step_length: float, background_vehicles: int, out: str | None, force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
@@ -383,7 +391,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg, hazard, team_planning, settle,
-                       hold_cost)
+                       None if no_hold else hold_cost)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

@@ -57,7 +57,7 @@ from sapcosim.networks.team import choose_team, parse_junctions
 from sapcosim.osm_import.importer import read_water, rehazard
 from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
-from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import make_planner
 from sapcosim.sap.scenario import check_solvable
 
@@ -88,7 +88,7 @@ class MissionSpec:
     settle: bool = True
     #: metres charged per second a UGV holds, at the planners' scale (UGV at 1 m/s;
     #: :attr:`sap.mcts.MCTSConfig.hold_cost`); None: UGVs never hold
-    hold_cost: float | None = None
+    hold_cost: float | None = DEFAULT_HOLD_COST
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -184,8 +184,7 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--background-vehicles", str(c.background_vehicles),
              "--team-planning", spec.team_planning,
              "--settle" if spec.settle else "--no-settle"]
-    if spec.hold_cost is not None:
-        parts += ["--hold-cost", str(spec.hold_cost)]
+    parts += ["--no-hold"] if spec.hold_cost is None else ["--hold-cost", str(spec.hold_cost)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:

@@ -28,7 +28,7 @@ from sapcosim.sap.belief import TeamState, initial_state
 from sapcosim.sap.decision import Decision, Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph, build_graph
-from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import make_planner
 from sapcosim.sap.scenario import Scenario, scenario_from_dict
 from sapcosim.sap.simulator import run_trial
@@ -331,10 +331,11 @@ class Problem:
 
     def planner(self, planner: str | Planner, *, rollouts: int = 1000,
                 world: NDArray[np.bool_] | None = None,
-                hold_cost: float | None = None) -> Planner:
+                hold_cost: float | None = DEFAULT_HOLD_COST) -> Planner:
         """A planner by name (``"sap-liap"``, ``"ctp"``, ... as ``cosim`` takes them) with
         ``rollouts`` per decision (``hold_cost``: UGVs may hold for the next observation, each
-        second held charged that many metres, :attr:`sap.mcts.MCTSConfig.hold_cost`), or
+        second held charged that many metres, :attr:`sap.mcts.MCTSConfig.hold_cost`; None: never),
+        or
         ``planner`` itself when it is an object with ``decide``."""
         if not isinstance(planner, str):
             if not callable(getattr(planner, "decide", None)):
@@ -353,7 +354,7 @@ class Problem:
 
     def plan(self, planner: str | Planner = "sap-liap", *, seed: int = 0, rollouts: int = 1000,
              known: Mapping[RoadKey, bool] | None = None,
-             hold_cost: float | None = None) -> Plan:
+             hold_cost: float | None = DEFAULT_HOLD_COST) -> Plan:
         """One decision of ``planner`` at the start of the mission (``known``: roads already seen,
         road -> blocked), seeded by ``seed`` (``hold_cost``: as for :meth:`planner`)."""
         pl = self.planner(planner, rollouts=rollouts, hold_cost=hold_cost)
@@ -379,7 +380,7 @@ class Problem:
 
     def simulate(self, planner: str | Planner = "sap-liap", *, seed: int = 0,
                  rollouts: int = 1000, world: Mapping[RoadKey, bool] | None = None,
-                 hold_cost: float | None = None) -> MissionOutcome:
+                 hold_cost: float | None = DEFAULT_HOLD_COST) -> MissionOutcome:
         """A whole mission of ``planner`` in the graph simulator.
 
         The hidden world is ``world`` (road -> blocked; roads not named are open) or, without it,

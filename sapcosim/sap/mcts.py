@@ -44,6 +44,13 @@ UCB_SCALES = ("value", "spread")
 #: the values of :attr:`MCTSConfig.team`
 TEAM_MODES = ("decoupled", "joint")
 
+#: metres a search charges per second a UGV holds (:attr:`MCTSConfig.hold_cost`), the default since
+#: 2026-12-23.  On the paper's grid (graph simulator, SAP-IAP, 20 seeds per cell) it lifts the
+#: share of the clairvoyant bound's saving from 80 / 67 / 80 / 73% to 90 / 86 / 95 / 94% (bridges 1 x
+#: 1, 2 x 1, random 1 x 1, 2 x 1) for 11-22% more mission time; 0.5 gets 84 / 80 / 89 / 82% for
+#: 0-6% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
+DEFAULT_HOLD_COST = 0.25
+
 #: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
 
@@ -77,10 +84,11 @@ class MCTSConfig:
             existed (2026-12-15).
         hold_cost: metres charged per second that a UGV holds in place (the hold action,
             :data:`sap.actions.HOLD`: stay until the next robot finishes, i.e. the next
-            observation); None, the paper's model and the default: UGVs never hold.  A held
-            second is not driven, so a mission's cost (metres driven) does not include it; the
-            charge keeps the search from trading unbounded time for distance (with the UGV's
-            speed, a second held weighs as much as a second driven).
+            observation), at the planners' scale (UGV at 1 m/s); default
+            :data:`DEFAULT_HOLD_COST`.  None is the paper's model, in which UGVs never hold (the
+            runs made before 2026-12-23).  A held second is not driven, so a mission's cost
+            (metres driven) does not include it; the charge keeps the search from trading
+            unbounded time for distance (1: a second held weighs as much as a second driven).
     """
 
     rollouts: int = 1000
@@ -92,7 +100,7 @@ class MCTSConfig:
     ucb_scale: str = "value"
     team: str = "decoupled"
     settle: bool = True
-    hold_cost: float | None = None
+    hold_cost: float | None = DEFAULT_HOLD_COST
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
