@@ -233,3 +233,29 @@ def test_holding_is_the_default_and_no_hold_the_papers_model(tmp_path) -> None:
               "--rollouts", "300", "--out", str(out), *extra])
         config = json.loads(out.with_suffix(".config.json").read_text())
         assert config["hold_cost"] == (DEFAULT_HOLD_COST if held else None)
+
+
+def test_without_a_uav_no_ugv_holds_not_even_for_a_teammate() -> None:
+    """Holds are for the scouts: CTP's joint tree over two UGVs never offers one."""
+    from sapcosim.networks.generators import generate
+    from sapcosim.sap.graph import build_graph
+    from sapcosim.sap.mcts import _Choice, _Transition
+
+    scn = generate("random", 0, 2, 1)
+    g = build_graph(scn)
+    pl = make_planner("ctp", g, scn.ugvs, MCTSConfig(rollouts=200, team="joint"))
+    pl.decide(initial_state(g, scn.ugvs, []), np.random.default_rng(0))
+    stack, seen = [pl.mcts.last_root], 0
+    while stack:
+        node = stack.pop()
+        choices = [node.first_choice] if node.first_choice is not None else []
+        while choices:
+            c = choices.pop()
+            seen += 1
+            assert HOLD not in c.actions
+            for child in c.children:
+                if isinstance(child, _Choice):
+                    choices.append(child)
+                elif isinstance(child, _Transition):
+                    stack.extend(child.children.values())
+    assert seen > 10

@@ -42,8 +42,8 @@ class UgvAction:
 
 
 #: Hold in place until some robot's action ends (the next observation).  Only offered where
-#: :attr:`sap.mcts.MCTSConfig.hold_cost` is set and another robot acts; as a decision's route it is
-#: the empty list.
+#: :attr:`sap.mcts.MCTSConfig.hold_cost` is set and a UAV flies; as a decision's route it is the
+#: empty list.
 HOLD = UgvAction((), 0.0)
 
 

@@ -84,7 +84,8 @@ class MCTSConfig:
             existed (2026-12-15).
         hold_cost: metres charged per second that a UGV holds in place (the hold action,
             :data:`sap.actions.HOLD`: stay until the next robot finishes, i.e. the next
-            observation), at the planners' scale (UGV at 1 m/s); default
+            observation), offered only where a UAV flies in the joint action (CTP's UGVs never
+            hold), at the planners' scale (UGV at 1 m/s); default
             :data:`DEFAULT_HOLD_COST`.  None is the paper's model, in which UGVs never hold (the
             runs made before 2026-12-23).  A held second is not driven, so a mission's cost
             (metres driven) does not include it; the charge keeps the search from trading
@@ -295,9 +296,10 @@ class TeamMCTS:
         st = node.state
         if kind == "ugv":
             acts: list[Action] = list(self._ugv_actions(node, idx))
-            if acts and self.cfg.hold_cost is not None and self._hold_time(node, robots, prefix) \
-                    < math.inf:
-                acts.append(HOLD)
+            if acts and self.cfg.hold_cost is not None and any(
+                    k == "uav" and isinstance(a, int) for (k, _), a in zip(robots, prefix,
+                                                                        strict=False)):
+                acts.append(HOLD)  # it may hold for a scout's observation
             return acts or [None]
         assert self.drone_candidates is not None
         taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
@@ -307,7 +309,7 @@ class TeamMCTS:
 
     def _hold_time(self, node: _Node, robots: list[tuple[str, int]], prefix: list[Action]) -> float:
         """Seconds until the first of the robots that chose before (``prefix``) finishes its action:
-        how long a UGV choosing now would hold (inf: none of them acts, so it may not hold)."""
+        how long a UGV choosing now would hold (a UAV flies among them, or it may not hold)."""
         st = node.state
         sp = self.cfg.speeds
         g = self.graph
