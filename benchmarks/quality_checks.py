@@ -51,20 +51,28 @@ def share_checks(shares: pd.DataFrame) -> list[str]:
     """The lines of the share targets (floors, SAP-LIAP against SAP-IAP, the order)."""
     wide = shares.pivot_table(index=["env", "ugvs", "uavs"], columns="planner",
                               values="share_pct")
-    cells = [c for c in wide.index if all(p in wide.columns and pd.notna(wide.loc[c, p])
-                                          for p in SCOUTS)]
+
+    def cells(*planners: str) -> list[tuple[str, int, int]]:
+        """The cells in which every one of ``planners`` has a share (a folder may hold only some
+        of the planners: each check counts the cells it can judge)."""
+        return [c for c in wide.index if all(p in wide.columns and pd.notna(wide.loc[c, p])
+                                             for p in planners)]
+
     out = []
     for planner in ("sap-iap", "sap-liap"):
-        fails = [f"{_label(*c)} ({wide.loc[c, planner]:.0f})" for c in cells
+        judged = cells(planner)
+        fails = [f"{_label(*c)} ({wide.loc[c, planner]:.0f})" for c in judged
                  if wide.loc[c, planner] < FLOORS.get(int(c[1]), 80.0)]
-        out.append(_line(f"{planner} at its floor (85% 1 UGV, 80% 2-3 UGVs)", fails, len(cells)))
+        out.append(_line(f"{planner} at its floor (85% 1 UGV, 80% 2-3 UGVs)", fails, len(judged)))
+    judged = cells("sap-liap", "sap-iap")
     fails = [f"{_label(*c)} ({wide.loc[c, 'sap-liap']:.0f} vs {wide.loc[c, 'sap-iap']:.0f})"
-             for c in cells if wide.loc[c, "sap-liap"] < wide.loc[c, "sap-iap"] - LIAP_SLACK]
-    out.append(_line(f"sap-liap within {LIAP_SLACK:.0f} points of sap-iap", fails, len(cells)))
+             for c in judged if wide.loc[c, "sap-liap"] < wide.loc[c, "sap-iap"] - LIAP_SLACK]
+    out.append(_line(f"sap-liap within {LIAP_SLACK:.0f} points of sap-iap", fails, len(judged)))
     for hi, lo in (("sap-iap", "sap-dap"), ("sap-dap", "sap")):
-        fails = [f"{_label(*c)} ({wide.loc[c, hi]:.0f} vs {wide.loc[c, lo]:.0f})" for c in cells
+        judged = cells(hi, lo)
+        fails = [f"{_label(*c)} ({wide.loc[c, hi]:.0f} vs {wide.loc[c, lo]:.0f})" for c in judged
                  if not wide.loc[c, hi] > wide.loc[c, lo]]
-        out.append(_line(f"{hi} > {lo}", fails, len(cells)))
+        out.append(_line(f"{hi} > {lo}", fails, len(judged)))
     return out
 
 

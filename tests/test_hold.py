@@ -240,10 +240,11 @@ def test_without_a_uav_no_ugv_holds_not_even_for_a_teammate() -> None:
     from sapcosim.networks.generators import generate
     from sapcosim.sap.graph import build_graph
     from sapcosim.sap.mcts import _Choice, _Transition
+    from sapcosim.sap.planners import CTPPlanner
 
     scn = generate("random", 0, 2, 1)
     g = build_graph(scn)
-    pl = make_planner("ctp", g, scn.ugvs, MCTSConfig(rollouts=200, team="joint"))
+    pl = CTPPlanner(g, MCTSConfig(rollouts=200, team="joint"))
     pl.decide(initial_state(g, scn.ugvs, []), np.random.default_rng(0))
     stack, seen = [pl.mcts.last_root], 0
     while stack:
