@@ -1,6 +1,6 @@
 """UGVs that hold against UGVs that never hold: two batch folders of one grid, cell by cell.
 
-    python benchmarks/hold_compare.py [--hold runs/table1_hold] [--base reports/table1]
+    python benchmarks/hold_compare.py [--hold reports/table1_hold] [--base reports/table1]
                                       [--planners sap-iap,sap-liap]
 
 Both folders hold the same grid (seed ``s`` is the same world and team in both); ``--hold`` was
@@ -42,7 +42,7 @@ def _fmt(share: tuple[float, float, float]) -> str:
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--hold", type=Path, default=ROOT / "runs" / "table1_hold")
+    ap.add_argument("--hold", type=Path, default=ROOT / "reports" / "table1_hold")
     ap.add_argument("--base", type=Path, default=ROOT / "reports" / "table1")
     ap.add_argument("--planners", default="sap-iap,sap-liap")
     args = ap.parse_args()
