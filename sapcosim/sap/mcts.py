@@ -47,8 +47,8 @@ TEAM_MODES = ("decoupled", "joint")
 #: metres a search charges per second a UGV holds (:attr:`MCTSConfig.hold_cost`), the default since
 #: 2026-12-23.  On the paper's grid (graph simulator, SAP-IAP, 20 seeds per cell) it lifts the
 #: share of the clairvoyant bound's saving from 80 / 67 / 80 / 73% to 90 / 86 / 95 / 94% (bridges 1 x
-#: 1, 2 x 1, random 1 x 1, 2 x 1) for 11-22% more mission time; 0.5 gets 84 / 80 / 89 / 82% for
-#: 0-6% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
+#: 1, 2 x 1, random 1 x 1, 2 x 1) for 8-22% more mission time; 0.5 gets 84 / 80 / 89 / 82% for
+#: 0-7% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
 DEFAULT_HOLD_COST = 0.25
 
 #: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
