@@ -111,6 +111,11 @@ class UgvControl(SumoUgvs):
         there.  A reversal or a turn the junction does not offer is given up where the UGV
         stands (the next decision starts from there); a move SUMO carries out in the next step
         lands first.  A ``hold`` event marks where a hold begins."""
+        if u.inserted and u.vid not in self.traci.vehicle.getIDList():
+            # added but still waiting for SUMO to insert it: taken back, it stays at its start
+            with contextlib.suppress(self.traci.TraCIException):
+                self.traci.vehicle.remove(u.vid)
+            u.inserted = False
         if not u.held:
             x, y = (self.router.xy(u.start) if not u.inserted
                     else self.traci.vehicle.getPosition(u.vid))
