@@ -68,6 +68,7 @@ class RoadGraph:
     _entered: list[list[tuple[int, int]]] = field(default_factory=list, repr=False)
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
     _arcs: set[tuple[int, int]] = field(default_factory=set, repr=False)
+    _points: list[tuple[float, float]] = field(default_factory=list, repr=False, compare=False)
 
     @property
     def n(self) -> int:
@@ -100,7 +101,16 @@ class RoadGraph:
         """``pbps`` and the other PBPs of their groups, sorted (``pbps`` sorted if no groups)."""
         if not self.grouped:
             return sorted(pbps)
+        if len(pbps) == 1:  # the common case in a search: one PBP observed
+            return list(self._mates[self.pbp_group[pbps[0]]])
         return sorted({m for k in pbps for m in self._mates[self.pbp_group[k]]})
+
+    def points(self) -> list[tuple[float, float]]:
+        """:attr:`xy` as a list of ``(x, y)`` floats (metres), read where scalars are read one at a
+        time; made on first use, so :attr:`xy` must not change after a planner has used it."""
+        if len(self._points) != len(self.xy):
+            self._points = [(float(x), float(y)) for x, y in self.xy.tolist()]
+        return self._points
 
     def entries(self, k: int) -> list[int]:
         """The road ends from which a UGV may drive onto PBP ``k`` (``u`` only on a one-way road)."""

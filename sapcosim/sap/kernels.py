@@ -184,17 +184,18 @@ def prior_means(dist: NDArray[np.float64], rows: NDArray[np.intp], targets: NDAr
     n_a = targets.shape[0]
     n_r = rows.shape[0]
     out = np.empty(n_a)
-    buf = np.empty(n_r)
-    for a in range(n_a):
-        t = targets[a]
-        p = scout_pbp[a]
-        for r in range(n_r):
-            w = rows[r]
-            v = scout_back[a] + dist[w, scout_via[a]] if p >= 0 and blocked[w, p] else dist[w, t]
+    buf = np.empty((n_a, n_r))
+    for r in range(n_r):  # a particle's row of distances at a time: all actions read it
+        w = rows[r]
+        for a in range(n_a):
+            p = scout_pbp[a]
+            v = scout_back[a] + dist[w, scout_via[a]] if p >= 0 and blocked[w, p] else \
+                dist[w, targets[a]]
             if not np.isfinite(v):
                 v = penalty
-            buf[r] = v
-        out[a] = _pairwise_sum(buf, 0, n_r) / n_r
+            buf[a, r] = v
+    for a in range(n_a):
+        out[a] = _pairwise_sum(buf[a], 0, n_r) / n_r
     return out
 
 

@@ -164,7 +164,7 @@ class _Node:
     """A belief node: the team state after a history, and the particles consistent with it."""
 
     __slots__ = ("_leaf", "first_choice", "leaf_terms", "robots", "rows", "state", "terminal",
-                 "terminal_cost", "ugv_acts", "visits")
+                 "terminal_cost", "ugv_acts", "ugv_priors", "visits")
 
     def __init__(self, state: TeamState, rows: NDArray[np.intp]) -> None:
         self.state = state
@@ -178,6 +178,9 @@ class _Node:
         #: the leaf value's term of each UGV (metres; 0 for arrived UGVs), set with ``_leaf``
         self.leaf_terms: list[float] = []
         self.ugv_acts: dict[int, list[UgvAction]] = {}
+        #: UGV index -> the hindsight prior of its macro-actions (:meth:`TeamMCTS._ugv_prior`),
+        #: computed once per node: every UAV prefix of the node's joint actions reads it
+        self.ugv_priors: dict[int, list[float]] = {}
         #: the robots that choose at this node, in order (:meth:`TeamMCTS._robots`), once asked
         self.robots: list[tuple[str, int]] | None = None
 
@@ -317,7 +320,7 @@ class TeamMCTS:
         for (kind, idx), a in zip(robots, prefix, strict=False):
             if kind == "uav" and isinstance(a, int):
                 x, y = st.uav_xy[idx]
-                tx, ty = g.xy[g.n_vertices + a]
+                tx, ty = g.points()[g.n_vertices + a]
                 best = min(best, math.hypot(tx - x, ty - y) / sp.uav_mps)
             elif isinstance(a, UgvAction) and not a.holds:
                 best = min(best, a.length / sp.ugv_mps)
@@ -329,7 +332,11 @@ class TeamMCTS:
         kind, idx = robots[level]
         prior = None
         if kind == "ugv" and self.cfg.prior_visits > 0 and acts[0] is not None:
-            prior = self._ugv_prior(node, idx, self._ugv_actions(node, idx))
+            base = node.ugv_priors.get(idx)
+            if base is None:
+                base = node.ugv_priors[idx] = self._ugv_prior(node, idx,
+                                                              self._ugv_actions(node, idx))
+            prior = list(base)
             if acts[-1] is HOLD:  # hold: its charge, then the node's hindsight cost-to-go
                 assert self.cfg.hold_cost is not None
                 prior.append(self.cfg.hold_cost * self._hold_time(node, robots, prefix)
@@ -338,21 +345,37 @@ class TeamMCTS:
 
     def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
         """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
-        st = node.state
         rows = node.rows
         if not rows.size:
             return [0.0] * len(acts)
-        g = self.graph
-        nv = g.n_vertices
         dist = self.pool.dist[self.pool.goal_index[i]]
         others = self._leaf(node) - node.leaf_terms[i]
+        args = self._prior_args.get(id(acts))
+        if args is None:  # the action lists recur across the tree (:meth:`_ugv_actions`)
+            args = self._prior_args[id(acts)] = self._prior_inputs(node.state, i, acts)
+        lengths, targets, scout_pbp, scout_via, scout_back = args
+        means = prior_means(dist, rows, targets, scout_pbp, scout_via, scout_back,
+                            self.pool.blocked, float(self.pool.penalty))
+        out: list[float] = (lengths + means + others).tolist()
+        return out
+
+    def _prior_inputs(self, st: TeamState, i: int, acts: list[UgvAction]) -> tuple[
+            NDArray[np.float64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64],
+            NDArray[np.float64]]:
+        """The arrays :func:`prior_means` reads for UGV ``i``'s actions ``acts`` in ``st``: each
+        action's length and target, and where the target is an unknown PBP, the PBP, the vertex
+        the UGV turns back to and the way back (metres)."""
+        g = self.graph
+        nv = g.n_vertices
         n_a = len(acts)
+        lengths = np.empty(n_a)
         targets = np.empty(n_a, dtype=np.int64)
         scout_pbp = np.full(n_a, -1, dtype=np.int64)
         scout_via = np.zeros(n_a, dtype=np.int64)
         scout_back = np.zeros(n_a)
         for col, act in enumerate(acts):
             t = act.target
+            lengths[col] = act.length
             targets[col] = t
             if pbp_has(nv, st.status, t, UNKNOWN):
                 if len(act.route) >= 2:
@@ -363,9 +386,7 @@ class TeamMCTS:
                 scout_pbp[col] = t - nv
                 scout_via[col] = via
                 scout_back[col] = g.length(via, t)
-        means = prior_means(dist, rows, targets, scout_pbp, scout_via, scout_back,
-                            self.pool.blocked, float(self.pool.penalty)).tolist()
-        return [act.length + mean + others for act, mean in zip(acts, means, strict=True)]
+        return lengths, targets, scout_pbp, scout_via, scout_back
 
     def _transition(self, node: _Node, robots: list[tuple[str, int]],
                     chosen: list[Action]) -> _Transition:
@@ -626,6 +647,10 @@ class TeamMCTS:
         cfg = self.cfg
         self.rng = rng
         self._macro_memo: dict[tuple[UgvPos, bytes, int], list[UgvAction]] = {}
+        #: id of an action list of ``_macro_memo`` -> its :meth:`_prior_inputs`
+        self._prior_args: dict[int, tuple[NDArray[np.float64], NDArray[np.int64],
+                                          NDArray[np.int64], NDArray[np.int64],
+                                          NDArray[np.float64]]] = {}
         if getattr(self, "_prepared", None) is not state:
             self.pool = self._draw_pool(state, rng)
         self._prepared = None

@@ -136,7 +136,7 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
         rem_ugv.append(r)
         times.append(r / ugv_speed)
     rem_uav: list[float] = []
-    pxy = graph.xy
+    pxy = graph.points()
     nv = graph.n_vertices
     for (x, y), tgt in zip(uav_xy, uav_targets, strict=True):
         if tgt is None:
@@ -176,7 +176,7 @@ def joint_step(graph: RoadGraph, status: NDArray[np.int8], ugv_pos: list[UgvPos]
             continue
         tx, ty = pxy[nv + tgt]
         if r / uav_speed <= dt + EPS:
-            new_uav.append((float(tx), float(ty)))
+            new_uav.append((tx, ty))
             arrived.append(tgt)
             if status[tgt] == UNKNOWN:
                 reveal.add(tgt)
