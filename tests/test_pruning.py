@@ -105,7 +105,7 @@ def test_fig4_transition_uav_observation_interrupts_and_branches():
     dec = root.first_choice
     assert dec.actions == [b2]
     tr = next(c for c in dec.children[0].children if c is not None)
-    probs = {obs: p for obs, p, _ in tr.outcomes}
+    probs = dict(tr.outcomes)
     assert set(probs) == {(True,), (False,)}
     blocked_share = m.pool.blocked[:, b2].mean()
     assert probs[(True,)] == pytest.approx(blocked_share)

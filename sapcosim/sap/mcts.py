@@ -4,7 +4,8 @@ The tree alternates belief nodes and joint actions.  A joint action is chosen ro
 the tree (UAVs first, as zero-cost choices, then UGVs), which keeps the policy space of the full
 outer product while letting UCB share statistics between joint actions with the same prefix.  After
 the last robot, the transition runs to the first finisher (:func:`sap.transition.joint_step`); the
-PBPs it reveals branch the tree by their status in the simulation's particle world.
+PBPs it reveals branch the tree by their status among the node's particles, and a rollout follows
+each observation as often as its share of the particles (a low-discrepancy chance node).
 
 Particles are the worlds of a :class:`sap.worlds.WorldPool` drawn from the root belief.  A belief
 node keeps the mask of particles consistent with its observations; its leaf value is the mean
@@ -223,8 +224,8 @@ class _Transition:
         self.uav_xy = uav_xy
         self.reveal = reveal
         self.children: dict[tuple[bool, ...], _Node] = {}
-        #: observation outcomes among the node's particles: (obs, probability, particle indices)
-        self.outcomes: list[tuple[tuple[bool, ...], float, NDArray[np.intp]]] = []
+        #: observation outcomes among the node's particles: (obs, probability)
+        self.outcomes: list[tuple[tuple[bool, ...], float]] = []
         #: each outcome's particles in increasing order (the rows of its child node)
         self.outcome_rows: list[NDArray[np.intp]] = []
         self.counts: list[int] = []
@@ -412,8 +413,8 @@ class TeamMCTS:
 
     def _split(self, tr: _Transition, rows: NDArray[np.intp]) -> None:
         """Fill ``tr.outcomes``: the observation patterns of ``tr.reveal`` among the particles
-        ``rows``, in lexicographic order (False before True), each with its probability and its
-        particles (shuffled; in increasing order in ``tr.outcome_rows``).  The PBPs of one
+        ``rows``, in lexicographic order (False before True), each with its probability, and
+        ``tr.outcome_rows``: each pattern's particles in increasing order.  The PBPs of one
         hazard group share their status in every particle, so a pattern is read from each
         group's first revealed PBP."""
         blocked = self.pool.blocked
@@ -448,11 +449,10 @@ class TeamMCTS:
             parts = [(code, rows[codes == code]) for code in present]
         size = rows.size
         for code, members in parts:
-            shuffled = members.copy()
-            self.rng.shuffle(shuffled)
-            bits = tuple(bool((code >> b) & 1) for b in range(r - 1, -1, -1))
+            bits = (code == 1,) if r == 1 else tuple(bool((code >> b) & 1)
+                                                      for b in range(r - 1, -1, -1))
             obs = bits if spread is None else tuple(bits[c] for c in spread)
-            tr.outcomes.append((obs, members.size / size, shuffled))
+            tr.outcomes.append((obs, members.size / size))
             tr.outcome_rows.append(members)
         tr.counts = [0] * len(tr.outcomes)
 
@@ -511,7 +511,7 @@ class TeamMCTS:
         return float(total.std())
 
     # -- search -------------------------------------------------------------------------------
-    def _simulate(self, node: _Node, world: int, depth: int) -> float:
+    def _simulate(self, node: _Node, depth: int) -> float:
         if node.terminal:
             node.visits += 1
             return node.terminal_cost
@@ -562,10 +562,8 @@ class TeamMCTS:
                 break
             dec = child
         tr = child
-        blocked = self.pool.blocked
         if tr.outcomes:
-            # low-discrepancy chance node: follow the outcome furthest below its probability,
-            # with a particle of that outcome
+            # low-discrepancy chance node: follow the outcome furthest below its probability
             counts = tr.counts
             outcomes = tr.outcomes
             total = sum(counts) + 1
@@ -575,17 +573,17 @@ class TeamMCTS:
                 gap = outcomes[o][1] * total - counts[o]
                 if gap > lead:
                     lead, j = gap, o
-            obs, _, members = outcomes[j]
-            world = int(members[counts[j] % members.size])
+            obs = outcomes[j][0]
             counts[j] += 1
-        else:
-            obs = tuple(bool(blocked[world, k]) for k in tr.reveal)
+        else:  # nothing observed (every node has particles, so a reveal has outcomes)
+            assert not tr.reveal
+            obs = ()
         nxt = tr.children.get(obs)
         if nxt is None:
             nxt = self._child(node, tr, obs, tr.outcome_rows[j] if tr.outcomes else node.rows)
             tr.children[obs] = nxt
             self.n_nodes += 1
-        cost = tr.cost + self._simulate(nxt, world, depth + 1)
+        cost = tr.cost + self._simulate(nxt, depth + 1)
         for d, i in trail:
             d.visits += 1
             d.n[i] += 1
@@ -666,7 +664,7 @@ class TeamMCTS:
                     and self._settled(root, cfg.rollouts - sim, shared)):
                 self.rollouts_run = sim
                 break
-            self._simulate(root, sim % self.pool.size, 0)
+            self._simulate(root, 0)
         robots = self._robots(state)
         ugv_t: list[list[int] | None] = [None] * len(state.ugv_pos)
         uav_t: list[int | None] = [None] * len(state.uav_xy)
