@@ -7,7 +7,14 @@ import pytest
 
 from sapcosim.networks.generators import generate
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.kernels import numpy_mean, position_cost_mean, prior_means, split_rows
+from sapcosim.sap.kernels import (
+    numpy_mean,
+    position_cost_mean,
+    prior_means,
+    road_dijkstra,
+    road_removal_distances,
+    split_rows,
+)
 from sapcosim.sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
 from sapcosim.sap.scenario import scenario_from_dict
 from sapcosim.sap.status import at_node
@@ -202,3 +209,25 @@ def test_split_rows_is_the_two_masks() -> None:
             assert opened.dtype == rows.dtype and closed.dtype == rows.dtype
             assert np.array_equal(opened, rows[~col])
             assert np.array_equal(closed, rows[col])
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_road_removal_distances_equal_a_search_without_the_road(seed: int) -> None:
+    # random roads with parallel pairs, some one-way and some dropped: each removal's distance
+    # is road_dijkstra's at the target with that road left out, bit for bit
+    rng = np.random.default_rng(seed)
+    n, m = 40, 120
+    u = rng.integers(0, n, m).astype(np.int64)
+    v = rng.integers(0, n, m).astype(np.int64)
+    u[m - 10:], v[m - 10:] = u[:10], v[:10]  # parallel roads
+    w = rng.random(m) * 100 + 1e-9
+    keep = rng.random(m) > 0.1
+    two_way = rng.random(m) > 0.3
+    removed = np.arange(m, dtype=np.int64)
+    got = road_removal_distances(n, u, v, w, keep, two_way, 0, n - 1, removed)
+    for e in range(m):
+        keep_e = keep.copy()
+        keep_e[e] = False
+        want = road_dijkstra(n, u, v, w, keep_e, two_way, 0, False)[n - 1]
+        assert got[e] == want or (np.isinf(got[e]) and np.isinf(want))
+    assert np.isfinite(got).any()

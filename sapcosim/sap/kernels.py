@@ -442,6 +442,67 @@ def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray
 
 
 @njit(cache=True)
+def road_removal_distances(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
+                           w: NDArray[np.float64], keep: NDArray[np.bool_],
+                           two_way: NDArray[np.bool_], source: int, target: int,
+                           removed: NDArray[np.int64]) -> NDArray[np.float64]:
+    """``(R,)`` the shortest distance from ``source`` to ``target`` over the roads ``keep``
+    without road ``removed[i]``, for each ``i`` (``inf``: unreachable): the value
+    :func:`road_dijkstra` gives at ``target`` with that road dropped from ``keep``, bit for bit
+    (the same adjacency order and heap, each search stopping once ``target`` is settled)."""
+    deg = np.zeros(n + 1, dtype=np.int64)
+    for e in range(u.size):
+        if keep[e]:
+            deg[u[e] + 1] += 1
+            if two_way[e]:
+                deg[v[e] + 1] += 1
+    for i in range(n):
+        deg[i + 1] += deg[i]
+    fill = deg[:-1].copy()
+    nbr = np.empty(deg[n], dtype=np.int64)
+    cost = np.empty(deg[n], dtype=np.float64)
+    road = np.empty(deg[n], dtype=np.int64)
+    for e in range(u.size):
+        if keep[e]:
+            a, b = u[e], v[e]
+            nbr[fill[a]] = b
+            cost[fill[a]] = w[e]
+            road[fill[a]] = e
+            fill[a] += 1
+            if two_way[e]:
+                nbr[fill[b]] = a
+                cost[fill[b]] = w[e]
+                road[fill[b]] = e
+                fill[b] += 1
+    out = np.full(removed.size, INF)
+    dist = np.empty(n)
+    done = np.empty(n, dtype=np.bool_)
+    for i in range(removed.size):
+        skip = removed[i]
+        dist[:] = INF
+        done[:] = False
+        dist[source] = 0.0
+        heap = [(0.0, source)]
+        while heap:
+            d, x = heapq.heappop(heap)
+            if done[x]:
+                continue
+            if x == target:
+                out[i] = d
+                break
+            done[x] = True
+            for j in range(deg[x], deg[x + 1]):
+                if road[j] == skip:
+                    continue
+                y = nbr[j]
+                c = d + cost[j]
+                if c < dist[y]:
+                    dist[y] = c
+                    heapq.heappush(heap, (c, y))
+    return out
+
+
+@njit(cache=True)
 def road_dijkstra_worlds(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
                          w: NDArray[np.float64], keep: NDArray[np.bool_],
                          two_way: NDArray[np.bool_], source: int,

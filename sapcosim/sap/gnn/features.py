@@ -56,7 +56,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from sapcosim.sap.kernels import road_bridges, road_dijkstra, road_dijkstra_worlds
+from sapcosim.sap.kernels import (
+    road_bridges,
+    road_dijkstra,
+    road_dijkstra_worlds,
+    road_removal_distances,
+)
 
 #: Cap of every distance feature, in units of the optimistic start-goal distance.
 CAP = 4.0
@@ -123,13 +128,15 @@ def _removal_deltas(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArr
     tight = np.isclose(ds[u] + w + dg[v], d)
     back = np.isclose(ds[v] + w + dg[u], d)
     tight = keep & (tight | (back if oneway is None else back & ~oneway))
-    for e in np.flatnonzero(tight):
-        keep_e = keep.copy()
-        keep_e[e] = False
-        alt = _dist(n, u, v, w, keep_e, [start], oneway)[0, goal]
-        out[e] = min(alt, cap) - d
-        if cut is not None and not np.isfinite(alt):
-            cut[e] = True
+    roads = np.flatnonzero(tight).astype(np.int64)
+    if roads.size:  # one search per road on the route, each without that road
+        wk = np.maximum(w, 1e-9)
+        two_way = np.ones(u.size, dtype=bool) if oneway is None or not oneway[keep].any() \
+            else ~oneway
+        alt = road_removal_distances(n, u, v, wk, keep, two_way, start, goal, roads)
+        out[roads] = np.minimum(alt, cap) - d
+        if cut is not None:
+            cut[roads[~np.isfinite(alt)]] = True
     return np.maximum(out, 0.0)
 
 
