@@ -10,14 +10,14 @@ shortest known-open route. Any other target is a prefix of one of these routes. 
 from __future__ import annotations
 
 import itertools
-import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.paths import dijkstra, path_to
+from sapcosim.sap.paths import explore, path_to
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
 
 
@@ -67,9 +67,8 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
     if not sources:
         return acts
     closed = status != OPEN
-    reached: list[int] = []
-    dist, prev = dijkstra(graph, sources, closed, settled=reached)
-    if math.isfinite(dist[goal]):
+    dist, prev, reached = explore(graph, sources, closed)
+    if goal in dist:
         acts.append(UgvAction(tuple(path_to(prev, sources, goal)), dist[goal]))
     on_road = {act.route[0] for act in acts if len(act.route) == 1}  # PBPs on its own road
     routes: dict[int, tuple[int, ...]] = {s: (s,) for s in sources if prev[s] < 0}
@@ -88,7 +87,8 @@ def ugv_macro_actions(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8],
     return acts
 
 
-def _route(prev: list[int], routes: dict[int, tuple[int, ...]], w: int) -> tuple[int, ...]:
+def _route(prev: Mapping[int, int], routes: dict[int, tuple[int, ...]],
+           w: int) -> tuple[int, ...]:
     """:func:`~sap.paths.path_to` ``w`` (``w`` reached), sharing the prefixes already built in
     ``routes`` (which holds the sources' own one-vertex routes)."""
     chain = []

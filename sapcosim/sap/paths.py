@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import heapq
 import math
+from collections.abc import Mapping, Sequence
 from typing import TypedDict
 
 import numpy as np
@@ -90,7 +91,43 @@ def dijkstra(graph: RoadGraph, sources: dict[int, float], blocked: NDArray[np.bo
     return dist, prev
 
 
-def path_to(prev: list[int], sources: dict[int, float], target: int) -> list[int]:
+def explore(graph: RoadGraph, sources: dict[int, float],
+            blocked: NDArray[np.bool_]) -> tuple[dict[int, float], dict[int, int], list[int]]:
+    """:func:`dijkstra` without a target, kept sparse for searches that reach a small part of a
+    large graph (a UGV's region bounded by unknown PBPs): ``(dist, prev, settled)`` with ``dist``
+    and ``prev`` only for the vertices reached (``prev`` -1 at the sources) and the vertices in
+    the order settled; the same values and order as :func:`dijkstra`."""
+    n = graph.n_vertices
+    dist: dict[int, float] = {}
+    prev: dict[int, int] = {}
+    heap: list[tuple[float, int]] = []
+    for s, d0 in sources.items():
+        if d0 < dist.get(s, INF):
+            dist[s] = d0
+            prev[s] = -1
+            heap.append((d0, s))
+    heapq.heapify(heap)
+    adj = graph.adj
+    mask: list[bool] = blocked.tolist()
+    settled: list[int] = []
+    while heap:
+        d, x = heapq.heappop(heap)
+        if d > dist[x]:
+            continue
+        settled.append(x)
+        if x >= n and mask[x - n]:
+            continue  # a blocked PBP can be reached but not passed
+        for y, length in adj[x]:
+            nd = d + length
+            if nd < dist.get(y, INF) and not (y >= n and mask[y - n]):
+                dist[y] = nd
+                prev[y] = x
+                heapq.heappush(heap, (nd, y))
+    return dist, prev, settled
+
+
+def path_to(prev: Sequence[int] | Mapping[int, int], sources: dict[int, float],
+            target: int) -> list[int]:
     """Vertex sequence from a source of :func:`dijkstra` to ``target`` (empty if unreachable)."""
     path = [target]
     while prev[path[-1]] >= 0:
