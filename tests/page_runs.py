@@ -33,9 +33,10 @@ INJECTION = "</script><img src=x onerror=window.sapInjected=1><b>"
 def replay_run(out: Path) -> tuple[MissionResult, dict[str, Any]]:
     """A mission on the bundled river city with everything a page shows, run into the run folder
     ``out``: two UGVs (one finds a blocked PBP and turns back), a UAV that observes, turn-backs
-    to replan (38.5 s of SUMO time).  The team plans jointly (the paper's single tree) and never
-    holds (the paper's model), the planning this mission was chosen under."""
-    spec = MissionSpec(str(bundled_net("bridges")), planner="sap-dap", ugvs=2, uavs=1, seed=2,
+    to replan (51.0 s of SUMO time).  The team plans jointly (the paper's single tree) and never
+    holds (the paper's model), the planning this mission was chosen under (seed 2 until the
+    search's random stream changed on 2026-12-23)."""
+    spec = MissionSpec(str(bundled_net("bridges")), planner="sap-dap", ugvs=2, uavs=1, seed=32,
                        rollouts=50, team_planning="joint", settle=False, hold_cost=None)
     return run_mission(spec, out)
 

@@ -14,6 +14,7 @@ from sapcosim.sap.kernels import (
     road_dijkstra,
     road_removal_distances,
     split_rows,
+    threshold_worlds,
 )
 from sapcosim.sap.paths import BatchedPaths, distance_from_position, halfedge_weights, reachable_from_position
 from sapcosim.sap.scenario import scenario_from_dict
@@ -231,3 +232,18 @@ def test_road_removal_distances_equal_a_search_without_the_road(seed: int) -> No
         want = road_dijkstra(n, u, v, w, keep_e, two_way, 0, False)[n - 1]
         assert got[e] == want or (np.isinf(got[e]) and np.isinf(want))
     assert np.isfinite(got).any()
+
+
+@pytest.mark.parametrize("grouped", [False, True])
+def test_threshold_worlds_equal_numpy(grouped: bool) -> None:
+    rng = np.random.default_rng(5)
+    n_k = 30
+    group = (np.arange(n_k) // 3 if grouped else np.arange(n_k)).astype(np.int64)
+    n_g = int(group.max()) + 1
+    p = rng.random(n_g)
+    status = rng.choice(np.array([0, 1, 2], dtype=np.int8), n_k)
+    draws = rng.random((50, n_g))
+    want = (draws < p)[:, group]
+    want[:, status == 2] = True
+    want[:, status == 1] = False
+    assert (threshold_worlds(draws, p, group, status) == want).all()

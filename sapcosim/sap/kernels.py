@@ -12,6 +12,8 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
+from sapcosim.sap.status import BLOCKED, OPEN
+
 INF = np.inf
 
 
@@ -168,6 +170,29 @@ def split_rows(blocked: NDArray[np.bool_], rows: NDArray[np.intp],
             opened[i] = rows[r]
             i += 1
     return opened, closed
+
+
+@njit(cache=True)
+def threshold_worlds(draws: NDArray[np.float64], group_p: NDArray[np.float64],
+                     group: NDArray[np.int64], status: NDArray[np.int8]) -> NDArray[np.bool_]:
+    """``(W, K)`` worlds from uniform ``draws`` ``(W, G)``, one per hazard group: PBP ``k`` is
+    blocked where ``status[k]`` is BLOCKED, open where it is OPEN, and
+    otherwise where ``draws[w, group[k]] < group_p[group[k]]`` (the value of numpy's compare,
+    gather and assignments, without their intermediate arrays)."""
+    n_w = draws.shape[0]
+    n_k = group.shape[0]
+    out = np.empty((n_w, n_k), dtype=np.bool_)
+    for w in range(n_w):
+        for k in range(n_k):
+            s = status[k]
+            if s == BLOCKED:
+                out[w, k] = True
+            elif s == OPEN:
+                out[w, k] = False
+            else:
+                g = group[k]
+                out[w, k] = draws[w, g] < group_p[g]
+    return out
 
 
 @njit(cache=True)

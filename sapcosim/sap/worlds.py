@@ -14,6 +14,7 @@ from numpy.typing import NDArray
 
 from sapcosim.sap.errors import UnsolvableError
 from sapcosim.sap.graph import RoadGraph
+from sapcosim.sap.kernels import threshold_worlds
 from sapcosim.sap.paths import (
     BatchedPaths,
     dijkstra,
@@ -49,12 +50,10 @@ def sample_blocked(graph: RoadGraph, status: NDArray[np.int8], rng: np.random.Ge
     """``(count, K)`` worlds drawn from the belief: known PBPs fixed, unknown ones Bernoulli(p),
     one draw per hazard group (its PBPs blocked or open together)."""
     if graph.grouped:
-        blocked = (rng.random((count, graph.n_groups)) < graph.group_p)[:, graph.pbp_group]
-    else:
-        blocked = rng.random((count, graph.n_pbps)) < graph.pbp_p
-    blocked[:, status == BLOCKED] = True
-    blocked[:, status == OPEN] = False
-    return blocked
+        draws = rng.random((count, graph.n_groups))
+        return threshold_worlds(draws, graph.group_p, graph.pbp_group, status)
+    draws = rng.random((count, graph.n_pbps))
+    return threshold_worlds(draws, graph.pbp_p, np.arange(graph.n_pbps, dtype=np.int64), status)
 
 
 def distinct_rows(worlds: NDArray[np.bool_]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
