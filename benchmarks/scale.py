@@ -1,6 +1,7 @@
 """City-scale decision-time benchmark: median / p95 seconds per decision, AP time and peak memory.
 
-    python benchmarks/scale.py [--cases town400,district,brunswick] [--planners sap-liap,sap-iap,ctp]
+    python benchmarks/scale.py [--cases town400,district,district150,brunswick]
+                               [--planners sap-liap,sap-iap,ctp]
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
                                [--team-planning decoupled|joint] [--no-settle]
@@ -13,6 +14,8 @@ the slowest).  Cases:
 - ``town400``: a 400-vertex random Delaunay town (the GNN's generator, seed 0), 3 UGVs + 2 UAVs;
 - ``district``: the shared Bad Hersfeld centre extract imported with every hazardous road uncertain
   (``cosim import-osm``, cached in ``--cache``), 3 UGVs + 2 UAVs;
+- ``district150``: the same extract with its 150 most hazardous roads uncertain (``--max-uncertain
+  150``, issue 15's ">= 150 uncertain roads"), 3 UGVs + 2 UAVs;
 - ``brunswick``: the shared Brunswick network (6,024 SUMO junctions) with its default hazard (1 in
   4 of its roads, p ~ U(0.1, 0.6), seed 0: 310 uncertain roads, 298 hazards), 5 UGVs + 3 UAVs.
 
@@ -50,7 +53,10 @@ from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
 
 DEFAULT_SHARED = Path(__file__).resolve().parents[1].parent / "shared" / "data"
-TEAMS = {"town400": (3, 2), "district": (3, 2), "brunswick": (5, 3)}
+TEAMS = {"town400": (3, 2), "district": (3, 2), "district150": (3, 2), "brunswick": (5, 3)}
+#: the district cases' cap on uncertain roads (``cosim import-osm --max-uncertain``; None: every
+#: hazardous road)
+DISTRICT_CAPS = {"district": None, "district150": 150}
 
 
 def _far_pairs(xy: np.ndarray, n: int, rng: np.random.Generator) -> list[tuple[int, int]]:
@@ -79,12 +85,14 @@ def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
         scn = delaunay_graph(np.random.default_rng(0), 400)
         return (build_graph(scn), _far_pairs(scn.xy, ugvs, np.random.default_rng(1 + team_seed)),
                 400)
-    if case == "district":
-        out = cache / "bad_hersfeld_centre"
+    if case in ("district", "district150"):
+        cap = DISTRICT_CAPS[case]
+        out = cache / ("bad_hersfeld_centre" if cap is None else f"bad_hersfeld_centre_{cap}")
         meta = out / "import.json"
         old = json.loads(meta.read_text()) if meta.exists() else {}
-        if old.get("max_uncertain") is not None or "hazards" not in old:  # capped, or old rules
-            import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out, force=True)
+        if old.get("max_uncertain") != cap or "hazards" not in old:  # other cap, or old rules
+            import_osm(shared / "osm" / "bad_hersfeld_centre.osm.gz", out, max_uncertain=cap,
+                       force=True)
         ng = read_net(out / "district.net.xml")
         return ng.graph, choose_team(ng, ugvs, team_seed), len(ng.scenario.node_ids)
     if case == "brunswick":
