@@ -139,7 +139,7 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     speeds = Speeds(uav_ratio=float(task["uav_speed_ratio"]))  # (at the planners' scale)
     team_planning = str(task.get("team_planning", "decoupled"))
     settle = bool(task.get("settle", True))
-    hold = task.get("hold_cost")
+    hold = None if task.get("hold_cost") is None else float(task["hold_cost"])
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -147,12 +147,11 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         # the same mission (planner, settings, generators) written as a `cosim run` folder
         spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
                            rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim,
-                           team_planning=team_planning, settle=settle,
-                           hold_cost=None if hold is None else float(hold))
+                           team_planning=team_planning, settle=settle, hold_cost=hold)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
         cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
-                         settle=settle, hold_cost=None if hold is None else float(hold))
+                         settle=settle, hold_cost=hold)
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
