@@ -7,7 +7,8 @@ For each hold cost (``MCTSConfig.hold_cost``, metres per second held) the planne
 folder's first ``--seeds`` seeds in the given cells are rerun as the batch ran them
 (:func:`cosim.batch.run_one`, the tasks from the folder's ``config.toml``) with holds allowed.
 Prints per cell the share of the bound's saving against CTP (``100 * sum(CTP - planner) /
-sum(CTP - bound)``, the folder's CTP and bound rows, the seeds where every run reached) of the
+sum(CTP - bound)`` with its 95% paired bootstrap interval, :func:`cosim.shares.share_interval`;
+the folder's CTP and bound rows, the seeds where every run reached) of the
 folder's rows and of each hold cost, with the mean metres driven and the mean mission time (s),
 CTP's time beside them.  The rows are in ``--out`` (JSON lines).
 """
@@ -21,9 +22,12 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from sapcosim.cosim.batch import run_one
 from sapcosim.cosim.batch_config import expand, load_config
 from sapcosim.cosim.results import read_results, run_key
+from sapcosim.cosim.shares import share_interval
 
 
 def _reached(row: dict[str, Any]) -> bool:
@@ -74,16 +78,17 @@ def main() -> None:
                 used.append((ctp, bound, runs))
         if not used:
             continue
-        c_sum = sum(float(c["cost"]) for c, _, _ in used)
-        b_sum = sum(float(b["cost"]) for _, b, _ in used)
+        ctp_c = np.array([float(c["cost"]) for c, _, _ in used])
+        bound_c = np.array([float(b["cost"]) for _, b, _ in used])
         n = len(used)
         ctp_t = sum(float(c["mission_time_s"]) for c, _, _ in used) / n
         for i, label in enumerate(["none (the folder's rows)", *(f"{c:g}" for c in costs)]):
-            p_sum = sum(float(r[i]["cost"]) for _, _, r in used)
+            mine = np.array([float(r[i]["cost"]) for _, _, r in used])
             t_mean = sum(float(r[i]["mission_time_s"]) for _, _, r in used) / n
-            share = (f"{100.0 * (c_sum - p_sum) / (c_sum - b_sum):.1f}%" if c_sum > b_sum
-                     else "(no saving to share)")
-            print(f"| {env} {u} x {a} | {label} | {n} | {share} | {p_sum / n:.1f} | "
+            sh, lo, hi = share_interval(ctp_c, mine, bound_c, np.random.default_rng(0))
+            share = f"{sh:.1f}% [{lo:.0f}, {hi:.0f}]" if np.isfinite(sh) else \
+                "(no saving to share)"
+            print(f"| {env} {u} x {a} | {label} | {n} | {share} | {mine.mean():.1f} | "
                   f"{t_mean:.1f} | {ctp_t:.1f} |")
 
 
