@@ -417,6 +417,38 @@ def _walk_step(stack: NDArray[np.int64], size: int, mark: NDArray[np.int64],
 
 
 @njit(cache=True)
+def _road_arcs(n: int, u: NDArray[np.int64], v: NDArray[np.int64], keep: NDArray[np.bool_],
+               two_way: NDArray[np.bool_], backward: bool
+               ) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """``(start, nbr, road)``: the arcs of the roads ``keep``, those leaving vertex ``x`` at
+    ``start[x]:start[x+1]``, each to ``nbr[j]`` along road ``road[j]``, in road order (road ``e``
+    from ``u[e]`` to ``v[e]``, and back where ``two_way[e]``; reversed with ``backward``)."""
+    start = np.zeros(n + 1, dtype=np.int64)
+    for e in range(u.size):
+        if keep[e]:
+            a, b = (v[e], u[e]) if backward else (u[e], v[e])
+            start[a + 1] += 1
+            if two_way[e]:
+                start[b + 1] += 1
+    for i in range(n):
+        start[i + 1] += start[i]
+    fill = start[:-1].copy()
+    nbr = np.empty(start[n], dtype=np.int64)
+    road = np.empty(start[n], dtype=np.int64)
+    for e in range(u.size):
+        if keep[e]:
+            a, b = (v[e], u[e]) if backward else (u[e], v[e])
+            nbr[fill[a]] = b
+            road[fill[a]] = e
+            fill[a] += 1
+            if two_way[e]:
+                nbr[fill[b]] = a
+                road[fill[b]] = e
+                fill[b] += 1
+    return start, nbr, road
+
+
+@njit(cache=True)
 def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray[np.float64],
                   keep: NDArray[np.bool_], two_way: NDArray[np.bool_], source: int,
                   backward: bool) -> NDArray[np.float64]:
@@ -426,28 +458,7 @@ def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray
     Road ``e`` is driven from ``u[e]`` to ``v[e]``, and back too where ``two_way[e]``; of parallel
     roads the shortest counts; ``w`` must be positive.  Unreachable vertices are ``inf``.
     """
-    deg = np.zeros(n + 1, dtype=np.int64)
-    for e in range(u.size):
-        if keep[e]:
-            a, b = (v[e], u[e]) if backward else (u[e], v[e])
-            deg[a + 1] += 1
-            if two_way[e]:
-                deg[b + 1] += 1
-    for i in range(n):
-        deg[i + 1] += deg[i]
-    fill = deg[:-1].copy()
-    nbr = np.empty(deg[n], dtype=np.int64)
-    cost = np.empty(deg[n], dtype=np.float64)
-    for e in range(u.size):
-        if keep[e]:
-            a, b = (v[e], u[e]) if backward else (u[e], v[e])
-            nbr[fill[a]] = b
-            cost[fill[a]] = w[e]
-            fill[a] += 1
-            if two_way[e]:
-                nbr[fill[b]] = a
-                cost[fill[b]] = w[e]
-                fill[b] += 1
+    start, nbr, road = _road_arcs(n, u, v, keep, two_way, backward)
     dist = np.full(n, INF)
     done = np.zeros(n, dtype=np.bool_)
     dist[source] = 0.0
@@ -457,9 +468,9 @@ def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray
         if done[x]:
             continue
         done[x] = True
-        for j in range(deg[x], deg[x + 1]):
+        for j in range(start[x], start[x + 1]):
             y = nbr[j]
-            c = d + cost[j]
+            c = d + w[road[j]]
             if c < dist[y]:
                 dist[y] = c
                 heapq.heappush(heap, (c, y))
@@ -475,30 +486,7 @@ def road_removal_distances(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
     without road ``removed[i]``, for each ``i`` (``inf``: unreachable): the value
     :func:`road_dijkstra` gives at ``target`` with that road dropped from ``keep``, bit for bit
     (the same adjacency order and heap, each search stopping once ``target`` is settled)."""
-    deg = np.zeros(n + 1, dtype=np.int64)
-    for e in range(u.size):
-        if keep[e]:
-            deg[u[e] + 1] += 1
-            if two_way[e]:
-                deg[v[e] + 1] += 1
-    for i in range(n):
-        deg[i + 1] += deg[i]
-    fill = deg[:-1].copy()
-    nbr = np.empty(deg[n], dtype=np.int64)
-    cost = np.empty(deg[n], dtype=np.float64)
-    road = np.empty(deg[n], dtype=np.int64)
-    for e in range(u.size):
-        if keep[e]:
-            a, b = u[e], v[e]
-            nbr[fill[a]] = b
-            cost[fill[a]] = w[e]
-            road[fill[a]] = e
-            fill[a] += 1
-            if two_way[e]:
-                nbr[fill[b]] = a
-                cost[fill[b]] = w[e]
-                road[fill[b]] = e
-                fill[b] += 1
+    start, nbr, road = _road_arcs(n, u, v, keep, two_way, False)
     out = np.full(removed.size, INF)
     dist = np.empty(n)
     done = np.empty(n, dtype=np.bool_)
@@ -516,11 +504,11 @@ def road_removal_distances(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
                 out[i] = d
                 break
             done[x] = True
-            for j in range(deg[x], deg[x + 1]):
+            for j in range(start[x], start[x + 1]):
                 if road[j] == skip:
                     continue
                 y = nbr[j]
-                c = d + cost[j]
+                c = d + w[road[j]]
                 if c < dist[y]:
                     dist[y] = c
                     heapq.heappush(heap, (c, y))
@@ -534,26 +522,7 @@ def road_dijkstra_worlds(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
                          backward: bool) -> NDArray[np.float64]:
     """``(W, n)``: :func:`road_dijkstra` in each of ``W`` worlds, world ``i`` over the roads
     ``keep[i]`` (``(W, E)``); the adjacency is built once for all of them."""
-    deg = np.zeros(n + 1, dtype=np.int64)
-    for e in range(u.size):
-        a, b = (v[e], u[e]) if backward else (u[e], v[e])
-        deg[a + 1] += 1
-        if two_way[e]:
-            deg[b + 1] += 1
-    for i in range(n):
-        deg[i + 1] += deg[i]
-    fill = deg[:-1].copy()
-    nbr = np.empty(deg[n], dtype=np.int64)
-    road = np.empty(deg[n], dtype=np.int64)
-    for e in range(u.size):
-        a, b = (v[e], u[e]) if backward else (u[e], v[e])
-        nbr[fill[a]] = b
-        road[fill[a]] = e
-        fill[a] += 1
-        if two_way[e]:
-            nbr[fill[b]] = a
-            road[fill[b]] = e
-            fill[b] += 1
+    start, nbr, road = _road_arcs(n, u, v, np.ones(u.size, dtype=np.bool_), two_way, backward)
     out = np.full((keep.shape[0], n), INF)
     done = np.zeros(n, dtype=np.bool_)
     for i in range(keep.shape[0]):
@@ -566,7 +535,7 @@ def road_dijkstra_worlds(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
             if done[x]:
                 continue
             done[x] = True
-            for j in range(deg[x], deg[x + 1]):
+            for j in range(start[x], start[x + 1]):
                 e = road[j]
                 if not keep[i, e]:
                     continue
