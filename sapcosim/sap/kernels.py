@@ -459,22 +459,40 @@ def road_dijkstra(n: int, u: NDArray[np.int64], v: NDArray[np.int64], w: NDArray
     roads the shortest counts; ``w`` must be positive.  Unreachable vertices are ``inf``.
     """
     start, nbr, road = _road_arcs(n, u, v, keep, two_way, backward)
-    dist = np.full(n, INF)
-    done = np.zeros(n, dtype=np.bool_)
+    dist = np.empty(n)
+    _road_search(start, nbr, road, w, np.ones(u.size, dtype=np.bool_), -1, source, -1, dist,
+                 np.empty(n, dtype=np.bool_))
+    return dist
+
+
+@njit(cache=True)
+def _road_search(start: NDArray[np.int64], nbr: NDArray[np.int64], road: NDArray[np.int64],
+                 w: NDArray[np.float64], allowed: NDArray[np.bool_], skip: int, source: int,
+                 target: int, dist: NDArray[np.float64], done: NDArray[np.bool_]) -> float:
+    """Dijkstra from ``source`` over the arcs of :func:`_road_arcs` whose road is ``allowed`` and
+    not ``skip``, into ``dist`` (``done`` is scratch, both ``(n,)``); stops once ``target`` is
+    settled (-1: never) and returns its distance (``inf``: not reached)."""
+    dist[:] = INF
+    done[:] = False
     dist[source] = 0.0
     heap = [(0.0, source)]
     while heap:
         d, x = heapq.heappop(heap)
         if done[x]:
             continue
+        if x == target:
+            return d
         done[x] = True
         for j in range(start[x], start[x + 1]):
+            e = road[j]
+            if e == skip or not allowed[e]:
+                continue
             y = nbr[j]
-            c = d + w[road[j]]
+            c = d + w[e]
             if c < dist[y]:
                 dist[y] = c
                 heapq.heappush(heap, (c, y))
-    return dist
+    return INF
 
 
 @njit(cache=True)
@@ -487,31 +505,13 @@ def road_removal_distances(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
     :func:`road_dijkstra` gives at ``target`` with that road dropped from ``keep``, bit for bit
     (the same adjacency order and heap, each search stopping once ``target`` is settled)."""
     start, nbr, road = _road_arcs(n, u, v, keep, two_way, False)
-    out = np.full(removed.size, INF)
+    out = np.empty(removed.size)
     dist = np.empty(n)
     done = np.empty(n, dtype=np.bool_)
+    allowed = np.ones(u.size, dtype=np.bool_)
     for i in range(removed.size):
-        skip = removed[i]
-        dist[:] = INF
-        done[:] = False
-        dist[source] = 0.0
-        heap = [(0.0, source)]
-        while heap:
-            d, x = heapq.heappop(heap)
-            if done[x]:
-                continue
-            if x == target:
-                out[i] = d
-                break
-            done[x] = True
-            for j in range(start[x], start[x + 1]):
-                if road[j] == skip:
-                    continue
-                y = nbr[j]
-                c = d + w[road[j]]
-                if c < dist[y]:
-                    dist[y] = c
-                    heapq.heappush(heap, (c, y))
+        out[i] = _road_search(start, nbr, road, w, allowed, removed[i], source, target, dist,
+                              done)
     return out
 
 
@@ -523,27 +523,10 @@ def road_dijkstra_worlds(n: int, u: NDArray[np.int64], v: NDArray[np.int64],
     """``(W, n)``: :func:`road_dijkstra` in each of ``W`` worlds, world ``i`` over the roads
     ``keep[i]`` (``(W, E)``); the adjacency is built once for all of them."""
     start, nbr, road = _road_arcs(n, u, v, np.ones(u.size, dtype=np.bool_), two_way, backward)
-    out = np.full((keep.shape[0], n), INF)
-    done = np.zeros(n, dtype=np.bool_)
+    out = np.empty((keep.shape[0], n))
+    done = np.empty(n, dtype=np.bool_)
     for i in range(keep.shape[0]):
-        dist = out[i]
-        done[:] = False
-        dist[source] = 0.0
-        heap = [(0.0, source)]
-        while heap:
-            d, x = heapq.heappop(heap)
-            if done[x]:
-                continue
-            done[x] = True
-            for j in range(start[x], start[x + 1]):
-                e = road[j]
-                if not keep[i, e]:
-                    continue
-                y = nbr[j]
-                c = d + w[e]
-                if c < dist[y]:
-                    dist[y] = c
-                    heapq.heappush(heap, (c, y))
+        _road_search(start, nbr, road, w, keep[i], -1, source, -1, out[i], done)
     return out
 
 
