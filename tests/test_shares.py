@@ -45,3 +45,13 @@ def test_bound_shares_pairs_seeds_and_skips_failed_missions() -> None:
 def test_shares_print_without_minus_zero() -> None:
     from sapcosim.cosim.shares import _fmt
     assert (_fmt(-0.2), _fmt(-0.6), _fmt(math.nan)) == ("0", "-1", "—")
+
+
+def test_shares_are_rounded_once() -> None:
+    """A share of 78.51% prints as 79: the table rounds the exact share, not a value already
+    rounded to 78.5 (which Python's round-half-even would print as 78)."""
+    df = pd.DataFrame(_rows("ctp", 0, [110.0, 110.0]) + _rows("clairvoyant", 0, [10.0, 10.0])
+                      + _rows("sap-iap", 1, [110.0 - 78.51, 110.0 - 78.51]))
+    out = bound_shares(df)
+    assert out.iloc[0].share_pct == pytest.approx(78.51)
+    assert "| 1 x 1 | SAP-IAP | 79 [79, 79] | 2 |" in shares_md(out)

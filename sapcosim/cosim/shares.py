@@ -67,10 +67,9 @@ def bound_shares(df: pd.DataFrame) -> pd.DataFrame:
         b = paired["cost_bound"].to_numpy(float)
         share, lo, hi = share_interval(c, p, b, rng)
         rows.append({"env": env, "mode": mode, "ugvs": ugvs, "uavs": uavs, "planner": planner,
-                     "rollouts": rollouts, "n": len(paired), "share_pct": round(share, 1),
-                     "share_lo": round(lo, 1), "share_hi": round(hi, 1),
-                     "saving_m": round(float((c - p).mean()), 1),
-                     "bound_saving_m": round(float((c - b).mean()), 1)})
+                     "rollouts": rollouts, "n": len(paired), "share_pct": share,
+                     "share_lo": lo, "share_hi": hi, "saving_m": float((c - p).mean()),
+                     "bound_saving_m": float((c - b).mean())})
     return pd.DataFrame(rows)
 
 
