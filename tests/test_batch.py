@@ -154,6 +154,9 @@ def test_a_failing_run_is_recorded_and_the_batch_goes_on(tmp_path: Path) -> None
     (GRID.replace('modes = ["graph"]', 'modes = ["gpu"]'), "modes"),
     (GRID + '\n[[environments]]\nnet = "missing.net.xml"\n', "net"),
     ("seeds = [", "TOML"),
+    (GRID.replace("seeds = 2", 'seeds = 2\nshuffle_outcomes = "yes"'), "shuffle_outcomes"),
+    (GRID.replace("seeds = 2", "seeds = 2\nshuffle_outcomes = true\nkeep_runs = true"),
+     "shuffle_outcomes"),
 ])
 def test_malformed_config(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
                           key: str) -> None:
@@ -293,3 +296,17 @@ def test_hazard_maps_of_the_real_environments(tmp_path: Path, imported_district:
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)
     assert (out / "map_cutout.png").read_bytes() == (out / "districts" / "cutout"
                                                      / "preview.png").read_bytes()
+
+
+def test_shuffle_outcomes_is_recorded_and_kept(tmp_path: Path) -> None:
+    """The earlier searches' stream (``shuffle_outcomes``) goes into the tasks and into
+    ``batch.json``; a folder made with it is not continued without it."""
+    on = write(tmp_path, GRID.replace("seeds = 2", "seeds = 1\nshuffle_outcomes = true"), "on.toml")
+    off = write(tmp_path, GRID.replace("seeds = 2", "seeds = 1"), "off.toml")
+    assert load_config(on).shuffle_outcomes and not load_config(off).shuffle_outcomes
+    assert fingerprint(load_config(on))["shuffle_outcomes"] is True
+    assert "shuffle_outcomes" not in fingerprint(load_config(off))  # folders before it read alike
+    out = tmp_path / "b"
+    assert run_batch(on, out, workers=1, progress=False)[0] == 2
+    with pytest.raises(ConfigError, match="shuffle_outcomes"):
+        run_batch(off, out, workers=1, progress=False)

@@ -12,7 +12,8 @@ mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, 
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
-``settle``, ``hold_cost`` where UGVs may hold, and each environment's kind and content: the family name or
+``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on, and each
+environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
 ``liap_weights_sha256``, checked where the folder recorded it); a
@@ -151,7 +152,8 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
         cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
-                         settle=settle, hold_cost=hold)
+                         settle=settle, hold_cost=hold,
+                         shuffle_outcomes=bool(task.get("shuffle_outcomes", False)))
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -187,6 +189,8 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                            "environments": envs}
     if cfg.hold_cost is not None:  # (absent: UGVs never hold, as in every folder before it)
         out["hold_cost"] = cfg.hold_cost
+    if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
+        out["shuffle_outcomes"] = True
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 
@@ -207,6 +211,10 @@ def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
         out.append(f"settle ({settle_old!r} -> {settle_new!r})")
     if old.get("hold_cost") != new.get("hold_cost"):
         out.append(f"hold_cost ({old.get('hold_cost')!r} -> {new.get('hold_cost')!r})")
+    # (a folder that does not record it was made with it off, or before the setting existed,
+    # when its rows came from the stream it restores: either is continued as asked)
+    if old.get("shuffle_outcomes") and not new.get("shuffle_outcomes"):
+        out.append("shuffle_outcomes (True -> False)")
     # (a folder from before the weights were recorded holds rows of weights nobody recorded: it
     # is continued with today's, as it always was)
     w_old, w_new = old.get("liap_weights_sha256"), new.get("liap_weights_sha256")

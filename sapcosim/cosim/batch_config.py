@@ -16,6 +16,8 @@ Config (TOML)::
     hold_cost = 0.25             # UGVs may hold for the next observation, each second held charged
                                  # this many metres in the search (UGV at 1 m/s; the default);
                                  # false: they never hold (the paper's model, runs before 2026-12-23)
+    shuffle_outcomes = false     # true: the searches' random stream of the runs made before
+                                 # 2026-12-23 22:23 (sap.mcts.MCTSConfig.shuffle_outcomes)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -46,7 +48,7 @@ from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
         "uav_speed_ratio", "environments", "keep_runs", "team_planning",
-        "settle", "hold_cost"}
+        "settle", "hold_cost", "shuffle_outcomes"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -88,6 +90,9 @@ class BatchConfig:
     #: metres a search charges per second a UGV holds (:attr:`sap.mcts.MCTSConfig.hold_cost`;
     #: None: UGVs never hold)
     hold_cost: float | None = DEFAULT_HOLD_COST
+    #: the searches' random stream of the runs made before 2026-12-23 22:23
+    #: (:attr:`sap.mcts.MCTSConfig.shuffle_outcomes`)
+    shuffle_outcomes: bool = False
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -197,8 +202,15 @@ def load_config(path: str | Path) -> BatchConfig:
                           "or false (UGVs never hold)")
     else:
         hold = float(hold)
+    shuffle = raw.get("shuffle_outcomes", False)
+    if not isinstance(shuffle, bool):
+        raise ConfigError("config: 'shuffle_outcomes' must be true or false")
+    if shuffle and keep:
+        raise ConfigError("config: 'shuffle_outcomes' reproduces batch rows; with 'keep_runs' "
+                          "the kept `cosim run` folders would not (set one of them false)")
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
-                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold)
+                       Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold,
+                       shuffle)
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -243,6 +255,7 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "team_planning": cfg.team_planning,
                                          "settle": cfg.settle,
                                          "hold_cost": cfg.hold_cost,
+                                         "shuffle_outcomes": cfg.shuffle_outcomes,
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

@@ -91,6 +91,12 @@ class MCTSConfig:
             runs made before 2026-12-23).  A held second is not driven, so a mission's cost
             (metres driven) does not include it; the charge keeps the search from trading
             unbounded time for distance (1: a second held weighs as much as a second driven).
+        shuffle_outcomes: draw, at each new chance node, a shuffle of each observation
+            outcome's particles from the search's generator, as the searches made before
+            2026-12-23 (0e1148c) did.  Nothing reads the shuffles (the observation a rollout
+            follows comes from the outcome counts), but their draws move the generator, so the
+            rows made then (``reports/paper_table1``, ``reports/table1``) reproduce exactly only
+            with this on; off, searches are other draws of the same law, without the cost.
     """
 
     rollouts: int = 1000
@@ -103,6 +109,7 @@ class MCTSConfig:
     team: str = "decoupled"
     settle: bool = True
     hold_cost: float | None = DEFAULT_HOLD_COST
+    shuffle_outcomes: bool = False
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
@@ -448,7 +455,10 @@ class TeamMCTS:
                        else np.unique(codes).tolist())
             parts = [(code, rows[codes == code]) for code in present]
         size = rows.size
+        shuffle = self.cfg.shuffle_outcomes
         for code, members in parts:
+            if shuffle:  # (the generator's stream of the searches before 2026-12-23)
+                self.rng.shuffle(members.copy())
             bits = (code == 1,) if r == 1 else tuple(bool((code >> b) & 1)
                                                       for b in range(r - 1, -1, -1))
             obs = bits if spread is None else tuple(bits[c] for c in spread)
