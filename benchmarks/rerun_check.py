@@ -2,11 +2,14 @@
 faster is it?
 
     python benchmarks/rerun_check.py reports/paper_table1 --seed 0 [--workers 2] [--env random]
+                                     [--shuffle-outcomes]
 
 Takes the rows of ``--seed`` from ``DIR/results.csv``, reruns each as the batch would (the tasks
 come from ``DIR/config.toml`` through :func:`cosim.batch_config.expand`) and reports the rows whose cost
 per UGV or number of decisions differ, and the summed run wall time then and now (CPU seconds:
-each run is single-threaded).
+each run is single-threaded).  ``--shuffle-outcomes`` reruns them with the searches' random stream
+of before 2026-12-23 22:23 (batch key ``shuffle_outcomes``; the folder's ``batch.json`` turns it
+on where it recorded it), which the rows made before then need, e.g. ``reports/paper_table1``.
 """
 
 from __future__ import annotations
@@ -28,6 +31,8 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--env", action="append", help="only these environments (repeatable)")
+    ap.add_argument("--shuffle-outcomes", action="store_true",
+                    help="the searches' random stream of the rows made before 2026-12-23 22:23")
     args = ap.parse_args()
     old = {run_key(r): r for r in read_results(args.batch_dir / "results.csv")
            if int(r["seed"]) == args.seed and (not args.env or r["env"] in args.env)}
@@ -35,7 +40,13 @@ def main() -> None:
     # today's default, which its copy of the config leaves unsaid
     settings_file = args.batch_dir / "batch.json"
     settings = json.loads(settings_file.read_text())["settings"] if settings_file.exists() else {}
-    tasks = [t | {"hold_cost": settings.get("hold_cost")}
+    shuffle = args.shuffle_outcomes or bool(settings.get("shuffle_outcomes", False))
+    # a setting the folder does not record had its value of then: the joint tree, every rollout,
+    # UGVs that never hold (the folder's copy of the config may predate the keys)
+    made_with = {"team_planning": settings.get("team_planning", "joint"),
+                 "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
+                 "shuffle_outcomes": shuffle}
+    tasks = [t | made_with
              for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
              if run_key(t) in old]
     t0 = time.perf_counter()
