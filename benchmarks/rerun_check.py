@@ -20,7 +20,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from sapcosim.cosim.batch import run_one
+from sapcosim.cosim.batch import run_one, search_settings
 from sapcosim.cosim.batch_config import expand, load_config
 from sapcosim.cosim.results import read_results, run_key
 
@@ -36,16 +36,12 @@ def main() -> None:
     args = ap.parse_args()
     old = {run_key(r): r for r in read_results(args.batch_dir / "results.csv")
            if int(r["seed"]) == args.seed and (not args.env or r["env"] in args.env)}
-    # the folder's own hold cost (batch.json; none recorded: made before UGVs could hold), not
-    # today's default, which its copy of the config leaves unsaid
     settings_file = args.batch_dir / "batch.json"
     settings = json.loads(settings_file.read_text())["settings"] if settings_file.exists() else {}
-    shuffle = args.shuffle_outcomes or bool(settings.get("shuffle_outcomes", False))
-    # a setting the folder does not record had its value of then: the joint tree, every rollout,
-    # UGVs that never hold (the folder's copy of the config may predate the keys)
-    made_with = {"team_planning": settings.get("team_planning", "joint"),
-                 "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
-                 "shuffle_outcomes": shuffle}
+    # the search settings its runs were made with (batch.json), not today's defaults, which the
+    # folder's copy of the config may leave unsaid
+    made_with = search_settings(settings)
+    made_with["shuffle_outcomes"] |= args.shuffle_outcomes
     tasks = [t | made_with
              for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
              if run_key(t) in old]

@@ -198,22 +198,25 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
     return out
 
 
+def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
+    """The search settings a folder's rows were made with, from its ``batch.json`` settings (or
+    ``{}``): a key the folder does not record had its value of before the key existed (the joint
+    tree, every rollout, UGVs that never hold, today's random stream; rows made before
+    2026-12-23 22:23 need ``shuffle_outcomes`` on, which no folder of then records)."""
+    return {"team_planning": settings.get("team_planning", "joint"),
+            "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
+            "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False))}
+
+
 def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
     out = [f"{k} ({old.get(k)!r} -> {new.get(k)!r})" for k in ("top_k", "uav_speed_ratio")
            if old.get(k) != new.get(k)]
-    # a folder from before team_planning was planned by the joint tree
-    team_old, team_new = old.get("team_planning", "joint"), new.get("team_planning", "joint")
-    if team_old != team_new:
-        out.append(f"team_planning ({team_old!r} -> {team_new!r})")
-    # and every search ran all its rollouts
-    settle_old, settle_new = old.get("settle", False), new.get("settle", False)
-    if settle_old != settle_new:
-        out.append(f"settle ({settle_old!r} -> {settle_new!r})")
-    if old.get("hold_cost") != new.get("hold_cost"):
-        out.append(f"hold_cost ({old.get('hold_cost')!r} -> {new.get('hold_cost')!r})")
+    was, now = search_settings(old), search_settings(new)
+    out += [f"{k} ({was[k]!r} -> {now[k]!r})" for k in ("team_planning", "settle", "hold_cost")
+            if was[k] != now[k]]
     # (a folder that does not record it was made with it off, or before the setting existed,
     # when its rows came from the stream it restores: either is continued as asked)
-    if old.get("shuffle_outcomes") and not new.get("shuffle_outcomes"):
+    if was["shuffle_outcomes"] and not now["shuffle_outcomes"]:
         out.append("shuffle_outcomes (True -> False)")
     # (a folder from before the weights were recorded holds rows of weights nobody recorded: it
     # is continued with today's, as it always was)
