@@ -234,6 +234,10 @@ class UgvControl(SumoUgvs):
             if u.hop.driven_m is not None:
                 u.hop.driven_m = None  # (the straight line of the move, the short lane included)
         nxt = u.hop.legs[0]
+        if front < MIN_LANE_M and self._barrier_into(r.lane(nxt)):
+            # its rear would reach back over the junction onto a closed road's lane, whose
+            # barrier stands at the lane's end: SUMO counts that a collision.  Wholly on the lane
+            front = MIN_LANE_M
         target = min(front, r.length(r.lane(nxt)) - 0.05)
         if u.hop.end[0] == nxt:  # never past the action's end (a PBP's midpoint on a short lane)
             target = min(target, max(u.hop.end[1], 0.05))
@@ -319,6 +323,12 @@ class UgvControl(SumoUgvs):
             return
         u.hop = saved
         self._wait_for_room(u, legs, edge, pos)
+
+    def _barrier_into(self, lane: str) -> bool:
+        """Whether a closed road's barrier stands on a lane that leads onto ``lane``."""
+        vehicles = self.traci.lane.getLastStepVehicleIDs
+        return any(v.startswith("barrier_") for src in self.place.lanes_into(lane)
+                   for v in vehicles(src))
 
     def _filled_by_barrier(self, edge: str) -> bool:
         """Whether ``edge`` belongs to a road known to be closed whose barrier leaves no room to

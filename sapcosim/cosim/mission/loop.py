@@ -234,8 +234,10 @@ class Mission:
                 return f"no UGV moved for {self.cfg.stall_s:.0f} s (gridlock)"
             pending = pending or new_event
             if pending:
+                # (not for one stopped behind a closed road's barrier, which it has just seen
+                # from inside the junction: it leaves the junction only by the new decision)
                 in_junction = any(u.inserted and not u.done and (u.in_junction or u.move is not None)
-                                  for u in self.ugvs)
+                                  and u.blocked_ahead < 0 for u in self.ugvs)
                 if in_junction and wait < self.cfg.decision_wait_steps:
                     wait += 1
                     continue
