@@ -228,6 +228,22 @@ def test_only_planners_runs_part_of_the_grid(tmp_path: Path, capsys: pytest.Capt
     assert len(err) == 1 and "sap-iap" in err[0]
 
 
+def test_only_envs_runs_part_of_the_grid(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    two = GRID.replace("seeds = 2", "seeds = 1").replace('planners = ["ctp", "sap-dap"]',
+                                                       'planners = ["ctp"]')
+    cfg = write(tmp_path, two + '\n[[environments]]\nfamily = "bridges"\n')
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1",
+                 "--only-envs", "bridges"]) == 0
+    assert [r["env"] for r in rows_of(out)] == ["bridges"]
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    assert sorted(r["env"] for r in rows_of(out)) == ["bridges", "random"]
+    capsys.readouterr()
+    assert main(["batch", str(cfg), "--out", str(out), "--only-envs", "islands"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "islands" in err[0]
+
+
 def test_a_net_without_pbp_p_records_its_default_hazard_rule(tmp_path: Path) -> None:
     """A folder's results on such a net came from the default hazard rule: the fingerprint says so,
     so a folder written under another rule is refused rather than mixed."""

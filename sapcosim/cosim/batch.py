@@ -302,11 +302,12 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
               executor: str = "local", address: str | None = None,
               progress: bool = True, max_seeds: int | None = None,
               only_planners: list[str] | None = None, retry_errors: bool = True,
-              force: bool = False) -> tuple[int, int]:
+              force: bool = False, only_envs: list[str] | None = None) -> tuple[int, int]:
     """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped).
 
     ``max_seeds``: only the config's first N seeds this time; ``only_planners``: only these of
-    the config's planners (the rest stay for a later run); ``retry_errors``: run again the runs
+    the config's planners (the rest stay for a later run); ``only_envs``: only the environments
+    of these labels (likewise); ``retry_errors``: run again the runs
     whose rows hold a fault (not a trapped UGV); ``force``: use an existing folder that is not a batch folder.
     """
     cfg_path, out = Path(cfg_path), Path(out)
@@ -315,24 +316,31 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     if unknown:
         raise ConfigError(f"--only-planners: {', '.join(unknown)} not in the config's planners "
                           f"({', '.join(cfg.planners)})")
+    labels = [e.label for e in cfg.environments]
+    unknown = sorted(set(only_envs or []) - set(labels))
+    if unknown:
+        raise ConfigError(f"--only-envs: {', '.join(unknown)} not in the config's environments "
+                          f"({', '.join(labels)})")
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
     claim(out, "batch", force=force, recognise=is_batch_folder)
     with FolderLock(out, f"cosim batch {cfg.name}"):
         return _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
-                           only_planners, retry_errors)
+                           only_planners, retry_errors, only_envs)
 
 
 def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None, executor: str,
                 address: str | None, progress: bool, max_seeds: int | None,
-                only_planners: list[str] | None, retry_errors: bool) -> tuple[int, int]:
+                only_planners: list[str] | None, retry_errors: bool,
+                only_envs: list[str] | None = None) -> tuple[int, int]:
     results = out / "results.csv"
     prepare_out(cfg_path, cfg, out)
     parsed = parse_results(results)
     done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
-             and (not only_planners or t["planner"] in only_planners)]
+             and (not only_planners or t["planner"] in only_planners)
+             and (not only_envs or t["env"] in only_envs)]
     rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks}, parsed)
     if damaged or retried:
         LOG.warning("batch %s: %d damaged lines of results.csv moved to results.damaged.csv, "

@@ -469,6 +469,9 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
 @click.option("--only-planners", type=str, default=None,
               help="Comma-separated planners of the config to run this time (the others stay "
                    "for a later run).")
+@click.option("--only-envs", type=str, default=None,
+              help="Comma-separated environment labels of the config to run this time (the "
+                   "others stay for a later run).")
 @click.option("--no-retry-errors", is_flag=True,
               help="Keep the rows of runs that ended in a fault (default: run them again; a run whose "
                    "planner trapped a UGV is an outcome and is kept either way).")
@@ -477,13 +480,16 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
                    "are written).")
 def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
               address: str | None, no_report: bool, max_seeds: int | None,
-              only_planners: str | None, no_retry_errors: bool, force: bool) -> None:
+              only_planners: str | None, only_envs: str | None, no_retry_errors: bool,
+              force: bool) -> None:
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
     cfg = load_config(config)
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
     only = [p.strip() for p in only_planners.split(",") if p.strip()] if only_planners else None
+    envs = [e.strip() for e in only_envs.split(",") if e.strip()] if only_envs else None
     ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds,
-                             only_planners=only, retry_errors=not no_retry_errors, force=force)
+                             only_planners=only, retry_errors=not no_retry_errors, force=force,
+                             only_envs=envs)
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
         maps = hazard_maps(cfg, out_dir)  # (before the report: its index.html shows them)
