@@ -3,7 +3,7 @@
 OSM way 304378755 is 8 m of road but 0.2 m of lane between the shapes of its two junctions. The
 UGV drives up Wehneberger Strasse (edge 240426516) towards it, SUMO lets it into junction 3089068465
 behind the closed lane's barrier, and it sees the closure from there.  The junction offers no
-U-turn, so the UGV turns onto -240426516 itself.
+U-turn, so the UGV turns back onto -240426516 itself (a ``turn_back`` event: ``pbp_blocked``).
 """
 
 from __future__ import annotations
@@ -41,7 +41,8 @@ def test_a_ugv_turned_from_inside_a_junction_is_put_clear_of_a_closed_roads_barr
     assert res.collisions == 0
     events = [(e.event, e.status) for e in res.events]
     assert events[:4] == [("depart", ""), ("observe", "open"), ("observe", "blocked"),
-                          ("turn", "")]
+                          ("turn_back", "pbp_blocked")]
+    assert res.events[3].pbp == res.events[2].pbp == "304378755"  # why it turned back
     assert events[-1] == ("goal", "")
     assert res.events[3].time_s == res.events[2].time_s  # turned at the observation
     # up to the junction, then the shortest way round the closed road: it observes the PBPs of

@@ -78,7 +78,8 @@ class UgvControl(SumoUgvs):
             # committed to a closed road its barrier fills (a few metres long): the UGV could
             # only wait behind the barrier for good; it turns where it stands onto its new road
             u.hop = Hop(list(legs), (legs[-1], final_pos))
-            if self.hop(u):
+            back = legs[0] == r.opposite(u.edge)  # (onto its own road's other side: a turn-back)
+            if self.hop(u, "turn_back" if back else "turn"):
                 return
             u.hop = None  # no room there yet: on as before (retried at the next decision)
         if nxt in r.ng.edge_road:
