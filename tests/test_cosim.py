@@ -648,3 +648,68 @@ def test_a_closed_lane_of_a_few_metres_is_seen_while_waiting_to_turn_onto_it(
                        ("turn_back", names[0], "pbp_blocked"), ("observe", names[1], "blocked")]
     assert got[-1][0] == "goal"
     assert res.events[3].time_s - res.events[2].time_s < 5.0  # once back at j
+
+
+class _ScriptedTeam:
+    """A planner that hands the team the routes it is given, one list per decision (None in a
+    UGV's slot: the optimistic planner's route for it), then plans as the optimistic planner."""
+
+    name = "scripted"
+
+    def __init__(self, graph, routes: list[list[list[int] | None]]) -> None:
+        from sapcosim.sap.planners import OptimisticPlanner
+
+        self.after = OptimisticPlanner(graph)
+        self.routes = list(routes)
+
+    def decide(self, state, rng):
+        from sapcosim.sap.decision import Decision
+
+        dec = self.after.decide(state, rng)
+        if self.routes:
+            script = self.routes.pop(0)
+            dec = Decision([r if r is not None else o for r, o in zip(script, dec.ugv_routes,
+                                                                      strict=True)],
+                           dec.uav_targets, 0.0)
+        return dec
+
+
+def test_a_ugv_reversing_up_a_one_way_road_squeezes_past_a_teammate_behind_it(
+        tmp_path: Path) -> None:
+    """s - j, a one-way road j -> k (200 m) with an uncertain PBP at its middle, k - g, and the
+    detour j - m - g; no U-turns.  UGV 0 drives from s to the PBP (open); then it is sent back
+    by j - m - g and reverses up j -> k, while UGV 1, 50 m behind it from t, drives onto j -> k on
+    its shortest way.  UGV 1 waits behind the reversing UGV 0, which waits for room behind it:
+    neither moved again ('no UGV moved', Bad Hersfeld CTP 2 x 1 seed 2 in SUMO, on 23523956#0).
+    After 5 s UGV 0 squeezes past to j, the rest of the lane counted as driven, and both
+    reach their goals."""
+    pbp, edge = PBP_PARAM_XML, _edge_xml
+    edges = (edge("t", "s") + edge("s", "t") + edge("s", "j") + edge("j", "s") + edge("j", "k", pbp)
+             + edge("k", "g") + edge("g", "k") + edge("j", "m") + edge("m", "j") + edge("m", "g")
+             + edge("g", "m"))
+    net = _no_uturn_net(tmp_path, "pass.net.xml",
+                        {"t": (-50, 0), "s": (0, 0), "j": (100, 0), "k": (300, 0), "g": (400, 0),
+                         "m": (200, -150)}, edges)
+    ng = read_net(net, keep={"t", "s", "j", "k", "g", "m"})
+    g = ng.graph
+    k_jk = _pbp_between(ng, "j", "k")
+    assert g.pbp_oneway[k_jk]
+    t, s, j, m_, goal = (ng.vertex(v) for v in ("t", "s", "j", "m", "g"))
+    team = [(s, goal), (t, goal)]
+    script: list[list[list[int] | None]] = [[[s, j, g.pbp_node(k_jk)], [t, s, j, g.pbp_node(k_jk)]],
+                                            [[j, m_, goal], None]]
+    res = Mission(ng, _ScriptedTeam(g, script), np.zeros(1, dtype=bool), team, [],
+                  np.random.default_rng(0), config=CosimConfig(stall_s=30.0)).run()
+    assert res.reached and not res.error
+    assert res.ugv_collisions == 0
+    got = [(e.robot, e.event) for e in res.events if e.robot == "ugv0"]
+    assert got[:4] == [("ugv0", "depart"), ("ugv0", "observe"), ("ugv0", "turn_back"),
+                       ("ugv0", "turn")]  # (the turn: past UGV 1 at j, onto j - m)
+    # UGV 0: s -> j -> the PBP, back to j (reversed or passed: driven), then j - m - g; UGV 1:
+    # t -> s -> j -> k -> g (the lanes' metres; the junctions' internal lanes add 10-25 m)
+    p = g.pbp_node(k_jk)
+    ugv0 = g.length(s, j) + 2 * g.length(j, p) + g.length(j, m_) + g.length(m_, goal)
+    ugv1 = g.length(t, s) + g.length(s, j) + g.length(j, p) + g.length(p, ng.vertex("k")) + \
+        g.length(ng.vertex("k"), goal)
+    assert 0.0 < res.cost_per_ugv[0] - ugv0 < 30.0
+    assert 0.0 < res.cost_per_ugv[1] - ugv1 < 30.0

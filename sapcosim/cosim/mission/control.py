@@ -22,6 +22,8 @@ from sapcosim.sap.status import BLOCKED, UNKNOWN, UgvPos
 TURN_SHIFT = 0.2  # m: a turned-back UGV is placed this far on its new side of the turning point
 #: the shortest lane a UGV can be placed on (its length and the gaps kept around it), metres
 MIN_LANE_M = UGV_LENGTH + PLACE_GAP_M
+#: seconds a reversing UGV waits for a teammate standing behind it before it squeezes past
+PASS_AFTER_S = 5.0
 
 
 class UgvControl(SumoUgvs):
@@ -168,7 +170,19 @@ class UgvControl(SumoUgvs):
         step = min(self.cfg.speeds.ugv_mps * dt, u.s - home)
         li = r.lane_index(u.edge)
         if not self.place.spot_clear(u.vid, u.lane, u.s - step):
+            if rv.legs and self._teammate_behind(u):
+                rv.blocked_s += dt
+                if rv.blocked_s >= PASS_AFTER_S:
+                    # a teammate that drove onto the one-way road behind it waits for it to go
+                    # on, and it waits for the teammate to make room: neither would ever move.
+                    # It squeezes past to the junction (the rest of the lane counted as driven,
+                    # as at the end of any reversal) and turns into its next road there
+                    u.reverse = None
+                    u.hop = Hop(rv.legs, rv.end, u.s)
+                    u.stop.edge, u.stop.pos_m = u.edge, u.s  # (retried every step until room)
+                    self.hop(u)
             return False  # no room behind it yet
+        rv.blocked_s = 0.0
         x, y = self.traci.simulation.convert2D(u.edge, u.s - step, li)
         rv.odometer_m = u.distance_m
         u.jump_m -= step  # reversing is driving
@@ -176,6 +190,13 @@ class UgvControl(SumoUgvs):
         V.moveToXY(u.vid, u.edge, li, x, y, angle=V.getAngle(u.vid), keepRoute=2)
         self.place.record_move(u.vid)
         return False
+
+    def _teammate_behind(self, u: Ugv) -> bool:
+        """Whether another UGV of the team stands still behind ``u`` on its lane."""
+        vehicle = self.traci.vehicle
+        return any(w != u.vid and vehicle.getTypeID(w) == UGV_TYPE
+                   and vehicle.getLanePosition(w) < u.s and vehicle.getSpeed(w) < 0.1
+                   for w in self.traci.lane.getLastStepVehicleIDs(u.lane))
 
     def cancel_turn_wait(self, u: Ugv) -> None:
         """A new decision replaces the turn-back the UGV waited for."""

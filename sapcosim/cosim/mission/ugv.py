@@ -63,6 +63,8 @@ class Reverse:
     legs: list[str]
     end: tuple[str, float]
     odometer_m: float | None = None
+    #: seconds it has waited, with no room behind it, for a teammate that stands there
+    blocked_s: float = 0.0
 
 
 @dataclass
