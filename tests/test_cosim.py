@@ -15,6 +15,7 @@ import pytest
 
 from sapcosim.cosim.cli import main
 from sapcosim.cosim.mission import CosimConfig, Mission
+from sapcosim.cosim.mission.control import PASS_AFTER_S
 from sapcosim.cosim.mission.scene import (
     barrier_length,
     midpoint_reachable,
@@ -705,6 +706,9 @@ def test_a_ugv_reversing_up_a_one_way_road_squeezes_past_a_teammate_behind_it(
     got = [(e.robot, e.event) for e in res.events if e.robot == "ugv0"]
     assert got[:4] == [("ugv0", "depart"), ("ugv0", "observe"), ("ugv0", "turn_back"),
                        ("ugv0", "turn")]  # (the turn: past UGV 1 at j, onto j - m)
+    ev0 = [e for e in res.events if e.robot == "ugv0"]
+    assert ev0[3].time_s - ev0[2].time_s >= PASS_AFTER_S  # it reversed, then waited 5 s
+    assert ev0[3].x > 100.0 + 10.0  # from well up j -> k (j at x = 100 m), past UGV 1
     # UGV 0: s -> j -> the PBP, back to j (reversed or passed: driven), then j - m - g; UGV 1:
     # t -> s -> j -> k -> g (the lanes' metres; the junctions' internal lanes add 10-25 m)
     p = g.pbp_node(k_jk)

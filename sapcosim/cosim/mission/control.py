@@ -81,7 +81,7 @@ class UgvControl(SumoUgvs):
             # only wait behind the barrier for good; it turns where it stands onto its new road
             u.hop = Hop(list(legs), (legs[-1], final_pos))
             back = legs[0] == r.opposite(u.edge)  # (onto its own road's other side: a turn-back)
-            if self.hop(u, "turn_back" if back else "turn"):
+            if self.hop(u, "turn_back" if back else "turn", why_edge=nxt):
                 return
             u.hop = None  # no room there yet: on as before (retried at the next decision)
         if nxt in r.ng.edge_road:
@@ -137,7 +137,9 @@ class UgvControl(SumoUgvs):
         along ``legs`` to ``end`` (a new decision during a reversal goes on with it)."""
         fresh = u.reverse is None
         u.hop = None
-        u.reverse = Reverse(legs, end, u.reverse.odometer_m if u.reverse is not None else None)
+        old = u.reverse
+        u.reverse = Reverse(legs, end, old.odometer_m if old is not None else None,
+                            old.blocked_s if old is not None else 0.0)
         self.clear_stops(u)
         if self.traci.vehicle.isStopped(u.vid):
             self.traci.vehicle.resume(u.vid)
@@ -170,7 +172,9 @@ class UgvControl(SumoUgvs):
         step = min(self.cfg.speeds.ugv_mps * dt, u.s - home)
         li = r.lane_index(u.edge)
         if not self.place.spot_clear(u.vid, u.lane, u.s - step):
-            if rv.legs and self._teammate_behind(u):
+            if not (rv.legs and self._teammate_behind(u)):
+                rv.blocked_s = 0.0
+            else:
                 rv.blocked_s += dt
                 if rv.blocked_s >= PASS_AFTER_S:
                     # a teammate that drove onto the one-way road behind it waits for it to go
@@ -244,9 +248,11 @@ class UgvControl(SumoUgvs):
         u.depart_offset_m = pos
         self.set_final(u, u.stop.edge, u.stop.pos_m)
 
-    def hop(self, u: Ugv, event: str = "turn", front: float = 0.5) -> bool:
+    def hop(self, u: Ugv, event: str = "turn", front: float = 0.5,
+            why_edge: str | None = None) -> bool:
         """Make a turn that the junction does not offer: onto the next leg, its front ``front`` m
-        along it.  False if there is no room there yet (nothing changes)."""
+        along it.  False if there is no room there yet (nothing changes).  A ``turn_back``
+        event's reason is read from ``why_edge`` (default: the UGV's edge)."""
         assert u.hop is not None
         r = self.router
         while len(u.hop.legs) > 1 and r.length(r.lane(u.hop.legs[0])) < MIN_LANE_M:
@@ -280,7 +286,7 @@ class UgvControl(SumoUgvs):
         self.move_to(u, nxt, li, x, y, target)
         u.move = PendingMove(rest, target, self.traci.vehicle.getDistance(u.vid))
         u.stop.edge, u.stop.pos_m = edge, pos
-        k, why = self._turn_reason(u, u.edge) if event == "turn_back" else (-1, "")
+        k, why = self._turn_reason(u, why_edge or u.edge) if event == "turn_back" else (-1, "")
         self.emit(u.vid, event, (x0, y0), k, why)
         return True
 
