@@ -298,6 +298,14 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
             import_osm(env.value, district, env.hazard, env.max_uncertain)
 
 
+def _check_subset(option: str, asked: list[str] | None, known: list[str], what: str) -> None:
+    """Refuse names in ``asked`` that are not among the config's ``known`` ones."""
+    unknown = sorted(set(asked or []) - set(known))
+    if unknown:
+        raise ConfigError(f"{option}: {', '.join(unknown)} not in the config's {what} "
+                          f"({', '.join(known)})")
+
+
 def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
               executor: str = "local", address: str | None = None,
               progress: bool = True, max_seeds: int | None = None,
@@ -312,15 +320,8 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     """
     cfg_path, out = Path(cfg_path), Path(out)
     cfg = load_config(cfg_path)
-    unknown = sorted(set(only_planners or []) - set(cfg.planners))
-    if unknown:
-        raise ConfigError(f"--only-planners: {', '.join(unknown)} not in the config's planners "
-                          f"({', '.join(cfg.planners)})")
-    labels = [e.label for e in cfg.environments]
-    unknown = sorted(set(only_envs or []) - set(labels))
-    if unknown:
-        raise ConfigError(f"--only-envs: {', '.join(unknown)} not in the config's environments "
-                          f"({', '.join(labels)})")
+    _check_subset("--only-planners", only_planners, list(cfg.planners), "planners")
+    _check_subset("--only-envs", only_envs, [e.label for e in cfg.environments], "environments")
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
     claim(out, "batch", force=force, recognise=is_batch_folder)
@@ -332,7 +333,7 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
 def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None, executor: str,
                 address: str | None, progress: bool, max_seeds: int | None,
                 only_planners: list[str] | None, retry_errors: bool,
-                only_envs: list[str] | None = None) -> tuple[int, int]:
+                only_envs: list[str] | None) -> tuple[int, int]:
     results = out / "results.csv"
     prepare_out(cfg_path, cfg, out)
     parsed = parse_results(results)

@@ -454,6 +454,11 @@ def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: i
                f"(map data {meta['attribution']})")
 
 
+def _names(text: str | None) -> list[str] | None:
+    """A comma-separated option's names (None where it was not given)."""
+    return [n.strip() for n in text.split(",") if n.strip()] if text else None
+
+
 @cli.command("batch")
 @click.argument("config", type=click.Path(dir_okay=False))
 @click.option("--out", type=click.Path(file_okay=False), default=None,
@@ -485,11 +490,10 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
     cfg = load_config(config)
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
-    only = [p.strip() for p in only_planners.split(",") if p.strip()] if only_planners else None
-    envs = [e.strip() for e in only_envs.split(",") if e.strip()] if only_envs else None
     ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds,
-                             only_planners=only, retry_errors=not no_retry_errors, force=force,
-                             only_envs=envs)
+                             only_planners=_names(only_planners),
+                             retry_errors=not no_retry_errors, force=force,
+                             only_envs=_names(only_envs))
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     if not no_report:
         maps = hazard_maps(cfg, out_dir)  # (before the report: its index.html shows them)
