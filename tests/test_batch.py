@@ -312,6 +312,25 @@ def test_hazard_maps_of_the_real_environments(tmp_path: Path, imported_district:
     assert all(p.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" for p in written)
     assert (out / "map_cutout.png").read_bytes() == (out / "districts" / "cutout"
                                                      / "preview.png").read_bytes()
+    # the district's map is OSM data: the folder names its licence and source; the generated
+    # network's map is not
+    note = (out / "ATTRIBUTION.txt").read_text(encoding="utf-8")
+    assert "© OpenStreetMap contributors" in note and "ODbL" in note
+    assert f"- map_cutout.png: {Path(OSM_FIXTURE).name}" in note and "map_city" not in note
+
+
+def test_no_attribution_without_openstreetmap_data(tmp_path: Path) -> None:
+    """A batch whose maps are all of generated networks writes no ``ATTRIBUTION.txt``."""
+    from sapcosim.cosim.maps import hazard_maps
+
+    net = scenario_to_net(generate("bridges", 0), tmp_path / "b.net.xml")
+    cfg_path = tmp_path / "maps.toml"
+    cfg_path.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
+                        f'[[environments]]\nnet = "{net}"\nlabel = "city"\n')
+    out = tmp_path / "batch"
+    out.mkdir()
+    assert hazard_maps(load_config(cfg_path), out) == [out / "map_city.png"]
+    assert not (out / "ATTRIBUTION.txt").exists()
 
 
 def test_shuffle_outcomes_is_recorded_and_kept(tmp_path: Path) -> None:

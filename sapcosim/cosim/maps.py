@@ -4,7 +4,8 @@ An imported OSM district's is the import's own ``preview.png`` (roads, water, un
 coloured by p); a SUMO network's is drawn the same way (no water) with the hazard of seed 0: a
 network without ``pbp.p`` draws its default hazard per seed, which the title says.  Generated and
 bundled environments (the paper's) get none.  Map data © OpenStreetMap contributors (ODbL), on
-every map.
+every map, and in the batch folder's ``ATTRIBUTION.txt`` wherever a map (or the folder's
+``districts/``) comes from OpenStreetMap data.
 """
 
 from __future__ import annotations
@@ -13,14 +14,17 @@ import shutil
 from pathlib import Path
 
 from sapcosim.cosim.batch_config import BatchConfig
+from sapcosim.cosim.runner import ATTRIBUTION_FILE, OSM_ATTRIBUTION, _osm_origin
 from sapcosim.networks.sumo_net import read_net
 from sapcosim.osm_import.preview import preview_png
 
 
 def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
     """Write ``out/map_<label>.png`` for every ``osm`` and ``net`` environment of ``cfg``; the
-    paths written (an OSM district not imported yet is skipped)."""
+    maps written (an OSM district not imported yet is skipped).  Where any of them is drawn from
+    OpenStreetMap data, ``out/ATTRIBUTION.txt`` says so (:func:`attribution_text`)."""
     written: list[Path] = []
+    sources: list[tuple[str, str]] = []  # (map, its OSM source)
     for env in cfg.environments:
         path = out / f"map_{env.label}.png"
         if env.kind == "osm":
@@ -28,6 +32,7 @@ def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
             if preview.is_file():
                 shutil.copyfile(preview, path)
                 written.append(path)
+                sources.append((path.name, Path(env.value).name))
         elif env.kind == "net":
             ng = read_net(Path(env.value), hazard_seed=0)
             uncertain = sum(1 for r in ng.roads if r.p > 0.0)
@@ -36,4 +41,19 @@ def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
                 title += "\n(default hazard, drawn for seed 0; every seed draws its own)"
             preview_png(ng, [], path, title)
             written.append(path)
+            origin = _osm_origin(Path(env.value))
+            if origin is not None:
+                sources.append((path.name, origin or Path(env.value).name))
+    if sources:
+        (out / ATTRIBUTION_FILE).write_text(attribution_text(sources), encoding="utf-8")
     return written
+
+
+def attribution_text(sources: list[tuple[str, str]]) -> str:
+    """A batch folder's ``ATTRIBUTION.txt``: the ODbL notice, and each map drawn from OpenStreetMap
+    data with the extract or network it comes from (``[(map file, source)]``)."""
+    lines = [f"Map data {OSM_ATTRIBUTION}, Open Database License (ODbL) 1.0.",
+             "These hazard maps, and the networks imported into districts/, are derived from "
+             "OpenStreetMap data:"]
+    lines += [f"- {name}: {source}" for name, source in sources]
+    return "\n".join(lines) + "\n"
