@@ -40,6 +40,20 @@ def test_bound_shares_pairs_seeds_and_skips_failed_missions() -> None:
     assert row.share_pct == 75.0 and row.saving_m == 3.0 and row.bound_saving_m == 4.0
     text = shares_md(out)
     assert "| 1 x 1 | SAP-IAP | 75 [75, 75] | 3 |" in text
+    assert "where both reached (m): bridges: 1 UGV 4 (4 seeds)" in text
+
+
+def test_the_bound_saving_line_is_over_every_seed_ctp_and_the_bound_reached() -> None:
+    """Savings 4 and 12 m: the line reads their mean, 8, however few seeds the first planner of
+    the table reached (the optimistic planner's only seed saves 4)."""
+    df = pd.DataFrame(_rows("ctp", 0, [10, 20]) + _rows("clairvoyant", 0, [6, 8])
+                      + _rows("optimistic", 0, [7, 0])[:1]
+                      + [{**_rows("optimistic", 0, [7, 0])[1], "ok": False}]
+                      + _rows("sap-iap", 1, [7, 10]))
+    out = bound_shares(df)
+    assert list(out.planner) == ["optimistic", "sap-iap"]
+    assert list(out.bound_saving_m) == [4.0, 8.0] and list(out.pair_saving_m) == [8.0, 8.0]
+    assert "where both reached (m): bridges: 1 UGV 8 (2 seeds)" in shares_md(out)
 
 
 def test_shares_print_without_minus_zero() -> None:

@@ -48,12 +48,16 @@ def share_interval(ctp: np.ndarray, planner: np.ndarray, bound: np.ndarray,
 def bound_shares(df: pd.DataFrame) -> pd.DataFrame:
     """One row per planner cell (not CTP, not the bound) with its share of the bound's saving:
     ``n`` seeds, ``share_pct`` with ``share_lo`` / ``share_hi`` (95% bootstrap interval), and the
-    mean savings against CTP of the planner and of the bound (metres).  ``df``: the rows of
+    mean savings against CTP of the planner and of the bound (metres) over those seeds; and, the
+    same for every planner of a team, the bound's mean saving over all the seeds where CTP and
+    the bound reached (``pair_saving_m``, over ``pair_n`` seeds).  ``df``: the rows of
     :func:`cosim.report.load` (column ``ok``)."""
     ok = df[df["ok"]]
     base = ok[ok["planner"] == "ctp"][[*KEYS, "seed", "cost"]]
     bound = ok[ok["planner"] == "clairvoyant"][[*KEYS, "seed", "cost"]]
     both = base.merge(bound, on=[*KEYS, "seed"], suffixes=("_ctp", "_bound"))
+    both["saving"] = both["cost_ctp"] - both["cost_bound"]
+    pairs = both.groupby(KEYS)["saving"].agg(["mean", "size"])
     rows = []
     rng = np.random.default_rng(BOOTSTRAP_SEED)
     others = ok[~ok["planner"].isin(["ctp", "clairvoyant"])]
@@ -69,7 +73,9 @@ def bound_shares(df: pd.DataFrame) -> pd.DataFrame:
         rows.append({"env": env, "mode": mode, "ugvs": ugvs, "uavs": uavs, "planner": planner,
                      "rollouts": rollouts, "n": len(paired), "share_pct": share,
                      "share_lo": lo, "share_hi": hi, "saving_m": float((c - p).mean()),
-                     "bound_saving_m": float((c - b).mean())})
+                     "bound_saving_m": float((c - b).mean()),
+                     "pair_saving_m": float(pairs.loc[(env, mode, ugvs, rollouts), "mean"]),
+                     "pair_n": int(pairs.loc[(env, mode, ugvs, rollouts), "size"])})
     return pd.DataFrame(rows)
 
 
@@ -84,7 +90,7 @@ def shares_md(shares: pd.DataFrame) -> str:
              "same worlds: 100 * sum(CTP - planner) / sum(CTP - bound) over the seeds where all "
              "three reached (%), in square brackets its 95% interval (paired percentile bootstrap over the "
              f"seeds, {RESAMPLES} resamples, seed {BOOTSTRAP_SEED}); below each table the bound's "
-             "mean saving (m).", ""]
+             "mean saving against CTP over the seeds where both reached (m, and how many).", ""]
     for (mode, rollouts), blk in shares.groupby(["mode", "rollouts"], sort=False):
         envs = list(dict.fromkeys(blk["env"]))
         lines += [f"### {mode} simulator, {rollouts} rollouts", "",
@@ -106,8 +112,9 @@ def shares_md(shares: pd.DataFrame) -> str:
         saving = []
         for env in envs:
             r = blk[blk["env"] == env]
-            saving.append(", ".join(f"{u} UGV {s:.0f}" for u, s in
-                                    r.groupby("ugvs")["bound_saving_m"].first().items()))
-        lines += ["", "Bound's mean saving against CTP (m): "
+            team = r.groupby("ugvs")[["pair_saving_m", "pair_n"]].first()
+            saving.append(", ".join(f"{u} UGV {x.pair_saving_m:.0f} ({int(x.pair_n)} seeds)"
+                                    for u, x in team.iterrows()))
+        lines += ["", "Bound's mean saving against CTP where both reached (m): "
                   + "; ".join(f"{e}: {s}" for e, s in zip(envs, saving, strict=True)), ""]
     return "\n".join(lines) + "\n"
