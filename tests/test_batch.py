@@ -333,6 +333,31 @@ def test_no_attribution_without_openstreetmap_data(tmp_path: Path) -> None:
     assert not (out / "ATTRIBUTION.txt").exists()
 
 
+def test_a_real_place_of_no_recorded_source_is_listed_apart(tmp_path: Path) -> None:
+    """A georeferenced network with no OpenStreetMap trace in its file (as SUMO's Bologna
+    scenario, hand-edited after its import) is listed in ``ATTRIBUTION.txt`` under its own
+    heading, not as OpenStreetMap data."""
+    from sapcosim.cosim.maps import georeferenced, hazard_maps
+
+    net = scenario_to_net(generate("bridges", 0), tmp_path / "b.net.xml")
+    assert not georeferenced(net)
+    placed = tmp_path / "placed.net.xml.gz"
+    text = net.read_text(encoding="utf-8").replace(
+        'projParameter="!"', 'projParameter="+proj=utm +zone=32 +ellps=WGS84 +units=m"')
+    placed.write_bytes(gzip.compress(text.encode("utf-8")))
+    assert georeferenced(placed)
+    cfg_path = tmp_path / "maps.toml"
+    cfg_path.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
+                        f'[[environments]]\nnet = "{placed}"\nlabel = "town"\n')
+    out = tmp_path / "batch"
+    out.mkdir()
+    hazard_maps(load_config(cfg_path), out)
+    note = (out / "ATTRIBUTION.txt").read_text(encoding="utf-8")
+    assert "do not record where their data come from" in note
+    assert note.rstrip().endswith("- map_town.png: placed.net.xml.gz")
+    assert "are derived from OpenStreetMap data:" not in note
+
+
 def test_shuffle_outcomes_is_recorded_and_kept(tmp_path: Path) -> None:
     """The earlier searches' stream (``shuffle_outcomes``) goes into the tasks and into
     ``batch.json``; a folder made with it is not continued without it."""

@@ -5,11 +5,15 @@ coloured by p); a SUMO network's is drawn the same way (no water) with the hazar
 network without ``pbp.p`` draws its default hazard per seed, which the title says.  Generated and
 bundled environments (the paper's) get none.  Map data © OpenStreetMap contributors (ODbL), on
 every map, and in the batch folder's ``ATTRIBUTION.txt`` wherever a map (or the folder's
-``districts/``) comes from OpenStreetMap data.
+``districts/``) comes from OpenStreetMap data.  A network of a real place whose file does not say
+where its data come from (georeferenced, no OSM trace: e.g. SUMO's Bologna scenario, built from
+OSM and edited by hand) is listed there apart, as such.
 """
 
 from __future__ import annotations
 
+import gzip
+import re
 import shutil
 from pathlib import Path
 
@@ -25,6 +29,7 @@ def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
     OpenStreetMap data, ``out/ATTRIBUTION.txt`` says so (:func:`attribution_text`)."""
     written: list[Path] = []
     sources: list[tuple[str, str]] = []  # (map, its OSM source)
+    unknown: list[tuple[str, str]] = []  # (map, a georeferenced network of no recorded source)
     for env in cfg.environments:
         path = out / f"map_{env.label}.png"
         if env.kind == "osm":
@@ -44,16 +49,45 @@ def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
             origin = _osm_origin(Path(env.value))
             if origin is not None:
                 sources.append((path.name, origin or Path(env.value).name))
-    if sources:
-        (out / ATTRIBUTION_FILE).write_text(attribution_text(sources), encoding="utf-8")
+            elif georeferenced(Path(env.value)):
+                unknown.append((path.name, Path(env.value).name))
+    if sources or unknown:
+        (out / ATTRIBUTION_FILE).write_text(attribution_text(sources, unknown),
+                                            encoding="utf-8")
     return written
 
 
-def attribution_text(sources: list[tuple[str, str]]) -> str:
-    """A batch folder's ``ATTRIBUTION.txt``: the ODbL notice, and each map drawn from OpenStreetMap
-    data with the extract or network it comes from (``[(map file, source)]``)."""
-    lines = [f"Map data {OSM_ATTRIBUTION}, Open Database License (ODbL) 1.0.",
-             "These hazard maps, and the networks imported into districts/, are derived from "
-             "OpenStreetMap data:"]
-    lines += [f"- {name}: {source}" for name, source in sources]
+_PROJ = re.compile(r'<location\b[^>]*\bprojParameter="([^"]*)"')
+
+
+def georeferenced(net: Path) -> bool:
+    """Whether the SUMO network ``net`` (gzipped or not) is placed on the Earth: its
+    ``<location>`` names a projection (``projParameter`` other than ``!``).  An unreadable file
+    is not."""
+    try:
+        with net.open("rb") as raw:
+            gz = raw.read(2) == b"\x1f\x8b"
+        with (gzip.open(net, "rb") if gz else net.open("rb")) as fh:
+            head = fh.read(1 << 16).decode("utf-8", errors="replace")
+    except (OSError, EOFError):
+        return False
+    found = _PROJ.search(head)
+    return found is not None and found.group(1).strip() not in ("", "!")
+
+
+def attribution_text(sources: list[tuple[str, str]],
+                     unknown: list[tuple[str, str]] | None = None) -> str:
+    """A batch folder's ``ATTRIBUTION.txt``: the ODbL notice, each map drawn from OpenStreetMap data
+    with the extract or network it comes from (``[(map file, source)]``), then the maps of
+    networks of real places whose source their file does not record (``unknown``)."""
+    lines = [f"Map data {OSM_ATTRIBUTION}, Open Database License (ODbL) 1.0."]
+    if sources:
+        lines.append("These hazard maps, and the networks imported into districts/, are derived "
+                     "from OpenStreetMap data:")
+        lines += [f"- {name}: {source}" for name, source in sources]
+    if unknown:
+        lines.append("These maps are of networks of real places whose files do not record where "
+                     "their data come from; most such networks are built from OpenStreetMap "
+                     "data, and then the notice above applies to them:")
+        lines += [f"- {name}: {source}" for name, source in unknown]
     return "\n".join(lines) + "\n"
