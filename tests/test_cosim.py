@@ -161,7 +161,7 @@ def test_closed_road_cannot_be_passed(tmp_path: Path) -> None:
     net = two_route_net(tmp_path, 0.5)
     ng = read_net(net)
     m = optimistic_mission(ng, "s", "g")
-    start_sumo(libsumo, ng.path, m.cfg, 0, None, [])
+    start_sumo(libsumo, ng.path, m.cfg, 0, None)
     try:
         place_barriers(libsumo, m.router, m.world, m.cfg)
         edge = ng.roads[ng.graph.road_of_pbp[0]].fwd
@@ -390,7 +390,7 @@ def test_the_barrier_of_a_closed_road_shorter_than_it_stays_on_its_lane(tmp_path
     import libsumo
 
     m = optimistic_mission(ng, "s", "g")  # (its world: the short road closed)
-    start_sumo(libsumo, ng.path, m.cfg, 0, None, [])
+    start_sumo(libsumo, ng.path, m.cfg, 0, None)
     try:
         place_barriers(libsumo, m.router, m.world, m.cfg)
         libsumo.simulationStep()
@@ -508,7 +508,7 @@ def test_a_move_lands_on_its_road_where_another_road_runs_over_it(imported_distr
     ng = read_net(imported_district / "district.net.xml")
     m = Mission(ng, make_planner("optimistic", ng.graph, [(0, 1)]),
                 np.zeros(ng.graph.n_pbps, dtype=bool), [(0, 1)], [], np.random.default_rng(0))
-    start_sumo(libsumo, ng.path, m.cfg, 0, None, [])
+    start_sumo(libsumo, ng.path, m.cfg, 0, None)
     try:
         control = UgvControl(libsumo, m.router, Placement(libsumo, m.router, m.cfg, []), m.cfg,
                              m.status, m.world, m._emit)

@@ -256,14 +256,14 @@ def test_a_gzipped_osm_network_edited_after_its_import_is_attributed(
     net = tmp_path / "city.net.xml.gz"
     with gzip.open(net, "wt", encoding="utf-8") as fh:
         fh.write(text)
-    assert runner._osm_origin(net) == ""
+    assert runner.osm_origin(net) == ""
     assert runner._attribution(net) == "© OpenStreetMap contributors"
     plain = tmp_path / "plain.net.xml.gz"
     with gzip.open(plain, "wt", encoding="utf-8") as fh:
         fh.write(text.replace('type="highway.', 'type="road.'))
-    assert runner._osm_origin(plain) is None
+    assert runner.osm_origin(plain) is None
     (tmp_path / "broken.net.xml.gz").write_bytes(b"\x1f\x8b not gzip")
-    assert runner._osm_origin(tmp_path / "broken.net.xml.gz") is None
+    assert runner.osm_origin(tmp_path / "broken.net.xml.gz") is None
 
 
 def test_a_bundled_network_page_has_no_attribution_and_no_water(run: dict[str, Any]) -> None:

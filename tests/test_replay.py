@@ -117,24 +117,24 @@ def test_bundled_net_gets_no_attribution(tmp_path: Path) -> None:
 def test_osm_origin_without_or_with_a_broken_import_json(imported_district: Path,
                                                          tmp_path: Path) -> None:
     net = imported_district / "district.net.xml"
-    assert runner._osm_origin(net) == "bad_hersfeld_bridge.osm.gz"  # import.json beside it
+    assert runner.osm_origin(net) == "bad_hersfeld_bridge.osm.gz"  # import.json beside it
     alone = tmp_path / "alone"
     alone.mkdir()
     shutil.copyfile(net, alone / "district.net.xml")
-    assert runner._osm_origin(alone / "district.net.xml") == ""  # netconvert's OSM road types
+    assert runner.osm_origin(alone / "district.net.xml") == ""  # netconvert's OSM road types
     (alone / "import.json").write_text("{not json")
-    assert runner._osm_origin(alone / "district.net.xml") == ""
+    assert runner.osm_origin(alone / "district.net.xml") == ""
     (alone / "import.json").write_text("[1, 2]")
-    assert runner._osm_origin(alone / "district.net.xml") == ""
+    assert runner.osm_origin(alone / "district.net.xml") == ""
     assert runner._attribution(alone / "district.net.xml") == "© OpenStreetMap contributors"
-    assert runner._osm_origin(tmp_path / "missing.net.xml") is None
-    assert runner._osm_origin(bundled_net("bridges")) is None
+    assert runner.osm_origin(tmp_path / "missing.net.xml") is None
+    assert runner.osm_origin(bundled_net("bridges")) is None
     assert runner._attribution(bundled_net("bridges")) == ""
 
 
 def test_a_rerun_from_a_run_folder_keeps_the_source(osm_run: dict[str, Any]) -> None:
     """A run folder holds the net and ATTRIBUTION.txt: a run on that net names the source too."""
-    assert runner._osm_origin(osm_run["out"] / "district.net.xml") == "bad_hersfeld_bridge.osm.gz"
+    assert runner.osm_origin(osm_run["out"] / "district.net.xml") == "bad_hersfeld_bridge.osm.gz"
 
 
 def test_split_legs_starts_a_replay_vehicle_after_each_unconnected_move(tmp_path: Path) -> None:
@@ -175,3 +175,18 @@ def test_replay_with_turn_backs_on_a_net_without_turnarounds(tmp_path: Path) -> 
     legs = runner.split_legs(tmp_path / "run" / "fcd.xml", tmp_path / "again.xml",
                              read_net(net).successors)
     assert inserted and int(inserted.group(1)) == sum(legs.values()) > 2
+
+
+def test_every_ugv_is_in_the_fcd_of_a_later_mission_of_the_process(tmp_path: Path) -> None:
+    """libsumo keeps a session's ``--device.fcd.explicit`` list for the process's later sessions:
+    a two-UGV mission after a one-UGV one wrote only ugv0 to ``fcd.xml`` (and its replay and page
+    lost ugv1).  The UGVs now carry the FCD device by their vehicle type."""
+    from sapcosim.cosim.fcd import read_fcd
+
+    net = str(bundled_net("bridges"))
+    for ugvs in (1, 2):
+        spec = MissionSpec(net, planner="ctp", ugvs=ugvs, uavs=0, seed=0, rollouts=20)
+        res, _ = run_mission(spec, tmp_path / f"run{ugvs}")
+        assert res.reached
+        tracks = read_fcd(tmp_path / f"run{ugvs}" / "fcd.xml")
+        assert sorted(tracks) == [f"ugv{i}" for i in range(ugvs)]

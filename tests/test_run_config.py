@@ -70,7 +70,7 @@ def test_sumo_args_replace_the_defaults_they_name_and_add_files() -> None:
     net = bundled_net("bridges")
     cfg = CosimConfig(sumo_args=("--no-warnings", "false", "-a", "my.add.xml",
                                  "--lateral-resolution=0.8"), route_files=("city.rou.xml",))
-    cmd = sumo_command(net, cfg, 3, None, [], "types.add.xml")
+    cmd = sumo_command(net, cfg, 3, None, "types.add.xml")
     assert cmd.count("--no-warnings") == 1 and cmd[cmd.index("--no-warnings") + 1] == "false"
     assert cmd[cmd.index("--additional-files") + 1] == "types.add.xml,my.add.xml"
     assert cmd[cmd.index("--route-files") + 1] == "city.rou.xml"
@@ -78,10 +78,10 @@ def test_sumo_args_replace_the_defaults_they_name_and_add_files() -> None:
     assert cmd[cmd.index("--seed") + 1] == "3"
     for owned in (("--seed", "4"), ("-n", "x.net.xml"), ("--time-to-teleport", "300")):
         with pytest.raises(InputError, match="set by the co-simulation"):
-            sumo_command(net, CosimConfig(sumo_args=owned), 0, None, [], "t.add.xml")
+            sumo_command(net, CosimConfig(sumo_args=owned), 0, None, "t.add.xml")
     with pytest.raises(InputError, match="not a SUMO option"):
-        sumo_command(net, CosimConfig(sumo_args=("true",)), 0, None, [], "t.add.xml")
-    gui = sumo_command(net, CosimConfig(gui=True), 0, None, [], "t.add.xml")
+        sumo_command(net, CosimConfig(sumo_args=("true",)), 0, None, "t.add.xml")
+    gui = sumo_command(net, CosimConfig(gui=True), 0, None, "t.add.xml")
     assert Path(gui[0]).name.startswith("sumo-gui")
 
 
@@ -151,10 +151,10 @@ def test_a_relative_path_in_a_configuration_is_relative_to_the_file(
 
 def test_gui_options_of_ones_own_replace_the_defaults() -> None:
     net = bundled_net("bridges")
-    cmd = sumo_command(net, CosimConfig(gui=True, sumo_args=("--start", "false")), 0, None, [],
+    cmd = sumo_command(net, CosimConfig(gui=True, sumo_args=("--start", "false")), 0, None,
                        "t.add.xml")
     assert cmd.count("--start") == 1 and cmd[cmd.index("--start") + 1] == "false"
     assert cmd.count("--quit-on-end") == 1
     with pytest.raises(InputError, match="set by the co-simulation"):
-        sumo_command(net, CosimConfig(sumo_args=("--collision.action", "remove")), 0, None, [],
+        sumo_command(net, CosimConfig(sumo_args=("--collision.action", "remove")), 0, None,
                      "t.add.xml")

@@ -18,7 +18,7 @@ import shutil
 from pathlib import Path
 
 from sapcosim.cosim.batch_config import BatchConfig
-from sapcosim.cosim.runner import ATTRIBUTION_FILE, OSM_ATTRIBUTION, _osm_origin
+from sapcosim.cosim.runner import ATTRIBUTION_FILE, OSM_ATTRIBUTION, osm_origin
 from sapcosim.networks.sumo_net import read_net
 from sapcosim.osm_import.preview import preview_png
 
@@ -26,7 +26,8 @@ from sapcosim.osm_import.preview import preview_png
 def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
     """Write ``out/map_<label>.png`` for every ``osm`` and ``net`` environment of ``cfg``; the
     maps written (an OSM district not imported yet is skipped).  Where any of them is drawn from
-    OpenStreetMap data, ``out/ATTRIBUTION.txt`` says so (:func:`attribution_text`)."""
+    OpenStreetMap data, or from a network of a real place whose file records no source,
+    ``out/ATTRIBUTION.txt`` says so (:func:`attribution_text`)."""
     written: list[Path] = []
     sources: list[tuple[str, str]] = []  # (map, its OSM source)
     unknown: list[tuple[str, str]] = []  # (map, a georeferenced network of no recorded source)
@@ -46,7 +47,7 @@ def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
                 title += "\n(default hazard, drawn for seed 0; every seed draws its own)"
             preview_png(ng, [], path, title)
             written.append(path)
-            origin = _osm_origin(Path(env.value))
+            origin = osm_origin(Path(env.value))
             if origin is not None:
                 sources.append((path.name, origin or Path(env.value).name))
             elif georeferenced(Path(env.value)):

@@ -292,7 +292,7 @@ ATTRIBUTION_FILE = "ATTRIBUTION.txt"
 _OSM_FILES = re.compile(r'<osm-files\s+value="([^"]*)"')
 
 
-def _osm_origin(net: Path) -> str | None:
+def osm_origin(net: Path) -> str | None:
     """Whether ``net`` comes from OpenStreetMap: the name of its OSM extract (``""`` when not
     recorded), or None when nothing says it does.
 
@@ -325,7 +325,7 @@ def _osm_origin(net: Path) -> str | None:
 
 
 def _osm_in_net(net: Path) -> str | None:
-    """:func:`_osm_origin`'s evidence in the network file itself (gzipped or not): netconvert's
+    """:func:`osm_origin`'s evidence in the network file itself (gzipped or not): netconvert's
     ``<osm-files>`` in its header, else an OSM road type anywhere in it (a network edited after
     its import, e.g. SUMO's published scenarios, has them far down the file).  Remembered per
     file (path, size, modification time): a run asks twice, and a large network is read once."""
@@ -357,7 +357,7 @@ def _osm_in_file(path: str, size: int, mtime_ns: int) -> str | None:
 
 def _attribution(net: Path) -> str:
     """ODbL attribution (for ``trajectory.png``) of networks imported from OpenStreetMap."""
-    return OSM_ATTRIBUTION if _osm_origin(net) is not None else ""
+    return OSM_ATTRIBUTION if osm_origin(net) is not None else ""
 
 
 def _attribution_text(net_name: str, source: str) -> str:
@@ -395,7 +395,7 @@ def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float
                       fill="0", lineWidth="1", layer="90", type="uav flight")
     if ng.path.resolve() != (out / ng.path.name).resolve():
         shutil.copyfile(ng.path, out / ng.path.name)  # the run folder replays on its own
-    origin = _osm_origin(ng.path)
+    origin = osm_origin(ng.path)
     if origin is not None:  # the copied net is ODbL: its notice goes with it
         (out / ATTRIBUTION_FILE).write_text(_attribution_text(ng.path.name, origin),
                                             encoding="utf-8")

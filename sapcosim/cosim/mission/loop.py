@@ -161,8 +161,7 @@ class Mission:
         sumo = sumo_api(self.cfg.gui)
         wall0 = time.perf_counter()
         self.traci = sumo
-        start_sumo(sumo, self.ng.path, self.cfg, self.seed, self.fcd_path,
-                   [u.vid for u in self.ugvs])
+        start_sumo(sumo, self.ng.path, self.cfg, self.seed, self.fcd_path)
         self.safety = SafetyMonitor(sumo, self.cfg)
         self.place = Placement(sumo, self.router, self.cfg, [])
         self.control = UgvControl(sumo, self.router, self.place, self.cfg, self.status,

@@ -64,6 +64,7 @@ def _first_error(text: str) -> str:
 OWNED_OPTIONS = {"--net-file": "--net", "-n": "--net", "--step-length": "--step-length",
                  "--seed": "--seed", "--configuration-file": "(none)", "-c": "(none)",
                  "--fcd-output": "(the run folder's fcd.xml)", "--device.fcd.explicit": "(none)",
+                 "--device.fcd.probability": "(none)",
                  "--time-to-teleport": "(none: UGVs never teleport)",
                  "--time-to-teleport.remove": "(none)",
                  "--collision.action": "(none: a UGV collision fails the mission)",
@@ -97,7 +98,7 @@ def _user_options(args: tuple[str, ...]) -> list[tuple[str, str | None]]:
 
 
 def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
-                 fcd_vehicles: list[str], vtypes_file: str) -> list[str]:
+                 vtypes_file: str) -> list[str]:
     """SUMO's command line for a mission (teleports off, collisions warned, seeded).
 
     ``cfg.sumo_args`` come after: one of the co-simulation's defaults that they name is replaced
@@ -137,18 +138,21 @@ def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
         if files:
             cmd += [opt, ",".join(files)]
     if fcd_path is not None:
-        cmd += ["--fcd-output", str(fcd_path), "--device.fcd.explicit", ",".join(fcd_vehicles)]
+        # the UGVs carry the FCD device by their vType's parameter (start_sumo), nothing else:
+        # libsumo keeps the first session's --device.fcd.explicit list for the later sessions
+        # of the process, whose other UGVs would then be missing from fcd.xml
+        cmd += ["--fcd-output", str(fcd_path), "--device.fcd.probability", "0"]
     return cmd + extra
 
 
-def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
-               fcd_vehicles: list[str]) -> None:
+def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int,
+               fcd_path: Path | None) -> None:
     """Start SUMO on ``net`` and define the UGV and barrier vehicle types; a network SUMO refuses
     is a :class:`NetworkError` in SUMO's own words."""
     with tempfile.NamedTemporaryFile("w", suffix=".add.xml", delete=False) as vtypes:
         vtypes.write(f'<additional><vType id="{BACKGROUND_TYPE}" color="150,150,150" '
                      f'timeToTeleport="{float(cfg.background_stuck_s):g}"/></additional>')
-    cmd = sumo_command(net, cfg, seed, fcd_path, fcd_vehicles, vtypes.name)
+    cmd = sumo_command(net, cfg, seed, fcd_path, vtypes.name)
     LOG.info("SUMO: %s", shlex.join(cmd))
     with tempfile.TemporaryFile("w+") as log:
         try:
@@ -170,6 +174,8 @@ def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int, fcd_path: Pat
     vt.setDecel(UGV_TYPE, cfg.ugv_decel_mps2)
     vt.setEmergencyDecel(UGV_TYPE, max(12.0, cfg.ugv_decel_mps2))
     vt.setColor(UGV_TYPE, (20, 90, 220, 255))
+    if fcd_path is not None:
+        vt.setParameter(UGV_TYPE, "has.fcd.device", "true")
     vt.copy("DEFAULT_VEHTYPE", BARRIER_TYPE)
     vt.setVehicleClass(BARRIER_TYPE, "ignoring")
     vt.setLength(BARRIER_TYPE, BARRIER_LENGTH)
