@@ -337,7 +337,8 @@ def test_a_real_place_of_no_recorded_source_is_listed_apart(tmp_path: Path) -> N
     """A georeferenced network with no OpenStreetMap trace in its file (as SUMO's Bologna
     scenario, hand-edited after its import) is listed in ``ATTRIBUTION.txt`` under its own
     heading, not as OpenStreetMap data."""
-    from sapcosim.cosim.maps import georeferenced, hazard_maps
+    from sapcosim.cosim.maps import hazard_maps
+    from sapcosim.cosim.runner import georeferenced
 
     net = scenario_to_net(generate("bridges", 0), tmp_path / "b.net.xml")
     assert not georeferenced(net)

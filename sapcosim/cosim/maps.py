@@ -12,13 +12,11 @@ OSM and edited by hand) is listed there apart, as such.
 
 from __future__ import annotations
 
-import gzip
-import re
 import shutil
 from pathlib import Path
 
 from sapcosim.cosim.batch_config import BatchConfig
-from sapcosim.cosim.runner import ATTRIBUTION_FILE, OSM_ATTRIBUTION, osm_origin
+from sapcosim.cosim.runner import ATTRIBUTION_FILE, OSM_ATTRIBUTION, georeferenced, osm_origin
 from sapcosim.networks.sumo_net import read_net
 from sapcosim.osm_import.preview import preview_png
 
@@ -56,24 +54,6 @@ def hazard_maps(cfg: BatchConfig, out: Path) -> list[Path]:
         (out / ATTRIBUTION_FILE).write_text(attribution_text(sources, unknown),
                                             encoding="utf-8")
     return written
-
-
-_PROJ = re.compile(r'<location\b[^>]*\bprojParameter="([^"]*)"')
-
-
-def georeferenced(net: Path) -> bool:
-    """Whether the SUMO network ``net`` (gzipped or not) is placed on the Earth: its
-    ``<location>`` names a projection (``projParameter`` other than ``!``).  An unreadable file
-    is not."""
-    try:
-        with net.open("rb") as raw:
-            gz = raw.read(2) == b"\x1f\x8b"
-        with (gzip.open(net, "rb") if gz else net.open("rb")) as fh:
-            head = fh.read(1 << 16).decode("utf-8", errors="replace")
-    except (OSError, EOFError):
-        return False
-    found = _PROJ.search(head)
-    return found is not None and found.group(1).strip() not in ("", "!")
 
 
 def attribution_text(sources: list[tuple[str, str]],

@@ -337,11 +337,7 @@ def _osm_in_net(net: Path) -> str | None:
 def _osm_in_file(path: str, size: int, mtime_ns: int) -> str | None:
     """:func:`_osm_in_net` of the file at ``path`` of that ``size`` and ``mtime_ns`` (the cache's
     key: a file written again is read again)."""
-    net = Path(path)
-    with net.open("rb") as raw:
-        gz = raw.read(2) == b"\x1f\x8b"
-    opener: Any = gzip.open if gz else open
-    with opener(net, "rt", encoding="utf-8", errors="replace") as fh:
+    with _open_net_text(Path(path)) as fh:
         text = fh.read(1 << 16)
         found = _OSM_FILES.search(text)
         if found:
@@ -353,6 +349,30 @@ def _osm_in_file(path: str, size: int, mtime_ns: int) -> str | None:
             if len(text) <= 32:
                 break
     return None
+
+
+def _open_net_text(net: Path) -> Any:
+    """``net`` (a ``.net.xml``, gzipped or not) opened for reading as text."""
+    with net.open("rb") as raw:
+        gz = raw.read(2) == b"\x1f\x8b"
+    opener: Any = gzip.open if gz else open
+    return opener(net, "rt", encoding="utf-8", errors="replace")
+
+
+_PROJ = re.compile(r'<location\b[^>]*\bprojParameter="([^"]*)"')
+
+
+def georeferenced(net: Path) -> bool:
+    """Whether the SUMO network ``net`` (gzipped or not) is placed on the Earth: its
+    ``<location>`` names a projection (``projParameter`` other than ``!``).  An unreadable file
+    is not."""
+    try:
+        with _open_net_text(net) as fh:
+            head = fh.read(1 << 16)
+    except (OSError, EOFError, zlib.error):
+        return False
+    found = _PROJ.search(head)
+    return found is not None and found.group(1).strip() not in ("", "!")
 
 
 def _attribution(net: Path) -> str:
