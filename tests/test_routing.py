@@ -107,3 +107,41 @@ def test_settings_reject_unknown_and_bad_values() -> None:
         CosimConfig(stall_s=math.inf)
     with pytest.raises(AttributeError):
         cfg.stall_s = 1.0  # type: ignore[misc]
+
+
+def test_a_turn_the_junction_does_not_offer_takes_only_a_short_detour(tmp_path: Path) -> None:
+    """s-m-g with a 20 m dead end m-a: with the turn s-m -> m-g banned, the UGV may go round by
+    the dead end (40 m more, within TURN_DETOUR_MAX_M); with the dead end's turns banned too, the
+    only detour left is back over s and the direct road, known open (560 m more): not taken, the
+    UGV makes the turn itself.  A gap between legs that do not meet at one junction takes any
+    detour."""
+    scn = scenario_from_dict({
+        "name": "banned-turn",
+        "nodes": [{"id": "s", "x": 0, "y": 0}, {"id": "g", "x": 200, "y": 0},
+                  {"id": "m", "x": 100, "y": -150}, {"id": "a", "x": 100, "y": -170}],
+        "edges": [{"u": "s", "v": "g", "p": 0.3}, {"u": "s", "v": "m"}, {"u": "m", "v": "g"},
+                  {"u": "m", "v": "a"}],
+        "ugvs": [{"start": "s", "goal": "g"}],
+    })
+    net = scenario_to_net(scn, tmp_path / "banned.net.xml")
+    lengths = {ln.get("id", ""): float(ln.get("length", "nan"))
+               for ln in ET.parse(net).getroot().iter("lane")}
+    r = Router(read_net(net, keep=set("sgma")), lengths.__getitem__)
+    ng = r.ng
+    s, g, m, a = (ng.vertex(j) for j in "sgma")
+    (sm,), (mg,), (ma,), (am,), (ms,), (gm,) = (
+        r.road_edges(*p) for p in ((s, m), (m, g), (m, a), (a, m), (m, s), (g, m)))
+    sg = r.pbp_edge(0, s)
+    known_open = np.array([OPEN])  # the direct road s-g (its PBP) known open
+    assert r.connect([sm, mg], known_open) == ([sm, mg], None)
+    ng.successors[sm] = [f for f in ng.successors[sm] if f != mg]  # the turn s-m -> m-g banned
+    assert ng.successors[am] and mg in ng.successors[am]
+    assert r.connect([sm, mg], known_open) == ([sm, ma, am, mg], None)  # by the dead end: 40 m more
+    ng.successors[sm] = [f for f in ng.successors[sm] if f != ma]
+    ng.successors[am] = [f for f in ng.successors[am] if f != mg]
+    # the only detour left: back to s, the direct road, g-m (about 560 m more): a hop
+    assert r.detour(sm, mg, known_open) == [sm, ms, sg, gm, mg]
+    assert r.connect([sm, mg], known_open) == ([sm], [mg])
+    assert r.connect([sm, mg, ma], known_open) == ([sm], [mg, ma])
+    # legs that do not meet at one junction (the UGV is elsewhere than the route's start)
+    assert r.connect([gm, sg], known_open) == ([gm, ms, sg], None)

@@ -119,6 +119,7 @@ class NetGraph:
         skipped: counts of passenger edges left out of the graph (``parallel``, ``loop``).
         hazard: ``"net"`` (the network's ``pbp.p``) or the default rule's description.
         merged_junctions: junctions merged away into longer roads (degree 2, certain roads).
+        edge_from: SUMO edge id -> its start junction id (all passenger edges).
     """
 
     path: Path
@@ -134,6 +135,7 @@ class NetGraph:
     skipped: dict[str, int] = field(default_factory=dict)
     hazard: str = "net"
     merged_junctions: int = 0
+    edge_from: dict[str, str] = field(default_factory=dict)
     _index: dict[str, int] = field(default_factory=dict, repr=False)
 
     def vertex(self, junction: str) -> int:
@@ -235,10 +237,11 @@ def _read_net(path: Path, hazard_seed: int, keep: set[str] | None) -> NetGraph:
     usable = set(edges)
     successors = {e.getID(): [o.getID() for o in e.getOutgoing() if o in usable] for e in edges}
     edge_to = {e.getID(): e.getToNode().getID() for e in edges}
+    edge_from = {e.getID(): e.getFromNode().getID() for e in edges}
     lanes = {e.getID(): _passenger_lane(e).getID() for e in edges}
     shapes = {e.getID(): [(float(p[0]), float(p[1])) for p in e.getShape()] for e in edges}
     return NetGraph(path, scn, graph, roads, edge_road, successors, edge_to, _designated(net, ids),
-                    lanes, shapes, skipped, hazard, merged)
+                    lanes, shapes, skipped, hazard, merged, edge_from)
 
 
 def _read_sumolib(path: Path) -> Any:

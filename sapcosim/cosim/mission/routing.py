@@ -20,6 +20,11 @@ from sapcosim.sap.status import BLOCKED, OPEN, UgvPos
 from sapcosim.sap.transition import settle
 
 POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
+#: metres of road a detour may add to make a turn the junction does not offer (:meth:`Router.connect`):
+#: about the width of a large junction.  Longer ones, up to 2.4 km on the shared districts (a
+#: U-turn at a clustered junction of Helsinki's Mannerheimintie), are not taken: the UGV makes the
+#: turn itself, as the planning graph, which has no turn restrictions, assumes
+TURN_DETOUR_MAX_M = 50.0
 
 
 class Router:
@@ -157,12 +162,15 @@ class Router:
         return legs, (last - self.g.n_vertices if last >= self.g.n_vertices else -1)
 
     def connect(self, legs: list[str], status: np.ndarray) -> tuple[list[str], list[str] | None]:
-        """Fill any gap between consecutive legs with the shortest connected detour over roads that
-        are known to be safe (no unknown or blocked PBP).
+        """Fill each gap between consecutive legs with the shortest connected detour over roads
+        that are known to be safe (no unknown or blocked PBP).
 
-        Where there is none (a turn the junction does not offer, e.g. a banned turn or a missing
-        U-turn), the route stops at the end of the leg before the gap and the rest is returned: the
-        UGV makes that turn itself (a :class:`~cosim.mission.ugv.Hop`).
+        A gap at a junction (a turn it does not offer, e.g. a banned turn or a missing U-turn) is
+        filled only by a detour that adds at most :data:`TURN_DETOUR_MAX_M` metres; where there is
+        none, the route stops at the end of the leg before the gap and the rest is returned: the
+        UGV makes that turn itself (a :class:`~cosim.mission.ugv.Hop`), as the planning graph,
+        which has no turn restrictions, assumes.  A gap between legs that do not meet at one
+        junction takes any detour (and a hop where there is none).
         """
         out = [legs[0]]
         for i, nxt in enumerate(legs[1:], start=1):
@@ -170,7 +178,8 @@ class Router:
             if nxt in self.ng.successors.get(cur, ()):
                 out.append(nxt)
                 continue
-            detour = self.detour(cur, nxt, status)
+            at_junction = self.ng.edge_to.get(cur) == self.ng.edge_from.get(nxt, "")
+            detour = self.detour(cur, nxt, status, TURN_DETOUR_MAX_M if at_junction else math.inf)
             if detour is None:
                 return out, legs[i:]
             out += detour[1:]
@@ -184,13 +193,18 @@ class Router:
         k = self.pbp_of_road(hit.road)
         return k < 0 or status[k] == OPEN
 
-    def detour(self, src: str, dst: str, status: np.ndarray) -> list[str] | None:
-        """Shortest chain of connected edges ``src`` ... ``dst`` over safe edges (None: none)."""
+    def detour(self, src: str, dst: str, status: np.ndarray,
+               max_extra_m: float = math.inf) -> list[str] | None:
+        """Shortest chain of connected edges ``src`` ... ``dst`` over safe edges whose edges
+        between the two add at most ``max_extra_m`` metres (None: none)."""
         dist = {src: 0.0}
         prev: dict[str, str] = {}
         heap = [(0.0, src)]
+        bound = max_extra_m + self.length(self.lane(dst))
         while heap:
             d, e = heapq.heappop(heap)
+            if d > bound:
+                return None
             if e == dst:
                 path = [e]
                 while path[-1] != src:
