@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import gzip
+import json
 import shutil
 from pathlib import Path
 
@@ -271,6 +272,41 @@ def test_a_net_without_pbp_p_records_its_default_hazard_rule(tmp_path: Path) -> 
     envs = fingerprint(load_config(cfg))["environments"]
     assert envs["plain_gz"].endswith("; default hazard 1 in 4, hazard rules 2")
     assert "default hazard" not in envs["hazard_gz"]
+
+
+def test_a_folder_of_co_simulation_rows_under_older_rules_is_refused(tmp_path: Path) -> None:
+    """The co-simulation's rules version is recorded; a folder holding SUMO rows made under other
+    rules (one that does not record it: version 1) is refused rather than mixed, one with only
+    graph-simulator rows is continued."""
+    from sapcosim.cosim.batch import check_settings
+    from sapcosim.cosim.mission.routing import COSIM_RULES
+
+    cfg_file = tmp_path / "c.toml"
+    cfg_file.write_text('seeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\nmodes = ["sumo"]\n'
+                        '[[environments]]\nfamily = "bridges"\n')
+    cfg = load_config(cfg_file)
+    settings = fingerprint(cfg)
+    assert settings["cosim_rules"] == COSIM_RULES == 2
+    old = {k: v for k, v in settings.items() if k != "cosim_rules"}
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "batch.json").write_text(json.dumps({"settings": old}))
+    assert check_settings(cfg, out) == settings  # no rows yet
+    row = dict.fromkeys(COLUMNS, "")
+    for mode, refused in (("graph", False), ("sumo", True)):
+        row.update(env="bridges", mode=mode, planner="ctp", ugvs="1", uavs="0", rollouts="1000",
+                   seed="0", cost="1.0")
+        with (out / "results.csv").open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w.writeheader()
+            w.writerow(row)
+        if refused:
+            with pytest.raises(ConfigError, match=r"cosim_rules \(1 -> 2"):
+                check_settings(cfg, out)
+        else:
+            assert check_settings(cfg, out) == settings
+    (out / "batch.json").write_text(json.dumps({"settings": settings}))
+    assert check_settings(cfg, out) == settings  # SUMO rows of today's rules
 
 
 def test_osm_environments_take_an_uncertainty_cap_and_hazard_tables(tmp_path: Path) -> None:

@@ -16,7 +16,9 @@ that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``te
 environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
-``liap_weights_sha256``, checked where the folder recorded it); a
+``liap_weights_sha256``, checked where the folder recorded it; and the version of the
+co-simulation's rules, ``cosim_rules`` (:data:`cosim.mission.routing.COSIM_RULES`), checked where
+the folder holds SUMO rows, a folder that does not record it having version 1); a
 rerun whose settings differ is refused naming the differing keys (grow a study with more seeds,
 planners, teams, rollouts or modes; change the others in a new folder).  Lines of
 ``results.csv`` that cannot be read (cut short, a second header, wrong field count, a non-numeric
@@ -46,6 +48,7 @@ from tqdm import tqdm
 
 from sapcosim.cosim.batch_config import BatchConfig, ConfigError, expand, load_config
 from sapcosim.cosim.mission import CosimConfig
+from sapcosim.cosim.mission.routing import COSIM_RULES
 from sapcosim.cosim.pipeline import execute, prepare_run
 from sapcosim.cosim.pool import run_pool
 from sapcosim.cosim.results import (
@@ -186,7 +189,7 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                 envs[e.label] += f"; hazard rules {HAZARD_RULES}"
     out: dict[str, Any] = {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
                            "team_planning": cfg.team_planning, "settle": cfg.settle,
-                           "environments": envs}
+                           "environments": envs, "cosim_rules": COSIM_RULES}
     if cfg.hold_cost is not None:  # (absent: UGVs never hold, as in every folder before it)
         out["hold_cost"] = cfg.hold_cost
     if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
@@ -208,9 +211,15 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
             "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False))}
 
 
-def _differences(old: dict[str, Any], new: dict[str, Any]) -> list[str]:
+def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False) -> list[str]:
+    """The settings of ``new`` that differ from a folder's ``old`` ones (``sumo_rows``: the
+    folder holds co-simulation rows, whose rules version is then compared too)."""
     out = [f"{k} ({old.get(k)!r} -> {new.get(k)!r})" for k in ("top_k", "uav_speed_ratio")
            if old.get(k) != new.get(k)]
+    rules_old, rules_new = old.get("cosim_rules", 1), new.get("cosim_rules", 1)
+    if sumo_rows and rules_old != rules_new:
+        out.append(f"cosim_rules ({rules_old!r} -> {rules_new!r}: the co-simulation's rules "
+                   f"changed)")
     was, now = search_settings(old), search_settings(new)
     out += [f"{k} ({was[k]!r} -> {now[k]!r})" for k in ("team_planning", "settle", "hold_cost")
             if was[k] != now[k]]
@@ -250,6 +259,17 @@ def is_batch_folder(path: Path) -> bool:
     return (path / "config.toml").is_file() and (path / "results.csv").is_file()
 
 
+def _has_sumo_rows(results: Path) -> bool:
+    """Whether ``results`` (a ``results.csv``) holds a co-simulation row."""
+    if not results.exists():
+        return False
+    try:
+        with results.open(newline="") as f:
+            return any(row.get("mode") == "sumo" for row in csv.DictReader(f))
+    except (OSError, csv.Error, UnicodeDecodeError):
+        return True  # (unreadable: compared as if it held some)
+
+
 def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
     """Refuse a config whose result-deciding settings differ from the folder's; returns them."""
     new = fingerprint(cfg)
@@ -269,7 +289,7 @@ def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
         if old is not None:  # an older folder: its environments' content was never recorded
             old["environments"] = new["environments"]
     if old is not None:
-        diff = _differences(old, new)
+        diff = _differences(old, new, _has_sumo_rows(out / "results.csv"))
         if diff:
             raise ConfigError(f"{out} holds results of another configuration; differing: "
                               f"{'; '.join(diff)} (use a new --out)")

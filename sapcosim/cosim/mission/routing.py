@@ -25,6 +25,10 @@ POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
 #: U-turn at a clustered junction of Helsinki's Mannerheimintie), are not taken: the UGV makes the
 #: turn itself, as the planning graph, which has no turn restrictions, assumes
 TURN_DETOUR_MAX_M = 50.0
+#: the version of the co-simulation's rules that decide a mission's result, recorded by batch
+#: folders (``cosim_rules`` in ``batch.json``) so that rows of other rules are never mixed: 1 until
+#: 2026-12-24 (any detour for a turn the junction does not offer), 2 since (:data:`TURN_DETOUR_MAX_M`)
+COSIM_RULES = 2
 
 
 class Router:
