@@ -64,6 +64,8 @@ class RoadGraph:
     pbp_group: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
     n_groups: int = 0
     _mates: list[list[int]] = field(default_factory=list, repr=False)
+    #: each PBP's entry of ``_mates`` (a list indexed by PBP, read in the search's inner loops)
+    _pbp_mates: list[list[int]] = field(default_factory=list, repr=False)
     _entries: list[list[int]] = field(default_factory=list, repr=False)
     _entered: list[list[tuple[int, int]]] = field(default_factory=list, repr=False)
     _elen: dict[tuple[int, int], float] = field(default_factory=dict, repr=False)
@@ -95,15 +97,22 @@ class RoadGraph:
 
     def mates(self, k: int) -> list[int]:
         """The PBPs of PBP ``k``'s hazard group, ``k`` included, in increasing order."""
-        return self._mates[self.pbp_group[k]]
+        return self._group_mates()[k]
+
+    def _group_mates(self) -> list[list[int]]:
+        """Each PBP's :meth:`mates` (built on first use)."""
+        if len(self._pbp_mates) != self.n_pbps:
+            self._pbp_mates = [self._mates[g] for g in self.pbp_group.tolist()]
+        return self._pbp_mates
 
     def with_mates(self, pbps: list[int]) -> list[int]:
         """``pbps`` and the other PBPs of their groups, sorted (``pbps`` sorted if no groups)."""
         if not self.grouped:
             return sorted(pbps)
+        mates = self._group_mates()
         if len(pbps) == 1:  # the common case in a search: one PBP observed
-            return list(self._mates[self.pbp_group[pbps[0]]])
-        return sorted({m for k in pbps for m in self._mates[self.pbp_group[k]]})
+            return list(mates[pbps[0]])
+        return sorted({m for k in pbps for m in mates[k]})
 
     def points(self) -> list[tuple[float, float]]:
         """:attr:`xy` as a list of ``(x, y)`` floats (metres), read where scalars are read one at a

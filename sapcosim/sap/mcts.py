@@ -209,7 +209,8 @@ class _Choice:
             self.q = [0.0] * len(actions)
             self.visits = 0
             order = list(range(len(actions)))
-            rng.shuffle(order)
+            if len(order) > 1:  # (a shuffle of one draws nothing from the generator)
+                rng.shuffle(order)
             self.untried = order
         else:  # start from the hindsight estimate as if it had been visited prior_visits times
             self.n = [prior_visits] * len(actions)
@@ -554,8 +555,9 @@ class TeamMCTS:
                 best = math.inf
                 i = 0
                 q, n = dec.q, dec.n
+                sqrt = math.sqrt
                 for j in range(len(n)):
-                    s = q[j] / n[j] - c * math.sqrt(log_n / n[j])
+                    s = q[j] / n[j] - c * sqrt(log_n / n[j])
                     if s < best:
                         best, i = s, j
             trail.append((dec, i))
