@@ -56,6 +56,7 @@ from sapcosim.cosim.results import (
     KEY,
     error_row,
     parse_results,
+    read_results,
     repair_results,
     run_key,
     write_atomic,
@@ -260,14 +261,8 @@ def is_batch_folder(path: Path) -> bool:
 
 
 def _has_sumo_rows(results: Path) -> bool:
-    """Whether ``results`` (a ``results.csv``) holds a co-simulation row."""
-    if not results.exists():
-        return False
-    try:
-        with results.open(newline="") as f:
-            return any(row.get("mode") == "sumo" for row in csv.DictReader(f))
-    except (OSError, csv.Error, UnicodeDecodeError):
-        return True  # (unreadable: compared as if it held some)
+    """Whether ``results`` (a ``results.csv``; none: no rows) holds a readable co-simulation row."""
+    return any(row["mode"] == "sumo" for row in read_results(results))
 
 
 def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
