@@ -651,6 +651,48 @@ def test_a_closed_lane_of_a_few_metres_is_seen_while_waiting_to_turn_onto_it(
     assert res.events[3].time_s - res.events[2].time_s < 5.0  # once back at j
 
 
+def test_a_closed_lane_of_a_few_metres_is_seen_while_waiting_to_turn_back_onto_it(
+        tmp_path: Path) -> None:
+    """s - j, a two-way uncertain road j - q of 9.5 m, q - g, and from j a 1 m uncertain spur
+    j - p; a certain detour s - m - g; no U-turns; both uncertain roads closed (Bad Hersfeld's
+    Bahnhofstrasse and the short piece beside it).  The UGV finds j - q closed at its PBP and is
+    sent back to the spur's PBP.  The other side of j - q cannot hold it past its barrier, so it
+    would turn straight onto the spur, whose barrier fills that lane: it waited for room for good
+    ('no UGV moved for 600 s', CTP 3 x 0, Bad Hersfeld, seed 1, under the co-simulation's rules 2).
+    It now sees the spur closed from where it stands, 5 m from j, and goes round by m."""
+    pbp, edge = PBP_PARAM_XML, _edge_xml
+    short, spur = ' length="9.5"', ' length="1.0"'
+    edges = (edge("s", "j") + edge("j", "s") + edge("j", "q", pbp, short)
+             + edge("q", "j", pbp, short) + edge("q", "g") + edge("g", "q")
+             + edge("j", "p", pbp, spur) + edge("p", "j", pbp, spur) + edge("s", "m")
+             + edge("m", "s") + edge("m", "g") + edge("g", "m"))
+    net = _no_uturn_net(tmp_path, "back.net.xml",
+                        {"s": (0, 0), "j": (100, 0), "q": (110, 0), "g": (210, 0), "p": (100, 1),
+                         "m": (105, -150)}, edges)
+    ng = read_net(net, keep={"s", "j", "p", "q", "g"})
+    g = ng.graph
+    k_jq = _pbp_between(ng, "j", "q")
+    k_jp = 1 - k_jq
+    assert not g.pbp_oneway[k_jq] and not g.pbp_oneway[k_jp]
+    s, j = ng.vertex("s"), ng.vertex("j")
+    routes = [[s, j, g.pbp_node(k_jq)], [j, g.pbp_node(k_jp)]]
+    team = [(s, ng.vertex("g"))]
+    m = Mission(ng, _Scripted(g, routes), np.ones(2, dtype=bool), team, [],
+                np.random.default_rng(0), config=CosimConfig(stall_s=30.0))
+    res = m.run()
+    assert res.reached and not res.error
+    names = [m.router.pbp_name(k) for k in (k_jq, k_jp)]
+    got = [(e.event, e.pbp, e.status) for e in res.events]
+    assert got[:3] == [("depart", "", ""), ("observe", names[0], "blocked"),
+                       ("observe", names[1], "blocked")]
+    assert ("turn_back", names[0], "pbp_blocked") in got
+    assert got[-1][0] == "goal"
+    assert res.events[2].time_s - res.events[1].time_s < 5.0  # from where it stopped
+    seen = res.events[2]
+    x_j, y_j = g.xy[j]
+    assert math.hypot(seen.x - x_j, seen.y - y_j) < 10.0
+
+
 class _ScriptedTeam:
     """A planner that hands the team the routes it is given, one list per decision (None in a
     UGV's slot: the optimistic planner's route for it), then plans as the optimistic planner."""

@@ -405,18 +405,29 @@ class Mission:
         """Whether ``u``, driving to an unknown PBP whose closed lane is too short to drive up to
         its midpoint (:func:`~cosim.mission.scene.midpoint_reachable`), has stopped behind that
         lane's barrier, or waits at the end of its leg for room to turn onto that lane itself (a
-        turn the junction does not offer, after reversing up a one-way road say): it has arrived
-        at the PBP as far as it can and sees it closed.  (An open short lane it enters, and stops
+        turn the junction does not offer, after reversing up a one-way road say), or waits to
+        turn back onto it over the short other side of its road (rules 3): it has arrived at the
+        PBP as far as it can and sees it closed.  (An open short lane it enters, and stops
         on at the PBP, as on any other.)"""
         k = u.stop.pbp
         if k < 0 or self.status[k] != UNKNOWN or not self.world[k]:
             return False
-        end = u.hop.end[0] if u.hop is not None else u.stop.edge  # the PBP's lane
+        if u.turn_wait is not None:
+            end = u.turn_wait.end[0]
+        else:
+            end = u.hop.end[0] if u.hop is not None else u.stop.edge  # the PBP's lane
         if midpoint_reachable(self.router.length(self.router.lane(end)), self.cfg):
             return False
         V = self.traci.vehicle
         if V.getSpeed(u.vid) > 0.1:
             return False
+        if u.turn_wait is not None:
+            # waiting to turn back over a lane too short to hold it
+            # (:meth:`~cosim.mission.control.UgvControl.turn_back`) straight onto the closed lane,
+            # whose barrier takes the spot for good: it stands a lane's length from that lane
+            slot = self.ng.edge_road.get(end)
+            return (u.turn_wait.legs[1:2] == [end] and slot is not None
+                    and self.router.pbp_of_road(slot.road) == k)
         if u.hop is not None:  # waiting at the end of its leg to turn onto the closed lane itself
             return (u.hop.legs[:1] == [end] and u.edge == u.stop.edge
                     and u.s >= u.stop.pos_m - 0.5 - POS_TOL)

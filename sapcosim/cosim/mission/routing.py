@@ -27,8 +27,10 @@ POS_TOL = 0.05  # m: a UGV this close to a PBP's midpoint has reached it
 TURN_DETOUR_MAX_M = 50.0
 #: the version of the co-simulation's rules that decide a mission's result, recorded by batch
 #: folders (``cosim_rules`` in ``batch.json``) so that rows of other rules are never mixed: 1 until
-#: 2026-12-24 (any detour for a turn the junction does not offer), 2 since (:data:`TURN_DETOUR_MAX_M`)
-COSIM_RULES = 2
+#: 2026-12-24 (any detour for a turn the junction does not offer), 2 since (:data:`TURN_DETOUR_MAX_M`),
+#: 3 since 2026-12-24 13:00 UTC (a UGV that waits to turn back onto a closed lane of a few metres
+#: over the short other side of its road sees it closed: it waited for good before, a gridlock)
+COSIM_RULES = 3
 
 
 class Router:
