@@ -330,8 +330,14 @@ def _term_when_staged(out: Path, seed: int, sig: int = signal.SIGTERM) -> tuple[
                                              (signal.SIGINT, 130, "interrupted")])
 def test_a_signal_to_cosim_run_leaves_nothing_that_looks_complete(tmp_path: Path, sig: int,
                                                                   code: int, word: str) -> None:
-    out = tmp_path / "m"
-    rc, err = _term_when_staged(out, 0, sig)
+    for attempt in range(3):
+        # the mission takes about a second after config.json appears: on a loaded machine the
+        # signal can come after the run has finished (exit 0, a complete folder); try again then
+        out = tmp_path / f"m{attempt}"
+        rc, err = _term_when_staged(out, 0, sig)
+        if rc != 0:
+            break
+        assert (out / "summary.json").is_file()
     assert rc == code and "Traceback" not in err
     assert err.strip().splitlines()[-1].startswith(f"cosim: {word}")
     assert not out.exists()
