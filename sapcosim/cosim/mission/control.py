@@ -350,7 +350,7 @@ class UgvControl(SumoUgvs):
             u.turn_wait = None
             return
         u.hop = saved
-        self._wait_for_room(u, legs, edge, pos)
+        self._wait_for_room(u, legs, edge, pos, past_first=True)
 
     def _barrier_into(self, lane: str) -> bool:
         """Whether a closed road's barrier stands on a lane that leads onto ``lane``."""
@@ -380,8 +380,9 @@ class UgvControl(SumoUgvs):
             return u.blocked_ahead, "pbp_blocked"
         return -1, "replan"
 
-    def _wait_for_room(self, u: Ugv, legs: list[str], edge: str, pos: float) -> None:
-        u.turn_wait = TurnWait(legs, (edge, pos))
+    def _wait_for_room(self, u: Ugv, legs: list[str], edge: str, pos: float,
+                       past_first: bool = False) -> None:
+        u.turn_wait = TurnWait(legs, (edge, pos), past_first)
         self.traci.vehicle.setSpeed(u.vid, 0.0)  # brake (normal decel) and wait for room
 
     def retry_turns(self, ugvs: list[Ugv]) -> bool:

@@ -426,8 +426,8 @@ class Mission:
             # (:meth:`~cosim.mission.control.UgvControl.turn_back`) straight onto the closed lane,
             # whose barrier takes the spot for good: it stands a lane's length from that lane
             slot = self.ng.edge_road.get(end)
-            return (u.turn_wait.legs[1:2] == [end] and slot is not None
-                    and self.router.pbp_of_road(slot.road) == k)
+            return (u.turn_wait.past_first and u.turn_wait.legs[1:2] == [end]
+                    and slot is not None and self.router.pbp_of_road(slot.road) == k)
         if u.hop is not None:  # waiting at the end of its leg to turn onto the closed lane itself
             return (u.hop.legs[:1] == [end] and u.edge == u.stop.edge
                     and u.s >= u.stop.pos_m - 0.5 - POS_TOL)

@@ -47,10 +47,13 @@ class PendingMove:
 
 @dataclass
 class TurnWait:
-    """A turn-back onto ``legs[0]`` that waits, stopped, for room; the action ends at ``end``."""
+    """A turn-back onto ``legs[0]`` that waits, stopped, for room; the action ends at ``end``.
+    ``past_first``: ``legs[0]`` cannot hold the UGV, so the turn lands straight on the leg after
+    it (the UGV waits a lane's length from that leg)."""
 
     legs: list[str]
     end: tuple[str, float]
+    past_first: bool = False
 
 
 @dataclass
