@@ -28,7 +28,7 @@ TURN_DETOUR_MAX_M = 50.0
 #: the version of the co-simulation's rules that decide a mission's result, recorded by batch
 #: folders (``cosim_rules`` in ``batch.json``) so that rows of other rules are never mixed: 1 until
 #: 2026-12-24 (any detour for a turn the junction does not offer), 2 since (:data:`TURN_DETOUR_MAX_M`),
-#: 3 since 2026-12-24 13:00 UTC (a UGV that waits to turn back onto a closed lane of a few metres
+#: 3 since later that day (a UGV that waits to turn back straight onto a closed lane of a few metres
 #: over the short other side of its road sees it closed: it waited for good before, a gridlock)
 COSIM_RULES = 3
 
