@@ -31,12 +31,13 @@ from sapcosim.sap.worlds import trial_world
 
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,
-            ucb: str = "value", top_k: int = 1) -> dict:
+            ucb: str = "value", top_k: int = 1, widening: float = 0.0) -> dict:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     scn = generate(env, seed, ugvs, uavs)
     g = build_graph(scn)
     world = trial_world(g, scn.ugvs, seed, 0)
-    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=rollouts, ucb_scale=ucb),
+    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=rollouts, ucb_scale=ucb,
+                                                       uav_widening=widening),
                       top_k=top_k, world=world)
     res = run_trial(g, pl, world, scn.ugvs, [] if planner in NO_UAV else scn.uavs,
                     np.random.default_rng([seed, 1]))
@@ -44,7 +45,8 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     goals = sorted({q for _, q in scn.ugvs})
     clair = sum(float(dist[goals.index(q)][0, s]) for s, q in scn.ugvs)
     return {"env": env, "seed": seed, "planner": planner, "ugvs": ugvs, "uavs": uavs,
-            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k, "cost": res.cost,
+            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k, "widening": widening,
+            "cost": res.cost,
             "reached": res.reached, "steps": res.decisions,
             "plan_time_mean_s": res.plan_time_mean_s, "ap_time_mean_s": res.ap_time_mean_s,
             "clairvoyant": clair}
@@ -91,6 +93,8 @@ def main() -> None:
     ap.add_argument("--rollouts", type=int, default=1000)
     ap.add_argument("--ucb-scale", default="value", help="MCTSConfig.ucb_scale: value or spread")
     ap.add_argument("--top-k", type=int, default=1, help="drone candidates per UAV (IAP/LIAP/DAP)")
+    ap.add_argument("--widening", type=float, default=0.0,
+                    help="MCTSConfig.uav_widening: progressive widening of the pruned UAV choices")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--out", default="runs/quality.jsonl")
     ap.add_argument("--summary-only", action="store_true")
@@ -99,11 +103,12 @@ def main() -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     rows = [json.loads(x) for x in out.read_text().splitlines()] if out.exists() else []
     done = {(r["env"], r["seed"], r["planner"], r["ugvs"], r["uavs"], r["rollouts"],
-             r.get("ucb_scale", "value"), r.get("top_k", 1)) for r in rows}
-    jobs = [(e, s, p, args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k)
+             r.get("ucb_scale", "value"), r.get("top_k", 1), r.get("widening", 0.0)) for r in rows}
+    key = (args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k, args.widening)
+    jobs = [(e, s, p, *key)
             for s in range(args.seeds) for e in args.envs.split(",")
             for p in args.planners.split(",")
-            if (e, s, p, args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k) not in done]
+            if (e, s, p, *key) not in done]
     if jobs and not args.summary_only:
         with ProcessPoolExecutor(args.workers) as pool, out.open("a") as fh:
             futs = [pool.submit(one_run, *j) for j in jobs]
@@ -116,7 +121,8 @@ def main() -> None:
                     print(f"{i}/{len(jobs)} runs", flush=True)
     want = [r for r in rows if r["ugvs"] == args.ugvs and r["uavs"] == args.uavs
             and r["rollouts"] == args.rollouts
-            and r.get("ucb_scale", "value") == args.ucb_scale and r.get("top_k", 1) == args.top_k]
+            and r.get("ucb_scale", "value") == args.ucb_scale and r.get("top_k", 1) == args.top_k
+            and r.get("widening", 0.0) == args.widening]
     summarise(want)
 
 

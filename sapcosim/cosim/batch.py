@@ -12,7 +12,8 @@ mission whose planner trapped a UGV is an outcome, :func:`cosim.rows.is_fault`, 
 The batch folder is this batch's alone: one process at a time (an ``flock``; a second one is
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
-``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on, and each
+``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on,
+``uav_widening`` where it is not 0, and each
 environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
@@ -145,6 +146,7 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     team_planning = str(task.get("team_planning", "decoupled"))
     settle = bool(task.get("settle", True))
     hold = None if task.get("hold_cost") is None else float(task["hold_cost"])
+    widen = float(task.get("uav_widening", 0.0))
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -152,12 +154,14 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         # the same mission (planner, settings, generators) written as a `cosim run` folder
         spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
                            rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim,
-                           team_planning=team_planning, settle=settle, hold_cost=hold)
+                           team_planning=team_planning, settle=settle, hold_cost=hold,
+                           uav_widening=widen)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
         cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
                          settle=settle, hold_cost=hold,
-                         shuffle_outcomes=bool(task.get("shuffle_outcomes", False)))
+                         shuffle_outcomes=bool(task.get("shuffle_outcomes", False)),
+                         uav_widening=widen)
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -195,6 +199,8 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
         out["hold_cost"] = cfg.hold_cost
     if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
         out["shuffle_outcomes"] = True
+    if cfg.uav_widening:  # (absent: 0, as in every folder before the setting)
+        out["uav_widening"] = cfg.uav_widening
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 
@@ -205,11 +211,13 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
 def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
     """The search settings a folder's rows were made with, from its ``batch.json`` settings (or
     ``{}``): a key the folder does not record had its value of before the key existed (the joint
-    tree, every rollout, UGVs that never hold, today's random stream; rows made before
-    2026-12-23 22:23 need ``shuffle_outcomes`` on, which no folder of then records)."""
+    tree, every rollout, UGVs that never hold, today's random stream, no widening of the drone
+    choices; rows made before 2026-12-23 22:23 need ``shuffle_outcomes`` on, which no folder of
+    then records)."""
     return {"team_planning": settings.get("team_planning", "joint"),
             "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
-            "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False))}
+            "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False)),
+            "uav_widening": float(settings.get("uav_widening", 0.0))}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False) -> list[str]:
@@ -222,8 +230,8 @@ def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = Fal
         out.append(f"cosim_rules ({rules_old!r} -> {rules_new!r}: the co-simulation's rules "
                    f"changed)")
     was, now = search_settings(old), search_settings(new)
-    out += [f"{k} ({was[k]!r} -> {now[k]!r})" for k in ("team_planning", "settle", "hold_cost")
-            if was[k] != now[k]]
+    out += [f"{k} ({was[k]!r} -> {now[k]!r})"
+            for k in ("team_planning", "settle", "hold_cost", "uav_widening") if was[k] != now[k]]
     # (a folder that does not record it was made with it off, or before the setting existed,
     # when its rows came from the stream it restores: either is continued as asked)
     if was["shuffle_outcomes"] and not now["shuffle_outcomes"]:

@@ -48,7 +48,7 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import PLANNERS, make_planner
 from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
@@ -163,19 +163,25 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
                    "driven.")
 @click.option("--no-hold", is_flag=True,
               help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
+@click.option("--uav-widening", type=click.FloatRange(min=0), default=DEFAULT_UAV_WIDENING,
+              show_default=True,
+              help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a "
+                   "choice visited n times in the search offers its 1 + floor(W sqrt(n)) best "
+                   "PBPs; 0 keeps their --top-k.")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
             team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
-            out: str) -> None:
+            uav_widening: float, out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
-                     speeds=speeds, team=team_planning, settle=settle, hold_cost=hold)
+                     speeds=speeds, team=team_planning, settle=settle, hold_cost=hold,
+                     uav_widening=uav_widening)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool))
@@ -186,6 +192,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle, "hold_cost": hold,
+              "uav_widening": uav_widening,
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record
@@ -336,6 +343,11 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
               help="Seeded random background trips (they avoid the closed roads; at most one "
                    "per 40 m of lane).")
+@click.option("--uav-widening", type=click.FloatRange(min=0), default=DEFAULT_UAV_WIDENING,
+              show_default=True,
+              help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a "
+                   "choice visited n times in the search offers its 1 + floor(W sqrt(n)) best "
+                   "PBPs; 0 keeps their --top-k.")
 @click.option("--out", type=click.Path(file_okay=False), default=None,
               help="Run folder (default runs/<net>-<planner>-s<seed>); new, empty or a run folder.")
 @click.option("--force", is_flag=True,
@@ -359,7 +371,8 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
             ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
             settle: bool, hold_cost: float, no_hold: bool, uav_speed_ratio: float, ugv_speed: float,
-            step_length: float, background_vehicles: int, out: str | None, force: bool, hazard: str | None,
+            step_length: float, background_vehicles: int, uav_widening: float, out: str | None,
+            force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
     """Run one SUMO co-simulated mission and write its run folder."""
@@ -391,7 +404,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg, hazard, team_planning, settle,
-                       None if no_hold else hold_cost)
+                       None if no_hold else hold_cost, uav_widening)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

@@ -57,7 +57,7 @@ from sapcosim.networks.team import choose_team, parse_junctions
 from sapcosim.osm_import.importer import read_water, rehazard
 from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, MCTSConfig
 from sapcosim.sap.registry import make_planner
 from sapcosim.sap.scenario import check_solvable
 
@@ -89,6 +89,9 @@ class MissionSpec:
     #: metres charged per second a UGV holds, at the planners' scale (UGV at 1 m/s;
     #: :attr:`sap.mcts.MCTSConfig.hold_cost`); None: UGVs never hold
     hold_cost: float | None = DEFAULT_HOLD_COST
+    #: progressive widening of the pruned planners' UAV choices
+    #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k)
+    uav_widening: float = DEFAULT_UAV_WIDENING
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -185,6 +188,7 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--team-planning", spec.team_planning,
              "--settle" if spec.settle else "--no-settle"]
     parts += ["--no-hold"] if spec.hold_cost is None else ["--hold-cost", str(spec.hold_cost)]
+    parts += ["--uav-widening", str(spec.uav_widening)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -225,7 +229,8 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
          on_event: Any) -> tuple[MissionResult, dict[str, Any]]:
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration, team=spec.team_planning, settle=spec.settle,
-                     speeds=spec.cosim.speeds.planning(), hold_cost=spec.hold_cost)
+                     speeds=spec.cosim.speeds.planning(), hold_cost=spec.hold_cost,
+                     uav_widening=spec.uav_widening)
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
                            world=prep.world)
     fcd = None

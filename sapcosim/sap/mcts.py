@@ -52,6 +52,9 @@ TEAM_MODES = ("decoupled", "joint")
 #: 0-7% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
 DEFAULT_HOLD_COST = 0.25
 
+#: :attr:`MCTSConfig.uav_widening` of the planners' settings (``cosim run``, ``cosim batch``)
+DEFAULT_UAV_WIDENING = 0.0
+
 #: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
 
@@ -97,6 +100,13 @@ class MCTSConfig:
             follows comes from the outcome counts), but their draws move the generator, so the
             rows made then (``reports/paper_table1``, ``reports/table1``) reproduce exactly only
             with this on; off, searches are other draws of the same law, without the cost.
+        uav_widening: progressive widening of a UAV's choice in the tree, for drone candidates
+            that come best first (the pruned planners' order): a choice visited ``n`` times
+            offers its first ``1 + floor(uav_widening * sqrt(n))`` candidates, the others
+            unopened until then; SAP-DAP, SAP-IAP and SAP-LIAP then rank every unknown PBP
+            (their ``top_k`` no longer cuts the list).  0: every candidate is open from the
+            start, the ``top_k`` the pruned planners keep.  Unpruned SAP has no order to widen
+            along and ignores it.
     """
 
     rollouts: int = 1000
@@ -110,6 +120,7 @@ class MCTSConfig:
     settle: bool = True
     hold_cost: float | None = DEFAULT_HOLD_COST
     shuffle_outcomes: bool = False
+    uav_widening: float = DEFAULT_UAV_WIDENING
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
@@ -197,14 +208,23 @@ class _Node:
 class _Choice:
     """One robot's choice inside a joint action: UCB statistics over its candidate actions."""
 
-    __slots__ = ("actions", "children", "level", "n", "q", "untried", "visits")
+    __slots__ = ("actions", "children", "level", "n", "q", "untried", "visits", "width")
 
     def __init__(self, level: int, actions: list[Action], rng: np.random.Generator,
-                 prior: list[float] | None = None, prior_visits: int = 1) -> None:
+                 prior: list[float] | None = None, prior_visits: int = 1,
+                 widening: bool = False) -> None:
         self.level = level
         self.actions = actions
         self.children: list[_Choice | _Transition | None] = [None] * len(actions)
-        if prior is None:
+        #: how many of the actions, from the first, are open (progressive widening); None: all
+        self.width: int | None = None
+        if widening and len(actions) > 1:  # the best first, the others opened as visits grow
+            self.n = [0] * len(actions)
+            self.q = [0.0] * len(actions)
+            self.visits = 0
+            self.untried = [0]
+            self.width = 1
+        elif prior is None:
             self.n = [0] * len(actions)
             self.q = [0.0] * len(actions)
             self.visits = 0
@@ -350,7 +370,8 @@ class TeamMCTS:
                 assert self.cfg.hold_cost is not None
                 prior.append(self.cfg.hold_cost * self._hold_time(node, robots, prefix)
                              + self._leaf(node))
-        return _Choice(level, acts, self.rng, prior, self.cfg.prior_visits)
+        return _Choice(level, acts, self.rng, prior, self.cfg.prior_visits,
+                       widening=kind == "uav" and self.cfg.uav_widening > 0)
 
     def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
         """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
@@ -546,6 +567,11 @@ class TeamMCTS:
         chosen: list[Action] = []
         c = self.c_ucb
         while True:
+            width = dec.width
+            if width is not None and width < len(dec.n) and (
+                    1 + int(self.cfg.uav_widening * math.sqrt(dec.visits)) > width):
+                dec.untried.append(width)  # open the next candidate
+                width = dec.width = width + 1
             if dec.untried:
                 i = dec.untried.pop()
             elif len(dec.n) == 1:
@@ -556,7 +582,7 @@ class TeamMCTS:
                 i = 0
                 q, n = dec.q, dec.n
                 sqrt = math.sqrt
-                for j in range(len(n)):
+                for j in range(len(n) if width is None else width):
                     s = q[j] / n[j] - c * sqrt(log_n / n[j])
                     if s < best:
                         best, i = s, j

@@ -9,6 +9,7 @@ exception is :class:`ClairvoyantPlanner`, a bound for reports rather than a plan
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -198,6 +199,8 @@ class SAPPlanner:
             raise InputError(f"unknown pruning {pruning!r} (choose from {', '.join(PRUNINGS)})")
         self.graph = graph
         self.cfg = config or MCTSConfig()
+        if pruning == "none" and self.cfg.uav_widening > 0:  # unpruned: no order to widen along
+            self.cfg = replace(self.cfg, uav_widening=0.0)
         self.pruning = pruning
         self.top_k = top_k
         self.iap_samples = iap_samples
@@ -240,7 +243,9 @@ class SAPPlanner:
                 out = sorted(best.values())
         elif self.pruning == "dap":
             out = top_k(dap_scores(self.graph, state, self._dap_others), state.status, taken,
-                        self.top_k)
+                        self._keep(state))
+            if self.cfg.uav_widening > 0:
+                out = self._one_per_group(out)
         else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
@@ -255,10 +260,36 @@ class SAPPlanner:
                 dist, score = place
                 score = score.copy()
                 score[state.status != UNKNOWN] = 0.0  # as iap_scores
-                memo = top_k(score, state.status, taken, self.top_k, dist)
+                memo = top_k(score, state.status, taken, self._keep(state), dist)
+                if self.cfg.uav_widening > 0:  # widened along the PBPs worth observing (v_I > 0)
+                    memo = self._one_per_group(memo)
+                    memo = memo[:1] + [k for k in memo[1:] if score[k] > 0.0]
                 self._memo[key] = memo
             out = list(memo)
         self._ap += time.perf_counter() - t0
+        return out
+
+    def _keep(self, state: TeamState) -> int:
+        """How many ranked PBPs a pruned UAV choice is given: :attr:`top_k`, or with
+        :attr:`MCTSConfig.uav_widening` every unknown one, best first (the tree opens them
+        progressively)."""
+        if self.cfg.uav_widening > 0:
+            return int(np.count_nonzero(state.status == UNKNOWN))
+        return self.top_k
+
+    def _one_per_group(self, ranked: list[int]) -> list[int]:
+        """``ranked`` with only the first PBP of each hazard group (one flight observes the
+        whole group)."""
+        g = self.graph
+        if not g.grouped:
+            return ranked
+        seen: set[int] = set()
+        out = []
+        for k in ranked:
+            grp = int(g.pbp_group[k])
+            if grp not in seen:
+                seen.add(grp)
+                out.append(k)
         return out
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:

@@ -1,0 +1,153 @@
+"""Progressive widening of the UAVs' choices (``MCTSConfig.uav_widening``): a pruned planner ranks
+every unknown PBP and the tree opens them best first as a choice's visits grow."""
+
+import itertools
+import math
+
+import numpy as np
+import pytest
+
+from sapcosim.networks.generators import generate
+from sapcosim.sap.belief import initial_state
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, _Choice
+from sapcosim.sap.planners import SAPPlanner
+from sapcosim.sap.pruning import dap_scores, top_k
+from sapcosim.sap.status import UNKNOWN
+
+
+def _uav_choice(widening: float, rollouts: int) -> tuple[_Choice, list[int]]:
+    """The root UAV choice of a one-UGV, one-UAV search whose candidates are every unknown PBP in
+    reverse index order (any fixed order: the tree must keep it)."""
+    scn = generate("islands", 2, 1, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    order = [int(k) for k in np.flatnonzero(st.status == UNKNOWN)][::-1]
+
+    def candidates(state, uav, taken):  # the unknown PBPs of the node, in the fixed order
+        return [k for k in order if state.status[k] == UNKNOWN and k not in taken]
+
+    tree = TeamMCTS(g, MCTSConfig(rollouts=rollouts, settle=False, uav_widening=widening),
+                    candidates)
+    tree.plan(st, np.random.default_rng(4))
+    first = tree.last_root.first_choice
+    assert first is not None and first.level == 0
+    return first, order
+
+
+@pytest.mark.parametrize(("widening", "rollouts"), [(0.25, 200), (0.5, 300), (2.0, 60)])
+def test_a_uav_choice_opens_its_candidates_best_first_as_its_visits_grow(widening, rollouts):
+    choice, order = _uav_choice(widening, rollouts)
+    assert choice.actions == order and choice.visits == rollouts
+    # the width is checked before each rollout's step through the choice (then visits - 1)
+    width = min(len(order), 1 + int(widening * math.sqrt(rollouts - 1)))
+    assert choice.width == width
+    assert all(n > 0 for n in choice.n[:width]) and all(n == 0 for n in choice.n[width:])
+    assert sum(choice.n) == rollouts
+
+
+def test_without_widening_every_candidate_is_tried():
+    choice, order = _uav_choice(0.0, 200)
+    assert choice.width is None and sorted(choice.actions) == sorted(order)
+    assert all(n > 0 for n in choice.n)
+
+
+def test_a_pruned_planner_with_widening_ranks_every_unknown_pbp():
+    scn = generate("bridges", 3, 1, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    unknown = int(np.count_nonzero(st.status == UNKNOWN))
+    wide = SAPPlanner(g, MCTSConfig(rollouts=50, uav_widening=0.5), "dap")
+    ranked = wide._candidates(st, 0, frozenset())
+    assert ranked == top_k(dap_scores(g, st), st.status, frozenset(), unknown)
+    assert len(ranked) == unknown > 1
+    assert ranked[:1] == SAPPlanner(g, MCTSConfig(rollouts=50), "dap")._candidates(
+        st, 0, frozenset())
+
+
+def test_iap_widens_along_the_pbps_worth_observing():
+    """SAP-IAP with widening: its top-1, then every other PBP whose Eq. 11 priority is above 0,
+    best first; the PBPs no UGV's value depends on are not candidates."""
+    from sapcosim.sap.pruning import flight_distance, iap_scores, team_value_change
+
+    scn = generate("islands", 1, 1, 1)  # (4 of its 45 PBPs are on no route to the goal)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    cfg = MCTSConfig(rollouts=50, uav_widening=0.5)
+    pl = SAPPlanner(g, cfg, "iap", iap_samples=300)
+    pl._vc = team_value_change(g, st, np.random.default_rng(1), 300, pl.mcts.paths)
+    dist = flight_distance(g, st, 0)
+    score = iap_scores(g, st, 0, pl._vc, cfg.speeds.uav_mps, dist)
+    unknown = int(np.count_nonzero(st.status == UNKNOWN))
+    ranked = top_k(score, st.status, frozenset(), unknown, dist)
+    expected = ranked[:1] + [k for k in ranked[1:] if score[k] > 0]
+    got = pl._candidates(st, 0, frozenset())
+    assert got == expected and 1 < len(got) < unknown
+    assert all(score[a] >= score[b] for a, b in itertools.pairwise(got))
+
+
+def test_unpruned_sap_has_no_order_to_widen_along():
+    g = build_graph(generate("bridges", 3, 1, 1))
+    assert SAPPlanner(g, MCTSConfig(uav_widening=0.5), "none").cfg.uav_widening == 0.0
+    assert SAPPlanner(g, MCTSConfig(uav_widening=0.5), "iap").cfg.uav_widening == 0.5
+
+
+def test_a_widened_pruned_planner_finishes_a_mission():
+    from sapcosim.sap.simulator import run_trial
+    from sapcosim.sap.worlds import trial_world
+
+    scn = generate("random", 1, 2, 1)
+    g = build_graph(scn)
+    world = trial_world(g, scn.ugvs, 1, 0)
+    for pruning in ("dap", "iap"):
+        pl = SAPPlanner(g, MCTSConfig(rollouts=150, uav_widening=0.5), pruning, iap_samples=200)
+        res = run_trial(g, pl, world, scn.ugvs, scn.uavs, np.random.default_rng(2))
+        assert res.reached and res.cost > 0
+
+
+def test_batch_uav_widening_is_a_checked_setting(tmp_path):
+    from sapcosim.cosim.batch import _differences, fingerprint
+    from sapcosim.cosim.batch_config import ConfigError, expand, load_config
+    from sapcosim.sap.mcts import DEFAULT_UAV_WIDENING
+
+    grid = ('seeds = 1\nplanners = ["sap-dap"]\nteams = [[1, 1]]\n'
+            '[[environments]]\nfamily = "bridges"\n')
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text("uav_widening = 0.25\n" + grid)
+    cfg = load_config(cfg_file)
+    assert cfg.uav_widening == 0.25 == fingerprint(cfg)["uav_widening"]
+    assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.25]
+    cfg_file.write_text("uav_widening = 0\n" + grid)
+    cfg = load_config(cfg_file)
+    assert cfg.uav_widening == 0.0 and "uav_widening" not in fingerprint(cfg)
+    cfg_file.write_text(grid)
+    assert load_config(cfg_file).uav_widening == DEFAULT_UAV_WIDENING
+    for bad in ("uav_widening = -1\n", 'uav_widening = "wide"\n', "uav_widening = true\n"):
+        cfg_file.write_text(bad + grid)
+        with pytest.raises(ConfigError, match="uav_widening"):
+            load_config(cfg_file)
+    # a folder made before the setting never widened: continuing it widened is refused
+    old = fingerprint(cfg)
+    assert _differences(old, dict(old, uav_widening=0.25)) == ["uav_widening (0.0 -> 0.25)"]
+    assert _differences(old, dict(old, uav_widening=0.0)) == []
+
+
+def test_a_run_folder_records_the_widening_and_reruns_with_it():
+    from sapcosim.cosim.runner import MissionSpec, _rerun_command
+
+    cmd = _rerun_command(MissionSpec("city.net.xml", "sap-dap", uav_widening=0.25)).split()
+    assert cmd[cmd.index("--uav-widening") + 1] == "0.25"
+
+
+def test_cosim_sim_takes_the_widening_and_records_it(tmp_path, capsys):
+    import json
+
+    from sapcosim.cosim.cli import main
+
+    out = tmp_path / "sim.csv"
+    assert main(["sim", "--env", "bridges", "--planner", "sap-dap", "--trials", "1",
+                 "--rollouts", "60", "--uav-widening", "0.5", "--out", str(out)]) == 0
+    assert json.loads(out.with_suffix(".config.json").read_text())["uav_widening"] == 0.5
+    capsys.readouterr()
+    assert main(["sim", "--env", "bridges", "--uav-widening", "-1", "--out", str(out)]) == 2
+    assert "--uav-widening" in capsys.readouterr().err
