@@ -5,7 +5,7 @@
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
                                [--team-planning decoupled|joint] [--no-settle]
-                               [--iap-particles N]
+                               [--iap-particles N] [--uav-widening W]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
@@ -47,7 +47,7 @@ from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.gnn.data import delaunay_graph
 from sapcosim.sap.graph import RoadGraph, build_graph
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import NO_UAV, make_planner
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
@@ -109,10 +109,11 @@ def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool]) -> dict[str, Any]:
+def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool, float]
+            ) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
     (case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle,
-     iap_particles, hold) = job
+     iap_particles, hold, widening) = job
     os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
@@ -121,7 +122,7 @@ def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool])
     t0 = time.perf_counter()
     pl = make_planner(planner, graph, team, MCTSConfig(
         rollouts=rollouts, team=team_planning, settle=settle,
-        hold_cost=DEFAULT_HOLD_COST if hold else None), world=world)
+        hold_cost=DEFAULT_HOLD_COST if hold else None, uav_widening=widening), world=world)
     if iap_particles and planner == "sap-iap":
         pl.iap_particles = iap_particles  # type: ignore[attr-defined]
     build_s = time.perf_counter() - t0
@@ -164,9 +165,13 @@ def main() -> None:
     ap.add_argument("--iap-particles", type=int, default=0, metavar="N",
                     help="SAP-IAP: value changes over the first N particles of its trees "
                          "(SAPPlanner.iap_particles; 0: 1000 fresh draws)")
+    ap.add_argument("--uav-widening", type=float, default=DEFAULT_UAV_WIDENING, metavar="W",
+                    help="progressive widening of the pruned planners' drone choices "
+                         "(MCTSConfig.uav_widening)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
-             args.team_planning, not args.no_settle, args.iap_particles, not args.no_hold)
+             args.team_planning, not args.no_settle, args.iap_particles, not args.no_hold,
+             args.uav_widening)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",
