@@ -2,7 +2,7 @@
 
     python benchmarks/bench_decision.py [--env random] [--planners ctp] [--rollouts 1000]
         [--scenarios 5] [--trials 2] [--ugvs 1] [--uavs 1] [--team-planning decoupled|joint]
-        [--no-settle]
+        [--no-settle] [--uav-widening W]
 
 Decisions are collected over whole missions (graph simulator) on ``--scenarios`` generated
 environments x ``--trials`` worlds each, so early (large-tree) and late decisions both count.
@@ -24,7 +24,7 @@ import numpy as np  # noqa: E402
 from sapcosim.networks.generators import generate  # noqa: E402
 from sapcosim.sap.graph import build_graph  # noqa: E402
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig  # noqa: E402
-from sapcosim.sap.registry import make_planner  # noqa: E402
+from sapcosim.sap.registry import make_planner, planner_widening  # noqa: E402
 from sapcosim.sap.simulator import run_trial  # noqa: E402
 from sapcosim.sap.worlds import trial_world  # noqa: E402
 
@@ -46,6 +46,9 @@ def main() -> None:
     ap.add_argument("--no-hold", action="store_true", help="UGVs never hold (the paper's model)")
     ap.add_argument("--no-settle", action="store_true",
                     help="run every rollout even once the decision is settled (MCTSConfig.settle)")
+    ap.add_argument("--uav-widening", type=float, default=None, metavar="W",
+                    help="progressive widening of the pruned planners' drone choices "
+                         "(MCTSConfig.uav_widening; default: each planner's own, 0 = top-1)")
     args = ap.parse_args()
     hold = None if args.no_hold else args.hold_cost
     with contextlib.suppress(AttributeError, OSError):
@@ -61,7 +64,7 @@ def main() -> None:
             pl = make_planner(name, g, scn.ugvs,
                               MCTSConfig(rollouts=args.rollouts, team=args.team_planning,
                                          settle=not args.no_settle,
-                                         hold_cost=hold))
+                                         hold_cost=hold, uav_widening=args.uav_widening))
             uavs = scn.uavs if name != "ctp" else []
             for t in range(args.trials):
                 res = run_trial(g, pl, trial_world(g, scn.ugvs, 0, t), scn.ugvs, uavs,
@@ -72,7 +75,8 @@ def main() -> None:
         medians[name] = float(np.median(x))
         print(f"{name:>10} on {args.env} ({args.ugvs} UGV, {args.uavs} UAV, {args.rollouts} rollouts, "
               f"{args.team_planning}{'' if not args.no_settle else ', no settle'}"
-              f"{', no hold' if hold is None else f', hold cost {hold:g}'}): "
+              f"{', no hold' if hold is None else f', hold cost {hold:g}'}, "
+              f"widening {planner_widening(name, args.uav_widening):g}): "
               f"median {np.median(x):.3f} s, p90 {np.percentile(x, 90):.3f} s, "
               f"mean {x.mean():.3f} s, max {x.max():.3f} s over {x.size} decisions; "
               f"median AP {np.median(ap_times):.4f} s; wall {time.perf_counter() - t0:.1f} s")

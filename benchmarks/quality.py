@@ -2,7 +2,7 @@
 
     python benchmarks/quality.py --envs bridges,islands,random --seeds 50 \\
         --planners ctp,sap,sap-dap,sap-iap --ugvs 1 --uavs 1 --out runs/quality.jsonl --workers 2 \\
-        [--ucb-scale value|spread] [--top-k K]
+        [--ucb-scale value|spread] [--top-k K] [--widening W]
 
 Environment seed ``s`` gives one generated scenario and its hidden world (trial 0 of world seed
 ``s``), the same for every planner.  Rows are appended to ``--out`` as runs finish, and a rerun
@@ -24,14 +24,14 @@ from sapcosim.networks.generators import generate
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import MCTSConfig
 from sapcosim.sap.paths import BatchedPaths
-from sapcosim.sap.registry import NO_UAV, make_planner
+from sapcosim.sap.registry import NO_UAV, make_planner, planner_widening
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.stats import mean_ci95
 from sapcosim.sap.worlds import trial_world
 
 
 def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: int,
-            ucb: str = "value", top_k: int = 1, widening: float = 0.0) -> dict:
+            ucb: str = "value", top_k: int = 1, widening: float | None = None) -> dict:
     os.environ.setdefault("OMP_NUM_THREADS", "1")
     scn = generate(env, seed, ugvs, uavs)
     g = build_graph(scn)
@@ -45,8 +45,8 @@ def one_run(env: str, seed: int, planner: str, ugvs: int, uavs: int, rollouts: i
     goals = sorted({q for _, q in scn.ugvs})
     clair = sum(float(dist[goals.index(q)][0, s]) for s, q in scn.ugvs)
     return {"env": env, "seed": seed, "planner": planner, "ugvs": ugvs, "uavs": uavs,
-            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k, "widening": widening,
-            "cost": res.cost,
+            "rollouts": rollouts, "ucb_scale": ucb, "top_k": top_k,
+            "widening": planner_widening(planner, widening), "cost": res.cost,
             "reached": res.reached, "steps": res.decisions,
             "plan_time_mean_s": res.plan_time_mean_s, "ap_time_mean_s": res.ap_time_mean_s,
             "clairvoyant": clair}
@@ -93,8 +93,9 @@ def main() -> None:
     ap.add_argument("--rollouts", type=int, default=1000)
     ap.add_argument("--ucb-scale", default="value", help="MCTSConfig.ucb_scale: value or spread")
     ap.add_argument("--top-k", type=int, default=1, help="drone candidates per UAV (IAP/LIAP/DAP)")
-    ap.add_argument("--widening", type=float, default=0.0,
-                    help="MCTSConfig.uav_widening: progressive widening of the pruned UAV choices")
+    ap.add_argument("--widening", type=float, default=None,
+                    help="MCTSConfig.uav_widening: progressive widening of the pruned UAV choices "
+                         "(default: each planner's own)")
     ap.add_argument("--workers", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--out", default="runs/quality.jsonl")
     ap.add_argument("--summary-only", action="store_true")
@@ -104,11 +105,11 @@ def main() -> None:
     rows = [json.loads(x) for x in out.read_text().splitlines()] if out.exists() else []
     done = {(r["env"], r["seed"], r["planner"], r["ugvs"], r["uavs"], r["rollouts"],
              r.get("ucb_scale", "value"), r.get("top_k", 1), r.get("widening", 0.0)) for r in rows}
-    key = (args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k, args.widening)
-    jobs = [(e, s, p, *key)
+    key = (args.ugvs, args.uavs, args.rollouts, args.ucb_scale, args.top_k)
+    jobs = [(e, s, p, *key, args.widening)
             for s in range(args.seeds) for e in args.envs.split(",")
             for p in args.planners.split(",")
-            if (e, s, p, *key) not in done]
+            if (e, s, p, *key, planner_widening(p, args.widening)) not in done]
     if jobs and not args.summary_only:
         with ProcessPoolExecutor(args.workers) as pool, out.open("a") as fh:
             futs = [pool.submit(one_run, *j) for j in jobs]
@@ -122,7 +123,7 @@ def main() -> None:
     want = [r for r in rows if r["ugvs"] == args.ugvs and r["uavs"] == args.uavs
             and r["rollouts"] == args.rollouts
             and r.get("ucb_scale", "value") == args.ucb_scale and r.get("top_k", 1) == args.top_k
-            and r.get("widening", 0.0) == args.widening]
+            and r.get("widening", 0.0) == planner_widening(r["planner"], args.widening)]
     summarise(want)
 
 

@@ -47,7 +47,7 @@ from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.gnn.data import delaunay_graph
 from sapcosim.sap.graph import RoadGraph, build_graph
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, TEAM_MODES, MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
 from sapcosim.sap.registry import NO_UAV, make_planner
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
@@ -109,7 +109,7 @@ def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool, float]
+def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool, float | None]
             ) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
     (case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle,
@@ -165,9 +165,9 @@ def main() -> None:
     ap.add_argument("--iap-particles", type=int, default=0, metavar="N",
                     help="SAP-IAP: value changes over the first N particles of its trees "
                          "(SAPPlanner.iap_particles; 0: 1000 fresh draws)")
-    ap.add_argument("--uav-widening", type=float, default=DEFAULT_UAV_WIDENING, metavar="W",
+    ap.add_argument("--uav-widening", type=float, default=None, metavar="W",
                     help="progressive widening of the pruned planners' drone choices "
-                         "(MCTSConfig.uav_widening)")
+                         "(MCTSConfig.uav_widening; default: each planner's own)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
              args.team_planning, not args.no_settle, args.iap_particles, not args.no_hold,

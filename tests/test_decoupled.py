@@ -111,7 +111,8 @@ def test_every_ugvs_tree_expects_of_the_uav_what_the_team_root_does(pruning):
     scn = generate("islands", 3, 2, 1)
     g = build_graph(scn)
     st = initial_state(g, scn.ugvs, scn.uavs)
-    planner = SAPPlanner(g, MCTSConfig(rollouts=120), pruning, iap_samples=300)
+    # (top-1 pruning, the paper's: one candidate per tree level)
+    planner = SAPPlanner(g, MCTSConfig(rollouts=120, uav_widening=0.0), pruning, iap_samples=300)
     dec = planner.decide(st, np.random.default_rng(5))
     if pruning == "dap":
         expected = top_k(dap_scores(g, st), st.status, frozenset(), 1)

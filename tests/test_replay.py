@@ -37,8 +37,9 @@ def _run(net: Path, out: Path, ugv_speed: float = 10.0) -> tuple[Any, list[str]]
         seen.append(f"water lines: {len(kwargs.get('water') or [])}")
         plot(*args, **kwargs)
 
+    # (SAP-DAP's top-1 drone target: the mission these tests were sized on)
     spec = MissionSpec(str(net), planner="sap-dap", ugvs=1, uavs=1, seed=0, rollouts=50,
-                       cosim=CosimConfig(speeds=Speeds(ugv_mps=ugv_speed)))
+                       cosim=CosimConfig(speeds=Speeds(ugv_mps=ugv_speed)), uav_widening=0.0)
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(runner, "trajectory_png", spy)
         res, _ = run_mission(spec, out)
@@ -82,7 +83,7 @@ def test_replay_on_a_shared_district(tmp_path: Path) -> None:
     # at 5 m/s the mission lasts well past the replay's 400 s read-ahead (where SUMO crashed)
     spec = MissionSpec(str(tmp_path / "district" / "district.net.xml"), planner="sap-dap", ugvs=2,
                        uavs=1, seed=0, rollouts=200,
-                       cosim=CosimConfig(speeds=Speeds(ugv_mps=5.0)))
+                       cosim=CosimConfig(speeds=Speeds(ugv_mps=5.0)), uav_widening=0.0)
     res, _ = run_mission(spec, tmp_path / "run")
     assert res.mission_time_s > DEFAULT_READ_AHEAD_S
     proc = _replay(tmp_path / "run")

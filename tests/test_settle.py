@@ -22,8 +22,9 @@ def _decisions(planner: str, family: str, seed: int, ugvs: int, uavs: int, team:
                settle: bool, hold: bool = True) -> tuple[list[object], list[int]]:
     scn = generate(family, seed, ugvs, uavs)
     g = build_graph(scn)
+    # (top-1 drone choices: a widened SAP-DAP tree weighs several and seldom settles)
     cfg = MCTSConfig(rollouts=400, team=team, settle=settle,
-                     hold_cost=DEFAULT_HOLD_COST if hold else None)
+                     hold_cost=DEFAULT_HOLD_COST if hold else None, uav_widening=0.0)
     pl: Any = make_planner(planner, g, scn.ugvs, cfg)
     st = initial_state(g, scn.ugvs, scn.uavs if planner != "ctp" else [])
     dec = pl.decide(st, np.random.default_rng(seed))

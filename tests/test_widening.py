@@ -12,7 +12,7 @@ from sapcosim.sap.belief import initial_state
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, _Choice
 from sapcosim.sap.planners import SAPPlanner
-from sapcosim.sap.pruning import dap_scores, top_k
+from sapcosim.sap.pruning import DEFAULT_WIDENING, dap_scores, top_k
 from sapcosim.sap.status import UNKNOWN
 
 
@@ -61,7 +61,7 @@ def test_a_pruned_planner_with_widening_ranks_every_unknown_pbp():
     ranked = wide._candidates(st, 0, frozenset())
     assert ranked == top_k(dap_scores(g, st), st.status, frozenset(), unknown)
     assert len(ranked) == unknown > 1
-    assert ranked[:1] == SAPPlanner(g, MCTSConfig(rollouts=50), "dap")._candidates(
+    assert ranked[:1] == SAPPlanner(g, MCTSConfig(rollouts=50, uav_widening=0.0), "dap")._candidates(
         st, 0, frozenset())
 
 
@@ -92,6 +92,20 @@ def test_unpruned_sap_has_no_order_to_widen_along():
     assert SAPPlanner(g, MCTSConfig(uav_widening=0.5), "iap").cfg.uav_widening == 0.5
 
 
+def test_each_pruned_planner_has_its_own_default_widening():
+    """Where none is asked for: SAP-DAP widens (0.25), SAP-IAP and SAP-LIAP keep their top_k;
+    0 is the paper's pruning for every one of them."""
+    from sapcosim.sap.registry import planner_widening
+
+    g = build_graph(generate("bridges", 3, 1, 1))
+    assert SAPPlanner(g, MCTSConfig(), "dap").widening == 0.25 == DEFAULT_WIDENING["dap"]
+    assert SAPPlanner(g, MCTSConfig(), "iap").widening == 0.0
+    assert SAPPlanner(g, MCTSConfig(uav_widening=0.0), "dap").widening == 0.0
+    assert [planner_widening(p) for p in ("ctp", "sap", "sap-dap", "sap-iap", "sap-liap")] == \
+        [0.0, 0.0, 0.25, 0.0, 0.0]
+    assert planner_widening("sap-iap", 0.5) == 0.5 and planner_widening("ctp", 0.5) == 0.0
+
+
 def test_a_widened_pruned_planner_finishes_a_mission():
     from sapcosim.sap.simulator import run_trial
     from sapcosim.sap.worlds import trial_world
@@ -108,35 +122,43 @@ def test_a_widened_pruned_planner_finishes_a_mission():
 def test_batch_uav_widening_is_a_checked_setting(tmp_path):
     from sapcosim.cosim.batch import _differences, fingerprint
     from sapcosim.cosim.batch_config import ConfigError, expand, load_config
-    from sapcosim.sap.mcts import DEFAULT_UAV_WIDENING
 
-    grid = ('seeds = 1\nplanners = ["sap-dap"]\nteams = [[1, 1]]\n'
+    grid = ('seeds = 1\nplanners = ["sap-dap", "sap-iap"]\nteams = [[1, 1]]\n'
             '[[environments]]\nfamily = "bridges"\n')
     cfg_file = tmp_path / "b.toml"
-    cfg_file.write_text("uav_widening = 0.25\n" + grid)
+    cfg_file.write_text("uav_widening = 0.5\n" + grid)
     cfg = load_config(cfg_file)
-    assert cfg.uav_widening == 0.25 == fingerprint(cfg)["uav_widening"]
-    assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.25]
+    every = {"sap-dap": 0.5, "sap-iap": 0.5, "sap-liap": 0.5}
+    assert cfg.uav_widening == 0.5 and fingerprint(cfg)["uav_widening"] == every
+    assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.5, 0.5]
+    cfg_file.write_text(grid)  # each planner's default
+    cfg = load_config(cfg_file)
+    assert cfg.uav_widening is None and fingerprint(cfg)["uav_widening"] == {"sap-dap": 0.25}
+    assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.25, 0.0]
+    # a folder of 2026-12-24 recorded one number for all the pruned planners: read the same
+    assert _differences(dict(fingerprint(cfg), uav_widening=0.5),
+                        dict(fingerprint(cfg), uav_widening=every)) == []
     cfg_file.write_text("uav_widening = 0\n" + grid)
     cfg = load_config(cfg_file)
     assert cfg.uav_widening == 0.0 and "uav_widening" not in fingerprint(cfg)
-    cfg_file.write_text(grid)
-    assert load_config(cfg_file).uav_widening == DEFAULT_UAV_WIDENING
     for bad in ("uav_widening = -1\n", 'uav_widening = "wide"\n', "uav_widening = true\n"):
         cfg_file.write_text(bad + grid)
         with pytest.raises(ConfigError, match="uav_widening"):
             load_config(cfg_file)
     # a folder made before the setting never widened: continuing it widened is refused
     old = fingerprint(cfg)
-    assert _differences(old, dict(old, uav_widening=0.25)) == ["uav_widening (0.0 -> 0.25)"]
-    assert _differences(old, dict(old, uav_widening=0.0)) == []
+    assert _differences(old, dict(old, uav_widening={"sap-dap": 0.25})) == [
+        "uav_widening ({} -> {'sap-dap': 0.25})"]
+    assert _differences(old, dict(old, uav_widening={})) == []
 
 
 def test_a_run_folder_records_the_widening_and_reruns_with_it():
     from sapcosim.cosim.runner import MissionSpec, _rerun_command
 
-    cmd = _rerun_command(MissionSpec("city.net.xml", "sap-dap", uav_widening=0.25)).split()
-    assert cmd[cmd.index("--uav-widening") + 1] == "0.25"
+    for planner, given, recorded in (("sap-dap", None, "0.25"), ("sap-iap", None, "0.0"),
+                                     ("sap-iap", 0.5, "0.5"), ("ctp", None, "0.0")):
+        cmd = _rerun_command(MissionSpec("city.net.xml", planner, uav_widening=given)).split()
+        assert cmd[cmd.index("--uav-widening") + 1] == recorded
 
 
 def test_cosim_sim_takes_the_widening_and_records_it(tmp_path, capsys):

@@ -13,7 +13,7 @@ The batch folder is this batch's alone: one process at a time (an ``flock``; a s
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
 ``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on,
-``uav_widening`` where it is not 0, and each
+``uav_widening`` (per planner, where it is not 0), and each
 environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
@@ -73,7 +73,7 @@ from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.folders import FolderLock, claim, is_complete
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import MCTSConfig
-from sapcosim.sap.registry import make_planner
+from sapcosim.sap.registry import WIDENED, make_planner, planner_widening
 from sapcosim.sap.scenario import load_scenario
 from sapcosim.sap.speeds import Speeds
 
@@ -146,7 +146,10 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     team_planning = str(task.get("team_planning", "decoupled"))
     settle = bool(task.get("settle", True))
     hold = None if task.get("hold_cost") is None else float(task["hold_cost"])
-    widen = float(task.get("uav_widening", 0.0))
+    widen = task.get("uav_widening", 0.0)
+    if isinstance(widen, dict):  # (a folder's recorded settings, per planner)
+        widen = widen.get(task["planner"], 0.0)
+    widen = float(widen)
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -199,8 +202,9 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
         out["hold_cost"] = cfg.hold_cost
     if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
         out["shuffle_outcomes"] = True
-    if cfg.uav_widening:  # (absent: 0, as in every folder before the setting)
-        out["uav_widening"] = cfg.uav_widening
+    widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED}
+    if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
+        out["uav_widening"] = {p: w for p, w in widened.items() if w}
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 
@@ -213,11 +217,15 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
     ``{}``): a key the folder does not record had its value of before the key existed (the joint
     tree, every rollout, UGVs that never hold, today's random stream, no widening of the drone
     choices; rows made before 2026-12-23 22:23 need ``shuffle_outcomes`` on, which no folder of
-    then records)."""
+    then records).  ``uav_widening`` is per planner, those that widen only (a folder of
+    2026-12-24 records one number for all the pruned planners)."""
+    widen = settings.get("uav_widening") or {}
+    if not isinstance(widen, dict):
+        widen = {p: widen for p in WIDENED}
     return {"team_planning": settings.get("team_planning", "joint"),
             "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
             "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False)),
-            "uav_widening": float(settings.get("uav_widening", 0.0))}
+            "uav_widening": {p: float(w) for p, w in sorted(widen.items()) if w}}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False) -> list[str]:

@@ -18,8 +18,10 @@ Config (TOML)::
                                  # false: they never hold (the paper's model, runs before 2026-12-23)
     shuffle_outcomes = false     # true: the searches' random stream of the runs made before
                                  # 2026-12-23 22:23 (sap.mcts.MCTSConfig.shuffle_outcomes)
-    uav_widening = 0.0           # progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone
+    uav_widening = 0.25          # progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone
                                  # choices (sap.mcts.MCTSConfig.uav_widening); 0: their top_k
+                                 # (the runs before 2026-12-24 17:00); absent: each planner's
+                                 # default (SAP-DAP 0.25, SAP-IAP and SAP-LIAP 0)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -44,8 +46,8 @@ from sapcosim.networks.generators import ENVIRONMENTS
 from sapcosim.sap.documents import check_keys, read_document
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.folders import check_name
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, TEAM_MODES
-from sapcosim.sap.registry import NO_UAV, PLANNERS
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES
+from sapcosim.sap.registry import NO_UAV, PLANNERS, planner_widening
 from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
@@ -96,8 +98,8 @@ class BatchConfig:
     #: (:attr:`sap.mcts.MCTSConfig.shuffle_outcomes`)
     shuffle_outcomes: bool = False
     #: progressive widening of the pruned planners' UAV choices
-    #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k)
-    uav_widening: float = DEFAULT_UAV_WIDENING
+    #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k; None: each planner's default)
+    uav_widening: float | None = None
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -213,14 +215,14 @@ def load_config(path: str | Path) -> BatchConfig:
     if shuffle and keep:
         raise ConfigError("config: 'shuffle_outcomes' reproduces batch rows; with 'keep_runs' "
                           "the kept `cosim run` folders would not (set one of them false)")
-    widen = raw.get("uav_widening", DEFAULT_UAV_WIDENING)
-    if isinstance(widen, bool) or not isinstance(widen, int | float) or not widen >= 0 \
-            or not math.isfinite(widen):
+    widen = raw.get("uav_widening")
+    if widen is not None and (isinstance(widen, bool) or not isinstance(widen, int | float)
+                              or not widen >= 0 or not math.isfinite(widen)):
         raise ConfigError("config: 'uav_widening' must be a number >= 0 (0: the pruned "
                           "planners keep their top_k)")
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
                        Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold,
-                       shuffle, float(widen))
+                       shuffle, None if widen is None else float(widen))
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -266,7 +268,8 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "settle": cfg.settle,
                                          "hold_cost": cfg.hold_cost,
                                          "shuffle_outcomes": cfg.shuffle_outcomes,
-                                         "uav_widening": cfg.uav_widening,
+                                         "uav_widening": planner_widening(
+                                             planner, cfg.uav_widening),
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

@@ -48,8 +48,8 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, TEAM_MODES, MCTSConfig
-from sapcosim.sap.registry import PLANNERS, make_planner
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
+from sapcosim.sap.registry import PLANNERS, make_planner, planner_widening
 from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.stats import mean_ci95
@@ -163,17 +163,17 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
                    "driven.")
 @click.option("--no-hold", is_flag=True,
               help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
-@click.option("--uav-widening", type=click.FloatRange(min=0), default=DEFAULT_UAV_WIDENING,
-              show_default=True,
+@click.option("--uav-widening", type=click.FloatRange(min=0), default=None,
               help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a "
                    "choice visited n times in the search offers its 1 + floor(W sqrt(n)) best "
-                   "PBPs; 0 keeps their --top-k.")
+                   "PBPs; 0 keeps their --top-k (the paper's pruning).  [default: 0.25 for "
+                   "SAP-DAP, 0 for SAP-IAP and SAP-LIAP]")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
             team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
-            uav_widening: float, out: str) -> None:
+            uav_widening: float | None, out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
@@ -192,7 +192,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle, "hold_cost": hold,
-              "uav_widening": uav_widening,
+              "uav_widening": planner_widening(planner, uav_widening),
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record
@@ -343,11 +343,11 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
               help="Seeded random background trips (they avoid the closed roads; at most one "
                    "per 40 m of lane).")
-@click.option("--uav-widening", type=click.FloatRange(min=0), default=DEFAULT_UAV_WIDENING,
-              show_default=True,
+@click.option("--uav-widening", type=click.FloatRange(min=0), default=None,
               help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a "
                    "choice visited n times in the search offers its 1 + floor(W sqrt(n)) best "
-                   "PBPs; 0 keeps their --top-k.")
+                   "PBPs; 0 keeps their --top-k (the paper's pruning).  [default: 0.25 for "
+                   "SAP-DAP, 0 for SAP-IAP and SAP-LIAP]")
 @click.option("--out", type=click.Path(file_okay=False), default=None,
               help="Run folder (default runs/<net>-<planner>-s<seed>); new, empty or a run folder.")
 @click.option("--force", is_flag=True,
@@ -371,7 +371,8 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
             ugvs: int, uavs: int, seed: int, trial: int, starts: str | None, goals: str | None,
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
             settle: bool, hold_cost: float, no_hold: bool, uav_speed_ratio: float, ugv_speed: float,
-            step_length: float, background_vehicles: int, uav_widening: float, out: str | None,
+            step_length: float, background_vehicles: int, uav_widening: float | None,
+            out: str | None,
             force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:

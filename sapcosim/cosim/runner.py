@@ -57,8 +57,8 @@ from sapcosim.networks.team import choose_team, parse_junctions
 from sapcosim.osm_import.importer import read_water, rehazard
 from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
-from sapcosim.sap.mcts import DEFAULT_HOLD_COST, DEFAULT_UAV_WIDENING, MCTSConfig
-from sapcosim.sap.registry import make_planner
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
+from sapcosim.sap.registry import make_planner, planner_widening
 from sapcosim.sap.scenario import check_solvable
 
 EVENT_COLUMNS = ["time_s", "robot", "event", "x", "y", "pbp", "status"]
@@ -90,8 +90,8 @@ class MissionSpec:
     #: :attr:`sap.mcts.MCTSConfig.hold_cost`); None: UGVs never hold
     hold_cost: float | None = DEFAULT_HOLD_COST
     #: progressive widening of the pruned planners' UAV choices
-    #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k)
-    uav_widening: float = DEFAULT_UAV_WIDENING
+    #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k; None: the planner's default)
+    uav_widening: float | None = None
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -167,6 +167,7 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
         "uncertain_roads": int(prep.net.graph.n_pbps),
         "skipped_edges": prep.net.skipped,
         "rerun": _rerun_command(spec),
+        "uav_widening": planner_widening(spec.planner, spec.uav_widening),  # (resolved)
         "versions": {d: version(d) for d in ("sap-cosim", "eclipse-sumo", "libsumo", "torch")},
     })
     if spec.planner == "sap-liap":  # the predictor's weights decide its drone actions
@@ -188,7 +189,7 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--team-planning", spec.team_planning,
              "--settle" if spec.settle else "--no-settle"]
     parts += ["--no-hold"] if spec.hold_cost is None else ["--hold-cost", str(spec.hold_cost)]
-    parts += ["--uav-widening", str(spec.uav_widening)]
+    parts += ["--uav-widening", str(planner_widening(spec.planner, spec.uav_widening))]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:

@@ -52,9 +52,6 @@ TEAM_MODES = ("decoupled", "joint")
 #: 0-7% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
 DEFAULT_HOLD_COST = 0.25
 
-#: :attr:`MCTSConfig.uav_widening` of the planners' settings (``cosim run``, ``cosim batch``)
-DEFAULT_UAV_WIDENING = 0.0
-
 #: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
 
@@ -105,8 +102,9 @@ class MCTSConfig:
             offers its first ``1 + floor(uav_widening * sqrt(n))`` candidates, the others
             unopened until then; SAP-DAP, SAP-IAP and SAP-LIAP then rank every unknown PBP
             (their ``top_k`` no longer cuts the list).  0: every candidate is open from the
-            start, the ``top_k`` the pruned planners keep.  Unpruned SAP has no order to widen
-            along and ignores it.
+            start, the ``top_k`` the pruned planners keep (the paper's pruning).  None (the
+            default): each planner's own, :data:`sap.pruning.DEFAULT_WIDENING`.  Unpruned SAP
+            has no order to widen along and ignores it.
     """
 
     rollouts: int = 1000
@@ -120,7 +118,7 @@ class MCTSConfig:
     settle: bool = True
     hold_cost: float | None = DEFAULT_HOLD_COST
     shuffle_outcomes: bool = False
-    uav_widening: float = DEFAULT_UAV_WIDENING
+    uav_widening: float | None = None
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
@@ -371,7 +369,7 @@ class TeamMCTS:
                 prior.append(self.cfg.hold_cost * self._hold_time(node, robots, prefix)
                              + self._leaf(node))
         return _Choice(level, acts, self.rng, prior, self.cfg.prior_visits,
-                       widening=kind == "uav" and self.cfg.uav_widening > 0)
+                       widening=kind == "uav" and (self.cfg.uav_widening or 0.0) > 0)
 
     def _ugv_prior(self, node: _Node, i: int, acts: list[UgvAction]) -> list[float]:
         """Hindsight team cost of each action of UGV ``i``: drive, observe, then clairvoyant."""
@@ -569,7 +567,7 @@ class TeamMCTS:
         while True:
             width = dec.width
             if width is not None and width < len(dec.n) and (
-                    1 + int(self.cfg.uav_widening * math.sqrt(dec.visits)) > width):
+                    1 + int((self.cfg.uav_widening or 0.0) * math.sqrt(dec.visits)) > width):
                 dec.untried.append(width)  # open the next candidate
                 width = dec.width = width + 1
             if dec.untried:

@@ -33,6 +33,7 @@ from sapcosim.sap.pruning import (
     team_value_change,
     top_k,
     value_change,
+    widening_of,
 )
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
 from sapcosim.sap.worlds import WorldPool
@@ -199,8 +200,11 @@ class SAPPlanner:
             raise InputError(f"unknown pruning {pruning!r} (choose from {', '.join(PRUNINGS)})")
         self.graph = graph
         self.cfg = config or MCTSConfig()
-        if pruning == "none" and self.cfg.uav_widening > 0:  # unpruned: no order to widen along
-            self.cfg = replace(self.cfg, uav_widening=0.0)
+        #: progressive widening of the UAV choices (:attr:`MCTSConfig.uav_widening`, resolved:
+        #: the pruning's default where the config gives none; 0 for unpruned SAP)
+        self.widening = widening_of(pruning, self.cfg.uav_widening)
+        if self.cfg.uav_widening != self.widening:
+            self.cfg = replace(self.cfg, uav_widening=self.widening)
         self.pruning = pruning
         self.top_k = top_k
         self.iap_samples = iap_samples
@@ -244,7 +248,7 @@ class SAPPlanner:
         elif self.pruning == "dap":
             out = top_k(dap_scores(self.graph, state, self._dap_others), state.status, taken,
                         self._keep(state))
-            if self.cfg.uav_widening > 0:
+            if self.widening > 0:
                 out = self._one_per_group(out)
         else:  # iap / liap: scores from the value change estimated at the root
             assert self._vc is not None
@@ -261,7 +265,7 @@ class SAPPlanner:
                 score = score.copy()
                 score[state.status != UNKNOWN] = 0.0  # as iap_scores
                 memo = top_k(score, state.status, taken, self._keep(state), dist)
-                if self.cfg.uav_widening > 0:  # widened along the PBPs worth observing (v_I > 0)
+                if self.widening > 0:  # widened along the PBPs worth observing (v_I > 0)
                     memo = self._one_per_group(memo)
                     memo = memo[:1] + [k for k in memo[1:] if score[k] > 0.0]
                 self._memo[key] = memo
@@ -273,7 +277,7 @@ class SAPPlanner:
         """How many ranked PBPs a pruned UAV choice is given: :attr:`top_k`, or with
         :attr:`MCTSConfig.uav_widening` every unknown one, best first (the tree opens them
         progressively)."""
-        if self.cfg.uav_widening > 0:
+        if self.widening > 0:
             return int(np.count_nonzero(state.status == UNKNOWN))
         return self.top_k
 

@@ -32,6 +32,21 @@ from sapcosim.sap.worlds import UNREACHABLE_PENALTY, sample_blocked
 #: information-gain-based (Monte Carlo), learned information gain (GNN)
 PRUNINGS = ("none", "dap", "iap", "liap")
 
+#: each pruning's progressive widening of its UAV choices where none is asked for
+#: (:attr:`sap.mcts.MCTSConfig.uav_widening`; absent: 0, the paper's top-K).  On the paper's grid
+#: with holds (20 seeds per cell, ``reports/table1_widen``) 0.25 lifts SAP-DAP in all 18 cells
+#: (81-95% of the clairvoyant bound's saving against CTP to 89-100%); for SAP-IAP and SAP-LIAP it
+#: gains about a point on average, loses up to 10 in some cells, and adds 7% to the missions
+DEFAULT_WIDENING = {"dap": 0.25}
+
+
+def widening_of(pruning: str, given: float | None = None) -> float:
+    """The widening (:attr:`sap.mcts.MCTSConfig.uav_widening`) a planner of ``pruning`` searches
+    with: ``given``, or where None its default (:data:`DEFAULT_WIDENING`); 0 for unpruned SAP."""
+    if pruning == "none":
+        return 0.0
+    return DEFAULT_WIDENING.get(pruning, 0.0) if given is None else float(given)
+
 
 def capped_estimator(graph: RoadGraph) -> bool:
     """Whether :func:`value_change` charges ``min(cost, penalty)`` on ``graph`` by default: on

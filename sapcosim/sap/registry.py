@@ -14,6 +14,7 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig
 from sapcosim.sap.planners import ClairvoyantPlanner, CTPPlanner, ExactPlanner, OptimisticPlanner, SAPPlanner
+from sapcosim.sap.pruning import widening_of
 
 #: ``build(graph, ugvs, config, top_k, world)``: ``ugvs`` are (start, goal) vertex pairs, ``world``
 #: the hidden world (read only by the clairvoyant bound)
@@ -74,6 +75,18 @@ NO_UAV = tuple(name for name, info in REGISTRY.items() if not info.flies_uavs)
 SCOUTING = tuple(name for name, info in REGISTRY.items() if info.flies_uavs)
 #: SAP-family planner name -> its drone-action pruning
 PRUNING_OF = {name: info.pruning for name, info in REGISTRY.items() if info.pruning is not None}
+
+
+def planner_widening(name: str, given: float | None = None) -> float:
+    """The progressive widening of its UAV choices that planner ``name`` searches with
+    (:attr:`sap.mcts.MCTSConfig.uav_widening`): ``given``, or its pruning's default; 0 for a
+    planner without pruned UAV choices."""
+    pruning = PRUNING_OF.get(name)
+    return 0.0 if pruning is None else widening_of(pruning, given)
+
+
+#: the planners whose UAV choices may be widened
+WIDENED = tuple(name for name, p in PRUNING_OF.items() if p != "none")
 
 
 def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
