@@ -1,7 +1,7 @@
 """Widened drone choices against the top-1 ones: two batch folders of one grid, cell by cell.
 
     python benchmarks/widen_compare.py [--widen reports/table1_widen] [--base reports/table1_hold]
-                                       [--seeds 20]
+                                       [--seeds 20] [--planners sap-dap,sap-iap,sap-liap]
 
 Both folders hold the same grid (seed ``s`` is the same world and team in both); ``--widen`` was
 run with ``uav_widening`` (its ``batch.json``), ``--base`` without.  Over seeds ``0 .. --seeds - 1``
@@ -49,14 +49,17 @@ def main() -> None:
     ap.add_argument("--widen", type=Path, default=ROOT / "reports" / "table1_widen")
     ap.add_argument("--base", type=Path, default=ROOT / "reports" / "table1_hold")
     ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--planners", default=",".join(PRUNED),
+                    help="the pruned planners to compare (comma-separated)")
     args = ap.parse_args()
+    pruned = args.planners.split(",")
     wide, base = _rows(args.widen, args.seeds), _rows(args.base, args.seeds)
     # CTP and the bound fly no drone: one row per (env, ugvs, seed), read for every team size
     ref = {p: wide[(wide["planner"] == p) & wide["ok"]].set_index(["env", "ugvs", "seed"])["cost"]
            for p in ("ctp", "clairvoyant")}
     cols = {"SAP": _costs(base, "sap")}
     times = {"SAP": _costs(base, "sap", "mission_time_s")}
-    for p in PRUNED:
+    for p in pruned:
         name = p.upper()
         cols[f"{name} top-1"], cols[f"{name} widened"] = _costs(base, p), _costs(wide, p)
         times[f"{name} top-1"] = _costs(base, p, "mission_time_s")
@@ -83,7 +86,7 @@ def main() -> None:
           f"cells: widened minus (metres per mission, 95% paired bootstrap interval; cells ahead; "
           f"mission time ratio)")
     cells = table.groupby(level=["env", "ugvs", "uavs"])
-    for p in PRUNED:
+    for p in pruned:
         name = p.upper()
         for against in (f"{name} top-1", "SAP"):
             diff = (table[f"{name} widened"] - table[against]).to_numpy()
