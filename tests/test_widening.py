@@ -173,3 +173,23 @@ def test_cosim_sim_takes_the_widening_and_records_it(tmp_path, capsys):
     capsys.readouterr()
     assert main(["sim", "--env", "bridges", "--uav-widening", "-1", "--out", str(out)]) == 2
     assert "--uav-widening" in capsys.readouterr().err
+
+
+def test_a_batch_run_reads_the_widening_as_a_task_or_a_folder_records_it(tmp_path):
+    """``benchmarks/rerun_check.py`` hands a run the folder's recorded settings (per planner);
+    the run is the same mission as from the task's own number, and a folder that records no
+    widening runs the top-1 planner."""
+    from sapcosim.cosim.batch import run_one
+    from sapcosim.cosim.batch_config import expand, load_config
+
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text('seeds = 1\nplanners = ["sap-dap"]\nteams = [[1, 1]]\nrollouts = 60\n'
+                        '[[environments]]\nfamily = "islands"\n')
+    (task,) = expand(load_config(cfg_file), tmp_path / "out")
+    assert task["uav_widening"] == 0.25
+    own = run_one(task)
+    recorded = run_one(task | {"uav_widening": {"sap-dap": 0.25}})
+    top1 = run_one(task | {"uav_widening": {}})
+    assert own["error"] is None or own["error"] == ""
+    assert (own["cost"], own["decisions"]) == (recorded["cost"], recorded["decisions"])
+    assert top1["cost"] == run_one(task | {"uav_widening": 0.0})["cost"]
