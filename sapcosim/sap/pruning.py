@@ -34,9 +34,10 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 
 #: each pruning's progressive widening of its UAV choices where none is asked for
 #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; absent: 0, the paper's top-K).  On the paper's grid
-#: with holds (20 seeds per cell, ``reports/table1_widen``) 0.25 lifts SAP-DAP in all 18 cells
-#: (81-95% of the clairvoyant bound's saving against CTP to 89-100%); for SAP-IAP and SAP-LIAP it
-#: gains about a point on average, loses up to 10 in some cells, and adds 7% to the missions
+#: with holds (``reports/table1_widen``, 50 seeds per cell) 0.25 lifts SAP-DAP in all 18 cells
+#: (83-95% of the clairvoyant bound's saving against CTP to 92-100%, 19.9 m per mission); for
+#: SAP-IAP and SAP-LIAP (20 seeds) it gains 3-6 m per mission on average, loses up to 10 points
+#: in some cells, and adds 8% to the mission time
 DEFAULT_WIDENING = {"dap": 0.25}
 
 
