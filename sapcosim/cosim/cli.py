@@ -49,12 +49,19 @@ from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
-from sapcosim.sap.registry import PLANNERS, make_planner, planner_widening
+from sapcosim.sap.registry import PLANNERS, WIDENED, make_planner, planner_widening
 from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.stats import mean_ci95
 
 SEED = click.IntRange(min=0)
+#: ``--uav-widening`` of ``cosim run`` and ``cosim sim`` (its default: each planner's own)
+UAV_WIDENING = click.option(
+    "--uav-widening", type=click.FloatRange(min=0), default=None,
+    help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a choice visited "
+         "n times in the search offers its 1 + floor(W sqrt(n)) best PBPs; 0 keeps their --top-k "
+         "(the paper's pruning).  [default: "
+         + ", ".join(f"{planner_widening(p):g} for {p.upper()}" for p in WIDENED) + "]")
 
 
 class Terminated(BaseException):
@@ -163,11 +170,7 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
                    "driven.")
 @click.option("--no-hold", is_flag=True,
               help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
-@click.option("--uav-widening", type=click.FloatRange(min=0), default=None,
-              help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a "
-                   "choice visited n times in the search offers its 1 + floor(W sqrt(n)) best "
-                   "PBPs; 0 keeps their --top-k (the paper's pruning).  [default: 0.25 for "
-                   "SAP-DAP, 0 for SAP-IAP and SAP-LIAP]")
+@UAV_WIDENING
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
@@ -343,11 +346,7 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
               help="Seeded random background trips (they avoid the closed roads; at most one "
                    "per 40 m of lane).")
-@click.option("--uav-widening", type=click.FloatRange(min=0), default=None,
-              help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a "
-                   "choice visited n times in the search offers its 1 + floor(W sqrt(n)) best "
-                   "PBPs; 0 keeps their --top-k (the paper's pruning).  [default: 0.25 for "
-                   "SAP-DAP, 0 for SAP-IAP and SAP-LIAP]")
+@UAV_WIDENING
 @click.option("--out", type=click.Path(file_okay=False), default=None,
               help="Run folder (default runs/<net>-<planner>-s<seed>); new, empty or a run folder.")
 @click.option("--force", is_flag=True,
