@@ -16,6 +16,7 @@ import signal
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import click
@@ -55,13 +56,42 @@ from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.stats import mean_ci95
 
 SEED = click.IntRange(min=0)
-#: ``--uav-widening`` of ``cosim run`` and ``cosim sim`` (its default: each planner's own)
+# the search options of ``cosim run`` and ``cosim sim`` (:func:`search_options`)
+#: ``--uav-widening`` (its default: each planner's own)
 UAV_WIDENING = click.option(
     "--uav-widening", type=click.FloatRange(min=0), default=None,
     help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a choice visited "
          "n times in the search offers its 1 + floor(W sqrt(n)) best PBPs; 0 keeps their --top-k "
          "(the paper's pruning).  [default: "
          + ", ".join(f"{planner_widening(p):g} for {p.upper()}" for p in WIDENED) + "]")
+TEAM_PLANNING = click.option(
+    "--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
+    show_default=True,
+    help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
+         "over the team's joint actions (joint).")
+SETTLE = click.option(
+    "--settle/--no-settle", default=True, show_default=True,
+    help="Stop a search once its decision is settled (no use of the remaining rollouts "
+         "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
+         "did.")
+HOLD_COST = click.option(
+    "--hold-cost", type=click.FloatRange(min=0), default=DEFAULT_HOLD_COST,
+    show_default=True,
+    help="A UGV may hold where it is until the next observation, each second held "
+         "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
+         "1 weighs a second held as a second driven); a mission's cost stays the metres "
+         "driven.")
+NO_HOLD = click.option(
+    "--no-hold", is_flag=True,
+    help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
+
+
+def search_options(command: Callable[..., None]) -> Callable[..., None]:
+    """The search options ``cosim run`` and ``cosim sim`` share: ``--team-planning``,
+    ``--settle``, ``--hold-cost``, ``--no-hold`` and ``--uav-widening``, in that order."""
+    for option in reversed((TEAM_PLANNING, SETTLE, HOLD_COST, NO_HOLD, UAV_WIDENING)):
+        command = option(command)
+    return command
 
 
 class Terminated(BaseException):
@@ -154,23 +184,7 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True,
               help="UCB constant as a fraction of the root cost-to-go.")
-@click.option("--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
-              show_default=True,
-              help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
-                   "over the team's joint actions (joint).")
-@click.option("--settle/--no-settle", default=True, show_default=True,
-              help="Stop a search once its decision is settled (no use of the remaining rollouts "
-                   "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
-                   "did.")
-@click.option("--hold-cost", type=click.FloatRange(min=0), default=DEFAULT_HOLD_COST,
-              show_default=True,
-              help="A UGV may hold where it is until the next observation, each second held "
-                   "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
-                   "1 weighs a second held as a second driven); a mission's cost stays the metres "
-                   "driven.")
-@click.option("--no-hold", is_flag=True,
-              help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
-@UAV_WIDENING
+@search_options
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
@@ -321,22 +335,7 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True)
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True)
-@click.option("--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
-              show_default=True,
-              help="Several UGVs: one search tree per UGV (decoupled) or the paper's one tree "
-                   "over the team's joint actions (joint).")
-@click.option("--settle/--no-settle", default=True, show_default=True,
-              help="Stop a search once its decision is settled (no use of the remaining rollouts "
-                   "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
-                   "did.")
-@click.option("--hold-cost", type=click.FloatRange(min=0), default=DEFAULT_HOLD_COST,
-              show_default=True,
-              help="A UGV may hold where it is until the next observation, each second held "
-                   "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
-                   "1 weighs a second held as a second driven); a mission's cost stays the metres "
-                   "driven.")
-@click.option("--no-hold", is_flag=True,
-              help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
+@search_options
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed / UGV maximum speed.")
 @click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
@@ -346,7 +345,6 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
               help="Seeded random background trips (they avoid the closed roads; at most one "
                    "per 40 m of lane).")
-@UAV_WIDENING
 @click.option("--out", type=click.Path(file_okay=False), default=None,
               help="Run folder (default runs/<net>-<planner>-s<seed>); new, empty or a run folder.")
 @click.option("--force", is_flag=True,
