@@ -20,7 +20,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-from sapcosim.cosim.batch import run_one, search_settings
+from sapcosim.cosim.batch import run_one, search_settings, with_search_settings
 from sapcosim.cosim.batch_config import expand, load_config
 from sapcosim.cosim.results import read_results, run_key
 
@@ -42,7 +42,7 @@ def main() -> None:
     # folder's copy of the config may leave unsaid
     made_with = search_settings(settings)
     made_with["shuffle_outcomes"] |= args.shuffle_outcomes
-    tasks = [t | made_with
+    tasks = [with_search_settings(t, made_with)
              for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
              if run_key(t) in old]
     t0 = time.perf_counter()

@@ -175,11 +175,11 @@ def test_cosim_sim_takes_the_widening_and_records_it(tmp_path, capsys):
     assert "--uav-widening" in capsys.readouterr().err
 
 
-def test_a_batch_run_reads_the_widening_as_a_task_or_a_folder_records_it(tmp_path):
-    """``benchmarks/rerun_check.py`` hands a run the folder's recorded settings (per planner);
-    the run is the same mission as from the task's own number, and a folder that records no
-    widening runs the top-1 planner."""
-    from sapcosim.cosim.batch import run_one
+def test_a_rerun_takes_the_widening_a_folder_records_for_its_planner(tmp_path):
+    """``benchmarks/rerun_check.py`` reruns a task with the folder's recorded settings (per
+    planner): the run is the same mission as from the task's own number, and a folder that
+    records no widening for the planner runs it top-1."""
+    from sapcosim.cosim.batch import run_one, search_settings, with_search_settings
     from sapcosim.cosim.batch_config import expand, load_config
 
     cfg_file = tmp_path / "b.toml"
@@ -187,9 +187,12 @@ def test_a_batch_run_reads_the_widening_as_a_task_or_a_folder_records_it(tmp_pat
                         '[[environments]]\nfamily = "islands"\n')
     (task,) = expand(load_config(cfg_file), tmp_path / "out")
     assert task["uav_widening"] == 0.25
-    own = run_one(task)
-    recorded = run_one(task | {"uav_widening": {"sap-dap": 0.25}})
-    top1 = run_one(task | {"uav_widening": {}})
+    recorded = with_search_settings(task, search_settings({"uav_widening": {"sap-dap": 0.25}}))
+    assert recorded["uav_widening"] == 0.25
+    other = with_search_settings(task, search_settings({"uav_widening": {"sap-iap": 0.5}}))
+    assert other["uav_widening"] == 0.0
+    assert other["team_planning"] == "joint"  # what the folder does not record: as before it
+    own, again = run_one(task), run_one(recorded | {"team_planning": "decoupled", "settle": True,
+                                                    "hold_cost": task["hold_cost"]})
     assert own["error"] is None or own["error"] == ""
-    assert (own["cost"], own["decisions"]) == (recorded["cost"], recorded["decisions"])
-    assert top1["cost"] == run_one(task | {"uav_widening": 0.0})["cost"]
+    assert (own["cost"], own["decisions"]) == (again["cost"], again["decisions"])

@@ -146,10 +146,7 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     team_planning = str(task.get("team_planning", "decoupled"))
     settle = bool(task.get("settle", True))
     hold = None if task.get("hold_cost") is None else float(task["hold_cost"])
-    widen = task.get("uav_widening", 0.0)
-    if isinstance(widen, dict):  # (a folder's recorded settings, per planner)
-        widen = widen.get(task["planner"], 0.0)
-    widen = float(widen)
+    widen = float(task.get("uav_widening", 0.0))
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -226,6 +223,13 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
             "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
             "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False)),
             "uav_widening": {p: float(w) for p, w in sorted(widen.items()) if w}}
+
+
+def with_search_settings(task: dict[str, Any], made_with: dict[str, Any]) -> dict[str, Any]:
+    """``task`` (a run of :func:`~cosim.batch_config.expand`) searched with ``made_with``
+    (:func:`search_settings`: a folder's recorded settings), its ``uav_widening`` the one
+    recorded for its planner (0 where none is)."""
+    return task | made_with | {"uav_widening": made_with["uav_widening"].get(task["planner"], 0.0)}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False) -> list[str]:
