@@ -1,7 +1,6 @@
 """Progressive widening of the UAVs' choices (``MCTSConfig.uav_widening``): a pruned planner ranks
 every unknown PBP and the tree opens them best first as a choice's visits grow."""
 
-import itertools
 import math
 
 import numpy as np
@@ -65,25 +64,37 @@ def test_a_pruned_planner_with_widening_ranks_every_unknown_pbp():
         st, 0, frozenset())
 
 
-def test_iap_widens_along_the_pbps_worth_observing():
-    """SAP-IAP with widening: its top-1, then every other PBP whose Eq. 11 priority is above 0,
-    best first; the PBPs no UGV's value depends on are not candidates."""
+@pytest.mark.parametrize("pruning", ["iap", "liap"])
+def test_iap_widens_along_the_pbps_worth_observing_nearest_to_the_team_first(pruning):
+    """SAP-IAP and SAP-LIAP with widening: the PBPs whose Eq. 11 priority is above 0, then the
+    others (which no UGV's value depends on), each in DAP's order (nearest to the team first,
+    where the UGVs are now, however far they are from where the value change was estimated)."""
     from sapcosim.sap.pruning import flight_distance, iap_scores, team_value_change
+    from sapcosim.sap.status import at_node
 
     scn = generate("islands", 1, 1, 1)  # (4 of its 45 PBPs are on no route to the goal)
     g = build_graph(scn)
     st = initial_state(g, scn.ugvs, scn.uavs)
     cfg = MCTSConfig(rollouts=50, uav_widening=0.5)
     pl = SAPPlanner(g, cfg, "iap", iap_samples=300)
+    if pruning == "liap":  # (its value change from a predictor: here the same numbers)
+        pl.pruning = "liap"
     pl._vc = team_value_change(g, st, np.random.default_rng(1), 300, pl.mcts.paths)
-    dist = flight_distance(g, st, 0)
-    score = iap_scores(g, st, 0, pl._vc, cfg.speeds.uav_mps, dist)
+    score = iap_scores(g, st, 0, pl._vc, cfg.speeds.uav_mps, flight_distance(g, st, 0))
     unknown = int(np.count_nonzero(st.status == UNKNOWN))
-    ranked = top_k(score, st.status, frozenset(), unknown, dist)
-    expected = ranked[:1] + [k for k in ranked[1:] if score[k] > 0]
-    got = pl._candidates(st, 0, frozenset())
-    assert got == expected and 1 < len(got) < unknown
-    assert all(score[a] >= score[b] for a, b in itertools.pairwise(got))
+    worth = int(np.count_nonzero(score > 0))
+    moved = st.copy()
+    moved.ugv_pos[0] = at_node(scn.ugvs[0][1])  # (the value change stays the root's)
+    orders = []
+    for state in (st, moved):
+        near = top_k(dap_scores(g, state), state.status, frozenset(), unknown)
+        orders.append(near)
+        got = pl._candidates(state, 0, frozenset())
+        assert got == [k for k in near if score[k] > 0] + [k for k in near if score[k] == 0]
+        assert 1 < worth < unknown == len(got) and all(score[k] > 0 for k in got[:worth])
+    assert orders[0] != orders[1]
+    # PBPs another UAV flies to are not offered
+    assert got[0] not in pl._candidates(moved, 0, frozenset({got[0]}))
 
 
 def test_unpruned_sap_has_no_order_to_widen_along():
@@ -196,3 +207,28 @@ def test_a_rerun_takes_the_widening_a_folder_records_for_its_planner(tmp_path):
                                                     "hold_cost": task["hold_cost"]})
     assert own["error"] is None or own["error"] == ""
     assert (own["cost"], own["decisions"]) == (again["cost"], again["decisions"])
+
+
+def test_a_folder_records_the_order_sap_iap_widens_along(tmp_path):
+    """Widened SAP-IAP / SAP-LIAP rows depend on the order of their candidates, which changed
+    (2026-12-24): a folder records it, and one from before (no record: order 1) is refused."""
+    from sapcosim.cosim.batch import _differences, fingerprint
+    from sapcosim.cosim.batch_config import load_config
+    from sapcosim.sap.pruning import IAP_WIDENING_ORDER
+    from sapcosim.sap.registry import widening_record
+
+    cfg_file = tmp_path / "b.toml"
+    grid = 'seeds = 1\nteams = [[1, 1]]\n[[environments]]\nfamily = "bridges"\n'
+    cfg_file.write_text('uav_widening = 0.5\nplanners = ["sap-iap"]\n' + grid)
+    new = fingerprint(load_config(cfg_file))
+    assert new["iap_widening_order"] == IAP_WIDENING_ORDER == 2
+    old = {k: v for k, v in new.items() if k != "iap_widening_order"}
+    assert _differences(old, new) == ["iap_widening_order (1 -> 2)"]
+    assert _differences(new, new) == []
+    cfg_file.write_text('uav_widening = 0\nplanners = ["sap-iap"]\n' + grid)  # top-1: no order
+    top1 = fingerprint(load_config(cfg_file))
+    assert "iap_widening_order" not in top1
+    assert _differences(top1, top1) == []
+    assert widening_record("sap-iap", 0.5) == {"uav_widening": 0.5, "iap_widening_order": 2}
+    assert widening_record("sap-dap", 0.5) == {"uav_widening": 0.5}
+    assert widening_record("sap-liap", 0.0) == {"uav_widening": 0.0}

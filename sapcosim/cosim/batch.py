@@ -13,7 +13,8 @@ The batch folder is this batch's alone: one process at a time (an ``flock``; a s
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
 ``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on,
-``uav_widening`` (per planner, where it is not 0), and each
+``uav_widening`` (per planner, where it is not 0) with, where SAP-IAP or SAP-LIAP widen,
+``iap_widening_order`` (:data:`sap.pruning.IAP_WIDENING_ORDER`; absent: 1), and each
 environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
@@ -73,6 +74,7 @@ from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.folders import FolderLock, claim, is_complete
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.pruning import IAP_WIDENING_ORDER
 from sapcosim.sap.registry import WIDENED, make_planner, planner_widening
 from sapcosim.sap.scenario import load_scenario
 from sapcosim.sap.speeds import Speeds
@@ -202,6 +204,8 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
     widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED}
     if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
         out["uav_widening"] = {p: w for p, w in widened.items() if w}
+        if widened.get("sap-iap") or widened.get("sap-liap"):
+            out["iap_widening_order"] = IAP_WIDENING_ORDER
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 
@@ -219,10 +223,13 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
     widen = settings.get("uav_widening") or {}
     if not isinstance(widen, dict):
         widen = {p: widen for p in WIDENED}
+    widen = {p: float(w) for p, w in sorted(widen.items()) if w}
+    iap_widened = bool(widen.get("sap-iap") or widen.get("sap-liap"))
     return {"team_planning": settings.get("team_planning", "joint"),
             "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
             "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False)),
-            "uav_widening": {p: float(w) for p, w in sorted(widen.items()) if w}}
+            "uav_widening": widen,
+            "iap_widening_order": settings.get("iap_widening_order", 1) if iap_widened else None}
 
 
 def with_search_settings(task: dict[str, Any], made_with: dict[str, Any]) -> dict[str, Any]:
@@ -243,7 +250,8 @@ def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = Fal
                    f"changed)")
     was, now = search_settings(old), search_settings(new)
     out += [f"{k} ({was[k]!r} -> {now[k]!r})"
-            for k in ("team_planning", "settle", "hold_cost", "uav_widening") if was[k] != now[k]]
+            for k in ("team_planning", "settle", "hold_cost", "uav_widening", "iap_widening_order")
+            if was[k] != now[k]]
     # (a folder that does not record it was made with it off, or before the setting existed,
     # when its rows came from the stream it restores: either is continued as asked)
     if was["shuffle_outcomes"] and not now["shuffle_outcomes"]:

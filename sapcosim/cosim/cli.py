@@ -50,7 +50,13 @@ from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
-from sapcosim.sap.registry import PLANNERS, WIDENED, make_planner, planner_widening
+from sapcosim.sap.registry import (
+    PLANNERS,
+    WIDENED,
+    make_planner,
+    planner_widening,
+    widening_record,
+)
 from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.stats import mean_ci95
@@ -209,7 +215,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle, "hold_cost": hold,
-              "uav_widening": planner_widening(planner, uav_widening),
+              **widening_record(planner, uav_widening),
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record

@@ -58,7 +58,7 @@ from sapcosim.osm_import.importer import read_water, rehazard
 from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
-from sapcosim.sap.registry import make_planner, planner_widening
+from sapcosim.sap.registry import make_planner, planner_widening, widening_record
 from sapcosim.sap.scenario import check_solvable
 
 EVENT_COLUMNS = ["time_s", "robot", "event", "x", "y", "pbp", "status"]
@@ -167,7 +167,7 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
         "uncertain_roads": int(prep.net.graph.n_pbps),
         "skipped_edges": prep.net.skipped,
         "rerun": _rerun_command(spec),
-        "uav_widening": planner_widening(spec.planner, spec.uav_widening),  # (resolved)
+        **widening_record(spec.planner, spec.uav_widening),  # (resolved)
         "versions": {d: version(d) for d in ("sap-cosim", "eclipse-sumo", "libsumo", "torch")},
     })
     if spec.planner == "sap-liap":  # the predictor's weights decide its drone actions

@@ -250,28 +250,40 @@ class SAPPlanner:
                         self._keep(state))
             if self.widening > 0:
                 out = self._one_per_group(out)
-        else:  # iap / liap: scores from the value change estimated at the root
-            assert self._vc is not None
+        elif self.widening > 0:  # iap / liap widened: Eq. 11 says which PBPs are worth
+            # observing (v_I > 0); those nearest to the team come first (Eq. 7, where the UGVs
+            # are now, which the value change estimated at the root does not see), then the rest
+            _, score = self._iap_place(state, uav)
+            near = top_k(dap_scores(self.graph, state, self._dap_others), state.status, taken,
+                         self._keep(state))
+            out = self._one_per_group([k for k in near if score[k] > 0.0]
+                                      + [k for k in near if not score[k] > 0.0])
+        else:  # iap / liap: Eq. 11's top-k, from the value change estimated at the root
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
             memo = self._memo.get(key)
             if memo is None:  # the same UAV place and belief recur across the tree
-                place = self._flights.get(key[1])
-                if place is None:  # and the same places with other beliefs
-                    dist = flight_distance(self.graph, state, uav)
-                    place = (dist, iap_priority(self.graph, self._vc, self.cfg.speeds.uav_mps,
-                                                dist))
-                    self._flights[key[1]] = place
-                dist, score = place
+                dist, score = self._iap_place(state, uav)
                 score = score.copy()
                 score[state.status != UNKNOWN] = 0.0  # as iap_scores
                 memo = top_k(score, state.status, taken, self._keep(state), dist)
-                if self.widening > 0:  # widened along the PBPs worth observing (v_I > 0)
-                    memo = self._one_per_group(memo)
-                    memo = memo[:1] + [k for k in memo[1:] if score[k] > 0.0]
                 self._memo[key] = memo
             out = list(memo)
         self._ap += time.perf_counter() - t0
         return out
+
+    def _iap_place(self, state: TeamState, uav: int
+                   ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """UAV ``uav``'s flight distances (metres) to every PBP and their Eq. 11 scores (known
+        PBPs not zeroed) under the decision's value change; the same places recur across the
+        tree (with other beliefs), and are kept for the decision."""
+        assert self._vc is not None
+        xy = tuple(state.uav_xy[uav])
+        place = self._flights.get(xy)
+        if place is None:
+            dist = flight_distance(self.graph, state, uav)
+            place = (dist, iap_priority(self.graph, self._vc, self.cfg.speeds.uav_mps, dist))
+            self._flights[xy] = place
+        return place
 
     def _keep(self, state: TeamState) -> int:
         """How many ranked PBPs a pruned UAV choice is given: :attr:`top_k`, or with

@@ -40,6 +40,11 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 #: in some cells, and adds 8% to the mission time
 DEFAULT_WIDENING = {"dap": 0.25}
 
+#: the order in which widened SAP-IAP and SAP-LIAP offer their PBPs (a batch folder records it):
+#: 1, Eq. 11's top-1 then the other PBPs with v_I > 0 by Eq. 11 (the folders of 2026-12-24);
+#: 2, the PBPs with v_I > 0 then the others, each nearest to the team first (Eq. 7)
+IAP_WIDENING_ORDER = 2
+
 
 def widening_of(pruning: str, given: float | None = None) -> float:
     """The widening (:attr:`sap.mcts.MCTSConfig.uav_widening`) a planner of ``pruning`` searches
