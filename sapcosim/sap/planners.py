@@ -226,6 +226,8 @@ class SAPPlanner:
         self._dap_others: list[UgvPos | None] = []
         #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
         self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
+        #: widened IAP / LIAP, whose order is DAP's: by the UGVs' positions too
+        self._wide_memo: dict[tuple[object, ...], list[int]] = {}
         #: IAP / LIAP in one decision: a UAV place's flight distances and Eq. 11 before the
         #: known PBPs are zeroed (the value change is the decision's)
         self._flights: dict[tuple[float, ...], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
@@ -253,11 +255,17 @@ class SAPPlanner:
         elif self.widening > 0:  # iap / liap widened: Eq. 11 says which PBPs are worth
             # observing (v_I > 0); those nearest to the team come first (Eq. 7, where the UGVs
             # are now, which the value change estimated at the root does not see), then the rest
-            _, score = self._iap_place(state, uav)
-            near = top_k(dap_scores(self.graph, state, self._dap_others), state.status, taken,
-                         self._keep(state))
-            out = self._one_per_group([k for k in near if score[k] > 0.0]
-                                      + [k for k in near if not score[k] > 0.0])
+            wkey = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken,
+                    tuple(state.ugv_pos), tuple(state.ugv_done), tuple(self._dap_others))
+            memo = self._wide_memo.get(wkey)
+            if memo is None:
+                _, score = self._iap_place(state, uav)
+                near = top_k(dap_scores(self.graph, state, self._dap_others), state.status,
+                             taken, self._keep(state))
+                memo = self._one_per_group([k for k in near if score[k] > 0.0]
+                                           + [k for k in near if not score[k] > 0.0])
+                self._wide_memo[wkey] = memo
+            out = list(memo)
         else:  # iap / liap: Eq. 11's top-k, from the value change estimated at the root
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
             memo = self._memo.get(key)
@@ -314,6 +322,7 @@ class SAPPlanner:
         t0 = time.perf_counter()
         self._ap = 0.0
         self._memo = {}
+        self._wide_memo = {}
         self._flights = {}
         if _decoupled(self.cfg, state):
             return self._decide_decoupled(state, rng, t0)
@@ -392,7 +401,7 @@ class SAPPlanner:
         finally:
             self._dap_others = []
         self._vc = team_vc
-        self._memo = {}
+        self._memo, self._wide_memo = {}, {}
         targets: list[int | None] = []
         taken: set[int] = set()
         levels = list(plan.uav_levels)  # each tree's choice of the UAV being chosen
