@@ -2,6 +2,7 @@
 
     python benchmarks/widen_compare.py [--widen reports/table1_widen] [--base reports/table1_hold]
                                        [--seeds 20] [--planners sap-dap,sap-iap,sap-liap]
+                                       [--dap reports/table1_widen]
 
 Both folders hold the same grid (seed ``s`` is the same world and team in both); ``--widen`` was
 run with ``uav_widening`` (its ``batch.json``), ``--base`` without.  Over seeds ``0 .. --seeds - 1``
@@ -11,7 +12,9 @@ which no widening changes) and of SAP-DAP, SAP-IAP and SAP-LIAP in both folders,
 against ``--widen``'s CTP and bound rows so that the two columns of a planner share one
 denominator; then, over all the cells, each widened planner's mean metres per mission against its
 top-1 self and against SAP, with a 95% paired bootstrap interval (2000 resamples, seed 0), the
-number of cells where it is ahead, and the ratio of the mean mission times.
+number of cells where it is ahead, and the ratio of the mean mission times.  ``--dap DIR``
+(with ``--planners`` that leave SAP-DAP out) adds the widened SAP-DAP rows of ``DIR`` (the same
+grid) as a column, and compares each widened planner against them too.
 """
 
 from __future__ import annotations
@@ -51,8 +54,12 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, default=20)
     ap.add_argument("--planners", default=",".join(PRUNED),
                     help="the pruned planners to compare (comma-separated)")
+    ap.add_argument("--dap", type=Path, default=None,
+                    help="a folder of the same grid whose widened SAP-DAP rows to compare with")
     args = ap.parse_args()
     pruned = args.planners.split(",")
+    if args.dap is not None and "sap-dap" in pruned:
+        ap.error("--dap compares with another folder's SAP-DAP: leave sap-dap out of --planners")
     wide, base = _rows(args.widen, args.seeds), _rows(args.base, args.seeds)
     # CTP and the bound fly no drone: one row per (env, ugvs, seed), read for every team size
     ref = {p: wide[(wide["planner"] == p) & wide["ok"]].set_index(["env", "ugvs", "seed"])["cost"]
@@ -64,6 +71,10 @@ def main() -> None:
         cols[f"{name} top-1"], cols[f"{name} widened"] = _costs(base, p), _costs(wide, p)
         times[f"{name} top-1"] = _costs(base, p, "mission_time_s")
         times[f"{name} widened"] = _costs(wide, p, "mission_time_s")
+    if args.dap is not None:
+        dap = _rows(args.dap, args.seeds)
+        cols["SAP-DAP widened"] = _costs(dap, "sap-dap")
+        times["SAP-DAP widened"] = _costs(dap, "sap-dap", "mission_time_s")
     table = pd.DataFrame(cols).dropna()
     keys = table.index.droplevel("uavs")
     ok = keys.isin(ref["ctp"].index) & keys.isin(ref["clairvoyant"].index)
@@ -88,7 +99,7 @@ def main() -> None:
     cells = table.groupby(level=["env", "ugvs", "uavs"])
     for p in pruned:
         name = p.upper()
-        for against in (f"{name} top-1", "SAP"):
+        for against in (f"{name} top-1", "SAP") + (("SAP-DAP widened",) if args.dap else ()):
             diff = (table[f"{name} widened"] - table[against]).to_numpy()
             m, lo, hi = _bootstrap(diff, rng)
             ahead = int((cells[f"{name} widened"].mean() < cells[against].mean()).sum())

@@ -104,16 +104,17 @@ def test_unpruned_sap_has_no_order_to_widen_along():
 
 
 def test_each_pruned_planner_has_its_own_default_widening():
-    """Where none is asked for: SAP-DAP widens (0.25), SAP-IAP and SAP-LIAP keep their top_k;
-    0 is the paper's pruning for every one of them."""
+    """Where none is asked for every pruned planner widens (0.25); 0 is the paper's pruning for
+    every one of them, and unpruned SAP has nothing to widen."""
     from sapcosim.sap.registry import planner_widening
 
     g = build_graph(generate("bridges", 3, 1, 1))
     assert SAPPlanner(g, MCTSConfig(), "dap").widening == 0.25 == DEFAULT_WIDENING["dap"]
-    assert SAPPlanner(g, MCTSConfig(), "iap").widening == 0.0
+    assert SAPPlanner(g, MCTSConfig(), "iap").widening == 0.25 == DEFAULT_WIDENING["iap"]
+    assert SAPPlanner(g, MCTSConfig(uav_widening=0.0), "iap").widening == 0.0
     assert SAPPlanner(g, MCTSConfig(uav_widening=0.0), "dap").widening == 0.0
     assert [planner_widening(p) for p in ("ctp", "sap", "sap-dap", "sap-iap", "sap-liap")] == \
-        [0.0, 0.0, 0.25, 0.0, 0.0]
+        [0.0, 0.0, 0.25, 0.25, 0.25]
     assert planner_widening("sap-iap", 0.5) == 0.5 and planner_widening("ctp", 0.5) == 0.0
 
 
@@ -144,8 +145,9 @@ def test_batch_uav_widening_is_a_checked_setting(tmp_path):
     assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.5, 0.5]
     cfg_file.write_text(grid)  # each planner's default
     cfg = load_config(cfg_file)
-    assert cfg.uav_widening is None and fingerprint(cfg)["uav_widening"] == {"sap-dap": 0.25}
-    assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.25, 0.0]
+    assert cfg.uav_widening is None and fingerprint(cfg)["uav_widening"] == {
+        "sap-dap": 0.25, "sap-iap": 0.25, "sap-liap": 0.25}
+    assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.25, 0.25]
     # a folder of 2026-12-24 recorded one number for all the pruned planners: read the same
     assert _differences(dict(fingerprint(cfg), uav_widening=0.5),
                         dict(fingerprint(cfg), uav_widening=every)) == []
@@ -166,7 +168,7 @@ def test_batch_uav_widening_is_a_checked_setting(tmp_path):
 def test_a_run_folder_records_the_widening_and_reruns_with_it():
     from sapcosim.cosim.runner import MissionSpec, _rerun_command
 
-    for planner, given, recorded in (("sap-dap", None, "0.25"), ("sap-iap", None, "0.0"),
+    for planner, given, recorded in (("sap-dap", None, "0.25"), ("sap-iap", None, "0.25"),
                                      ("sap-iap", 0.5, "0.5"), ("ctp", None, "0.0")):
         cmd = _rerun_command(MissionSpec("city.net.xml", planner, uav_widening=given)).split()
         assert cmd[cmd.index("--uav-widening") + 1] == recorded

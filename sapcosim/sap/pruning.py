@@ -34,11 +34,11 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 
 #: each pruning's progressive widening of its UAV choices where none is asked for
 #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; absent: 0, the paper's top-K).  On the paper's grid
-#: with holds (``reports/table1_widen``, 50 seeds per cell) 0.25 lifts SAP-DAP in all 18 cells
-#: (83-95% of the clairvoyant bound's saving against CTP to 92-100%, 19.9 m per mission); for
-#: SAP-IAP and SAP-LIAP (20 seeds) it gains 3-6 m per mission on average, loses up to 10 points
-#: in some cells, and adds 8% to the mission time
-DEFAULT_WIDENING = {"dap": 0.25}
+#: with holds, 0.25 lifts SAP-DAP in all 18 cells (``reports/table1_widen``, 50 seeds per cell:
+#: 83-95% of the clairvoyant bound's saving against CTP to 92-100%, 19.9 m per mission), and
+#: SAP-IAP and SAP-LIAP, widened along :data:`IAP_WIDENING_ORDER` 2, by 8.5 and 9 m per mission
+#: (``reports/table1_iap_widen``, 20 seeds per cell)
+DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 
 #: the order in which widened SAP-IAP and SAP-LIAP offer their PBPs (a batch folder records it):
 #: 1, Eq. 11's top-1 then the other PBPs with v_I > 0 by Eq. 11 (the folders of 2026-12-24);
