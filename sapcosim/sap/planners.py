@@ -260,10 +260,14 @@ class SAPPlanner:
             memo = self._wide_memo.get(wkey)
             if memo is None:
                 _, score = self._iap_place(state, uav)
-                near = top_k(dap_scores(self.graph, state, self._dap_others), state.status,
-                             taken, self._keep(state))
-                memo = self._one_per_group([k for k in near if score[k] > 0.0]
-                                           + [k for k in near if not score[k] > 0.0])
+                valid = state.status == UNKNOWN
+                if taken:
+                    valid[list(taken)] = False
+                cand = np.flatnonzero(valid)
+                near = dap_scores(self.graph, state, self._dap_others)[cand]
+                # worth observing first, then nearest first, then by index (as top_k's order)
+                order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
+                memo = self._one_per_group(cand[order].tolist())
                 self._wide_memo[wkey] = memo
             out = list(memo)
         else:  # iap / liap: Eq. 11's top-k, from the value change estimated at the root
