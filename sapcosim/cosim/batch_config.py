@@ -8,7 +8,7 @@ Config (TOML)::
     teams = [[1, 1], [2, 1]]     # [UGVs, UAVs]; planners without drones run once per UGV count
     rollouts = 1000              # or a list
     modes = ["graph"]            # "graph" (graph simulator) and/or "sumo" (co-simulation)
-    top_k = 1
+    top_k = 1                    # drone candidates per UAV where they do not widen
     uav_speed_ratio = 3.0
     keep_runs = false            # true: each SUMO run keeps its run folder, DIR/runs/<run>/
     team_planning = "decoupled"  # or "joint": the paper's one tree over the team's joint actions
@@ -21,7 +21,8 @@ Config (TOML)::
     uav_widening = 0.25          # progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone
                                  # choices (sap.mcts.MCTSConfig.uav_widening); 0: their top_k
                                  # (the runs before 2026-12-24 17:00); absent: each planner's
-                                 # default (SAP-DAP 0.25, SAP-IAP and SAP-LIAP 0)
+                                 # default (0.25 for each of them since 2026-12-24 19:00;
+                                 # SAP-IAP and SAP-LIAP were 0 before)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s

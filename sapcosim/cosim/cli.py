@@ -186,7 +186,8 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 @click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed as a multiple of the UGV speed.")
 @click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True,
-              help="UAV candidates kept per UAV by SAP-DAP / SAP-IAP.")
+              help="UAV candidates kept per UAV by SAP-DAP / SAP-IAP / SAP-LIAP where they do "
+                   "not widen (--uav-widening 0).")
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True,
               help="UCB constant as a fraction of the root cost-to-go.")
@@ -338,7 +339,9 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
 @click.option("--starts", type=str, default=None, help="Comma-separated start junction ids.")
 @click.option("--goals", type=str, default=None, help="Comma-separated goal junction ids.")
 @click.option("--rollouts", type=click.IntRange(min=1), default=1000, show_default=True)
-@click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True)
+@click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True,
+              help="UAV candidates kept per UAV by SAP-DAP / SAP-IAP / SAP-LIAP where they do "
+                   "not widen (--uav-widening 0).")
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
 @click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True)
 @search_options
