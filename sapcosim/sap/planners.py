@@ -267,7 +267,7 @@ class SAPPlanner:
                 near = dap_scores(self.graph, state, self._dap_others)[cand]
                 # worth observing first, then nearest first, then by index (as top_k's order)
                 order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
-                memo = self._one_per_group(cand[order].tolist())
+                memo = self._one_per_group(cand[order])
                 self._wide_memo[wkey] = memo
             out = list(memo)
         else:  # iap / liap: Eq. 11's top-k, from the value change estimated at the root
@@ -305,19 +305,15 @@ class SAPPlanner:
             return int(np.count_nonzero(state.status == UNKNOWN))
         return self.top_k
 
-    def _one_per_group(self, ranked: list[int]) -> list[int]:
-        """``ranked`` with only the first PBP of each hazard group (one flight observes the
-        whole group)."""
+    def _one_per_group(self, ranked: list[int] | NDArray[np.int64]) -> list[int]:
+        """``ranked`` (PBP indices, best first) with only the first PBP of each hazard group (one
+        flight observes the whole group)."""
         g = self.graph
-        if not g.grouped:
-            return ranked
-        seen: set[int] = set()
-        out = []
-        for k in ranked:
-            grp = int(g.pbp_group[k])
-            if grp not in seen:
-                seen.add(grp)
-                out.append(k)
+        order = np.asarray(ranked, dtype=np.int64)
+        if g.grouped and order.size > 1:
+            _, first = np.unique(g.pbp_group[order], return_index=True)
+            order = order[np.sort(first)]
+        out: list[int] = order.tolist()
         return out
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
