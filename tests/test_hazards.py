@@ -162,6 +162,26 @@ def test_drone_candidates_one_per_group() -> None:
     assert plan._candidates(st, 0, frozenset({0})) == []  # type: ignore[attr-defined]
 
 
+@pytest.mark.parametrize("planner", ["sap-dap", "sap-iap"])
+def test_widened_drone_candidates_one_per_group(planner: str) -> None:
+    """Widened pruned planners rank one PBP per hazard group (the group's best), and none of a
+    group another UAV flies to."""
+    scn = scenario_from_dict(two_streets(True) | {"uavs": [{"start": "X"}]})
+    g = build_graph(scn)
+    plan = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=50, uav_widening=0.5))
+    st = TeamState(g.initial_status(), [at_node(0)], [1], [False], [(0.0, 10.0)])
+    if planner == "sap-iap":
+        plan._vc = np.ones(g.n_pbps)  # type: ignore[attr-defined]
+    cands = plan._candidates(st, 0, frozenset())  # type: ignore[attr-defined]
+    assert len(cands) == 1 and int(g.pbp_group[0]) == int(g.pbp_group[1])
+    assert plan._candidates(st, 0, frozenset({0})) == []  # type: ignore[attr-defined]
+    apart = build_graph(scenario_from_dict(two_streets(False) | {"uavs": [{"start": "X"}]}))
+    both = make_planner(planner, apart, scn.ugvs, MCTSConfig(rollouts=50, uav_widening=0.5))
+    if planner == "sap-iap":
+        both._vc = np.ones(apart.n_pbps)  # type: ignore[attr-defined]
+    assert sorted(both._candidates(st, 0, frozenset())) == [0, 1]  # type: ignore[attr-defined]
+
+
 # -- in SUMO -----------------------------------------------------------------------------------
 
 
