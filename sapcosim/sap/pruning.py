@@ -36,7 +36,7 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; absent: 0, the paper's top-K).  On the paper's grid
 #: with holds, 0.25 lifts SAP-DAP in all 18 cells (``reports/table1_widen``, 50 seeds per cell:
 #: 83-95% of the clairvoyant bound's saving against CTP to 92-100%, 19.9 m per mission), and
-#: SAP-IAP and SAP-LIAP, widened along :data:`IAP_WIDENING_ORDER` 2, by 8.5 and 9 m per mission
+#: SAP-IAP and SAP-LIAP, widened along :data:`IAP_WIDENING_ORDER` 2, by 8.5 and 11.3 m per mission
 #: (``reports/table1_iap_widen``, 20 seeds per cell)
 DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 
