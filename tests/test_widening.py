@@ -191,7 +191,7 @@ def test_cosim_sim_takes_the_widening_and_records_it(tmp_path, capsys):
 def test_a_rerun_takes_the_widening_a_folder_records_for_its_planner(tmp_path):
     """``benchmarks/rerun_check.py`` reruns a task with the folder's recorded settings (per
     planner): the run is the same mission as from the task's own number, and a folder that
-    records no widening for the planner runs it top-1."""
+    records no widening for the planner gives it 0 (its top-1)."""
     from sapcosim.cosim.batch import run_one, search_settings, with_search_settings
     from sapcosim.cosim.batch_config import expand, load_config
 
