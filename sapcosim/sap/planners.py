@@ -32,6 +32,7 @@ from sapcosim.sap.pruning import (
     robot_value_changes,
     team_value_change,
     top_k,
+    untaken_unknown,
     value_change,
     widening_of,
 )
@@ -260,10 +261,7 @@ class SAPPlanner:
             memo = self._wide_memo.get(wkey)
             if memo is None:
                 _, score = self._iap_place(state, uav)
-                valid = state.status == UNKNOWN
-                if taken:
-                    valid[list(taken)] = False
-                cand = np.flatnonzero(valid)
+                cand = untaken_unknown(state.status, taken)
                 near = dap_scores(self.graph, state, self._dap_others)[cand]
                 # worth observing first, then nearest first, then by index (as top_k's order)
                 order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))

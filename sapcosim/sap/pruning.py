@@ -246,6 +246,15 @@ def dap_scores(graph: RoadGraph, state: TeamState,
     return 1.0 / np.maximum(total, 1e-9)
 
 
+def untaken_unknown(status: NDArray[np.int8], taken: frozenset[int]) -> NDArray[np.int64]:
+    """Indices, ascending, of the unknown PBPs that no other UAV has taken."""
+    valid = status == UNKNOWN
+    if taken:
+        valid[list(taken)] = False
+    out: NDArray[np.int64] = np.flatnonzero(valid)
+    return out
+
+
 def top_k(scores: NDArray[np.float64], status: NDArray[np.int8], taken: frozenset[int], k: int,
           tie_break: NDArray[np.float64] | None = None) -> list[int]:
     """Indices of the ``k`` best-scoring unknown PBPs not already taken by another UAV.
@@ -253,10 +262,7 @@ def top_k(scores: NDArray[np.float64], status: NDArray[np.int8], taken: frozense
     Equal scores (typically all zero once no PBP can change a UGV's plan) are ordered by
     ``tie_break`` ascending (e.g. the UAV's flight distance), then by index.
     """
-    valid = status == UNKNOWN
-    if taken:
-        valid[list(taken)] = False
-    cand = np.flatnonzero(valid)
+    cand = untaken_unknown(status, taken)
     if cand.size == 0:
         return []
     tb = tie_break[cand] if tie_break is not None else np.zeros(cand.size)
