@@ -34,7 +34,6 @@ With ``keep_runs = true`` each SUMO run the batch runs is also written as a ``co
 from __future__ import annotations
 
 import csv
-import gzip
 import hashlib
 import json
 import logging
@@ -73,6 +72,7 @@ from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.folders import FolderLock, claim, is_complete
 from sapcosim.sap.graph import build_graph
+from sapcosim.sap.gzipped import plain_bytes
 from sapcosim.sap.mcts import MCTSConfig
 from sapcosim.sap.pruning import IAP_WIDENING_ORDER
 from sapcosim.sap.registry import WIDENED, make_planner, planner_widening
@@ -186,7 +186,7 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                 envs[e.label] += f"; max_uncertain {e.max_uncertain}"
             if e.hazard is not None:
                 envs[e.label] += f"; hazard sha256 {sha256_file(Path(e.hazard))}"
-            text = gzip.decompress(data) if data[:2] == b"\x1f\x8b" else data  # .net.xml.gz
+            text = plain_bytes(data)  # (a .net.xml.gz too)
             if e.kind == "net" and PBP_PARAM.encode() not in text:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)

@@ -28,7 +28,6 @@ import atexit
 import contextlib
 import csv
 import functools
-import gzip
 import importlib.metadata as md
 import json
 import math
@@ -57,6 +56,7 @@ from sapcosim.networks.team import choose_team, parse_junctions
 from sapcosim.osm_import.importer import read_water, rehazard
 from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
+from sapcosim.sap.gzipped import open_plain
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import make_planner, planner_widening, widening_record
 from sapcosim.sap.scenario import check_solvable
@@ -359,10 +359,7 @@ def _osm_in_file(path: str, size: int, mtime_ns: int) -> str | None:
 
 def _open_net_text(net: Path) -> Any:
     """``net`` (a ``.net.xml``, gzipped or not) opened for reading as text."""
-    with net.open("rb") as raw:
-        gz = raw.read(2) == b"\x1f\x8b"
-    opener: Any = gzip.open if gz else open
-    return opener(net, "rt", encoding="utf-8", errors="replace")
+    return open_plain(net, "rt", encoding="utf-8", errors="replace")
 
 
 _PROJ = re.compile(r'<location\b[^>]*\bprojParameter="([^"]*)"')

@@ -3,13 +3,13 @@ line naming the element, what sumolib would crash on or read wrongly."""
 
 from __future__ import annotations
 
-import gzip
 import math
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import IO, Literal, NoReturn, overload
 
 from sapcosim.networks.sumo_tools import NetworkError
+from sapcosim.sap.gzipped import open_plain
 
 _EDGE_FUNCTIONS = {"", "internal", "connector", "crossing", "walkingarea"}
 
@@ -229,10 +229,8 @@ def check_net_file(path: Path) -> None:
         raise NetworkError(f"network path is a directory, not a .net.xml file: {path}")
     check = _NetChecker(path.name)
     problem: NetworkError | None = None
-    with path.open("rb") as raw:
-        gzipped = raw.read(2) == b"\x1f\x8b"  # a .net.xml.gz, which SUMO and sumolib read as it is
-    try:
-        with (gzip.open(path, "rb") if gzipped else path.open("rb")) as fh:
+    try:  # (a .net.xml.gz too, which SUMO and sumolib read as it is)
+        with open_plain(path) as fh:
             _iterate(fh, path, check)
     except (ET.ParseError, OSError, EOFError) as exc:
         raise NetworkError(f"{path.name} is not valid XML ({exc})") from None
@@ -251,7 +249,7 @@ class _Problem(Exception):
         self.error = error
 
 
-def _iterate(fh: IO[bytes] | gzip.GzipFile, path: Path, check: _NetChecker) -> None:
+def _iterate(fh: IO[bytes], path: Path, check: _NetChecker) -> None:
     """Feed ``check`` the elements of the network read from ``fh``; raises :class:`_Problem` with the
     first problem once the whole file has parsed (a file that is not XML at all says so first)."""
     problem: NetworkError | None = None

@@ -16,6 +16,7 @@ from typing import Any, cast
 import osmium
 
 from sapcosim.networks.sumo_tools import NetworkError
+from sapcosim.sap.gzipped import GZIP_MAGIC, open_plain
 
 WATERWAYS = {"river", "stream", "canal", "drain", "ditch", "riverbank"}
 WATER_NATURAL = {"water", "coastline"}  # natural=* that is water (or its edge: the sea's)
@@ -46,7 +47,7 @@ def osm_format(path: Path) -> str:
     """``xml`` or ``pbf`` by the file's content (gzip-compressed XML counts as xml)."""
     with path.open("rb") as fh:
         head = fh.read(64)
-    if head[:2] == b"\x1f\x8b":
+    if head[:2] == GZIP_MAGIC:
         try:
             with gzip.open(path, "rb") as gz:
                 head = gz.read(64)
@@ -70,9 +71,8 @@ def check_osm_file(path: Path) -> str:
     if fmt == "unknown":
         raise NetworkError(f"{path.name} is not an OSM extract (.osm, .osm.gz or .osm.pbf)")
     if fmt == "xml":
-        opener = gzip.open if path.read_bytes()[:2] == b"\x1f\x8b" else open
         try:
-            with opener(path, "rb") as fh:
+            with open_plain(path) as fh:
                 head = fh.read(2048)
         except (OSError, EOFError, zlib.error):
             raise NetworkError(f"{path.name}: broken gzip file") from None
