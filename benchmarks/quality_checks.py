@@ -1,6 +1,7 @@
 """Issue 16's quality targets, checked cell by cell on a batch folder of the paper's grid.
 
     python benchmarks/quality_checks.py reports/table1 [--against reports/paper_table1]
+                                        [--with reports/table1_widen:sap-dap ...]
 
 Reads ``DIR/results.csv`` (graph simulator rows; every planner and the clairvoyant bound on the
 same seeds) and prints, over the seeds each cell has:
@@ -12,6 +13,12 @@ same seeds) and prints, over the seeds each cell has:
 - the order SAP-IAP > SAP-DAP > SAP of the shares;
 - each scouting planner against CTP: its paired 95% CI of the reduction (Student's t,
   :func:`cosim.report.cell_table`) above 0 (better than CTP), or at least not below 0 (not worse);
+- with ``--with DIR:PLANNER[,PLANNER]`` (repeatable): those planners' rows taken from ``DIR``, a
+  folder of the same grid (seed ``s`` the same world and team), in place of the folder's own, so
+  that planners run in separate folders (today's defaults: widened SAP-DAP in one, widened SAP-IAP
+  and SAP-LIAP in another, unpruned SAP in a third) are judged together; CTP and the bound stay
+  the folder's own (CTP's search is random: another folder's CTP rows may be other draws), and
+  the bound's rows of ``DIR``, which depend on the world alone, must match them;
 - with ``--against``: the mean seconds per decision of each cell and planner over the same cell
   of another folder, on the seeds both have (median and largest ratio per planner).
 
@@ -117,14 +124,51 @@ def time_checks(df: pd.DataFrame, ref: pd.DataFrame) -> list[str]:
     return out
 
 
+def with_rows(df: pd.DataFrame, spec: str) -> tuple[pd.DataFrame, str]:
+    """``df`` with the rows of the planners that ``spec`` (``DIR:PLANNER[,PLANNER]``) names taken
+    from ``DIR/results.csv`` instead, on ``df``'s cells and seeds; and a line saying what was
+    taken.  Raises ``SystemExit`` where ``DIR``'s clairvoyant rows differ from ``df``'s: the bound
+    drives the world's shortest open route, so another distance means another world."""
+    folder, _, names = spec.rpartition(":")
+    planners = [p for p in names.split(",") if p]
+    if not folder or not planners:
+        raise SystemExit(f"--with {spec!r}: expected DIR:PLANNER[,PLANNER]")
+    other = load(Path(folder) / "results.csv")
+    other = other[other["mode"] == "graph"]
+    key = ["env", "ugvs", "uavs", "seed"]
+    ours = df[df["planner"] == "clairvoyant"].set_index(key)["cost"]
+    theirs = other[other["planner"] == "clairvoyant"].set_index(key)["cost"]
+    both = ours.index.intersection(theirs.index)
+    if not len(both):
+        raise SystemExit(f"--with {folder}: no clairvoyant rows on the same cells and seeds")
+    differ = int(((ours[both] - theirs[both]).abs() > 1e-6).sum())
+    if differ:
+        raise SystemExit(f"--with {folder}: the bound drives another distance on {differ} of "
+                         f"{len(both)} (cell, seed) pairs: not the same worlds")
+    cells = set(map(tuple, df[key].drop_duplicates().itertuples(index=False)))
+    taken = other[other["planner"].isin(planners)]
+    taken = taken[[tuple(r) in cells for r in taken[key].itertuples(index=False)]]
+    missing = [p for p in planners if p not in set(taken["planner"])]
+    if missing:
+        raise SystemExit(f"--with {folder}: no rows of {', '.join(missing)} on these cells")
+    out = pd.concat([df[~df["planner"].isin(planners)], taken], ignore_index=True)
+    return out, (f"{', '.join(planners)} from {folder} ({len(taken)} runs; the bound's rows "
+                 f"equal on all {len(both)} (cell, seed) pairs both have)")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("batch_dir", type=Path)
     ap.add_argument("--against", type=Path, default=None,
                     help="a batch folder of the same grid to compare decision times with")
+    ap.add_argument("--with", dest="with_", action="append", default=[], metavar="DIR:PLANNERS",
+                    help="take these planners' rows from another folder of the same grid")
     args = ap.parse_args()
     df = load(args.batch_dir / "results.csv")
     df = df[df["mode"] == "graph"]
+    for spec in args.with_:
+        df, said = with_rows(df, spec)
+        print(said)
     seeds = df.groupby(["env", "ugvs", "uavs", "planner"])["seed"].nunique()
     print(f"{args.batch_dir}: {len(df)} graph runs, {int(df['ok'].sum())} reached without a "
           f"fault; {seeds.min()}-{seeds.max()} seeds per cell")

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pandas as pd
+import pytest
 
 from sapcosim.cosim.report import cell_table
 from sapcosim.cosim.shares import bound_shares
@@ -51,3 +54,36 @@ def test_ctp_checks_tell_better_from_not_worse() -> None:
     worse = dict(CELL) | {("sap", 1): [110.0, 111.0, 112.0]}
     assert benchmark("quality_checks").ctp_checks(cell_table(_frame(worse)))[1] == (
         "- sap: CI not below 0 (not worse than CTP): 0 of 1 cells; not in bridges 1x1")
+
+
+def _folder(tmp_path: Path, name: str, costs: dict[tuple[str, int], list[float]]) -> Path:
+    folder = tmp_path / name
+    folder.mkdir()
+    frame = _frame(costs).drop(columns=["ok"]).assign(reached=True, error="", mission_time_s=60.0)
+    frame.to_csv(folder / "results.csv", index=False)
+    return folder
+
+
+def test_with_takes_a_planner_from_a_folder_of_the_same_worlds(tmp_path: Path) -> None:
+    """``--with DIR:sap-dap`` puts DIR's SAP-DAP rows in place of the folder's own; CTP's may be
+    other draws, the bound's must be the same."""
+    qc = benchmark("quality_checks")
+    other = dict(CELL) | {("ctp", 0): [101.0, 99.0, 100.0],  # another draw of CTP's search
+                          ("sap-dap", 1): [51.0, 52.0, 53.0]}  # SAP-DAP widened: 96%
+    widened = _folder(tmp_path, "widened", other)
+    df, said = qc.with_rows(_frame(CELL), f"{widened}:sap-dap")
+    assert said == (f"sap-dap from {widened} (3 runs; the bound's rows equal on all 3 "
+                    "(cell, seed) pairs both have)")
+    assert sorted(df[df["planner"] == "sap-dap"]["cost"]) == [51.0, 52.0, 53.0]
+    assert sorted(df[df["planner"] == "ctp"]["cost"]) == [100.0, 100.0, 100.0]  # the folder's
+    lines = qc.share_checks(bound_shares(df))
+    assert lines[3] == "- sap-iap > sap-dap: 0 of 1 cells; not in bridges 1x1 (90 vs 96)"
+
+
+def test_with_refuses_other_worlds(tmp_path: Path) -> None:
+    qc = benchmark("quality_checks")
+    moved = _folder(tmp_path, "moved", dict(CELL) | {("clairvoyant", 0): [50.0, 50.0, 49.0]})
+    with pytest.raises(SystemExit, match="the bound drives another distance on 1 of 3"):
+        qc.with_rows(_frame(CELL), f"{moved}:sap-dap")
+    with pytest.raises(SystemExit, match="expected DIR:PLANNER"):
+        qc.with_rows(_frame(CELL), str(moved))
