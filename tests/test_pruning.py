@@ -193,3 +193,35 @@ def test_top_1_is_the_first_of_the_lexicographic_order() -> None:
         expect = [int(cand[np.lexsort((cand, tb, -scores[cand]))[0]])] if cand.size else []
         assert top_k(scores, status, taken, 1, tie) == expect
         assert top_k(scores, status, taken, 1, tie) == top_k(scores, status, taken, 2, tie)[:1]
+
+
+def test_dap_scores_sum_the_team_in_its_order_bit_for_bit() -> None:
+    """Eq. 7's sums are those of adding one UGV's distances at a time, in the team's order, to the
+    last bit: equal scores stay equal and a committed SAP-DAP row replans as it was made.  Five
+    UGVs, some inside a road, one done, and a team with the state's own slot in the middle."""
+    from sapcosim.sap.transition import ugv_xy
+
+    scn = generate("islands", 3, n_ugvs=5, n_uavs=1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    a = int(g.pbp_ends[0][0])
+    b = g.adj[a][0][0]
+    st.ugv_pos[1] = (a, b, 0.37 * g.length(a, b))
+    st.ugv_pos[3] = (b, a, 0.81 * g.length(a, b))
+    st.ugv_done[4] = True
+
+    def by_loop(positions: list) -> np.ndarray:  # type: ignore[type-arg]
+        pxy = g.xy[g.n_vertices:]
+        total = np.zeros(g.n_pbps)
+        for pos in positions:
+            qx, qy = ugv_xy(g, pos)
+            total += np.hypot(pxy[:, 0] - qx, pxy[:, 1] - qy)
+        return 1.0 / np.maximum(total, 1e-9)
+
+    active = st.ugv_pos[:4]
+    assert np.array_equal(dap_scores(g, st), by_loop(active))
+    team = [st.ugv_pos[2], None, st.ugv_pos[0]]
+    assert np.array_equal(dap_scores(g, st, team), by_loop([st.ugv_pos[2], *active,
+                                                               st.ugv_pos[0]]))
+    st.ugv_done = [True] * 5
+    assert np.array_equal(dap_scores(g, st), by_loop([]))  # no active UGV: 1 / 1e-9 each

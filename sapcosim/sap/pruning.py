@@ -236,13 +236,13 @@ def dap_scores(graph: RoadGraph, state: TeamState,
     :mod:`sap.decoupled`): the distances are then summed in the team's order, as at the team's
     root, so that equal scores stay equal."""
     pxy = graph.xy[graph.n_vertices:]
-    total = np.zeros(graph.n_pbps)
     active = [p for p, done in zip(state.ugv_pos, state.ugv_done, strict=True) if not done]
     if team:
         active = [q for slot in team for q in ([slot] if slot is not None else active)]
-    for pos in active:
-        qx, qy = ugv_xy(graph, pos)
-        total += np.hypot(pxy[:, 0] - qx, pxy[:, 1] - qy)
+    q = np.array([ugv_xy(graph, pos) for pos in active], dtype=np.float64).reshape(-1, 2)
+    # (m, K) distances summed over axis 0, UGV after UGV in this order: the sums of a loop that
+    # adds one UGV's row at a time, bit for bit (numpy reduces a non-contiguous axis in order)
+    total = np.hypot(pxy[:, 0] - q[:, :1], pxy[:, 1] - q[:, 1:]).sum(axis=0)
     return 1.0 / np.maximum(total, 1e-9)
 
 
