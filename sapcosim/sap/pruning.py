@@ -242,8 +242,8 @@ def dap_scores(graph: RoadGraph, state: TeamState,
     uxy = np.array([ugv_xy(graph, pos) for pos in active], dtype=np.float64).reshape(-1, 2)
     # (m, K) distances summed over axis 0, UGV after UGV in this order: the sums of a loop that
     # adds one UGV's row at a time, bit for bit (numpy reduces a non-contiguous axis in order)
-    total: NDArray[np.float64] = np.hypot(pxy[:, 0] - uxy[:, :1],
-                                                pxy[:, 1] - uxy[:, 1:]).sum(axis=0)
+    dist = np.hypot(pxy[:, 0] - uxy[:, :1], pxy[:, 1] - uxy[:, 1:])
+    total: NDArray[np.float64] = dist.sum(axis=0)
     return 1.0 / np.maximum(total, 1e-9)
 
 
