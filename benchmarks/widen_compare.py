@@ -2,7 +2,7 @@
 
     python benchmarks/widen_compare.py [--widen reports/table1_widen] [--base reports/table1_hold]
                                        [--seeds 20] [--planners sap-dap,sap-iap,sap-liap]
-                                       [--dap reports/table1_widen]
+                                       [--dap reports/table1_widen] [--mode sumo]
 
 Both folders hold the same grid (seed ``s`` is the same world and team in both); ``--widen`` was
 run with ``uav_widening`` (its ``batch.json``), ``--base`` without.  Over seeds ``0 .. --seeds - 1``
@@ -14,7 +14,10 @@ denominator; then, over all the cells, each widened planner's mean metres per mi
 top-1 self and against SAP, with a 95% paired bootstrap interval (2000 resamples, seed 0), the
 number of cells where it is ahead, and the ratio of the mean mission times.  ``--dap DIR``
 (with ``--planners`` that leave SAP-DAP out) adds the widened SAP-DAP rows of ``DIR`` (the same
-grid) as a column, and compares each widened planner against them too.
+grid) as a column, and compares each widened planner against them too.  ``--mode`` picks the
+simulator's rows (``graph``, the default, or ``sumo``: e.g. ``--widen reports/districts_widen
+--base reports/districts_turns --planners sap-dap,sap-liap``); a ``--base`` without unpruned SAP
+rows (the district studies) has no SAP column.
 """
 
 from __future__ import annotations
@@ -30,9 +33,9 @@ KEY = ["env", "ugvs", "uavs", "seed"]
 PRUNED = ["sap-dap", "sap-iap", "sap-liap"]
 
 
-def _rows(folder: Path, seeds: int) -> pd.DataFrame:
+def _rows(folder: Path, seeds: int, mode: str) -> pd.DataFrame:
     df = pd.read_csv(folder / "results.csv")
-    df = df[(df["mode"] == "graph") & (df["seed"] < seeds)]
+    df = df[(df["mode"] == mode) & (df["seed"] < seeds)]
     return df.assign(ok=df["error"].isna() & (df["reached"].astype(str) == "True"))
 
 
@@ -56,23 +59,28 @@ def main() -> None:
                     help="the pruned planners to compare (comma-separated)")
     ap.add_argument("--dap", type=Path, default=None,
                     help="a folder of the same grid whose widened SAP-DAP rows to compare with")
+    ap.add_argument("--mode", choices=("graph", "sumo"), default="graph",
+                    help="the simulator whose rows to compare")
     args = ap.parse_args()
     pruned = args.planners.split(",")
     if args.dap is not None and "sap-dap" in pruned:
         ap.error("--dap compares with another folder's SAP-DAP: leave sap-dap out of --planners")
-    wide, base = _rows(args.widen, args.seeds), _rows(args.base, args.seeds)
+    wide = _rows(args.widen, args.seeds, args.mode)
+    base = _rows(args.base, args.seeds, args.mode)
     # CTP and the bound fly no drone: one row per (env, ugvs, seed), read for every team size
     ref = {p: wide[(wide["planner"] == p) & wide["ok"]].set_index(["env", "ugvs", "seed"])["cost"]
            for p in ("ctp", "clairvoyant")}
-    cols = {"SAP": _costs(base, "sap")}
-    times = {"SAP": _costs(base, "sap", "mission_time_s")}
+    cols, times = {}, {}
+    has_sap = bool((base["planner"] == "sap").any())
+    if has_sap:
+        cols["SAP"], times["SAP"] = _costs(base, "sap"), _costs(base, "sap", "mission_time_s")
     for p in pruned:
         name = p.upper()
         cols[f"{name} top-1"], cols[f"{name} widened"] = _costs(base, p), _costs(wide, p)
         times[f"{name} top-1"] = _costs(base, p, "mission_time_s")
         times[f"{name} widened"] = _costs(wide, p, "mission_time_s")
     if args.dap is not None:
-        dap = _rows(args.dap, args.seeds)
+        dap = _rows(args.dap, args.seeds, args.mode)
         cols["SAP-DAP widened"] = _costs(dap, "sap-dap")
         times["SAP-DAP widened"] = _costs(dap, "sap-dap", "mission_time_s")
     table = pd.DataFrame(cols).dropna()
@@ -99,7 +107,9 @@ def main() -> None:
     cells = table.groupby(level=["env", "ugvs", "uavs"])
     for p in pruned:
         name = p.upper()
-        for against in (f"{name} top-1", "SAP") + (("SAP-DAP widened",) if args.dap else ()):
+        against_all = ((f"{name} top-1",) + (("SAP",) if has_sap else ())
+                       + (("SAP-DAP widened",) if args.dap else ()))
+        for against in against_all:
             diff = (table[f"{name} widened"] - table[against]).to_numpy()
             m, lo, hi = _bootstrap(diff, rng)
             ahead = int((cells[f"{name} widened"].mean() < cells[against].mean()).sum())
