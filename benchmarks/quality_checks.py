@@ -1,7 +1,7 @@
 """Issue 16's quality targets, checked cell by cell on a batch folder of the paper's grid.
 
     python benchmarks/quality_checks.py reports/table1 [--against reports/paper_table1]
-                                        [--with reports/table1_widen:sap-dap ...]
+                                        [--with reports/table1_widen:sap-dap ...] [--shares]
 
 Reads ``DIR/results.csv`` (graph simulator rows; every planner and the clairvoyant bound on the
 same seeds) and prints, over the seeds each cell has:
@@ -19,6 +19,8 @@ same seeds) and prints, over the seeds each cell has:
   and SAP-LIAP in another, unpruned SAP in a third) are judged together; CTP and the bound stay
   the folder's own (CTP's search is random: another folder's CTP rows may be other draws), and
   the bound's rows of ``DIR``, which depend on the world alone, must match them;
+- with ``--shares``: the share table itself, as ``cosim report`` writes ``shares.md`` (for rows
+  gathered with ``--with``, which no single folder's ``shares.md`` has);
 - with ``--against``: the mean seconds per decision of each cell and planner over the same cell
   of another folder, on the seeds both have (median and largest ratio per planner).
 
@@ -34,7 +36,7 @@ from pathlib import Path
 import pandas as pd
 
 from sapcosim.cosim.report import cell_table, load
-from sapcosim.cosim.shares import bound_shares
+from sapcosim.cosim.shares import bound_shares, shares_md
 
 #: the scouting planners, in the order the paper ranks them (worst first)
 SCOUTS = ("sap", "sap-dap", "sap-iap", "sap-liap")
@@ -163,6 +165,8 @@ def main() -> None:
                     help="a batch folder of the same grid to compare decision times with")
     ap.add_argument("--with", dest="with_", action="append", default=[], metavar="DIR:PLANNERS",
                     help="take these planners' rows from another folder of the same grid")
+    ap.add_argument("--shares", action="store_true",
+                    help="print the share table (markdown, with bootstrap intervals) too")
     args = ap.parse_args()
     df = load(args.batch_dir / "results.csv")
     df = df[df["mode"] == "graph"]
@@ -172,8 +176,11 @@ def main() -> None:
     seeds = df.groupby(["env", "ugvs", "uavs", "planner"])["seed"].nunique()
     print(f"{args.batch_dir}: {len(df)} graph runs, {int(df['ok'].sum())} reached without a "
           f"fault; {seeds.min()}-{seeds.max()} seeds per cell")
+    shares = bound_shares(df)
+    if args.shares:
+        print("\n" + shares_md(shares))
     print("\nShares of the bound's saving:")
-    print("\n".join(share_checks(bound_shares(df))))
+    print("\n".join(share_checks(shares)))
     print("\nAgainst CTP (paired reductions):")
     print("\n".join(ctp_checks(cell_table(df))))
     if args.against is not None:
