@@ -128,7 +128,7 @@ def time_checks(df: pd.DataFrame, ref: pd.DataFrame) -> list[str]:
 
 def with_rows(df: pd.DataFrame, spec: str) -> tuple[pd.DataFrame, str]:
     """``df`` with the rows of the planners that ``spec`` (``DIR:PLANNER[,PLANNER]``) names taken
-    from ``DIR/results.csv`` instead, on ``df``'s cells and seeds; and a line saying what was
+    from ``DIR/results.csv`` instead, on ``df``'s worlds and teams; and a line saying what was
     taken.  Raises ``SystemExit`` where ``DIR``'s clairvoyant rows differ from ``df``'s: the bound
     drives the world's shortest open route, so another distance means another world."""
     folder, _, names = spec.rpartition(":")
@@ -147,12 +147,13 @@ def with_rows(df: pd.DataFrame, spec: str) -> tuple[pd.DataFrame, str]:
     if differ:
         raise SystemExit(f"--with {folder}: the bound drives another distance on {differ} of "
                          f"{len(both)} (cell, seed) pairs: not the same worlds")
-    cells = set(map(tuple, df[key].drop_duplicates().itertuples(index=False)))
+    world = ["env", "ugvs", "seed"]  # a world and its team (the UAVs are the planner's cell's)
+    worlds = set(map(tuple, df[world].drop_duplicates().itertuples(index=False)))
     taken = other[other["planner"].isin(planners)]
-    taken = taken[[tuple(r) in cells for r in taken[key].itertuples(index=False)]]
+    taken = taken[[tuple(r) in worlds for r in taken[world].itertuples(index=False)]]
     missing = [p for p in planners if p not in set(taken["planner"])]
     if missing:
-        raise SystemExit(f"--with {folder}: no rows of {', '.join(missing)} on these cells")
+        raise SystemExit(f"--with {folder}: no rows of {', '.join(missing)} on these worlds")
     out = pd.concat([df[~df["planner"].isin(planners)], taken], ignore_index=True)
     return out, (f"{', '.join(planners)} from {folder} ({len(taken)} runs; the bound's rows "
                  f"equal on all {len(both)} (cell, seed) pairs both have)")

@@ -78,6 +78,11 @@ def test_with_takes_a_planner_from_a_folder_of_the_same_worlds(tmp_path: Path) -
     assert sorted(df[df["planner"] == "ctp"]["cost"]) == [100.0, 100.0, 100.0]  # the folder's
     lines = qc.share_checks(bound_shares(df))
     assert lines[3] == "- sap-iap > sap-dap: 0 of 1 cells; not in bridges 1x1 (90 vs 96)"
+    # a folder of CTP and the bound alone takes a scouting planner's rows on its worlds too
+    refs = _frame(CELL)
+    refs = refs[refs["planner"].isin(["ctp", "clairvoyant"])]
+    df, _ = qc.with_rows(refs, f"{widened}:sap-dap")
+    assert sorted(df[df["planner"] == "sap-dap"]["cost"]) == [51.0, 52.0, 53.0]
 
 
 def test_with_refuses_other_worlds(tmp_path: Path) -> None:
