@@ -36,8 +36,8 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; absent: 0, the paper's top-K).  On the paper's grid
 #: with holds, 0.25 lifts SAP-DAP in all 18 cells (``reports/table1_widen``, 50 seeds per cell:
 #: 83-95% of the clairvoyant bound's saving against CTP to 92-100%, 19.9 m per mission), and
-#: SAP-IAP and SAP-LIAP, widened along :data:`IAP_WIDENING_ORDER` 2, by 8.4 and 10.3 m per
-#: mission (``reports/table1_iap_widen``, 30 seeds per cell)
+#: SAP-IAP and SAP-LIAP, widened along :data:`IAP_WIDENING_ORDER` 2, by 6.0 and 8.3 m per
+#: mission (``reports/table1_iap_widen``, 50 seeds per cell: 92.6-99.9% and 93.8-99.7%)
 DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 
 #: the order in which widened SAP-IAP and SAP-LIAP offer their PBPs (a batch folder records it):
