@@ -24,6 +24,7 @@ from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
+    IAP_WIDENING_ORDER,
     PRUNINGS,
     capped_estimator,
     dap_scores,
@@ -212,6 +213,8 @@ class SAPPlanner:
         #: SAP-IAP with the uncapped estimator: value changes over this many of the trees'
         #: particles (0: ``iap_samples`` fresh draws)
         self.iap_particles = iap_particles
+        #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:data:`IAP_WIDENING_ORDER`)
+        self.iap_order = IAP_WIDENING_ORDER
         self.name = "sap" if pruning == "none" else f"sap-{pruning}"
         self.predictor: LIAPPredictor | None = None
         if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for
@@ -263,8 +266,15 @@ class SAPPlanner:
                 _, score = self._iap_place(state, uav)
                 cand = untaken_unknown(state.status, taken)
                 near = dap_scores(self.graph, state, self._dap_others)[cand]
-                # worth observing first, then nearest first, then by index (as top_k's order)
-                order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
+                if self.iap_order == 3:
+                    # v_I's size where the team is (Eq. 11's p (1 - p) v_c over Eq. 7's summed
+                    # distance, not the UAV's flight time), then nearest first, then by index
+                    assert self._vc is not None
+                    p = self.graph.pbp_p[cand]
+                    gain = p * (1.0 - p) * self._vc[cand] * near
+                    order = np.lexsort((cand, -near, -np.where(score[cand] > 0.0, gain, 0.0)))
+                else:  # worth observing first, then nearest first, then by index (top_k's order)
+                    order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
                 memo = self._one_per_group(cand[order])
                 self._wide_memo[wkey] = memo
             out = list(memo)

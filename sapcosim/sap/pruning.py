@@ -42,7 +42,9 @@ DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 
 #: the order in which widened SAP-IAP and SAP-LIAP offer their PBPs (a batch folder records it):
 #: 1, Eq. 11's top-1 then the other PBPs with v_I > 0 by Eq. 11 (the folders of 2026-12-24);
-#: 2, the PBPs with v_I > 0 then the others, each nearest to the team first (Eq. 7)
+#: 2, the PBPs with v_I > 0 then the others, each nearest to the team first (Eq. 7);
+#: 3, the PBPs with v_I > 0 by ``p (1 - p) v_c`` times Eq. 7's score (the information's size where
+#: the team is, not the UAV's flight time), then the others nearest to the team first
 IAP_WIDENING_ORDER = 2
 
 
