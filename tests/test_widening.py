@@ -1,6 +1,7 @@
 """Progressive widening of the UAVs' choices (``MCTSConfig.uav_widening``): a pruned planner ranks
 every unknown PBP and the tree opens them best first as a choice's visits grow."""
 
+import itertools
 import math
 
 import numpy as np
@@ -95,6 +96,35 @@ def test_iap_widens_along_the_pbps_worth_observing_nearest_to_the_team_first(pru
     assert orders[0] != orders[1]
     # PBPs another UAV flies to are not offered
     assert got[0] not in pl._candidates(moved, 0, frozenset({got[0]}))
+
+
+def test_iap_order_3_widens_along_the_size_of_the_information_where_the_team_is():
+    """Order 3: the PBPs worth observing by ``p (1 - p) v_c`` times Eq. 7's score (their
+    information's size where the UGVs are, not the UAV's flight time), then the others nearest
+    to the team first; the same set of PBPs worth observing as order 2, in another order."""
+    from sapcosim.sap.pruning import flight_distance, iap_scores, team_value_change
+
+    scn = generate("islands", 1, 1, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    cfg = MCTSConfig(rollouts=50, uav_widening=0.5)
+    pl = SAPPlanner(g, cfg, "iap", iap_samples=300)
+    pl._vc = team_value_change(g, st, np.random.default_rng(1), 300, pl.mcts.paths)
+    score = iap_scores(g, st, 0, pl._vc, cfg.speeds.uav_mps, flight_distance(g, st, 0))
+    unknown = int(np.count_nonzero(st.status == UNKNOWN))
+    order2 = pl._candidates(st, 0, frozenset())
+    pl.iap_order, pl._wide_memo = 3, {}
+    got = pl._candidates(st, 0, frozenset())
+    near = dap_scores(g, st)
+    p = g.pbp_p
+    gain = p * (1.0 - p) * pl._vc * near
+    worth = [k for k in got if score[k] > 0]
+    assert got[:len(worth)] == worth and set(worth) == set(order2[:len(worth)])
+    assert all(gain[a] > gain[b] or (gain[a] == gain[b] and near[a] >= near[b])
+               for a, b in itertools.pairwise(worth))
+    rest = top_k(near, st.status, frozenset(worth), unknown)
+    assert got[len(worth):] == rest and len(got) == unknown
+    assert got != order2
 
 
 def test_unpruned_sap_has_no_order_to_widen_along():
