@@ -127,6 +127,28 @@ def test_iap_order_3_widens_along_the_size_of_the_information_where_the_team_is(
     assert got != order2
 
 
+def test_iap_order_4_offers_first_the_pbps_worth_a_share_of_the_best_nearest_first():
+    """Order 4: where every unknown PBP has some value (two UGVs at the start), order 2 is DAP's
+    own order; order 4 offers first those whose ``p (1 - p) v_c`` is at least
+    ``IAP_WORTH_SHARE`` of the largest, then the others, each nearest to the team first."""
+    from sapcosim.sap.pruning import IAP_WORTH_SHARE, team_value_change
+
+    scn = generate("islands", 0, 2, 1)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    pl = SAPPlanner(g, MCTSConfig(rollouts=50, uav_widening=0.5), "iap", iap_samples=1000)
+    pl._vc = team_value_change(g, st, np.random.default_rng(0), 1000, pl.mcts.paths)
+    unknown = int(np.count_nonzero(st.status == UNKNOWN))
+    near_order = pl._one_per_group(top_k(dap_scores(g, st), st.status, frozenset(), unknown))
+    assert pl._candidates(st, 0, frozenset()) == near_order  # order 2: v_I > 0 everywhere
+    pl.iap_order, pl._wide_memo = 4, {}
+    got = pl._candidates(st, 0, frozenset())
+    info = g.pbp_p * (1.0 - g.pbp_p) * pl._vc
+    worth = info >= IAP_WORTH_SHARE * info[st.status == UNKNOWN].max()
+    assert got == ([k for k in near_order if worth[k]] + [k for k in near_order if not worth[k]])
+    assert 0 < sum(worth[k] for k in got) < len(got) and got != near_order
+
+
 def test_unpruned_sap_has_no_order_to_widen_along():
     g = build_graph(generate("bridges", 3, 1, 1))
     assert SAPPlanner(g, MCTSConfig(uav_widening=0.5), "none").cfg.uav_widening == 0.0

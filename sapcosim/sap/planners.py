@@ -25,6 +25,7 @@ from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
     IAP_WIDENING_ORDER,
+    IAP_WORTH_SHARE,
     PRUNINGS,
     capped_estimator,
     dap_scores,
@@ -273,6 +274,15 @@ class SAPPlanner:
                     p = self.graph.pbp_p[cand]
                     gain = p * (1.0 - p) * self._vc[cand] * near
                     order = np.lexsort((cand, -near, -np.where(score[cand] > 0.0, gain, 0.0)))
+                elif self.iap_order == 4:
+                    # the PBPs whose p (1 - p) v_c is at least IAP_WORTH_SHARE of the best one's,
+                    # then the others, each nearest first, then by index
+                    assert self._vc is not None
+                    p = self.graph.pbp_p[cand]
+                    info = p * (1.0 - p) * self._vc[cand]
+                    top = float(info.max()) if info.size else 0.0
+                    worth = (info >= IAP_WORTH_SHARE * top) & (info > 0.0)
+                    order = np.lexsort((cand, -near, ~worth))
                 else:  # worth observing first, then nearest first, then by index (top_k's order)
                     order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
                 memo = self._one_per_group(cand[order])

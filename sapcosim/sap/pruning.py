@@ -44,8 +44,14 @@ DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 #: 1, Eq. 11's top-1 then the other PBPs with v_I > 0 by Eq. 11 (the folders of 2026-12-24);
 #: 2, the PBPs with v_I > 0 then the others, each nearest to the team first (Eq. 7);
 #: 3, the PBPs with v_I > 0 by ``p (1 - p) v_c`` times Eq. 7's score (the information's size where
-#: the team is, not the UAV's flight time), then the others nearest to the team first
+#: the team is, not the UAV's flight time), then the others nearest to the team first;
+#: 4, as 2 with "worth observing" meaning ``p (1 - p) v_c`` at least :data:`IAP_WORTH_SHARE` of
+#: the largest one's
 IAP_WIDENING_ORDER = 2
+
+#: order 4's share (of the largest ``p (1 - p) v_c`` among the candidates) a PBP's must reach to
+#: be offered first
+IAP_WORTH_SHARE = 0.1
 
 
 def widening_of(pruning: str, given: float | None = None) -> float:
