@@ -224,6 +224,10 @@ def test_a_run_folder_records_the_widening_and_reruns_with_it():
                                      ("sap-iap", 0.5, "0.5"), ("ctp", None, "0.0")):
         cmd = _rerun_command(MissionSpec("city.net.xml", planner, uav_widening=given)).split()
         assert cmd[cmd.index("--uav-widening") + 1] == recorded
+        # the order widened SAP-IAP / SAP-LIAP searched along, for them only
+        assert ("--iap-widening-order" in cmd) == (planner == "sap-iap")
+    cmd = _rerun_command(MissionSpec("city.net.xml", "sap-liap", iap_order=4)).split()
+    assert cmd[cmd.index("--iap-widening-order") + 1] == "4"
 
 
 def test_cosim_sim_takes_the_widening_and_records_it(tmp_path, capsys):
@@ -286,3 +290,60 @@ def test_a_folder_records_the_order_sap_iap_widens_along(tmp_path):
     assert widening_record("sap-iap", 0.5) == {"uav_widening": 0.5, "iap_widening_order": 2}
     assert widening_record("sap-dap", 0.5) == {"uav_widening": 0.5}
     assert widening_record("sap-liap", 0.0) == {"uav_widening": 0.0}
+
+
+def test_a_batch_config_chooses_the_iap_order_and_its_folder_records_it(tmp_path):
+    """``iap_widening_order`` in a batch config: the tasks search along it, the folder records
+    it (a folder of another order is refused), and an order that does not exist is a config
+    error naming the key."""
+    from sapcosim.cosim.batch import _differences, fingerprint
+    from sapcosim.cosim.batch_config import ConfigError, expand, load_config
+
+    cfg_file = tmp_path / "b.toml"
+    grid = 'seeds = 1\nplanners = ["sap-iap"]\nteams = [[1, 1]]\n[[environments]]\nfamily = "bridges"\n'
+    cfg_file.write_text("iap_widening_order = 4\n" + grid)
+    cfg = load_config(cfg_file)
+    four = fingerprint(cfg)
+    assert four["iap_widening_order"] == 4
+    (task,) = expand(cfg, tmp_path / "out")
+    assert task["iap_widening_order"] == 4
+    cfg_file.write_text(grid)
+    two = fingerprint(load_config(cfg_file))
+    assert _differences(four, two) == ["iap_widening_order (4 -> 2)"]
+    for bad in ("1", "5", '"3"', "true"):
+        cfg_file.write_text(f"iap_widening_order = {bad}\n" + grid)
+        with pytest.raises(ConfigError, match="'iap_widening_order'"):
+            load_config(cfg_file)
+
+
+def test_a_planner_searches_along_the_iap_order_its_config_names():
+    from sapcosim.sap.errors import InputError
+    from sapcosim.sap.pruning import IAP_WIDENING_ORDER, iap_order_of
+    from sapcosim.sap.registry import widening_record
+
+    g = build_graph(generate("islands", 0, 1, 1))
+    assert SAPPlanner(g, MCTSConfig(rollouts=10), "iap").iap_order == IAP_WIDENING_ORDER
+    assert SAPPlanner(g, MCTSConfig(rollouts=10, iap_order=3), "liap").iap_order == 3
+    with pytest.raises(InputError, match="IAP widening order 1"):
+        SAPPlanner(g, MCTSConfig(rollouts=10, iap_order=1), "iap")
+    assert iap_order_of(None) == IAP_WIDENING_ORDER
+    assert widening_record("sap-liap", None, 4) == {"uav_widening": 0.25, "iap_widening_order": 4}
+    assert widening_record("sap-dap", None, 4) == {"uav_widening": 0.25}
+
+
+def test_cosim_sim_takes_the_iap_order_and_records_it(tmp_path):
+    import json
+
+    from click.testing import CliRunner
+
+    from sapcosim.cosim.cli import cli
+
+    out = tmp_path / "r.csv"
+    args = ["sim", "--env", "bridges", "--planner", "sap-iap", "--trials", "1", "--rollouts", "30",
+            "--iap-widening-order", "3", "--out", str(out)]
+    res = CliRunner().invoke(cli, args)
+    assert res.exit_code == 0, res.output
+    config = json.loads(out.with_suffix(".config.json").read_text())
+    assert config["iap_widening_order"] == 3
+    res = CliRunner().invoke(cli, [*args[:-4], "--iap-widening-order", "7", "--out", str(out)])
+    assert res.exit_code == 2 and "--iap-widening-order" in res.output

@@ -14,7 +14,7 @@ refused naming the holder), and only for one configuration: ``batch.json`` recor
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
 ``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on,
 ``uav_widening`` (per planner, where it is not 0) with, where SAP-IAP or SAP-LIAP widen,
-``iap_widening_order`` (:data:`sap.pruning.IAP_WIDENING_ORDER`; absent: 1), and each
+``iap_widening_order`` (the config's, or :data:`sap.pruning.IAP_WIDENING_ORDER`; absent: 1), and each
 environment's kind and content: the family name or
 the SHA-256 of its file, an OSM one's import options, and for a network without ``pbp.p`` the
 default hazard rule; with SAP-LIAP in the grid, the SHA-256 of the predictor's weights,
@@ -74,7 +74,7 @@ from sapcosim.sap.folders import FolderLock, claim, is_complete
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.gzipped import plain_bytes
 from sapcosim.sap.mcts import MCTSConfig
-from sapcosim.sap.pruning import IAP_WIDENING_ORDER
+from sapcosim.sap.pruning import iap_order_of
 from sapcosim.sap.registry import WIDENED, make_planner, planner_widening
 from sapcosim.sap.scenario import load_scenario
 from sapcosim.sap.speeds import Speeds
@@ -149,6 +149,7 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     settle = bool(task.get("settle", True))
     hold = None if task.get("hold_cost") is None else float(task["hold_cost"])
     widen = float(task.get("uav_widening", 0.0))
+    order = task.get("iap_widening_order")  # (None: a folder's rerun of rows that did not widen)
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -157,13 +158,13 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
                            rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim,
                            team_planning=team_planning, settle=settle, hold_cost=hold,
-                           uav_widening=widen)
+                           uav_widening=widen, iap_order=order)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
         cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
                          settle=settle, hold_cost=hold,
                          shuffle_outcomes=bool(task.get("shuffle_outcomes", False)),
-                         uav_widening=widen)
+                         uav_widening=widen, iap_order=order)
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -205,7 +206,7 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
     if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
         out["uav_widening"] = {p: w for p, w in widened.items() if w}
         if widened.get("sap-iap") or widened.get("sap-liap"):
-            out["iap_widening_order"] = IAP_WIDENING_ORDER
+            out["iap_widening_order"] = iap_order_of(cfg.iap_order)
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 

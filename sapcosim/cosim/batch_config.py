@@ -23,6 +23,8 @@ Config (TOML)::
                                  # (the runs before 2026-12-24 17:00); absent: each planner's
                                  # default (0.25 for each of them since 2026-12-24 19:00;
                                  # SAP-IAP and SAP-LIAP were 0 before)
+    iap_widening_order = 2       # the order widened SAP-IAP / SAP-LIAP offer their PBPs in
+                                 # (sap.pruning.IAP_ORDERS; absent: sap.pruning.IAP_WIDENING_ORDER)
 
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
@@ -48,12 +50,13 @@ from sapcosim.sap.documents import check_keys, read_document
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.folders import check_name
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES
+from sapcosim.sap.pruning import iap_order_of
 from sapcosim.sap.registry import NO_UAV, PLANNERS, planner_widening
 from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
         "uav_speed_ratio", "environments", "keep_runs", "team_planning",
-        "settle", "hold_cost", "shuffle_outcomes", "uav_widening"}
+        "settle", "hold_cost", "shuffle_outcomes", "uav_widening", "iap_widening_order"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -101,6 +104,9 @@ class BatchConfig:
     #: progressive widening of the pruned planners' UAV choices
     #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k; None: each planner's default)
     uav_widening: float | None = None
+    #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:attr:`sap.mcts.MCTSConfig.iap_order`;
+    #: None: :data:`sap.pruning.IAP_WIDENING_ORDER`)
+    iap_order: int | None = None
 
 
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
@@ -221,9 +227,15 @@ def load_config(path: str | Path) -> BatchConfig:
                               or not widen >= 0 or not math.isfinite(widen)):
         raise ConfigError("config: 'uav_widening' must be a number >= 0 (0: the pruned "
                           "planners keep their top_k)")
+    order = raw.get("iap_widening_order")
+    if order is not None:
+        try:
+            iap_order_of(order)
+        except InputError as exc:
+            raise ConfigError(f"config: 'iap_widening_order': {exc}") from None
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
                        Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold,
-                       shuffle, None if widen is None else float(widen))
+                       shuffle, None if widen is None else float(widen), order)
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -271,6 +283,7 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "shuffle_outcomes": cfg.shuffle_outcomes,
                                          "uav_widening": planner_widening(
                                              planner, cfg.uav_widening),
+                                         "iap_widening_order": iap_order_of(cfg.iap_order),
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

@@ -50,6 +50,7 @@ from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
+from sapcosim.sap.pruning import IAP_ORDERS, IAP_WIDENING_ORDER
 from sapcosim.sap.registry import (
     PLANNERS,
     WIDENED,
@@ -70,6 +71,14 @@ UAV_WIDENING = click.option(
          "n times in the search offers its 1 + floor(W sqrt(n)) best PBPs; 0 keeps their --top-k "
          "(the paper's pruning).  [default: "
          + ", ".join(f"{planner_widening(p):g} for {p.upper()}" for p in WIDENED) + "]")
+#: ``--iap-widening-order`` (its default: :data:`sap.pruning.IAP_WIDENING_ORDER`)
+IAP_WIDENING_ORDER_OPTION = click.option(
+    "--iap-widening-order", type=click.IntRange(min(IAP_ORDERS), max(IAP_ORDERS)), default=None,
+    help="The order widened SAP-IAP / SAP-LIAP offer their PBPs in: 2, those worth observing "
+         "(v_I > 0) then the others, each nearest to the team first; 3, those worth observing "
+         "by p(1 - p) v_c over the team's summed distance; 4, as 2 with 'worth observing' "
+         "meaning p(1 - p) v_c at least a tenth of the best one's.  "
+         f"[default: {IAP_WIDENING_ORDER}]")
 TEAM_PLANNING = click.option(
     "--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
     show_default=True,
@@ -94,8 +103,10 @@ NO_HOLD = click.option(
 
 def search_options(command: Callable[..., None]) -> Callable[..., None]:
     """The search options ``cosim run`` and ``cosim sim`` share: ``--team-planning``,
-    ``--settle``, ``--hold-cost``, ``--no-hold`` and ``--uav-widening``, in that order."""
-    for option in reversed((TEAM_PLANNING, SETTLE, HOLD_COST, NO_HOLD, UAV_WIDENING)):
+    ``--settle``, ``--hold-cost``, ``--no-hold``, ``--uav-widening`` and
+    ``--iap-widening-order``, in that order."""
+    for option in reversed((TEAM_PLANNING, SETTLE, HOLD_COST, NO_HOLD, UAV_WIDENING,
+                            IAP_WIDENING_ORDER_OPTION)):
         command = option(command)
     return command
 
@@ -197,7 +208,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
             team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
-            uav_widening: float | None, out: str) -> None:
+            uav_widening: float | None, iap_widening_order: int | None, out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
@@ -205,7 +216,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
                      speeds=speeds, team=team_planning, settle=settle, hold_cost=hold,
-                     uav_widening=uav_widening)
+                     uav_widening=uav_widening, iap_order=iap_widening_order)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool))
@@ -216,7 +227,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               "seed": seed, "rollouts": rollouts, "max_depth": max_depth,
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle, "hold_cost": hold,
-              **widening_record(planner, uav_widening),
+              **widening_record(planner, uav_widening, iap_widening_order),
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record
@@ -378,7 +389,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
             settle: bool, hold_cost: float, no_hold: bool, uav_speed_ratio: float, ugv_speed: float,
             step_length: float, background_vehicles: int, uav_widening: float | None,
-            out: str | None,
+            iap_widening_order: int | None, out: str | None,
             force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
@@ -411,7 +422,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg, hazard, team_planning, settle,
-                       None if no_hold else hold_cost, uav_widening)
+                       None if no_hold else hold_cost, uav_widening, iap_widening_order)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

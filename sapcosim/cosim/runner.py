@@ -92,6 +92,9 @@ class MissionSpec:
     #: progressive widening of the pruned planners' UAV choices
     #: (:attr:`sap.mcts.MCTSConfig.uav_widening`; 0: their top_k; None: the planner's default)
     uav_widening: float | None = None
+    #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in
+    #: (:attr:`sap.mcts.MCTSConfig.iap_order`; None: :data:`sap.pruning.IAP_WIDENING_ORDER`)
+    iap_order: int | None = None
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -167,7 +170,7 @@ def config_record(spec: MissionSpec, prep: Prepared) -> dict[str, Any]:
         "uncertain_roads": int(prep.net.graph.n_pbps),
         "skipped_edges": prep.net.skipped,
         "rerun": _rerun_command(spec),
-        **widening_record(spec.planner, spec.uav_widening),  # (resolved)
+        **widening_record(spec.planner, spec.uav_widening, spec.iap_order),  # (resolved)
         "versions": {d: version(d) for d in ("sap-cosim", "eclipse-sumo", "libsumo", "torch")},
     })
     if spec.planner == "sap-liap":  # the predictor's weights decide its drone actions
@@ -190,6 +193,10 @@ def _rerun_command(spec: MissionSpec) -> str:
              "--settle" if spec.settle else "--no-settle"]
     parts += ["--no-hold"] if spec.hold_cost is None else ["--hold-cost", str(spec.hold_cost)]
     parts += ["--uav-widening", str(planner_widening(spec.planner, spec.uav_widening))]
+    order = widening_record(spec.planner, spec.uav_widening, spec.iap_order).get(
+        "iap_widening_order")
+    if order is not None:
+        parts += ["--iap-widening-order", str(order)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -231,7 +238,7 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration, team=spec.team_planning, settle=spec.settle,
                      speeds=spec.cosim.speeds.planning(), hold_cost=spec.hold_cost,
-                     uav_widening=spec.uav_widening)
+                     uav_widening=spec.uav_widening, iap_order=spec.iap_order)
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
                            world=prep.world)
     fcd = None

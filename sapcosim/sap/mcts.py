@@ -105,6 +105,9 @@ class MCTSConfig:
             start, the ``top_k`` the pruned planners keep (the paper's pruning).  None (the
             default): each planner's own, :data:`sap.pruning.DEFAULT_WIDENING`.  Unpruned SAP
             has no order to widen along and ignores it.
+        iap_order: the order widened SAP-IAP and SAP-LIAP offer their PBPs in
+            (:data:`sap.pruning.IAP_ORDERS`); None (the default):
+            :data:`sap.pruning.IAP_WIDENING_ORDER`.  The other planners ignore it.
     """
 
     rollouts: int = 1000
@@ -119,6 +122,7 @@ class MCTSConfig:
     hold_cost: float | None = DEFAULT_HOLD_COST
     shuffle_outcomes: bool = False
     uav_widening: float | None = None
+    iap_order: int | None = None
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)

@@ -24,12 +24,12 @@ from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
-    IAP_WIDENING_ORDER,
     IAP_WORTH_SHARE,
     PRUNINGS,
     capped_estimator,
     dap_scores,
     flight_distance,
+    iap_order_of,
     iap_priority,
     robot_value_changes,
     team_value_change,
@@ -214,8 +214,8 @@ class SAPPlanner:
         #: SAP-IAP with the uncapped estimator: value changes over this many of the trees'
         #: particles (0: ``iap_samples`` fresh draws)
         self.iap_particles = iap_particles
-        #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:data:`IAP_WIDENING_ORDER`)
-        self.iap_order = IAP_WIDENING_ORDER
+        #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:attr:`MCTSConfig.iap_order`)
+        self.iap_order = iap_order_of(self.cfg.iap_order)
         self.name = "sap" if pruning == "none" else f"sap-{pruning}"
         self.predictor: LIAPPredictor | None = None
         if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for

@@ -16,6 +16,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from sapcosim.sap.belief import TeamState
+from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.kernels import route_through_pbps
 from sapcosim.sap.paths import (
@@ -48,10 +49,23 @@ DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 #: 4, as 2 with "worth observing" meaning ``p (1 - p) v_c`` at least :data:`IAP_WORTH_SHARE` of
 #: the largest one's
 IAP_WIDENING_ORDER = 2
+#: the orders widened SAP-IAP and SAP-LIAP can offer their PBPs in (order 1 is gone)
+IAP_ORDERS = (2, 3, 4)
 
 #: order 4's share (of the largest ``p (1 - p) v_c`` among the candidates) a PBP's must reach to
 #: be offered first
 IAP_WORTH_SHARE = 0.1
+
+
+def iap_order_of(given: int | None = None) -> int:
+    """The order (:data:`IAP_ORDERS`) widened SAP-IAP / SAP-LIAP offer their PBPs in: ``given``,
+    or where None :data:`IAP_WIDENING_ORDER`; another number is an :class:`InputError`."""
+    if given is None:
+        return IAP_WIDENING_ORDER
+    if isinstance(given, bool) or not isinstance(given, int) or given not in IAP_ORDERS:
+        raise InputError(f"IAP widening order {given!r} is not one of "
+                         f"{', '.join(map(str, IAP_ORDERS))}")
+    return given
 
 
 def widening_of(pruning: str, given: float | None = None) -> float:

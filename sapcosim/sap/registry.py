@@ -14,7 +14,7 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig
 from sapcosim.sap.planners import ClairvoyantPlanner, CTPPlanner, ExactPlanner, OptimisticPlanner, SAPPlanner
-from sapcosim.sap.pruning import IAP_WIDENING_ORDER, widening_of
+from sapcosim.sap.pruning import iap_order_of, widening_of
 
 #: ``build(graph, ugvs, config, top_k, world)``: ``ugvs`` are (start, goal) vertex pairs, ``world``
 #: the hidden world (read only by the clairvoyant bound)
@@ -89,13 +89,14 @@ def planner_widening(name: str, given: float | None = None) -> float:
 WIDENED = tuple(name for name, p in PRUNING_OF.items() if p != "none")
 
 
-def widening_record(name: str, given: float | None = None) -> dict[str, float | int]:
+def widening_record(name: str, given: float | None = None,
+                    order: int | None = None) -> dict[str, float | int]:
     """What a run's configuration records of planner ``name``'s widening: ``uav_widening``
     (:func:`planner_widening`) and, where SAP-IAP or SAP-LIAP widen, the order they widen along
-    (``iap_widening_order``, :data:`sap.pruning.IAP_WIDENING_ORDER`)."""
+    (``iap_widening_order``: ``order``, or where None :data:`sap.pruning.IAP_WIDENING_ORDER`)."""
     out: dict[str, float | int] = {"uav_widening": planner_widening(name, given)}
     if out["uav_widening"] and PRUNING_OF.get(name) in ("iap", "liap"):
-        out["iap_widening_order"] = IAP_WIDENING_ORDER
+        out["iap_widening_order"] = iap_order_of(order)
     return out
 
 
