@@ -3,6 +3,7 @@
     python benchmarks/widen_compare.py [--widen reports/table1_widen] [--base reports/table1_hold]
                                        [--seeds 20] [--planners sap-dap,sap-iap,sap-liap]
                                        [--dap reports/table1_widen] [--mode sumo]
+                                       [--labels widened,top-1]
 
 Both folders hold the same grid (seed ``s`` is the same world and team in both); ``--widen`` was
 run with ``uav_widening`` (its ``batch.json``), ``--base`` without.  Over seeds ``0 .. --seeds - 1``
@@ -17,7 +18,9 @@ number of cells where it is ahead, and the ratio of the mean mission times.  ``-
 grid) as a column, and compares each widened planner against them too.  ``--mode`` picks the
 simulator's rows (``graph``, the default, or ``sumo``: e.g. ``--widen reports/districts_widen
 --base reports/districts_turns --planners sap-dap,sap-liap``); a ``--base`` without unpruned SAP
-rows (the district studies) has no SAP column.
+rows (the district studies) has no SAP column.  ``--labels WIDE,BASE`` names the two folders'
+rows (default ``widened,top-1``), e.g. ``--labels "order 3,order 2"`` for two widened folders of
+another setting (``--widen reports/table1_iap_order3 --base reports/table1_iap_widen``).
 """
 
 from __future__ import annotations
@@ -61,8 +64,14 @@ def main() -> None:
                     help="a folder of the same grid whose widened SAP-DAP rows to compare with")
     ap.add_argument("--mode", choices=("graph", "sumo"), default="graph",
                     help="the simulator whose rows to compare")
+    ap.add_argument("--labels", default="widened,top-1",
+                    help="what to call the --widen and --base rows (two names, comma-separated)")
     args = ap.parse_args()
     pruned = args.planners.split(",")
+    labels = [t.strip() for t in args.labels.split(",")]
+    if len(labels) != 2 or not all(labels) or labels[0] == labels[1]:
+        ap.error("--labels takes two different names, comma-separated (e.g. widened,top-1)")
+    wl, bl = labels
     if args.dap is not None and "sap-dap" in pruned:
         ap.error("--dap compares with another folder's SAP-DAP: leave sap-dap out of --planners")
     wide = _rows(args.widen, args.seeds, args.mode)
@@ -76,9 +85,9 @@ def main() -> None:
         cols["SAP"], times["SAP"] = _costs(base, "sap"), _costs(base, "sap", "mission_time_s")
     for p in pruned:
         name = p.upper()
-        cols[f"{name} top-1"], cols[f"{name} widened"] = _costs(base, p), _costs(wide, p)
-        times[f"{name} top-1"] = _costs(base, p, "mission_time_s")
-        times[f"{name} widened"] = _costs(wide, p, "mission_time_s")
+        cols[f"{name} {bl}"], cols[f"{name} {wl}"] = _costs(base, p), _costs(wide, p)
+        times[f"{name} {bl}"] = _costs(base, p, "mission_time_s")
+        times[f"{name} {wl}"] = _costs(wide, p, "mission_time_s")
     if args.dap is not None:
         dap = _rows(args.dap, args.seeds, args.mode)
         cols["SAP-DAP widened"] = _costs(dap, "sap-dap")
@@ -102,19 +111,19 @@ def main() -> None:
     rng = np.random.default_rng(0)
     tt = pd.DataFrame(times).loc[table.index]
     print(f"\nover {len(table)} missions in {table.groupby(level=['env', 'ugvs', 'uavs']).ngroups} "
-          f"cells: widened minus (metres per mission, 95% paired bootstrap interval; cells ahead; "
+          f"cells: {wl} minus (metres per mission, 95% paired bootstrap interval; cells ahead; "
           f"mission time ratio)")
     cells = table.groupby(level=["env", "ugvs", "uavs"])
     for p in pruned:
         name = p.upper()
-        against_all = ((f"{name} top-1",) + (("SAP",) if has_sap else ())
+        against_all = ((f"{name} {bl}",) + (("SAP",) if has_sap else ())
                        + (("SAP-DAP widened",) if args.dap else ()))
         for against in against_all:
-            diff = (table[f"{name} widened"] - table[against]).to_numpy()
+            diff = (table[f"{name} {wl}"] - table[against]).to_numpy()
             m, lo, hi = _bootstrap(diff, rng)
-            ahead = int((cells[f"{name} widened"].mean() < cells[against].mean()).sum())
-            ratio = float(tt[f"{name} widened"].mean() / tt[against].mean())
-            print(f"  {name} widened - {against}: {m:+.1f} m [{lo:+.1f}, {hi:+.1f}]; shorter in "
+            ahead = int((cells[f"{name} {wl}"].mean() < cells[against].mean()).sum())
+            ratio = float(tt[f"{name} {wl}"].mean() / tt[against].mean())
+            print(f"  {name} {wl} - {against}: {m:+.1f} m [{lo:+.1f}, {hi:+.1f}]; shorter in "
                   f"{ahead} of {cells.ngroups} cells; mission time x{ratio:.3f}")
 
 
