@@ -41,13 +41,16 @@ PRUNINGS = ("none", "dap", "iap", "liap")
 #: mission (``reports/table1_iap_widen``, 50 seeds per cell: 92.6-99.9% and 93.8-99.7%)
 DEFAULT_WIDENING = {"dap": 0.25, "iap": 0.25, "liap": 0.25}
 
-#: the order in which widened SAP-IAP and SAP-LIAP offer their PBPs (a batch folder records it):
+#: the order in which widened SAP-IAP and SAP-LIAP offer their PBPs by default
+#: (:attr:`sap.mcts.MCTSConfig.iap_order` picks another; a batch folder records it):
 #: 1, Eq. 11's top-1 then the other PBPs with v_I > 0 by Eq. 11 (the folders of 2026-12-24);
 #: 2, the PBPs with v_I > 0 then the others, each nearest to the team first (Eq. 7);
 #: 3, the PBPs with v_I > 0 by ``p (1 - p) v_c`` times Eq. 7's score (the information's size where
 #: the team is, not the UAV's flight time), then the others nearest to the team first;
 #: 4, as 2 with "worth observing" meaning ``p (1 - p) v_c`` at least :data:`IAP_WORTH_SHARE` of
-#: the largest one's
+#: the largest one's.  Against order 2 on the same worlds, metres per mission: order 3 +2.1
+#: (SAP-IAP) and +2.8 (SAP-LIAP), ``reports/table1_iap_order3`` (12 seeds per cell); order 4
+#: +1.5 (SAP-IAP), ``reports/table1_iap_order4`` (20 seeds per cell)
 IAP_WIDENING_ORDER = 2
 #: the orders widened SAP-IAP and SAP-LIAP can offer their PBPs in (order 1 is gone)
 IAP_ORDERS = (2, 3, 4)
