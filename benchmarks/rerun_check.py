@@ -10,6 +10,9 @@ per UGV or number of decisions differ, and the summed run wall time then and now
 each run is single-threaded).  ``--shuffle-outcomes`` reruns them with the searches' random stream
 of before 2026-12-23 22:23 (batch key ``shuffle_outcomes``; the folder's ``batch.json`` turns it
 on where it recorded it), which the rows made before then need, e.g. ``reports/paper_table1``.
+Rows made along an IAP widening order that no longer exists (order 1: widened SAP-IAP / SAP-LIAP
+rows of a folder that records no order, e.g. ``reports/table1_widen``) are not rerun; the script
+says how many.
 """
 
 from __future__ import annotations
@@ -23,6 +26,16 @@ from pathlib import Path
 from sapcosim.cosim.batch import run_one, search_settings, with_search_settings
 from sapcosim.cosim.batch_config import expand, load_config
 from sapcosim.cosim.results import read_results, run_key
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.pruning import iap_order_of
+
+
+def _order_exists(order: int | None) -> bool:
+    try:
+        iap_order_of(order)
+    except InputError:
+        return False
+    return True
 
 
 def main() -> None:
@@ -45,6 +58,11 @@ def main() -> None:
     tasks = [with_search_settings(t, made_with)
              for t in expand(load_config(args.batch_dir / "config.toml"), args.batch_dir)
              if run_key(t) in old]
+    gone = [t for t in tasks if not _order_exists(t.get("iap_widening_order"))]
+    if gone:
+        tasks = [t for t in tasks if t not in gone]
+        print(f"{len(gone)} rows made along IAP widening order "
+              f"{gone[0]['iap_widening_order']}, which no longer exists: not rerun", flush=True)
     t0 = time.perf_counter()
     differ, wall_old, wall_new = 0, 0.0, 0.0
     with ProcessPoolExecutor(args.workers) as pool:

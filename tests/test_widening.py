@@ -3,6 +3,7 @@ every unknown PBP and the tree opens them best first as a choice's visits grow."
 
 import itertools
 import math
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -310,7 +311,7 @@ def test_a_batch_config_chooses_the_iap_order_and_its_folder_records_it(tmp_path
     cfg_file.write_text(grid)
     two = fingerprint(load_config(cfg_file))
     assert _differences(four, two) == ["iap_widening_order (4 -> 2)"]
-    for bad in ("1", "5", '"3"', "true"):
+    for bad in ("1", "5", '"3"', "true", "3.0"):
         cfg_file.write_text(f"iap_widening_order = {bad}\n" + grid)
         with pytest.raises(ConfigError, match="'iap_widening_order'"):
             load_config(cfg_file)
@@ -347,3 +348,90 @@ def test_cosim_sim_takes_the_iap_order_and_records_it(tmp_path):
     assert config["iap_widening_order"] == 3
     res = CliRunner().invoke(cli, [*args[:-4], "--iap-widening-order", "7", "--out", str(out)])
     assert res.exit_code == 2 and "--iap-widening-order" in res.output
+
+
+class _Built(Exception):
+    """Raised by a stand-in for ``make_planner`` once it has seen the search settings."""
+
+
+def _catch_config(monkeypatch, module) -> list[MCTSConfig]:
+    seen: list[MCTSConfig] = []
+
+    def fake(name, graph, ugvs, config=None, top_k=1, world=None):
+        seen.append(config)
+        raise _Built
+
+    monkeypatch.setattr(module, "make_planner", fake)
+    return seen
+
+
+def test_every_command_searches_along_the_order_it_is_given(tmp_path, monkeypatch):
+    """The order reaches the planner's search settings from a batch task, ``cosim sim`` and a
+    SUMO mission (``cosim run``, a batch's kept run)."""
+    from sapcosim.cosim import batch, cli, runner
+    from sapcosim.cosim.batch_config import expand, load_config
+
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text('iap_widening_order = 3\nseeds = 1\nplanners = ["sap-iap"]\n'
+                        'teams = [[1, 1]]\nrollouts = 20\n[[environments]]\nfamily = "islands"\n')
+    (task,) = expand(load_config(cfg_file), tmp_path / "out")
+    seen = _catch_config(monkeypatch, batch)
+    assert "_Built" in batch.run_one(task)["error"] and seen[-1].iap_order == 3
+    seen = _catch_config(monkeypatch, cli)
+    with pytest.raises(_Built):
+        cli.main(["sim", "--env", "islands", "--planner", "sap-liap", "--trials", "1",
+                  "--iap-widening-order", "4", "--out", str(tmp_path / "r.csv")])
+    assert seen[-1].iap_order == 4
+    seen = _catch_config(monkeypatch, runner)
+    prep = SimpleNamespace(net=SimpleNamespace(graph=None), team=[], world=None)
+    with pytest.raises(_Built):
+        runner.run_mission(runner.MissionSpec(str(tmp_path / "none.net.xml"), "sap-iap",
+                                              iap_order=3), prep=prep)
+    assert seen[-1].iap_order == 3
+
+
+def test_an_order_1_folder_reruns_its_other_planners_and_skips_its_order_1_rows(tmp_path):
+    """A folder that widened SAP-IAP before orders were recorded (order 1, which no longer
+    exists): its SAP-DAP rows rerun as they were made; its SAP-IAP rows carry order 1, which no
+    planner can search along, and the planners that have no order are never asked for one."""
+    from sapcosim.cosim.batch import run_one, search_settings, with_search_settings
+    from sapcosim.cosim.batch_config import expand, load_config
+
+    made_with = search_settings({"uav_widening": {"sap-dap": 0.25, "sap-iap": 0.25}})
+    assert made_with["iap_widening_order"] == 1
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text('seeds = 1\nplanners = ["sap-dap", "sap-iap", "ctp"]\nteams = [[1, 1]]\n'
+                        'rollouts = 20\n[[environments]]\nfamily = "islands"\n')
+    dap, iap, ctp = (with_search_settings(t, made_with)
+                     for t in expand(load_config(cfg_file), tmp_path / "out"))
+    assert (dap["iap_widening_order"], iap["iap_widening_order"], ctp["iap_widening_order"]) == (
+        None, 1, None)
+    assert run_one(dap)["error"] in (None, "")
+    assert "order 1, of the folders of 2026-12-24, no longer exists" in run_one(iap)["error"]
+
+
+def test_rerun_check_skips_the_rows_of_an_order_that_no_longer_exists(tmp_path, monkeypatch,
+                                                                       capsys):
+    """A batch folder whose ``batch.json`` widened SAP-IAP without recording an order (order 1):
+    ``rerun_check.py`` reruns its SAP-DAP row, the same as made, and says it leaves the SAP-IAP
+    row alone."""
+    import json
+    import sys
+
+    from sapcosim.cosim.cli import main
+    from tests.helpers import benchmark
+
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text('name = "o1"\nseeds = 1\nplanners = ["sap-dap", "sap-iap"]\n'
+                        'teams = [[1, 1]]\nrollouts = 20\n[[environments]]\nfamily = "islands"\n')
+    out = tmp_path / "batch"
+    assert main(["batch", str(cfg_file), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    record = json.loads((out / "batch.json").read_text())
+    del record["settings"]["iap_widening_order"]  # as a folder of before the order was recorded
+    (out / "batch.json").write_text(json.dumps(record))
+    capsys.readouterr()
+    monkeypatch.setattr(sys, "argv", ["rerun_check.py", str(out), "--workers", "1"])
+    benchmark("rerun_check").main()
+    said = capsys.readouterr().out.splitlines()
+    assert said[0] == "1 rows made along IAP widening order 1, which no longer exists: not rerun"
+    assert said[-1].startswith("1 runs of seed 0, 0 differ;")

@@ -79,6 +79,9 @@ from sapcosim.sap.registry import WIDENED, make_planner, planner_widening
 from sapcosim.sap.scenario import load_scenario
 from sapcosim.sap.speeds import Speeds
 
+#: the planners whose widened drone choices follow an IAP widening order
+IAP_WIDENED = ("sap-iap", "sap-liap")
+
 LOG = logging.getLogger(__name__)
 
 
@@ -205,7 +208,7 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
     widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED}
     if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
         out["uav_widening"] = {p: w for p, w in widened.items() if w}
-        if widened.get("sap-iap") or widened.get("sap-liap"):
+        if any(widened.get(p) for p in IAP_WIDENED):
             out["iap_widening_order"] = iap_order_of(cfg.iap_order)
     if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
@@ -225,7 +228,7 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
     if not isinstance(widen, dict):
         widen = {p: widen for p in WIDENED}
     widen = {p: float(w) for p, w in sorted(widen.items()) if w}
-    iap_widened = bool(widen.get("sap-iap") or widen.get("sap-liap"))
+    iap_widened = any(widen.get(p) for p in IAP_WIDENED)
     return {"team_planning": settings.get("team_planning", "joint"),
             "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
             "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False)),
@@ -236,8 +239,11 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
 def with_search_settings(task: dict[str, Any], made_with: dict[str, Any]) -> dict[str, Any]:
     """``task`` (a run of :func:`~cosim.batch_config.expand`) searched with ``made_with``
     (:func:`search_settings`: a folder's recorded settings), its ``uav_widening`` the one
-    recorded for its planner (0 where none is)."""
-    return task | made_with | {"uav_widening": made_with["uav_widening"].get(task["planner"], 0.0)}
+    recorded for its planner (0 where none is) and its ``iap_widening_order`` the folder's where
+    that planner is a widened SAP-IAP / SAP-LIAP (None, the default, for the others)."""
+    widen = made_with["uav_widening"].get(task["planner"], 0.0)
+    order = made_with["iap_widening_order"] if widen and task["planner"] in IAP_WIDENED else None
+    return task | made_with | {"uav_widening": widen, "iap_widening_order": order}
 
 
 def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False) -> list[str]:

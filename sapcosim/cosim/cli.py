@@ -76,7 +76,8 @@ IAP_WIDENING_ORDER_OPTION = click.option(
     "--iap-widening-order", type=click.IntRange(min(IAP_ORDERS), max(IAP_ORDERS)), default=None,
     help="The order widened SAP-IAP / SAP-LIAP offer their PBPs in: 2, those worth observing "
          "(v_I > 0) then the others, each nearest to the team first; 3, those worth observing "
-         "by p(1 - p) v_c over the team's summed distance; 4, as 2 with 'worth observing' "
+         "by p(1 - p) v_c over the team's summed distance, then the others nearest first; 4, "
+         "as 2 with 'worth observing' "
          "meaning p(1 - p) v_c at least a tenth of the best one's.  "
          f"[default: {IAP_WIDENING_ORDER}]")
 TEAM_PLANNING = click.option(

@@ -214,8 +214,11 @@ class SAPPlanner:
         #: SAP-IAP with the uncapped estimator: value changes over this many of the trees'
         #: particles (0: ``iap_samples`` fresh draws)
         self.iap_particles = iap_particles
-        #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:attr:`MCTSConfig.iap_order`)
-        self.iap_order = iap_order_of(self.cfg.iap_order)
+        #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:attr:`MCTSConfig.iap_order`;
+        #: checked only where it is used: the other planners ignore it)
+        self.iap_order = (iap_order_of(self.cfg.iap_order)
+                          if pruning in ("iap", "liap") and self.widening > 0
+                          else iap_order_of(None))
         self.name = "sap" if pruning == "none" else f"sap-{pruning}"
         self.predictor: LIAPPredictor | None = None
         if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for

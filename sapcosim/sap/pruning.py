@@ -66,8 +66,9 @@ def iap_order_of(given: int | None = None) -> int:
     if given is None:
         return IAP_WIDENING_ORDER
     if isinstance(given, bool) or not isinstance(given, int) or given not in IAP_ORDERS:
+        gone = " (order 1, of the folders of 2026-12-24, no longer exists)" if given == 1 else ""
         raise InputError(f"IAP widening order {given!r} is not one of "
-                         f"{', '.join(map(str, IAP_ORDERS))}")
+                         f"{', '.join(map(str, IAP_ORDERS))}{gone}")
     return given
 
 
