@@ -3,7 +3,7 @@
     python benchmarks/widen_compare.py [--widen reports/table1_widen] [--base reports/table1_hold]
                                        [--seeds 20] [--planners sap-dap,sap-iap,sap-liap]
                                        [--dap reports/table1_widen] [--mode sumo]
-                                       [--labels widened,top-1]
+                                       [--labels widened,top-1] [--env bridges]
 
 Both folders hold the same grid (seed ``s`` is the same world and team in both); ``--widen`` was
 run with ``uav_widening`` (its ``batch.json``), ``--base`` without.  Over seeds ``0 .. --seeds - 1``
@@ -20,7 +20,8 @@ simulator's rows (``graph``, the default, or ``sumo``: e.g. ``--widen reports/di
 --base reports/districts_turns --planners sap-dap,sap-liap``); a ``--base`` without unpruned SAP
 rows (the district studies) has no SAP column.  ``--labels WIDE,BASE`` names the two folders'
 rows (default ``widened,top-1``), e.g. ``--labels "order 3,order 2"`` for two widened folders of
-another setting (``--widen reports/table1_iap_order3 --base reports/table1_iap_widen``).
+another setting (``--widen reports/table1_iap_order3 --base reports/table1_iap_widen``);
+``--env`` (repeatable) reads only those environments.
 """
 
 from __future__ import annotations
@@ -36,9 +37,11 @@ KEY = ["env", "ugvs", "uavs", "seed"]
 PRUNED = ["sap-dap", "sap-iap", "sap-liap"]
 
 
-def _rows(folder: Path, seeds: int, mode: str) -> pd.DataFrame:
+def _rows(folder: Path, seeds: int, mode: str, envs: list[str] | None = None) -> pd.DataFrame:
     df = pd.read_csv(folder / "results.csv")
     df = df[(df["mode"] == mode) & (df["seed"] < seeds)]
+    if envs:
+        df = df[df["env"].isin(envs)]
     return df.assign(ok=df["error"].isna() & (df["reached"].astype(str) == "True"))
 
 
@@ -64,6 +67,7 @@ def main() -> None:
                     help="a folder of the same grid whose widened SAP-DAP rows to compare with")
     ap.add_argument("--mode", choices=("graph", "sumo"), default="graph",
                     help="the simulator whose rows to compare")
+    ap.add_argument("--env", action="append", help="only these environments (repeatable)")
     ap.add_argument("--labels", default="widened,top-1",
                     help="what to call the --widen and --base rows (two names, comma-separated)")
     args = ap.parse_args()
@@ -74,8 +78,8 @@ def main() -> None:
     wl, bl = labels
     if args.dap is not None and "sap-dap" in pruned:
         ap.error("--dap compares with another folder's SAP-DAP: leave sap-dap out of --planners")
-    wide = _rows(args.widen, args.seeds, args.mode)
-    base = _rows(args.base, args.seeds, args.mode)
+    wide = _rows(args.widen, args.seeds, args.mode, args.env)
+    base = _rows(args.base, args.seeds, args.mode, args.env)
     # CTP and the bound fly no drone: one row per (env, ugvs, seed), read for every team size
     ref = {p: wide[(wide["planner"] == p) & wide["ok"]].set_index(["env", "ugvs", "seed"])["cost"]
            for p in ("ctp", "clairvoyant")}
@@ -89,7 +93,7 @@ def main() -> None:
         times[f"{name} {bl}"] = _costs(base, p, "mission_time_s")
         times[f"{name} {wl}"] = _costs(wide, p, "mission_time_s")
     if args.dap is not None:
-        dap = _rows(args.dap, args.seeds, args.mode)
+        dap = _rows(args.dap, args.seeds, args.mode, args.env)
         cols["SAP-DAP widened"] = _costs(dap, "sap-dap")
         times["SAP-DAP widened"] = _costs(dap, "sap-dap", "mission_time_s")
     table = pd.DataFrame(cols).dropna()
@@ -97,6 +101,9 @@ def main() -> None:
     ok = keys.isin(ref["ctp"].index) & keys.isin(ref["clairvoyant"].index)
     table = table[ok]
     keys = table.index.droplevel("uavs")
+    if table.empty:
+        ap.error("no mission in which CTP, the bound and every compared planner reached, in "
+                 "both folders (check --env, --seeds and --mode)")
     table["ctp"] = ref["ctp"].loc[keys].to_numpy()
     table["bound"] = ref["clairvoyant"].loc[keys].to_numpy()
     names = list(cols)

@@ -47,6 +47,12 @@ def test_two_folders_of_one_grid_under_their_own_labels(tmp_path, monkeypatch, c
     assert out[5] == ("  SAP-IAP order 3 - SAP-IAP order 2: -5.0 m [-5.0, -5.0]; shorter in 1 of "
                       "1 cells; mission time x1.000")
     assert out[6].startswith("  SAP-IAP order 3 - SAP: -46.0 m [")
+    # --env reads only the environments it names
+    assert _run(monkeypatch, capsys, "--widen", str(wide), "--base", str(base), "--planners",
+                "sap-iap", "--labels", "order 3,order 2", "--env", "bridges") == out
+    with pytest.raises(SystemExit) as exc:
+        _run(monkeypatch, capsys, "--widen", str(wide), "--base", str(base), "--env", "islands")
+    assert exc.value.code == 2 and "no mission in which CTP" in capsys.readouterr().err
     # the default labels are the widening study's
     out = _run(monkeypatch, capsys, "--widen", str(wide), "--base", str(base), "--planners",
                "sap-iap")
