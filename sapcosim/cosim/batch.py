@@ -75,12 +75,9 @@ from sapcosim.sap.graph import build_graph
 from sapcosim.sap.gzipped import plain_bytes
 from sapcosim.sap.mcts import MCTSConfig
 from sapcosim.sap.pruning import iap_order_of
-from sapcosim.sap.registry import WIDENED, make_planner, planner_widening
+from sapcosim.sap.registry import IAP_WIDENED, WIDENED, make_planner, planner_widening
 from sapcosim.sap.scenario import load_scenario
 from sapcosim.sap.speeds import Speeds
-
-#: the planners whose widened drone choices follow an IAP widening order
-IAP_WIDENED = ("sap-iap", "sap-liap")
 
 LOG = logging.getLogger(__name__)
 

@@ -270,22 +270,18 @@ class SAPPlanner:
                 _, score = self._iap_place(state, uav)
                 cand = untaken_unknown(state.status, taken)
                 near = dap_scores(self.graph, state, self._dap_others)[cand]
-                if self.iap_order == 3:
-                    # v_I's size where the team is (Eq. 11's p (1 - p) v_c over Eq. 7's summed
-                    # distance, not the UAV's flight time), then nearest first, then by index
-                    assert self._vc is not None
-                    p = self.graph.pbp_p[cand]
-                    gain = p * (1.0 - p) * self._vc[cand] * near
-                    order = np.lexsort((cand, -near, -np.where(score[cand] > 0.0, gain, 0.0)))
-                elif self.iap_order == 4:
-                    # the PBPs whose p (1 - p) v_c is at least IAP_WORTH_SHARE of the best one's,
-                    # then the others, each nearest first, then by index
+                if self.iap_order in (3, 4):
+                    # Eq. 11 without its flight time: p (1 - p) v_c (>= 0; > 0 where v_I > 0)
                     assert self._vc is not None
                     p = self.graph.pbp_p[cand]
                     info = p * (1.0 - p) * self._vc[cand]
-                    top = float(info.max()) if info.size else 0.0
-                    worth = (info >= IAP_WORTH_SHARE * top) & (info > 0.0)
-                    order = np.lexsort((cand, -near, ~worth))
+                    if self.iap_order == 3:  # its size where the team is (times Eq. 7's score)
+                        order = np.lexsort((cand, -near, -(info * near)))
+                    else:  # at least IAP_WORTH_SHARE of the best one's first
+                        top = float(info.max()) if info.size else 0.0
+                        worth = (info >= IAP_WORTH_SHARE * top) & (info > 0.0)
+                        order = np.lexsort((cand, -near, ~worth))
+                    # (then nearest first, then by index)
                 else:  # worth observing first, then nearest first, then by index (top_k's order)
                     order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
                 memo = self._one_per_group(cand[order])

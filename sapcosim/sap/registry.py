@@ -87,6 +87,8 @@ def planner_widening(name: str, given: float | None = None) -> float:
 
 #: the planners whose UAV choices may be widened
 WIDENED = tuple(name for name, p in PRUNING_OF.items() if p != "none")
+#: those of them whose widened choices follow an IAP widening order
+IAP_WIDENED = tuple(name for name, p in PRUNING_OF.items() if p in ("iap", "liap"))
 
 
 def widening_record(name: str, given: float | None = None,
@@ -95,7 +97,7 @@ def widening_record(name: str, given: float | None = None,
     (:func:`planner_widening`) and, where SAP-IAP or SAP-LIAP widen, the order they widen along
     (``iap_widening_order``: ``order``, or where None :data:`sap.pruning.IAP_WIDENING_ORDER`)."""
     out: dict[str, float | int] = {"uav_widening": planner_widening(name, given)}
-    if out["uav_widening"] and PRUNING_OF.get(name) in ("iap", "liap"):
+    if out["uav_widening"] and name in IAP_WIDENED:
         out["iap_widening_order"] = iap_order_of(order)
     return out
 
