@@ -44,8 +44,6 @@ Action = UgvAction | int | None
 UCB_SCALES = ("value", "spread")
 #: the values of :attr:`MCTSConfig.team`
 TEAM_MODES = ("decoupled", "joint")
-#: how a tree whose UAVs choose first reads its UGV's action (:attr:`MCTSConfig.ugv_choice`)
-UGV_CHOICES = ("path", "marginal", "voted")
 
 #: metres a search charges per second a UGV holds (:attr:`MCTSConfig.hold_cost`), the default since
 #: 2026-12-23.  On the paper's grid (graph simulator, SAP-IAP, 20 seeds per cell) it lifts the
@@ -125,7 +123,6 @@ class MCTSConfig:
     shuffle_outcomes: bool = False
     uav_widening: float | None = None
     iap_order: int | None = None
-    ugv_choice: str = "path"
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
@@ -213,7 +210,7 @@ class _Node:
 class _Choice:
     """One robot's choice inside a joint action: UCB statistics over its candidate actions."""
 
-    __slots__ = ("actions", "base", "children", "level", "n", "q", "untried", "visits", "width")
+    __slots__ = ("actions", "children", "level", "n", "q", "untried", "visits", "width")
 
     def __init__(self, level: int, actions: list[Action], rng: np.random.Generator,
                  prior: list[float] | None = None, prior_visits: int = 1,
@@ -223,8 +220,6 @@ class _Choice:
         self.children: list[_Choice | _Transition | None] = [None] * len(actions)
         #: how many of the actions, from the first, are open (progressive widening); None: all
         self.width: int | None = None
-        #: the visits each action starts with (the hindsight prior's weight), not rollouts
-        self.base = 0
         if widening and len(actions) > 1:  # the best first, the others opened as visits grow
             self.n = [0] * len(actions)
             self.q = [0.0] * len(actions)
@@ -244,7 +239,6 @@ class _Choice:
             self.q = [prior_visits * v for v in prior]
             self.visits = prior_visits * len(actions)
             self.untried = []
-            self.base = prior_visits
 
 
 class _Transition:
@@ -277,34 +271,6 @@ def visit_shares(choice: _Choice | None) -> dict[int, float]:
             if isinstance(a, int) and total}
 
 
-def rollouts_by_action(choice: _Choice | None, level: int) -> dict[Action, tuple[int, float]]:
-    """Each action of the choices at ``level`` below ``choice`` (every branch of the levels above),
-    with its rollouts summed over all of them (the hindsight prior's starting visits not counted)
-    and its mean estimated cost (metres, the prior included): e.g. a UGV's actions summed over
-    every UAV choice above it."""
-    runs: dict[Action, int] = {}
-    cost: dict[Action, tuple[int, float]] = {}
-    stack = [choice] if choice is not None else []
-    while stack:
-        c = stack.pop()
-        if c.level < level:
-            stack.extend(ch for ch in c.children if isinstance(ch, _Choice))
-            continue
-        for a, n, q in zip(c.actions, c.n, c.q, strict=True):
-            if n > c.base:
-                runs[a] = runs.get(a, 0) + n - c.base
-                m, t = cost.get(a, (0, 0.0))
-                cost[a] = (m + n, t + q)
-    return {a: (r, cost[a][1] / cost[a][0]) for a, r in runs.items()}
-
-
-def most_rollouts(totals: dict[Action, tuple[int, float]]) -> Action | None:
-    """The action with the most rollouts (ties: the lower mean cost); None for none."""
-    if not totals:
-        return None
-    return min(totals, key=lambda a: (-totals[a][0], totals[a][1]))
-
-
 def below(choice: _Choice | None, action: Action) -> _Choice | None:
     """The choice of the next robot under ``action`` of ``choice`` (None where the tree did not
     search it, or where the joint action is complete there)."""
@@ -325,9 +291,6 @@ class TeamMCTS:
         if self.cfg.ucb_scale not in UCB_SCALES:
             raise ValueError(f"unknown ucb_scale {self.cfg.ucb_scale!r} (choose from "
                              f"{', '.join(UCB_SCALES)})")
-        if self.cfg.ugv_choice not in UGV_CHOICES:
-            raise ValueError(f"unknown ugv_choice {self.cfg.ugv_choice!r} (choose from "
-                             f"{', '.join(UGV_CHOICES)})")
         if self.cfg.team not in TEAM_MODES:
             raise ValueError(f"unknown team planning {self.cfg.team!r} (choose from "
                              f"{', '.join(TEAM_MODES)})")
@@ -762,10 +725,5 @@ class TeamMCTS:
             nxt = dec.children[i]
             dec = nxt if isinstance(nxt, _Choice) else None
             level += 1
-        ugvs = [idx for kind, idx in robots if kind == "ugv"]
-        if cfg.ugv_choice == "marginal" and len(ugvs) == 1 and len(robots) > 1:
-            act = most_rollouts(rollouts_by_action(root.first_choice, len(robots) - 1))
-            if isinstance(act, UgvAction) and (not act.holds or any(t is not None for t in uav_t)):
-                ugv_t[ugvs[0]] = list(act.route)
         return Decision(ugv_t, uav_t, info={"value": value, "tree_nodes": self.n_nodes,
                                              "rollouts": self.rollouts_run})

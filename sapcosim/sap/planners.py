@@ -15,21 +15,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from sapcosim.sap.actions import UgvAction
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
 from sapcosim.sap.decoupled import PerUgvTrees, vote_by_visits
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import ExactCTP
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import (
-    MCTSConfig,
-    TeamMCTS,
-    below,
-    most_rollouts,
-    rollouts_by_action,
-    visit_shares,
-)
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
     IAP_WORTH_SHARE,
@@ -438,14 +430,5 @@ class SAPPlanner:
                 taken.add(target)
             # the next UAV as each tree saw it after this UAV's target (none where it did not)
             levels = [below(c, target) for c in levels]
-        routes = plan.ugv_routes
-        if self.cfg.ugv_choice == "voted" and state.uav_xy:
-            # each UGV's action as its tree searched it under the UAV targets flown
-            routes = list(routes)
-            flies = any(t is not None for t in targets)
-            for i, c in zip(active, levels, strict=True):
-                act = most_rollouts(rollouts_by_action(c, c.level)) if c is not None else None
-                if isinstance(act, UgvAction) and (flies or not act.holds):
-                    routes[i] = list(act.route)
-        return Decision(routes, targets, time.perf_counter() - t0, self._ap,
+        return Decision(plan.ugv_routes, targets, time.perf_counter() - t0, self._ap,
                         info={"value": plan.value, "tree_nodes": plan.tree_nodes})
