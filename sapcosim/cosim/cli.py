@@ -45,15 +45,17 @@ from sapcosim.networks.generators import ENVIRONMENTS, generate
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import NetGraph, bundled_net
 from sapcosim.osm_import.importer import import_osm
+from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
 from sapcosim.sap.folders import check_claim, safe_name
-from sapcosim.sap.graph import build_graph
+from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
 from sapcosim.sap.pruning import IAP_ORDERS, IAP_WIDENING_ORDER
 from sapcosim.sap.registry import (
     PLANNERS,
     WIDENED,
+    close_planner,
     make_planner,
     planner_widening,
     widening_record,
@@ -80,6 +82,12 @@ IAP_WIDENING_ORDER_OPTION = click.option(
          "as 2 with 'worth observing' "
          "meaning p(1 - p) v_c at least a tenth of the best one's.  "
          f"[default: {IAP_WIDENING_ORDER}]")
+JOBS = click.option(
+    "--jobs", type=click.IntRange(min=1), default=None,
+    help="Search a team's per-UGV trees (--team-planning decoupled, 2 or more UGVs) in N "
+         "processes side by side, each tree on a stream of its own drawn from the seed: the "
+         "same decisions for every N, not those of a run without --jobs (the trees in turn).  "
+         "[default: in turn, one process]")
 TEAM_PLANNING = click.option(
     "--team-planning", type=click.Choice(TEAM_MODES), default="decoupled",
     show_default=True,
@@ -104,10 +112,10 @@ NO_HOLD = click.option(
 
 def search_options(command: Callable[..., None]) -> Callable[..., None]:
     """The search options ``cosim run`` and ``cosim sim`` share: ``--team-planning``,
-    ``--settle``, ``--hold-cost``, ``--no-hold``, ``--uav-widening`` and
-    ``--iap-widening-order``, in that order."""
+    ``--settle``, ``--hold-cost``, ``--no-hold``, ``--uav-widening``,
+    ``--iap-widening-order`` and ``--jobs``, in that order."""
     for option in reversed((TEAM_PLANNING, SETTLE, HOLD_COST, NO_HOLD, UAV_WIDENING,
-                            IAP_WIDENING_ORDER_OPTION)):
+                            IAP_WIDENING_ORDER_OPTION, JOBS)):
         command = option(command)
     return command
 
@@ -209,7 +217,8 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
             team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
-            uav_widening: float | None, iap_widening_order: int | None, out: str) -> None:
+            uav_widening: float | None, iap_widening_order: int | None, jobs: int | None,
+            out: str) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
@@ -220,7 +229,22 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
                      uav_widening=uav_widening, iap_order=iap_widening_order)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
-                      world=np.zeros(graph.n_pbps, dtype=bool))
+                      world=np.zeros(graph.n_pbps, dtype=bool), jobs=jobs)
+    try:
+        _sim_trials(pl, scn, graph, cfg, planner, trials, seed, rollouts, top_k, jobs,
+                    scenario, env, env_seed, out)
+    finally:
+        close_planner(pl)
+
+
+def _sim_trials(pl: Planner, scn: Scenario, graph: RoadGraph, cfg: MCTSConfig, planner: str,
+                trials: int, seed: int, rollouts: int, top_k: int, jobs: int | None,
+                scenario: str | None, env: str | None, env_seed: int, out: str) -> None:
+    """`cosim sim`'s trials with the planner ``pl`` (its configuration file, its CSV rows)."""
+    speeds, hold = cfg.speeds, cfg.hold_cost
+    uav_widening, iap_widening_order = cfg.uav_widening, cfg.iap_order
+    uav_speed_ratio, team_planning, settle = speeds.uav_ratio, cfg.team, cfg.settle
+    max_depth, exploration = cfg.max_depth, cfg.exploration
     out_path = Path(out)
     if out_path.parent and not out_path.parent.exists():
         out_path.parent.mkdir(parents=True, exist_ok=True)
@@ -229,6 +253,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle, "hold_cost": hold,
               **widening_record(planner, uav_widening, iap_widening_order),
+              **({"jobs": jobs} if jobs is not None else {}),
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
         from sapcosim.sap.gnn.model import weights_record
@@ -390,7 +415,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
             settle: bool, hold_cost: float, no_hold: bool, uav_speed_ratio: float, ugv_speed: float,
             step_length: float, background_vehicles: int, uav_widening: float | None,
-            iap_widening_order: int | None, out: str | None,
+            iap_widening_order: int | None, jobs: int | None, out: str | None,
             force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
@@ -423,7 +448,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg, hazard, team_planning, settle,
-                       None if no_hold else hold_cost, uav_widening, iap_widening_order)
+                       None if no_hold else hold_cost, uav_widening, iap_widening_order, jobs)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

@@ -58,7 +58,7 @@ from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
 from sapcosim.sap.gzipped import open_plain
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
-from sapcosim.sap.registry import make_planner, planner_widening, widening_record
+from sapcosim.sap.registry import close_planner, make_planner, planner_widening, widening_record
 from sapcosim.sap.scenario import check_solvable
 
 EVENT_COLUMNS = ["time_s", "robot", "event", "x", "y", "pbp", "status"]
@@ -95,6 +95,9 @@ class MissionSpec:
     #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in
     #: (:attr:`sap.mcts.MCTSConfig.iap_order`; None: :data:`sap.pruning.IAP_WIDENING_ORDER`)
     iap_order: int | None = None
+    #: a decoupled team's per-UGV trees searched in this many processes (:mod:`sap.parallel`;
+    #: None: in turn, in one)
+    jobs: int | None = None
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -197,6 +200,8 @@ def _rerun_command(spec: MissionSpec) -> str:
         "iap_widening_order")
     if order is not None:
         parts += ["--iap-widening-order", str(order)]
+    if spec.jobs is not None:
+        parts += ["--jobs", str(spec.jobs)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -240,13 +245,16 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
                      speeds=spec.cosim.speeds.planning(), hold_cost=spec.hold_cost,
                      uav_widening=spec.uav_widening, iap_order=spec.iap_order)
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
-                           world=prep.world)
+                           world=prep.world, jobs=spec.jobs)
     fcd = None
     if out is not None:
         (out / "config.json").write_text(json.dumps(config_record(spec, prep), indent=1) + "\n")
         fcd = out / "fcd.xml"
-    res = execute(prep, planner, np.random.default_rng([spec.seed, spec.trial, 1]),
-                  cfg.speeds, spec.cosim, seed=spec.seed, fcd_path=fcd, on_event=on_event)
+    try:
+        res = execute(prep, planner, np.random.default_rng([spec.seed, spec.trial, 1]),
+                      cfg.speeds, spec.cosim, seed=spec.seed, fcd_path=fcd, on_event=on_event)
+    finally:
+        close_planner(planner)
     assert isinstance(res, MissionResult)
     summary = mission_summary(spec, prep, res)
     if out is not None:

@@ -21,13 +21,19 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
 
 import numpy as np
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import DroneCandidates, MCTSConfig, TeamMCTS, gc_paused
+from sapcosim.sap.mcts import (
+    DroneCandidates,
+    MCTSConfig,
+    ShareNode,
+    TeamMCTS,
+    gc_paused,
+    share_tree,
+)
 from sapcosim.sap.paths import BatchedPaths
 from sapcosim.sap.worlds import WorldPool
 
@@ -39,6 +45,17 @@ def sub_state(state: TeamState, i: int) -> TeamState:
 
 
 @dataclass
+class TreeResult:
+    """What one UGV's tree chose: its route (None: none), estimated cost-to-go (metres), its nodes
+    and its UAV choices (:class:`ShareNode`, None without UAVs)."""
+
+    route: list[int] | None
+    value: float
+    tree_nodes: int
+    uavs: ShareNode | None
+
+
+@dataclass
 class TeamPlan:
     """What the per-UGV trees chose: each UGV's route (None for one that has arrived), the summed
     estimated cost-to-go (metres), the trees' nodes, and each tree's choice of the UAVs."""
@@ -47,8 +64,18 @@ class TeamPlan:
     value: float
     tree_nodes: int
     #: per planned UGV, its tree's choice of the first UAV's target (None: not searched); the
-    #: next UAVs' choices are below it (:func:`sap.mcts.below`)
-    uav_levels: list[Any] = field(default_factory=list)
+    #: next UAVs' choices are below it (:attr:`ShareNode.below`)
+    uav_levels: list[ShareNode | None] = field(default_factory=list)
+
+
+def team_plan(n_ugvs: int, results: dict[int, TreeResult]) -> TeamPlan:
+    """The :class:`TeamPlan` of a team of ``n_ugvs`` from its planned UGVs' trees (in UGV order)."""
+    routes: list[list[int] | None] = [None] * n_ugvs
+    for i, res in results.items():
+        routes[i] = res.route
+    order = sorted(results)
+    return TeamPlan(routes, sum(results[i].value for i in order),
+                    sum(results[i].tree_nodes for i in order), [results[i].uavs for i in order])
 
 
 class PerUgvTrees:
@@ -89,26 +116,32 @@ class PerUgvTrees:
              before: Callable[[int, TeamState], None] | None = None) -> TeamPlan:
         """Search each UGV's tree from :func:`sub_state` in UGV order (``before(i, sub)`` runs first,
         e.g. to set the drone scores of that tree)."""
-        routes: list[list[int] | None] = [None] * len(state.ugv_pos)
-        levels: list[Any] = []
-        value = 0.0
-        nodes = 0
+        results: dict[int, TreeResult] = {}
         prepared = self._prepared[1] if self._prepared and self._prepared[0] is state else {}
         self._prepared = None
         with gc_paused():  # one pause for all the trees, not a collection between them
             for i, done in enumerate(state.ugv_done):
                 if done:
                     continue
-                tree = self._tree(i)
                 sub = prepared[i] if i in prepared else sub_state(state, i)
                 if before is not None:
                     before(i, sub)
-                dec = tree.plan(sub, rng)
-                routes[i] = dec.ugv_routes[0]
-                levels.append(tree.last_root.first_choice if state.uav_xy else None)
-                value += float(dec.info.get("value", 0.0))
-                nodes += int(dec.info.get("tree_nodes", 0))
-        return TeamPlan(routes, value, nodes, levels)
+                results[i] = self.plan_one(i, sub, rng)
+        return team_plan(len(state.ugv_pos), results)
+
+    def prepare_one(self, i: int, sub: TeamState, rng: np.random.Generator) -> WorldPool:
+        """UGV ``i``'s tree draws its particles for its belief ``sub`` now; its next
+        :meth:`plan_one` of this very ``sub`` searches them."""
+        return self._tree(i).prepare(sub, rng)
+
+    def plan_one(self, i: int, sub: TeamState, rng: np.random.Generator) -> TreeResult:
+        """Search UGV ``i``'s tree from its belief ``sub`` (:func:`sub_state`)."""
+        tree = self._tree(i)
+        dec = tree.plan(sub, rng)
+        return TreeResult(dec.ugv_routes[0], float(dec.info.get("value", 0.0)),
+                          int(dec.info.get("tree_nodes", 0)),
+                          share_tree(tree.last_root.first_choice, len(sub.uav_xy))
+                          if sub.uav_xy and tree.drone_candidates is not None else None)
 
 
 def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:

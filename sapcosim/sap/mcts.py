@@ -280,6 +280,31 @@ def below(choice: _Choice | None, action: Action) -> _Choice | None:
     return nxt if isinstance(nxt, _Choice) else None
 
 
+@dataclass
+class ShareNode:
+    """A tree's choice of one UAV's target at the root: each candidate PBP's share of the choice's
+    visits, and under each action the next UAV's choice (absent where the tree did not search it,
+    or after the last UAV).  :mod:`sap.decoupled` votes on them; plain data, they cross process
+    boundaries (:mod:`sap.parallel`)."""
+
+    shares: dict[int, float]
+    below: dict[Action, ShareNode] = field(default_factory=dict)
+
+
+def share_tree(choice: _Choice | None, n_uavs: int) -> ShareNode | None:
+    """The UAV levels (the first ``n_uavs``) of a root's joint-action choices as
+    :class:`ShareNode` s; None for no choice or one past the UAVs."""
+    if choice is None or choice.level >= n_uavs:
+        return None
+    kids: dict[Action, ShareNode] = {}
+    for act, child in zip(choice.actions, choice.children, strict=True):
+        if isinstance(child, _Choice):
+            sub = share_tree(child, n_uavs)
+            if sub is not None:
+                kids[act] = sub
+    return ShareNode(visit_shares(choice), kids)
+
+
 class TeamMCTS:
     """POMCP planner for a team of UGVs and UAVs on a :class:`RoadGraph`."""
 

@@ -17,11 +17,12 @@ from numpy.typing import NDArray
 
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
-from sapcosim.sap.decoupled import PerUgvTrees, vote_by_visits
+from sapcosim.sap.decoupled import PerUgvTrees, TeamPlan, team_plan, vote_by_visits
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import ExactCTP
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.mcts import MCTSConfig, TeamMCTS, below, visit_shares
+from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
+from sapcosim.sap.parallel import PlannerRecipe, TreeJob, TreeWorkers, check_jobs, tree_seeds
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
     IAP_WORTH_SHARE,
@@ -127,14 +128,51 @@ class CTPPlanner:
     name = "ctp"
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None) -> None:
+        self.graph = graph
         self.mcts = TeamMCTS(graph, config)
         self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths)
+        #: a decoupled team's trees searched side by side (:meth:`use_jobs`); None: in turn
+        self.workers: TreeWorkers | None = None
+
+    def use_jobs(self, jobs: int | None) -> None:
+        """Search a decoupled team's trees in ``jobs`` processes (:mod:`sap.parallel`; None: in
+        turn on the decision's generator, as without the option)."""
+        self.close()
+        if check_jobs(jobs) is not None:
+            assert jobs is not None
+            self.workers = TreeWorkers(PlannerRecipe("ctp", self.graph, self.mcts.cfg), jobs,
+                                       self)
+
+    def close(self) -> None:
+        """Stop the worker processes, if any (a later decision starts them again)."""
+        if self.workers is not None:
+            self.workers.close()
+
+    def tree_context(self, vc: NDArray[np.float64] | None,
+                     others: list[UgvPos | None]) -> None:
+        """(:class:`sap.parallel.TreeHost`: CTP's trees read nothing of the planner.)"""
+
+    def tree_ap_time(self) -> float:
+        """(:class:`sap.parallel.TreeHost`: no drone candidates.)"""
+        return 0.0
+
+    def tree_value_change(self, state: TeamState, i: int, rng: np.random.Generator
+                          ) -> NDArray[np.float64]:
+        """(:class:`sap.parallel.TreeHost`: CTP estimates no value change.)"""
+        raise NotImplementedError("CTP estimates no value change")
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
         """The UGVs' most visited action(s) after searching ``state`` (UAVs never enter a tree);
         every UAV gets ``None``."""
         t0 = time.perf_counter()
-        if _decoupled(self.mcts.cfg, state):
+        if _decoupled(self.mcts.cfg, state) and self.workers is not None:
+            seeds = tree_seeds(rng, len(state.ugv_pos))
+            results, _ = self.workers.plan(state, [TreeJob(i, seeds[i]) for i, d in
+                                                   enumerate(state.ugv_done) if not d], None)
+            plan = team_plan(len(state.ugv_pos), results)
+            dec = Decision(plan.ugv_routes, [None] * len(state.uav_xy),
+                           info={"value": plan.value, "tree_nodes": plan.tree_nodes})
+        elif _decoupled(self.mcts.cfg, state):
             plan = self.team.plan(state, rng)
             dec = Decision(plan.ugv_routes, [None] * len(state.uav_xy),
                            info={"value": plan.value, "tree_nodes": plan.tree_nodes})
@@ -198,7 +236,7 @@ class SAPPlanner:
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None, pruning: str = "none",
                  top_k: int = 1, iap_samples: int = 1000, weights: str | None = None,
-                 iap_particles: int = 0) -> None:
+                 iap_particles: int = 0, load_gnn: bool = True) -> None:
         if pruning not in PRUNINGS:
             raise InputError(f"unknown pruning {pruning!r} (choose from {', '.join(PRUNINGS)})")
         self.graph = graph
@@ -221,7 +259,8 @@ class SAPPlanner:
                           else iap_order_of(None))
         self.name = "sap" if pruning == "none" else f"sap-{pruning}"
         self.predictor: LIAPPredictor | None = None
-        if pruning == "liap":  # the GNN needs torch: imported only when SAP-LIAP is asked for
+        if pruning == "liap" and load_gnn:  # torch: imported only when SAP-LIAP is asked for
+            # (load_gnn False: a replica searching trees in a worker, :mod:`sap.parallel`)
             from sapcosim.sap.gnn import LIAPPredictor
 
             self.predictor = LIAPPredictor(weights)
@@ -239,6 +278,41 @@ class SAPPlanner:
         #: IAP / LIAP in one decision: a UAV place's flight distances and Eq. 11 before the
         #: known PBPs are zeroed (the value change is the decision's)
         self._flights: dict[tuple[float, ...], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
+        #: a decoupled team's trees searched side by side (:meth:`use_jobs`); None: in turn
+        self.workers: TreeWorkers | None = None
+
+    def use_jobs(self, jobs: int | None) -> None:
+        """Search a decoupled team's trees in ``jobs`` processes (:mod:`sap.parallel`; None: in
+        turn on the decision's generator, as without the option)."""
+        self.close()
+        if check_jobs(jobs) is not None:
+            assert jobs is not None
+            recipe = PlannerRecipe("sap", self.graph, self.cfg, self.pruning, self.top_k,
+                                   self.iap_samples, self.iap_particles)
+            self.workers = TreeWorkers(recipe, jobs, self)
+
+    def close(self) -> None:
+        """Stop the worker processes, if any (a later decision starts them again)."""
+        if self.workers is not None:
+            self.workers.close()
+
+    def tree_context(self, vc: NDArray[np.float64] | None,
+                     others: list[UgvPos | None]) -> None:
+        """What UGV ``i``'s tree reads of the planner (:class:`sap.parallel.TreeHost`): the team
+        value change and the positions DAP sums; the drone-candidate caches start afresh."""
+        self._vc = vc
+        self._dap_others = others
+        self._memo, self._wide_memo, self._flights = {}, {}, {}
+        self._ap = 0.0
+
+    def tree_ap_time(self) -> float:
+        """Seconds spent on drone candidates since :meth:`tree_context`."""
+        return self._ap
+
+    def tree_value_change(self, state: TeamState, i: int, rng: np.random.Generator
+                          ) -> NDArray[np.float64]:
+        """UGV ``i``'s value change (metres) over the particles its tree drew for ``state``."""
+        return self._particle_value_changes(state, rng, {i: (self.team.trees[i].pool, 0)})[i]
 
     def _candidates(self, state: TeamState, uav: int, taken: frozenset[int]) -> list[int]:
         t0 = time.perf_counter()
@@ -398,6 +472,8 @@ class SAPPlanner:
 
     def _decide_decoupled(self, state: TeamState, rng: np.random.Generator,
                           t0: float) -> Decision:
+        if self.workers is not None:
+            return self._decide_in_workers(state, rng, t0, self.workers)
         if self._on_particles():
             own = {i: (pool, 0) for i, pool in self.team.prepare(state, rng).items()}
             vcs = self._particle_value_changes(state, rng, own)
@@ -417,6 +493,30 @@ class SAPPlanner:
             plan = self.team.plan(state, rng, before)
         finally:
             self._dap_others = []
+        return self._vote(state, plan, team_vc, t0)
+
+    def _decide_in_workers(self, state: TeamState, rng: np.random.Generator, t0: float,
+                           workers: TreeWorkers) -> Decision:
+        """:meth:`_decide_decoupled` with the trees in ``workers``, each on its own stream."""
+        active = [i for i, d in enumerate(state.ugv_done) if not d]
+        seeds = tree_seeds(rng, len(state.ugv_pos))
+        if self._on_particles():
+            vcs = workers.value_changes(state, [TreeJob(i, seeds[i]) for i in active])
+        else:
+            vcs = self._robot_value_changes(state, rng)
+        team_vc = np.sum([vcs[i] for i in sorted(vcs)], axis=0) if vcs else None
+        ap = time.perf_counter() - t0
+        jobs = [TreeJob(i, seeds[i], [state.ugv_pos[j] if j != i else None for j in active])
+                for i in active]
+        results, tree_ap = workers.plan(state, jobs, team_vc)
+        self._ap = ap + tree_ap
+        return self._vote(state, team_plan(len(state.ugv_pos), results), team_vc, t0)
+
+    def _vote(self, state: TeamState, plan: TeamPlan, team_vc: NDArray[np.float64] | None,
+              t0: float) -> Decision:
+        """The decision of a decoupled team: the trees' routes, and each UAV's target voted by
+        the trees' visit shares (:func:`sap.decoupled.vote_by_visits`)."""
+        self._dap_others = []  # DAP at the root: the team where it is
         self._vc = team_vc
         self._memo, self._wide_memo = {}, {}
         targets: list[int | None] = []
@@ -424,11 +524,11 @@ class SAPPlanner:
         levels = list(plan.uav_levels)  # each tree's choice of the UAV being chosen
         for u in range(len(state.uav_xy)):
             cands = self._candidates(state, u, frozenset(taken))
-            target = vote_by_visits(cands, [visit_shares(c) for c in levels])
+            target = vote_by_visits(cands, [c.shares if c is not None else {} for c in levels])
             targets.append(target)
             if target is not None:
                 taken.add(target)
             # the next UAV as each tree saw it after this UAV's target (none where it did not)
-            levels = [below(c, target) for c in levels]
+            levels = [c.below.get(target) if c is not None else None for c in levels]
         return Decision(plan.ugv_routes, targets, time.perf_counter() - t0, self._ap,
                         info={"value": plan.value, "tree_nodes": plan.tree_nodes})

@@ -13,6 +13,7 @@ from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.parallel import check_jobs
 from sapcosim.sap.planners import ClairvoyantPlanner, CTPPlanner, ExactPlanner, OptimisticPlanner, SAPPlanner
 from sapcosim.sap.pruning import iap_order_of, widening_of
 
@@ -104,13 +105,27 @@ def widening_record(name: str, given: float | None = None,
 
 def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
                  config: MCTSConfig | None = None, top_k: int = 1,
-                 world: NDArray[np.bool_] | None = None) -> Planner:
+                 world: NDArray[np.bool_] | None = None, jobs: int | None = None) -> Planner:
     """Build a planner by its CLI name (see :data:`PLANNERS`); an unknown name, or a planner that
     cannot handle the mission, is an :class:`InputError`.
 
     ``world``: the hidden world of the mission, read only by ``"clairvoyant"`` (which needs it).
+    ``jobs``: the tree-searching planners (CTP and the SAP family) search a decoupled team's
+    per-UGV trees in that many processes (:mod:`sap.parallel`); the others have no trees and
+    ignore it.  Call the planner's ``close()`` (:func:`close_planner`) when done.
     """
     info = REGISTRY.get(name)
     if info is None:
         raise InputError(f"unknown planner {name!r} (choose from {', '.join(PLANNERS)})")
-    return info.build(graph, ugvs, config, top_k, world)
+    check_jobs(jobs)
+    planner = info.build(graph, ugvs, config, top_k, world)
+    if jobs is not None and isinstance(planner, (CTPPlanner, SAPPlanner)):
+        planner.use_jobs(jobs)
+    return planner
+
+
+def close_planner(planner: Planner) -> None:
+    """Stop a planner's worker processes, if it has any (:func:`make_planner`'s ``jobs``)."""
+    close = getattr(planner, "close", None)
+    if callable(close):
+        close()

@@ -1,0 +1,268 @@
+"""Both cores (or more) for one decision: a decoupled team's per-UGV trees searched side by side.
+
+A decoupled team (:mod:`sap.decoupled`) searches one tree per UGV, and the trees share nothing
+while they search: the decision's value change and the team's positions go in, each tree's route
+and its UAV visit shares come out.  :class:`TreeWorkers` keeps ``jobs`` worker processes, each
+holding a replica of the planner with the trees of its UGVs (UGV ``i`` in worker ``i % jobs``,
+always the same one, so that a tree's world pool carries over from one decision to the next as it
+does in one process).
+
+Each tree draws from a stream of its own, seeded from the decision's generator
+(:func:`tree_seeds`).  So a decision depends on the seed, not on how many workers searched it:
+``jobs = 1`` (the trees in turn, in this process) and any larger ``jobs`` decide alike.  It is not
+the stream of the planners without jobs, in which the trees take turns on the decision's
+generator itself; those runs stay as they were.
+
+Workers are started with ``spawn`` (a fresh interpreter: nothing of SUMO or torch is inherited)
+on the first decision, and stopped by :meth:`TreeWorkers.close` or when the process exits.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import multiprocessing as mp
+import signal
+import time
+import traceback
+from dataclasses import dataclass, field
+from multiprocessing.connection import Connection
+from typing import Any, Protocol
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sapcosim.sap.belief import TeamState
+from sapcosim.sap.decoupled import PerUgvTrees, TreeResult, sub_state
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.graph import RoadGraph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.status import UgvPos
+
+#: seconds a worker may take to answer one decision before the planner gives up on it
+ANSWER_TIMEOUT_S = 3600.0
+
+
+def check_jobs(jobs: int | None) -> int | None:
+    """``jobs`` if it is None or a whole number >= 1 (else an :class:`InputError`)."""
+    if jobs is None:
+        return None
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise InputError(f"jobs must be a whole number >= 1, not {jobs!r}")
+    return jobs
+
+
+def tree_seeds(rng: np.random.Generator, n_ugvs: int) -> list[int]:
+    """One seed per UGV of the team for this decision's trees, drawn from the decision's
+    generator (the same draw whatever the number of workers)."""
+    return [int(s) for s in rng.integers(0, 2**63 - 1, size=n_ugvs)]
+
+
+class TreeHost(Protocol):
+    """A planner whose decoupled trees :class:`TreeWorkers` can search: its trees, and what they
+    read of it during a decision."""
+
+    team: PerUgvTrees
+
+    def tree_context(self, vc: NDArray[np.float64] | None,
+                     others: list[UgvPos | None]) -> None:
+        """Set what UGV ``i``'s tree reads of the planner: the team value change ``vc`` and the
+        positions DAP sums (``others``: None in UGV i's slot)."""
+        ...
+
+    def tree_ap_time(self) -> float:
+        """Seconds spent choosing drone candidates since the last :meth:`tree_context`."""
+        ...
+
+    def tree_value_change(self, state: TeamState, i: int, rng: np.random.Generator
+                          ) -> NDArray[np.float64]:
+        """UGV ``i``'s value change over the particles its tree drew for ``state`` (SAP-IAP on a
+        city)."""
+        ...
+
+
+@dataclass(frozen=True)
+class PlannerRecipe:
+    """How to build a planner's replica in a worker: its kind (``"ctp"`` or ``"sap"``), the
+    graph, the search settings and, for SAP, its pruning and what its drone candidates read.
+    A SAP-LIAP replica does not load its GNN (the value change comes from the parent)."""
+
+    kind: str
+    graph: RoadGraph
+    config: MCTSConfig
+    pruning: str = "none"
+    top_k: int = 1
+    iap_samples: int = 1000
+    iap_particles: int = 0
+
+    def build(self) -> TreeHost:
+        """The replica (imported here: the worker's own process)."""
+        from sapcosim.sap.planners import CTPPlanner, SAPPlanner
+
+        if self.kind == "ctp":
+            return CTPPlanner(self.graph, self.config)
+        return SAPPlanner(self.graph, self.config, self.pruning, self.top_k, self.iap_samples,
+                          iap_particles=self.iap_particles, load_gnn=False)
+
+
+@dataclass
+class TreeJob:
+    """One UGV's search in one decision: its seed, and what its tree reads of the planner."""
+
+    ugv: int
+    seed: int
+    others: list[UgvPos | None] = field(default_factory=list)
+
+
+class TreeRunner:
+    """Searches some UGVs' trees of one planner, in the calling process (a worker's, or the
+    parent's for ``jobs = 1``).  Keeps each tree's generator between the two phases of a decision
+    whose trees first draw their particles (:meth:`value_changes`)."""
+
+    def __init__(self, host: TreeHost) -> None:
+        self.host = host
+        self._rngs: dict[int, np.random.Generator] = {}
+        self._subs: dict[int, TeamState] = {}
+
+    def value_changes(self, state: TeamState, jobs: list[TreeJob]
+                      ) -> dict[int, NDArray[np.float64]]:
+        """Each job's tree draws its particles for ``state`` and estimates its UGV's value change
+        over them (metres); its :meth:`plan` then searches those particles."""
+        out: dict[int, NDArray[np.float64]] = {}
+        for job in jobs:
+            rng = self._rngs[job.ugv] = np.random.default_rng(job.seed)
+            sub = self._subs[job.ugv] = sub_state(state, job.ugv)
+            self.host.team.prepare_one(job.ugv, sub, rng)
+            out[job.ugv] = self.host.tree_value_change(state, job.ugv, rng)
+        return out
+
+    def plan(self, state: TeamState, jobs: list[TreeJob], vc: NDArray[np.float64] | None
+             ) -> tuple[dict[int, TreeResult], float]:
+        """Search each job's tree; the results by UGV and the seconds spent on drone candidates."""
+        results: dict[int, TreeResult] = {}
+        ap = 0.0
+        for job in jobs:
+            rng = self._rngs.pop(job.ugv, None)
+            sub = self._subs.pop(job.ugv, None)
+            if rng is None or sub is None:
+                rng, sub = np.random.default_rng(job.seed), sub_state(state, job.ugv)
+            self.host.tree_context(vc, job.others)
+            results[job.ugv] = self.host.team.plan_one(job.ugv, sub, rng)
+            ap += self.host.tree_ap_time()
+        return results, ap
+
+
+def _serve(conn: Connection, recipe: PlannerRecipe) -> None:
+    """A worker: build the replica, then answer requests until told to stop."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
+    try:
+        runner = TreeRunner(recipe.build())
+        conn.send(("ready", None))
+    except Exception:
+        conn.send(("error", traceback.format_exc()))
+        return
+    while True:
+        try:
+            msg = conn.recv()
+        except EOFError:  # the parent went away
+            return
+        if msg[0] == "close":
+            return
+        try:
+            if msg[0] == "value_changes":
+                conn.send(("ok", runner.value_changes(msg[1], msg[2])))
+            else:
+                conn.send(("ok", runner.plan(msg[1], msg[2], msg[3])))
+        except Exception:
+            conn.send(("error", traceback.format_exc()))
+
+
+class TreeWorkers:
+    """``jobs`` processes searching a decoupled planner's trees (see the module's docstring);
+    ``jobs = 1`` searches them here, with the same streams."""
+
+    def __init__(self, recipe: PlannerRecipe, jobs: int, local: TreeHost) -> None:
+        self.recipe = recipe
+        self.jobs = jobs
+        #: ``jobs = 1``: the planner's own trees, searched here
+        self._local = TreeRunner(local) if jobs == 1 else None
+        self._procs: list[Any] = []
+        self._conns: list[Connection] = []
+
+    def _start(self) -> None:
+        if self._conns or self._local is not None:
+            return
+        ctx = mp.get_context("spawn")
+        for _ in range(self.jobs):
+            parent, child = ctx.Pipe()
+            proc = ctx.Process(target=_serve, args=(child, self.recipe), daemon=True)
+            proc.start()
+            child.close()
+            self._procs.append(proc)
+            self._conns.append(parent)
+        for conn in self._conns:
+            self._answer(conn)
+
+    def _answer(self, conn: Connection) -> Any:
+        deadline = time.monotonic() + ANSWER_TIMEOUT_S
+        while not conn.poll(1.0):
+            if time.monotonic() > deadline or not all(p.is_alive() for p in self._procs):
+                self.close()
+                raise RuntimeError("a planning worker stopped without answering")
+        kind, payload = conn.recv()
+        if kind == "error":
+            self.close()
+            raise RuntimeError(f"a planning worker failed:\n{payload}")
+        return payload
+
+    def _split(self, jobs: list[TreeJob]) -> list[list[TreeJob]]:
+        parts: list[list[TreeJob]] = [[] for _ in range(max(self.jobs, 1))]
+        for job in jobs:
+            parts[job.ugv % self.jobs].append(job)
+        return parts
+
+    def value_changes(self, state: TeamState, jobs: list[TreeJob]
+                      ) -> dict[int, NDArray[np.float64]]:
+        """:meth:`TreeRunner.value_changes` over the workers."""
+        self._start()
+        if self._local is not None:
+            return self._local.value_changes(state, jobs)
+        parts = self._split(jobs)
+        for conn, part in zip(self._conns, parts, strict=True):
+            if part:
+                conn.send(("value_changes", state, part))
+        out: dict[int, NDArray[np.float64]] = {}
+        for conn, part in zip(self._conns, parts, strict=True):
+            if part:
+                out.update(self._answer(conn))
+        return out
+
+    def plan(self, state: TeamState, jobs: list[TreeJob], vc: NDArray[np.float64] | None
+             ) -> tuple[dict[int, TreeResult], float]:
+        """:meth:`TreeRunner.plan` over the workers (the seconds on drone candidates summed)."""
+        self._start()
+        if self._local is not None:
+            return self._local.plan(state, jobs, vc)
+        parts = self._split(jobs)
+        for conn, part in zip(self._conns, parts, strict=True):
+            if part:
+                conn.send(("plan", state, part, vc))
+        results: dict[int, TreeResult] = {}
+        ap = 0.0
+        for conn, part in zip(self._conns, parts, strict=True):
+            if part:
+                res, t = self._answer(conn)
+                results.update(res)
+                ap += t
+        return results, ap
+
+    def close(self) -> None:
+        """Stop the workers (a later decision starts new ones, with fresh trees)."""
+        for conn in self._conns:
+            with contextlib.suppress(OSError, ValueError):
+                conn.send(("close",))
+            conn.close()
+        for proc in self._procs:
+            proc.join(timeout=5.0)
+            if proc.is_alive():
+                proc.terminate()
+        self._procs, self._conns = [], []

@@ -1,0 +1,142 @@
+"""A decoupled team's per-UGV trees searched in worker processes (:mod:`sap.parallel`): the same
+decisions for any number of jobs, the workers' failures surfaced, and ``--jobs`` on the CLI."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from sapcosim.networks.generators import generate
+from sapcosim.sap.belief import initial_state
+from sapcosim.sap.errors import InputError
+from sapcosim.sap.graph import build_graph
+from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.parallel import PlannerRecipe, TreeWorkers, check_jobs, tree_seeds
+from sapcosim.sap.planners import SAPPlanner
+from sapcosim.sap.registry import close_planner, make_planner
+from sapcosim.sap.simulator import run_trial
+from sapcosim.sap.worlds import trial_world
+
+
+def _mission(env: str, planner: str, ugvs: int, uavs: int, jobs: int | None,
+             seed: int = 0) -> Any:
+    scn = generate(env, seed, ugvs, max(uavs, 1))
+    g = build_graph(scn)
+    world = trial_world(g, scn.ugvs, seed, 0)
+    pl = make_planner(planner, g, scn.ugvs, MCTSConfig(rollouts=60), jobs=jobs)
+    try:
+        return run_trial(g, pl, world, scn.ugvs, scn.uavs[:uavs], np.random.default_rng(seed))
+    finally:
+        close_planner(pl)
+
+
+@pytest.mark.parametrize("planner,ugvs,uavs", [("sap-dap", 3, 2), ("sap-liap", 2, 1),
+                                               ("ctp", 2, 0)])
+def test_any_number_of_jobs_makes_the_same_mission(planner: str, ugvs: int, uavs: int) -> None:
+    """Each tree draws from its own seeded stream: one job (the trees in turn, here) and two
+    (worker processes) make the same decisions, mission for mission."""
+    one = _mission("bridges", planner, ugvs, uavs, jobs=1)
+    two = _mission("bridges", planner, ugvs, uavs, jobs=2)
+    assert one.reached and two.reached
+    assert (one.cost_per_ugv, one.decisions) == (two.cost_per_ugv, two.decisions)
+
+
+def test_a_single_ugv_is_searched_as_without_jobs() -> None:
+    """One UGV has one tree: ``jobs`` changes nothing, not even the random stream."""
+    plain = _mission("islands", "sap-dap", 1, 1, jobs=None)
+    jobs = _mission("islands", "sap-dap", 1, 1, jobs=2)
+    assert (plain.cost_per_ugv, plain.decisions) == (jobs.cost_per_ugv, jobs.decisions)
+
+
+def test_one_job_searches_the_planners_own_trees_on_streams_of_their_own() -> None:
+    """``jobs = 1``: no process is started, the planner's trees search, and each tree's stream
+    is the seed :func:`tree_seeds` drew for it from the decision's generator."""
+    scn = generate("random", 1, 2, 1)
+    g = build_graph(scn)
+    pl = SAPPlanner(g, MCTSConfig(rollouts=40), "dap")
+    pl.use_jobs(1)
+    state = initial_state(g, scn.ugvs, scn.uavs)
+    dec = pl.decide(state, np.random.default_rng(5))
+    assert pl.workers is not None and not pl.workers._procs
+    assert set(pl.team.trees) == {0, 1}
+    seeds = tree_seeds(np.random.default_rng(5), 2)
+    assert len(set(seeds)) == 2
+    # the same decision again from the same generator state
+    again = SAPPlanner(g, MCTSConfig(rollouts=40), "dap")
+    again.use_jobs(1)
+    assert again.decide(state, np.random.default_rng(5)).ugv_routes == dec.ugv_routes
+
+
+def test_sap_iap_on_a_city_estimates_over_each_workers_particles() -> None:
+    """SAP-IAP with ``iap_particles`` (a city graph): each worker's tree draws its particles and
+    estimates its UGV's value change over them, then searches them; the same as one job."""
+    from tests.test_city_scale import _one_way_city
+
+    g, goal = _one_way_city()
+    far = np.argsort(np.hypot(*(g.xy[:g.n_vertices] - g.xy[goal]).T))
+    team = [(int(far[-1]), goal), (int(far[-2]), goal)]
+    world = trial_world(g, team, 0, 0)
+    runs = []
+    for jobs in (1, 2):
+        pl = SAPPlanner(g, MCTSConfig(rollouts=40), "iap", iap_particles=30)
+        pl.use_jobs(jobs)
+        assert pl._on_particles()
+        try:
+            runs.append(run_trial(g, pl, world, team, [team[0][0]], np.random.default_rng(2),
+                                  max_decisions=6))
+        finally:
+            pl.close()
+    assert runs[0].decisions == runs[1].decisions > 0
+    assert runs[0].cost_per_ugv == runs[1].cost_per_ugv
+
+
+def test_a_worker_that_fails_is_reported_and_the_workers_stop() -> None:
+    """A worker whose replica cannot be built answers with its traceback: the planner raises,
+    and no worker is left running."""
+    scn = generate("bridges", 0, 2, 1)
+    g = build_graph(scn)
+    workers = TreeWorkers(PlannerRecipe("sap", g, MCTSConfig(rollouts=20), pruning="bogus"), 2,
+                          SAPPlanner(g, MCTSConfig(rollouts=20), "dap"))
+    state = initial_state(g, scn.ugvs, scn.uavs)
+    with pytest.raises(RuntimeError, match="unknown pruning 'bogus'"):
+        workers.plan(state, [], None)
+    assert not workers._procs and not workers._conns
+
+
+@pytest.mark.parametrize("bad", [0, -1, True, 2.0, "2"])
+def test_jobs_must_be_a_whole_number_of_at_least_one(bad: Any) -> None:
+    with pytest.raises(InputError, match="jobs must be a whole number >= 1"):
+        check_jobs(bad)
+    g = build_graph(generate("bridges", 0, 2, 1))
+    with pytest.raises(InputError, match="jobs"):
+        make_planner("sap-dap", g, [(0, 1), (0, 1)], jobs=bad)
+    assert check_jobs(None) is None and check_jobs(3) == 3
+
+
+def test_cosim_sim_takes_jobs_and_records_them(tmp_path: Path, capsys: Any) -> None:
+    from sapcosim.cosim.cli import main
+
+    rows = []
+    for jobs in ("1", "2"):
+        out = tmp_path / f"sim{jobs}.csv"
+        assert main(["sim", "--env", "random", "--planner", "sap-dap", "--ugvs", "2",
+                     "--trials", "1", "--rollouts", "40", "--jobs", jobs, "--out", str(out)]) == 0
+        assert json.loads(out.with_suffix(".config.json").read_text())["jobs"] == int(jobs)
+        rows.append(out.read_text().splitlines()[1].split(",")[:9])
+    assert rows[0] == rows[1]
+    capsys.readouterr()
+    assert main(["sim", "--env", "random", "--jobs", "0", "--out", str(tmp_path / "x.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "--jobs" in err and len(err.strip().splitlines()) == 1
+
+
+def test_a_run_folder_records_jobs_and_reruns_with_them() -> None:
+    from sapcosim.cosim.runner import MissionSpec, _rerun_command
+
+    cmd = _rerun_command(MissionSpec("city.net.xml", "sap-liap", ugvs=3, jobs=2)).split()
+    assert cmd[cmd.index("--jobs") + 1] == "2"
+    assert "--jobs" not in _rerun_command(MissionSpec("city.net.xml", "sap-liap", ugvs=3))
