@@ -5,11 +5,13 @@
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
                                [--team-planning decoupled|joint] [--no-settle]
-                               [--iap-particles N] [--uav-widening W]
+                               [--iap-particles N] [--uav-widening W] [--jobs N]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
-the slowest).  Cases:
+the slowest).  ``--jobs N`` searches a team's per-UGV trees in N worker processes
+(:mod:`sapcosim.sap.parallel`), the mission then pinned to N cores; its peak memory is the main
+process's plus that of its largest worker.  Cases:
 
 - ``town400``: a 400-vertex random Delaunay town (the GNN's generator, seed 0), 3 UGVs + 2 UAVs;
 - ``district``: the shared Bad Hersfeld centre extract imported with every hazardous road uncertain
@@ -48,7 +50,7 @@ from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.gnn.data import delaunay_graph
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
-from sapcosim.sap.registry import NO_UAV, make_planner
+from sapcosim.sap.registry import NO_UAV, close_planner, make_planner
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.worlds import trial_world
 
@@ -109,12 +111,14 @@ def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
     raise SystemExit(f"unknown case {case!r}")
 
 
-def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool, float | None]
-            ) -> dict[str, Any]:
+Job = tuple[str, str, int, int, str, str, int, str, bool, int, bool, float | None, int | None]
+
+
+def measure(job: Job) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
     (case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle,
-     iap_particles, hold, widening) = job
-    os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+     iap_particles, hold, widening, n_jobs) = job
+    os.sched_setaffinity(0, set(sorted(os.sched_getaffinity(0))[:n_jobs or 1]))
     graph, team, junctions = problem(case, Path(shared), Path(cache))
     n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
     uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
@@ -122,15 +126,19 @@ def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool, 
     t0 = time.perf_counter()
     pl = make_planner(planner, graph, team, MCTSConfig(
         rollouts=rollouts, team=team_planning, settle=settle,
-        hold_cost=DEFAULT_HOLD_COST if hold else None, uav_widening=widening), world=world)
+        hold_cost=DEFAULT_HOLD_COST if hold else None, uav_widening=widening), world=world,
+        jobs=n_jobs)
     if iap_particles and planner == "sap-iap":
         pl.iap_particles = iap_particles  # type: ignore[attr-defined]
     build_s = time.perf_counter() - t0
     prof = cProfile.Profile() if profile else None
     if prof is not None:
         prof.enable()
-    res = run_trial(graph, pl, world, team, uav_starts, np.random.default_rng(0),
-                    max_decisions=max_decisions)
+    try:
+        res = run_trial(graph, pl, world, team, uav_starts, np.random.default_rng(0),
+                        max_decisions=max_decisions)
+    finally:
+        close_planner(pl)
     text = ""
     if prof is not None:
         prof.disable()
@@ -142,8 +150,13 @@ def measure(job: tuple[str, str, int, int, str, str, int, str, bool, int, bool, 
             "team": f"{len(team)}x{n_uavs}", "planner": planner, "decisions": len(t),
             "median_s": float(np.median(t)), "p95_s": float(np.percentile(t, 95)),
             "ap_mean_s": float(np.mean(res.ap_times_s)), "build_s": build_s,
-            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+            "peak_mb": (resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+                        + resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss) / 1024.0,
             "profile": text}
+
+
+def _measure_into(job: Job, queue: Any) -> None:
+    queue.put(measure(job))
 
 
 def main() -> None:
@@ -168,18 +181,25 @@ def main() -> None:
     ap.add_argument("--uav-widening", type=float, default=None, metavar="W",
                     help="progressive widening of the pruned planners' drone choices "
                          "(MCTSConfig.uav_widening; default: each planner's own)")
+    ap.add_argument("--jobs", type=int, default=None, metavar="N",
+                    help="search a team's per-UGV trees in N processes (make_planner's jobs)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
              args.team_planning, not args.no_settle, args.iap_particles, not args.no_hold,
-             args.uav_widening)
+             args.uav_widening, args.jobs)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",
           flush=True)
     ctx = mp.get_context("spawn")
     for job in jobs:
-        with ctx.Pool(1) as pool:  # a fresh process: its own peak memory, no warm caches
-            r = pool.apply(measure, (job,))
+        # a fresh process: its own peak memory, no warm caches (not a pool's: a pool's workers
+        # may not start the planner's own)
+        queue = ctx.Queue()
+        proc = ctx.Process(target=_measure_into, args=(job, queue))
+        proc.start()
+        r = queue.get()
+        proc.join()
         print(f"{r['case']:<10} {r['junctions']:>9} {r['uncertain']:>9} {r['team']:>5} "
               f"{r['planner']:<9} {r['decisions']:>9} {r['median_s']:>9.3f} {r['p95_s']:>7.3f} "
               f"{r['ap_mean_s']:>6.3f} {r['build_s']:>7.2f} {r['peak_mb']:>8.0f}", flush=True)

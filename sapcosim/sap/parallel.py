@@ -191,6 +191,10 @@ class TreeWorkers:
     def _start(self) -> None:
         if self._conns or self._local is not None:
             return
+        if mp.current_process().daemon:
+            raise InputError("jobs: this process is a daemonic worker (e.g. of a "
+                             "multiprocessing.Pool), which may not start processes; leave jobs "
+                             "unset there")
         ctx = mp.get_context("spawn")
         for _ in range(self.jobs):
             parent, child = ctx.Pipe()
