@@ -50,6 +50,12 @@ def test_a_single_ugv_is_searched_as_without_jobs() -> None:
     plain = _mission("islands", "sap-dap", 1, 1, jobs=None)
     jobs = _mission("islands", "sap-dap", 1, 1, jobs=2)
     assert (plain.cost_per_ugv, plain.decisions) == (jobs.cost_per_ugv, jobs.decisions)
+    # nor is a process started for it, or for a joint tree
+    scn = generate("islands", 0, 2, 1)
+    g = build_graph(scn)
+    for team, cfg in (([scn.ugvs[0]], MCTSConfig()), (scn.ugvs, MCTSConfig(team="joint"))):
+        pl = make_planner("sap-dap", g, team, cfg, jobs=2)
+        assert getattr(pl, "workers", None) is None
 
 
 def test_one_job_searches_the_planners_own_trees_on_streams_of_their_own() -> None:

@@ -14,7 +14,9 @@ the stream of the planners without jobs, in which the trees take turns on the de
 generator itself; those runs stay as they were.
 
 Workers are started with ``spawn`` (a fresh interpreter: nothing of SUMO or torch is inherited)
-on the first decision, and stopped by :meth:`TreeWorkers.close` or when the process exits.
+when the planner is given its jobs, so that the first decision is timed like the others, and
+stopped by :meth:`TreeWorkers.close` or when the process exits.  A script that gives a planner
+jobs needs the ``if __name__ == "__main__":`` guard, as any program that spawns processes.
 """
 
 from __future__ import annotations
@@ -62,6 +64,10 @@ class TreeHost(Protocol):
     read of it during a decision."""
 
     team: PerUgvTrees
+
+    def tree_decision(self) -> None:
+        """A new decision begins: what the planner keeps for one decision starts afresh."""
+        ...
 
     def tree_context(self, vc: NDArray[np.float64] | None,
                      others: list[UgvPos | None]) -> None:
@@ -140,6 +146,7 @@ class TreeRunner:
         """Search each job's tree; the results by UGV and the seconds spent on drone candidates."""
         results: dict[int, TreeResult] = {}
         ap = 0.0
+        self.host.tree_decision()
         for job in jobs:
             rng = self._rngs.pop(job.ugv, None)
             sub = self._subs.pop(job.ugv, None)
@@ -188,7 +195,9 @@ class TreeWorkers:
         self._procs: list[Any] = []
         self._conns: list[Connection] = []
 
-    def _start(self) -> None:
+    def start(self) -> None:
+        """Start the workers now (each builds its replica: a second or two), unless they run or
+        ``jobs = 1``; the first decision starts them otherwise."""
         if self._conns or self._local is not None:
             return
         if mp.current_process().daemon:
@@ -227,7 +236,7 @@ class TreeWorkers:
     def value_changes(self, state: TeamState, jobs: list[TreeJob]
                       ) -> dict[int, NDArray[np.float64]]:
         """:meth:`TreeRunner.value_changes` over the workers."""
-        self._start()
+        self.start()
         if self._local is not None:
             return self._local.value_changes(state, jobs)
         parts = self._split(jobs)
@@ -243,7 +252,7 @@ class TreeWorkers:
     def plan(self, state: TeamState, jobs: list[TreeJob], vc: NDArray[np.float64] | None
              ) -> tuple[dict[int, TreeResult], float]:
         """:meth:`TreeRunner.plan` over the workers (the seconds on drone candidates summed)."""
-        self._start()
+        self.start()
         if self._local is not None:
             return self._local.plan(state, jobs, vc)
         parts = self._split(jobs)

@@ -142,11 +142,15 @@ class CTPPlanner:
             assert jobs is not None
             self.workers = TreeWorkers(PlannerRecipe("ctp", self.graph, self.mcts.cfg), jobs,
                                        self)
+            self.workers.start()
 
     def close(self) -> None:
         """Stop the worker processes, if any (a later decision starts them again)."""
         if self.workers is not None:
             self.workers.close()
+
+    def tree_decision(self) -> None:
+        """(:class:`sap.parallel.TreeHost`: CTP keeps nothing for a decision.)"""
 
     def tree_context(self, vc: NDArray[np.float64] | None,
                      others: list[UgvPos | None]) -> None:
@@ -290,19 +294,24 @@ class SAPPlanner:
             recipe = PlannerRecipe("sap", self.graph, self.cfg, self.pruning, self.top_k,
                                    self.iap_samples, self.iap_particles)
             self.workers = TreeWorkers(recipe, jobs, self)
+            self.workers.start()
 
     def close(self) -> None:
         """Stop the worker processes, if any (a later decision starts them again)."""
         if self.workers is not None:
             self.workers.close()
 
+    def tree_decision(self) -> None:
+        """(:class:`sap.parallel.TreeHost`) A new decision: the drone-candidate caches, which its
+        trees share, start afresh."""
+        self._memo, self._wide_memo, self._flights = {}, {}, {}
+
     def tree_context(self, vc: NDArray[np.float64] | None,
                      others: list[UgvPos | None]) -> None:
         """What UGV ``i``'s tree reads of the planner (:class:`sap.parallel.TreeHost`): the team
-        value change and the positions DAP sums; the drone-candidate caches start afresh."""
+        value change and the positions DAP sums."""
         self._vc = vc
         self._dap_others = others
-        self._memo, self._wide_memo, self._flights = {}, {}, {}
         self._ap = 0.0
 
     def tree_ap_time(self) -> float:

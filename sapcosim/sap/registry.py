@@ -111,15 +111,18 @@ def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
 
     ``world``: the hidden world of the mission, read only by ``"clairvoyant"`` (which needs it).
     ``jobs``: the tree-searching planners (CTP and the SAP family) search a decoupled team's
-    per-UGV trees in that many processes (:mod:`sap.parallel`); the others have no trees and
-    ignore it.  Call the planner's ``close()`` (:func:`close_planner`) when done.
+    per-UGV trees in that many processes (:mod:`sap.parallel`); a team of one UGV or a joint
+    tree (one tree either way), and the planners without trees, ignore it.  Call
+    :func:`close_planner` when done.
     """
     info = REGISTRY.get(name)
     if info is None:
         raise InputError(f"unknown planner {name!r} (choose from {', '.join(PLANNERS)})")
     check_jobs(jobs)
     planner = info.build(graph, ugvs, config, top_k, world)
-    if jobs is not None and isinstance(planner, (CTPPlanner, SAPPlanner)):
+    team = (config or MCTSConfig()).team
+    if (jobs is not None and isinstance(planner, (CTPPlanner, SAPPlanner)) and len(ugvs) > 1
+            and team == "decoupled"):
         planner.use_jobs(jobs)
     return planner
 
