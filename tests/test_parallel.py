@@ -146,3 +146,22 @@ def test_a_run_folder_records_jobs_and_reruns_with_them() -> None:
     cmd = _rerun_command(MissionSpec("city.net.xml", "sap-liap", ugvs=3, jobs=2)).split()
     assert cmd[cmd.index("--jobs") + 1] == "2"
     assert "--jobs" not in _rerun_command(MissionSpec("city.net.xml", "sap-liap", ugvs=3))
+
+
+def test_a_worker_killed_between_decisions_fails_the_next_one_clearly() -> None:
+    """A worker that dies (killed, out of memory) fails the next decision with one clear error,
+    and the other workers are stopped with it."""
+    import os
+    import signal
+
+    scn = generate("bridges", 0, 2, 1)
+    g = build_graph(scn)
+    pl = make_planner("sap-dap", g, scn.ugvs, MCTSConfig(rollouts=20), jobs=2)
+    workers = pl.workers  # type: ignore[attr-defined]
+    assert workers is not None and len(workers._procs) == 2
+    victim = workers._procs[1]
+    os.kill(victim.pid, signal.SIGKILL)
+    victim.join(timeout=10)
+    with pytest.raises(RuntimeError, match="a planning worker stopped without answering"):
+        pl.decide(initial_state(g, scn.ugvs, scn.uavs), np.random.default_rng(0))
+    assert not workers._procs

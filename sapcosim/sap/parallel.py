@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import os
 import signal
 import time
 import traceback
@@ -38,6 +39,7 @@ from sapcosim.sap.decoupled import PerUgvTrees, TreeResult, sub_state
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.processes import die_with_parent
 from sapcosim.sap.status import UgvPos
 
 #: seconds a worker may take to answer one decision before the planner gives up on it
@@ -158,8 +160,10 @@ class TreeRunner:
         return results, ap
 
 
-def _serve(conn: Connection, recipe: PlannerRecipe) -> None:
-    """A worker: build the replica, then answer requests until told to stop."""
+def _serve(conn: Connection, recipe: PlannerRecipe, parent: int) -> None:
+    """A worker: build the replica, then answer requests until told to stop (or until the parent
+    process ``parent`` dies: the worker never outlives it)."""
+    die_with_parent(parent)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's to handle
     try:
         runner = TreeRunner(recipe.build())
@@ -207,13 +211,21 @@ class TreeWorkers:
         ctx = mp.get_context("spawn")
         for _ in range(self.jobs):
             parent, child = ctx.Pipe()
-            proc = ctx.Process(target=_serve, args=(child, self.recipe), daemon=True)
+            proc = ctx.Process(target=_serve, args=(child, self.recipe, os.getpid()),
+                               daemon=True)
             proc.start()
             child.close()
             self._procs.append(proc)
             self._conns.append(parent)
         for conn in self._conns:
             self._answer(conn)
+
+    def _send(self, conn: Connection, msg: tuple[Any, ...]) -> None:
+        try:
+            conn.send(msg)
+        except OSError:  # (a broken pipe: the worker died)
+            self.close()
+            raise RuntimeError("a planning worker stopped without answering") from None
 
     def _answer(self, conn: Connection) -> Any:
         deadline = time.monotonic() + ANSWER_TIMEOUT_S
@@ -242,7 +254,7 @@ class TreeWorkers:
         parts = self._split(jobs)
         for conn, part in zip(self._conns, parts, strict=True):
             if part:
-                conn.send(("value_changes", state, part))
+                self._send(conn, ("value_changes", state, part))
         out: dict[int, NDArray[np.float64]] = {}
         for conn, part in zip(self._conns, parts, strict=True):
             if part:
@@ -258,7 +270,7 @@ class TreeWorkers:
         parts = self._split(jobs)
         for conn, part in zip(self._conns, parts, strict=True):
             if part:
-                conn.send(("plan", state, part, vc))
+                self._send(conn, ("plan", state, part, vc))
         results: dict[int, TreeResult] = {}
         ap = 0.0
         for conn, part in zip(self._conns, parts, strict=True):
