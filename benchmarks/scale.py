@@ -40,6 +40,7 @@ import resource
 import shutil
 import time
 from pathlib import Path
+from queue import Empty
 from typing import Any
 
 import numpy as np
@@ -126,10 +127,11 @@ def measure(job: Job) -> dict[str, Any]:
     t0 = time.perf_counter()
     pl = make_planner(planner, graph, team, MCTSConfig(
         rollouts=rollouts, team=team_planning, settle=settle,
-        hold_cost=DEFAULT_HOLD_COST if hold else None, uav_widening=widening), world=world,
-        jobs=n_jobs)
+        hold_cost=DEFAULT_HOLD_COST if hold else None, uav_widening=widening), world=world)
     if iap_particles and planner == "sap-iap":
         pl.iap_particles = iap_particles  # type: ignore[attr-defined]
+    if n_jobs is not None and hasattr(pl, "use_jobs"):  # (after every setting: the replicas)
+        pl.use_jobs(min(n_jobs, len(team)))
     build_s = time.perf_counter() - t0
     prof = cProfile.Profile() if profile else None
     if prof is not None:
@@ -156,7 +158,10 @@ def measure(job: Job) -> dict[str, Any]:
 
 
 def _measure_into(job: Job, queue: Any) -> None:
-    queue.put(measure(job))
+    try:
+        queue.put(("ok", measure(job)))
+    except BaseException as exc:  # (SystemExit too): the parent reports it
+        queue.put(("error", f"{type(exc).__name__}: {exc}"))
 
 
 def main() -> None:
@@ -198,8 +203,17 @@ def main() -> None:
         queue = ctx.Queue()
         proc = ctx.Process(target=_measure_into, args=(job, queue))
         proc.start()
-        r = queue.get()
+        while True:
+            try:
+                kind, r = queue.get(timeout=5.0)
+                break
+            except Empty:
+                if not proc.is_alive():
+                    raise SystemExit(f"{job[0]} / {job[1]}: the measuring process died "
+                                     f"(exit code {proc.exitcode})") from None
         proc.join()
+        if kind == "error":
+            raise SystemExit(f"{job[0]} / {job[1]}: {r}")
         print(f"{r['case']:<10} {r['junctions']:>9} {r['uncertain']:>9} {r['team']:>5} "
               f"{r['planner']:<9} {r['decisions']:>9} {r['median_s']:>9.3f} {r['p95_s']:>7.3f} "
               f"{r['ap_mean_s']:>6.3f} {r['build_s']:>7.2f} {r['peak_mb']:>8.0f}", flush=True)

@@ -12,6 +12,7 @@ import pytest
 
 from sapcosim.networks.generators import generate
 from sapcosim.sap.belief import initial_state
+from sapcosim.sap.decoupled import sub_state
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.mcts import MCTSConfig
@@ -69,12 +70,14 @@ def test_one_job_searches_the_planners_own_trees_on_streams_of_their_own() -> No
     dec = pl.decide(state, np.random.default_rng(5))
     assert pl.workers is not None and not pl.workers._procs
     assert set(pl.team.trees) == {0, 1}
+    # each tree searched from default_rng(its seed), with the team's other UGV for DAP
     seeds = tree_seeds(np.random.default_rng(5), 2)
-    assert len(set(seeds)) == 2
-    # the same decision again from the same generator state
-    again = SAPPlanner(g, MCTSConfig(rollouts=40), "dap")
-    again.use_jobs(1)
-    assert again.decide(state, np.random.default_rng(5)).ugv_routes == dec.ugv_routes
+    fresh = SAPPlanner(g, MCTSConfig(rollouts=40), "dap")
+    fresh.tree_decision()
+    for i in (0, 1):
+        fresh.tree_context(None, [state.ugv_pos[j] if j != i else None for j in (0, 1)])
+        own = fresh.team.plan_one(i, sub_state(state, i), np.random.default_rng(seeds[i]))
+        assert own.route == dec.ugv_routes[i]
 
 
 def test_sap_iap_on_a_city_estimates_over_each_workers_particles() -> None:
@@ -165,3 +168,48 @@ def test_a_worker_killed_between_decisions_fails_the_next_one_clearly() -> None:
     with pytest.raises(RuntimeError, match="a planning worker stopped without answering"):
         pl.decide(initial_state(g, scn.ugvs, scn.uavs), np.random.default_rng(0))
     assert not workers._procs
+
+
+def test_a_worker_that_dies_while_searching_fails_the_decision_clearly() -> None:
+    import os
+    import signal
+    import threading
+
+    scn = generate("islands", 0, 2, 1)
+    g = build_graph(scn)
+    pl = make_planner("sap-dap", g, scn.ugvs, MCTSConfig(rollouts=10**6, settle=False), jobs=2)
+    workers = pl.workers  # type: ignore[attr-defined]
+    victim = workers._procs[0]
+    timer = threading.Timer(1.0, os.kill, (victim.pid, signal.SIGKILL))
+    timer.start()
+    try:
+        with pytest.raises(RuntimeError, match="a planning worker stopped without answering"):
+            pl.decide(initial_state(g, scn.ugvs, scn.uavs), np.random.default_rng(0))
+    finally:
+        timer.cancel()
+        close_planner(pl)
+    assert not workers._procs
+
+
+def test_a_setting_changed_after_the_jobs_reaches_the_workers() -> None:
+    """SAP-IAP's ``iap_particles`` set after :meth:`use_jobs`: the replicas are built again with
+    it (they would otherwise estimate a value change of nothing), and 1 and 2 jobs agree."""
+    from tests.test_city_scale import _one_way_city
+
+    g, goal = _one_way_city()
+    far = np.argsort(np.hypot(*(g.xy[:g.n_vertices] - g.xy[goal]).T))
+    team = [(int(far[-1]), goal), (int(far[-2]), goal)]
+    state = initial_state(g, team, [team[0][0]])
+    routes = []
+    for jobs in (1, 2):
+        pl = SAPPlanner(g, MCTSConfig(rollouts=40), "iap")
+        pl.use_jobs(jobs)
+        pl.iap_particles = 30
+        try:
+            dec = pl.decide(state, np.random.default_rng(4))
+            assert pl._vc is not None and float(np.abs(pl._vc).sum()) > 0.0
+            assert pl.workers is not None and pl.workers.recipe.iap_particles == 30
+            routes.append((dec.ugv_routes, dec.uav_targets))
+        finally:
+            pl.close()
+    assert routes[0] == routes[1]

@@ -357,7 +357,7 @@ class _Built(Exception):
 def _catch_config(monkeypatch, module) -> list[MCTSConfig]:
     seen: list[MCTSConfig] = []
 
-    def fake(name, graph, ugvs, config=None, top_k=1, world=None):
+    def fake(name, graph, ugvs, config=None, top_k=1, world=None, jobs=None):
         seen.append(config)
         raise _Built
 

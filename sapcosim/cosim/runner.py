@@ -247,10 +247,11 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
                            world=prep.world, jobs=spec.jobs)
     fcd = None
-    if out is not None:
-        (out / "config.json").write_text(json.dumps(config_record(spec, prep), indent=1) + "\n")
-        fcd = out / "fcd.xml"
     try:
+        if out is not None:
+            (out / "config.json").write_text(json.dumps(config_record(spec, prep), indent=1)
+                                             + "\n")
+            fcd = out / "fcd.xml"
         res = execute(prep, planner, np.random.default_rng([spec.seed, spec.trial, 1]),
                       cfg.speeds, spec.cosim, seed=spec.seed, fcd_path=fcd, on_event=on_event)
     finally:

@@ -44,6 +44,8 @@ from sapcosim.sap.status import UgvPos
 
 #: seconds a worker may take to answer one decision before the planner gives up on it
 ANSWER_TIMEOUT_S = 3600.0
+#: seconds :meth:`TreeWorkers.close` waits for all the workers to stop before it terminates them
+CLOSE_TIMEOUT_S = 5.0
 
 
 def check_jobs(jobs: int | None) -> int | None:
@@ -101,6 +103,11 @@ class PlannerRecipe:
     top_k: int = 1
     iap_samples: int = 1000
     iap_particles: int = 0
+
+    def settings(self) -> tuple[object, ...]:
+        """Everything of the recipe but the graph (which a planner never changes)."""
+        return (self.kind, self.config, self.pruning, self.top_k, self.iap_samples,
+                self.iap_particles)
 
     def build(self) -> TreeHost:
         """The replica (imported here: the worker's own process)."""
@@ -174,17 +181,21 @@ def _serve(conn: Connection, recipe: PlannerRecipe, parent: int) -> None:
     while True:
         try:
             msg = conn.recv()
-        except EOFError:  # the parent went away
+        except (EOFError, OSError):  # the parent went away
             return
         if msg[0] == "close":
             return
         try:
             if msg[0] == "value_changes":
-                conn.send(("ok", runner.value_changes(msg[1], msg[2])))
+                answer: tuple[str, Any] = ("ok", runner.value_changes(msg[1], msg[2]))
             else:
-                conn.send(("ok", runner.plan(msg[1], msg[2], msg[3])))
+                answer = ("ok", runner.plan(msg[1], msg[2], msg[3]))
         except Exception:
-            conn.send(("error", traceback.format_exc()))
+            answer = ("error", traceback.format_exc())
+        try:
+            conn.send(answer)
+        except OSError:  # the parent stopped listening (it closed the workers)
+            return
 
 
 class TreeWorkers:
@@ -233,7 +244,11 @@ class TreeWorkers:
             if time.monotonic() > deadline or not all(p.is_alive() for p in self._procs):
                 self.close()
                 raise RuntimeError("a planning worker stopped without answering")
-        kind, payload = conn.recv()
+        try:
+            kind, payload = conn.recv()
+        except (EOFError, OSError):  # it died while searching (killed, out of memory)
+            self.close()
+            raise RuntimeError("a planning worker stopped without answering") from None
         if kind == "error":
             self.close()
             raise RuntimeError(f"a planning worker failed:\n{payload}")
@@ -286,8 +301,9 @@ class TreeWorkers:
             with contextlib.suppress(OSError, ValueError):
                 conn.send(("close",))
             conn.close()
+        deadline = time.monotonic() + CLOSE_TIMEOUT_S
         for proc in self._procs:
-            proc.join(timeout=5.0)
+            proc.join(timeout=max(deadline - time.monotonic(), 0.0))
             if proc.is_alive():
                 proc.terminate()
         self._procs, self._conns = [], []

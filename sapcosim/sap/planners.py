@@ -138,6 +138,7 @@ class CTPPlanner:
         """Search a decoupled team's trees in ``jobs`` processes (:mod:`sap.parallel`; None: in
         turn on the decision's generator, as without the option)."""
         self.close()
+        self.workers = None
         if check_jobs(jobs) is not None:
             assert jobs is not None
             self.workers = TreeWorkers(PlannerRecipe("ctp", self.graph, self.mcts.cfg), jobs,
@@ -289,12 +290,16 @@ class SAPPlanner:
         """Search a decoupled team's trees in ``jobs`` processes (:mod:`sap.parallel`; None: in
         turn on the decision's generator, as without the option)."""
         self.close()
+        self.workers = None
         if check_jobs(jobs) is not None:
             assert jobs is not None
-            recipe = PlannerRecipe("sap", self.graph, self.cfg, self.pruning, self.top_k,
-                                   self.iap_samples, self.iap_particles)
-            self.workers = TreeWorkers(recipe, jobs, self)
+            self.workers = TreeWorkers(self._recipe(), jobs, self)
             self.workers.start()
+
+    def _recipe(self) -> PlannerRecipe:
+        """How a worker builds this planner's replica, as it is set now."""
+        return PlannerRecipe("sap", self.graph, self.cfg, self.pruning, self.top_k,
+                             self.iap_samples, self.iap_particles)
 
     def close(self) -> None:
         """Stop the worker processes, if any (a later decision starts them again)."""
@@ -507,6 +512,11 @@ class SAPPlanner:
     def _decide_in_workers(self, state: TeamState, rng: np.random.Generator, t0: float,
                            workers: TreeWorkers) -> Decision:
         """:meth:`_decide_decoupled` with the trees in ``workers``, each on its own stream."""
+        if workers.recipe.settings() != self._recipe().settings():
+            # set after the planner got its jobs (e.g. iap_particles): replicas built afresh
+            self.use_jobs(workers.jobs)
+            assert self.workers is not None
+            workers = self.workers
         active = [i for i, d in enumerate(state.ugv_done) if not d]
         seeds = tree_seeds(rng, len(state.ugv_pos))
         if self._on_particles():

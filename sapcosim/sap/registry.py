@@ -123,7 +123,7 @@ def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
     team = (config or MCTSConfig()).team
     if (jobs is not None and isinstance(planner, (CTPPlanner, SAPPlanner)) and len(ugvs) > 1
             and team == "decoupled"):
-        planner.use_jobs(jobs)
+        planner.use_jobs(min(jobs, len(ugvs)))  # (one tree per UGV: more would idle)
     return planner
 
 
