@@ -213,3 +213,21 @@ def test_a_setting_changed_after_the_jobs_reaches_the_workers() -> None:
         finally:
             pl.close()
     assert routes[0] == routes[1]
+
+
+def test_starting_workers_leaves_the_programs_main_module_as_it_was() -> None:
+    """The workers are spawned with ``__main__``'s origin hidden (they do not import the program
+    again); it is put back at once."""
+    import sys
+
+    main = sys.modules["__main__"].__dict__
+    before = {k: main.get(k) for k in ("__spec__", "__file__")}
+    had = {k for k in ("__spec__", "__file__") if k in main}
+    scn = generate("bridges", 0, 2, 1)
+    pl = make_planner("ctp", build_graph(scn), scn.ugvs, MCTSConfig(rollouts=20), jobs=2)
+    try:
+        assert pl.workers is not None and len(pl.workers._procs) == 2  # type: ignore[attr-defined]
+    finally:
+        close_planner(pl)
+    assert {k: main.get(k) for k in ("__spec__", "__file__")} == before
+    assert {k for k in ("__spec__", "__file__") if k in main} == had

@@ -25,8 +25,10 @@ import contextlib
 import multiprocessing as mp
 import os
 import signal
+import sys
 import time
 import traceback
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from multiprocessing.connection import Connection
 from typing import Any, Protocol
@@ -167,6 +169,27 @@ class TreeRunner:
         return results, ap
 
 
+@contextlib.contextmanager
+def _main_module_hidden() -> Iterator[None]:
+    """While a worker is spawned, the program's ``__main__`` does not say where it comes from, so
+    the worker does not import it again (the worker's code is all in this package).  Importing
+    it again costs 2 s for ``cosim`` (its whole CLI) and 5 s for ``benchmarks/scale.py``, each
+    worker at once, before the first decision."""
+    main = sys.modules.get("__main__")
+    if main is None:
+        yield
+        return
+    saved: dict[str, Any] = {k: main.__dict__[k] for k in ("__spec__", "__file__")
+                             if k in main.__dict__}
+    main.__dict__["__spec__"] = None
+    main.__dict__.pop("__file__", None)
+    try:
+        yield
+    finally:
+        main.__dict__.pop("__spec__", None)
+        main.__dict__.update(saved)
+
+
 def _serve(conn: Connection, recipe: PlannerRecipe, parent: int) -> None:
     """A worker: build the replica, then answer requests until told to stop (or until the parent
     process ``parent`` dies: the worker never outlives it)."""
@@ -224,7 +247,8 @@ class TreeWorkers:
             parent, child = ctx.Pipe()
             proc = ctx.Process(target=_serve, args=(child, self.recipe, os.getpid()),
                                daemon=True)
-            proc.start()
+            with _main_module_hidden():
+                proc.start()
             child.close()
             self._procs.append(proc)
             self._conns.append(parent)
