@@ -231,3 +231,20 @@ def test_starting_workers_leaves_the_programs_main_module_as_it_was() -> None:
         close_planner(pl)
     assert {k: main.get(k) for k in ("__spec__", "__file__")} == before
     assert {k for k in ("__spec__", "__file__") if k in main} == had
+
+
+def test_a_sumo_mission_with_jobs_is_the_same_for_one_job_and_two(tmp_path: Path) -> None:
+    """In the co-simulation (libsumo in this process, the workers spawned beside it): 1 and 2
+    jobs drive the same mission, and the run folder records the jobs."""
+    from sapcosim.cosim.runner import MissionSpec, run_mission
+    from sapcosim.networks.sumo_net import bundled_net
+
+    runs = []
+    for jobs in (1, 2):
+        spec = MissionSpec(str(bundled_net("bridges")), "sap-dap", ugvs=2, uavs=1, seed=1,
+                           rollouts=40, jobs=jobs)
+        _, summary = run_mission(spec, tmp_path / f"run{jobs}")
+        assert summary["reached"], summary["error"]
+        assert json.loads((tmp_path / f"run{jobs}" / "config.json").read_text())["jobs"] == jobs
+        runs.append((summary["cost_per_ugv"], summary["decisions"]))
+    assert runs[0] == runs[1]
