@@ -248,3 +248,21 @@ def test_a_sumo_mission_with_jobs_is_the_same_for_one_job_and_two(tmp_path: Path
         assert json.loads((tmp_path / f"run{jobs}" / "config.json").read_text())["jobs"] == jobs
         runs.append((summary["cost_per_ugv"], summary["decisions"]))
     assert runs[0] == runs[1]
+
+
+def test_the_python_api_takes_jobs() -> None:
+    """``Problem.simulate(..., jobs=N)``: the same mission for 1 job and 2, workers stopped."""
+    import networkx as nx
+
+    from sapcosim import sap
+
+    G = nx.grid_2d_graph(4, 4)
+    for u, v in G.edges:
+        G.edges[u, v]["p"] = 0.3 if (u[0] + v[1]) % 2 else 0.0
+    for n in G.nodes:
+        G.nodes[n]["x"], G.nodes[n]["y"] = 100.0 * n[0], 100.0 * n[1]
+    problem = sap.Problem.from_networkx(G, ugvs=[((0, 0), (3, 3)), ((3, 0), (0, 3))],
+                                        uavs=[(0, 0)])
+    one = problem.simulate("sap-dap", seed=2, rollouts=40, jobs=1)
+    two = problem.simulate("sap-dap", seed=2, rollouts=40, jobs=2)
+    assert one.reached and (one.cost_per_ugv, one.decisions) == (two.cost_per_ugv, two.decisions)

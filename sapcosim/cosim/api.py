@@ -26,7 +26,7 @@ from sapcosim.sap.api import Problem, RoadKey
 from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.mcts import MCTSConfig
-from sapcosim.sap.registry import make_planner
+from sapcosim.sap.registry import close_planner, make_planner
 
 
 class SumoProblem(Problem):
@@ -41,24 +41,30 @@ class SumoProblem(Problem):
 
     def run_sumo(self, planner: str | Planner = "sap-liap", *, seed: int = 0,
                  rollouts: int = 1000, world: Mapping[RoadKey, bool] | None = None,
-                 config: CosimConfig | None = None, fcd: str | Path | None = None) -> MissionResult:
+                 config: CosimConfig | None = None, fcd: str | Path | None = None,
+                 jobs: int | None = None) -> MissionResult:
         """Co-simulate a mission of ``planner`` (a name, or an object with ``decide``) in SUMO.
 
         The hidden world is ``world`` (SUMO edge id -> blocked; others open) or trial 0 of
         ``seed`` (as ``cosim run --seed`` draws it); ``seed`` also seeds the planner and SUMO.
         ``config``: the co-simulation's settings (speeds, step length, background traffic);
-        ``fcd``: where to write SUMO's floating-car data (optional).
+        ``fcd``: where to write SUMO's floating-car data (optional); ``jobs``: a named planner
+        searches a team's per-UGV trees in that many processes (``cosim run --jobs``).
         """
         cfg = config or CosimConfig()
         w = self._world(world, seed)
         if isinstance(planner, str):
             mcts = MCTSConfig(rollouts=rollouts, speeds=cfg.speeds.planning())
-            pl = make_planner(planner, self.graph, self.team, mcts, world=w)
+            pl = make_planner(planner, self.graph, self.team, mcts, world=w, jobs=jobs)
         else:
             pl = self.planner(planner)
-        return Mission(self.ng, pl, w, self.team, self.uav_starts,
-                       np.random.default_rng([seed, 0, 1]), cfg, seed=seed,
-                       fcd_path=Path(fcd) if fcd is not None else None).run()
+        try:
+            return Mission(self.ng, pl, w, self.team, self.uav_starts,
+                           np.random.default_rng([seed, 0, 1]), cfg, seed=seed,
+                           fcd_path=Path(fcd) if fcd is not None else None).run()
+        finally:
+            if isinstance(planner, str):
+                close_planner(pl)
 
 
 def sumo_problem(net: str | Path, ugvs: int | Sequence[tuple[str, str]] = 1,

@@ -29,7 +29,7 @@ from sapcosim.sap.decision import Decision, Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
-from sapcosim.sap.registry import make_planner
+from sapcosim.sap.registry import close_planner, make_planner
 from sapcosim.sap.scenario import Scenario, scenario_from_dict
 from sapcosim.sap.simulator import run_trial
 from sapcosim.sap.status import BLOCKED, OPEN
@@ -331,18 +331,20 @@ class Problem:
 
     def planner(self, planner: str | Planner, *, rollouts: int = 1000,
                 world: NDArray[np.bool_] | None = None,
-                hold_cost: float | None = DEFAULT_HOLD_COST) -> Planner:
+                hold_cost: float | None = DEFAULT_HOLD_COST, jobs: int | None = None) -> Planner:
         """A planner by name (``"sap-liap"``, ``"ctp"``, ... as ``cosim`` takes them) with
         ``rollouts`` per decision (``hold_cost``: UGVs may hold for the next observation, each
-        second held charged that many metres, :attr:`sap.mcts.MCTSConfig.hold_cost`; None: never),
-        or
-        ``planner`` itself when it is an object with ``decide``."""
+        second held charged that many metres, :attr:`sap.mcts.MCTSConfig.hold_cost`; None: never;
+        ``jobs``: a team's per-UGV trees searched in that many processes, :mod:`sap.parallel`,
+        stopped by :func:`sap.registry.close_planner`), or ``planner`` itself when it is an
+        object with ``decide``."""
         if not isinstance(planner, str):
             if not callable(getattr(planner, "decide", None)):
                 raise InputError("a planner is a name or an object with a decide(state, rng) method")
             return planner
         return make_planner(planner, self.graph, self.team,
-                            MCTSConfig(rollouts=rollouts, hold_cost=hold_cost), world=world)
+                            MCTSConfig(rollouts=rollouts, hold_cost=hold_cost), world=world,
+                            jobs=jobs)
 
     def state(self, known: Mapping[RoadKey, bool] | None = None) -> TeamState:
         """The belief at the start, with the roads of ``known`` (road -> blocked) observed."""
@@ -380,16 +382,22 @@ class Problem:
 
     def simulate(self, planner: str | Planner = "sap-liap", *, seed: int = 0,
                  rollouts: int = 1000, world: Mapping[RoadKey, bool] | None = None,
-                 hold_cost: float | None = DEFAULT_HOLD_COST) -> MissionOutcome:
+                 hold_cost: float | None = DEFAULT_HOLD_COST,
+                 jobs: int | None = None) -> MissionOutcome:
         """A whole mission of ``planner`` in the graph simulator.
 
         The hidden world is ``world`` (road -> blocked; roads not named are open) or, without it,
         drawn from ``seed`` as ``cosim sim`` draws trial 0 (the same world for every planner);
-        ``hold_cost``: as for :meth:`planner`.
+        ``hold_cost`` and ``jobs``: as for :meth:`planner` (the workers stop with the mission).
         """
         w = self._world(world, seed)
-        pl = self.planner(planner, rollouts=rollouts, world=w, hold_cost=hold_cost)
-        res = run_trial(self.graph, pl, w, self.team, self.uav_starts, np.random.default_rng(seed))
+        pl = self.planner(planner, rollouts=rollouts, world=w, hold_cost=hold_cost, jobs=jobs)
+        try:
+            res = run_trial(self.graph, pl, w, self.team, self.uav_starts,
+                            np.random.default_rng(seed))
+        finally:
+            if isinstance(planner, str):
+                close_planner(pl)
         truth: dict[RoadKey, bool] = {}
         for k in range(self.graph.n_pbps):
             truth.setdefault(self.road(k), bool(w[k]))
