@@ -166,6 +166,8 @@ class TreeRunner:
             self.host.tree_context(vc, job.others)
             results[job.ugv] = self.host.team.plan_one(job.ugv, sub, rng)
             ap += self.host.tree_ap_time()
+        self._rngs.clear()  # (what this decision's first phase kept is spent)
+        self._subs.clear()
         return results, ap
 
 
