@@ -121,6 +121,50 @@ class PlannerRecipe:
                           iap_particles=self.iap_particles, load_gnn=False)
 
 
+class UsesJobs:
+    """What a tree-searching planner needs to search its decoupled trees in worker processes:
+    :meth:`use_jobs`, :meth:`close`, and the :class:`TreeHost` hooks, here those of a planner
+    whose trees read nothing of it (CTP's); :meth:`_recipe` says how a worker builds a replica."""
+
+    team: PerUgvTrees
+    #: a decoupled team's trees searched side by side (:meth:`use_jobs`); None: in turn
+    workers: TreeWorkers | None = None
+
+    def _recipe(self) -> PlannerRecipe:
+        raise NotImplementedError
+
+    def use_jobs(self, jobs: int | None) -> None:
+        """Search a decoupled team's trees in ``jobs`` processes (None: in turn on the
+        decision's generator, as without the option)."""
+        self.close()
+        self.workers = None
+        if check_jobs(jobs) is not None:
+            assert jobs is not None
+            self.workers = TreeWorkers(self._recipe(), jobs, self)
+            self.workers.start()
+
+    def close(self) -> None:
+        """Stop the worker processes, if any (a later decision starts them again)."""
+        if self.workers is not None:
+            self.workers.close()
+
+    def tree_decision(self) -> None:
+        """(:class:`TreeHost`) A new decision begins; nothing is kept for one."""
+
+    def tree_context(self, vc: NDArray[np.float64] | None,
+                     others: list[UgvPos | None]) -> None:
+        """(:class:`TreeHost`) The trees read nothing of the planner."""
+
+    def tree_ap_time(self) -> float:
+        """(:class:`TreeHost`) No drone candidates."""
+        return 0.0
+
+    def tree_value_change(self, state: TeamState, i: int, rng: np.random.Generator
+                          ) -> NDArray[np.float64]:
+        """(:class:`TreeHost`) No value change is estimated."""
+        raise NotImplementedError("this planner estimates no value change")
+
+
 @dataclass
 class TreeJob:
     """One UGV's search in one decision: its seed, and what its tree reads of the planner."""

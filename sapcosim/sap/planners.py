@@ -22,7 +22,7 @@ from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import ExactCTP
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig, TeamMCTS
-from sapcosim.sap.parallel import PlannerRecipe, TreeJob, TreeWorkers, check_jobs, tree_seeds
+from sapcosim.sap.parallel import PlannerRecipe, TreeJob, TreeWorkers, UsesJobs, tree_seeds
 from sapcosim.sap.paths import dijkstra, path_to, position_sources
 from sapcosim.sap.pruning import (
     IAP_WORTH_SHARE,
@@ -121,7 +121,7 @@ def _decoupled(cfg: MCTSConfig, state: TeamState) -> bool:
     return cfg.team == "decoupled" and len(state.ugv_pos) > 1
 
 
-class CTPPlanner:
+class CTPPlanner(UsesJobs):
     """The CTP baseline: POMCP over the UGVs' high-level actions, no drones (UAVs stay idle); a
     team of several UGVs is planned as :attr:`MCTSConfig.team` says."""
 
@@ -131,54 +131,23 @@ class CTPPlanner:
         self.graph = graph
         self.mcts = TeamMCTS(graph, config)
         self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths)
-        #: a decoupled team's trees searched side by side (:meth:`use_jobs`); None: in turn
-        self.workers: TreeWorkers | None = None
-
-    def use_jobs(self, jobs: int | None) -> None:
-        """Search a decoupled team's trees in ``jobs`` processes (:mod:`sap.parallel`; None: in
-        turn on the decision's generator, as without the option)."""
-        self.close()
         self.workers = None
-        if check_jobs(jobs) is not None:
-            assert jobs is not None
-            self.workers = TreeWorkers(PlannerRecipe("ctp", self.graph, self.mcts.cfg), jobs,
-                                       self)
-            self.workers.start()
 
-    def close(self) -> None:
-        """Stop the worker processes, if any (a later decision starts them again)."""
-        if self.workers is not None:
-            self.workers.close()
-
-    def tree_decision(self) -> None:
-        """(:class:`sap.parallel.TreeHost`: CTP keeps nothing for a decision.)"""
-
-    def tree_context(self, vc: NDArray[np.float64] | None,
-                     others: list[UgvPos | None]) -> None:
-        """(:class:`sap.parallel.TreeHost`: CTP's trees read nothing of the planner.)"""
-
-    def tree_ap_time(self) -> float:
-        """(:class:`sap.parallel.TreeHost`: no drone candidates.)"""
-        return 0.0
-
-    def tree_value_change(self, state: TeamState, i: int, rng: np.random.Generator
-                          ) -> NDArray[np.float64]:
-        """(:class:`sap.parallel.TreeHost`: CTP estimates no value change.)"""
-        raise NotImplementedError("CTP estimates no value change")
+    def _recipe(self) -> PlannerRecipe:
+        return PlannerRecipe("ctp", self.graph, self.mcts.cfg)
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
         """The UGVs' most visited action(s) after searching ``state`` (UAVs never enter a tree);
         every UAV gets ``None``."""
         t0 = time.perf_counter()
-        if _decoupled(self.mcts.cfg, state) and self.workers is not None:
-            seeds = tree_seeds(rng, len(state.ugv_pos))
-            results, _ = self.workers.plan(state, [TreeJob(i, seeds[i]) for i, d in
-                                                   enumerate(state.ugv_done) if not d], None)
-            plan = team_plan(len(state.ugv_pos), results)
-            dec = Decision(plan.ugv_routes, [None] * len(state.uav_xy),
-                           info={"value": plan.value, "tree_nodes": plan.tree_nodes})
-        elif _decoupled(self.mcts.cfg, state):
-            plan = self.team.plan(state, rng)
+        if _decoupled(self.mcts.cfg, state):
+            if self.workers is not None:
+                seeds = tree_seeds(rng, len(state.ugv_pos))
+                results, _ = self.workers.plan(state, [TreeJob(i, seeds[i]) for i, d in
+                                                       enumerate(state.ugv_done) if not d], None)
+                plan = team_plan(len(state.ugv_pos), results)
+            else:
+                plan = self.team.plan(state, rng)
             dec = Decision(plan.ugv_routes, [None] * len(state.uav_xy),
                            info={"value": plan.value, "tree_nodes": plan.tree_nodes})
         else:
@@ -220,7 +189,7 @@ class ExactPlanner:
         return Decision([route], [None] * len(state.uav_xy), time.perf_counter() - t0)
 
 
-class SAPPlanner:
+class SAPPlanner(UsesJobs):
     """Scout-Assisted Planning: POMCP over joint UGV + UAV actions with interruption.
 
     ``pruning``: ``"none"`` (SAP, every unknown PBP is a UAV candidate), ``"dap"`` (SAP-DAP),
@@ -283,28 +252,12 @@ class SAPPlanner:
         #: IAP / LIAP in one decision: a UAV place's flight distances and Eq. 11 before the
         #: known PBPs are zeroed (the value change is the decision's)
         self._flights: dict[tuple[float, ...], tuple[NDArray[np.float64], NDArray[np.float64]]] = {}
-        #: a decoupled team's trees searched side by side (:meth:`use_jobs`); None: in turn
-        self.workers: TreeWorkers | None = None
-
-    def use_jobs(self, jobs: int | None) -> None:
-        """Search a decoupled team's trees in ``jobs`` processes (:mod:`sap.parallel`; None: in
-        turn on the decision's generator, as without the option)."""
-        self.close()
         self.workers = None
-        if check_jobs(jobs) is not None:
-            assert jobs is not None
-            self.workers = TreeWorkers(self._recipe(), jobs, self)
-            self.workers.start()
 
     def _recipe(self) -> PlannerRecipe:
         """How a worker builds this planner's replica, as it is set now."""
         return PlannerRecipe("sap", self.graph, self.cfg, self.pruning, self.top_k,
                              self.iap_samples, self.iap_particles)
-
-    def close(self) -> None:
-        """Stop the worker processes, if any (a later decision starts them again)."""
-        if self.workers is not None:
-            self.workers.close()
 
     def tree_decision(self) -> None:
         """(:class:`sap.parallel.TreeHost`) A new decision: the drone-candidate caches, which its

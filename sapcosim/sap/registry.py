@@ -13,7 +13,7 @@ from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.mcts import MCTSConfig
-from sapcosim.sap.parallel import check_jobs
+from sapcosim.sap.parallel import UsesJobs, check_jobs
 from sapcosim.sap.planners import ClairvoyantPlanner, CTPPlanner, ExactPlanner, OptimisticPlanner, SAPPlanner
 from sapcosim.sap.pruning import iap_order_of, widening_of
 
@@ -121,7 +121,7 @@ def make_planner(name: str, graph: RoadGraph, ugvs: list[tuple[int, int]],
     check_jobs(jobs)
     planner = info.build(graph, ugvs, config, top_k, world)
     team = (config or MCTSConfig()).team
-    if (jobs is not None and isinstance(planner, (CTPPlanner, SAPPlanner)) and len(ugvs) > 1
+    if (jobs is not None and isinstance(planner, UsesJobs) and len(ugvs) > 1
             and team == "decoupled"):
         planner.use_jobs(min(jobs, len(ugvs)))  # (one tree per UGV: more would idle)
     return planner
