@@ -10,7 +10,11 @@ same seeds) and prints, over the seeds each cell has:
   sum(CTP - bound), :func:`cosim.shares.bound_shares`) against the floors, 85% with one UGV and
   80% with two or three;
 - SAP-LIAP within 2 points of SAP-IAP (or above it);
-- the order SAP-IAP > SAP-DAP > SAP of the shares;
+- the order SAP-IAP > SAP-DAP > SAP of the shares; with ``--order-evidence``, how sure each cell
+  is of each step: the paired difference of the two planners (metres per mission, seeds where
+  both reached, 95% paired bootstrap interval), the bootstrap's chance that the higher planner
+  drives less, how many cells each way are clear of zero, and the chance, cells independent,
+  that a rerun of the grid on new seeds of this size would show the step in every cell;
 - each scouting planner against CTP: its paired 95% CI of the reduction (Student's t,
   :func:`cosim.report.cell_table`) above 0 (better than CTP), or at least not below 0 (not worse);
 - with ``--with DIR:PLANNER[,PLANNER]`` (repeatable): those planners' rows taken from ``DIR``, a
@@ -33,6 +37,7 @@ import argparse
 from collections.abc import Iterable
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from sapcosim.cosim.report import cell_table, load
@@ -82,6 +87,48 @@ def share_checks(shares: pd.DataFrame) -> list[str]:
         fails = [f"{_label(*c)} ({wide.loc[c, hi]:.0f} vs {wide.loc[c, lo]:.0f})" for c in judged
                  if not wide.loc[c, hi] > wide.loc[c, lo]]
         out.append(_line(f"{hi} > {lo}", fails, len(judged)))
+    return out
+
+
+#: bootstrap resamples and seed of :func:`order_evidence`
+ORDER_RESAMPLES = 2000
+ORDER_SEED = 0
+
+
+def order_evidence(df: pd.DataFrame, hi: str, lo: str) -> list[str]:
+    """How sure each cell is that ``hi`` drives less than ``lo``: per cell, over the seeds where
+    both reached, the mean of ``cost_hi - cost_lo`` (m per mission) with its 95% paired
+    percentile bootstrap interval and the share of resamples in which it is below 0.  The lines
+    count the cells clear of zero each way and give the product of those shares over the cells:
+    the chance that the step shows in every cell of a new grid of as many seeds, cells taken as
+    independent (each cell's resampled mean standing for a new draw of its seeds)."""
+    ok = df[df["ok"]]
+    key = ["env", "ugvs", "uavs", "seed"]
+    a = ok[ok["planner"] == hi].set_index(key)["cost"]
+    b = ok[ok["planner"] == lo].set_index(key)["cost"]
+    diff = (a - b).dropna()
+    if diff.empty:
+        return [f"- {hi} against {lo}: no cell has both"]
+    rng = np.random.default_rng(ORDER_SEED)
+    rows = []
+    for cell, d in diff.groupby(level=["env", "ugvs", "uavs"], sort=True):
+        x = d.to_numpy(float)
+        boot = x[rng.integers(0, x.size, size=(ORDER_RESAMPLES, x.size))].mean(axis=1)
+        lo_ci, hi_ci = np.percentile(boot, [2.5, 97.5])
+        rows.append((_label(*cell), x.size, float(x.mean()), float(lo_ci), float(hi_ci),
+                     float((boot < 0.0).mean())))
+    ahead = [r for r in rows if r[2] < 0.0]
+    clear_ahead = [r[0] for r in rows if r[4] < 0.0]
+    clear_behind = [r[0] for r in rows if r[3] > 0.0]
+    every = float(np.prod([r[5] for r in rows]))
+    out = [f"- {hi} against {lo}, m per mission [95% paired bootstrap], chance {hi} drives less:"]
+    out += [f"  - {lab} ({n} seeds): {m:+.1f} [{low:+.1f}, {high:+.1f}], {100 * q:.0f}%"
+            for lab, n, m, low, high, q in rows]
+    out.append(f"  - {hi} ahead in {len(ahead)} of {len(rows)} cells; clear of zero ahead in "
+               f"{len(clear_ahead)}, behind in {len(clear_behind)}"
+               + (f" ({', '.join(clear_behind)})" if clear_behind else "")
+               + f"; expected cells ahead on new seeds {sum(r[5] for r in rows):.1f}, "
+               f"chance of all {len(rows)}: {100 * every:.2g}%")
     return out
 
 
@@ -168,6 +215,8 @@ def main() -> None:
                     help="take these planners' rows from another folder of the same grid")
     ap.add_argument("--shares", action="store_true",
                     help="print the share table (markdown, with bootstrap intervals) too")
+    ap.add_argument("--order-evidence", action="store_true",
+                    help="print, cell by cell, how sure the seeds are of each step of the order")
     args = ap.parse_args()
     df = load(args.batch_dir / "results.csv")
     df = df[df["mode"] == "graph"]
@@ -182,6 +231,10 @@ def main() -> None:
         print("\n" + shares_md(shares))
     print("\nShares of the bound's saving:")
     print("\n".join(share_checks(shares)))
+    if args.order_evidence:
+        print("\nThe order, cell by cell:")
+        for hi, lo in (("sap-iap", "sap-dap"), ("sap-dap", "sap"), ("sap-liap", "sap-dap")):
+            print("\n".join(order_evidence(df, hi, lo)))
     print("\nAgainst CTP (paired reductions):")
     print("\n".join(ctp_checks(cell_table(df))))
     if args.against is not None:

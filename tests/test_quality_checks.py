@@ -92,3 +92,21 @@ def test_with_refuses_other_worlds(tmp_path: Path) -> None:
         qc.with_rows(_frame(CELL), f"{moved}:sap-dap")
     with pytest.raises(SystemExit, match="expected DIR:PLANNER"):
         qc.with_rows(_frame(CELL), str(moved))
+
+
+def test_order_evidence_counts_the_cells_each_way() -> None:
+    """SAP-IAP 15 m shorter than SAP-DAP on every seed of one cell, 2 m longer on every seed of
+    another: each cell's bootstrap is all on one side, so the chance of the order in every cell
+    is 100% x 0%."""
+    qc = benchmark("quality_checks")
+    behind = dict(CELL) | {("sap-iap", 1): [71.0, 72.0, 73.0]}
+    df = pd.concat([_frame(CELL), _frame(behind, ugvs=2)], ignore_index=True)
+    lines = qc.order_evidence(df, "sap-iap", "sap-dap")
+    assert lines == [
+        "- sap-iap against sap-dap, m per mission [95% paired bootstrap], chance sap-iap drives "
+        "less:",
+        "  - bridges 1x1 (3 seeds): -15.0 [-15.0, -15.0], 100%",
+        "  - bridges 2x1 (3 seeds): +2.0 [+2.0, +2.0], 0%",
+        "  - sap-iap ahead in 1 of 2 cells; clear of zero ahead in 1, behind in 1 (bridges 2x1); "
+        "expected cells ahead on new seeds 1.0, chance of all 2: 0%"]
+    assert qc.order_evidence(df, "sap-iap", "exact") == ["- sap-iap against exact: no cell has both"]
