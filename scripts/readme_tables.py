@@ -1,19 +1,23 @@
-"""Rewrite the README's "The paper's Table 1" section from the committed reports.
+"""Rewrite the README's "Under the paper's model" subsection from the committed reports.
 
-    python scripts/readme_tables.py
+    python scripts/readme_tables.py [--check]
 
 Reads ``reports/paper_table1_sumo/reductions.md``, ``reports/paper_table1/reductions.md``,
-``reports/liap_vs_iap/reductions.md`` and ``reports/liap_vs_iap/compare.md`` (rebuild them first with
-``cosim report DIR``) and replaces the section, which ends where the next ``## `` heading starts.
+``reports/paper_table1/shares.md`` (its SAP-IAP and SAP-LIAP rows), ``reports/liap_vs_iap/reductions.md``
+and ``reports/liap_vs_iap/compare.md`` (rebuild them first with ``cosim report DIR``) and replaces the
+subsection, which ends where the next ``### `` heading starts.  ``--check`` writes nothing and exits
+1 where the README's subsection differs from what the reports give.
 """
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-HEADING = "## The paper's Table 1"
-NEXT = "## Model (see"
+HEADING = "### Under the paper's model: `reports/paper_table1/`"
+#: the shares table keeps the rows of these planners
+SHARE_PLANNERS = ("SAP-IAP", "SAP-LIAP")
 
 
 def _table(path: Path) -> str:
@@ -21,21 +25,35 @@ def _table(path: Path) -> str:
     return path.read_text().strip().split("\n", 2)[2].strip()
 
 
+def _shares(path: Path) -> str:
+    """The first table of a ``shares.md``, with the rows of :data:`SHARE_PLANNERS` only."""
+    lines = path.read_text().split("\n")
+    start = next(i for i, line in enumerate(lines) if line.startswith("| UGVs x UAVs"))
+    table: list[str] = []
+    for line in lines[start:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if len(table) < 2 or cells[1] in SHARE_PLANNERS:
+            table.append(line)
+    return "\n".join(table)
+
+
 def section() -> str:
     rep = ROOT / "reports"
     sumo = _table(rep / "paper_table1_sumo" / "reductions.md")
     graph = (rep / "paper_table1" / "reductions.md").read_text().strip()
+    shares = _shares(rep / "paper_table1" / "shares.md")
     bound = _table(rep / "liap_vs_iap" / "reductions.md")
     cmp_ = (rep / "liap_vs_iap" / "compare.md").read_text().strip().split("\n", 2)[2].strip()
+    cmp_ = cmp_.replace("### ", "#### ", 1)
     return f"""{HEADING}
 
-`cosim batch experiments/paper_table1.toml --out reports/paper_table1` (graph simulator) and
-`cosim batch experiments/paper_table1_sumo.toml --out reports/paper_table1_sumo` (SUMO, the 1-UGV
-rows) produce the tables below; the paper's Table 1 value is in brackets. `table.md` in each folder
-has the full layout (distances, AP and plan times, decisions). Seed `s` is one generated
-environment and its hidden world, the same for every planner; reductions are paired against CTP on
-the same seeds, in percent of CTP's mean, ± 95% CI. The `clairvoyant (bound)` rows are a UGV that
-knows every road's status: the most any scouting could save against our CTP on those worlds.
+The paper's Table 1 reproduced under its own model, for comparison with its figures (in
+parentheses): `reports/paper_table1/` (graph simulator) and `reports/paper_table1_sumo/` (SUMO),
+with the paper's joint tree over the team's actions, every rollout, UGVs that never hold, top-1
+drone targets and the paper-era SAP-LIAP weights. Both grids are kept reproducible
+(`experiments/paper_table1.toml`, `experiments/paper_table1_sumo.toml`).
 
 SUMO co-simulation, 20 seeds per cell (all missions reached):
 
@@ -44,6 +62,13 @@ SUMO co-simulation, 20 seeds per cell (all missions reached):
 Graph simulator (`reports/paper_table1/`, 50 seeds per cell, 4500 runs, all reached):
 
 {graph}
+
+The share of the clairvoyant bound's saving that each planner achieves on the same worlds
+(`reports/paper_table1/shares.md`, written by `cosim report`: 100 * sum(CTP - planner) /
+sum(CTP - bound) over the seeds, in square brackets a 95% paired bootstrap interval; issue 16's
+yardstick):
+
+{shares}
 
 Our CTP baseline is close to optimal (within 1.3% of the exact optimum on the small reference
 scenarios), so the room left for scouting is bounded by the clairvoyant rows. On the 50 seeds of
@@ -61,12 +86,23 @@ drives further):
 """
 
 
+def rewritten(text: str) -> str:
+    """``text`` (the README) with its subsection replaced by :func:`section`."""
+    start = text.index(HEADING)
+    end = text.index("\n### ", start + len(HEADING)) + 1
+    return text[:start] + section() + text[end:]
+
+
 def main() -> None:
     readme = ROOT / "README.md"
     text = readme.read_text()
-    end = text.index(NEXT)
-    start = text.index(HEADING) if HEADING in text else end
-    readme.write_text(text[:start] + section() + text[end:])
+    new = rewritten(text)
+    if "--check" in sys.argv[1:]:
+        if new != text:
+            print("README.md: the paper's Table 1 subsection differs from the reports")
+            sys.exit(1)
+        return
+    readme.write_text(new)
 
 
 if __name__ == "__main__":
