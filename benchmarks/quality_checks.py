@@ -101,7 +101,8 @@ def order_evidence(df: pd.DataFrame, hi: str, lo: str) -> list[str]:
     percentile bootstrap interval and the share of resamples in which it is below 0.  The lines
     count the cells clear of zero each way and give the product of those shares over the cells:
     the chance that the step shows in every cell of a new grid of as many seeds, cells taken as
-    independent (each cell's resampled mean standing for a new draw of its seeds)."""
+    independent (each cell's resampled mean standing for a new draw of its seeds).  The order is
+    strict: a cell whose two planners drive the same on every seed has a chance of 0."""
     ok = df[df["ok"]]
     key = ["env", "ugvs", "uavs", "seed"]
     a = ok[ok["planner"] == hi].set_index(key)["cost"]
