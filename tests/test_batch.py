@@ -286,7 +286,7 @@ def test_a_folder_of_co_simulation_rows_under_older_rules_is_refused(tmp_path: P
                         '[[environments]]\nfamily = "bridges"\n')
     cfg = load_config(cfg_file)
     settings = fingerprint(cfg)
-    assert settings["cosim_rules"] == COSIM_RULES == 3
+    assert settings["cosim_rules"] == COSIM_RULES == 4
     old = {k: v for k, v in settings.items() if k != "cosim_rules"}
     out = tmp_path / "out"
     out.mkdir()
@@ -301,7 +301,7 @@ def test_a_folder_of_co_simulation_rows_under_older_rules_is_refused(tmp_path: P
             w.writeheader()
             w.writerow(row)
         if refused:
-            with pytest.raises(ConfigError, match=r"cosim_rules \(1 -> 3"):
+            with pytest.raises(ConfigError, match=r"cosim_rules \(1 -> 4"):
                 check_settings(cfg, out)
         else:
             assert check_settings(cfg, out) == settings

@@ -759,3 +759,38 @@ def test_a_ugv_reversing_up_a_one_way_road_squeezes_past_a_teammate_behind_it(
         g.length(ng.vertex("k"), goal)
     assert 0.0 < res.cost_per_ugv[0] - ugv0 < 30.0
     assert 0.0 < res.cost_per_ugv[1] - ugv1 < 30.0
+
+
+def test_traffic_that_follows_a_reversing_ugv_onto_a_one_way_road_gives_up(
+        tmp_path: Path) -> None:
+    """The road of the squeeze test, one UGV and a car of the user's own traffic that drives s -> j
+    -> k -> g behind it.  The UGV drives to the PBP of j -> k (open) and is sent back by j - m -
+    g; it reverses up j -> k while the car drives onto j -> k behind it and stops there.  The car
+    waits behind the UGV, which waits for room behind it, and SUMO gives up only a lane's first
+    vehicle in a jam: neither moved again ('no UGV moved for 600 s', Bad Hersfeld CTP 2 x 0 with
+    133 background vehicles, soak seed 596946).  After ``background_stuck_s`` the car gives up,
+    as in any jam, and the UGV reverses to j and reaches its goal."""
+    pbp, edge = PBP_PARAM_XML, _edge_xml
+    edges = (edge("t", "s") + edge("s", "t") + edge("s", "j") + edge("j", "s") + edge("j", "k", pbp)
+             + edge("k", "g") + edge("g", "k") + edge("j", "m") + edge("m", "j") + edge("m", "g")
+             + edge("g", "m"))
+    net = _no_uturn_net(tmp_path, "follow.net.xml",
+                        {"t": (-50, 0), "s": (0, 0), "j": (100, 0), "k": (300, 0), "g": (400, 0),
+                         "m": (200, -150)}, edges)
+    routes = tmp_path / "car.rou.xml"
+    routes.write_text('<routes><vehicle id="car" depart="2"><route edges="ts sj jk kg"/>'
+                      "</vehicle></routes>")
+    ng = read_net(net, keep={"t", "s", "j", "k", "g", "m"})
+    g = ng.graph
+    k_jk = _pbp_between(ng, "j", "k")
+    s, j, m_, goal = (ng.vertex(v) for v in ("s", "j", "m", "g"))
+    script: list[list[list[int] | None]] = [[[s, j, g.pbp_node(k_jk)]], [[j, m_, goal]]]
+    cfg = CosimConfig(stall_s=60.0, background_stuck_s=20.0, route_files=(str(routes),))
+    res = Mission(ng, _ScriptedTeam(g, script), np.zeros(1, dtype=bool), [(s, goal)], [],
+                  np.random.default_rng(0), config=cfg).run()
+    assert res.reached and not res.error
+    assert res.collisions == 0 and res.background_removed == 1
+    got = [e.event for e in res.events]
+    assert got[:3] == ["depart", "observe", "turn_back"] and got[-1] == "goal"
+    back, end = res.events[2], res.events[-1]
+    assert end.time_s - back.time_s >= 20.0  # it waited for the car to give up

@@ -12,6 +12,9 @@ SUMO is the world; the planner sees only the team's belief.
   detected and ends the mission as failed.  A background vehicle stuck for ``background_stuck_s``
   gives up: SUMO removes it (its vType's ``timeToTeleport`` with ``--time-to-teleport.remove``),
   so background jams cannot hold a UGV for ever; they are counted as ``background_removed``.
+  SUMO gives up only a lane's first vehicle, so traffic that follows a UGV reversing up a one-way
+  road and stands behind it (each waiting for the other) gives up after ``background_stuck_s``
+  too, removed by the co-simulation and counted the same way.
 - Collisions (physical contact: ``--collision.mingap-factor 0``; SUMO's default also counts a gap
   below minGap) are checked (``--collision.action warn``, read every step with
   ``simulation.getCollisions``): one that involves a UGV ends the mission as failed; all are

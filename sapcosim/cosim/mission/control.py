@@ -14,7 +14,7 @@ import math
 from sapcosim.cosim.mission.placement import PLACE_GAP_M
 from sapcosim.cosim.mission.records import MissionError
 from sapcosim.cosim.mission.routing import POS_TOL
-from sapcosim.cosim.mission.scene import UGV_LENGTH, UGV_TYPE, midpoint_reachable
+from sapcosim.cosim.mission.scene import BARRIER_TYPE, UGV_LENGTH, UGV_TYPE, midpoint_reachable
 from sapcosim.cosim.mission.ugv import Hop, PendingMove, Reverse, TurnWait, Ugv
 from sapcosim.cosim.mission.vehicles import SPEED_MODE_DEFAULT, SumoUgvs
 from sapcosim.sap.status import BLOCKED, UNKNOWN, UgvPos
@@ -172,9 +172,8 @@ class UgvControl(SumoUgvs):
         step = min(self.cfg.speeds.ugv_mps * dt, u.s - home)
         li = r.lane_index(u.edge)
         if not self.place.spot_clear(u.vid, u.lane, u.s - step):
-            if not (rv.legs and self._teammate_behind(u)):
-                rv.blocked_s = 0.0
-            else:
+            others = self._others_standing_behind(u)
+            if rv.legs and self._teammate_behind(u):
                 rv.blocked_s += dt
                 if rv.blocked_s >= PASS_AFTER_S:
                     # a teammate that drove onto the one-way road behind it waits for it to go
@@ -185,6 +184,18 @@ class UgvControl(SumoUgvs):
                     u.hop = Hop(rv.legs, rv.end, u.s)
                     u.stop.edge, u.stop.pos_m = u.edge, u.s  # (retried every step until room)
                     self.hop(u)
+            elif others:
+                rv.blocked_s += dt
+                if rv.blocked_s >= self.cfg.background_stuck_s:
+                    # traffic that followed it onto the one-way road waits behind it for good
+                    # (SUMO gives up only a lane's first vehicle in a jam): it gives up as in
+                    # any jam, and leaves the road
+                    for w in others:
+                        self.traci.vehicle.remove(w)
+                    self.removed_behind += len(others)
+                    rv.blocked_s = 0.0
+            else:
+                rv.blocked_s = 0.0
             return False  # no room behind it yet
         rv.blocked_s = 0.0
         x, y = self.traci.simulation.convert2D(u.edge, u.s - step, li)
@@ -194,6 +205,13 @@ class UgvControl(SumoUgvs):
         V.moveToXY(u.vid, u.edge, li, x, y, angle=V.getAngle(u.vid), keepRoute=2)
         self.place.record_move(u.vid)
         return False
+
+    def _others_standing_behind(self, u: Ugv) -> list[str]:
+        """The vehicles other than UGVs and barriers that stand still behind ``u`` on its lane."""
+        vehicle = self.traci.vehicle
+        return [w for w in self.traci.lane.getLastStepVehicleIDs(u.lane)
+                if w != u.vid and vehicle.getTypeID(w) not in (UGV_TYPE, BARRIER_TYPE)
+                and vehicle.getLanePosition(w) < u.s and vehicle.getSpeed(w) < 0.1]
 
     def _teammate_behind(self, u: Ugv) -> bool:
         """Whether another UGV of the team stands still behind ``u`` on its lane."""

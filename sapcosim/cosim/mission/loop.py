@@ -271,7 +271,7 @@ class Mission:
             collisions=self.safety.collisions,
             ugv_collisions=self.safety.ugv_collisions,
             emergency_braking=self.safety.emergency_braking,
-            background_removed=self.background_removed,
+            background_removed=self.background_removed + self.control.removed_behind,
             cost_tracks=self.cost_tracks,
         )
 

@@ -29,8 +29,10 @@ TURN_DETOUR_MAX_M = 50.0
 #: folders (``cosim_rules`` in ``batch.json``) so that rows of other rules are never mixed: 1 until
 #: 2026-12-24 (any detour for a turn the junction does not offer), 2 since (:data:`TURN_DETOUR_MAX_M`),
 #: 3 since later that day (a UGV that waits to turn back straight onto a closed lane of a few metres
-#: over the short other side of its road sees it closed: it waited for good before, a gridlock)
-COSIM_RULES = 3
+#: over the short other side of its road sees it closed: it waited for good before, a gridlock),
+#: 4 since 2026-12-25 (traffic that stands behind a UGV reversing up a one-way road gives up after
+#: ``background_stuck_s``, as in any jam: each waited for the other for good before, a gridlock)
+COSIM_RULES = 4
 
 
 class Router:

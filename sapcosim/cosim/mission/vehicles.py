@@ -45,6 +45,9 @@ class SumoUgvs:
         self.crossed: set[str] = set()  # UGVs that crossed a lane in the last step
         self._departed: set[str] = set()
         self._reinserts = 0
+        #: background vehicles removed after waiting behind a reversing UGV for good
+        #: (:meth:`UgvControl.reverse_step`), counted in the result's ``background_removed``
+        self.removed_behind = 0
 
     # ------------------------------------------------------------------ position
 
