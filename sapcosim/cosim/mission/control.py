@@ -172,7 +172,6 @@ class UgvControl(SumoUgvs):
         step = min(self.cfg.speeds.ugv_mps * dt, u.s - home)
         li = r.lane_index(u.edge)
         if not self.place.spot_clear(u.vid, u.lane, u.s - step):
-            others = self._others_standing_behind(u)
             if rv.legs and self._teammate_behind(u):
                 rv.blocked_s += dt
                 if rv.blocked_s >= PASS_AFTER_S:
@@ -184,18 +183,14 @@ class UgvControl(SumoUgvs):
                     u.hop = Hop(rv.legs, rv.end, u.s)
                     u.stop.edge, u.stop.pos_m = u.edge, u.s  # (retried every step until room)
                     self.hop(u)
-            elif others:
-                rv.blocked_s += dt
-                if rv.blocked_s >= self.cfg.background_stuck_s:
-                    # traffic that followed it onto the one-way road waits behind it for good
-                    # (SUMO gives up only a lane's first vehicle in a jam): it gives up as in
-                    # any jam, and leaves the road
-                    for w in others:
-                        self.traci.vehicle.remove(w)
-                    self.removed_behind += len(others)
-                    rv.blocked_s = 0.0
             else:
                 rv.blocked_s = 0.0
+                # traffic that followed it onto the one-way road waits behind it for good, and
+                # SUMO gives up only a lane's first vehicle in a jam: a car that has stood there
+                # for background_stuck_s gives up as in any jam, and leaves the road
+                for w in self._cars_stuck_behind(u):
+                    self.traci.vehicle.remove(w)
+                    self.removed_behind += 1
             return False  # no room behind it yet
         rv.blocked_s = 0.0
         x, y = self.traci.simulation.convert2D(u.edge, u.s - step, li)
@@ -206,12 +201,23 @@ class UgvControl(SumoUgvs):
         self.place.record_move(u.vid)
         return False
 
-    def _others_standing_behind(self, u: Ugv) -> list[str]:
-        """The vehicles other than UGVs and barriers that stand still behind ``u`` on its lane."""
+    def _cars_stuck_behind(self, u: Ugv) -> list[str]:
+        """The cars (neither UGVs nor barriers) in the queue right behind ``u`` on its lane, nearest
+        first, that have stood still for ``background_stuck_s`` (SUMO's waiting time): the queue
+        ends at the first UGV, barrier, moving vehicle or car that has waited less."""
         vehicle = self.traci.vehicle
-        return [w for w in self.traci.lane.getLastStepVehicleIDs(u.lane)
-                if w != u.vid and vehicle.getTypeID(w) not in (UGV_TYPE, BARRIER_TYPE)
-                and vehicle.getLanePosition(w) < u.s and vehicle.getSpeed(w) < 0.1]
+        behind = sorted(((vehicle.getLanePosition(w), w)
+                         for w in self.traci.lane.getLastStepVehicleIDs(u.lane) if w != u.vid),
+                        reverse=True)
+        stuck: list[str] = []
+        for pos, w in behind:
+            if pos >= u.s:
+                continue  # (ahead of it)
+            if (vehicle.getTypeID(w) in (UGV_TYPE, BARRIER_TYPE)
+                    or vehicle.getWaitingTime(w) < self.cfg.background_stuck_s):
+                break
+            stuck.append(w)
+        return stuck
 
     def _teammate_behind(self, u: Ugv) -> bool:
         """Whether another UGV of the team stands still behind ``u`` on its lane."""

@@ -47,7 +47,7 @@ class MissionResult:
     collisions: int = 0  # every collision SUMO reported, background traffic included
     ugv_collisions: int = 0  # collisions with a UGV as collider or victim
     emergency_braking: int = 0  # UGV emergency-braking episodes
-    background_removed: int = 0  # background vehicles that gave up in a jam (removed by SUMO)
+    background_removed: int = 0  # vehicles that gave up in a jam (SUMO; behind a reversing UGV)
     # per UGV, its travel cost so far (m) at the steps where it changed: (time_s, cost_m)
     cost_tracks: list[list[tuple[float, float]]] = field(default_factory=list)
 
