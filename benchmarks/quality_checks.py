@@ -13,8 +13,9 @@ same seeds) and prints, over the seeds each cell has:
 - the order SAP-IAP > SAP-DAP > SAP of the shares; with ``--order-evidence``, how sure each cell
   is of each step: the paired difference of the two planners (metres per mission, seeds where
   both reached, 95% paired bootstrap interval), the bootstrap's chance that the higher planner
-  drives less, how many cells each way are clear of zero, and the chance, cells independent,
-  that a rerun of the grid on new seeds of this size would show the step in every cell;
+  drives less, how many cells each way are clear of zero, and the product of those chances over
+  the cells, a rough reading of how likely a rerun on as many new seeds is to show the step in
+  every cell;
 - each scouting planner against CTP: its paired 95% CI of the reduction (Student's t,
   :func:`cosim.report.cell_table`) above 0 (better than CTP), or at least not below 0 (not worse);
 - with ``--with DIR:PLANNER[,PLANNER]`` (repeatable): those planners' rows taken from ``DIR``, a
@@ -99,10 +100,12 @@ def order_evidence(df: pd.DataFrame, hi: str, lo: str) -> list[str]:
     """How sure each cell is that ``hi`` drives less than ``lo``: per cell, over the seeds where
     both reached, the mean of ``cost_hi - cost_lo`` (m per mission) with its 95% paired
     percentile bootstrap interval and the share of resamples in which it is below 0.  The lines
-    count the cells clear of zero each way and give the product of those shares over the cells:
-    the chance that the step shows in every cell of a new grid of as many seeds, cells taken as
-    independent (each cell's resampled mean standing for a new draw of its seeds).  The order is
-    strict: a cell whose two planners drive the same on every seed has a chance of 0."""
+    count the cells clear of zero each way and give the product of those shares over the cells,
+    a rough reading of the chance that the step shows in every cell of a new grid of as many
+    seeds: the bootstrap is centred on the observed differences (a rerun's would be on the true
+    ones, and spread wider), and the cells are taken as independent, though cells that differ
+    only in their UAVs share worlds.  The order is strict: a cell whose two planners drive the
+    same on every seed has a chance of 0."""
     ok = df[df["ok"]]
     key = ["env", "ugvs", "uavs", "seed"]
     a = ok[ok["planner"] == hi].set_index(key)["cost"]

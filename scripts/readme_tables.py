@@ -5,12 +5,13 @@
 Reads ``reports/paper_table1_sumo/reductions.md``, ``reports/paper_table1/reductions.md``,
 ``reports/paper_table1/shares.md`` (its SAP-IAP and SAP-LIAP rows), ``reports/liap_vs_iap/reductions.md``
 and ``reports/liap_vs_iap/compare.md`` (rebuild them first with ``cosim report DIR``) and replaces the
-subsection, which ends where the next ``### `` heading starts.  ``--check`` writes nothing and exits
+subsection, which ends where the next heading of level 1 to 3 starts.  ``--check`` writes nothing and exits
 1 where the README's subsection differs from what the reports give.
 """
 
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 
@@ -87,9 +88,13 @@ drives further):
 
 
 def rewritten(text: str) -> str:
-    """``text`` (the README) with its subsection replaced by :func:`section`."""
+    """``text`` (the README) with its subsection replaced by :func:`section`: up to the next
+    heading of level 1 to 3."""
     start = text.index(HEADING)
-    end = text.index("\n### ", start + len(HEADING)) + 1
+    nxt = re.search(r"\n#{1,3} ", text[start + len(HEADING):])
+    if nxt is None:
+        raise ValueError(f"README.md: nothing follows {HEADING!r}")
+    end = start + len(HEADING) + nxt.start() + 1
     return text[:start] + section() + text[end:]
 
 
