@@ -244,8 +244,8 @@ class _Choice:
 class _Transition:
     """A complete joint action from a belief node: its duration, cost and successors."""
 
-    __slots__ = ("children", "cost", "counts", "outcome_rows", "outcomes", "reveal", "uav_xy",
-                 "ugv_pos")
+    __slots__ = ("children", "cost", "counts", "outcome_rows", "outcomes", "reveal",
+                 "trap_cost", "trap_share", "uav_xy", "ugv_pos")
 
     def __init__(self, cost: float, ugv_pos: list[UgvPos], uav_xy: list[XY],
                  reveal: list[int]) -> None:
@@ -259,6 +259,12 @@ class _Transition:
         #: each outcome's particles in increasing order (the rows of its child node)
         self.outcome_rows: list[NDArray[np.intp]] = []
         self.counts: list[int] = []
+        #: the share of the node's particles in which the transition leaves some UGV trapped (no
+        #: road leads from its position to its goal in that world; only on graphs with one-way
+        #: roads, :meth:`TeamMCTS._split_traps`), and their mean hindsight cost-to-go (metres,
+        #: the penalty for each trapped UGV): weighed exactly at every backup, never sampled
+        self.trap_share = 0.0
+        self.trap_cost = 0.0
 
 
 def visit_shares(choice: _Choice | None) -> dict[int, float]:
@@ -461,11 +467,87 @@ class TeamMCTS:
         if self.cfg.hold_cost is not None:
             cost += self.cfg.hold_cost * sum(step.held)
         tr = _Transition(cost, step.ugv_pos, step.uav_xy, step.reveal)
-        if tr.reveal:
-            rows = node.rows
-            if rows.size:
-                self._split(tr, rows)
+        rows = node.rows
+        if tr.reveal and rows.size:
+            self._split(tr, rows)
+        if self.graph.directed and rows.size:
+            self._split_traps(node, tr)
         return tr
+
+    def _split_traps(self, node: _Node, tr: _Transition) -> None:
+        """Take out of ``tr``'s outcomes the particles in which it traps a UGV, and weigh them
+        exactly (``tr.trap_share``, ``tr.trap_cost``).
+
+        On a graph with one-way roads a transition may take a UGV where, in some worlds, no road
+        leads on to its goal (one-way streets into a part whose exits are blocked).  Followed as
+        samples, such worlds are rare outcomes: an outcome of share ``p`` is first followed at
+        about the ``1 / (2 p)``-th visit, so an action weighed on a few dozen rollouts counts a
+        rare trap either not at all or far above its share.  Their cost does not depend on what
+        the team does next (the UGV never arrives), so each backup adds their share times their
+        hindsight cost-to-go, and the rollouts follow the other worlds only.  The child nodes keep
+        only the untrapped particles; with none left the transition has no outcome to follow."""
+        st = node.state
+        pool = self.pool
+        g = self.graph
+        if tr.outcomes:
+            parts = [(obs, rows) for (obs, _), rows in zip(tr.outcomes, tr.outcome_rows,
+                                                           strict=True)]
+        else:
+            parts = [((), node.rows)]
+        kept: list[tuple[tuple[bool, ...], NDArray[np.intp]]] = []
+        trap_n = 0
+        trap_sum = 0.0
+        for obs, rows in parts:
+            status = st.status.copy()
+            for k, blk in zip(tr.reveal, obs, strict=True):
+                status[k] = BLOCKED if blk else OPEN
+            pos, done = settle_team(g, status, tr.ugv_pos, st.ugv_goal, st.ugv_done)
+            costs = [self._row_costs(i, p, rows) for i, (p, d) in enumerate(zip(pos, done,
+                                                                               strict=True))
+                     if not d]
+            if not costs:
+                kept.append((obs, rows))
+                continue
+            trapped = ~np.isfinite(costs[0])
+            for c in costs[1:]:
+                trapped |= ~np.isfinite(c)
+            if not trapped.any():
+                kept.append((obs, rows))
+                continue
+            total = np.zeros(int(trapped.sum()))
+            for c in costs:
+                ct = c[trapped]
+                total += np.where(np.isfinite(ct), ct, pool.penalty)
+            trap_n += total.size
+            trap_sum += float(total.sum())
+            free = rows[~trapped]
+            if free.size:
+                kept.append((obs, free))
+        if not trap_n:
+            return
+        size = node.rows.size
+        tr.trap_share = trap_n / size
+        tr.trap_cost = trap_sum / trap_n
+        free_n = size - trap_n
+        tr.outcomes = [(obs, rows.size / free_n) for obs, rows in kept]
+        tr.outcome_rows = [rows for _, rows in kept]
+        tr.counts = [0] * len(kept)
+
+    def _row_costs(self, i: int, pos: UgvPos, rows: NDArray[np.intp]) -> NDArray[np.float64]:
+        """``(R,)`` metres from UGV ``i``'s position ``pos`` to its goal in each particle of
+        ``rows`` (``inf`` where no road leads there), as :meth:`_leaf` reads them."""
+        dist = self.pool.dist[self.pool.goal_index[i]]
+        a, b, off = pos
+        if b < 0:
+            out: NDArray[np.float64] = dist[rows, a]
+            return out
+        g = self.graph
+        out = np.full(rows.size, math.inf)
+        if g.has_edge(b, a):
+            out = off + dist[rows, a]
+        if g.has_edge(a, b):
+            out = np.minimum(out, g.length(a, b) - off + dist[rows, b])
+        return out
 
     def _split(self, tr: _Transition, rows: NDArray[np.intp]) -> None:
         """Fill ``tr.outcomes``: the observation patterns of ``tr.reveal`` among the particles
@@ -627,6 +709,15 @@ class TeamMCTS:
                 break
             dec = child
         tr = child
+        share = tr.trap_share
+        if share >= 1.0:  # every particle traps a UGV: nothing left to follow
+            cost = tr.cost + tr.trap_cost
+            for d, i in trail:
+                d.visits += 1
+                d.n[i] += 1
+                d.q[i] += cost
+            node.visits += 1
+            return cost
         if tr.outcomes:
             # low-discrepancy chance node: follow the outcome furthest below its probability
             counts = tr.counts
@@ -648,7 +739,10 @@ class TeamMCTS:
             nxt = self._child(node, tr, obs, tr.outcome_rows[j] if tr.outcomes else node.rows)
             tr.children[obs] = nxt
             self.n_nodes += 1
-        cost = tr.cost + self._simulate(nxt, depth + 1)
+        after = self._simulate(nxt, depth + 1)
+        if share:  # the trapped particles, weighed exactly (:meth:`_split_traps`)
+            after = share * tr.trap_cost + (1.0 - share) * after
+        cost = tr.cost + after
         for d, i in trail:
             d.visits += 1
             d.n[i] += 1
