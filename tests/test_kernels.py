@@ -10,6 +10,7 @@ from sapcosim.sap.graph import build_graph
 from sapcosim.sap.kernels import (
     numpy_mean,
     position_cost_mean,
+    position_costs,
     prior_means,
     road_dijkstra,
     road_removal_distances,
@@ -130,6 +131,26 @@ def test_position_cost_mean_equals_numpy() -> None:
         assert position_cost_mean(dist, rows, x, y, off_x, off_y, 777.0) == want
     one_way = np.where(np.isfinite(dist[:, b]), 4.0 + dist[:, b], 777.0)[rows].mean()
     assert position_cost_mean(dist, rows, a, b, np.inf, 4.0, 777.0) == one_way
+
+
+def test_position_costs_are_the_distances_from_a_position_with_inf_kept() -> None:
+    """The search's trap test (:meth:`TeamMCTS._split_traps`) reads each particle's distance from
+    a position: the same values as :func:`distance_from_position`, ``inf`` where no road leads
+    on, row by row."""
+    rng = np.random.default_rng(6)
+    g = build_graph(generate("random", 4, 1, 1))
+    dist = rng.random((200, g.n)) * 900
+    dist[rng.random((200, g.n)) < 0.2] = np.inf
+    rows = np.flatnonzero(rng.random(200) < 0.6)
+    a, b = int(g.hsrc[1]), int(g.hdst[1])
+    length = g.length(a, b)
+    for pos in [(a, -1, 0.0), (a, b, 0.25 * length), (b, a, length)]:
+        want = distance_from_position(g, dist, pos)[rows]
+        x, y, d = pos
+        off_x, off_y = (d, g.length(x, y) - d) if y >= 0 else (np.inf, np.inf)
+        got = position_costs(dist, rows, x, y, off_x, off_y)
+        assert np.array_equal(got, want)  # inf where inf
+    assert np.isinf(position_costs(dist, rows, a, b, np.inf, np.inf)).all()
 
 
 def test_reachability_is_exactly_where_distances_are_finite() -> None:

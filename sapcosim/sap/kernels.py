@@ -699,6 +699,21 @@ def position_cost_mean(dist: NDArray[np.float64], rows: NDArray[np.intp], a: int
 
 
 @njit(cache=True, nogil=True)
+def position_costs(dist: NDArray[np.float64], rows: NDArray[np.intp], a: int, b: int,
+                   off_a: float, off_b: float) -> NDArray[np.float64]:
+    """``(R,)`` the distance (metres) from a UGV position to the goal in each particle of ``rows``
+    (``inf`` where no road leads there), read as :func:`position_cost_mean` reads it: at vertex
+    ``a`` if ``b < 0``, else on edge ``a``-``b``, ``off_a`` / ``off_b`` metres from its ends
+    (``inf``: not that way); ``dist``: ``(W, n)`` metres to the goal."""
+    n_r = rows.shape[0]
+    out = np.empty(n_r)
+    for r in range(n_r):
+        w = rows[r]
+        out[r] = dist[w, a] if b < 0 else min(off_a + dist[w, a], off_b + dist[w, b])
+    return out
+
+
+@njit(cache=True, nogil=True)
 def route_through_pbps(from_pos: NDArray[np.float64], to_goal: NDArray[np.float64],
                        us: NDArray[np.int64], vs: NDArray[np.int64], half: NDArray[np.float64],
                        two_way: NDArray[np.bool_]) -> NDArray[np.float64]:

@@ -30,7 +30,7 @@ from sapcosim.sap.actions import HOLD, UgvAction, ugv_macro_actions
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
 from sapcosim.sap.graph import RoadGraph
-from sapcosim.sap.kernels import position_cost_mean, prior_means, split_rows
+from sapcosim.sap.kernels import position_cost_mean, position_costs, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths
 from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
@@ -485,68 +485,60 @@ class TeamMCTS:
         rare trap either not at all or far above its share.  Their cost does not depend on what
         the team does next (the UGV never arrives), so each backup adds their share times their
         hindsight cost-to-go, and the rollouts follow the other worlds only.  The child nodes keep
-        only the untrapped particles; with none left the transition has no outcome to follow."""
+        only the untrapped particles; with none left the transition has no outcome to follow.
+
+        A world's cost-to-go from where the step leaves a UGV, before its observation settles it,
+        is the one from where it settles in that world (a blocked PBP ahead is infinitely far in
+        the worlds that block it), so one pass over the node's particles finds them all."""
         st = node.state
-        pool = self.pool
-        g = self.graph
-        if tr.outcomes:
-            parts = [(obs, rows) for (obs, _), rows in zip(tr.outcomes, tr.outcome_rows,
-                                                           strict=True)]
-        else:
-            parts = [((), node.rows)]
-        kept: list[tuple[tuple[bool, ...], NDArray[np.intp]]] = []
-        trap_n = 0
-        trap_sum = 0.0
-        for obs, rows in parts:
-            status = st.status.copy()
-            for k, blk in zip(tr.reveal, obs, strict=True):
-                status[k] = BLOCKED if blk else OPEN
-            pos, done = settle_team(g, status, tr.ugv_pos, st.ugv_goal, st.ugv_done)
-            costs = [self._row_costs(i, p, rows) for i, (p, d) in enumerate(zip(pos, done,
-                                                                               strict=True))
-                     if not d]
-            if not costs:
-                kept.append((obs, rows))
-                continue
-            trapped = ~np.isfinite(costs[0])
-            for c in costs[1:]:
-                trapped |= ~np.isfinite(c)
-            if not trapped.any():
-                kept.append((obs, rows))
-                continue
-            total = np.zeros(int(trapped.sum()))
-            for c in costs:
-                ct = c[trapped]
-                total += np.where(np.isfinite(ct), ct, pool.penalty)
-            trap_n += total.size
-            trap_sum += float(total.sum())
-            free = rows[~trapped]
-            if free.size:
-                kept.append((obs, free))
+        rows = node.rows
+        costs = [self._row_costs(i, pos, rows)
+                 for i, (pos, d) in enumerate(zip(tr.ugv_pos, st.ugv_done, strict=True)) if not d]
+        if not costs:
+            return
+        trapped = ~np.isfinite(costs[0])
+        for c in costs[1:]:
+            trapped |= ~np.isfinite(c)
+        trap_n = int(np.count_nonzero(trapped))
         if not trap_n:
             return
-        size = node.rows.size
-        tr.trap_share = trap_n / size
-        tr.trap_cost = trap_sum / trap_n
-        free_n = size - trap_n
-        tr.outcomes = [(obs, rows.size / free_n) for obs, rows in kept]
-        tr.outcome_rows = [rows for _, rows in kept]
+        penalty = self.pool.penalty
+        total = np.zeros(trap_n)
+        for c in costs:
+            ct = c[trapped]
+            total += np.where(np.isfinite(ct), ct, penalty)
+        tr.trap_share = trap_n / rows.size
+        tr.trap_cost = float(total.mean())
+        if trap_n == rows.size:
+            tr.outcomes, tr.outcome_rows, tr.counts = [], [], []
+            return
+        free = rows[~trapped]
+        if tr.outcomes:
+            lost = np.zeros(self.pool.size, dtype=bool)
+            lost[rows[trapped]] = True
+            kept = [(obs, part[~lost[part]]) for (obs, _), part in zip(tr.outcomes,
+                                                                       tr.outcome_rows,
+                                                                       strict=True)]
+            kept = [(obs, part) for obs, part in kept if part.size]
+        else:
+            kept = [((), free)]
+        tr.outcomes = [(obs, part.size / free.size) for obs, part in kept]
+        tr.outcome_rows = [part for _, part in kept]
         tr.counts = [0] * len(kept)
 
     def _row_costs(self, i: int, pos: UgvPos, rows: NDArray[np.intp]) -> NDArray[np.float64]:
         """``(R,)`` metres from UGV ``i``'s position ``pos`` to its goal in each particle of
         ``rows`` (``inf`` where no road leads there), as :meth:`_leaf` reads them."""
-        dist = self.pool.dist[self.pool.goal_index[i]]
-        a, b, off = pos
-        if b < 0:
-            out: NDArray[np.float64] = dist[rows, a]
-            return out
         g = self.graph
-        out = np.full(rows.size, math.inf)
-        if g.has_edge(b, a):
-            out = off + dist[rows, a]
-        if g.has_edge(a, b):
-            out = np.minimum(out, g.length(a, b) - off + dist[rows, b])
+        a, b, off = pos
+        off_a = off_b = math.inf
+        if b >= 0:
+            if g.has_edge(b, a):
+                off_a = off
+            if g.has_edge(a, b):
+                off_b = g.length(a, b) - off
+        out: NDArray[np.float64] = position_costs(self.pool.dist[self.pool.goal_index[i]], rows,
+                                                  a, b, off_a, off_b)
         return out
 
     def _split(self, tr: _Transition, rows: NDArray[np.intp]) -> None:
