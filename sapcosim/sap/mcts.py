@@ -5,7 +5,9 @@ the tree (UAVs first, as zero-cost choices, then UGVs), which keeps the policy s
 outer product while letting UCB share statistics between joint actions with the same prefix.  After
 the last robot, the transition runs to the first finisher (:func:`sap.transition.joint_step`); the
 PBPs it reveals branch the tree by their status among the node's particles, and a rollout follows
-each observation as often as its share of the particles (a low-discrepancy chance node).
+each observation as often as its share of the particles (a low-discrepancy chance node).  On a
+graph with one-way roads the particles in which a transition leaves a UGV with no road to its goal
+are not followed: every backup weighs them at their share (:meth:`TeamMCTS._split_traps`).
 
 Particles are the worlds of a :class:`sap.worlds.WorldPool` drawn from the root belief.  A belief
 node keeps the mask of particles consistent with its observations; its leaf value is the mean
