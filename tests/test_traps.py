@@ -101,3 +101,33 @@ def test_graphs_without_one_way_roads_are_searched_as_before() -> None:
     transitions = [c for c in choice.children if isinstance(c, _Transition)]
     assert transitions and all(t.trap_share == 0.0 for t in transitions)
     assert any(len(t.outcomes) == 2 for t in transitions)  # both worlds followed
+
+
+def test_a_ugv_passing_a_junction_when_a_teammate_arrives_is_not_trapped() -> None:
+    """s - x, one-way x -> y, uncertain y - g, and x - g: UGV 0 drives s -> x (its goal), UGV 1
+    s -> x -> y towards the PBP.  When UGV 0 arrives, UGV 1 is just at x, at the start of x -> y
+    (0 m along it); there it settles on x and may still take x - g, so the transition traps it in
+    no world.  Had it driven on into x -> y, the worlds that block y - g would trap it."""
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "x", "x": 100, "y": 0},
+             {"id": "y", "x": 200, "y": 0}, {"id": "g", "x": 200, "y": 100}]
+    edges = [{"u": "s", "v": "x", "length": 100.0},
+             {"u": "x", "v": "y", "oneway": True, "length": 100.0},
+             {"u": "y", "v": "g", "p": 0.3, "length": 100.0},
+             {"u": "x", "v": "g", "length": 300.0}]
+    g = build_graph(scenario_from_dict({"nodes": nodes, "edges": edges,
+                                        "ugvs": [{"start": "s", "goal": "x"},
+                                                 {"start": "s", "goal": "g"}], "uavs": []}))
+    mcts = TeamMCTS(g, MCTSConfig(rollouts=300, settle=False, team="joint"))
+    mcts.plan(initial_state(g, [(0, 1), (0, 3)], []), np.random.default_rng(0))
+    at_x: list[_Transition] = []
+    stack = [mcts.last_root.first_choice]
+    while stack:
+        choice = stack.pop()
+        for child in choice.children if choice is not None else []:
+            if isinstance(child, _Transition):
+                if child.ugv_pos[1] == (1, 2, 0.0):
+                    at_x.append(child)
+            elif child is not None:
+                stack.append(child)
+    assert at_x
+    assert all(tr.trap_share == 0.0 for tr in at_x)

@@ -35,8 +35,8 @@ from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.kernels import position_cost_mean, position_costs, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths
 from sapcosim.sap.speeds import Speeds
-from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
-from sapcosim.sap.transition import XY, Route, joint_step, settle_team
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node, pbp_has
+from sapcosim.sap.transition import EPS, XY, Route, joint_step, settle_team
 from sapcosim.sap.worlds import WorldPool
 
 #: A robot's choice in the tree: a UGV route, a UAV's PBP index, or no action.
@@ -489,12 +489,11 @@ class TeamMCTS:
         hindsight cost-to-go, and the rollouts follow the other worlds only.  The child nodes keep
         only the untrapped particles; with none left the transition has no outcome to follow.
 
-        A world's cost-to-go from where the step leaves a UGV, before its observation settles it,
-        is the one from where it settles in that world (a blocked PBP ahead is infinitely far in
-        the worlds that block it), so one pass over the node's particles finds them all."""
+        Each UGV's position is read as :func:`sap.transition.settle` leaves it in each world
+        (:meth:`_settled_anywhere`), so one pass over the node's particles finds them all."""
         st = node.state
         rows = node.rows
-        costs = [self._row_costs(i, pos, rows)
+        costs = [self._row_costs(i, self._settled_anywhere(pos), rows)
                  for i, (pos, d) in enumerate(zip(tr.ugv_pos, st.ugv_done, strict=True)) if not d]
         if not costs:
             return
@@ -527,6 +526,23 @@ class TeamMCTS:
         tr.outcomes = [(obs, part.size / free.size) for obs, part in kept]
         tr.outcome_rows = [part for _, part in kept]
         tr.counts = [0] * len(kept)
+
+    def _settled_anywhere(self, pos: UgvPos) -> UgvPos:
+        """``pos`` as :func:`sap.transition.settle` leaves it, read the same in every world: a UGV
+        on a vertex stands on it, except at a PBP ahead, where it stays on its road's end.  The
+        distance from there is infinite through the PBP in the worlds that block it, so in each
+        world it is the distance from where ``settle`` puts the UGV once the PBP is observed (in
+        the others, the distance from the PBP itself: the way back through the road is no
+        shorter)."""
+        a, b, off = pos
+        if b < 0:
+            return pos
+        if off <= EPS:
+            return at_node(a)
+        length = self.graph.length(a, b)
+        if off >= length - EPS:
+            return (a, b, length) if b >= self.graph.n_vertices else at_node(b)
+        return pos
 
     def _row_costs(self, i: int, pos: UgvPos, rows: NDArray[np.intp]) -> NDArray[np.float64]:
         """``(R,)`` metres from UGV ``i``'s position ``pos`` to its goal in each particle of
