@@ -131,3 +131,33 @@ def test_a_ugv_passing_a_junction_when_a_teammate_arrives_is_not_trapped() -> No
                 stack.append(child)
     assert at_x
     assert all(tr.trap_share == 0.0 for tr in at_x)
+
+
+def test_a_trapped_world_costs_the_penalty_plus_the_teammates_drive() -> None:
+    """Two UGVs from s to g (the one-way dead end of :func:`dead_end`, s - g 400 m): in a world in
+    which m - g is blocked, UGV 0 beyond s -> m is trapped and UGV 1 has only the s - g road left.
+    Where a transition traps UGV 0 while UGV 1 is on s - g, its trapped worlds cost the penalty
+    plus the rest of UGV 1's drive along s - g."""
+    nodes = [{"id": "s", "x": 0, "y": 0}, {"id": "m", "x": 100, "y": 0},
+             {"id": "g", "x": 200, "y": 0}]
+    edges = [{"u": "s", "v": "m", "oneway": True, "length": 100.0},
+             {"u": "m", "v": "g", "p": 0.2, "length": 100.0},
+             {"u": "s", "v": "g", "length": 400.0}]
+    g = build_graph(scenario_from_dict({"nodes": nodes, "edges": edges,
+                                        "ugvs": [{"start": "s", "goal": "g"}] * 2, "uavs": []}))
+    mcts = TeamMCTS(g, MCTSConfig(rollouts=300, settle=False, team="joint"))
+    mcts.plan(initial_state(g, [(0, 2), (0, 2)], []), np.random.default_rng(2))
+    checked = 0
+    stack = [mcts.last_root.first_choice]
+    while stack:
+        choice = stack.pop()
+        for child in choice.children if choice is not None else []:
+            if isinstance(child, _Transition):
+                a, b, off = child.ugv_pos[1]
+                if child.trap_share and {a, b} == {0, 2}:
+                    rest = 400.0 - off if a == 0 else off
+                    assert child.trap_cost == pytest.approx(mcts.pool.penalty + rest)
+                    checked += 1
+            elif child is not None:
+                stack.append(child)
+    assert checked

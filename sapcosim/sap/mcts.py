@@ -264,7 +264,7 @@ class _Transition:
         #: the share of the node's particles in which the transition leaves some UGV trapped (no
         #: road leads from its position to its goal in that world; only on graphs with one-way
         #: roads, :meth:`TeamMCTS._split_traps`), and their mean hindsight cost-to-go (metres,
-        #: the penalty for each trapped UGV): weighed exactly at every backup, never sampled
+        #: the penalty for each trapped UGV): weighed at that share at every backup, never sampled
         self.trap_share = 0.0
         self.trap_cost = 0.0
 
@@ -478,15 +478,16 @@ class TeamMCTS:
 
     def _split_traps(self, node: _Node, tr: _Transition) -> None:
         """Take out of ``tr``'s outcomes the particles in which it traps a UGV, and weigh them
-        exactly (``tr.trap_share``, ``tr.trap_cost``).
+        at their exact share (``tr.trap_share``, ``tr.trap_cost``).
 
         On a graph with one-way roads a transition may take a UGV where, in some worlds, no road
         leads on to its goal (one-way streets into a part whose exits are blocked).  Followed as
         samples, such worlds are rare outcomes: an outcome of share ``p`` is first followed at
         about the ``1 / (2 p)``-th visit, so an action weighed on a few dozen rollouts counts a
-        rare trap either not at all or far above its share.  Their cost does not depend on what
-        the team does next (the UGV never arrives), so each backup adds their share times their
-        hindsight cost-to-go, and the rollouts follow the other worlds only.  The child nodes keep
+        rare trap either not at all or far above its share.  In such a world the UGV never
+        arrives whatever the team does next, so each backup adds their exact share times their
+        hindsight cost-to-go (the leaf's estimate: the penalty for each trapped UGV, the shortest
+        routes for the others), and the rollouts follow the other worlds only.  The child nodes keep
         only the untrapped particles; with none left the transition has no outcome to follow.
 
         Each UGV's position is read as :func:`sap.transition.settle` leaves it in each world
