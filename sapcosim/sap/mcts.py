@@ -35,8 +35,8 @@ from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.kernels import position_cost_mean, position_costs, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths
 from sapcosim.sap.speeds import Speeds
-from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, at_node, pbp_has
-from sapcosim.sap.transition import EPS, XY, Route, joint_step, settle_team
+from sapcosim.sap.status import BLOCKED, OPEN, UNKNOWN, UgvPos, pbp_has
+from sapcosim.sap.transition import XY, Route, joint_step, settle, settle_team
 from sapcosim.sap.worlds import WorldPool
 
 #: A robot's choice in the tree: a UGV route, a UAV's PBP index, or no action.
@@ -329,6 +329,8 @@ class TeamMCTS:
                              f"{', '.join(TEAM_MODES)})")
         self.paths = paths or BatchedPaths(graph)
         self.drone_candidates = drone_candidates
+        #: a status with every PBP blocked (:meth:`_split_traps` settles positions with it)
+        self._every_pbp_blocked = np.full(graph.n_pbps, BLOCKED, dtype=np.int8)
         #: the caller reads the UAVs' visit shares, not only the most visited targets
         #: (:mod:`sap.decoupled`): a search then settles only where every UAV has one action
         self.uav_shares_used = False
@@ -490,11 +492,16 @@ class TeamMCTS:
         routes for the others), and the rollouts follow the other worlds only.  The child nodes keep
         only the untrapped particles; with none left the transition has no outcome to follow.
 
-        Each UGV's position is read as :func:`sap.transition.settle` leaves it in each world
-        (:meth:`_settled_anywhere`), so one pass over the node's particles finds them all."""
+        Each UGV's position is read as :func:`sap.transition.settle` leaves it where every PBP
+        is blocked: on a vertex it stands on it, at a PBP ahead it stays on its road's end.  The
+        distance from there is infinite through the PBP in the worlds that block it, and no
+        shorter than from the PBP itself in the others (the way back through the road is no
+        shorter), so it is each world's distance from where ``settle`` puts the UGV once the PBP
+        is observed, and one pass over the node's particles finds them all."""
         st = node.state
         rows = node.rows
-        costs = [self._row_costs(i, self._settled_anywhere(pos), rows)
+        settled = self._every_pbp_blocked
+        costs = [self._row_costs(i, settle(self.graph, pos, settled), rows)
                  for i, (pos, d) in enumerate(zip(tr.ugv_pos, st.ugv_done, strict=True)) if not d]
         if not costs:
             return
@@ -528,37 +535,27 @@ class TeamMCTS:
         tr.outcome_rows = [part for _, part in kept]
         tr.counts = [0] * len(kept)
 
-    def _settled_anywhere(self, pos: UgvPos) -> UgvPos:
-        """``pos`` as :func:`sap.transition.settle` leaves it, read the same in every world: a UGV
-        on a vertex stands on it, except at a PBP ahead, where it stays on its road's end.  The
-        distance from there is infinite through the PBP in the worlds that block it, so in each
-        world it is the distance from where ``settle`` puts the UGV once the PBP is observed (in
-        the others, the distance from the PBP itself: the way back through the road is no
-        shorter)."""
-        a, b, off = pos
-        if b < 0:
-            return pos
-        if off <= EPS:
-            return at_node(a)
-        length = self.graph.length(a, b)
-        if off >= length - EPS:
-            return (a, b, length) if b >= self.graph.n_vertices else at_node(b)
-        return pos
-
     def _row_costs(self, i: int, pos: UgvPos, rows: NDArray[np.intp]) -> NDArray[np.float64]:
         """``(R,)`` metres from UGV ``i``'s position ``pos`` to its goal in each particle of
         ``rows`` (``inf`` where no road leads there), as :meth:`_leaf` reads them."""
-        g = self.graph
+        a, b, off_a, off_b = self._ends(pos)
+        out: NDArray[np.float64] = position_costs(self.pool.dist[self.pool.goal_index[i]], rows,
+                                                  a, b, off_a, off_b)
+        return out
+
+    def _ends(self, pos: UgvPos) -> tuple[int, int, float, float]:
+        """``(a, b, off_a, off_b)``: a UGV position as the distance kernels read it, metres to
+        each end of its road that it may drive to (``inf``: not that way; both ``inf`` at a
+        vertex, ``b < 0``)."""
         a, b, off = pos
         off_a = off_b = math.inf
         if b >= 0:
+            g = self.graph
             if g.has_edge(b, a):
                 off_a = off
             if g.has_edge(a, b):
                 off_b = g.length(a, b) - off
-        out: NDArray[np.float64] = position_costs(self.pool.dist[self.pool.goal_index[i]], rows,
-                                                  a, b, off_a, off_b)
-        return out
+        return a, b, off_a, off_b
 
     def _split(self, tr: _Transition, rows: NDArray[np.intp]) -> None:
         """Fill ``tr.outcomes``: the observation patterns of ``tr.reveal`` among the particles
@@ -623,7 +620,6 @@ class TeamMCTS:
             st = node.state
             rows = node.rows
             pool = self.pool
-            g = self.graph
             terms = [0.0] * len(st.ugv_pos)
             for i, (pos, d) in enumerate(zip(st.ugv_pos, st.ugv_done, strict=True)):
                 if d:
@@ -631,13 +627,7 @@ class TeamMCTS:
                 if not rows.size:
                     terms[i] = pool.penalty
                     continue
-                a, b, off = pos
-                off_a = off_b = math.inf
-                if b >= 0:
-                    if g.has_edge(b, a):
-                        off_a = off
-                    if g.has_edge(a, b):
-                        off_b = g.length(a, b) - off
+                a, b, off_a, off_b = self._ends(pos)
                 terms[i] = position_cost_mean(pool.dist[pool.goal_index[i]], rows, a, b, off_a,
                                               off_b, float(pool.penalty))
             total = 0.0
@@ -723,37 +713,32 @@ class TeamMCTS:
         share = tr.trap_share
         if share >= 1.0:  # every particle traps a UGV: nothing left to follow
             cost = tr.cost + tr.trap_cost
-            for d, i in trail:
-                d.visits += 1
-                d.n[i] += 1
-                d.q[i] += cost
-            node.visits += 1
-            return cost
-        if tr.outcomes:
-            # low-discrepancy chance node: follow the outcome furthest below its probability
-            counts = tr.counts
-            outcomes = tr.outcomes
-            total = sum(counts) + 1
-            j = 0
-            lead = outcomes[0][1] * total - counts[0]
-            for o in range(1, len(outcomes)):
-                gap = outcomes[o][1] * total - counts[o]
-                if gap > lead:
-                    lead, j = gap, o
-            obs = outcomes[j][0]
-            counts[j] += 1
-        else:  # nothing observed (every node has particles, so a reveal has outcomes)
-            assert not tr.reveal
-            obs = ()
-        nxt = tr.children.get(obs)
-        if nxt is None:
-            nxt = self._child(node, tr, obs, tr.outcome_rows[j] if tr.outcomes else node.rows)
-            tr.children[obs] = nxt
-            self.n_nodes += 1
-        after = self._simulate(nxt, depth + 1)
-        if share:  # the trapped particles, weighed exactly (:meth:`_split_traps`)
-            after = share * tr.trap_cost + (1.0 - share) * after
-        cost = tr.cost + after
+        else:
+            if tr.outcomes:
+                # low-discrepancy chance node: follow the outcome furthest below its probability
+                counts = tr.counts
+                outcomes = tr.outcomes
+                total = sum(counts) + 1
+                j = 0
+                lead = outcomes[0][1] * total - counts[0]
+                for o in range(1, len(outcomes)):
+                    gap = outcomes[o][1] * total - counts[o]
+                    if gap > lead:
+                        lead, j = gap, o
+                obs = outcomes[j][0]
+                counts[j] += 1
+            else:  # nothing observed (every node has particles, so a reveal has outcomes)
+                assert not tr.reveal
+                obs = ()
+            nxt = tr.children.get(obs)
+            if nxt is None:
+                nxt = self._child(node, tr, obs, tr.outcome_rows[j] if tr.outcomes else node.rows)
+                tr.children[obs] = nxt
+                self.n_nodes += 1
+            after = self._simulate(nxt, depth + 1)
+            if share:  # the trapped particles, at their share (:meth:`_split_traps`)
+                after = share * tr.trap_cost + (1.0 - share) * after
+            cost = tr.cost + after
         for d, i in trail:
             d.visits += 1
             d.n[i] += 1
