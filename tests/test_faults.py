@@ -238,11 +238,11 @@ def test_report_on_wrong_columns_and_non_numbers(tmp_path: Path, capsys) -> None
     out = tmp_path / "b"
     out.mkdir()
     (out / "results.csv").write_text("a,b,c\n1,2,3\n")
-    assert main(["report", str(out)]) == 2
+    assert main(["report", str(out), "--force"]) == 2
     assert "columns missing" in capsys.readouterr().err
     cols = ",".join(COLUMNS)
     (out / "results.csv").write_text(cols + "\n" + "random,graph,ctp,1,0,30,0,family,lots,,,,,,,True,,1\n")
-    assert main(["report", str(out)]) == 2
+    assert main(["report", str(out), "--force"]) == 2
     err = capsys.readouterr().err
     assert "no rows" in err and "skipped 1" in err
 

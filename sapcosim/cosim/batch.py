@@ -41,6 +41,8 @@ import os
 import sys
 import time
 import tomllib
+import zlib
+from fnmatch import fnmatch
 from pathlib import Path
 from typing import Any
 
@@ -70,7 +72,7 @@ from sapcosim.networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_n
 from sapcosim.networks.sumo_tools import PBP_PARAM, sha256_file
 from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
-from sapcosim.sap.folders import FolderLock, claim, is_complete
+from sapcosim.sap.folders import FolderLock, claim, is_complete, mark_incomplete, read_marker, write_marker
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.gzipped import plain_bytes
 from sapcosim.sap.mcts import MCTSConfig
@@ -187,7 +189,11 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
                 envs[e.label] += f"; max_uncertain {e.max_uncertain}"
             if e.hazard is not None:
                 envs[e.label] += f"; hazard sha256 {sha256_file(Path(e.hazard))}"
-            text = plain_bytes(data)  # (a .net.xml.gz too)
+            try:
+                text = plain_bytes(data)  # (a .net.xml.gz too)
+            except (EOFError, OSError, zlib.error) as exc:  # (click reads EOFError as a ^D)
+                raise ConfigError(f"environment {e.label}: {e.value} is not a whole gzip file "
+                                  f"({exc})") from None
             if e.kind == "net" and PBP_PARAM.encode() not in text:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)
@@ -371,10 +377,48 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     _check_subset("--only-envs", only_envs, [e.label for e in cfg.environments], "environments")
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
+    fingerprint(cfg)  # (its inputs read before a folder is made: a broken file leaves none)
     claim(out, "batch", force=force, recognise=is_batch_folder)
     with FolderLock(out, f"cosim batch {cfg.name}"):
-        return _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
-                           only_planners, retry_errors, only_envs)
+        ran = _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
+                          only_planners, retry_errors, only_envs)
+        mark_batch(cfg, out)  # (`cosim batch` marks it again after its reports, listing them)
+        return ran
+
+
+#: the files and folders ``cosim batch`` (with its reports) writes in its folder (``fnmatch``
+#: patterns), the ones its marker lists
+BATCH_OUTPUTS = ("results.csv", "results.damaged.csv", "batch.json", "config.toml", "summary.csv",
+                 "table.md", "reductions.md", "compare.md", "shares.md", "index.html",
+                 "ATTRIBUTION.txt", "districts", "map_*.png", "reduction_*.png", "distance_*.png",
+                 "decision_time_*.png")
+
+
+def batch_outputs(out: Path) -> list[str]:
+    """The names of the entries of ``out`` that a batch writes (:data:`BATCH_OUTPUTS`)."""
+    return sorted(p.name for p in out.iterdir()
+                  if any(fnmatch(p.name, pattern) for pattern in BATCH_OUTPUTS))
+
+
+def grid_missing(cfg: BatchConfig, out: Path) -> int:
+    """How many runs of the whole grid of ``cfg`` have no row in ``out/results.csv``, or only a
+    fault's (a trapped UGV is an outcome and counts as done)."""
+    rows = parse_results(out / "results.csv").rows
+    done = {run_key(r) for r in rows if not is_fault(r.get("error") or "")}
+    return sum(run_key(t) not in done for t in expand(cfg, out))
+
+
+def mark_batch(cfg: BatchConfig, out: Path) -> bool:
+    """Write the folder's marker: ``complete`` (listing the batch's files) when every run of the
+    grid has its row, else ``incomplete``; returns whether it is complete.  Call it holding the
+    folder lock, after the reports (a folder whose grid is whole but whose reports were not built
+    is still complete: ``cosim report`` builds them from ``results.csv``)."""
+    whole = grid_missing(cfg, out) == 0
+    if whole:
+        write_marker(out, "batch", "complete", batch_outputs(out))
+    elif (read_marker(out) or {}).get("state") != "incomplete":
+        mark_incomplete(out, "batch")
+    return whole
 
 
 def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None, executor: str,
@@ -382,6 +426,7 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                 only_planners: list[str] | None, retry_errors: bool,
                 only_envs: list[str] | None) -> tuple[int, int]:
     results = out / "results.csv"
+    mark_incomplete(out, "batch")  # (a folder grown or rerun is incomplete until it is whole)
     prepare_out(cfg_path, cfg, out)
     parsed = parse_results(results)
     done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}

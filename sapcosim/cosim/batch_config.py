@@ -109,6 +109,11 @@ class BatchConfig:
     iap_order: int | None = None
 
 
+#: the largest seed: SUMO reads ``--seed`` as a 32-bit signed integer, and a batch's seed seeds
+#: its SUMO rows
+MAX_SEED = 2**31 - 1
+
+
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
     vals = value if isinstance(value, list) else [value]
     if not vals or any(isinstance(v, bool) or not isinstance(v, int) or v < minimum for v in vals):
@@ -127,6 +132,9 @@ def load_config(path: str | Path) -> BatchConfig:
         seeds = _int_list(seeds_raw, "seeds")
     else:
         seeds = list(range(first, first + _int_list(seeds_raw, "seeds", 1)[0]))
+    if max(seeds) > MAX_SEED:
+        raise ConfigError(f"config: seeds must be at most {MAX_SEED} (SUMO's --seed is a 32-bit "
+                          f"integer); {max(seeds)} is not")
     planners = raw["planners"]
     if not isinstance(planners, list) or not planners or any(x not in PLANNERS for x in planners):
         raise ConfigError(f"config: 'planners' must be a list of {', '.join(PLANNERS)}")

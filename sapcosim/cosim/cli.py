@@ -8,9 +8,11 @@ what it had not is removed (run folders are staged, batch rows are flushed as ru
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import json
 import logging
+import math
 import shlex
 import signal
 import sys
@@ -18,13 +20,14 @@ import threading
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import click
 import numpy as np
 from tqdm import tqdm
 
-from sapcosim.cosim.batch import run_batch
-from sapcosim.cosim.batch_config import load_config
+from sapcosim.cosim.batch import grid_missing, is_batch_folder, mark_batch, run_batch
+from sapcosim.cosim.batch_config import MAX_SEED, load_config
 from sapcosim.cosim.index_page import INDEX_PAGE
 from sapcosim.cosim.maps import hazard_maps
 from sapcosim.cosim.mission import CosimConfig
@@ -48,7 +51,7 @@ from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
-from sapcosim.sap.folders import check_claim, safe_name
+from sapcosim.sap.folders import FolderLock, check_claim, read_marker, safe_name
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
 from sapcosim.sap.pruning import IAP_ORDERS, IAP_WIDENING_ORDER
@@ -64,11 +67,40 @@ from sapcosim.sap.scenario import Scenario, load_scenario, save_scenario
 from sapcosim.sap.speeds import Speeds
 from sapcosim.sap.stats import mean_ci95
 
-SEED = click.IntRange(min=0)
+SEED = click.IntRange(min=0, max=MAX_SEED)
+#: ``--force`` of the commands that write one file (``generate``, ``sim``, ``net``)
+FORCE_FILE = click.option("--force", is_flag=True,
+                          help="Replace an --out file that exists (it is refused otherwise).")
+
+
+def _new_file(path: Path, force: bool, option: str = "--out") -> None:
+    """Refuse (InputError) to write ``path`` where something is there already, unless ``force``
+    (a folder always)."""
+    if path.is_dir():
+        raise InputError(f"{option} {path}: is a folder")
+    if path.exists() and not force:
+        raise InputError(f"{option} {path}: exists (choose a new file, or give --force to "
+                         f"replace it)")
+
+
+class FiniteFloat(click.FloatRange):
+    """A :class:`click.FloatRange` that refuses ``nan`` and ``inf`` (Python's float() takes both,
+    and neither is a speed, a cost or a widening)."""
+
+    name = "float range"
+
+    def convert(self, value: Any, param: click.Parameter | None,
+                ctx: click.Context | None) -> Any:
+        """The number, or click's usage error (exit 2) where it is out of range or not finite."""
+        number = super().convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{value!r} is not a finite number.", param, ctx)
+        return number
+
 # the search options of ``cosim run`` and ``cosim sim`` (:func:`search_options`)
 #: ``--uav-widening`` (its default: each planner's own)
 UAV_WIDENING = click.option(
-    "--uav-widening", type=click.FloatRange(min=0), default=None,
+    "--uav-widening", type=FiniteFloat(min=0), default=None,
     help="Progressive widening of SAP-DAP / SAP-IAP / SAP-LIAP's drone choices: a choice visited "
          "n times in the search offers its 1 + floor(W sqrt(n)) best PBPs; 0 keeps their --top-k "
          "(the paper's pruning).  [default: "
@@ -99,7 +131,7 @@ SETTLE = click.option(
          "could change it); --no-settle runs every rollout, as runs before 2026-12-15 "
          "did.")
 HOLD_COST = click.option(
-    "--hold-cost", type=click.FloatRange(min=0), default=DEFAULT_HOLD_COST,
+    "--hold-cost", type=FiniteFloat(min=0), default=DEFAULT_HOLD_COST,
     show_default=True,
     help="A UGV may hold where it is until the next observation, each second held "
          "charged this many metres in the search (at the planners' scale, UGV at 1 m/s: "
@@ -162,8 +194,10 @@ def cli() -> None:
 @click.option("--ugvs", type=click.IntRange(min=1), default=1, show_default=True)
 @click.option("--uavs", type=click.IntRange(min=0), default=1, show_default=True)
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Scenario JSON.")
-def generate_cmd(env: str, seed: int, ugvs: int, uavs: int, out: str) -> None:
+@FORCE_FILE
+def generate_cmd(env: str, seed: int, ugvs: int, uavs: int, out: str, force: bool) -> None:
     """Write one of the paper's environments as a scenario JSON file."""
+    _new_file(Path(out), force)
     scn = generate(env, seed, ugvs, uavs)
     save_scenario(scn, out)
     click.echo(f"{scn.name}: {len(scn.node_ids)} vertices, {len(scn.edges)} roads, "
@@ -203,23 +237,30 @@ def _scenario_from(scenario: str | None, env: str | None, env_seed: int, ugvs: i
 @click.option("--ugvs", type=click.IntRange(min=1), default=None,
               help="Use the first N UGVs of the scenario (or N UGVs with --env).")
 @click.option("--uavs", type=click.IntRange(min=0), default=None, help="Number of UAVs.")
-@click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
+@click.option("--uav-speed-ratio", type=FiniteFloat(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed as a multiple of the UGV speed.")
 @click.option("--top-k", type=click.IntRange(min=1), default=1, show_default=True,
               help="UAV candidates kept per UAV by SAP-DAP / SAP-IAP / SAP-LIAP where they do "
                    "not widen (--uav-widening 0).")
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
-@click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True,
+@click.option("--exploration", type=FiniteFloat(min=0), default=0.5, show_default=True,
               help="UCB constant as a fraction of the root cost-to-go.")
 @search_options
-@click.option("--out", type=click.Path(dir_okay=False), required=True, help="Results CSV.")
+@click.option("--out", type=click.Path(dir_okay=False), required=True,
+              help="Results CSV (its configuration goes beside it, in <name>.config.json).")
+@FORCE_FILE
 def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, trials: int,
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
             team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
             uav_widening: float | None, iap_widening_order: int | None, jobs: int | None,
-            out: str) -> None:
+            out: str, force: bool) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
+    out_path = Path(out)
+    for path in (out_path, out_path.with_suffix(".config.json")):
+        if scenario is not None and path.resolve() == Path(scenario).resolve():
+            raise InputError(f"--out {out}: would write over the --scenario file")
+        _new_file(path, force)
     hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
@@ -259,7 +300,9 @@ def _sim_trials(pl: Planner, scn: Scenario, graph: RoadGraph, cfg: MCTSConfig, p
         from sapcosim.sap.gnn.model import weights_record
 
         config["liap_weights"] = weights_record()
-    out_path.with_suffix(".config.json").write_text(json.dumps(config, indent=1) + "\n")
+    # "complete" turns true once every trial has its row (a killed run's file says it has not)
+    config_path = out_path.with_suffix(".config.json")
+    config_path.write_text(json.dumps({**config, "complete": False}, indent=1) + "\n")
     costs: list[float] = []
     plan_times: list[float] = []
     reached = 0
@@ -286,6 +329,7 @@ def _sim_trials(pl: Planner, scn: Scenario, graph: RoadGraph, cfg: MCTSConfig, p
             reached += row["reached"]
             m, _ = mean_ci95(costs)
             bar.set_postfix(mean_cost=f"{m:.1f}")
+    config_path.write_text(json.dumps({**config, "complete": True}, indent=1) + "\n")
     m, ci = mean_ci95(costs)
     med = float(np.median(plan_times)) if plan_times else 0.0
     ci_text = f"{ci:.1f}" if np.isfinite(ci) else "n/a"
@@ -297,7 +341,7 @@ def _sim_trials(pl: Planner, scn: Scenario, graph: RoadGraph, cfg: MCTSConfig, p
 @click.option("--seed", type=SEED, default=0, show_default=True)
 @click.option("--examples", type=click.IntRange(min=10), default=24000, show_default=True)
 @click.option("--epochs", type=click.IntRange(min=1), default=30, show_default=True)
-@click.option("--minutes", type=click.FloatRange(min=0.1), default=20.0, show_default=True,
+@click.option("--minutes", type=FiniteFloat(min=0.1), default=20.0, show_default=True,
               help="Wall-time cap of the training loop.")
 @click.option("--workers", type=click.IntRange(min=1), default=2, show_default=True)
 @click.option("--data-dir", type=click.Path(file_okay=False), default="runs/gnn-data",
@@ -305,7 +349,8 @@ def _sim_trials(pl: Planner, scn: Scenario, graph: RoadGraph, cfg: MCTSConfig, p
 @click.option("--out", type=click.Path(dir_okay=False), default=None,
               help="Weights file (default: the package's shipped weights).")
 @click.option("--force", is_flag=True,
-              help="Use a --data-dir that train-gnn did not create (only its own files are written).")
+              help="Use a --data-dir that train-gnn did not create (only its own files are "
+                   "written), and replace an --out file that exists.")
 @click.option("--osm-hazard-cities", is_flag=True,
               help="Add street networks of 100-600 junctions with the hazard of an OSM import "
                    "(as many as each street-network family).")
@@ -316,6 +361,8 @@ def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers
     from sapcosim.cosim.gnn_pipeline import train_gnn
     from sapcosim.sap.gnn.train import TrainConfig
 
+    if out is not None:
+        _new_file(Path(out), force)
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
                      TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force,
                      osm_hazard=osm_hazard_cities)
@@ -344,12 +391,16 @@ def exact_cmd(scenario: str) -> None:
 @click.option("--env-seed", type=SEED, default=0, show_default=True)
 @click.option("--ugvs", type=click.IntRange(min=1), default=None,
               help="UGVs whose starts and goals are kept as junction parameters.")
-@click.option("--speed", type=click.FloatRange(min=0, min_open=True), default=13.89,
+@click.option("--speed", type=FiniteFloat(min=0, min_open=True), default=13.89,
               show_default=True, help="Lane speed limit (m/s).")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Output .net.xml.")
+@FORCE_FILE
 def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | None, speed: float,
-            out: str) -> None:
+            out: str, force: bool) -> None:
     """Convert a scenario (or a generated environment) into a SUMO network with netconvert."""
+    if scenario is not None and Path(out).resolve() == Path(scenario).resolve():
+        raise InputError(f"--out {out}: would write over the --scenario file")
+    _new_file(Path(out), force)
     scn = _scenario_from(scenario, env, env_seed, ugvs, None)
     path = scenario_to_net(scn, out, speed=speed)
     click.echo(f"{scn.name}: {len(scn.node_ids)} junctions, {len(scn.edges)} roads, "
@@ -380,13 +431,13 @@ def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | No
               help="UAV candidates kept per UAV by SAP-DAP / SAP-IAP / SAP-LIAP where they do "
                    "not widen (--uav-widening 0).")
 @click.option("--max-depth", type=click.IntRange(min=1), default=25, show_default=True)
-@click.option("--exploration", type=click.FloatRange(min=0), default=0.5, show_default=True)
+@click.option("--exploration", type=FiniteFloat(min=0), default=0.5, show_default=True)
 @search_options
-@click.option("--uav-speed-ratio", type=click.FloatRange(min=0, min_open=True), default=3.0,
+@click.option("--uav-speed-ratio", type=FiniteFloat(min=0, min_open=True), default=3.0,
               show_default=True, help="UAV speed / UGV maximum speed.")
-@click.option("--ugv-speed", type=click.FloatRange(min=0, min_open=True), default=10.0,
+@click.option("--ugv-speed", type=FiniteFloat(min=0, min_open=True), default=10.0,
               show_default=True, help="UGV maximum speed (m/s).")
-@click.option("--step-length", type=click.FloatRange(min=0.01, max=5.0), default=0.25,
+@click.option("--step-length", type=FiniteFloat(min=0.01, max=5.0), default=0.25,
               show_default=True, help="SUMO step (s).")
 @click.option("--background-vehicles", type=click.IntRange(min=0), default=0, show_default=True,
               help="Seeded random background trips (they avoid the closed roads; at most one "
@@ -552,21 +603,35 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
                              retry_errors=not no_retry_errors, force=force,
                              only_envs=_names(only_envs))
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
-    if not no_report:
-        maps = hazard_maps(cfg, out_dir)  # (before the report: its index.html shows them)
-        summary = build_report(out_dir)
-        msg += f"; {len(summary)} cells in summary.csv, table.md"
-        if maps:
-            msg += f", {len(maps)} hazard map{'s' if len(maps) > 1 else ''}"
-        msg += f"; open {(out_dir / INDEX_PAGE).resolve()}"
+    with FolderLock(out_dir, f"cosim batch {cfg.name} (reports)"):
+        if not no_report:
+            maps = hazard_maps(cfg, out_dir)  # (before the report: its index.html shows them)
+            summary = build_report(out_dir)
+            msg += f"; {len(summary)} cells in summary.csv, table.md"
+            if maps:
+                msg += f", {len(maps)} hazard map{'s' if len(maps) > 1 else ''}"
+            msg += f"; open {(out_dir / INDEX_PAGE).resolve()}"
+        if not mark_batch(cfg, out_dir):
+            msg += f"; {grid_missing(cfg, out_dir)} runs of the grid still to run"
     click.echo(msg)
 
 
 @cli.command("report")
 @click.argument("batch_dir", type=click.Path(file_okay=False))
-def report_cmd(batch_dir: str) -> None:
+@click.option("--force", is_flag=True,
+              help="Write the reports into a folder that `cosim batch` did not make (only the "
+                   "report's own files are written).")
+def report_cmd(batch_dir: str, force: bool) -> None:
     """Rebuild summary.csv, table.md and the plots of a batch folder from its results.csv."""
-    summary = build_report(batch_dir)
+    folder = Path(batch_dir)
+    marker = read_marker(folder) if folder.is_dir() else None
+    if (folder.is_dir() and not force and not is_batch_folder(folder)
+            and (marker is None or marker.get("command") != "batch")):
+        raise InputError(f"{folder}: not a folder of `cosim batch` (no marker of it, and no "
+                         f"config.toml beside results.csv); give --force to write the reports "
+                         f"into it")
+    with FolderLock(folder, "cosim report") if folder.is_dir() else contextlib.nullcontext():
+        summary = build_report(batch_dir)
     click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots; "
                f"open {(Path(batch_dir) / INDEX_PAGE).resolve()}")
 
@@ -598,6 +663,9 @@ def main(argv: list[str] | None = None) -> int:
     except Terminated:
         click.echo("cosim: terminated (SIGTERM); completed results were kept", err=True)
         return 143
+    except click.exceptions.NoArgsIsHelpError as exc:  # `cosim` alone: its help, as click prints it
+        click.echo(exc.ctx.get_help() if exc.ctx is not None else exc.format_message(), err=True)
+        return 2
     except click.ClickException as exc:
         click.echo(f"cosim: error: {_one_line(exc.format_message())}", err=True)
         return 2

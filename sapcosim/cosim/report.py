@@ -112,8 +112,8 @@ def cell_table(df: pd.DataFrame) -> pd.DataFrame:
             "ap_time_mean_s": round(float(good["ap_time_mean_s"].mean()), 5),
             "decisions_mean": round(float(good["decisions"].mean()), 1),
             "reached_rate": round(len(good) / len(grp), 3), "errors": int((~grp["ok"]).sum()),
-            "trapped": int(grp["error"].fillna("").astype(str).str.contains(TRAPPED,
-                                                                           regex=False).sum()),
+            "trapped": int(grp["error"].astype(object).fillna("").astype(str)
+                           .str.contains(TRAPPED, regex=False).sum()),
         })
     out = pd.DataFrame(rows)
     out["order"] = out["planner"].map(lambda p: ORDER.index(p) if p in ORDER else 99)

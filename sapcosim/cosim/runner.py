@@ -214,7 +214,14 @@ def _rerun_command(spec: MissionSpec) -> str:
         parts += ["--sumo-args", shlex.join(c.sumo_args)]
     if c.gui:
         parts.append("--gui")
-    return shlex.join(parts)
+    command = shlex.join(parts)
+    if spec.planner == "sap-liap":
+        from sapcosim.sap.gnn.model import WEIGHTS, WEIGHTS_ENV, weights_file
+
+        weights = weights_file().resolve()
+        if weights != WEIGHTS.resolve():  # (weights the variable chose: the rerun chooses them too)
+            command = f"{WEIGHTS_ENV}={shlex.quote(str(weights))} {command}"
+    return command
 
 
 def is_run_folder(path: Path) -> bool:

@@ -63,7 +63,9 @@ def is_complete(folder: Path, command: str) -> bool:
     return m is not None and m.get("command") == command and m.get("state") == "complete"
 
 
-def _write_marker(folder: Path, command: str, state: str, files: list[str]) -> None:
+def write_marker(folder: Path, command: str, state: str, files: list[str]) -> None:
+    """Write ``folder``'s marker (atomically): ``command`` wrote it, ``state`` is ``complete`` or
+    ``incomplete``, ``files`` the names of what it wrote."""
     data = {"tool": "sap-cosim", "command": command, "state": state, "files": sorted(files),
             "updated": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
     tmp = folder / f"{MARKER}.{os.getpid()}.tmp"
@@ -74,7 +76,7 @@ def _write_marker(folder: Path, command: str, state: str, files: list[str]) -> N
 def mark_incomplete(folder: Path, command: str) -> None:
     """Say in the marker that ``command`` is (re)writing ``folder`` in place (its old files stay)."""
     old = read_marker(folder) or {}
-    _write_marker(folder, command, "incomplete", list(old.get("files", [])))
+    write_marker(folder, command, "incomplete", list(old.get("files", [])))
 
 
 def _visible(folder: Path) -> list[Path]:
@@ -98,8 +100,9 @@ def check_claim(folder: str | Path, command: str, force: bool = False,
         return False
     if not _visible(path) or force or (marker is None and recognise is not None and recognise(path)):
         return False
-    owner = f"by `cosim {marker['command']}`" if marker else "by cosim"
-    raise InputError(f"{option} {path}: the folder is not empty and was not written {owner} "
+    whose = (f"was written by `cosim {marker['command']}`, not `cosim {command}`" if marker
+             else "was not written by cosim")
+    raise InputError(f"{option} {path}: the folder is not empty and {whose} "
                      f"(choose a new folder, or give --force to write into it; "
                      f"only the files `cosim {command}` writes are then replaced)")
 
@@ -115,11 +118,11 @@ def claim(folder: str | Path, command: str, force: bool = False,
     path = Path(folder)
     if check_claim(path, command, force, recognise, option):
         path.mkdir(parents=True, exist_ok=True)
-        _write_marker(path, command, "incomplete", [])
+        write_marker(path, command, "incomplete", [])
         return path
     marker = read_marker(path)
     if marker is None or marker.get("command") != command:
-        _write_marker(path, command, "incomplete", [])
+        write_marker(path, command, "incomplete", [])
     return path
 
 
@@ -189,14 +192,14 @@ class Staged:
         old = read_marker(self.folder) or {}
         stale = [n for n in old.get("files", []) if n not in new] if old.get(
             "command") == self.command else []
-        _write_marker(self.folder, self.command, "incomplete", new)
+        write_marker(self.folder, self.command, "incomplete", new)
         for name in [self.completion, *stale]:
             target = self.folder / name
             if target.is_file() or target.is_symlink():
                 target.unlink()
         for name in sorted(new, key=lambda n: n == self.completion):
             os.replace(self.work / name, self.folder / name)
-        _write_marker(self.folder, self.command, "complete", new)
+        write_marker(self.folder, self.command, "complete", new)
         self.close()
         return new
 

@@ -158,10 +158,13 @@ def start_sumo(traci: Any, net: Path, cfg: CosimConfig, seed: int,
         try:
             with _stderr_to(log):
                 traci.start(cmd)
-        except Exception as exc:  # SUMO refused the network: say why, in SUMO's own words
+        except Exception as exc:  # SUMO refused to start: say why, in SUMO's own words
             log.seek(0)
-            raise NetworkError(f"SUMO cannot load {net.name}: "
-                               f"{_first_error(log.read()) or exc}") from None
+            given = [name for name, value in (("--sumo-args", cfg.sumo_args),
+                                              ("--routes", cfg.route_files)) if value]
+            what = (f"SUMO cannot start on {net.name} with {' and '.join(given)}" if given
+                    else f"SUMO cannot load {net.name}")  # (then the network is what it read)
+            raise NetworkError(f"{what}: {_first_error(log.read()) or exc}") from None
         finally:
             os.unlink(vtypes.name)
     vt = traci.vehicletype

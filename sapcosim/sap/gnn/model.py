@@ -46,10 +46,13 @@ lists, strings and numbers.  The weights file is ``{"config": dict, "state_dict"
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
 import pickle
+import sys
+import tempfile
 import zipfile
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
@@ -164,6 +167,23 @@ class GNNConfig:
         return 2 + _EXTRA.get(self.features, (0, 0))[1]
 
 
+def _drop_template_files() -> None:
+    """Remove the files torch-geometric writes its generated ``GATv2Conv`` methods to.
+
+    Each process writes two (``propagate``, ``edge_updater``) into the temporary folder the first
+    time it builds the layer, and never removes them: a batch of thousands of SAP-LIAP runs left
+    thousands.  The modules are loaded by then (they stay in ``sys.modules``) and nothing here
+    reads their source again, so the files can go at once."""
+    tmp = Path(tempfile.gettempdir()).resolve()
+    for name, module in list(sys.modules.items()):
+        if not name.startswith(f"{GATv2Conv.__module__}_{GATv2Conv.__name__}_"):
+            continue
+        file = Path(getattr(module, "__file__", None) or "")
+        if file.name.startswith(f"{name}_") and file.parent.resolve() == tmp:
+            with contextlib.suppress(OSError):
+                file.unlink()
+
+
 class ValueChangeGNN(nn.Module):
     """GATv2 edge regressor of the value change ``v_c`` (in units of the mean road length)."""
 
@@ -180,6 +200,7 @@ class ValueChangeGNN(nn.Module):
         self.convs = nn.ModuleList(
             GATv2Conv(d, d // heads, heads=heads, edge_dim=d, add_self_loops=False)
             for _ in range(self.cfg.layers))
+        _drop_template_files()
         self.norms = nn.ModuleList(nn.LayerNorm(d) for _ in range(self.cfg.layers))
         self.decoder = nn.Sequential(nn.Linear(3 * d, d), nn.ReLU(), nn.Linear(d, d // 2),
                                      nn.ReLU(), nn.Linear(d // 2, 2 if self.cfg.gate else 1))

@@ -1,0 +1,203 @@
+"""What the commands that write files leave behind: a file that exists is never replaced without
+--force, a batch folder says when its grid is whole, `cosim report` writes only into a batch's
+folder, and numbers that are not finite or inputs cut short are refused before anything is written."""
+
+from __future__ import annotations
+
+import gzip
+import json
+from pathlib import Path
+
+import pytest
+
+from sapcosim.cosim.cli import main
+from sapcosim.sap.folders import read_marker
+from tests.test_faults import BRIDGES, tiny_config
+
+
+def _one_line(capsys: pytest.CaptureFixture[str]) -> str:
+    err = capsys.readouterr().err
+    lines = [ln for ln in err.splitlines() if ln.strip()]
+    assert len(lines) == 1 and lines[0].startswith("cosim: error: "), err
+    return lines[0]
+
+
+@pytest.mark.parametrize("option, value", [
+    ("--exploration", "nan"), ("--hold-cost", "inf"), ("--uav-widening", "inf"),
+    ("--uav-widening", "nan"), ("--uav-speed-ratio", "inf"),
+])
+def test_numbers_that_are_not_finite_are_refused_before_anything_is_written(
+        tmp_path: Path, capsys, option: str, value: str) -> None:
+    out = tmp_path / "r.csv"
+    assert main(["sim", "--env", "bridges", "--planner", "sap-dap", "--trials", "1",
+                 "--rollouts", "5", option, value, "--out", str(out)]) == 2
+    line = _one_line(capsys)
+    assert option in line and value in line
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_sim_never_replaces_a_file_without_force_and_never_its_scenario(tmp_path: Path,
+                                                                        capsys) -> None:
+    scn = tmp_path / "s.json"
+    assert main(["generate", "random", "--seed", "1", "--out", str(scn)]) == 0
+    before = scn.read_text()
+    capsys.readouterr()
+    assert main(["generate", "random", "--seed", "2", "--out", str(scn)]) == 2
+    assert "exists" in _one_line(capsys) and scn.read_text() == before
+    out = tmp_path / "r.csv"
+    args = ["sim", "--scenario", str(scn), "--trials", "2", "--rollouts", "5"]
+    assert main([*args, "--out", str(out)]) == 0
+    config = json.loads(out.with_suffix(".config.json").read_text())
+    assert config["complete"] is True and config["trials"] == 2
+    rows = out.read_text()
+    assert len(rows.splitlines()) == 3
+    capsys.readouterr()
+    assert main([*args, "--trials", "1", "--out", str(out)]) == 2
+    assert "--force" in _one_line(capsys) and out.read_text() == rows
+    assert main([*args, "--trials", "1", "--out", str(out), "--force"]) == 0
+    assert len(out.read_text().splitlines()) == 2
+    capsys.readouterr()
+    # never the scenario itself, even with --force
+    assert main([*args, "--out", str(scn), "--force"]) == 2
+    assert "--scenario" in _one_line(capsys) and scn.read_text() == before
+    assert main(["net", "--scenario", str(scn), "--out", str(scn)]) == 2
+    assert "--scenario" in _one_line(capsys)
+    taken = tmp_path / "city.net.xml"
+    taken.write_text("mine")
+    assert main(["net", "--env", "random", "--out", str(taken)]) == 2
+    assert "exists" in _one_line(capsys) and taken.read_text() == "mine"
+
+
+def test_a_batch_folder_says_complete_only_once_its_grid_is_whole(tmp_path: Path,
+                                                                    capsys) -> None:
+    cfg = tiny_config(tmp_path, seeds=2, rollouts=10)
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--seeds", "1"]) == 0
+    assert "1 runs of the grid still to run" in capsys.readouterr().out
+    marker = read_marker(out)
+    assert marker is not None and marker["state"] == "incomplete"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    marker = read_marker(out)
+    assert marker is not None and marker["state"] == "complete"
+    assert {"results.csv", "batch.json", "config.toml", "summary.csv", "table.md",
+            "index.html"} <= set(marker["files"])
+    assert set(marker["files"]) <= {p.name for p in out.iterdir()}
+    (out / "README.md").write_text("notes of mine")  # (a file the batch did not write)
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    marker = read_marker(out)
+    assert marker is not None and marker["state"] == "complete"
+    assert "README.md" not in marker["files"]
+
+
+def test_report_writes_only_into_a_batch_folder_unless_forced(tmp_path: Path, capsys) -> None:
+    cfg = tiny_config(tmp_path, seeds=1, rollouts=10)
+    batch = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(batch), "--workers", "1", "--no-report"]) == 0
+    assert main(["report", str(batch)]) == 0
+    assert (batch / "summary.csv").is_file()
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "results.csv").write_bytes((batch / "results.csv").read_bytes())
+    (mine / "summary.csv").write_text("mine")
+    capsys.readouterr()
+    assert main(["report", str(mine)]) == 2
+    assert "--force" in _one_line(capsys)
+    assert sorted(p.name for p in mine.iterdir()) == ["results.csv", "summary.csv"]
+    assert (mine / "summary.csv").read_text() == "mine"
+    assert main(["report", str(mine), "--force"]) == 0
+    assert (mine / "summary.csv").read_text() != "mine"
+
+
+def test_a_batch_on_a_gzip_file_cut_short_names_it_and_makes_no_folder(tmp_path: Path,
+                                                                         capsys) -> None:
+    whole = gzip.compress(BRIDGES.read_bytes())
+    cut = tmp_path / "cut.net.xml.gz"
+    cut.write_bytes(whole[: len(whole) // 2])
+    cfg = tmp_path / "c.toml"
+    cfg.write_text('name = "c"\nseeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\n'
+                   'rollouts = 10\nmodes = ["graph"]\n[[environments]]\n'
+                   f'net = "{cut.name}"\n')
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out)]) == 2
+    line = _one_line(capsys)
+    assert "cut.net.xml.gz" in line and "gzip" in line
+    assert not out.exists()
+
+
+def test_the_rerun_command_names_the_weights_a_variable_chose(monkeypatch) -> None:
+    from sapcosim.cosim.runner import MissionSpec, _rerun_command
+    from sapcosim.sap.gnn.model import PAPER_WEIGHTS, WEIGHTS_ENV
+
+    spec = MissionSpec("city.net.xml", "sap-liap")
+    monkeypatch.delenv(WEIGHTS_ENV, raising=False)
+    assert _rerun_command(spec).startswith("cosim run ")
+    monkeypatch.setenv(WEIGHTS_ENV, str(PAPER_WEIGHTS))
+    assert _rerun_command(spec).startswith(f"{WEIGHTS_ENV}={PAPER_WEIGHTS.resolve()} cosim run ")
+    assert _rerun_command(MissionSpec("city.net.xml", "sap-dap")).startswith("cosim run ")
+
+
+def test_a_seed_sumo_cannot_take_is_refused_up_front(tmp_path: Path, capsys) -> None:
+    too_big = str(2**31)
+    for args in (["run", "--env", "bridges", "--seed", too_big, "--out", str(tmp_path / "r")],
+                 ["sim", "--env", "random", "--seed", too_big, "--out", str(tmp_path / "s.csv")],
+                 ["generate", "random", "--seed", too_big, "--out", str(tmp_path / "g.json")]):
+        assert main(args) == 2
+        assert "--seed" in _one_line(capsys)
+    cfg = tiny_config(tmp_path, seeds=1)
+    cfg.write_text(cfg.read_text().replace("seeds = 1", f"seeds = [0, {too_big}]"))
+    assert main(["batch", str(cfg), "--out", str(tmp_path / "b")]) == 2
+    assert "seeds" in _one_line(capsys)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["tiny.toml"]
+
+
+def test_cosim_alone_prints_its_help_as_click_lays_it_out(capsys) -> None:
+    assert main([]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("Usage: cosim") and "\nCommands:\n" in err and "cosim: error" not in err
+
+
+def test_sumo_refusing_an_option_blames_the_option_not_the_network(tmp_path: Path,
+                                                                      capsys) -> None:
+    out = tmp_path / "r"
+    assert main(["run", "--env", "bridges", "--planner", "ctp", "--sumo-args", "--no-such-opt",
+                 "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    line = err.strip().splitlines()[-1]
+    assert "Traceback" not in err and line.startswith("cosim: error: ")
+    assert "SUMO cannot start on bridges.net.xml with --sumo-args" in line
+    assert "no-such-opt" in line
+
+
+def test_building_the_gnn_leaves_no_file_in_the_temporary_folder(tmp_path: Path) -> None:
+    import os
+    import subprocess
+    import sys
+
+    tmp = tmp_path / "tmp"
+    tmp.mkdir()
+    code = ("import torch\n"
+            "from sapcosim.sap.gnn.model import ValueChangeGNN\n"
+            "m = ValueChangeGNN()\n"
+            "x = torch.zeros(3, m.cfg.node_dim)\n"
+            "e = torch.tensor([[0, 1], [1, 2]])\n"
+            "print(m(x, e, torch.zeros(2, m.cfg.edge_dim)).shape[0])\n")
+    env = {**os.environ, "TMPDIR": str(tmp)}
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "2"
+    # (torch may make a cache folder of its own there; the generated modules are gone)
+    assert [p.name for p in tmp.rglob("*.py")] == []
+
+
+def test_a_folder_of_another_command_is_refused_naming_that_command(tmp_path: Path,
+                                                                     capsys) -> None:
+    from sapcosim.sap.folders import write_marker
+
+    run = tmp_path / "r1"
+    run.mkdir()
+    (run / "summary.json").write_text("{}")
+    write_marker(run, "run", "complete", ["summary.json"])
+    assert main(["batch", str(tiny_config(tmp_path, seeds=1)), "--out", str(run)]) == 2
+    assert "was written by `cosim run`, not `cosim batch`" in _one_line(capsys)
+    assert sorted(p.name for p in run.iterdir()) == [".cosim-folder.json", "summary.json"]
