@@ -158,3 +158,15 @@ def test_gui_options_of_ones_own_replace_the_defaults() -> None:
     with pytest.raises(InputError, match="set by the co-simulation"):
         sumo_command(net, CosimConfig(sumo_args=("--collision.action", "remove")), 0, None,
                      "t.add.xml")
+
+
+def test_a_saved_configuration_never_carries_force(tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    cfg = tmp_path / "run.toml"
+    rc, _, _ = run(capsys, "run", "--planner", "ctp", "--force", "--save-configuration", str(cfg))
+    assert rc == 0 and 'planner = "ctp"' in cfg.read_text()
+    assert "force" not in cfg.read_text()
+    old = tmp_path / "old.toml"  # (saved before: it still reads)
+    old.write_text('planner = "ctp"\nforce = false\n')
+    rc, _, _ = run(capsys, "run", "-c", str(old), "--save-configuration", str(tmp_path / "n.toml"))
+    assert rc == 0

@@ -24,6 +24,9 @@ from sapcosim.sap.errors import InputError
 
 #: options that are about the configuration itself, never written to or read from one
 META = {"configuration", "save_configuration"}
+#: options a saved configuration leaves out though a file may set them: ``--force`` is a choice
+#: for one folder, not a setting to carry to the next run (files saved before still read)
+NOT_SAVED = {"force"}
 
 
 def _params(command: click.Command) -> dict[str, click.Parameter]:
@@ -88,7 +91,7 @@ def _toml_value(value: Any) -> str:
 def configuration_text(values: Mapping[str, Any], suffix: str) -> str:
     """The options ``values`` (name -> value; None: not set) as a configuration file's text."""
     kept = [(k.replace("_", "-"), v) for k, v in values.items()
-            if k not in META and v is not None and v != () and v != []]
+            if k not in META | NOT_SAVED and v is not None and v != () and v != []]
     if suffix.lower() == ".xml":
         root = ET.Element("configuration")
         for key, value in kept:
