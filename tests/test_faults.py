@@ -416,7 +416,7 @@ def test_a_network_sumo_rejects_is_one_line(tmp_path: Path, capsys) -> None:
     ["run", "--seed", "-1", "--out", "x"],
     ["train-gnn", "--seed", "-1"],
     ["generate", "random", "--out", "/sys/nope/x.json"],
-    ["generate", "random", "--out", "/dev/full"],
+    ["generate", "random", "--out", "/dev/full", "--force"],
     ["run", "--out", "/dev/full"],
     ["sim", "--env", "random", "--trials", "1", "--rollouts", "5", "--out", "/proc/x/r.csv"],
 ])

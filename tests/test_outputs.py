@@ -201,3 +201,84 @@ def test_a_folder_of_another_command_is_refused_naming_that_command(tmp_path: Pa
     assert main(["batch", str(tiny_config(tmp_path, seeds=1)), "--out", str(run)]) == 2
     assert "was written by `cosim run`, not `cosim batch`" in _one_line(capsys)
     assert sorted(p.name for p in run.iterdir()) == [".cosim-folder.json", "summary.json"]
+
+
+def test_a_refused_rerun_leaves_a_complete_folder_as_it_was(tmp_path: Path, capsys) -> None:
+    cfg = tiny_config(tmp_path, seeds=1, rollouts=10)
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    marker = (out / ".cosim-folder.json").read_text()
+    assert json.loads(marker)["state"] == "complete"
+    assert "summary.csv" not in json.loads(marker)["files"]
+    (tmp_path / "other").mkdir()
+    other = tiny_config(tmp_path / "other", seeds=1, rollouts=10, ratio=2.0)
+    capsys.readouterr()
+    assert main(["batch", str(other), "--out", str(out), "--workers", "1"]) == 2
+    assert "uav_speed_ratio" in _one_line(capsys)
+    assert (out / ".cosim-folder.json").read_text() == marker
+    # the reports built later are listed
+    assert main(["report", str(out)]) == 0
+    files = json.loads((out / ".cosim-folder.json").read_text())["files"]
+    assert {"summary.csv", "table.md", "index.html"} <= set(files)
+
+
+def test_report_waits_for_no_one_while_a_batch_holds_the_folder(tmp_path: Path, capsys) -> None:
+    from sapcosim.sap.folders import FolderLock
+
+    cfg = tiny_config(tmp_path, seeds=1, rollouts=10)
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    with FolderLock(out, "cosim batch (this test)"):
+        assert main(["report", str(out)]) == 2
+        assert "in use" in _one_line(capsys)
+    assert not (out / "summary.csv").exists()
+
+
+def test_a_sim_cut_short_says_it_is_not_complete(tmp_path: Path, capsys, monkeypatch) -> None:
+    import sapcosim.cosim.cli as cli
+
+    calls = []
+    real = cli.execute
+
+    def second_fails(*args, **kwargs):  # (a trial that fails as a killed run would end)
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(cli, "execute", second_fails)
+    out = tmp_path / "r.csv"
+    assert main(["sim", "--env", "random", "--trials", "3", "--rollouts", "5",
+                 "--out", str(out)]) == 130
+    assert json.loads(out.with_suffix(".config.json").read_text())["complete"] is False
+    assert len(out.read_text().splitlines()) == 2  # (the header and the finished trial)
+
+
+def test_train_gnn_never_replaces_weights_or_their_json_without_force(tmp_path: Path,
+                                                                      capsys) -> None:
+    pt = tmp_path / "w.pt"
+    pt.write_text("mine")
+    args = ["train-gnn", "--examples", "10", "--epochs", "1", "--data-dir", str(tmp_path / "d")]
+    assert main([*args, "--out", str(pt)]) == 2
+    assert "exists" in _one_line(capsys)
+    meta = tmp_path / "v.json"
+    meta.write_text("mine")
+    assert main([*args, "--out", str(tmp_path / "v.pt")]) == 2
+    assert "v.json" in _one_line(capsys)
+    assert main([*args, "--out", str(tmp_path / "x.json")]) == 2
+    assert ".json" in _one_line(capsys)
+    assert pt.read_text() == meta.read_text() == "mine"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["v.json", "w.pt"]
+
+
+@pytest.mark.parametrize("args", [
+    ["run", "--env", "bridges", "--ugv-speed", "inf"],
+    ["run", "--env", "bridges", "--step-length", "nan"],
+    ["net", "--env", "random", "--speed", "nan"],
+])
+def test_run_and_net_refuse_numbers_that_are_not_finite(tmp_path: Path, capsys,
+                                                         args: list[str]) -> None:
+    out = tmp_path / "out"
+    assert main([*args, "--out", str(out)]) == 2
+    assert args[-2] in _one_line(capsys)
+    assert list(tmp_path.iterdir()) == []

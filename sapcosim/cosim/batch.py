@@ -329,12 +329,15 @@ def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
     return new
 
 
-def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path) -> None:
+def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
+                settings: dict[str, Any] | None = None) -> None:
     """Record the config in ``out`` and import the OSM districts it names (once).
 
-    Call it while holding the folder lock, after :func:`check_settings`.
+    Call it while holding the folder lock; ``settings``: what :func:`check_settings` returned
+    for ``cfg`` and ``out`` (checked here where None).
     """
-    settings = check_settings(cfg, out)
+    if settings is None:
+        settings = check_settings(cfg, out)
     old: dict[str, Any] = {}
     if (out / "batch.json").exists():
         old = json.loads((out / "batch.json").read_text()).get("settings", {})
@@ -390,8 +393,8 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
 #: patterns), the ones its marker lists
 BATCH_OUTPUTS = ("results.csv", "results.damaged.csv", "batch.json", "config.toml", "summary.csv",
                  "table.md", "reductions.md", "compare.md", "shares.md", "index.html",
-                 "ATTRIBUTION.txt", "districts", "map_*.png", "reduction_*.png", "distance_*.png",
-                 "decision_time_*.png")
+                 "ATTRIBUTION.txt", "districts", "nets", "runs", "map_*.png", "reduction_*.png",
+                 "distance_*.png", "decision_time_*.png")
 
 
 def batch_outputs(out: Path) -> list[str]:
@@ -426,8 +429,9 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                 only_planners: list[str] | None, retry_errors: bool,
                 only_envs: list[str] | None) -> tuple[int, int]:
     results = out / "results.csv"
+    settings = check_settings(cfg, out)  # (a refused rerun leaves the folder as it was)
     mark_incomplete(out, "batch")  # (a folder grown or rerun is incomplete until it is whole)
-    prepare_out(cfg_path, cfg, out)
+    prepare_out(cfg_path, cfg, out, settings)
     parsed = parse_results(results)
     done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)

@@ -26,7 +26,13 @@ import click
 import numpy as np
 from tqdm import tqdm
 
-from sapcosim.cosim.batch import grid_missing, is_batch_folder, mark_batch, run_batch
+from sapcosim.cosim.batch import (
+    batch_outputs,
+    grid_missing,
+    is_batch_folder,
+    mark_batch,
+    run_batch,
+)
 from sapcosim.cosim.batch_config import MAX_SEED, load_config
 from sapcosim.cosim.index_page import INDEX_PAGE
 from sapcosim.cosim.maps import hazard_maps
@@ -51,7 +57,7 @@ from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
-from sapcosim.sap.folders import FolderLock, check_claim, read_marker, safe_name
+from sapcosim.sap.folders import FolderLock, check_claim, read_marker, safe_name, write_marker
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, TEAM_MODES, MCTSConfig
 from sapcosim.sap.pruning import IAP_ORDERS, IAP_WIDENING_ORDER
@@ -361,8 +367,13 @@ def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers
     from sapcosim.cosim.gnn_pipeline import train_gnn
     from sapcosim.sap.gnn.train import TrainConfig
 
-    if out is not None:
-        _new_file(Path(out), force)
+    if out is not None:  # (the weights and their .json beside them; the default replaces the
+        # shipped ones, as documented)
+        if Path(out).suffix == ".json":
+            raise InputError(f"--out {out}: the weights' metadata goes to the .json beside them; "
+                             f"name the weights file (e.g. .pt)")
+        for path in (Path(out), Path(out).with_suffix(".json")):
+            _new_file(path, force)
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
                      TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force,
                      osm_hazard=osm_hazard_cities)
@@ -632,6 +643,9 @@ def report_cmd(batch_dir: str, force: bool) -> None:
                          f"into it")
     with FolderLock(folder, "cosim report") if folder.is_dir() else contextlib.nullcontext():
         summary = build_report(batch_dir)
+        if marker is not None and marker.get("command") == "batch" and \
+                marker.get("state") == "complete":  # (its list takes in the reports)
+            write_marker(folder, "batch", "complete", batch_outputs(folder))
     click.echo(f"{len(summary)} cells -> {Path(batch_dir) / 'summary.csv'}, table.md, plots; "
                f"open {(Path(batch_dir) / INDEX_PAGE).resolve()}")
 
@@ -643,6 +657,11 @@ def _one_line(text: str) -> str:
 def _os_error(exc: OSError) -> str:
     where = f"{exc.filename}: " if exc.filename else ""
     return f"{where}{exc.strerror or exc}"
+
+
+#: what click raises for `cosim` alone (its own class from click 8.2 on; a plain usage error before)
+NO_ARGS_IS_HELP: type[click.UsageError] | tuple[()] = getattr(click.exceptions,
+                                                              "NoArgsIsHelpError", ())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -663,7 +682,7 @@ def main(argv: list[str] | None = None) -> int:
     except Terminated:
         click.echo("cosim: terminated (SIGTERM); completed results were kept", err=True)
         return 143
-    except click.exceptions.NoArgsIsHelpError as exc:  # `cosim` alone: its help, as click prints it
+    except NO_ARGS_IS_HELP as exc:  # `cosim` alone: its help, as click prints it
         click.echo(exc.ctx.get_help() if exc.ctx is not None else exc.format_message(), err=True)
         return 2
     except click.ClickException as exc:
