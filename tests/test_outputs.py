@@ -282,3 +282,35 @@ def test_run_and_net_refuse_numbers_that_are_not_finite(tmp_path: Path, capsys,
     assert main([*args, "--out", str(out)]) == 2
     assert args[-2] in _one_line(capsys)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_a_batch_folders_copy_of_its_config_reruns_from_there(tmp_path: Path, capsys) -> None:
+    import shutil
+
+    cfgs = tmp_path / "cfgs"
+    (cfgs / "nets").mkdir(parents=True)
+    shutil.copy(BRIDGES, cfgs / "nets" / "city.net.xml")
+    grid = ('name = "rel"\nseeds = 1\nplanners = ["ctp"]\nteams = [[1, 0]]\nrollouts = 10\n'
+            'modes = ["graph"]\n[[environments]]\nnet = "city.net.xml"\n')
+    cfg = cfgs / "rel.toml"
+    cfg.write_text('base_dir = "nets"\n' + grid)
+    out = tmp_path / "runs" / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1", "--no-report"]) == 0
+    copy = (out / "config.toml").read_text()
+    assert copy.startswith('base_dir = "../../cfgs/nets"\n') and copy.endswith(grid)
+    rows = (out / "results.csv").read_text()
+    capsys.readouterr()
+    assert main(["batch", str(out / "config.toml"), "--out", str(out), "--no-report"]) == 0
+    assert "0 runs done, 1 already there" in capsys.readouterr().out
+    assert (out / "results.csv").read_text() == rows
+    # without base_dir: the copy says where the config read its files from
+    plain = cfgs / "nets" / "plain.toml"
+    plain.write_text(grid)
+    out2 = tmp_path / "b2"
+    assert main(["batch", str(plain), "--out", str(out2), "--workers", "1", "--no-report"]) == 0
+    assert (out2 / "config.toml").read_text().startswith('base_dir = "../cfgs/nets"  # ')
+    assert main(["batch", str(out2 / "config.toml"), "--out", str(out2), "--no-report"]) == 0
+    cfg.write_text('base_dir = "nowhere"\n' + grid)
+    capsys.readouterr()
+    assert main(["batch", str(cfg), "--out", str(tmp_path / "b3")]) == 2
+    assert "base_dir nowhere" in _one_line(capsys)

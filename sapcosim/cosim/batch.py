@@ -38,6 +38,7 @@ import hashlib
 import json
 import logging
 import os
+import re
 import sys
 import time
 import tomllib
@@ -329,6 +330,22 @@ def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
     return new
 
 
+def config_copy(cfg_path: Path, cfg: BatchConfig, out: Path) -> str:
+    """The text of ``cfg_path`` as the batch keeps it in ``out/config.toml``: the same, except
+    that where the config reads files its ``base_dir`` names their folder from ``out``, so that
+    ``cosim batch out/config.toml`` finds them too (a config of generated environments only is
+    copied as it is)."""
+    text = cfg_path.read_text()
+    if all(e.kind == "family" for e in cfg.environments):
+        return text
+    raw = tomllib.loads(text)
+    base = cfg_path.parent / raw.get("base_dir", ".")
+    rel = json.dumps(os.path.relpath(base.resolve(), out.resolve()))
+    if "base_dir" in raw:  # (a top-level key, before any table)
+        return re.sub(r"(?m)^base_dir\s*=.*$", f"base_dir = {rel}", text, count=1)
+    return f"base_dir = {rel}  # (where {cfg_path.name} read its files from, seen from here)\n{text}"
+
+
 def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
                 settings: dict[str, Any] | None = None) -> None:
     """Record the config in ``out`` and import the OSM districts it names (once).
@@ -345,8 +362,9 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
                                            **settings["environments"]}}
     write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
-    if not target.exists() or target.read_bytes() != cfg_path.read_bytes():
-        write_atomic(target, cfg_path.read_text())
+    text = config_copy(cfg_path, cfg, out)
+    if not target.exists() or target.read_text() != text:
+        write_atomic(target, text)
     for env in cfg.environments:
         district = out / "districts" / env.label
         done = is_complete(district, "import-osm") or (district / "import.json").is_file()

@@ -26,6 +26,10 @@ Config (TOML)::
     iap_widening_order = 2       # the order widened SAP-IAP / SAP-LIAP offer their PBPs in
                                  # (sap.pruning.IAP_ORDERS; absent: sap.pruning.IAP_WIDENING_ORDER)
 
+    base_dir = "../data"         # (optional) the folder the paths below are read from, itself
+                                 # relative to this file's folder (default: this file's folder;
+                                 # the copy a batch keeps in DIR/config.toml says where from DIR)
+
     [[environments]]
     family = "bridges"           # a generated environment; run seed s = environment seed s
     [[environments]]
@@ -56,7 +60,8 @@ from sapcosim.sap.speeds import Speeds
 
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
         "uav_speed_ratio", "environments", "keep_runs", "team_planning",
-        "settle", "hold_cost", "shuffle_outcomes", "uav_widening", "iap_widening_order"}
+        "settle", "hold_cost", "shuffle_outcomes", "uav_widening", "iap_widening_order",
+        "base_dir"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -126,6 +131,14 @@ def load_config(path: str | Path) -> BatchConfig:
     p = Path(path)
     raw = check_keys(read_document(p, "config", "toml", ConfigError), _TOP, f"config {p.name}",
                      ("environments", "planners", "seeds", "teams"), ConfigError)
+    base = p.parent
+    if "base_dir" in raw:
+        if not isinstance(raw["base_dir"], str) or not raw["base_dir"]:
+            raise ConfigError("config: 'base_dir' must be a folder's path (a string)")
+        base = p.parent / raw["base_dir"]
+        if not base.is_dir():
+            raise ConfigError(f"config: base_dir {raw['base_dir']} is not a folder (read from "
+                              f"{p.parent})")
     first = _int_list(raw.get("first_seed", 0), "first_seed")[0]
     seeds_raw = raw["seeds"]
     if isinstance(seeds_raw, list):
@@ -172,7 +185,7 @@ def load_config(path: str | Path) -> BatchConfig:
             raise ConfigError(f"config: environments[{i}].family must be one of "
                               f"{', '.join(ENVIRONMENTS)}")
         if kind != "family":
-            vp = (p.parent / value) if not Path(value).is_absolute() else Path(value)
+            vp = (base / value) if not Path(value).is_absolute() else Path(value)
             if not vp.exists():
                 raise ConfigError(f"config: environments[{i}].{kind} file not found: {value}")
             value = str(vp.resolve())
@@ -190,7 +203,7 @@ def load_config(path: str | Path) -> BatchConfig:
         if cap is not None and (isinstance(cap, bool) or not isinstance(cap, int) or cap < 0):
             raise ConfigError(f"config: environments[{i}].max_uncertain must be a whole number >= 0")
         if hazard is not None:
-            hp = (p.parent / str(hazard)) if not Path(str(hazard)).is_absolute() else Path(str(hazard))
+            hp = (base / str(hazard)) if not Path(str(hazard)).is_absolute() else Path(str(hazard))
             if not hp.is_file():
                 raise ConfigError(f"config: environments[{i}].hazard file not found: {hazard}")
             hazard = str(hp.resolve())
