@@ -304,9 +304,11 @@ def _has_sumo_rows(results: Path) -> bool:
     return any(row["mode"] == "sumo" for row in read_results(results))
 
 
-def check_settings(cfg: BatchConfig, out: Path) -> dict[str, Any]:
-    """Refuse a config whose result-deciding settings differ from the folder's; returns them."""
-    new = fingerprint(cfg)
+def check_settings(cfg: BatchConfig, out: Path,
+                   new: dict[str, Any] | None = None) -> dict[str, Any]:
+    """Refuse a config whose result-deciding settings differ from the folder's; returns them.
+    ``new``: :func:`fingerprint` of ``cfg`` where already computed."""
+    new = fingerprint(cfg) if new is None else new
     stored_file = out / "batch.json"
     old: dict[str, Any] | None = None
     if stored_file.exists():
@@ -398,11 +400,11 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     _check_subset("--only-envs", only_envs, [e.label for e in cfg.environments], "environments")
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
-    fingerprint(cfg)  # (its inputs read before a folder is made: a broken file leaves none)
+    fp = fingerprint(cfg)  # (its inputs read before a folder is made: a broken file leaves none)
     claim(out, "batch", force=force, recognise=is_batch_folder)
     with FolderLock(out, f"cosim batch {cfg.name}"):
         ran = _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
-                          only_planners, retry_errors, only_envs)
+                          only_planners, retry_errors, only_envs, fp)
         mark_batch(cfg, out)  # (`cosim batch` marks it again after its reports, listing them)
         return ran
 
@@ -429,25 +431,25 @@ def grid_missing(cfg: BatchConfig, out: Path) -> int:
     return sum(run_key(t) not in done for t in expand(cfg, out))
 
 
-def mark_batch(cfg: BatchConfig, out: Path) -> bool:
+def mark_batch(cfg: BatchConfig, out: Path) -> int:
     """Write the folder's marker: ``complete`` (listing the batch's files) when every run of the
-    grid has its row, else ``incomplete``; returns whether it is complete.  Call it holding the
+    grid has its row, else ``incomplete``; returns :func:`grid_missing`.  Call it holding the
     folder lock, after the reports (a folder whose grid is whole but whose reports were not built
     is still complete: ``cosim report`` builds them from ``results.csv``)."""
-    whole = grid_missing(cfg, out) == 0
-    if whole:
+    missing = grid_missing(cfg, out)
+    if not missing:
         write_marker(out, "batch", "complete", batch_outputs(out))
     elif (read_marker(out) or {}).get("state") != "incomplete":
         mark_incomplete(out, "batch")
-    return whole
+    return missing
 
 
 def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None, executor: str,
                 address: str | None, progress: bool, max_seeds: int | None,
                 only_planners: list[str] | None, retry_errors: bool,
-                only_envs: list[str] | None) -> tuple[int, int]:
+                only_envs: list[str] | None, fp: dict[str, Any]) -> tuple[int, int]:
     results = out / "results.csv"
-    settings = check_settings(cfg, out)  # (a refused rerun leaves the folder as it was)
+    settings = check_settings(cfg, out, fp)  # (a refused rerun leaves the folder as it was)
     mark_incomplete(out, "batch")  # (a folder grown or rerun is incomplete until it is whole)
     prepare_out(cfg_path, cfg, out, settings)
     parsed = parse_results(results)

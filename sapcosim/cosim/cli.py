@@ -28,7 +28,6 @@ from tqdm import tqdm
 
 from sapcosim.cosim.batch import (
     batch_outputs,
-    grid_missing,
     is_batch_folder,
     mark_batch,
     run_batch,
@@ -79,9 +78,12 @@ FORCE_FILE = click.option("--force", is_flag=True,
                           help="Replace an --out file that exists (it is refused otherwise).")
 
 
-def _new_file(path: Path, force: bool, option: str = "--out") -> None:
+def _new_file(path: Path, force: bool, scenario: str | None = None,
+              option: str = "--out") -> None:
     """Refuse (InputError) to write ``path`` where something is there already, unless ``force``
-    (a folder always)."""
+    (a folder, or the command's own input ``scenario``, always)."""
+    if scenario is not None and path.resolve() == Path(scenario).resolve():
+        raise InputError(f"{option} {path}: would write over the --scenario file")
     if path.is_dir():
         raise InputError(f"{option} {path}: is a folder")
     if path.exists() and not force:
@@ -264,9 +266,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     out_path = Path(out)
     for path in (out_path, out_path.with_suffix(".config.json")):
-        if scenario is not None and path.resolve() == Path(scenario).resolve():
-            raise InputError(f"--out {out}: would write over the --scenario file")
-        _new_file(path, force)
+        _new_file(path, force, scenario)
     hold = None if no_hold else hold_cost
     scn = _scenario_from(scenario, env, env_seed, ugvs, uavs)
     graph = build_graph(scn)
@@ -409,9 +409,7 @@ def exact_cmd(scenario: str) -> None:
 def net_cmd(scenario: str | None, env: str | None, env_seed: int, ugvs: int | None, speed: float,
             out: str, force: bool) -> None:
     """Convert a scenario (or a generated environment) into a SUMO network with netconvert."""
-    if scenario is not None and Path(out).resolve() == Path(scenario).resolve():
-        raise InputError(f"--out {out}: would write over the --scenario file")
-    _new_file(Path(out), force)
+    _new_file(Path(out), force, scenario)
     scn = _scenario_from(scenario, env, env_seed, ugvs, None)
     path = scenario_to_net(scn, out, speed=speed)
     click.echo(f"{scn.name}: {len(scn.node_ids)} junctions, {len(scn.edges)} roads, "
@@ -622,8 +620,9 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
             if maps:
                 msg += f", {len(maps)} hazard map{'s' if len(maps) > 1 else ''}"
             msg += f"; open {(out_dir / INDEX_PAGE).resolve()}"
-        if not mark_batch(cfg, out_dir):
-            msg += f"; {grid_missing(cfg, out_dir)} runs of the grid still to run"
+        missing = mark_batch(cfg, out_dir)
+        if missing:
+            msg += f"; {missing} runs of the grid still to run"
     click.echo(msg)
 
 
