@@ -133,6 +133,18 @@ def test_no_leak_ctp_drives_to_an_unlearned_blocked_pbp(tmp_path: Path) -> None:
     assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
 
 
+def test_the_exact_planner_decides_where_the_ugv_observes(tmp_path: Path) -> None:
+    """In SUMO the UGV observes a PBP inside its road, and the exact policy goes on from there
+    (it decided only on vertices until 2026-12-25: every such mission stopped with an error)."""
+    net = two_route_net(tmp_path, 0.2)
+    _, res = mission(net, "exact", blocked=False)
+    assert res.reached and res.decisions == 2
+    assert res.cost_per_ugv[0] == pytest.approx(DIRECT, abs=0.5)
+    _, res = mission(net, "exact", blocked=True)
+    assert res.reached
+    assert res.cost_per_ugv[0] == pytest.approx(DIRECT + DETOUR, abs=1.0)
+
+
 def test_uav_observation_interrupts_the_ugv(tmp_path: Path) -> None:
     net = two_route_net(tmp_path, 0.5)
     _, res = mission(net, "sap-dap", blocked=True, uavs=1)

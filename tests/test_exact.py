@@ -5,6 +5,7 @@ from sapcosim.sap.errors import TooLargeError
 from sapcosim.sap.exact import ExactCTP, clairvoyant_cost, exact_values
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.scenario import scenario_from_dict
+from sapcosim.sap.status import OPEN
 from tests.helpers import load, two_routes
 
 
@@ -84,3 +85,37 @@ def test_a_large_graph_is_refused_before_any_work():
         "ugvs": [{"start": "0", "goal": str(n - 1)}]})
     with pytest.raises(TooLargeError, match="limited to 2000"):
         ExactCTP(build_graph(scn), n - 1)
+
+
+def _inside(pos, status=None):
+    """The exact planner's route for the two-routes UGV standing at ``pos`` (a, b, metres from a)."""
+    from sapcosim.sap.belief import initial_state
+    from sapcosim.sap.planners import ExactPlanner
+
+    scn, g = two_routes()
+    planner = ExactPlanner(g, *scn.ugvs[0])
+    state = initial_state(g, scn.ugvs, [])
+    if status is not None:
+        state.status[:] = status
+    state.ugv_pos[0] = pos
+    return planner.decide(state, None).ugv_routes[0], g  # type: ignore[arg-type]
+
+
+def test_exact_planner_decides_inside_a_road():
+    # In SUMO a decision comes where the UGV is when it observes a PBP: inside a road.  Two
+    # routes: s-g direct (10 m, its PBP at 5 m, p = 0.5), the detour s-m-g (15 + 15 m); V(s) = 25.
+    scn, g = two_routes()
+    s, gl, m = (scn.node_ids.index(k) for k in ("s", "g", "m"))
+    node = g.pbp_node(0)
+    # 3 m from s towards m: on to m and g (12 + 15 = 27) beats back to s (3 + 25 = 28)
+    route, _ = _inside((s, m, 3.0))
+    assert route == [m, gl]
+    # 1 m from s: back to s (1 + 25 = 26) and the gamble, against 14 + 15 = 29
+    route, _ = _inside((s, m, 1.0))
+    assert route == [s, node]
+    # 2 m from s towards the unknown PBP: observe it (3 + 0.5 (5 + 30) + 0.5 * 5 = 23 < 27)
+    route, _ = _inside((s, node, 2.0))
+    assert route == [node]
+    # past the PBP, found open, 1 m on: on to g (4 m), not back (1 + 5)
+    route, _ = _inside((node, gl, 1.0), status=[OPEN])
+    assert route == [gl]

@@ -175,15 +175,50 @@ class ExactCTP:
         self._choice[key] = choice
         return best
 
+    def _masks(self, status: NDArray[np.int8]) -> tuple[int, int]:
+        """The belief bits (open, blocked) of ``status``, a belief array over all PBPs."""
+        open_mask = sum(b for k, b in self.bit.items() if status[k] == OPEN)
+        blocked_mask = sum(b for k, b in self.bit.items() if status[k] == BLOCKED)
+        return open_mask, blocked_mask
+
+    def _v_deep(self, x: int, open_mask: int, blocked_mask: int) -> float:
+        """:meth:`_v` with room for its recursion (one level per PBP observed)."""
+        limit = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(limit, 10_000))
+        try:
+            return self._v(x, open_mask, blocked_mask)
+        finally:
+            sys.setrecursionlimit(limit)
+
     def best_action(self, x: int, status: NDArray[np.int8]) -> tuple[int, int]:
         """Optimal next target at vertex ``x`` under ``status``: ``(goal, -1)`` or ``(pbp, via)``.
 
         ``status`` is a belief array over all PBPs (see :mod:`sap.status`).
         """
-        open_mask = sum(b for k, b in self.bit.items() if status[k] == OPEN)
-        blocked_mask = sum(b for k, b in self.bit.items() if status[k] == BLOCKED)
-        self._v(x, open_mask, blocked_mask)
+        open_mask, blocked_mask = self._masks(status)
+        self._v_deep(x, open_mask, blocked_mask)
         return self._choice[(x, open_mask, blocked_mask)]
+
+    def value_at(self, x: int, status: NDArray[np.int8]) -> float:
+        """Optimal expected cost (metres) from augmented vertex ``x`` (a vertex or an open PBP)
+        under ``status``, in the worlds solvable from :meth:`value`'s start."""
+        return self._v_deep(x, *self._masks(status))
+
+    def observe_value(self, k: int, back: int, status: NDArray[np.int8]) -> float:
+        """Expected cost (metres) from PBP ``k``'s midpoint, UNKNOWN under ``status``, once the
+        UGV gets there from ``back``, its road's end on the UGV's side: blocked (chance ``q``) it
+        drives the half back and on from ``back``; open, on from ``k``."""
+        open_mask, blocked_mask = self._masks(status)
+        bit = self.bit[k]
+        mass = self._prob_mass(open_mask, blocked_mask)
+        q = self._prob_mass(open_mask, blocked_mask | bit) / mass
+        out = 0.0
+        if q > 0.0:
+            out += q * (float(self.graph.pbp_half[k]) + self._v_deep(back, open_mask,
+                                                                     blocked_mask | bit))
+        if q < 1.0:
+            out += (1.0 - q) * self._v_deep(self.graph.pbp_node(k), open_mask | bit, blocked_mask)
+        return out
 
 
 def exact_values(graph: RoadGraph, start: int, goal: int) -> dict[str, float]:

@@ -169,24 +169,52 @@ class ExactPlanner:
 
     def decide(self, state: TeamState, rng: np.random.Generator) -> Decision:
         """The optimal policy's next route for the one UGV: to the goal, or to the next PBP to
-        inspect, over roads known to be open.  Raises InputError for more than one UGV, or for a
-        UGV inside a road that is not turned back at a blocked PBP; ``rng`` is not used."""
+        inspect, over roads known to be open.  A UGV inside a road (in SUMO, a decision comes
+        wherever the UGV is when it observes a PBP) drives on to the end of its road, or back to
+        the other, whichever the policy values lower from there, the metres to it included.
+        Raises InputError for more than one UGV; ``rng`` is not used."""
         t0 = time.perf_counter()
         if len(state.ugv_pos) != 1:
             raise InputError("the exact planner handles one UGV")
-        a, b, _ = state.ugv_pos[0]
+        a, b, off = state.ugv_pos[0]
         n = self.graph.n_vertices
         if b >= 0 and not pbp_has(n, state.status, b, BLOCKED):
-            raise InputError("the exact planner decides only on vertices and at blocked PBPs")
-        # at a blocked PBP the DP state is the vertex it came from (the way back is paid there)
-        target, via = self.solver.best_action(a, state.status)
-        blocked = state.status != OPEN
-        src = {a: 0.0}
-        _, prev = dijkstra(self.graph, src, blocked)
-        route = path_to(prev, src, target if via < 0 else via)
-        if via >= 0:
-            route = [*route, target]
+            route = self._from_inside(a, b, off, state.status)
+        else:  # at a blocked PBP the DP state is the vertex it came from (the way back is paid
+            route = self._route_from(a, state.status)  # there)
         return Decision([route], [None] * len(state.uav_xy), time.perf_counter() - t0)
+
+    def _route_from(self, x: int, status: NDArray[np.int8]) -> list[int]:
+        """The optimal policy's route from augmented vertex ``x`` (starting with ``x``)."""
+        target, via = self.solver.best_action(x, status)
+        src = {x: 0.0}
+        _, prev = dijkstra(self.graph, src, status != OPEN)
+        route = path_to(prev, src, target if via < 0 else via)
+        return [*route, target] if via >= 0 else route
+
+    def _from_inside(self, a: int, b: int, off: float, status: NDArray[np.int8]) -> list[int]:
+        """The route of a UGV ``off`` metres from ``a`` on the road ``a``-``b`` (neither end a
+        blocked PBP it stands at): to the end of the lower expected cost from here, and on from
+        there as the policy says; an end that is an unknown PBP is observed there first."""
+        g = self.graph
+        n = g.n_vertices
+        length = g.length(a, b)
+        best: tuple[float, int] | None = None
+        for end, other, metres in ((b, a, length - off), (a, b, off)):
+            if not g.has_edge(other, end) or pbp_has(n, status, end, BLOCKED):
+                continue  # (a one-way road's wrong way; the barrier of a closed road)
+            if end >= n and status[end - n] == UNKNOWN:
+                cost = metres + self.solver.observe_value(end - n, other, status)
+            else:
+                cost = metres + self.solver.value_at(end, status)
+            if best is None or cost < best[0]:
+                best = (cost, end)
+        if best is None:
+            raise InputError(f"the exact planner has no way off the road {a}-{b}")
+        end = best[1]
+        if end >= n and status[end - n] == UNKNOWN:
+            return [end]
+        return self._route_from(end, status)
 
 
 class SAPPlanner(UsesJobs):
