@@ -54,3 +54,16 @@ def ring(p: float = 0.4) -> dict[str, Any]:
     edges.append({"u": "a", "v": "c", "p": p})
     return {"nodes": nodes, "edges": edges, "ugvs": [{"start": "c", "goal": "b"}],
             "uavs": [{"start": "c"}]}
+
+
+def add_row(out: Path, planner: str, env: str = "bridges", mode: str = "graph") -> None:
+    """Append a made-up row of ``planner`` (1 x 1, seed 0) to ``out/results.csv``: a folder's
+    rows as the settings checks read them."""
+    from sapcosim.cosim.results import COLUMNS
+
+    f = out / "results.csv"
+    text = f.read_text() if f.exists() else ",".join(COLUMNS) + "\n"
+    row = dict.fromkeys(COLUMNS, "") | {"env": env, "mode": mode, "planner": planner,
+                                        "ugvs": "1", "uavs": "1", "rollouts": "1000",
+                                        "seed": "0", "cost": "100.0", "reached": "True"}
+    f.write_text(text + ",".join(row[c] for c in COLUMNS) + "\n")

@@ -9,6 +9,7 @@ import pytest
 from sapcosim.cosim.batch import _differences, check_settings, fingerprint
 from sapcosim.cosim.batch_config import ConfigError, load_config
 from sapcosim.sap.gnn.model import WEIGHTS, WEIGHTS_ENV, weights_file, weights_record
+from tests.helpers import add_row
 
 
 def _config(tmp_path, planners: str):
@@ -47,5 +48,10 @@ def test_a_batch_with_sap_liap_checks_the_weights(tmp_path, monkeypatch):
     other = tmp_path / "w.pt"
     other.write_bytes(b"other weights")
     monkeypatch.setenv(WEIGHTS_ENV, str(other))
+    assert check_settings(cfg, out)  # no SAP-LIAP row yet: none of another weights to mix
+    add_row(out, "sap-liap")
     with pytest.raises(ConfigError, match="liap_weights_sha256"):
         check_settings(cfg, out)
+    # a run of the other planners cannot make a SAP-LIAP row: the weights do not matter to it
+    assert check_settings(cfg, out, planners=["ctp"])
+

@@ -193,17 +193,17 @@ def test_batch_uav_widening_is_a_checked_setting(tmp_path):
     cfg_file = tmp_path / "b.toml"
     cfg_file.write_text("uav_widening = 0.5\n" + grid)
     cfg = load_config(cfg_file)
-    every = {"sap-dap": 0.5, "sap-iap": 0.5, "sap-liap": 0.5}
+    every = {"sap-dap": 0.5, "sap-iap": 0.5}  # (the config's planners only)
     assert cfg.uav_widening == 0.5 and fingerprint(cfg)["uav_widening"] == every
     assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.5, 0.5]
     cfg_file.write_text(grid)  # each planner's default
     cfg = load_config(cfg_file)
     assert cfg.uav_widening is None and fingerprint(cfg)["uav_widening"] == {
-        "sap-dap": 0.25, "sap-iap": 0.25, "sap-liap": 0.25}
+        "sap-dap": 0.25, "sap-iap": 0.25}
     assert [t["uav_widening"] for t in expand(cfg, tmp_path / "out")] == [0.25, 0.25]
     # a folder of 2026-12-24 recorded one number for all the pruned planners: read the same
     assert _differences(dict(fingerprint(cfg), uav_widening=0.5),
-                        dict(fingerprint(cfg), uav_widening=every)) == []
+                        dict(fingerprint(cfg), uav_widening=every | {"sap-liap": 0.5})) == []
     cfg_file.write_text("uav_widening = 0\n" + grid)
     cfg = load_config(cfg_file)
     assert cfg.uav_widening == 0.0 and "uav_widening" not in fingerprint(cfg)
@@ -435,3 +435,52 @@ def test_rerun_check_skips_the_rows_of_an_order_that_no_longer_exists(tmp_path, 
     said = capsys.readouterr().out.splitlines()
     assert said[0] == "1 rows made along IAP widening order 1, which no longer exists: not rerun"
     assert said[-1].startswith("1 runs of seed 0, 0 differ;")
+
+
+def test_a_folder_compares_and_records_only_the_settings_of_planners_that_make_its_rows(tmp_path):
+    """A planner's widening (and the IAP order) decides its own rows only: a CTP-only batch
+    records none, a run of some planners is compared where they have rows, and the folder keeps
+    the others' record (a run of SAP-DAP alone once rewrote SAP-IAP's order)."""
+    import json
+
+    from sapcosim.cosim.batch import check_settings, fingerprint, merged_settings
+    from sapcosim.cosim.batch_config import ConfigError, load_config
+    from tests.helpers import add_row
+
+    grid = 'seeds = 1\nteams = [[1, 1]]\n[[environments]]\nfamily = "bridges"\n'
+    cfg_file = tmp_path / "b.toml"
+    cfg_file.write_text('planners = ["ctp", "clairvoyant"]\n' + grid)
+    assert "uav_widening" not in fingerprint(load_config(cfg_file))
+    # a folder of 2026-12-24: SAP-DAP and SAP-IAP rows widened at 0.25 along order 1
+    out = tmp_path / "out"
+    out.mkdir()
+    old = {**fingerprint(load_config(cfg_file)), "uav_widening": 0.25}
+    (out / "batch.json").write_text(json.dumps({"settings": old}))
+    for p in ("ctp", "sap-dap", "sap-iap"):
+        add_row(out, p)
+    assert check_settings(load_config(cfg_file), out)  # CTP reruns as it is
+    cfg_file.write_text('planners = ["ctp", "sap-dap", "sap-iap"]\n' + grid)
+    cfg = load_config(cfg_file)
+    with pytest.raises(ConfigError, match=r"iap_widening_order \(1 -> 2\)"):
+        check_settings(cfg, out)
+    running = ["ctp", "sap-dap"]  # --only-planners ctp,sap-dap: SAP-IAP's order is not asked
+    new = check_settings(cfg, out, planners=running)
+    record = merged_settings(old, new, running)
+    assert record["uav_widening"] == {"sap-dap": 0.25, "sap-iap": 0.25, "sap-liap": 0.25}
+    assert record["iap_widening_order"] == 1  # (the order its SAP-IAP rows were made with)
+    # a planner with rows keeps its widening, and SAP-IAP's rows the one order the folder
+    # records for both IAP planners
+    cfg_file.write_text('uav_widening = 0.5\nplanners = ["sap-liap", "sap-dap"]\n' + grid)
+    cfg = load_config(cfg_file)
+    with pytest.raises(ConfigError, match="uav_widening"):
+        check_settings(cfg, out)
+    with pytest.raises(ConfigError, match=r"iap_widening_order \(1 -> 2\)"):
+        check_settings(cfg, out, planners=["sap-liap"])
+    # where no IAP planner has rows, SAP-LIAP takes the settings it runs with
+    (out / "results.csv").unlink()
+    for p in ("ctp", "sap-dap"):
+        add_row(out, p)
+    new = check_settings(cfg, out, planners=["sap-liap"])
+    record = merged_settings(old, new, ["sap-liap"])
+    assert record["uav_widening"] == {"sap-dap": 0.25, "sap-iap": 0.25, "sap-liap": 0.5}
+    assert record["iap_widening_order"] == 2

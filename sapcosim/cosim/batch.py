@@ -177,8 +177,11 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
-def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
-    """The settings that decide a run's result besides its key (see the module docstring)."""
+def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str, Any]:
+    """The settings that decide a run's result besides its key (see the module docstring).
+    ``planners``: those whose own settings (widening, the IAP order, SAP-LIAP's weights) it
+    records, the config's where None (a run of some of them records theirs only)."""
+    running = list(cfg.planners) if planners is None else planners
     envs: dict[str, str] = {}
     for e in cfg.environments:
         if e.kind == "family":
@@ -209,12 +212,12 @@ def fingerprint(cfg: BatchConfig) -> dict[str, Any]:
         out["hold_cost"] = cfg.hold_cost
     if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
         out["shuffle_outcomes"] = True
-    widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED}
+    widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED if p in running}
     if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
         out["uav_widening"] = {p: w for p, w in widened.items() if w}
         if any(widened.get(p) for p in IAP_WIDENED):
             out["iap_widening_order"] = iap_order_of(cfg.iap_order)
-    if "sap-liap" in cfg.planners:  # the predictor's weights decide SAP-LIAP's rows
+    if "sap-liap" in running:  # the predictor's weights decide SAP-LIAP's rows
         from sapcosim.sap.gnn.model import weights_record
 
         out["liap_weights_sha256"] = weights_record()["sha256"]
@@ -250,16 +253,40 @@ def with_search_settings(task: dict[str, Any], made_with: dict[str, Any]) -> dic
     return task | made_with | {"uav_widening": widen, "iap_widening_order": order}
 
 
-def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False) -> list[str]:
+def _own_settings(settings: dict[str, Any], planners: list[str] | None) -> dict[str, Any]:
+    """:func:`search_settings` of ``settings`` with the per-planner ones (``uav_widening``, the
+    IAP order) of ``planners`` only (None: of all)."""
+    out = search_settings(settings)
+    if planners is not None:
+        out["uav_widening"] = {p: w for p, w in out["uav_widening"].items() if p in planners}
+        if not any(out["uav_widening"].get(p) for p in IAP_WIDENED):
+            out["iap_widening_order"] = None
+    return out
+
+
+def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = False,
+                 running: list[str] | None = None, with_rows: list[str] | None = None
+                 ) -> list[str]:
     """The settings of ``new`` that differ from a folder's ``old`` ones (``sumo_rows``: the
-    folder holds co-simulation rows, whose rules version is then compared too)."""
+    folder holds co-simulation rows, whose rules version is then compared too).  A planner's
+    own settings (its widening, SAP-LIAP's weights) are compared where it runs (``running``)
+    and has rows in the folder (``with_rows``), the IAP order (one for SAP-IAP and SAP-LIAP)
+    where a widened one of them runs and a widened one has rows: another planner's settings
+    cannot change a row.  None: every planner."""
     out = [f"{k} ({old.get(k)!r} -> {new.get(k)!r})" for k in ("top_k", "uav_speed_ratio")
            if old.get(k) != new.get(k)]
     rules_old, rules_new = old.get("cosim_rules", 1), new.get("cosim_rules", 1)
     if sumo_rows and rules_old != rules_new:
         out.append(f"cosim_rules ({rules_old!r} -> {rules_new!r}: the co-simulation's rules "
                    f"changed)")
-    was, now = search_settings(old), search_settings(new)
+    both = None if running is None or with_rows is None else [p for p in running
+                                                              if p in with_rows]
+    was, now = _own_settings(old, both), _own_settings(new, both)
+    if both is not None:  # (the order: the rows' against the runs')
+        was["iap_widening_order"] = _own_settings(old, with_rows)["iap_widening_order"]
+        now["iap_widening_order"] = _own_settings(new, running)["iap_widening_order"]
+        if None in (was["iap_widening_order"], now["iap_widening_order"]):
+            was["iap_widening_order"] = now["iap_widening_order"] = None
     out += [f"{k} ({was[k]!r} -> {now[k]!r})"
             for k in ("team_planning", "settle", "hold_cost", "uav_widening", "iap_widening_order")
             if was[k] != now[k]]
@@ -270,7 +297,8 @@ def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = Fal
     # (a folder from before the weights were recorded holds rows of weights nobody recorded: it
     # is continued with today's, as it always was)
     w_old, w_new = old.get("liap_weights_sha256"), new.get("liap_weights_sha256")
-    if w_old is not None and w_new is not None and w_old != w_new:
+    if (w_old is not None and w_new is not None and w_old != w_new
+            and (both is None or "sap-liap" in both)):
         out.append(f"liap_weights_sha256 ({w_old[:12]} -> {w_new[:12]}; SAP_LIAP_WEIGHTS names "
                    f"the weights)")
     o_env, n_env = old.get("environments", {}), new.get("environments", {})
@@ -299,16 +327,14 @@ def is_batch_folder(path: Path) -> bool:
     return (path / "config.toml").is_file() and (path / "results.csv").is_file()
 
 
-def _has_sumo_rows(results: Path) -> bool:
-    """Whether ``results`` (a ``results.csv``; none: no rows) holds a readable co-simulation row."""
-    return any(row["mode"] == "sumo" for row in read_results(results))
-
-
-def check_settings(cfg: BatchConfig, out: Path,
-                   new: dict[str, Any] | None = None) -> dict[str, Any]:
+def check_settings(cfg: BatchConfig, out: Path, new: dict[str, Any] | None = None,
+                   planners: list[str] | None = None) -> dict[str, Any]:
     """Refuse a config whose result-deciding settings differ from the folder's; returns them.
-    ``new``: :func:`fingerprint` of ``cfg`` where already computed."""
-    new = fingerprint(cfg) if new is None else new
+    ``new``: :func:`fingerprint` of ``cfg`` (for ``planners``) where already computed;
+    ``planners``: those that will run (default: the config's).  A planner's own settings are
+    compared where it has rows in the folder."""
+    running = list(cfg.planners) if planners is None else planners
+    new = fingerprint(cfg, running) if new is None else new
     stored_file = out / "batch.json"
     old: dict[str, Any] | None = None
     if stored_file.exists():
@@ -325,7 +351,10 @@ def check_settings(cfg: BatchConfig, out: Path,
         if old is not None:  # an older folder: its environments' content was never recorded
             old["environments"] = new["environments"]
     if old is not None:
-        diff = _differences(old, new, _has_sumo_rows(out / "results.csv"))
+        rows = read_results(out / "results.csv")
+        with_rows = {row["planner"] for row in rows}
+        diff = _differences(old, new, any(row["mode"] == "sumo" for row in rows), running,
+                            sorted(with_rows))
         if diff:
             raise ConfigError(f"{out} holds results of another configuration; differing: "
                               f"{'; '.join(diff)} (use a new --out)")
@@ -348,20 +377,47 @@ def config_copy(cfg_path: Path, cfg: BatchConfig, out: Path) -> str:
     return f"base_dir = {rel}  # (where {cfg_path.name} read its files from, seen from here)\n{text}"
 
 
+def merged_settings(old: dict[str, Any], new: dict[str, Any],
+                    planners: list[str]) -> dict[str, Any]:
+    """What a folder records once ``planners`` ran in it with ``new`` (:func:`fingerprint`)
+    after rows made with ``old`` (its ``batch.json`` settings, ``{}`` for none): the settings
+    common to all planners and the environments run as ``new`` says, and each planner's own
+    (widening, IAP order, SAP-LIAP's weights) as the last run of that planner had them."""
+    out = {k: v for k, v in new.items()
+           if k not in ("uav_widening", "iap_widening_order", "liap_weights_sha256")}
+    out["environments"] = {**old.get("environments", {}), **new["environments"]}
+    was = search_settings(old)
+    widen = {p: w for p, w in was["uav_widening"].items() if p not in planners}
+    widen.update({p: w for p, w in (new.get("uav_widening") or {}).items() if w})
+    if widen:
+        out["uav_widening"] = dict(sorted(widen.items()))
+    if any(new.get("uav_widening", {}).get(p) for p in IAP_WIDENED):
+        out["iap_widening_order"] = new["iap_widening_order"]
+    elif any(widen.get(p) for p in IAP_WIDENED):  # (the rows of a run before, kept)
+        out["iap_widening_order"] = was["iap_widening_order"]
+    weights = new.get("liap_weights_sha256") if "sap-liap" in planners else None
+    weights = weights or old.get("liap_weights_sha256")
+    if weights is not None:
+        out["liap_weights_sha256"] = weights
+    return out
+
+
 def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
-                settings: dict[str, Any] | None = None) -> None:
+                settings: dict[str, Any] | None = None,
+                planners: list[str] | None = None) -> None:
     """Record the config in ``out`` and import the OSM districts it names (once).
 
     Call it while holding the folder lock; ``settings``: what :func:`check_settings` returned
-    for ``cfg`` and ``out`` (checked here where None).
+    for ``cfg``, ``out`` and ``planners`` (those that run, default: the config's; checked here
+    where None).
     """
+    running = list(cfg.planners) if planners is None else planners
     if settings is None:
-        settings = check_settings(cfg, out)
+        settings = check_settings(cfg, out, planners=running)
     old: dict[str, Any] = {}
     if (out / "batch.json").exists():
         old = json.loads((out / "batch.json").read_text()).get("settings", {})
-    merged = {**settings, "environments": {**old.get("environments", {}),
-                                           **settings["environments"]}}
+    merged = merged_settings(old, settings, running)
     write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
     text = config_copy(cfg_path, cfg, out)
@@ -400,7 +456,9 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     _check_subset("--only-envs", only_envs, [e.label for e in cfg.environments], "environments")
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
-    fp = fingerprint(cfg)  # (its inputs read before a folder is made: a broken file leaves none)
+    running = [p for p in cfg.planners if not only_planners or p in only_planners]
+    fp = fingerprint(cfg, running)  # (its inputs read before a folder is made: a broken file
+    # leaves none)
     claim(out, "batch", force=force, recognise=is_batch_folder)
     with FolderLock(out, f"cosim batch {cfg.name}"):
         ran = _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
@@ -449,9 +507,10 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                 only_planners: list[str] | None, retry_errors: bool,
                 only_envs: list[str] | None, fp: dict[str, Any]) -> tuple[int, int]:
     results = out / "results.csv"
-    settings = check_settings(cfg, out, fp)  # (a refused rerun leaves the folder as it was)
-    mark_incomplete(out, "batch")  # (a folder grown or rerun is incomplete until it is whole)
-    prepare_out(cfg_path, cfg, out, settings)
+    running = [p for p in cfg.planners if not only_planners or p in only_planners]
+    settings = check_settings(cfg, out, fp, running)  # (a refused rerun leaves the folder as
+    mark_incomplete(out, "batch")  # it was; one grown or rerun is incomplete until it is whole)
+    prepare_out(cfg_path, cfg, out, settings, running)
     parsed = parse_results(results)
     done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
