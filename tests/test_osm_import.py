@@ -219,6 +219,23 @@ def test_run_hazard_rederives_the_uncertain_roads(imported: Path, tmp_path: Path
     assert cfg["uncertain_roads"] == ng.graph.n_pbps > 0
     assert all(0.9 <= r.p < 0.91 for r in ng.roads if r.p > 0)
     assert "hazard tables bridges.toml on the network's OSM tags" in err
+    # a gzipped network too (it was read as plain XML: a traceback, exit 1), and a cut one is
+    # refused in one line
+    packed = tmp_path / "district.net.xml.gz"
+    packed.write_bytes(gzip.compress(before))
+    rc = main(["run", "--net", str(packed), "--planner", "ctp", "--ugvs", "1", "--uavs", "0",
+               "--rollouts", "50", "--hazard", str(toml), "--out", str(tmp_path / "gz"),
+               "--quiet"])
+    err = capsys.readouterr().err
+    assert rc == 0, err
+    assert json.loads((tmp_path / "gz" / "config.json").read_text())["uncertain_roads"] == \
+        cfg["uncertain_roads"]
+    packed.write_bytes(gzip.compress(before)[:5000])
+    rc = main(["run", "--net", str(packed), "--planner", "ctp", "--ugvs", "1", "--uavs", "0",
+               "--hazard", str(toml), "--out", str(tmp_path / "cut"), "--quiet"])
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert rc == 2 and len(lines) == 1 and "gzip" in lines[0], lines
+    assert not (tmp_path / "cut").exists()
     # a network that was not converted from OSM has no tags to read
     rc = main(["run", "--env", "bridges", "--hazard", str(toml), "--out", str(tmp_path / "r2")])
     lines = capsys.readouterr().err.strip().splitlines()

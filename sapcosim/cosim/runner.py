@@ -56,7 +56,7 @@ from sapcosim.networks.team import choose_team, parse_junctions
 from sapcosim.osm_import.importer import read_water, rehazard
 from sapcosim.sap.errors import InputError, UnsolvableError
 from sapcosim.sap.folders import staged_output
-from sapcosim.sap.gzipped import open_plain
+from sapcosim.sap.gzipped import is_gzipped, open_plain
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import close_planner, make_planner, planner_widening, widening_record
 from sapcosim.sap.scenario import check_solvable
@@ -128,13 +128,22 @@ def prepare(spec: MissionSpec) -> Prepared:
 
 def hazard_copy(net: Path, hazard: str) -> Path:
     """A copy of ``net`` (same name, in a temporary folder removed at exit) with the hazard of the
-    tables in ``hazard`` derived from its OSM tags (:func:`osm_import.importer.rehazard`)."""
+    tables in ``hazard`` derived from its OSM tags (:func:`osm_import.importer.rehazard`).  A
+    gzipped network is copied decompressed (its name without ``.gz``)."""
     if not net.is_file():
         raise NetworkError(f"no network file {net}")
     tmp = Path(tempfile.mkdtemp(prefix="cosim-hazard-"))
-    copy = tmp / net.name
+    gz = is_gzipped(net)
+    copy = tmp / (net.name.removesuffix(".gz") if gz and net.name.endswith(".gz") else net.name)
     atexit.register(_remove_copy, copy)
-    shutil.copyfile(net, copy)
+    if gz:
+        try:
+            with open_plain(net) as src, copy.open("wb") as dst:
+                shutil.copyfileobj(src, dst)
+        except (EOFError, OSError, zlib.error) as exc:
+            raise NetworkError(f"{net}: not a whole gzip file ({exc})") from None
+    else:
+        shutil.copyfile(net, copy)
     rehazard(copy, hazard)
     return copy
 
