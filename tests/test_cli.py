@@ -102,3 +102,21 @@ def test_sim_clairvoyant_bound_drives_each_trials_shortest_route(tmp_path, capsy
         world = trial_world(g, scn.ugvs, 3, int(r["trial"]))
         best = BatchedPaths(g).to_targets(world[None], [q])[0][0, s]
         assert float(r["cost"]) == pytest.approx(best, abs=1e-3) and r["uavs"] == "0"
+
+
+def test_the_default_run_folder_of_a_gzipped_network_drops_its_suffixes(tmp_path, monkeypatch,
+                                                                        capsys):
+    """runs/<net>-<planner>-s<seed>: ``city`` for city.net.xml.gz as for city.net.xml (the
+    folder was runs/city.net.xml.gz-...)."""
+    import gzip
+
+    from sapcosim.networks.sumo_net import bundled_net
+
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "city.net.xml.gz").write_bytes(gzip.compress(bundled_net("bridges").read_bytes()))
+    taken = tmp_path / "runs" / "city-ctp-s0"
+    taken.mkdir(parents=True)
+    (taken / "mine.txt").write_text("x")  # (a folder cosim did not write: refused, naming it)
+    assert main(["run", "--net", "city.net.xml.gz", "--planner", "ctp", "--uavs", "0"]) == 2
+    err = capsys.readouterr().err
+    assert "runs/city-ctp-s0" in err and err.count("\n") == 1

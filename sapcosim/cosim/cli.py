@@ -499,7 +499,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
     except ValueError as exc:
         raise InputError(f"--sumo-args: {exc}") from None
     net_path = net if net is not None else str(bundled_net(env or "bridges"))
-    stem = Path(net_path).name.removesuffix(".xml").removesuffix(".net")
+    stem = Path(net_path).name.removesuffix(".gz").removesuffix(".xml").removesuffix(".net")
     out_dir = Path(out) if out else Path("runs") / safe_name(f"{stem}-{planner}-s{seed}")
     check_claim(out_dir, "run", force=force, recognise=is_run_folder)  # before any work
     cosim_cfg = CosimConfig(speeds=Speeds(ugv_speed, uav_speed_ratio),
