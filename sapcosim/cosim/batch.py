@@ -13,7 +13,6 @@ The batch folder is this batch's alone: one process at a time (an ``flock``; a s
 refused naming the holder), and only for one configuration: ``batch.json`` records the settings
 that decide a run's result besides its key (``top_k``, ``uav_speed_ratio``, ``team_planning``,
 ``settle``, ``hold_cost`` where UGVs may hold, ``shuffle_outcomes`` where it is on,
-``max_trap_risk`` where it is set,
 ``uav_widening`` (per planner, where it is not 0) with, where SAP-IAP or SAP-LIAP widen,
 ``iap_widening_order`` (the config's, or :data:`sap.pruning.IAP_WIDENING_ORDER`; absent: 1), and each
 environment's kind and content: the family name or
@@ -154,8 +153,6 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     hold = None if task.get("hold_cost") is None else float(task["hold_cost"])
     widen = float(task.get("uav_widening", 0.0))
     order = task.get("iap_widening_order")  # (None: a folder's rerun of rows that did not widen)
-    trap = task.get("max_trap_risk")
-    trap = None if trap is None else float(trap)
     base = CosimConfig()
     cosim = None if mode == "graph" else base.replace(
         speeds=Speeds(base.speeds.ugv_mps, speeds.uav_ratio))
@@ -164,13 +161,13 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
         spec = MissionSpec(str(prep.net.path), task["planner"], ugvs, uavs, seed,
                            rollouts=int(task["rollouts"]), top_k=int(task["top_k"]), cosim=cosim,
                            team_planning=team_planning, settle=settle, hold_cost=hold,
-                           uav_widening=widen, iap_order=order, max_trap_risk=trap)
+                           uav_widening=widen, iap_order=order)
         outcome: Any = run_mission(spec, Path(task["keep_run"]), prep=prep)[0]
     else:
         cfg = MCTSConfig(rollouts=int(task["rollouts"]), speeds=speeds, team=team_planning,
                          settle=settle, hold_cost=hold,
                          shuffle_outcomes=bool(task.get("shuffle_outcomes", False)),
-                         uav_widening=widen, iap_order=order, max_trap_risk=trap)
+                         uav_widening=widen, iap_order=order)
         planner = make_planner(task["planner"], graph, team, cfg, top_k=int(task["top_k"]),
                                world=prep.world)
         rng = np.random.default_rng([seed, 0, 1])
@@ -215,8 +212,6 @@ def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str
         out["hold_cost"] = cfg.hold_cost
     if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
         out["shuffle_outcomes"] = True
-    if cfg.max_trap_risk is not None:  # (absent: no limit, as in every folder before it)
-        out["max_trap_risk"] = cfg.max_trap_risk
     widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED if p in running}
     if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
         out["uav_widening"] = {p: w for p, w in widened.items() if w}
@@ -245,8 +240,7 @@ def search_settings(settings: dict[str, Any]) -> dict[str, Any]:
             "settle": settings.get("settle", False), "hold_cost": settings.get("hold_cost"),
             "shuffle_outcomes": bool(settings.get("shuffle_outcomes", False)),
             "uav_widening": widen,
-            "iap_widening_order": settings.get("iap_widening_order", 1) if iap_widened else None,
-            "max_trap_risk": settings.get("max_trap_risk")}
+            "iap_widening_order": settings.get("iap_widening_order", 1) if iap_widened else None}
 
 
 def with_search_settings(task: dict[str, Any], made_with: dict[str, Any]) -> dict[str, Any]:
@@ -294,8 +288,7 @@ def _differences(old: dict[str, Any], new: dict[str, Any], sumo_rows: bool = Fal
         if None in (was["iap_widening_order"], now["iap_widening_order"]):
             was["iap_widening_order"] = now["iap_widening_order"] = None
     out += [f"{k} ({was[k]!r} -> {now[k]!r})"
-            for k in ("team_planning", "settle", "hold_cost", "uav_widening", "iap_widening_order",
-                      "max_trap_risk")
+            for k in ("team_planning", "settle", "hold_cost", "uav_widening", "iap_widening_order")
             if was[k] != now[k]]
     # (a folder that does not record it was made with it off, or before the setting existed,
     # when its rows came from the stream it restores: either is continued as asked)

@@ -25,9 +25,6 @@ Config (TOML)::
                                  # SAP-IAP and SAP-LIAP were 0 before)
     iap_widening_order = 2       # the order widened SAP-IAP / SAP-LIAP offer their PBPs in
                                  # (sap.pruning.IAP_ORDERS; absent: sap.pruning.IAP_WIDENING_ORDER)
-    max_trap_risk = 0.01         # a UGV takes no action that adds more than this chance of a
-                                 # trap behind one-way streets (sap.mcts.MCTSConfig.max_trap_risk;
-                                 # absent: none is left out, as before 2026-12-25)
 
     base_dir = "../data"         # (optional) the folder the paths below are read from, itself
                                  # relative to this file's folder (default: this file's folder;
@@ -64,7 +61,7 @@ from sapcosim.sap.speeds import Speeds
 _TOP = {"name", "seeds", "first_seed", "planners", "teams", "rollouts", "modes", "top_k",
         "uav_speed_ratio", "environments", "keep_runs", "team_planning",
         "settle", "hold_cost", "shuffle_outcomes", "uav_widening", "iap_widening_order",
-        "max_trap_risk", "base_dir"}
+        "base_dir"}
 _ENV = {"family", "scenario", "net", "osm", "label", "max_uncertain", "hazard"}
 
 
@@ -115,9 +112,6 @@ class BatchConfig:
     #: the order widened SAP-IAP / SAP-LIAP offer their PBPs in (:attr:`sap.mcts.MCTSConfig.iap_order`;
     #: None: :data:`sap.pruning.IAP_WIDENING_ORDER`)
     iap_order: int | None = None
-    #: the chance of a trap a UGV's next action may add (:attr:`sap.mcts.MCTSConfig.max_trap_risk`;
-    #: None: no limit)
-    max_trap_risk: float | None = None
 
 
 #: the largest seed: SUMO reads ``--seed`` as a 32-bit signed integer, and a batch's seed seeds
@@ -260,14 +254,9 @@ def load_config(path: str | Path) -> BatchConfig:
             iap_order_of(order)
         except InputError as exc:
             raise ConfigError(f"config: 'iap_widening_order': {exc}") from None
-    trap = raw.get("max_trap_risk")
-    if trap is not None and (isinstance(trap, bool) or not isinstance(trap, int | float)
-                             or not 0 <= trap <= 1):
-        raise ConfigError("config: 'max_trap_risk' must be a number from 0 to 1 (a chance)")
     return BatchConfig(name, seeds, planners, team_pairs, rollouts, modes, top_k,
                        Speeds(uav_ratio=float(ratio)), envs, keep, str(team), settle, hold,
-                       shuffle, None if widen is None else float(widen), order,
-                       None if trap is None else float(trap))
+                       shuffle, None if widen is None else float(widen), order)
 
 
 #: where a batch keeps its SUMO runs' folders (``keep_runs``), inside the batch folder
@@ -316,7 +305,6 @@ def expand(cfg: BatchConfig, out: Path) -> list[dict[str, Any]]:
                                          "uav_widening": planner_widening(
                                              planner, cfg.uav_widening),
                                          "iap_widening_order": iap_order_of(cfg.iap_order),
-                                         "max_trap_risk": cfg.max_trap_risk,
                                          "uav_speed_ratio": cfg.speeds.uav_ratio,
                                          "cache": str(out / "nets"), "keep_run": keep})
     return runs

@@ -148,20 +148,14 @@ HOLD_COST = click.option(
 NO_HOLD = click.option(
     "--no-hold", is_flag=True,
     help="UGVs never hold (the paper's model, the runs made before 2026-12-23).")
-MAX_TRAP_RISK = click.option(
-    "--max-trap-risk", type=FiniteFloat(min=0, max=1), default=None,
-    help="On a network with one-way roads, a UGV takes no action that adds more than this "
-         "chance (0-1) of ending where no road leads to its goal, as the decision's worlds "
-         "weigh it (e.g. 0.01); the planners' other actions are searched as usual.  [default: "
-         "no limit, the trap weighed at its chance like any cost]")
 
 
 def search_options(command: Callable[..., None]) -> Callable[..., None]:
     """The search options ``cosim run`` and ``cosim sim`` share: ``--team-planning``,
     ``--settle``, ``--hold-cost``, ``--no-hold``, ``--uav-widening``,
-    ``--iap-widening-order``, ``--max-trap-risk`` and ``--jobs``, in that order."""
+    ``--iap-widening-order`` and ``--jobs``, in that order."""
     for option in reversed((TEAM_PLANNING, SETTLE, HOLD_COST, NO_HOLD, UAV_WIDENING,
-                            IAP_WIDENING_ORDER_OPTION, MAX_TRAP_RISK, JOBS)):
+                            IAP_WIDENING_ORDER_OPTION, JOBS)):
         command = option(command)
     return command
 
@@ -267,8 +261,8 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
             seed: int, rollouts: int, ugvs: int | None, uavs: int | None,
             uav_speed_ratio: float, top_k: int, max_depth: int, exploration: float,
             team_planning: str, settle: bool, hold_cost: float, no_hold: bool,
-            uav_widening: float | None, iap_widening_order: int | None,
-            max_trap_risk: float | None, jobs: int | None, out: str, force: bool) -> None:
+            uav_widening: float | None, iap_widening_order: int | None, jobs: int | None,
+            out: str, force: bool) -> None:
     """Run a planner on the graph simulator (no SUMO) for several seeded trials."""
     out_path = Path(out)
     for path in (out_path, out_path.with_suffix(".config.json")):
@@ -279,8 +273,7 @@ def sim_cmd(scenario: str | None, env: str | None, env_seed: int, planner: str, 
     speeds = Speeds(uav_ratio=uav_speed_ratio)
     cfg = MCTSConfig(rollouts=rollouts, max_depth=max_depth, exploration=exploration,
                      speeds=speeds, team=team_planning, settle=settle, hold_cost=hold,
-                     uav_widening=uav_widening, iap_order=iap_widening_order,
-                     max_trap_risk=max_trap_risk)
+                     uav_widening=uav_widening, iap_order=iap_widening_order)
     # (the clairvoyant bound is built again on each trial's own world below)
     pl = make_planner(planner, graph, scn.ugvs, cfg, top_k=top_k,
                       world=np.zeros(graph.n_pbps, dtype=bool), jobs=jobs)
@@ -307,7 +300,6 @@ def _sim_trials(pl: Planner, scn: Scenario, graph: RoadGraph, cfg: MCTSConfig, p
               "exploration": exploration, "uav_speed_ratio": uav_speed_ratio, "top_k": top_k,
               "team_planning": team_planning, "settle": settle, "hold_cost": hold,
               **widening_record(planner, uav_widening, iap_widening_order),
-              **({"max_trap_risk": cfg.max_trap_risk} if cfg.max_trap_risk is not None else {}),
               **({"jobs": jobs} if jobs is not None else {}),
               "scenario_file": scenario, "env": env, "env_seed": env_seed}
     if planner == "sap-liap":  # the predictor's weights decide its drone actions
@@ -483,8 +475,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
             rollouts: int, top_k: int, max_depth: int, exploration: float, team_planning: str,
             settle: bool, hold_cost: float, no_hold: bool, uav_speed_ratio: float, ugv_speed: float,
             step_length: float, background_vehicles: int, uav_widening: float | None,
-            iap_widening_order: int | None, max_trap_risk: float | None, jobs: int | None,
-            out: str | None,
+            iap_widening_order: int | None, jobs: int | None, out: str | None,
             force: bool, hazard: str | None,
             routes: tuple[str, ...], sumo_args: str | None, gui: bool, quiet: bool,
             verbose: bool) -> None:
@@ -517,8 +508,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
                             sumo_args=extra, gui=gui)
     spec = MissionSpec(net_path, planner, ugvs, uavs, seed, trial, starts, goals, rollouts, top_k,
                        max_depth, exploration, cosim_cfg, hazard, team_planning, settle,
-                       None if no_hold else hold_cost, uav_widening, iap_widening_order, jobs,
-                       max_trap_risk)
+                       None if no_hold else hold_cost, uav_widening, iap_widening_order, jobs)
     prep = prepare(spec)
     ids = prep.net.scenario.node_ids
     team = ", ".join(f"{ids[s]}->{ids[g]}" for s, g in prep.team)

@@ -98,9 +98,6 @@ class MissionSpec:
     #: a decoupled team's per-UGV trees searched in this many processes (:mod:`sap.parallel`;
     #: None: in turn, in one)
     jobs: int | None = None
-    #: the chance of a trap a UGV's next action may add (:attr:`sap.mcts.MCTSConfig.max_trap_risk`;
-    #: None: no limit)
-    max_trap_risk: float | None = None
 
 
 def prepare(spec: MissionSpec) -> Prepared:
@@ -214,8 +211,6 @@ def _rerun_command(spec: MissionSpec) -> str:
         parts += ["--iap-widening-order", str(order)]
     if spec.jobs is not None:
         parts += ["--jobs", str(spec.jobs)]
-    if spec.max_trap_risk is not None:
-        parts += ["--max-trap-risk", str(spec.max_trap_risk)]
     if spec.starts:
         parts += ["--starts", spec.starts]
     if spec.goals:
@@ -264,8 +259,7 @@ def _run(spec: MissionSpec, out: Path | None, prep: Prepared,
     cfg = MCTSConfig(rollouts=spec.rollouts, max_depth=spec.max_depth,
                      exploration=spec.exploration, team=spec.team_planning, settle=spec.settle,
                      speeds=spec.cosim.speeds.planning(), hold_cost=spec.hold_cost,
-                     uav_widening=spec.uav_widening, iap_order=spec.iap_order,
-                     max_trap_risk=spec.max_trap_risk)
+                     uav_widening=spec.uav_widening, iap_order=spec.iap_order)
     planner = make_planner(spec.planner, prep.net.graph, prep.team, cfg, top_k=spec.top_k,
                            world=prep.world, jobs=spec.jobs)
     fcd = None

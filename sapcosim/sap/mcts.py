@@ -110,13 +110,6 @@ class MCTSConfig:
         iap_order: the order widened SAP-IAP and SAP-LIAP offer their PBPs in
             (:data:`sap.pruning.IAP_ORDERS`); None (the default):
             :data:`sap.pruning.IAP_WIDENING_ORDER`.  The other planners ignore it.
-        max_trap_risk: the largest chance (0-1) that a UGV's next action may add to its risk
-            of a trap: of ending, once that action's target is reached and observed, where no
-            road leads to its goal in the decision's worlds (one-way streets into a part whose
-            ways out are blocked).  A root action whose share of such worlds exceeds the
-            lowest share among the UGV's actions by more than this is not searched
-            (:meth:`TeamMCTS._trap_safe`).  None (the default): every action is searched, the
-            trap weighed at its share like any cost.  Only graphs with one-way roads have traps.
     """
 
     rollouts: int = 1000
@@ -132,7 +125,6 @@ class MCTSConfig:
     shuffle_outcomes: bool = False
     uav_widening: float | None = None
     iap_order: int | None = None
-    max_trap_risk: float | None = None
 
 
 #: searches between two full collections, at least (:func:`gc_paused`)
@@ -342,8 +334,6 @@ class TeamMCTS:
         #: the caller reads the UAVs' visit shares, not only the most visited targets
         #: (:mod:`sap.decoupled`): a search then settles only where every UAV has one action
         self.uav_shares_used = False
-        self._root: _Node | None = None  # the root of the search under way
-        self.trap_pruned = 0
         # load the compiled search kernels now (numba reads them from its cache on first use, about
         # half a second per process), so that the first decision is timed like the others
         one = np.zeros((1, graph.n_pbps), dtype=bool)
@@ -359,38 +349,8 @@ class TeamMCTS:
             if acts is None:  # the same position and belief recur across the tree
                 acts = ugv_macro_actions(self.graph, st.ugv_pos[i], st.status, st.ugv_goal[i])
                 self._macro_memo[key] = acts
-            if (node is self._root and self.cfg.max_trap_risk is not None
-                    and self.graph.directed and len(acts) > 1):
-                acts = self._trap_safe(node, i, acts)
             node.ugv_acts[i] = acts
         return acts
-
-    def _trap_risk(self, node: _Node, i: int, act: UgvAction) -> float:
-        """The share of ``node``'s particles in which UGV ``i``, once ``act`` reached its target
-        (and observed it, where it is an unknown PBP: turned back to the vertex before it where
-        that PBP is blocked), has no road to its goal."""
-        g = self.graph
-        st = node.state
-        t = act.target
-        if pbp_has(g.n_vertices, st.status, t, UNKNOWN):
-            if len(act.route) >= 2:
-                via = act.route[-2]
-            else:  # it heads to t along its own edge: turned back, it returns to the other end
-                a, b, _ = st.ugv_pos[i]
-                via = b if t == a else a
-            pos: UgvPos = (via, t, g.length(via, t))  # (its blocked side, or on through t)
-        else:
-            pos = (t, -1, 0.0)
-        costs = self._row_costs(i, settle(g, pos, self._every_pbp_blocked), node.rows)
-        return float(np.count_nonzero(~np.isfinite(costs))) / max(node.rows.size, 1)
-
-    def _trap_safe(self, node: _Node, i: int, acts: list[UgvAction]) -> list[UgvAction]:
-        """``acts`` without those whose trap risk (:meth:`_trap_risk`) exceeds the lowest one's
-        by more than :attr:`MCTSConfig.max_trap_risk` (a new list; the root's only)."""
-        risk = [self._trap_risk(node, i, a) for a in acts]
-        limit = min(risk) + float(self.cfg.max_trap_risk or 0.0) + 1e-12
-        self.trap_pruned += sum(r > limit for r in risk)
-        return [a for a, r in zip(acts, risk, strict=True) if r <= limit]
 
     def _robots(self, state: TeamState) -> list[tuple[str, int]]:
         robots: list[tuple[str, int]] = []
@@ -849,9 +809,6 @@ class TeamMCTS:
         self._prepared = None
         root = _Node(state.copy(), np.arange(self.pool.size, dtype=np.intp))
         self.last_root = root  # kept for inspection (tests, diagnostics)
-        self._root = root
-        #: root actions :meth:`_trap_safe` left out of this search
-        self.trap_pruned = 0
         self.n_nodes = 1
         self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
         root.visits = 1
