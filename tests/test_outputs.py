@@ -166,6 +166,11 @@ def test_sumo_refusing_an_option_blames_the_option_not_the_network(tmp_path: Pat
     assert "Traceback" not in err and line.startswith("cosim: error: ")
     assert "SUMO cannot start on bridges.net.xml with --sumo-args" in line
     assert "no-such-opt" in line
+    # SUMO names the option on one line and says why on the next: both are in the message
+    assert main(["run", "--env", "bridges", "--planner", "ctp", "--sumo-args",
+                 "--lateral-resolution abc", "--out", str(out)]) == 2
+    line = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "'lateral-resolution'" in line and "'abc' is not a valid float" in line
 
 
 def test_building_the_gnn_leaves_no_file_in_the_temporary_folder(tmp_path: Path) -> None:

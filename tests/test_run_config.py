@@ -76,9 +76,15 @@ def test_sumo_args_replace_the_defaults_they_name_and_add_files() -> None:
     assert cmd[cmd.index("--route-files") + 1] == "city.rou.xml"
     assert cmd[-2:] == ["--lateral-resolution", "0.8"]
     assert cmd[cmd.index("--seed") + 1] == "3"
-    for owned in (("--seed", "4"), ("-n", "x.net.xml"), ("--time-to-teleport", "300")):
+    for owned in (("--seed", "4"), ("-n", "x.net.xml"), ("--time-to-teleport", "300"),
+                  ("--begin", "100"), ("-b", "5"), ("--output-prefix", "X_")):
+        # (--begin shifted every event's time; --output-prefix renamed fcd.xml out of the folder)
         with pytest.raises(InputError, match="set by the co-simulation"):
             sumo_command(net, CosimConfig(sumo_args=owned), 0, None, "t.add.xml")
+    for stops in (("--version",), ("--help",), ("--save-configuration", "x.sumocfg")):
+        # (SUMO printed or wrote and stopped: a traceback, and x.sumocfg in the current folder)
+        with pytest.raises(InputError, match="makes SUMO stop before the mission"):
+            sumo_command(net, CosimConfig(sumo_args=stops), 0, None, "t.add.xml")
     with pytest.raises(InputError, match="not a SUMO option"):
         sumo_command(net, CosimConfig(sumo_args=("true",)), 0, None, "t.add.xml")
     gui = sumo_command(net, CosimConfig(gui=True), 0, None, "t.add.xml")

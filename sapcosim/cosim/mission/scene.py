@@ -55,8 +55,16 @@ def _stderr_to(sink: IO[str]) -> Iterator[None]:
 
 
 def _first_error(text: str) -> str:
-    lines = [ln.strip() for ln in text.splitlines() if "rror" in ln]
-    return lines[0].removeprefix("Error: ") if lines else ""
+    """SUMO's first error in ``text`` (its log), with the line after it where that line ends in
+    a colon (SUMO names the option on one line and gives the reason on the next)."""
+    lines = [ln.strip() for ln in text.splitlines()]
+    for i, ln in enumerate(lines):
+        if "rror" in ln:
+            out = ln.removeprefix("Error: ")
+            if out.endswith(":") and i + 1 < len(lines) and lines[i + 1]:
+                out += " " + lines[i + 1].removeprefix("Error: ")
+            return out
+    return ""
 
 
 #: SUMO options the co-simulation sets from its own settings: given in ``sumo_args`` they are an
@@ -68,7 +76,13 @@ OWNED_OPTIONS = {"--net-file": "--net", "-n": "--net", "--step-length": "--step-
                  "--time-to-teleport": "(none: UGVs never teleport)",
                  "--time-to-teleport.remove": "(none)",
                  "--collision.action": "(none: a UGV collision fails the mission)",
-                 "--random": "--seed", "--remote-port": "(none: TraCI's own)"}
+                 "--random": "--seed", "--remote-port": "(none: TraCI's own)",
+                 "--begin": "(none: the mission starts at 0 s)",
+                 "--end": "(none: the mission runs until its UGVs arrive)",
+                 "--output-prefix": "(none: the run folder's files have their own names)"}
+#: SUMO options with which SUMO prints, or writes a file, and stops without running a mission
+NOT_A_MISSION = {"--version", "-V", "--help", "-?", "--save-configuration", "-C",
+                 "--save-template", "--save-schema", "--save-commented", "--print-options"}
 #: SUMO options whose files add to the co-simulation's own
 LIST_OPTIONS = {"-a": "--additional-files", "--additional-files": "--additional-files",
                 "-r": "--route-files", "--route-files": "--route-files"}
@@ -120,6 +134,9 @@ def sumo_command(net: Path, cfg: CosimConfig, seed: int, fcd_path: Path | None,
         if name in OWNED_OPTIONS:
             raise InputError(f"--sumo-args: {opt} is set by the co-simulation; use "
                              f"{OWNED_OPTIONS[name]}")
+        if name in NOT_A_MISSION:
+            raise InputError(f"--sumo-args: {opt} makes SUMO stop before the mission (run "
+                             f"sumo {opt} on its own)")
         if name in LIST_OPTIONS:
             if not value:
                 raise InputError(f"--sumo-args: {opt} needs a value")
