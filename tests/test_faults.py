@@ -433,3 +433,31 @@ def test_deeply_nested_scenario(tmp_path: Path, capsys) -> None:
     scn.write_text("[" * 100_000 + "]" * 100_000)
     assert main(["sim", "--scenario", str(scn), "--out", str(tmp_path / "r.csv")]) == 2
     assert "nested too deeply" in capsys.readouterr().err
+
+
+def test_a_folder_taken_over_with_force_keeps_what_it_held(tmp_path: Path) -> None:
+    """A run forced into another command's folder (an OSM import) once listed the import's
+    files as its own, and the next run there, unforced, removed them as its stale files."""
+    from sapcosim.sap.folders import read_marker, staged_output, write_marker
+
+    folder = tmp_path / "district"
+    folder.mkdir()
+    for name in ("district.net.xml", "ATTRIBUTION.txt", "hazard.csv"):
+        (folder / name).write_text(f"import's {name}")
+    write_marker(folder, "import-osm", "complete", ["district.net.xml", "ATTRIBUTION.txt",
+                                                    "hazard.csv"])
+    with staged_output(folder, "run", "summary.json", force=True) as st:
+        for name in ("district.net.xml", "ATTRIBUTION.txt", "summary.json", "fcd.xml"):
+            (st.work / name).write_text(f"run 1's {name}")
+        st.commit()
+    assert read_marker(folder)["kept"] == ["ATTRIBUTION.txt", "district.net.xml", "hazard.csv"]
+    with staged_output(folder, "run", "summary.json") as st:  # (its marker now says run)
+        for name in ("bridges.net.xml", "summary.json"):
+            (st.work / name).write_text(f"run 2's {name}")
+        st.commit()
+    names = sorted(p.name for p in folder.iterdir() if not p.name.startswith("."))
+    # run 1's own fcd.xml is stale and goes; what the folder held before run 1 stays
+    assert names == ["ATTRIBUTION.txt", "bridges.net.xml", "district.net.xml", "hazard.csv",
+                     "summary.json"]
+    assert (folder / "hazard.csv").read_text() == "import's hazard.csv"
+    assert read_marker(folder)["state"] == "complete"

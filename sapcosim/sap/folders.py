@@ -63,11 +63,21 @@ def is_complete(folder: Path, command: str) -> bool:
     return m is not None and m.get("command") == command and m.get("state") == "complete"
 
 
-def write_marker(folder: Path, command: str, state: str, files: list[str]) -> None:
+def write_marker(folder: Path, command: str, state: str, files: list[str],
+                 kept: list[str] | None = None) -> None:
     """Write ``folder``'s marker (atomically): ``command`` wrote it, ``state`` is ``complete`` or
-    ``incomplete``, ``files`` the names of what it wrote."""
-    data = {"tool": "sap-cosim", "command": command, "state": state, "files": sorted(files),
-            "updated": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    ``incomplete``, ``files`` the names of what it wrote.  ``kept``: the names the folder held
+    when ``command`` took it over (given ``--force``, from another command or from no command),
+    which it never removes as its own stale files; None keeps the marker's list where the marker
+    is ``command``'s."""
+    if kept is None:
+        old = read_marker(folder) or {}
+        kept = list(old.get("kept", [])) if old.get("command") == command else []
+    data: dict[str, Any] = {"tool": "sap-cosim", "command": command, "state": state,
+                            "files": sorted(files),
+                            "updated": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    if kept:
+        data["kept"] = sorted(kept)
     tmp = folder / f"{MARKER}.{os.getpid()}.tmp"
     tmp.write_text(json.dumps(data, indent=1) + "\n")
     os.replace(tmp, folder / MARKER)
@@ -122,7 +132,9 @@ def claim(folder: str | Path, command: str, force: bool = False,
         return path
     marker = read_marker(path)
     if marker is None or marker.get("command") != command:
-        write_marker(path, command, "incomplete", [])
+        # another command's folder, or none's, taken over: what it holds is not this command's
+        # to remove as stale (only replaced, where this command writes a file of that name)
+        write_marker(path, command, "incomplete", [], kept=[p.name for p in _visible(path)])
     return path
 
 
@@ -190,7 +202,8 @@ class Staged:
         if any((self.work / n).is_dir() for n in new):
             raise RuntimeError("a staged output may hold files only")
         old = read_marker(self.folder) or {}
-        stale = [n for n in old.get("files", []) if n not in new] if old.get(
+        stale = [n for n in old.get("files", [])
+                 if n not in new and n not in old.get("kept", [])] if old.get(
             "command") == self.command else []
         write_marker(self.folder, self.command, "incomplete", new)
         for name in [self.completion, *stale]:
