@@ -55,6 +55,11 @@ def test_a_sumo_style_xml_configuration(tmp_path: Path, capsys: pytest.CaptureFi
     ('planer = "ctp"\n', "bad.toml", "unknown option 'planer' (did you mean 'planner'?)"),
     ("rollouts = [\n", "bad.toml", "not TOML"),
     ('rollouts = "many"\n', "bad.toml", "rollouts"),
+    # click would take 1.5 as seed 1 and true as 1.0 m/s without a word
+    ("seed = 1.5\n", "bad.toml", "option 'seed' must be an integer, not 1.5"),
+    ("ugv-speed = true\n", "bad.toml", "option 'ugv-speed' must be a number, not True"),
+    ('sumo-args = ["--no-warnings", "false"]\n', "bad.toml", "option 'sumo-args' must be text"),
+    ("settle = 1\n", "bad.toml", "option 'settle' must be true or false"),
     ("<configuration><seeds value='1'/></configuration>", "bad.xml", "unknown option 'seeds'"),
 ])
 def test_bad_configuration_files(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
@@ -153,6 +158,14 @@ def test_a_relative_path_in_a_configuration_is_relative_to_the_file(
     assert rc == 0, err
     rec = json.loads((tmp_path / "r" / "config.json").read_text())
     assert rec["net"] == str((folder / "city.net.xml").resolve())
+    # --save-configuration writes the paths given from here relative to the file, as -c reads
+    # them (it wrote them as typed: -c then looked for study/study/city.net.xml)
+    rc, _, err = run(capsys, "run", "--net", "study/city.net.xml", "--planner", "ctp", "--uavs",
+                     "0", "--rollouts", "20", "--save-configuration", "study/saved.toml")
+    assert rc == 0 and 'net = "city.net.xml"' in (folder / "saved.toml").read_text()
+    rc, _, err = run(capsys, "run", "-c", "study/saved.toml", "--out", "r2", "--quiet")
+    assert rc == 0, err
+    assert json.loads((tmp_path / "r2" / "config.json").read_text())["net"] == rec["net"]
 
 
 def test_gui_options_of_ones_own_replace_the_defaults() -> None:

@@ -482,7 +482,7 @@ def run_cmd(save_configuration: str | None, net: str | None, env: str | None, pl
     """Run one SUMO co-simulated mission and write its run folder."""
     if save_configuration is not None:
         ctx = click.get_current_context()
-        save_configuration_file(Path(save_configuration), dict(ctx.params))
+        save_configuration_file(Path(save_configuration), dict(ctx.params), ctx.command)
         click.echo(f"configuration -> {save_configuration}", err=True)
         return
     if quiet and verbose:

@@ -11,6 +11,7 @@ reads one.  An unknown key is an :class:`InputError` naming it.
 from __future__ import annotations
 
 import json
+import os
 import tomllib
 import xml.etree.ElementTree as ET
 from collections.abc import Mapping
@@ -62,6 +63,8 @@ def read_configuration(path: Path, command: click.Command) -> dict[str, Any]:
             near = get_close_matches(name, list(params), 1)
             hint = f" (did you mean {near[0].replace('_', '-')!r}?)" if near else ""
             raise InputError(f"{path}: unknown option {key!r}{hint}")
+        if path.suffix.lower() != ".xml":  # (XML values are text, which click then parses)
+            _check_type(path, key, param, value)
         if isinstance(param, click.Option) and param.multiple and isinstance(value, str):
             value = [v for v in value.split(",") if v]  # (XML: a comma-separated list)
         if isinstance(param.type, click.Path):  # relative to the file, as SUMO reads them
@@ -69,6 +72,29 @@ def read_configuration(path: Path, command: click.Command) -> dict[str, Any]:
                      else _beside(path, value))
         out[name] = value
     return out
+
+
+def _check_type(config: Path, key: str, param: click.Parameter, value: Any) -> None:
+    """Refuse a TOML value of another type than ``param`` takes (click would turn ``1.5`` into
+    the integer 1 and ``true`` into the number 1.0 without a word)."""
+    kind = param.type
+    multiple = isinstance(param, click.Option) and param.multiple
+    values = value if multiple and isinstance(value, list) else [value]
+    if isinstance(param, click.Option) and param.is_flag:
+        ok, name = all(isinstance(v, bool) for v in values), "true or false"
+    elif isinstance(kind, click.types.IntParamType):
+        ok = all(isinstance(v, int) and not isinstance(v, bool) for v in values)
+        name = "an integer"
+    elif isinstance(kind, click.types.FloatParamType):
+        ok = all(isinstance(v, int | float) and not isinstance(v, bool) for v in values)
+        name = "a number"
+    elif isinstance(kind, click.types.BoolParamType):
+        ok, name = all(isinstance(v, bool) for v in values), "true or false"
+    else:
+        ok = all(isinstance(v, str) for v in values)
+        name = "text (a quoted string)" if not multiple else "text, or a list of texts"
+    if not ok:
+        raise InputError(f"{config}: option {key!r} must be {name}, not {value!r}")
 
 
 def _beside(config: Path, value: Any) -> Any:
@@ -103,14 +129,31 @@ def configuration_text(values: Mapping[str, Any], suffix: str) -> str:
     return "".join(f"{key} = {_toml_value(value)}\n" for key, value in kept)
 
 
-def save_configuration(path: Path, values: Mapping[str, Any]) -> None:
-    """Write ``values`` to the new file ``path`` (an existing file is refused: never replaced)."""
+def save_configuration(path: Path, values: Mapping[str, Any],
+                       command: click.Command | None = None) -> None:
+    """Write ``values`` to the new file ``path`` (an existing file is refused: never replaced).
+    The values of ``command``'s path options are written relative to the file's folder, as
+    :func:`read_configuration` reads them (they were given relative to the current folder)."""
     if path.exists():
         raise InputError(f"--save-configuration: {path} exists (it is never replaced; name a new "
                          f"file)")
     if not path.parent.is_dir():
         raise InputError(f"--save-configuration: no folder {path.parent}")
+    values = dict(values)
+    for name, param in (_params(command) if command is not None else {}).items():
+        if isinstance(param.type, click.Path) and values.get(name) not in (None, "", (), []):
+            value = values[name]
+            values[name] = ([_from_file(path, v) for v in value]
+                            if isinstance(value, (list, tuple)) else _from_file(path, value))
     path.write_text(configuration_text(values, path.suffix), encoding="utf-8")
+
+
+def _from_file(config: Path, value: Any) -> Any:
+    """A path option's value (relative to the current folder) as ``config`` names it: relative
+    to the file's folder (absolute where it was)."""
+    if not isinstance(value, str) or not value or Path(value).is_absolute():
+        return value
+    return os.path.relpath(Path(value).resolve(), config.parent.resolve())
 
 
 def configuration_option(command_name: str) -> Any:
