@@ -450,7 +450,7 @@ def test_a_folder_taken_over_with_force_keeps_what_it_held(tmp_path: Path) -> No
         for name in ("district.net.xml", "ATTRIBUTION.txt", "summary.json", "fcd.xml"):
             (st.work / name).write_text(f"run 1's {name}")
         st.commit()
-    assert read_marker(folder)["kept"] == ["ATTRIBUTION.txt", "district.net.xml", "hazard.csv"]
+    assert (read_marker(folder) or {})["kept"] == ["ATTRIBUTION.txt", "district.net.xml", "hazard.csv"]
     with staged_output(folder, "run", "summary.json") as st:  # (its marker now says run)
         for name in ("bridges.net.xml", "summary.json"):
             (st.work / name).write_text(f"run 2's {name}")
@@ -460,4 +460,4 @@ def test_a_folder_taken_over_with_force_keeps_what_it_held(tmp_path: Path) -> No
     assert names == ["ATTRIBUTION.txt", "bridges.net.xml", "district.net.xml", "hazard.csv",
                      "summary.json"]
     assert (folder / "hazard.csv").read_text() == "import's hazard.csv"
-    assert read_marker(folder)["state"] == "complete"
+    assert (read_marker(folder) or {})["state"] == "complete"
