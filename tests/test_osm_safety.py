@@ -300,6 +300,10 @@ def test_missing_junction_is_one_line_naming_edge_and_junction(tmp_path: Path) -
     (lambda r: _lane(r).set("length", "abc"), "not a number"),
     (lambda r: _lane(r).set("length", "nan"), "not a finite number"),
     (lambda r: _lane(r).set("length", "-5"), "must not be negative"),
+    (lambda r: _lane(r).set("length", "0"), "length=0 must be positive"),  # (SUMO then refused
+    # the stop at its midpoint mid-mission: exit 1, a folder marked complete)
+    (lambda r: ET.SubElement(_junction(r), "param", key="sap.starts", value="zz"),
+     "sap.starts='zz' is not a list"),  # (it was ignored: another team, drawn, without a word)
     (lambda r: _lane(r).set("speed", "inf"), "not a finite number"),
     (lambda r: _lane(r).set("shape", ""), "shape"),
     (lambda r: _lane(r).set("shape", "1,x 3,4"), "shape point '1,x'"),

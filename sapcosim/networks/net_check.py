@@ -111,7 +111,9 @@ class _NetChecker:
             self._edge(el)
         elif tag == "lane" and self.edge is not None:
             what = f"lane {el.get('id', '?')!r} of edge {self.edge!r}"
-            self.number(el, what, "length", low=0.0)
+            # (a road's lane of length 0 has no midpoint to stop at: SUMO refused the stop
+            # mid-mission)
+            self.number(el, what, "length", low=0.0, positive=True)
             self.number(el, what, "speed", positive=True)
             self.number(el, what, "width", required=False)
             self.integer(el, what, "index", required=False)

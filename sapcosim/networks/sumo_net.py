@@ -390,6 +390,9 @@ def _designated(net: Any, ids: list[str]) -> dict[str, dict[int, str]]:
             for tok in params.get(key, "").split(";"):
                 if tok.strip().isdigit():
                     designated[name][int(tok)] = jid
+                elif tok.strip():
+                    raise NetworkError(f"junction {jid!r}: {key}={params[key]!r} is not a list "
+                                       f"of UGV numbers (0, 1, ... separated by ';')")
     return designated
 
 
