@@ -319,3 +319,22 @@ def test_a_batch_folders_copy_of_its_config_reruns_from_there(tmp_path: Path, ca
     capsys.readouterr()
     assert main(["batch", str(cfg), "--out", str(tmp_path / "b3")]) == 2
     assert "base_dir nowhere" in _one_line(capsys)
+
+
+def test_a_network_named_like_a_run_file_is_copied_under_another_name(tmp_path: Path) -> None:
+    """The run folder's copy of the network kept the network's name, and one named summary.json
+    (or fcd.xml) was written over by that file, in a folder marked complete."""
+    import json
+
+    from sapcosim.networks.sumo_net import bundled_net
+
+    net = tmp_path / "in" / "summary.json"
+    net.parent.mkdir()
+    net.write_bytes(bundled_net("bridges").read_bytes())
+    out = tmp_path / "r"
+    assert main(["run", "--net", str(net), "--planner", "ctp", "--uavs", "0", "--rollouts", "20",
+                 "--out", str(out), "--quiet"]) == 0
+    assert json.loads((out / "summary.json").read_text())["planner"] == "ctp"
+    copy = out / "network-summary.json.net.xml"
+    assert copy.read_bytes() == net.read_bytes()
+    assert f'<net-file value="{copy.name}"' in (out / "replay.sumocfg").read_text()

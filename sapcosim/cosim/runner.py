@@ -427,6 +427,16 @@ def _attribution_text(net_name: str, source: str) -> str:
 
 #: the replay's copy of ``fcd.xml``, each UGV cut into routable legs (:mod:`cosim.replay_fcd`)
 REPLAY_FCD = "replay-fcd.xml"
+#: the files a run folder holds besides its network's copy
+RUN_FILES = ("config.json", "events.csv", "summary.json", "trajectory.png", "fcd.xml",
+             REPLAY_FCD, "replay.add.xml", "replay.sumocfg", "gui-settings.xml", REPLAY_PAGE,
+             ATTRIBUTION_FILE)
+
+
+def net_copy_name(name: str) -> str:
+    """The name of the network's copy in a run folder: its own, unless a run file has it (a
+    network named ``summary.json`` was written over by the summary)."""
+    return f"network-{name}.net.xml" if name in RUN_FILES else name
 
 
 def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float) -> None:
@@ -448,8 +458,9 @@ def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float
         shape = " ".join(f"{x:.2f},{y:.2f}" for _, x, y in track[:: max(1, len(track) // 400)])
         ET.SubElement(add, "poly", id=f"uav{j}_flight", shape=shape, color="240,160,0",
                       fill="0", lineWidth="1", layer="90", type="uav flight")
-    if ng.path.resolve() != (out / ng.path.name).resolve():
-        shutil.copyfile(ng.path, out / ng.path.name)  # the run folder replays on its own
+    net_name = net_copy_name(ng.path.name)
+    if ng.path.resolve() != (out / net_name).resolve():
+        shutil.copyfile(ng.path, out / net_name)  # the run folder replays on its own
     origin = osm_origin(ng.path)
     if origin is not None:  # the copied net is ODbL: its notice goes with it
         (out / ATTRIBUTION_FILE).write_text(_attribution_text(ng.path.name, origin),
@@ -465,7 +476,7 @@ def write_replay(out: Path, ng: NetGraph, res: MissionResult, step_length: float
     ET.ElementTree(gui).write(out / "gui-settings.xml", encoding="utf-8", xml_declaration=True)
     cfg = ET.Element("configuration")
     inp = ET.SubElement(cfg, "input")
-    ET.SubElement(inp, "net-file", value=ng.path.name)
+    ET.SubElement(inp, "net-file", value=net_name)
     ET.SubElement(inp, "additional-files", value="replay.add.xml")
     tm = ET.SubElement(cfg, "time")
     ET.SubElement(tm, "begin", value="0")
