@@ -139,6 +139,50 @@ def test_bad_calls_are_one_clear_error() -> None:
     assert sap.Scenario.from_networkx(G, [("s", "g")]).node_ids == ["s", "m", "g"]
 
 
+@pytest.mark.parametrize("call, message", [
+    # 0 rollouts returned no action (a UGV at its start read as done); a NaN hold charge drove
+    # 675 m where the plan was 179 m; "100" rollouts and a negative seed failed deep inside
+    (lambda pr: pr.plan("ctp", rollouts=0), "MCTSConfig.rollouts must be an integer >= 1"),
+    (lambda pr: pr.simulate("sap-iap", rollouts="100"), "MCTSConfig.rollouts must be an integer"),
+    (lambda pr: pr.simulate("sap-iap", rollouts=50, hold_cost=float("nan")),
+     "MCTSConfig.hold_cost must be a finite number >= 0 or None"),
+    (lambda pr: pr.simulate("sap-iap", rollouts=50, hold_cost=-100), "MCTSConfig.hold_cost"),
+    (lambda pr: pr.plan("ctp", seed=-1), "seed must be an integer >= 0"),
+    (lambda pr: pr.simulate("ctp", seed=None), "seed must be an integer >= 0, not None"),
+    (lambda pr: pr.plan("ctp", known=[("s", "g")]), "known: a mapping road -> blocked"),
+    (lambda pr: pr.plan("ctp", known={("s", "g"): "no"}), "True (blocked) or False (open)"),
+    (lambda pr: pr.simulate("ctp", world=[("s", "g")]), "world: a mapping road -> blocked"),
+    (lambda pr: pr.road(-1), "no PBP -1 (this problem has 1, 0-0)"),
+    (lambda pr: pr.road(99), "no PBP 99"),
+])
+def test_bad_settings_are_one_clear_error(call, message: str) -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5)
+    G.add_edge("s", "m")
+    G.add_edge("m", "g")
+    problem = Problem.from_networkx(G, ugvs=[("s", "g")], uavs=["s"])
+    with pytest.raises(InputError, match=re.escape(message)):
+        call(problem)
+
+
+def test_bad_arguments_of_from_networkx_are_one_clear_error() -> None:
+    G = two_routes(nx.Graph())
+    G.add_edge("s", "g", p=0.5)
+    with pytest.raises(InputError, match=re.escape("ugvs: a list of (start, goal) pairs")):
+        Problem.from_networkx(G, ugvs=("s", "g"))  # type: ignore[arg-type]
+    with pytest.raises(InputError, match="uavs: a list of start nodes"):
+        Problem.from_networkx(G, ugvs=[("s", "g")], uavs="sg")
+    with pytest.raises(InputError, match="G must be a networkx graph, not NoneType"):
+        Problem.from_networkx(None, ugvs=[("s", "g")])
+    # a projected CRS whose text names 4326 (its datum) is metres; another geographic one is not
+    pyproj = pytest.importorskip("pyproj")
+    G.graph["crs"] = pyproj.CRS.from_wkt(pyproj.CRS("EPSG:32633").to_wkt())
+    Problem.from_networkx(G, ugvs=[("s", "g")])
+    G.graph["crs"] = "EPSG:4269"
+    with pytest.raises(InputError, match="longitude/latitude"):
+        Problem.from_networkx(G, ugvs=[("s", "g")])
+
+
 def test_seeded_missions_repeat() -> None:
     G = two_routes(nx.Graph())
     G.add_edge("s", "g", p=0.5)
@@ -176,3 +220,28 @@ def test_a_nan_hazard_is_no_hazard() -> None:
     G.add_edge("m", "g")
     problem = Problem.from_networkx(G, ugvs=[("s", "g")])
     assert problem.graph.n_groups == 2
+
+
+def test_bad_counts_of_a_sumo_problem_are_one_clear_error() -> None:
+    from sapcosim.cosim.api import sumo_problem
+    from sapcosim.networks.sumo_net import bundled_net
+
+    net = bundled_net("bridges")
+    for kwargs, message in (({"ugvs": 0}, "ugvs must be an integer >= 1, not 0"),
+                            ({"ugvs": 1.5}, "ugvs must be an integer >= 1"),
+                            ({"uavs": -1}, "uavs must be an integer >= 0, not -1"),
+                            ({"seed": -3}, "seed must be an integer >= 0"),
+                            ({"ugvs": "v5"}, "ugvs: a count, or a list")):
+        with pytest.raises(InputError, match=re.escape(message)):
+            sumo_problem(net, **kwargs)  # (ugvs 0 was a ZeroDivisionError deep inside)
+
+
+def test_run_sumo_takes_the_hold_cost() -> None:
+    """``cosim run --no-hold`` from Python: ``hold_cost=None`` (it always held at 0.25)."""
+    from sapcosim.cosim.api import sumo_problem
+    from sapcosim.networks.sumo_net import bundled_net
+
+    problem = sumo_problem(bundled_net("bridges"), ugvs=1, uavs=1, seed=0)
+    holds = [sum(e.event == "hold" for e in problem.run_sumo(
+        "sap-dap", seed=0, rollouts=60, hold_cost=h).events) for h in (0.25, None)]
+    assert holds[0] > 0 and holds[1] == 0  # (the UGV holds twice for its scout by default)

@@ -13,6 +13,7 @@ Junction ids are the nodes, the forward SUMO edge of a road is its id.
 
 from __future__ import annotations
 
+import numbers
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -25,7 +26,7 @@ from sapcosim.networks.sumo_net import NetGraph
 from sapcosim.sap.api import Problem, RoadKey
 from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
-from sapcosim.sap.mcts import MCTSConfig
+from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import close_planner, make_planner
 
 
@@ -42,19 +43,23 @@ class SumoProblem(Problem):
     def run_sumo(self, planner: str | Planner = "sap-liap", *, seed: int = 0,
                  rollouts: int = 1000, world: Mapping[RoadKey, bool] | None = None,
                  config: CosimConfig | None = None, fcd: str | Path | None = None,
-                 jobs: int | None = None) -> MissionResult:
+                 jobs: int | None = None,
+                 hold_cost: float | None = DEFAULT_HOLD_COST) -> MissionResult:
         """Co-simulate a mission of ``planner`` (a name, or an object with ``decide``) in SUMO.
 
         The hidden world is ``world`` (SUMO edge id -> blocked; others open) or trial 0 of
         ``seed`` (as ``cosim run --seed`` draws it); ``seed`` also seeds the planner and SUMO.
         ``config``: the co-simulation's settings (speeds, step length, background traffic);
         ``fcd``: where to write SUMO's floating-car data (optional); ``jobs``: a named planner
-        searches a team's per-UGV trees in that many processes (``cosim run --jobs``).
+        searches a team's per-UGV trees in that many processes (``cosim run --jobs``);
+        ``hold_cost``: UGVs may hold for the next observation, each second held charged that
+        many metres (``cosim run --hold-cost``; None: they never hold, ``--no-hold``).
         """
         cfg = config or CosimConfig()
         w = self._world(world, seed)
         if isinstance(planner, str):
-            mcts = MCTSConfig(rollouts=rollouts, speeds=cfg.speeds.planning())
+            mcts = MCTSConfig(rollouts=rollouts, speeds=cfg.speeds.planning(),
+                              hold_cost=hold_cost)
             pl = make_planner(planner, self.graph, self.team, mcts, world=w, jobs=jobs)
         else:
             pl = self.planner(planner)
@@ -78,8 +83,15 @@ def sumo_problem(net: str | Path, ugvs: int | Sequence[tuple[str, str]] = 1,
     ``seed``.
     """
     # (the planner named here only decides whether UAVs are placed: "sap" flies them)
-    if isinstance(ugvs, int):
-        spec = MissionSpec(net=str(net), planner="sap", ugvs=ugvs, uavs=uavs, seed=seed,
+    if isinstance(ugvs, str):
+        raise InputError("ugvs: a count, or a list of (start, goal) junction id pairs")
+    for name, value, low in (("uavs", uavs, 0), ("seed", seed, 0)) + (
+            (("ugvs", ugvs, 1),) if not isinstance(ugvs, Sequence) else ()):
+        if not isinstance(value, numbers.Integral) or isinstance(value, bool) or value < low:
+            raise InputError(f"{name} must be an integer >= {low}, not {value!r}")
+    if not isinstance(ugvs, Sequence):
+        spec = MissionSpec(net=str(net), planner="sap", ugvs=int(ugvs), uavs=int(uavs),
+                           seed=int(seed),
                            hazard=None if hazard is None else str(hazard))
     else:
         pairs = list(ugvs)

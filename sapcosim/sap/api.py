@@ -2,7 +2,7 @@
 
 A :class:`Problem` is a road network with hazards, a UGV team and UAVs.  Build it from a networkx
 graph (:meth:`Problem.from_networkx`: osmnx's projected graphs as they come), from a scenario
-(:meth:`Problem.from_scenario`), or from a SUMO network (``networks.problem_from_net``); then
+(:meth:`Problem.from_scenario`), or from a SUMO network (``sapcosim.cosim.api.sumo_problem``); then
 
 - :meth:`Problem.plan`: one decision of a planner from the start (or from what is already known),
   as routes of the user's nodes and the roads the UGVs and UAVs go to look at;
@@ -17,6 +17,7 @@ named planner; it sees the belief in the planning graph's indices, which :meth:`
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -90,6 +91,44 @@ def _mapping_keys(nodes: Iterable[Hashable]) -> tuple[list[Hashable], dict[str, 
             raise InputError(f"nodes {ids[sid]!r} and {nd!r} have the same name {sid!r}")
         ids[sid] = nd
     return order, ids
+
+
+def _is_int(value: Any) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
+def _check_seed(seed: Any) -> None:
+    """A seed is an integer >= 0 (every random choice takes one: None would draw from the OS)."""
+    if not _is_int(seed) or seed < 0:
+        raise InputError(f"seed must be an integer >= 0, not {seed!r}")
+
+
+def _statuses(given: Any, what: str) -> Mapping[Any, bool]:
+    """``given`` (road -> blocked) checked: a mapping whose values are True or False."""
+    if not isinstance(given, Mapping):
+        raise InputError(f"{what}: a mapping road -> blocked (True / False), not "
+                         f"{type(given).__name__}")
+    for road, blocked in given.items():
+        if not isinstance(blocked, bool | np.bool_):
+            raise InputError(f"{what}[{road!r}]: True (blocked) or False (open), not {blocked!r}")
+    return given
+
+
+def _geographic(crs: Any) -> bool:
+    """Whether a graph's ``crs`` (osmnx's pyproj CRS, or its text) is longitude / latitude."""
+    if crs is None:
+        return False
+    if hasattr(crs, "is_geographic"):  # (a pyproj CRS)
+        return bool(crs.is_geographic)
+    text = str(crs).strip().lower()
+    try:
+        import pyproj  # (optional: osmnx brings it)
+
+        return bool(pyproj.CRS.from_user_input(text).is_geographic)
+    except ImportError:
+        return text in ("wgs84", "epsg:4326", "epsg:4269", "epsg:4258") or "longlat" in text
+    except Exception:  # (text pyproj does not read: take it as projected, as before)
+        return text in ("wgs84", "epsg:4326")
 
 
 def _number(value: Any, what: str) -> float:
@@ -229,10 +268,15 @@ class Problem:
         edge back is one-way.  ``ugvs`` are ``(start, goal)`` nodes, ``uavs`` start nodes.
         Roads are named by their networkx edge: ``(u, v)`` or ``(u, v, key)``.
         """
-        crs = str(getattr(G, "graph", {}).get("crs", "")).lower()
-        if crs in ("epsg:4326", "wgs84") or "4326" in crs:
+        if not all(hasattr(G, a) for a in ("nodes", "edges", "is_directed")):
+            raise InputError(f"G must be a networkx graph, not {type(G).__name__}")
+        if _geographic(getattr(G, "graph", {}).get("crs")):
             raise InputError("the graph's coordinates are longitude/latitude; project it to "
                              "metres first (osmnx.project_graph)")
+        if isinstance(ugvs, tuple) and len(ugvs) == 2 and not isinstance(ugvs[0], tuple):
+            raise InputError("ugvs: a list of (start, goal) pairs, e.g. [(s, g)]")
+        if isinstance(uavs, str):
+            raise InputError("uavs: a list of start nodes, e.g. [s]")
         order, _ = _mapping_keys(G.nodes)
         xy: dict[Hashable, tuple[float, float]] = {}
         for nd in order:
@@ -294,6 +338,9 @@ class Problem:
 
     def road(self, pbp: int) -> RoadKey:
         """The user's road that carries PBP ``pbp``."""
+        if not _is_int(pbp) or not 0 <= pbp < self.graph.n_pbps:
+            raise InputError(f"no PBP {pbp!r} (this problem has {self.graph.n_pbps}, "
+                             f"0-{self.graph.n_pbps - 1})")
         return self._roads[self.graph.road_of_pbp[pbp]]
 
     def pbp(self, road: RoadKey) -> int:
@@ -321,10 +368,11 @@ class Problem:
     # ------------------------------------------------------------------ planning
 
     def _world(self, world: Mapping[RoadKey, bool] | None, seed: int) -> NDArray[np.bool_]:
+        _check_seed(seed)
         if world is None:
             return trial_world(self.graph, self.team, seed, 0)
         out = np.zeros(self.graph.n_pbps, dtype=bool)
-        for road, blocked in world.items():
+        for road, blocked in _statuses(world, "world").items():
             for k in self.graph.mates(self.pbp(road)):
                 out[k] = bool(blocked)
         return out
@@ -349,7 +397,7 @@ class Problem:
     def state(self, known: Mapping[RoadKey, bool] | None = None) -> TeamState:
         """The belief at the start, with the roads of ``known`` (road -> blocked) observed."""
         st = initial_state(self.graph, self.team, self.uav_starts)
-        for road, blocked in (known or {}).items():
+        for road, blocked in _statuses(known or {}, "known").items():
             for k in self.graph.mates(self.pbp(road)):
                 st.status[k] = BLOCKED if blocked else OPEN
         return st
@@ -359,6 +407,7 @@ class Problem:
              hold_cost: float | None = DEFAULT_HOLD_COST) -> Plan:
         """One decision of ``planner`` at the start of the mission (``known``: roads already seen,
         road -> blocked), seeded by ``seed`` (``hold_cost``: as for :meth:`planner`)."""
+        _check_seed(seed)
         pl = self.planner(planner, rollouts=rollouts, hold_cost=hold_cost)
         dec = pl.decide(self.state(known), np.random.default_rng(seed))
         return self.translate(dec)
