@@ -50,7 +50,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
-from sapcosim.cosim.batch_config import BatchConfig, ConfigError, expand, load_config
+from sapcosim.cosim.batch_config import BatchConfig, ConfigError, Env, expand, load_config
 from sapcosim.cosim.mission import CosimConfig
 from sapcosim.cosim.mission.routing import COSIM_RULES
 from sapcosim.cosim.pipeline import execute, prepare_run
@@ -68,11 +68,13 @@ from sapcosim.cosim.results import (
 from sapcosim.cosim.rows import csv_row, is_fault, result_row
 from sapcosim.cosim.runner import MissionSpec, run_mission
 from sapcosim.networks.generators import generate
+from sapcosim.networks.net_check import check_net_file
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_net
 from sapcosim.networks.sumo_tools import PBP_PARAM, sha256_file
 from sapcosim.networks.team import choose_team
 from sapcosim.osm_import.importer import import_osm
+from sapcosim.sap.errors import InputError
 from sapcosim.sap.folders import FolderLock, claim, is_complete, mark_incomplete, read_marker, write_marker
 from sapcosim.sap.graph import build_graph
 from sapcosim.sap.gzipped import plain_bytes
@@ -177,6 +179,18 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
+def _check_environment_file(e: Env) -> None:
+    """Refuse, before any folder is written, a scenario or network file that no run could read
+    (each run read it and recorded a fault, and the folder then refused the mended file)."""
+    try:
+        if e.kind == "scenario":
+            load_scenario(e.value)
+        elif e.kind == "net":
+            check_net_file(Path(e.value))
+    except InputError as exc:
+        raise ConfigError(f"environment {e.label}: {exc}") from None
+
+
 def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str, Any]:
     """The settings that decide a run's result besides its key (see the module docstring).
     ``planners``: those whose own settings (widening, the IAP order, SAP-LIAP's weights) it
@@ -198,6 +212,7 @@ def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str
             except (EOFError, OSError, zlib.error) as exc:  # (click reads EOFError as a ^D)
                 raise ConfigError(f"environment {e.label}: {e.value} is not a whole gzip file "
                                   f"({exc})") from None
+            _check_environment_file(e)
             if e.kind == "net" and PBP_PARAM.encode() not in text:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)
@@ -347,12 +362,20 @@ def check_settings(cfg: BatchConfig, out: Path, new: dict[str, Any] | None = Non
             raise ConfigError(f"{stored_file}: unreadable; it records the settings of the rows in "
                               f"results.csv (restore it, or use a new --out)") from None
     elif (out / "results.csv").exists():
+        if (read_marker(out) or {}).get("command") == "batch" and read_results(
+                out / "results.csv"):  # (markers came after batch.json: it was removed)
+            raise ConfigError(f"{stored_file} is missing; it records the settings of the rows in "
+                              f"results.csv (restore it, or use a new --out)")
         old = _legacy_settings(out)
         if old is not None:  # an older folder: its environments' content was never recorded
             old["environments"] = new["environments"]
     if old is not None:
-        rows = read_results(out / "results.csv")
+        # (only results count: a fault row, run again by the next batch, holds none)
+        rows = [r for r in read_results(out / "results.csv") if not is_fault(r.get("error") or "")]
         with_rows = {row["planner"] for row in rows}
+        envs = {row["env"] for row in rows}
+        old = {**old, "environments": {k: v for k, v in old.get("environments", {}).items()
+                                       if k in envs}}
         diff = _differences(old, new, any(row["mode"] == "sumo" for row in rows), running,
                             sorted(with_rows))
         if diff:
@@ -442,13 +465,16 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
               executor: str = "local", address: str | None = None,
               progress: bool = True, max_seeds: int | None = None,
               only_planners: list[str] | None = None, retry_errors: bool = True,
-              force: bool = False, only_envs: list[str] | None = None) -> tuple[int, int]:
+              force: bool = False, only_envs: list[str] | None = None,
+              mark: bool = True) -> tuple[int, int]:
     """Run the missing runs of a grid into ``out/results.csv``; returns (ran, skipped).
 
     ``max_seeds``: only the config's first N seeds this time; ``only_planners``: only these of
     the config's planners (the rest stay for a later run); ``only_envs``: only the environments
     of these labels (likewise); ``retry_errors``: run again the runs
-    whose rows hold a fault (not a trapped UGV); ``force``: use an existing folder that is not a batch folder.
+    whose rows hold a fault (not a trapped UGV); ``force``: use an existing folder that is not a batch folder;
+    ``mark``: mark the folder complete where its grid is whole (False: the caller does, after
+    the reports it builds, so that a kill while it builds them leaves the folder incomplete).
     """
     cfg_path, out = Path(cfg_path), Path(out)
     cfg = load_config(cfg_path)
@@ -463,7 +489,8 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     with FolderLock(out, f"cosim batch {cfg.name}"):
         ran = _run_locked(cfg_path, cfg, out, workers, executor, address, progress, max_seeds,
                           only_planners, retry_errors, only_envs, fp)
-        mark_batch(cfg, out)  # (`cosim batch` marks it again after its reports, listing them)
+        if mark:  # (`cosim batch` marks it after its reports, listing them)
+            mark_batch(cfg, out)
         return ran
 
 
@@ -508,10 +535,14 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                 only_envs: list[str] | None, fp: dict[str, Any]) -> tuple[int, int]:
     results = out / "results.csv"
     running = [p for p in cfg.planners if not only_planners or p in only_planners]
+    parsed = parse_results(results)
+    if results.exists() and results.stat().st_size and parsed.header != COLUMNS:  # (refused
+        # before the folder changes)
+        raise ConfigError(f"{results}: its columns are not those of this version "
+                          f"({', '.join(COLUMNS)}); use a new --out")
     settings = check_settings(cfg, out, fp, running)  # (a refused rerun leaves the folder as
     mark_incomplete(out, "batch")  # it was; one grown or rerun is incomplete until it is whole)
     prepare_out(cfg_path, cfg, out, settings, running)
-    parsed = parse_results(results)
     done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed

@@ -610,7 +610,7 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
     ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds,
                              only_planners=_names(only_planners),
                              retry_errors=not no_retry_errors, force=force,
-                             only_envs=_names(only_envs))
+                             only_envs=_names(only_envs), mark=False)
     msg = f"batch {cfg.name}: {ran} runs done, {skipped} already there -> {out_dir / 'results.csv'}"
     with FolderLock(out_dir, f"cosim batch {cfg.name} (reports)"):
         if not no_report:

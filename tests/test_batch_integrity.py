@@ -1,0 +1,108 @@
+"""A batch folder's rows stay those of the settings and files it records (review of 2026-12-25)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from sapcosim.cosim.batch import run_batch
+from sapcosim.cosim.batch_config import ConfigError
+from sapcosim.cosim.cli import main
+from sapcosim.sap.folders import read_marker
+
+GRID = """
+name = "tiny"
+seeds = 1
+planners = ["ctp"]
+teams = [[1, 0]]
+rollouts = 20
+modes = ["graph"]
+
+[[environments]]
+{env}
+"""
+
+
+def _config(tmp_path: Path, env: str = 'family = "bridges"') -> Path:
+    cfg = tmp_path / "grid.toml"
+    cfg.write_text(GRID.format(env=env))
+    return cfg
+
+
+def test_a_batch_folder_without_its_batch_json_is_refused(tmp_path: Path) -> None:
+    """Its batch.json records the settings of its rows: a rerun without it accepted any."""
+    cfg, out = _config(tmp_path), tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    (out / "batch.json").unlink()
+    with pytest.raises(ConfigError, match=r"batch\.json is missing"):
+        run_batch(cfg, out, workers=1, progress=False)
+
+
+def test_a_broken_environment_file_is_refused_before_any_folder(tmp_path: Path) -> None:
+    """Each run read it and recorded a fault, and the folder then refused the mended file."""
+    scn = tmp_path / "city.json"
+    scn.write_text('{"nodes": [')
+    cfg, out = _config(tmp_path, f'scenario = "{scn.name}"'), tmp_path / "b"
+    with pytest.raises(ConfigError, match="environment city"):
+        run_batch(cfg, out, workers=1, progress=False)
+    assert not out.exists()
+    net = tmp_path / "city.net.xml"
+    net.write_text("<net>")
+    with pytest.raises(ConfigError, match="environment city"):
+        run_batch(_config(tmp_path, f'net = "{net.name}"'), out, workers=1, progress=False)
+    assert not out.exists()
+
+
+def test_a_mended_environment_file_replaces_its_fault_rows(tmp_path: Path, data_dir: Path) -> None:
+    """An environment whose every row is a fault holds no results: its file may change."""
+    scn = tmp_path / "city.json"
+    scn.write_text((data_dir / "small-11.json").read_text())
+    cfg, out = _config(tmp_path, f'scenario = "{scn.name}"'), tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    text = (out / "results.csv").read_text().splitlines()
+    head = text[0].split(",")
+    cells = text[1].split(",")
+    cells[head.index("error")] = "RuntimeError: a fault"  # (as a run that raised records it)
+    (out / "results.csv").write_text("\n".join([text[0], ",".join(cells)]) + "\n")
+    scn.write_text((data_dir / "small-14.json").read_text())
+    assert run_batch(cfg, out, workers=1, progress=False) == (1, 0)
+    # once it has a result, another file is refused
+    scn.write_text((data_dir / "small-11.json").read_text())
+    with pytest.raises(ConfigError, match="content changed"):
+        run_batch(cfg, out, workers=1, progress=False)
+
+
+def test_a_results_file_of_other_columns_is_refused_leaving_the_folder_as_it_was(
+        tmp_path: Path) -> None:
+    cfg, out = _config(tmp_path), tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    lines = (out / "results.csv").read_text().splitlines()
+    (out / "results.csv").write_text(lines[0] + ",extra\n" + lines[1] + ",1\n")
+    before = {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()}
+    with pytest.raises(ConfigError, match="columns are not those of this version"):
+        run_batch(cfg, out, workers=1, progress=False)
+    assert {p.name: p.read_bytes() for p in out.iterdir() if p.is_file()} == before
+
+
+def test_cosim_batch_marks_its_folder_complete_only_with_its_reports(tmp_path: Path,
+                                                                   monkeypatch) -> None:
+    """The marker said complete, listing the old reports, while the new ones were being built
+    (a kill then left stale reports in a folder that looked complete)."""
+    import sapcosim.cosim.cli as cli
+
+    cfg, out = _config(tmp_path), tmp_path / "b"
+    seen: list[str] = []
+
+    def report(folder: Path):  # (the report phase: what does the marker say meanwhile?)
+        seen.append((read_marker(folder) or {}).get("state", ""))
+        return real(folder)
+
+    real = cli.build_report
+    monkeypatch.setattr(cli, "build_report", report)
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    assert seen == ["incomplete"]
+    marker = read_marker(out) or {}
+    assert marker["state"] == "complete" and "summary.csv" in marker["files"]
+    assert json.loads((out / "batch.json").read_text())["settings"]
