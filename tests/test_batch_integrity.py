@@ -106,3 +106,21 @@ def test_cosim_batch_marks_its_folder_complete_only_with_its_reports(tmp_path: P
     marker = read_marker(out) or {}
     assert marker["state"] == "complete" and "summary.csv" in marker["files"]
     assert json.loads((out / "batch.json").read_text())["settings"]
+
+
+def test_a_run_refuses_an_environment_file_changed_while_the_batch_ran(tmp_path: Path,
+                                                                      data_dir: Path) -> None:
+    """Workers read the file by its path: one replaced mid-batch gave rows of the new file
+    under the first one's digest, and a rerun with the first file back accepted them all."""
+    from sapcosim.cosim.batch import run_one
+    from sapcosim.cosim.batch_config import expand, load_config
+    from sapcosim.networks.sumo_tools import sha256_file
+
+    scn = tmp_path / "city.json"
+    scn.write_text((data_dir / "small-11.json").read_text())
+    cfg = load_config(_config(tmp_path, f'scenario = "{scn.name}"'))
+    (task,) = expand(cfg, tmp_path / "b")
+    task |= {"env_sha256": sha256_file(scn)}
+    assert not run_one(task)["error"]
+    scn.write_text((data_dir / "small-14.json").read_text())  # (replaced while the batch ran)
+    assert "changed while the batch ran" in run_one(task)["error"]

@@ -118,6 +118,9 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
 
     seed, ugvs, uavs = int(task["seed"]), int(task["ugvs"]), int(task["uavs"])
     kind, value, mode = task["env_kind"], task["env_value"], task["mode"]
+    if task.get("env_sha256") and sha256_file(Path(value)) != task["env_sha256"]:
+        raise RuntimeError(f"{value} changed while the batch ran (its rows would not be those "
+                           f"of the file batch.json records); run the batch again")
     cache = Path(task["cache"])
     ng = None
     if kind == "family":
@@ -548,6 +551,11 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
              and (not only_planners or t["planner"] in only_planners)
              and (not only_envs or t["env"] in only_envs)]
+    # each run checks that its environment's file is the one batch.json records (a file
+    # replaced while the batch ran gave rows of another file under the first one's digest)
+    digests = {e.label: sha256_file(Path(e.value)) for e in cfg.environments
+               if e.kind in ("scenario", "net")}
+    tasks = [t | {"env_sha256": digests[t["env"]]} if t["env"] in digests else t for t in tasks]
     rows, damaged, retried = repair_results(results, {run_key(t) for t in tasks}, parsed)
     if damaged or retried:
         LOG.warning("batch %s: %d damaged lines of results.csv moved to results.damaged.csv, "
