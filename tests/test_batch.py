@@ -158,6 +158,13 @@ def test_a_failing_run_is_recorded_and_the_batch_goes_on(tmp_path: Path) -> None
     (GRID.replace("seeds = 2", 'seeds = 2\nshuffle_outcomes = "yes"'), "shuffle_outcomes"),
     (GRID.replace("seeds = 2", "seeds = 2\nshuffle_outcomes = true\nkeep_runs = true"),
      "shuffle_outcomes"),
+    # (these ran: [1, 2] UGVs as 1, top_k [2, 3] as 2, first_seed [3, 4] as 3, and
+    # 2,000,000,000 seeds ran out of memory listing them, a traceback)
+    (GRID.replace("teams = [[1, 1]]", "teams = [[[1, 2], 1]]"), "'teams' must be an integer"),
+    ("top_k = [2, 3]\n" + GRID, "'top_k' must be an integer >= 1, not [2, 3]"),
+    (GRID.replace("seeds = 2", "seeds = 2\nfirst_seed = [3, 4]"), "'first_seed'"),
+    (GRID.replace("seeds = 2", "seeds = [0, 1]\nfirst_seed = 3"), "with a list of seeds"),
+    (GRID.replace("seeds = 2", "seeds = 2000000000"), "at most 1,000,000 seeds"),
 ])
 def test_malformed_config(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
                           key: str) -> None:

@@ -3,7 +3,8 @@
 Config (TOML)::
 
     name = "smoke"
-    seeds = 3                    # seeds 0..2 (or a list of seeds; first_seed shifts the range)
+    seeds = 3                    # seeds 0..2 (or a list of seeds; first_seed shifts a count;
+                                 # a count is at most 1,000,000)
     planners = ["ctp", "sap-dap", "sap-liap"]
     teams = [[1, 1], [2, 1]]     # [UGVs, UAVs]; planners without drones run once per UGV count
     rollouts = 1000              # or a list
@@ -119,6 +120,17 @@ class BatchConfig:
 MAX_SEED = 2**31 - 1
 
 
+#: the most seeds a count may ask for (a grid's runs are listed before they run)
+MAX_SEEDS = 1_000_000
+
+
+def _one_int(value: Any, key: str, minimum: int = 0) -> int:
+    """``value``, an integer >= ``minimum`` (a list of them is for other keys)."""
+    if isinstance(value, bool) or not isinstance(value, int) or value < minimum:
+        raise ConfigError(f"config: '{key}' must be an integer >= {minimum}, not {value!r}")
+    return value
+
+
 def _int_list(value: Any, key: str, minimum: int = 0) -> list[int]:
     vals = value if isinstance(value, list) else [value]
     if not vals or any(isinstance(v, bool) or not isinstance(v, int) or v < minimum for v in vals):
@@ -139,12 +151,19 @@ def load_config(path: str | Path) -> BatchConfig:
         if not base.is_dir():
             raise ConfigError(f"config: base_dir {raw['base_dir']} is not a folder (read from "
                               f"{p.parent})")
-    first = _int_list(raw.get("first_seed", 0), "first_seed")[0]
+    first = _one_int(raw.get("first_seed", 0), "first_seed")
     seeds_raw = raw["seeds"]
     if isinstance(seeds_raw, list):
+        if "first_seed" in raw:
+            raise ConfigError("config: 'first_seed' shifts a count of seeds; with a list of "
+                              "seeds leave it out")
         seeds = _int_list(seeds_raw, "seeds")
     else:
-        seeds = list(range(first, first + _int_list(seeds_raw, "seeds", 1)[0]))
+        count = _one_int(seeds_raw, "seeds", 1)
+        if count > MAX_SEEDS:
+            raise ConfigError(f"config: 'seeds' counts at most {MAX_SEEDS:,} seeds, not "
+                              f"{count:,}")
+        seeds = list(range(first, first + count))
     if max(seeds) > MAX_SEED:
         raise ConfigError(f"config: seeds must be at most {MAX_SEED} (SUMO's --seed is a 32-bit "
                           f"integer); {max(seeds)} is not")
@@ -157,14 +176,14 @@ def load_config(path: str | Path) -> BatchConfig:
         raise ConfigError("config: 'teams' must be a list of [ugvs, uavs] pairs")
     team_pairs = []
     for t in teams:
-        u, m = _int_list(t[0], "teams", 1)[0], _int_list(t[1], "teams", 0)[0]
+        u, m = _one_int(t[0], "teams", 1), _one_int(t[1], "teams", 0)
         team_pairs.append((u, m))
     rollouts = _int_list(raw.get("rollouts", 1000), "rollouts", 1)
     modes = raw.get("modes", ["graph"])
     modes = modes if isinstance(modes, list) else [modes]
     if not modes or any(m not in ("graph", "sumo") for m in modes):
         raise ConfigError("config: 'modes' must be a list of \"graph\" and/or \"sumo\"")
-    top_k = _int_list(raw.get("top_k", 1), "top_k", 1)[0]
+    top_k = _one_int(raw.get("top_k", 1), "top_k", 1)
     ratio = raw.get("uav_speed_ratio", 3.0)
     if (isinstance(ratio, bool) or not isinstance(ratio, (int, float)) or not math.isfinite(ratio)
             or ratio <= 0):
