@@ -124,3 +124,22 @@ def test_a_run_refuses_an_environment_file_changed_while_the_batch_ran(tmp_path:
     assert not run_one(task)["error"]
     scn.write_text((data_dir / "small-14.json").read_text())  # (replaced while the batch ran)
     assert "changed while the batch ran" in run_one(task)["error"]
+
+
+def test_a_repeated_run_and_a_cost_that_is_not_finite_are_damaged_lines(tmp_path: Path) -> None:
+    """A report counted a line repeated by hand twice (n = 2 for one seed), and an inf cost as a
+    row (a mean of inf)."""
+    from sapcosim.cosim.results import parse_results
+
+    cfg, out = _config(tmp_path), tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    lines = (out / "results.csv").read_text().splitlines()
+    head = lines[0].split(",")
+    other = lines[1].split(",")
+    other[head.index("seed")] = "7"
+    other[head.index("cost")] = "inf"
+    (out / "results.csv").write_text("\n".join([*lines, lines[1], ",".join(other)]) + "\n")
+    res = parse_results(out / "results.csv")
+    assert len(res.rows) == 1
+    assert [why for _, _, why in res.bad] == ["the run of line 2 again",
+                                              "cost is not a finite number"]

@@ -27,6 +27,9 @@ def test_share_is_the_ratio_of_paired_sums() -> None:
     assert share == pytest.approx(100.0 * 8 / 12)
     assert 50.0 <= lo <= share <= hi <= 75.0
     assert math.isnan(share_interval(ctp, ctp, ctp, rng)[0])  # nothing to save
+    # one seed: its share, and no interval (shares.md printed "100 [100, 100]")
+    one = share_interval(np.array([10.0]), np.array([8.0]), np.array([6.0]), rng)
+    assert one[0] == 50.0 and math.isnan(one[1]) and math.isnan(one[2])
 
 
 def test_bound_shares_pairs_seeds_and_skips_failed_missions() -> None:

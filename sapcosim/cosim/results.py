@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import csv
 import io
+import math
 import os
 from dataclasses import dataclass
 from pathlib import Path
@@ -45,9 +46,11 @@ def _row_problem(row: dict[str, str]) -> str:
         v = row.get(k)
         if v not in (None, ""):
             try:
-                float(v)
+                number = float(v)
             except ValueError:
                 return f"{k} is not a number"
+            if not math.isfinite(number):  # (no run writes one: a report read inf as a mean)
+                return f"{k} is not a finite number"
     return ""
 
 
@@ -79,7 +82,8 @@ def parse_results(path: Path) -> Results:
 
     The header must hold at least the key columns and ``cost`` (else ConfigError naming the ones
     missing).  A line is damaged when it is cut short, has the wrong number of fields, repeats the
-    header, or has a key or a number that does not parse.
+    header, has a key or a number that does not parse (or a number that is not finite), or
+    repeats the key of a row before it (a batch never writes a run twice: a report counted both).
     """
     if not path.exists():
         return Results(list(COLUMNS), [], [])
@@ -96,6 +100,7 @@ def parse_results(path: Path) -> Results:
         raise ConfigError(f"{path}: not a batch results file (columns missing: {', '.join(missing)})")
     rows: list[dict[str, str]] = []
     bad: list[tuple[int, str, str]] = []
+    seen: dict[tuple, int] = {}  # run key -> its line
     for i, line in enumerate(lines[1:], start=2):
         if not line.strip():
             continue
@@ -115,9 +120,12 @@ def parse_results(path: Path) -> Results:
             continue
         row = dict(zip(header, fields, strict=True))
         why = _row_problem(row)
+        if not why and run_key(row) in seen:
+            why = f"the run of line {seen[run_key(row)]} again"
         if why:
             bad.append((i, line, why))
         else:
+            seen[run_key(row)] = i
             rows.append(row)
     return Results(header, rows, bad)
 

@@ -28,7 +28,8 @@ NAMES = {"sap": "SAP", "sap-dap": "SAP-DAP", "sap-iap": "SAP-IAP", "sap-liap": "
 
 def share_interval(ctp: np.ndarray, planner: np.ndarray, bound: np.ndarray,
                    rng: np.random.Generator) -> tuple[float, float, float]:
-    """``(share, low, high)`` in % for paired per-seed costs (metres); ``nan`` without a saving."""
+    """``(share, low, high)`` in % for paired per-seed costs (metres); ``nan`` without a saving,
+    and no interval (``nan``) from a single seed."""
     saved = ctp - planner
     possible = ctp - bound
     total = float(possible.sum())
@@ -36,6 +37,8 @@ def share_interval(ctp: np.ndarray, planner: np.ndarray, bound: np.ndarray,
         return math.nan, math.nan, math.nan
     share = 100.0 * float(saved.sum()) / total
     idx = rng.integers(0, ctp.size, size=(RESAMPLES, ctp.size))
+    if ctp.size < 2:  # one seed has no interval (its resamples are itself: "100 [100, 100]");
+        return share, math.nan, math.nan  # (drawn all the same: the next cells' stay as they were)
     den = possible[idx].sum(axis=1)
     with np.errstate(divide="ignore", invalid="ignore"):
         boot = np.where(den > 0.0, 100.0 * saved[idx].sum(axis=1) / den, np.nan)
