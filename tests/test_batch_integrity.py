@@ -143,3 +143,18 @@ def test_a_repeated_run_and_a_cost_that_is_not_finite_are_damaged_lines(tmp_path
     assert len(res.rows) == 1
     assert [why for _, _, why in res.bad] == ["the run of line 2 again",
                                               "cost is not a finite number"]
+
+
+def test_a_grid_of_several_rollouts_gets_plots_of_each(tmp_path: Path) -> None:
+    """The plots showed the first rollouts value's cells only, unlabelled."""
+    from sapcosim.cosim.report import build_report
+
+    cfg = tmp_path / "grid.toml"
+    cfg.write_text(GRID.format(env='family = "bridges"').replace("rollouts = 20",
+                                                                 "rollouts = [10, 20]"))
+    out = tmp_path / "b"
+    run_batch(cfg, out, workers=1, progress=False)
+    build_report(out)
+    for kind in ("reduction", "distance", "decision_time"):
+        assert sorted(p.name for p in out.glob(f"{kind}_*.png")) == [
+            f"{kind}_graph_r10.png", f"{kind}_graph_r20.png"]

@@ -15,7 +15,8 @@
   with its CI per environment and team, the clairvoyant bound as a dashed line, the paper's
   Table 1 value as a diamond; ``distance_<mode>.png``: mean travel distance by planner, per
   environment and team; ``decision_time_<mode>.png``: mean decision time per planner with its CI
-  (every plot says what its error bars are);
+  (every plot says what its error bars are; a mode run at several rollouts values gets each
+  plot per value, ``<kind>_<mode>_r<rollouts>.png``, and the paper's values only at 1000);
 - ``index.html``: all of it in a web browser, one self-contained file (:mod:`cosim.index_page`):
   the summary table with the reductions and shares, the plots and hazard maps, links to the
   replay pages of the SUMO runs the batch kept.
@@ -272,11 +273,16 @@ def study_plots(summary: pd.DataFrame, out: Path, rows: pd.DataFrame | None = No
     matplotlib.use("Agg")
 
     written = []
-    for mode, blk in summary.groupby("mode", sort=False):
+    for (mode, rollouts), blk in summary.groupby(["mode", "rollouts"], sort=False):
+        # one set of plots per mode and rollouts (they showed the first rollouts' cells only);
+        # named by the mode alone where the mode has one rollouts value, as before
+        several = summary[summary["mode"] == mode]["rollouts"].nunique() > 1
+        tag = f"{mode}_r{rollouts}" if several else str(mode)
         envs = list(dict.fromkeys(blk["env"]))
         teams = _teams(blk)
         planners = [p for p in ORDER if p in set(blk["planner"])]
-        written.append(_reduction_plot(blk, str(mode), envs, teams, planners, out))
+        written.append(_reduction_plot(blk, tag, envs, teams, planners, out,
+                                       paper_values=int(rollouts) == 1000))
         fig, axes = plt.subplots(len(teams), len(envs), figsize=(4.2 * len(envs),
                                  2.8 * len(teams)), squeeze=False)
         for i, (ugvs, uavs) in enumerate(teams):
@@ -295,18 +301,22 @@ def study_plots(summary: pd.DataFrame, out: Path, rows: pd.DataFrame | None = No
                 ax.set_xticks(range(len(vals)), labels, rotation=30, fontsize=7)
                 ax.set_title(f"{env}: {ugvs} UGV, {uavs} UAV", fontsize=9)
                 ax.set_ylabel("travel distance (m)", fontsize=8)
-        fig.text(0.01, 0.005, f"error bars: {CI_NAME} of the mean", fontsize=7)
+        fig.text(0.01, 0.005, f"error bars: {CI_NAME} of the mean; {rollouts} rollouts",
+                 fontsize=7)
         fig.tight_layout(rect=(0.0, 0.03, 1.0, 1.0))
-        path = out / f"distance_{mode}.png"
+        path = out / f"distance_{tag}.png"
         fig.savefig(path, dpi=110)
         plt.close(fig)
         written.append(path)
-        written.append(_decision_time_plot(blk, rows, str(mode), planners, out))
+        written.append(_decision_time_plot(blk, None if rows is None else rows[
+            rows["rollouts"] == rollouts], str(mode), planners, out, tag, int(rollouts)))
     return written
 
 
 def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[tuple[int, int]],
-                    planners: list[str], out: Path) -> Path:
+                    planners: list[str], out: Path, paper_values: bool = True) -> Path:
+    """``reduction_<mode>.png`` (``mode``: the file's tag); ``paper_values``: mark the paper's
+    Table 1 values (its cells are at 1000 rollouts, as table.md shows them)."""
     scouts = [p for p in planners if p not in ("ctp", "clairvoyant")]
     fig, axes = plt.subplots(len(envs), 1, figsize=(max(6.0, 0.35 * len(teams) * max(1, len(scouts))
                                                         + 1.5), 2.4 * len(envs) + 0.8),
@@ -331,7 +341,7 @@ def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[t
                 ax.bar(x, float(c["reduction_pct"].iloc[0]), width,
                        yerr=_finite(float(c["reduction_ci95"].iloc[0])), capsize=2,
                        color=colours(k), label=NAMES.get(p, p) if t == 0 else None)
-                paper = PAPER_REDUCTION.get((ugvs, uavs, p))
+                paper = PAPER_REDUCTION.get((ugvs, uavs, p)) if paper_values else None
                 if paper is not None and env in PAPER_ENVS:
                     ax.plot(x, paper[PAPER_ENVS.index(env)], marker="D", color="k", markersize=4,
                             markerfacecolor="white", linestyle="none",
@@ -356,7 +366,8 @@ def _reduction_plot(blk: pd.DataFrame, mode: str, envs: list[str], teams: list[t
 
 
 def _decision_time_plot(blk: pd.DataFrame, rows: pd.DataFrame | None, mode: str,
-                        planners: list[str], out: Path) -> Path:
+                        planners: list[str], out: Path, tag: str | None = None,
+                        rollouts: int | None = None) -> Path:
     shown = [p for p in planners if p != "clairvoyant"]  # (the bound does not decide)
     means, errs = [], []
     for p in shown:
@@ -375,11 +386,12 @@ def _decision_time_plot(blk: pd.DataFrame, rows: pd.DataFrame | None, mode: str,
     positive = [m for m in means if math.isfinite(m) and m > 0]
     if positive and max(positive) > 20 * min(positive):
         ax.set_yscale("log")  # (planners apart by orders of magnitude)
-    ax.set_title(f"decision time per planner ({mode} simulator)", fontsize=10)
+    ax.set_title(f"decision time per planner ({mode} simulator"
+                 + (f", {rollouts} rollouts)" if rollouts is not None else ")"), fontsize=10)
     fig.text(0.01, 0.005, f"bars: mean over the runs of each run's mean decision time\nerror "
              f"bars: {CI_NAME}", fontsize=7)
     fig.tight_layout(rect=(0.0, 0.07, 1.0, 1.0))
-    path = out / f"decision_time_{mode}.png"
+    path = out / f"decision_time_{tag or mode}.png"
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
