@@ -165,6 +165,9 @@ def test_a_failing_run_is_recorded_and_the_batch_goes_on(tmp_path: Path) -> None
     (GRID.replace("seeds = 2", "seeds = 2\nfirst_seed = [3, 4]"), "'first_seed'"),
     (GRID.replace("seeds = 2", "seeds = [0, 1]\nfirst_seed = 3"), "with a list of seeds"),
     (GRID.replace("seeds = 2", "seeds = 2000000000"), "at most 1,000,000 seeds"),
+    # (a team larger than the family holds was a fault row, run again by every rerun)
+    (GRID.replace("teams = [[1, 1]]", "teams = [[6, 1]]").replace('"random"', '"bridges"'),
+     "environment bridges: bridges supports at most 5 UGVs"),
 ])
 def test_malformed_config(tmp_path: Path, capsys: pytest.CaptureFixture[str], text: str,
                           key: str) -> None:

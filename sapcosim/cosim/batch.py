@@ -194,6 +194,21 @@ def _check_environment_file(e: Env) -> None:
         raise ConfigError(f"environment {e.label}: {exc}") from None
 
 
+def _check_teams(cfg: BatchConfig) -> None:
+    """Refuse a team larger than a generated family (on the first seed) or a scenario holds:
+    its runs were fault rows, run again by every rerun, and the folder never complete."""
+    most = max(u for u, _ in cfg.teams)
+    for e in cfg.environments:
+        try:
+            if e.kind == "family":
+                generate(e.value, cfg.seeds[0], most, 1)
+            elif e.kind == "scenario" and len(load_scenario(e.value).ugvs) < most:
+                raise InputError(f"the scenario defines {len(load_scenario(e.value).ugvs)} "
+                                 f"UGVs, and a team of the grid has {most}")
+        except InputError as exc:
+            raise ConfigError(f"environment {e.label}: {exc}") from None
+
+
 def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str, Any]:
     """The settings that decide a run's result besides its key (see the module docstring).
     ``planners``: those whose own settings (widening, the IAP order, SAP-LIAP's weights) it
@@ -223,6 +238,7 @@ def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str
                                   f"hazard rules {HAZARD_RULES}")
             elif e.kind == "osm":
                 envs[e.label] += f"; hazard rules {HAZARD_RULES}"
+    _check_teams(cfg)
     out: dict[str, Any] = {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
                            "team_planning": cfg.team_planning, "settle": cfg.settle,
                            "environments": envs, "cosim_rules": COSIM_RULES}
