@@ -393,6 +393,10 @@ def test_osm_id_that_is_not_a_number_is_named(tmp_path: Path) -> None:
     ("water", "p = true", "p must be a number"),
     ("features", "bridge = -0.1", "outside [0, 1]"),
     ("road_class", "residential = 'high'", "must be a number"),
+    # (these were taken as classes no road has, and ignored)
+    ("road_class", "residentail = 0.9", "unknown road class 'residentail' (did you mean "
+                                        "'residential'?)"),
+    ("road_class", '"highway.residential" = 0.9', "write 'residential', without the netconvert"),
 ])
 def test_bad_hazard_values(tmp_path: Path, table: str, line: str, words: str) -> None:
     toml = tmp_path / "h.toml"

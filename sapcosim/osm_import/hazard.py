@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from copy import deepcopy
 from dataclasses import dataclass
+from difflib import get_close_matches
 from pathlib import Path
 from typing import Any
 
@@ -63,6 +64,28 @@ def _check_value(table: str, key: str, value: object, where: str) -> float | int
     return value
 
 
+#: OSM ``highway`` values a passenger car may drive besides the tables' own (a key of
+#: ``[road_class]`` close to one of these, or to a default, and not one itself, is a typo)
+OSM_ROAD_CLASSES = ("road", "busway", "escape", "raceway", "bus_guideway", "construction")
+
+
+def _check_road_classes(values: dict[str, Any], where: str) -> None:
+    """Refuse ``[road_class]`` keys that cannot be an OSM highway value: netconvert's type
+    (``highway.residential``) and near-misses of a known class (``residentail``), which were
+    taken as classes no road has, and so ignored.  Other keys stay: OSM has more classes."""
+    known = [*hazard_tables()["road_class"], *OSM_ROAD_CLASSES]
+    for key in values:
+        if key in known:
+            continue
+        if "." in key:
+            raise NetworkError(f"{where}: {key!r} is not an OSM highway value (write "
+                               f"{key.rsplit('.', 1)[-1]!r}, without the netconvert type)")
+        near = get_close_matches(key, known, 1, 0.8)
+        if near:
+            raise NetworkError(f"{where}: unknown road class {key!r} (did you mean "
+                               f"{near[0]!r}?)")
+
+
 def load_hazard(path: str | Path | None) -> dict[str, Any]:
     """Default tables updated by a TOML file (unknown tables or keys, or bad values, are an error)."""
     cfg = hazard_tables()
@@ -72,10 +95,14 @@ def load_hazard(path: str | Path | None) -> dict[str, Any]:
     user = read_document(p, "hazard", "toml", NetworkError)
     merged = deepcopy(cfg)
     for table, values in user.items():
-        if table not in cfg or not isinstance(values, dict):
+        if table not in cfg:
             raise NetworkError(f"{p.name}: unknown hazard table [{table}]")
+        if not isinstance(values, dict):
+            raise NetworkError(f"{p.name}: {table} must be a table ([{table}] and its keys)")
         if table != "road_class":
             check_keys(values, cfg[table], f"[{table}] of {p.name}", error=NetworkError)
+        else:
+            _check_road_classes(values, f"[road_class] of {p.name}")
         for key, value in values.items():
             merged[table][key] = _check_value(table, key, value, f"{p.name}: ")
     return merged
