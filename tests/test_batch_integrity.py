@@ -158,3 +158,21 @@ def test_a_grid_of_several_rollouts_gets_plots_of_each(tmp_path: Path) -> None:
     for kind in ("reduction", "distance", "decision_time"):
         assert sorted(p.name for p in out.glob(f"{kind}_*.png")) == [
             f"{kind}_graph_r10.png", f"{kind}_graph_r20.png"]
+
+
+def test_a_report_removes_its_own_reports_that_it_has_nothing_for(tmp_path: Path) -> None:
+    """Without the bound's rows, shares.md of the build before stayed, and index.html linked it;
+    a file of the user's of a report's name stays."""
+    cfg = tmp_path / "grid.toml"
+    cfg.write_text(GRID.format(env='family = "bridges"').replace(
+        '["ctp"]', '["ctp", "sap-dap", "clairvoyant"]').replace("[[1, 0]]", "[[1, 1]]"))
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
+    assert (out / "shares.md").exists()
+    (out / "distance_mine.png").write_bytes(b"the user's")
+    lines = (out / "results.csv").read_text().splitlines()
+    (out / "results.csv").write_text("\n".join(
+        ln for ln in lines if ",clairvoyant," not in ln) + "\n")
+    assert main(["report", str(out)]) == 0
+    assert not (out / "shares.md").exists() and (out / "distance_mine.png").exists()
+    assert "shares.md" not in (out / "index.html").read_text()

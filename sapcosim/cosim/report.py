@@ -41,6 +41,7 @@ from sapcosim.cosim.results import parse_results
 from sapcosim.cosim.rows import TRAPPED
 from sapcosim.cosim.shares import bound_shares, shares_md
 from sapcosim.networks.sumo_tools import NetworkError
+from sapcosim.sap.folders import read_marker
 from sapcosim.sap.stats import CI_NAME, mean_ci95
 
 LOG = logging.getLogger(__name__)
@@ -413,13 +414,31 @@ def build_report(out: str | Path) -> pd.DataFrame:
     (out / "reductions.md").write_text(reductions_md(summary))
     planners = set(df["planner"])
     pairs = [compare(df, a, b) for a, b in DEFAULT_PAIRS if a in planners and b in planners]
+    written = {out / "summary.csv", out / "table.md", out / "reductions.md"}
     if any(not t.empty for t in pairs):
         (out / "compare.md").write_text(compare_md(pairs))
+        written.add(out / "compare.md")
     shares = None
     if {"ctp", "clairvoyant"} <= planners:
         shares = bound_shares(df)
         if not shares.empty:
             (out / "shares.md").write_text(shares_md(shares))
-    study_plots(summary, out, df)
+            written.add(out / "shares.md")
+    written |= set(study_plots(summary, out, df))
+    # the reports of an earlier build that this one has nothing for (their rows are gone, or
+    # the grid changed) would be linked and read as this one's: those the folder's marker lists
+    # as the batch's own go (a file of the user's of such a name stays)
+    marker = read_marker(out) or {}
+    own = set(marker.get("files", [])) if marker.get("command") == "batch" else set()
+    for pattern in STALE_REPORTS:
+        for old in out.glob(pattern):
+            if old not in written and old.name in own and old.is_file():
+                old.unlink()
     write_index_page(out, summary, shares)
     return summary
+
+
+#: the report files a build replaces, and removes where it builds none (``index.html`` is always
+#: written; the hazard maps are the batch's, not the report's)
+STALE_REPORTS = ("compare.md", "shares.md", "reduction_*.png", "distance_*.png",
+                 "decision_time_*.png")
