@@ -176,3 +176,23 @@ def test_a_report_removes_its_own_reports_that_it_has_nothing_for(tmp_path: Path
     assert main(["report", str(out)]) == 0
     assert not (out / "shares.md").exists() and (out / "distance_mine.png").exists()
     assert "shares.md" not in (out / "index.html").read_text()
+
+
+def test_a_run_of_some_environments_or_planners_keeps_the_folder_config(tmp_path: Path) -> None:
+    """--only-envs imported the excluded OSM districts too, and a run of some planners under
+    other settings rewrote DIR/config.toml into one the folder then refused."""
+    from tests.conftest import OSM_FIXTURE
+
+    cfg = tmp_path / "grid.toml"
+    cfg.write_text(GRID.format(env=f'family = "bridges"\n\n[[environments]]\nosm = '
+                                   f'"{OSM_FIXTURE}"\nlabel = "town"'))
+    out = tmp_path / "b"
+    assert main(["batch", str(cfg), "--out", str(out), "--only-envs", "bridges",
+                 "--no-report"]) == 0
+    assert not (out / "districts").exists()
+    first = (out / "config.toml").read_text()
+    other = tmp_path / "other.toml"
+    other.write_text("uav_widening = 0.5\n" + cfg.read_text())
+    assert main(["batch", str(other), "--out", str(out), "--only-envs", "bridges",
+                 "--no-report"]) == 0
+    assert (out / "config.toml").read_text() == first

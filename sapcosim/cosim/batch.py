@@ -446,14 +446,17 @@ def merged_settings(old: dict[str, Any], new: dict[str, Any],
 
 def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
                 settings: dict[str, Any] | None = None,
-                planners: list[str] | None = None) -> None:
+                planners: list[str] | None = None, only_envs: list[str] | None = None) -> None:
     """Record the config in ``out`` and import the OSM districts it names (once).
 
     Call it while holding the folder lock; ``settings``: what :func:`check_settings` returned
     for ``cfg``, ``out`` and ``planners`` (those that run, default: the config's; checked here
-    where None).
+    where None); ``only_envs``: the environments that run (their districts alone are imported).
+    A run of some planners or environments keeps a ``config.toml`` that is there: the folder's
+    other rows are that config's, not this one's.
     """
     running = list(cfg.planners) if planners is None else planners
+    partial = running != list(cfg.planners) or bool(only_envs)
     if settings is None:
         settings = check_settings(cfg, out, planners=running)
     old: dict[str, Any] = {}
@@ -463,9 +466,11 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
     write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
     text = config_copy(cfg_path, cfg, out)
-    if not target.exists() or target.read_text() != text:
+    if not target.exists() or (not partial and target.read_text() != text):
         write_atomic(target, text)
     for env in cfg.environments:
+        if only_envs and env.label not in only_envs:
+            continue  # (an excluded district's broken extract would stop the others)
         district = out / "districts" / env.label
         done = is_complete(district, "import-osm") or (district / "import.json").is_file()
         if env.kind == "osm" and not done:
@@ -561,7 +566,7 @@ def _run_locked(cfg_path: Path, cfg: BatchConfig, out: Path, workers: int | None
                           f"({', '.join(COLUMNS)}); use a new --out")
     settings = check_settings(cfg, out, fp, running)  # (a refused rerun leaves the folder as
     mark_incomplete(out, "batch")  # it was; one grown or rerun is incomplete until it is whole)
-    prepare_out(cfg_path, cfg, out, settings, running)
+    prepare_out(cfg_path, cfg, out, settings, running, only_envs)
     done = {run_key(r) for r in parsed.rows if not (retry_errors and is_fault(r.get("error") or ""))}
     allowed = set(cfg.seeds[:max_seeds]) if max_seeds else set(cfg.seeds)
     tasks = [t for t in expand(cfg, out) if run_key(t) not in done and t["seed"] in allowed
