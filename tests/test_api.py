@@ -181,6 +181,12 @@ def test_bad_arguments_of_from_networkx_are_one_clear_error() -> None:
     G.graph["crs"] = "EPSG:4269"
     with pytest.raises(InputError, match="longitude/latitude"):
         Problem.from_networkx(G, ugvs=[("s", "g")])
+    G.graph["crs"] = "+proj=longlat +datum=WGS84 +no_defs"  # (read lower-cased, it passed)
+    with pytest.raises(InputError, match="longitude/latitude"):
+        Problem.from_networkx(G, ugvs=[("s", "g")])
+    del G.graph["crs"]
+    # pairs as lists, in a tuple, are pairs
+    assert len(Problem.from_networkx(G, ugvs=(["s", "g"], ["g", "s"])).team) == 2  # type: ignore[arg-type]
 
 
 def test_seeded_missions_repeat() -> None:
@@ -234,6 +240,9 @@ def test_bad_counts_of_a_sumo_problem_are_one_clear_error() -> None:
                             ({"ugvs": "v5"}, "ugvs: a count, or a list")):
         with pytest.raises(InputError, match=re.escape(message)):
             sumo_problem(net, **kwargs)  # (ugvs 0 was a ZeroDivisionError deep inside)
+    # any iterable of pairs, and numpy's integers, are what they were
+    assert len(sumo_problem(net, ugvs=zip(["v5"], ["v16"], strict=True), uavs=0).team) == 1
+    assert len(sumo_problem(net, ugvs=np.int64(2), uavs=0).team) == 2  # type: ignore[arg-type]
 
 
 def test_run_sumo_takes_the_hold_cost() -> None:

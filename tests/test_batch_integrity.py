@@ -33,11 +33,21 @@ def _config(tmp_path: Path, env: str = 'family = "bridges"') -> Path:
 
 def test_a_batch_folder_without_its_batch_json_is_refused(tmp_path: Path) -> None:
     """Its batch.json records the settings of its rows: a rerun without it accepted any."""
+    from sapcosim.sap.folders import MARKER
+
     cfg, out = _config(tmp_path), tmp_path / "b"
     run_batch(cfg, out, workers=1, progress=False)
     (out / "batch.json").unlink()
     with pytest.raises(ConfigError, match=r"batch\.json is missing"):
         run_batch(cfg, out, workers=1, progress=False)
+    # a folder of before batch.json (and before markers) goes on as it always did, under the
+    # settings of then (a run wrote its marker first, and the refusal above stayed for good)
+    (out / MARKER).unlink()
+    legacy = tmp_path / "legacy.toml"
+    legacy.write_text('team_planning = "joint"\nsettle = false\nhold_cost = false\n'
+                      + cfg.read_text())
+    assert run_batch(legacy, out, workers=1, progress=False) == (0, 1)
+    assert run_batch(legacy, out, workers=1, progress=False) == (0, 1)
 
 
 def test_a_broken_environment_file_is_refused_before_any_folder(tmp_path: Path) -> None:
@@ -53,6 +63,24 @@ def test_a_broken_environment_file_is_refused_before_any_folder(tmp_path: Path) 
     with pytest.raises(ConfigError, match="environment city"):
         run_batch(_config(tmp_path, f'net = "{net.name}"'), out, workers=1, progress=False)
     assert not out.exists()
+    # one that reads as XML but not as a network of its runs (a junction's malformed sap.starts)
+    import xml.etree.ElementTree as ET
+
+    from sapcosim.networks.sumo_net import bundled_net
+
+    tree = ET.parse(bundled_net("bridges"))
+    junction = next(j for j in tree.getroot().iter("junction") if j.get("type") != "internal")
+    ET.SubElement(junction, "param", key="sap.starts", value="zz")
+    tree.write(net)
+    with pytest.raises(ConfigError, match=r"sap\.starts='zz'"):
+        run_batch(_config(tmp_path, f'net = "{net.name}"'), out, workers=1, progress=False)
+    assert not out.exists()
+    # ... unless it does not run: --only-envs leaves it out
+    cfg = tmp_path / "two.toml"
+    cfg.write_text(GRID.format(env=f'scenario = "{scn.name}"\n\n[[environments]]\n'
+                                   f'family = "bridges"'))
+    assert main(["batch", str(cfg), "--out", str(out), "--only-envs", "bridges",
+                 "--no-report"]) == 0
 
 
 def test_a_mended_environment_file_replaces_its_fault_rows(tmp_path: Path, data_dir: Path) -> None:
@@ -173,9 +201,17 @@ def test_a_report_removes_its_own_reports_that_it_has_nothing_for(tmp_path: Path
     lines = (out / "results.csv").read_text().splitlines()
     (out / "results.csv").write_text("\n".join(
         ln for ln in lines if ",clairvoyant," not in ln) + "\n")
-    assert main(["report", str(out)]) == 0
-    assert not (out / "shares.md").exists() and (out / "distance_mine.png").exists()
+    for _ in range(2):  # (the first build's marker lists distance_mine.png: the second kept it)
+        assert main(["report", str(out)]) == 0
+        assert not (out / "shares.md").exists() and (out / "distance_mine.png").exists()
     assert "shares.md" not in (out / "index.html").read_text()
+    # a file of a report's name that the folder held when a batch took it over with --force
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "reduction_sumo.png").write_bytes(b"the user's")
+    assert main(["batch", str(cfg), "--out", str(mine), "--workers", "1", "--force"]) == 0
+    assert main(["report", str(mine)]) == 0
+    assert (mine / "reduction_sumo.png").read_bytes() == b"the user's"
 
 
 def test_a_run_of_some_environments_or_planners_keeps_the_folder_config(tmp_path: Path) -> None:
@@ -185,14 +221,21 @@ def test_a_run_of_some_environments_or_planners_keeps_the_folder_config(tmp_path
 
     cfg = tmp_path / "grid.toml"
     cfg.write_text(GRID.format(env=f'family = "bridges"\n\n[[environments]]\nosm = '
-                                   f'"{OSM_FIXTURE}"\nlabel = "town"'))
+                                   f'"{OSM_FIXTURE}"\nlabel = "town"').replace(
+        '["ctp"]', '["ctp", "sap-dap"]').replace("[[1, 0]]", "[[1, 1]]"))
     out = tmp_path / "b"
     assert main(["batch", str(cfg), "--out", str(out), "--only-envs", "bridges",
                  "--no-report"]) == 0
     assert not (out / "districts").exists()
     first = (out / "config.toml").read_text()
-    other = tmp_path / "other.toml"
+    other = tmp_path / "other.toml"  # (SAP-DAP's rows were widened at 0.25)
     other.write_text("uav_widening = 0.5\n" + cfg.read_text())
     assert main(["batch", str(other), "--out", str(out), "--only-envs", "bridges",
-                 "--no-report"]) == 0
+                 "--only-planners", "ctp", "--no-report"]) == 0
     assert (out / "config.toml").read_text() == first
+    # a config that agrees with the folder's rows is its copy, a partial run or not
+    grown = tmp_path / "grown.toml"
+    grown.write_text(cfg.read_text().replace('["ctp", "sap-dap"]', '["ctp", "sap-dap", "sap"]'))
+    assert main(["batch", str(grown), "--out", str(out), "--only-envs", "bridges",
+                 "--only-planners", "sap", "--no-report"]) == 0
+    assert '"sap"]' in (out / "config.toml").read_text()

@@ -90,6 +90,9 @@ def test_sumo_args_replace_the_defaults_they_name_and_add_files() -> None:
         # (SUMO printed or wrote and stopped: a traceback, and x.sumocfg in the current folder)
         with pytest.raises(InputError, match="makes SUMO stop before the mission"):
             sumo_command(net, CosimConfig(sumo_args=stops), 0, None, "t.add.xml")
+    # (these print and run on: they stay the user's)
+    assert "--print-options" in sumo_command(net, CosimConfig(sumo_args=("--print-options",)),
+                                             0, None, "t.add.xml")
     with pytest.raises(InputError, match="not a SUMO option"):
         sumo_command(net, CosimConfig(sumo_args=("true",)), 0, None, "t.add.xml")
     gui = sumo_command(net, CosimConfig(gui=True), 0, None, "t.add.xml")

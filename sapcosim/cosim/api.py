@@ -14,7 +14,7 @@ Junction ids are the nodes, the forward SUMO edge of a road is its id.
 from __future__ import annotations
 
 import numbers
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 import numpy as np
@@ -72,7 +72,7 @@ class SumoProblem(Problem):
                 close_planner(pl)
 
 
-def sumo_problem(net: str | Path, ugvs: int | Sequence[tuple[str, str]] = 1,
+def sumo_problem(net: str | Path, ugvs: int | Iterable[tuple[str, str]] = 1,
                  uavs: int = 1, seed: int = 0, hazard: str | Path | None = None) -> SumoProblem:
     """A problem on the SUMO network ``net`` (``.net.xml`` or ``.net.xml.gz``).
 
@@ -85,11 +85,13 @@ def sumo_problem(net: str | Path, ugvs: int | Sequence[tuple[str, str]] = 1,
     # (the planner named here only decides whether UAVs are placed: "sap" flies them)
     if isinstance(ugvs, str):
         raise InputError("ugvs: a count, or a list of (start, goal) junction id pairs")
+    counted = isinstance(ugvs, numbers.Number) or not isinstance(ugvs, Iterable)
     for name, value, low in (("uavs", uavs, 0), ("seed", seed, 0)) + (
-            (("ugvs", ugvs, 1),) if not isinstance(ugvs, Sequence) else ()):
+            (("ugvs", ugvs, 1),) if counted else ()):
         if not isinstance(value, numbers.Integral) or isinstance(value, bool) or value < low:
             raise InputError(f"{name} must be an integer >= {low}, not {value!r}")
-    if not isinstance(ugvs, Sequence):
+    if not isinstance(ugvs, Iterable):
+        assert isinstance(ugvs, numbers.Integral)
         spec = MissionSpec(net=str(net), planner="sap", ugvs=int(ugvs), uavs=int(uavs),
                            seed=int(seed),
                            hazard=None if hazard is None else str(hazard))

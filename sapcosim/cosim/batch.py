@@ -68,7 +68,6 @@ from sapcosim.cosim.results import (
 from sapcosim.cosim.rows import csv_row, is_fault, result_row
 from sapcosim.cosim.runner import MissionSpec, run_mission
 from sapcosim.networks.generators import generate
-from sapcosim.networks.net_check import check_net_file
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import HAZARD_RULES, UNCERTAIN_SHARE_DEN, read_net
 from sapcosim.networks.sumo_tools import PBP_PARAM, sha256_file
@@ -182,23 +181,27 @@ def _run(task: dict[str, Any]) -> dict[str, Any]:
     return row
 
 
-def _check_environment_file(e: Env) -> None:
+def _check_environment_file(e: Env, seed: int) -> None:
     """Refuse, before any folder is written, a scenario or network file that no run could read
-    (each run read it and recorded a fault, and the folder then refused the mended file)."""
+    (each run read it and recorded a fault, and the folder then refused the mended file); a
+    network is read as a run reads it (``seed``: the hazard of one without ``pbp.p``)."""
     try:
         if e.kind == "scenario":
             load_scenario(e.value)
         elif e.kind == "net":
-            check_net_file(Path(e.value))
+            read_net(e.value, hazard_seed=seed)
     except InputError as exc:
         raise ConfigError(f"environment {e.label}: {exc}") from None
 
 
-def _check_teams(cfg: BatchConfig) -> None:
+def _check_teams(cfg: BatchConfig, envs: list[str] | None = None) -> None:
     """Refuse a team larger than a generated family (on the first seed) or a scenario holds:
-    its runs were fault rows, run again by every rerun, and the folder never complete."""
+    its runs were fault rows, run again by every rerun, and the folder never complete.
+    ``envs``: the labels of the environments that run (None: all)."""
     most = max(u for u, _ in cfg.teams)
     for e in cfg.environments:
+        if envs is not None and e.label not in envs:
+            continue
         try:
             if e.kind == "family":
                 generate(e.value, cfg.seeds[0], most, 1)
@@ -209,10 +212,13 @@ def _check_teams(cfg: BatchConfig) -> None:
             raise ConfigError(f"environment {e.label}: {exc}") from None
 
 
-def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str, Any]:
+def fingerprint(cfg: BatchConfig, planners: list[str] | None = None,
+                only_envs: list[str] | None = None) -> dict[str, Any]:
     """The settings that decide a run's result besides its key (see the module docstring).
     ``planners``: those whose own settings (widening, the IAP order, SAP-LIAP's weights) it
-    records, the config's where None (a run of some of them records theirs only)."""
+    records, the config's where None (a run of some of them records theirs only);
+    ``only_envs``: the labels of the environments that run, whose files and teams it checks
+    (None: all)."""
     running = list(cfg.planners) if planners is None else planners
     envs: dict[str, str] = {}
     for e in cfg.environments:
@@ -230,7 +236,8 @@ def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str
             except (EOFError, OSError, zlib.error) as exc:  # (click reads EOFError as a ^D)
                 raise ConfigError(f"environment {e.label}: {e.value} is not a whole gzip file "
                                   f"({exc})") from None
-            _check_environment_file(e)
+            if only_envs is None or e.label in only_envs:
+                _check_environment_file(e, cfg.seeds[0])
             if e.kind == "net" and PBP_PARAM.encode() not in text:
                 # its hazard comes from the default rule, which this records (a folder resumed
                 # under another rule is refused, never mixed)
@@ -238,7 +245,7 @@ def fingerprint(cfg: BatchConfig, planners: list[str] | None = None) -> dict[str
                                   f"hazard rules {HAZARD_RULES}")
             elif e.kind == "osm":
                 envs[e.label] += f"; hazard rules {HAZARD_RULES}"
-    _check_teams(cfg)
+    _check_teams(cfg, only_envs)
     out: dict[str, Any] = {"top_k": cfg.top_k, "uav_speed_ratio": cfg.speeds.uav_ratio,
                            "team_planning": cfg.team_planning, "settle": cfg.settle,
                            "environments": envs, "cosim_rules": COSIM_RULES}
@@ -381,8 +388,10 @@ def check_settings(cfg: BatchConfig, out: Path, new: dict[str, Any] | None = Non
             raise ConfigError(f"{stored_file}: unreadable; it records the settings of the rows in "
                               f"results.csv (restore it, or use a new --out)") from None
     elif (out / "results.csv").exists():
-        if (read_marker(out) or {}).get("command") == "batch" and read_results(
-                out / "results.csv"):  # (markers came after batch.json: it was removed)
+        marker = read_marker(out) or {}
+        if marker.get("command") == "batch" and "batch.json" in marker.get("files", []):
+            # (the marker lists what the batch wrote: it had one, which was removed; a folder
+            # of before batch.json, whose marker claim() has just written, lists none)
             raise ConfigError(f"{stored_file} is missing; it records the settings of the rows in "
                               f"results.csv (restore it, or use a new --out)")
         old = _legacy_settings(out)
@@ -452,13 +461,20 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
     Call it while holding the folder lock; ``settings``: what :func:`check_settings` returned
     for ``cfg``, ``out`` and ``planners`` (those that run, default: the config's; checked here
     where None); ``only_envs``: the environments that run (their districts alone are imported).
-    A run of some planners or environments keeps a ``config.toml`` that is there: the folder's
-    other rows are that config's, not this one's.
+    A run of some planners or environments keeps a ``config.toml`` that is there where the
+    whole config would be refused by the folder (its other rows are not this config's).
     """
     running = list(cfg.planners) if planners is None else planners
     partial = running != list(cfg.planners) or bool(only_envs)
     if settings is None:
         settings = check_settings(cfg, out, planners=running)
+    whole = not partial
+    if partial:  # (its copy describes the folder where the whole config agrees with its rows)
+        try:
+            check_settings(cfg, out)
+            whole = True
+        except ConfigError:
+            whole = False
     old: dict[str, Any] = {}
     if (out / "batch.json").exists():
         old = json.loads((out / "batch.json").read_text()).get("settings", {})
@@ -466,7 +482,7 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
     write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
     text = config_copy(cfg_path, cfg, out)
-    if not target.exists() or (not partial and target.read_text() != text):
+    if not target.exists() or (whole and target.read_text() != text):
         write_atomic(target, text)
     for env in cfg.environments:
         if only_envs and env.label not in only_envs:
@@ -507,7 +523,7 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
     running = [p for p in cfg.planners if not only_planners or p in only_planners]
-    fp = fingerprint(cfg, running)  # (its inputs read before a folder is made: a broken file
+    fp = fingerprint(cfg, running, only_envs)  # (its inputs read before a folder is made: a broken file
     # leaves none)
     claim(out, "batch", force=force, recognise=is_batch_folder)
     with FolderLock(out, f"cosim batch {cfg.name}"):

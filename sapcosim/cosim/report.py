@@ -30,6 +30,7 @@ from __future__ import annotations
 import io
 import logging
 import math
+import re
 from pathlib import Path
 
 import matplotlib
@@ -426,19 +427,20 @@ def build_report(out: str | Path) -> pd.DataFrame:
             written.add(out / "shares.md")
     written |= set(study_plots(summary, out, df))
     # the reports of an earlier build that this one has nothing for (their rows are gone, or
-    # the grid changed) would be linked and read as this one's: those the folder's marker lists
-    # as the batch's own go (a file of the user's of such a name stays)
+    # the grid changed) would be linked and read as this one's: in a batch folder, a file of a
+    # name a build writes goes, unless the folder held it when the batch took it over
     marker = read_marker(out) or {}
-    own = set(marker.get("files", [])) if marker.get("command") == "batch" else set()
-    for pattern in STALE_REPORTS:
-        for old in out.glob(pattern):
-            if old not in written and old.name in own and old.is_file():
+    if marker.get("command") == "batch":
+        kept = set(marker.get("kept", []))
+        for old in out.iterdir():
+            if (STALE_REPORTS.fullmatch(old.name) and old not in written
+                    and old.name not in kept and old.is_file()):
                 old.unlink()
     write_index_page(out, summary, shares)
     return summary
 
 
-#: the report files a build replaces, and removes where it builds none (``index.html`` is always
-#: written; the hazard maps are the batch's, not the report's)
-STALE_REPORTS = ("compare.md", "shares.md", "reduction_*.png", "distance_*.png",
-                 "decision_time_*.png")
+#: the names of the report files a build writes, and removes where it builds none this time
+#: (``index.html`` is always written; the hazard maps are the batch's, not the report's)
+STALE_REPORTS = re.compile(r"compare\.md|shares\.md|"
+                           r"(reduction|distance|decision_time)_(graph|sumo)(_r\d+)?\.png")

@@ -66,7 +66,8 @@ def _check_value(table: str, key: str, value: object, where: str) -> float | int
 
 #: OSM ``highway`` values a passenger car may drive besides the tables' own (a key of
 #: ``[road_class]`` close to one of these, or to a default, and not one itself, is a typo)
-OSM_ROAD_CLASSES = ("road", "busway", "escape", "raceway", "bus_guideway", "construction")
+OSM_ROAD_CLASSES = ("road", "busway", "escape", "raceway", "bus_guideway", "construction",
+                    "services", "rest_area")
 
 
 def _check_road_classes(values: dict[str, Any], where: str) -> None:

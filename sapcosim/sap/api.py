@@ -120,15 +120,16 @@ def _geographic(crs: Any) -> bool:
         return False
     if hasattr(crs, "is_geographic"):  # (a pyproj CRS)
         return bool(crs.is_geographic)
-    text = str(crs).strip().lower()
+    given = str(crs).strip()
+    text = given.lower()
     try:
         import pyproj  # (optional: osmnx brings it)
 
-        return bool(pyproj.CRS.from_user_input(text).is_geographic)
+        return bool(pyproj.CRS.from_user_input(given).is_geographic)
     except ImportError:
         return text in ("wgs84", "epsg:4326", "epsg:4269", "epsg:4258") or "longlat" in text
-    except Exception:  # (text pyproj does not read: take it as projected, as before)
-        return text in ("wgs84", "epsg:4326")
+    except Exception:  # (text pyproj does not read: as before, or a PROJ string's longlat)
+        return text in ("wgs84", "epsg:4326") or "+proj=longlat" in text
 
 
 def _number(value: Any, what: str) -> float:
@@ -273,7 +274,7 @@ class Problem:
         if _geographic(getattr(G, "graph", {}).get("crs")):
             raise InputError("the graph's coordinates are longitude/latitude; project it to "
                              "metres first (osmnx.project_graph)")
-        if isinstance(ugvs, tuple) and len(ugvs) == 2 and not isinstance(ugvs[0], tuple):
+        if isinstance(ugvs, tuple) and len(ugvs) == 2 and not isinstance(ugvs[0], tuple | list):
             raise InputError("ugvs: a list of (start, goal) pairs, e.g. [(s, g)]")
         if isinstance(uavs, str):
             raise InputError("uavs: a list of start nodes, e.g. [s]")

@@ -82,7 +82,7 @@ OWNED_OPTIONS = {"--net-file": "--net", "-n": "--net", "--step-length": "--step-
                  "--output-prefix": "(none: the run folder's files have their own names)"}
 #: SUMO options with which SUMO prints, or writes a file, and stops without running a mission
 NOT_A_MISSION = {"--version", "-V", "--help", "-?", "--save-configuration", "-C",
-                 "--save-template", "--save-schema", "--save-commented", "--print-options"}
+                 "--save-template", "--save-schema"}
 #: SUMO options whose files add to the co-simulation's own
 LIST_OPTIONS = {"-a": "--additional-files", "--additional-files": "--additional-files",
                 "-r": "--route-files", "--route-files": "--route-files"}
