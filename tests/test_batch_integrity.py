@@ -10,7 +10,7 @@ import pytest
 from sapcosim.cosim.batch import run_batch
 from sapcosim.cosim.batch_config import ConfigError
 from sapcosim.cosim.cli import main
-from sapcosim.sap.folders import read_marker
+from sapcosim.sap.folders import read_marker, write_marker
 
 GRID = """
 name = "tiny"
@@ -38,6 +38,10 @@ def test_a_batch_folder_without_its_batch_json_is_refused(tmp_path: Path) -> Non
     cfg, out = _config(tmp_path), tmp_path / "b"
     run_batch(cfg, out, workers=1, progress=False)
     (out / "batch.json").unlink()
+    with pytest.raises(ConfigError, match=r"batch\.json is missing"):
+        run_batch(cfg, out, workers=1, progress=False)
+    # also where the batch never completed (its marker lists no files then)
+    write_marker(out, "batch", "incomplete", [])
     with pytest.raises(ConfigError, match=r"batch\.json is missing"):
         run_batch(cfg, out, workers=1, progress=False)
     # a folder of before batch.json (and before markers) goes on as it always did, under the
@@ -239,3 +243,20 @@ def test_a_run_of_some_environments_or_planners_keeps_the_folder_config(tmp_path
     assert main(["batch", str(grown), "--out", str(out), "--only-envs", "bridges",
                  "--only-planners", "sap", "--no-report"]) == 0
     assert '"sap"]' in (out / "config.toml").read_text()
+
+
+def test_a_resume_records_no_weights_for_sap_liap_rows_made_with_unrecorded_ones() -> None:
+    """A folder from before the weights were recorded, resumed with nothing to run, recorded
+    today's weights for its SAP-LIAP rows (the documented rerun with their weights was then
+    refused)."""
+    from sapcosim.cosim.batch import merged_settings
+
+    old = {"environments": {}, "top_k": 1}
+    new = {"environments": {}, "top_k": 1, "liap_weights_sha256": "today"}
+    assert "liap_weights_sha256" not in merged_settings(old, new, ["ctp", "sap-liap"],
+                                                        {"ctp", "sap-liap"})
+    # its first SAP-LIAP rows come with today's weights
+    assert merged_settings(old, new, ["ctp", "sap-liap"], {"ctp"})["liap_weights_sha256"] == \
+        "today"
+    assert merged_settings({**old, "liap_weights_sha256": "then"}, new, ["ctp"],
+                           {"sap-liap"})["liap_weights_sha256"] == "then"

@@ -389,9 +389,11 @@ def check_settings(cfg: BatchConfig, out: Path, new: dict[str, Any] | None = Non
                               f"results.csv (restore it, or use a new --out)") from None
     elif (out / "results.csv").exists():
         marker = read_marker(out) or {}
-        if marker.get("command") == "batch" and "batch.json" in marker.get("files", []):
-            # (the marker lists what the batch wrote: it had one, which was removed; a folder
-            # of before batch.json, whose marker claim() has just written, lists none)
+        if (marker.get("command") == "batch" and "results.csv" not in marker.get("kept", [])
+                and read_results(out / "results.csv")):
+            # (a folder of before batch.json had no marker either: the one claim() has just
+            # written lists its results.csv as kept; any other batch folder wrote batch.json
+            # with its first rows, and it was removed)
             raise ConfigError(f"{stored_file} is missing; it records the settings of the rows in "
                               f"results.csv (restore it, or use a new --out)")
         old = _legacy_settings(out)
@@ -429,11 +431,14 @@ def config_copy(cfg_path: Path, cfg: BatchConfig, out: Path) -> str:
 
 
 def merged_settings(old: dict[str, Any], new: dict[str, Any],
-                    planners: list[str]) -> dict[str, Any]:
+                    planners: list[str], made: set[str] | frozenset[str] = frozenset()
+                    ) -> dict[str, Any]:
     """What a folder records once ``planners`` ran in it with ``new`` (:func:`fingerprint`)
     after rows made with ``old`` (its ``batch.json`` settings, ``{}`` for none): the settings
     common to all planners and the environments run as ``new`` says, and each planner's own
-    (widening, IAP order, SAP-LIAP's weights) as the last run of that planner had them."""
+    (widening, IAP order, SAP-LIAP's weights) as the last run of that planner had them.
+    ``made``: the planners the folder already held results of; where its SAP-LIAP rows' weights
+    were never recorded they stay unrecorded (today's are not theirs)."""
     out = {k: v for k, v in new.items()
            if k not in ("uav_widening", "iap_widening_order", "liap_weights_sha256")}
     out["environments"] = {**old.get("environments", {}), **new["environments"]}
@@ -446,8 +451,9 @@ def merged_settings(old: dict[str, Any], new: dict[str, Any],
         out["iap_widening_order"] = new["iap_widening_order"]
     elif any(widen.get(p) for p in IAP_WIDENED):  # (the rows of a run before, kept)
         out["iap_widening_order"] = was["iap_widening_order"]
-    weights = new.get("liap_weights_sha256") if "sap-liap" in planners else None
-    weights = weights or old.get("liap_weights_sha256")
+    weights = old.get("liap_weights_sha256")
+    if "sap-liap" in planners and "sap-liap" not in made:  # (its first rows come now)
+        weights = new.get("liap_weights_sha256") or weights
     if weights is not None:
         out["liap_weights_sha256"] = weights
     return out
@@ -478,7 +484,9 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
     old: dict[str, Any] = {}
     if (out / "batch.json").exists():
         old = json.loads((out / "batch.json").read_text()).get("settings", {})
-    merged = merged_settings(old, settings, running)
+    made = {r["planner"] for r in read_results(out / "results.csv")
+            if not is_fault(r.get("error") or "")}
+    merged = merged_settings(old, settings, running, made)
     write_atomic(out / "batch.json", json.dumps({"settings": merged}, indent=1) + "\n")
     target = out / "config.toml"
     text = config_copy(cfg_path, cfg, out)
