@@ -25,7 +25,7 @@ from sapcosim.cosim.runner import MissionSpec, prepare
 from sapcosim.networks.sumo_net import NetGraph
 from sapcosim.sap.api import Problem, RoadKey
 from sapcosim.sap.decision import Planner
-from sapcosim.sap.errors import InputError
+from sapcosim.sap.errors import InputError, require_int
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import close_planner, make_planner
 
@@ -88,8 +88,7 @@ def sumo_problem(net: str | Path, ugvs: int | Iterable[tuple[str, str]] = 1,
     counted = isinstance(ugvs, numbers.Number) or not isinstance(ugvs, Iterable)
     for name, value, low in (("uavs", uavs, 0), ("seed", seed, 0)) + (
             (("ugvs", ugvs, 1),) if counted else ()):
-        if not isinstance(value, numbers.Integral) or isinstance(value, bool) or value < low:
-            raise InputError(f"{name} must be an integer >= {low}, not {value!r}")
+        require_int(name, value, low)
     if not isinstance(ugvs, Iterable):
         assert isinstance(ugvs, numbers.Integral)
         spec = MissionSpec(net=str(net), planner="sap", ugvs=int(ugvs), uavs=int(uavs),

@@ -205,9 +205,11 @@ def _check_teams(cfg: BatchConfig, envs: list[str] | None = None) -> None:
         try:
             if e.kind == "family":
                 generate(e.value, cfg.seeds[0], most, 1)
-            elif e.kind == "scenario" and len(load_scenario(e.value).ugvs) < most:
-                raise InputError(f"the scenario defines {len(load_scenario(e.value).ugvs)} "
-                                 f"UGVs, and a team of the grid has {most}")
+            elif e.kind == "scenario":
+                held = len(load_scenario(e.value).ugvs)
+                if held < most:
+                    raise InputError(f"the scenario defines {held} UGVs, and a team of the grid "
+                                     f"has {most}")
         except InputError as exc:
             raise ConfigError(f"environment {e.label}: {exc}") from None
 

@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 
 from sapcosim.sap.belief import TeamState, initial_state
 from sapcosim.sap.decision import Decision, Planner
-from sapcosim.sap.errors import InputError
+from sapcosim.sap.errors import InputError, require_int
 from sapcosim.sap.graph import RoadGraph, build_graph
 from sapcosim.sap.mcts import DEFAULT_HOLD_COST, MCTSConfig
 from sapcosim.sap.registry import close_planner, make_planner
@@ -93,14 +93,9 @@ def _mapping_keys(nodes: Iterable[Hashable]) -> tuple[list[Hashable], dict[str, 
     return order, ids
 
 
-def _is_int(value: Any) -> bool:
-    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
-
-
 def _check_seed(seed: Any) -> None:
     """A seed is an integer >= 0 (every random choice takes one: None would draw from the OS)."""
-    if not _is_int(seed) or seed < 0:
-        raise InputError(f"seed must be an integer >= 0, not {seed!r}")
+    require_int("seed", seed, 0)
 
 
 def _statuses(given: Any, what: str) -> Mapping[Any, bool]:
@@ -339,7 +334,8 @@ class Problem:
 
     def road(self, pbp: int) -> RoadKey:
         """The user's road that carries PBP ``pbp``."""
-        if not _is_int(pbp) or not 0 <= pbp < self.graph.n_pbps:
+        if isinstance(pbp, bool) or not isinstance(pbp, numbers.Integral) or not (
+                0 <= pbp < self.graph.n_pbps):
             raise InputError(f"no PBP {pbp!r} (this problem has {self.graph.n_pbps}, "
                              f"0-{self.graph.n_pbps - 1})")
         return self._roads[self.graph.road_of_pbp[pbp]]

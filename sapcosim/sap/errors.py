@@ -7,6 +7,9 @@ planning core's are here, the network and batch layers add their own (below).
 
 from __future__ import annotations
 
+import numbers
+from typing import Any
+
 
 class InputError(ValueError):
     """Bad input (a file, an option, a configuration): the message is one line naming the problem."""
@@ -22,6 +25,13 @@ class UnsolvableError(InputError):
 
 class TooLargeError(InputError):
     """The graph has too many uncertain roads for exact enumeration."""
+
+
+def require_int(what: str, value: Any, low: int) -> None:
+    """Refuse ``value`` (an :class:`InputError`, ``what`` naming it) unless it is an integer,
+    numpy's included, of at least ``low`` (True and 1.0 are not)."""
+    if not isinstance(value, numbers.Integral) or isinstance(value, bool) or value < low:
+        raise InputError(f"{what} must be an integer >= {low}, not {value!r}")
 
 
 # the other layers' own: networks.sumo_tools.NetworkError (a SUMO network or tool),

@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from sapcosim.sap.actions import HOLD, UgvAction, ugv_macro_actions
 from sapcosim.sap.belief import TeamState
 from sapcosim.sap.decision import Decision
-from sapcosim.sap.errors import InputError
+from sapcosim.sap.errors import InputError, require_int
 from sapcosim.sap.graph import RoadGraph
 from sapcosim.sap.kernels import position_cost_mean, position_costs, prior_means, split_rows
 from sapcosim.sap.paths import BatchedPaths
@@ -133,10 +133,6 @@ class MCTSConfig:
         """Refuse settings no search can run with (an :class:`~sap.errors.InputError` naming
         the setting): 0 rollouts returned no action at all, a NaN hold charge drove 675 m where
         179 m was the plan, ``"100"`` rollouts failed deep in the search."""
-        def whole(name: str, low: int, value: Any) -> None:
-            if not isinstance(value, numbers.Integral) or isinstance(value, bool) or value < low:
-                raise InputError(f"MCTSConfig.{name} must be an integer >= {low}, not {value!r}")
-
         def real(name: str, value: Any, optional: bool = False) -> None:
             if value is None and optional:
                 return
@@ -145,11 +141,11 @@ class MCTSConfig:
                 raise InputError(f"MCTSConfig.{name} must be a finite number >= 0"
                                  f"{' or None' if optional else ''}, not {value!r}")
 
-        whole("rollouts", 1, self.rollouts)
-        whole("max_depth", 1, self.max_depth)
-        whole("prior_visits", 0, self.prior_visits)
+        require_int("MCTSConfig.rollouts", self.rollouts, 1)
+        require_int("MCTSConfig.max_depth", self.max_depth, 1)
+        require_int("MCTSConfig.prior_visits", self.prior_visits, 0)
         if self.particles is not None:
-            whole("particles", 1, self.particles)
+            require_int("MCTSConfig.particles", self.particles, 1)
         real("exploration", self.exploration)
         real("hold_cost", self.hold_cost, optional=True)
         real("uav_widening", self.uav_widening, optional=True)
