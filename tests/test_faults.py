@@ -461,3 +461,19 @@ def test_a_folder_taken_over_with_force_keeps_what_it_held(tmp_path: Path) -> No
                      "summary.json"]
     assert (folder / "hazard.csv").read_text() == "import's hazard.csv"
     assert (read_marker(folder) or {})["state"] == "complete"
+
+
+def test_a_failed_command_leaves_the_users_empty_folder_empty(tmp_path: Path) -> None:
+    """A run that fails in a folder the user made (empty) once left its marker and lock there."""
+    from sapcosim.sap.folders import staged_output
+
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    with pytest.raises(RuntimeError), staged_output(folder, "run", "summary.json") as st:
+        (st.work / "summary.json").write_text("half")
+        raise RuntimeError("the mission failed")
+    assert folder.is_dir() and list(folder.iterdir()) == []
+    created = tmp_path / "new"
+    with pytest.raises(RuntimeError), staged_output(created, "run", "summary.json"):
+        raise RuntimeError("the mission failed")
+    assert not created.exists()

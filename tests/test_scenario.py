@@ -55,6 +55,7 @@ def test_p_one_is_known_blocked():
     ({"edges": [{"u": "a", "v": "b", "p": 1.0}, {"u": "b", "v": "c"}]}, "unreachable"),
     ({"nodes": [{"id": "a", "x": 0, "y": "north"}]}, "finite number"),
     ({"edges": [{"u": "a", "v": "b", "length": -1}, {"u": "b", "v": "c"}]}, "positive"),
+    ({"ugvs": [{"start": "c", "goal": "c"}]}, "start and goal are the same vertex 'c'"),
 ])
 def test_validation_errors_are_one_line(change, message):
     with pytest.raises(ScenarioError) as err:

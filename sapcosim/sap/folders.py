@@ -260,9 +260,11 @@ def staged_output(folder: str | Path, command: str, completion: str, force: bool
                   recognise: Callable[[Path], bool] | None = None) -> Iterator[Staged]:
     """Claim ``folder``, lock it, and yield a :class:`Staged` area whose files land on commit.
 
-    A folder that this call created is removed again if nothing was committed into it.
+    A folder that this call created is removed again if nothing was committed into it; one that
+    was empty gets its emptiness back (the marker and the lock file go, the folder stays).
     """
     created = not Path(folder).exists()
+    was_empty = not created and Path(folder).is_dir() and not any(Path(folder).iterdir())
     path = claim(folder, command, force=force, recognise=recognise)
     committed = locked = False
     try:
@@ -272,9 +274,11 @@ def staged_output(folder: str | Path, command: str, completion: str, force: bool
                 yield st
                 committed = not st.work.exists()
     finally:
-        if created and locked and not committed:  # (a process refused the lock cleans nothing)
+        if (created or was_empty) and locked and not committed:
+            # (a process refused the lock cleans nothing)
             for name in (MARKER, LOCK):
                 with contextlib.suppress(OSError):
                     (path / name).unlink()
-            with contextlib.suppress(OSError):
-                path.rmdir()
+            if created:
+                with contextlib.suppress(OSError):
+                    path.rmdir()

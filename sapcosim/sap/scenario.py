@@ -195,6 +195,8 @@ def scenario_from_dict(data: Any) -> Scenario:
     for i, ug in enumerate(ugvs_in):
         _check_keys(ug, {"start", "goal"}, {"start", "goal"}, f"ugv #{i}")
         ugvs.append((ref(ug["start"], f"ugv #{i} start"), ref(ug["goal"], f"ugv #{i} goal")))
+        if ugvs[-1][0] == ugvs[-1][1]:
+            raise ScenarioError(f"ugv #{i}: start and goal are the same vertex {ug['start']!r}")
     uavs_in = data.get("uavs", [])
     if not isinstance(uavs_in, list):
         raise ScenarioError("'uavs' must be a list")
