@@ -86,3 +86,12 @@ def test_bad_requests():
         generate("volcano", 0)
     with pytest.raises(ScenarioError):
         generate("bridges", 0, n_ugvs=9)
+
+
+def test_a_familys_team_limit_is_the_same_on_every_seed() -> None:
+    """islands held 8-10 UGVs by seed, so a batch's check of its first seed let a team of 9 into
+    runs that failed on other seeds."""
+    for seed in range(20):
+        assert len(generate("islands", seed, 8, 1).ugvs) == 8
+        with pytest.raises(ScenarioError, match="at most 8 UGVs"):
+            generate("islands", seed, 9, 1)

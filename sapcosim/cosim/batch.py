@@ -195,8 +195,9 @@ def _check_environment_file(e: Env, seed: int) -> None:
 
 
 def _check_teams(cfg: BatchConfig, envs: list[str] | None = None) -> None:
-    """Refuse a team larger than a generated family (on the first seed) or a scenario holds:
-    its runs were fault rows, run again by every rerun, and the folder never complete.
+    """Refuse a team larger than a generated family (its limit is the same for every seed) or a
+    scenario holds: its runs were fault rows, run again by every rerun, and the folder never
+    complete.
     ``envs``: the labels of the environments that run (None: all)."""
     most = max(u for u, _ in cfg.teams)
     for e in cfg.environments:

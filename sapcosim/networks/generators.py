@@ -120,7 +120,8 @@ def bridges(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
 def islands(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
     """Rural villages: 2 x 3 villages of 4-5 vertices, 90 m apart, joined by long connectors.
 
-    Starts in the left column of villages, goals in the right one (the farthest free vertex).
+    At most 8 UGVs; starts in the left column of villages, goals in the right one (the farthest
+    free vertex).
     """
     rng = np.random.default_rng([seed, 202])
     rows, cols, spacing = 2, 3, 90.0
@@ -166,8 +167,8 @@ def islands(seed: int, n_ugvs: int = 1, n_uavs: int = 1) -> Scenario:
                     break
     left = sorted(members[(0, 0)] + members[(1, 0)], key=lambda i: pts[i, 0])
     right = members[(0, cols - 1)] + members[(1, cols - 1)]
-    if n_ugvs > min(len(left), len(right)):
-        raise ScenarioError(f"islands supports at most {min(len(left), len(right))} UGVs")
+    if n_ugvs > 2 * 4:  # (two villages of at least 4 vertices a side: the same limit every seed)
+        raise ScenarioError("islands supports at most 8 UGVs")
     ugvs = []
     used: set[int] = set()
     for i in range(n_ugvs):
