@@ -5,7 +5,7 @@
                                [--rollouts 1000] [--max-decisions 20] [--shared ../shared/data]
                                [--cache runs/scale] [--profile 15]
                                [--team-planning decoupled|joint] [--no-settle]
-                               [--iap-particles N] [--uav-widening W] [--jobs N]
+                               [--iap-particles N] [--uav-widening W] [--jobs N] [--uavs N]
 
 Each (case, planner) runs one mission of the graph simulator in its own process, pinned to one
 core, for at most ``--max-decisions`` decisions (early decisions, with the most unknown roads, are
@@ -112,16 +112,17 @@ def problem(case: str, shared: Path, cache: Path, ugvs: int | None = None,
     raise SystemExit(f"unknown case {case!r}")
 
 
-Job = tuple[str, str, int, int, str, str, int, str, bool, int, bool, float | None, int | None]
+Job = tuple[str, str, int, int, str, str, int, str, bool, int, bool, float | None, int | None,
+            int | None]
 
 
 def measure(job: Job) -> dict[str, Any]:
     """One (case, planner) in this process: the row of the table (and its profile)."""
     (case, planner, rollouts, max_decisions, shared, cache, profile, team_planning, settle,
-     iap_particles, hold, widening, n_jobs) = job
+     iap_particles, hold, widening, n_jobs, fleet) = job
     os.sched_setaffinity(0, set(sorted(os.sched_getaffinity(0))[:n_jobs or 1]))
     graph, team, junctions = problem(case, Path(shared), Path(cache))
-    n_uavs = 0 if planner in NO_UAV else TEAMS[case][1]
+    n_uavs = 0 if planner in NO_UAV else TEAMS[case][1] if fleet is None else fleet
     uav_starts = [team[j % len(team)][0] for j in range(n_uavs)]
     world = trial_world(graph, team, 0, 0)
     t0 = time.perf_counter()
@@ -188,10 +189,12 @@ def main() -> None:
                          "(MCTSConfig.uav_widening; default: each planner's own)")
     ap.add_argument("--jobs", type=int, default=None, metavar="N",
                     help="search a team's per-UGV trees in N processes (make_planner's jobs)")
+    ap.add_argument("--uavs", type=int, default=None, metavar="N",
+                    help="N UAVs instead of each case's own (they start at the UGVs' starts)")
     args = ap.parse_args()
     jobs = [(c, p, args.rollouts, args.max_decisions, str(args.shared), str(args.cache), args.profile,
              args.team_planning, not args.no_settle, args.iap_particles, not args.no_hold,
-             args.uav_widening, args.jobs)
+             args.uav_widening, args.jobs, args.uavs)
             for c in args.cases.split(",") for p in args.planners.split(",")]
     print(f"{'case':<10} {'junctions':>9} {'uncertain':>9} {'team':>5} {'planner':<9} "
           f"{'decisions':>9} {'median s':>9} {'p95 s':>7} {'AP s':>6} {'build s':>7} {'peak MB':>8}",

@@ -25,7 +25,7 @@ import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -377,6 +377,7 @@ class TeamMCTS:
         return acts
 
     def _robots(self, state: TeamState) -> list[tuple[str, int]]:
+        """Who chooses at a node, in order: every UAV, then every UGV not yet at its goal."""
         robots: list[tuple[str, int]] = []
         if self.drone_candidates is not None:
             robots += [("uav", j) for j in range(len(state.uav_xy))]
@@ -395,8 +396,8 @@ class TeamMCTS:
                 acts.append(HOLD)  # it may hold for a scout's observation
             return acts or [None]
         assert self.drone_candidates is not None
-        taken = frozenset(a for a, (k, _) in zip(prefix, robots, strict=False)
-                          if k == "uav" and a is not None and not isinstance(a, UgvAction))
+        # the UAVs choose first (:meth:`_robots`): the prefix is theirs, targets or None
+        taken = cast(frozenset[int], frozenset(prefix).difference((None,)))
         cands: list[Action] = list(self.drone_candidates(st, idx, taken))
         return cands or [None]
 

@@ -314,7 +314,9 @@ class SAPPlanner(UsesJobs):
         g = self.graph
         if g.grouped and taken:  # a PBP another UAV flies to observes its whole group
             taken = frozenset(g.with_mates(list(taken)))
-        if self.pruning == "none":
+        if len(taken) >= int(np.count_nonzero(state.status == UNKNOWN)):
+            out: list[int] = []  # a fleet larger than the unknown PBPs: nothing left to fly to
+        elif self.pruning == "none":
             out = [int(k) for k in np.flatnonzero(state.status == UNKNOWN) if int(k) not in taken]
             if g.grouped:  # one target per hazard group: its PBP nearest to the UAV
                 dist = flight_distance(g, state, uav)
