@@ -99,6 +99,35 @@ def test_iap_widens_along_the_pbps_worth_observing_nearest_to_the_team_first(pru
     assert got[0] not in pl._candidates(moved, 0, frozenset({got[0]}))
 
 
+@pytest.mark.parametrize(("pruning", "widening"), [("dap", 0.5), ("dap", 0.0), ("iap", 0.5)])
+def test_every_uav_of_a_node_is_offered_one_ranking_less_what_the_others_took(pruning, widening):
+    """The pruned planners rank the PBPs once per tree node for the whole fleet (the order is not
+    a UAV's own): each UAV, wherever it flies from, gets what the direct definition gives it,
+    Eq. 7's top-k among the unknown PBPs no other UAV took (widened: all of them; SAP-IAP's
+    worth observing first), in memo order or not."""
+    from sapcosim.sap.pruning import team_value_change
+    from sapcosim.sap.status import OPEN
+
+    scn = generate("random", 4, 2, 5)
+    g = build_graph(scn)
+    st = initial_state(g, scn.ugvs, scn.uavs)
+    st.status[:6] = OPEN  # (a belief with some PBPs known)
+    st.uav_xy = [(float(x), float(y)) for x, y in np.random.default_rng(0).uniform(0, 100, (5, 2))]
+    cfg = MCTSConfig(rollouts=50, uav_widening=widening)
+    pl = SAPPlanner(g, cfg, pruning, top_k=2, iap_samples=200)
+    pl._vc = team_value_change(g, st, np.random.default_rng(1), 200, pl.mcts.paths)
+    near = dap_scores(g, st)
+    info = g.pbp_p * (1.0 - g.pbp_p) * pl._vc
+    takens = [frozenset(), frozenset({7}), frozenset({7, 9, 12}), frozenset({8, 20})]
+    for uav, taken in itertools.product([3, 0, 4], takens):
+        free = [k for k in range(g.n_pbps) if st.status[k] == UNKNOWN and k not in taken]
+        if pruning == "dap":
+            want = sorted(free, key=lambda k: (-near[k], k))
+        else:
+            want = sorted(free, key=lambda k: (not info[k] > 0, -near[k], k))
+        assert pl._candidates(st, uav, taken) == (want if widening else want[:2])
+
+
 def test_iap_order_3_widens_along_the_size_of_the_information_where_the_team_is():
     """Order 3: the PBPs worth observing by ``p (1 - p) v_c`` times Eq. 7's score (their
     information's size where the UGVs are, not the UAV's flight time), then the others nearest

@@ -275,7 +275,8 @@ class SAPPlanner(UsesJobs):
         self._dap_others: list[UgvPos | None] = []
         #: drone candidates of one decision, by (UAV, its position, belief, PBPs taken)
         self._memo: dict[tuple[int, tuple[float, ...], bytes, frozenset[int]], list[int]] = {}
-        #: widened IAP / LIAP, whose order is DAP's: by the UGVs' positions too
+        #: DAP's and widened IAP / LIAP's rankings (:meth:`_ranking`), by belief and the UGVs'
+        #: positions
         self._wide_memo: dict[tuple[object, ...], list[int]] = {}
         #: IAP / LIAP in one decision: a UAV place's flight distances and Eq. 11 before the
         #: known PBPs are zeroed (the value change is the decision's)
@@ -326,38 +327,14 @@ class SAPPlanner(UsesJobs):
                     if grp not in best or dist[k] < dist[best[grp]]:
                         best[grp] = k
                 out = sorted(best.values())
-        elif self.pruning == "dap":
-            out = top_k(dap_scores(self.graph, state, self._dap_others), state.status, taken,
-                        self._keep(state))
-            if self.widening > 0:
-                out = self._one_per_group(out)
-        elif self.widening > 0:  # iap / liap widened: Eq. 11 says which PBPs are worth
-            # observing (v_I > 0); those nearest to the team come first (Eq. 7, where the UGVs
-            # are now, which the value change estimated at the root does not see), then the rest
-            wkey = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken,
-                    tuple(state.ugv_pos), tuple(state.ugv_done), tuple(self._dap_others))
-            memo = self._wide_memo.get(wkey)
-            if memo is None:
-                _, score = self._iap_place(state, uav)
-                cand = untaken_unknown(state.status, taken)
-                near = dap_scores(self.graph, state, self._dap_others)[cand]
-                if self.iap_order in (3, 4):
-                    # Eq. 11 without its flight time: p (1 - p) v_c (>= 0; > 0 where v_I > 0)
-                    assert self._vc is not None
-                    p = self.graph.pbp_p[cand]
-                    info = p * (1.0 - p) * self._vc[cand]
-                    if self.iap_order == 3:  # its size where the team is (times Eq. 7's score)
-                        order = np.lexsort((cand, -near, -(info * near)))
-                    else:  # at least IAP_WORTH_SHARE of the best one's first
-                        top = float(info.max()) if info.size else 0.0
-                        worth = (info >= IAP_WORTH_SHARE * top) & (info > 0.0)
-                        order = np.lexsort((cand, -near, ~worth))
-                    # (then nearest first, then by index)
-                else:  # worth observing first, then nearest first, then by index (top_k's order)
-                    order = np.lexsort((cand, -near, ~(score[cand] > 0.0)))
-                memo = self._one_per_group(cand[order])
-                self._wide_memo[wkey] = memo
-            out = list(memo)
+        elif self.pruning == "dap" or self.widening > 0:
+            # DAP, or widened IAP / LIAP: an order that is not the UAV's own (order 4 alone
+            # depends on the PBPs taken), so one ranking serves every UAV of a tree node
+            ranked = self._ranking(state, taken if self.pruning != "dap" and self.iap_order == 4
+                                   else frozenset())
+            out = [k for k in ranked if k not in taken] if taken else list(ranked)
+            if self.widening <= 0:
+                out = out[:self.top_k]
         else:  # iap / liap: Eq. 11's top-k, from the value change estimated at the root
             key = (uav, tuple(state.uav_xy[uav]), state.status.tobytes(), taken)
             memo = self._memo.get(key)
@@ -370,6 +347,41 @@ class SAPPlanner(UsesJobs):
             out = list(memo)
         self._ap += time.perf_counter() - t0
         return out
+
+    def _ranking(self, state: TeamState, taken: frozenset[int]) -> list[int]:
+        """The unknown PBPs not in ``taken``, best first, as DAP and widened IAP / LIAP offer them
+        to a UAV: DAP by Eq. 7's score; IAP / LIAP (:attr:`iap_order`) those worth observing
+        (Eq. 11's ``v_I > 0``, which the UAV's flight time never makes 0) first, each group
+        nearest to the team first (Eq. 7, where the UGVs are now, which the value change
+        estimated at the root does not see), ties by index; widened, one PBP per hazard group.
+        Neither order depends on the UAV, and leaving out a closed set of groups (the PBPs other
+        UAVs took, with their mates) keeps the others' order, so one ranking per belief and team
+        position serves every UAV: a fleet's drones no longer score the PBPs one by one."""
+        key = (state.status.tobytes(), taken, tuple(state.ugv_pos), tuple(state.ugv_done),
+               tuple(self._dap_others))
+        memo = self._wide_memo.get(key)
+        if memo is None:
+            cand = untaken_unknown(state.status, taken)
+            near = dap_scores(self.graph, state, self._dap_others)[cand]
+            if self.pruning == "dap":
+                order = np.lexsort((cand, -near))  # (top_k's order: score, then index)
+            else:
+                # Eq. 11 without its flight time: p (1 - p) v_c (>= 0; > 0 where v_I > 0)
+                assert self._vc is not None
+                p = self.graph.pbp_p[cand]
+                info = p * (1.0 - p) * self._vc[cand]
+                if self.iap_order == 3:  # its size where the team is (times Eq. 7's score)
+                    order = np.lexsort((cand, -near, -(info * near)))
+                elif self.iap_order == 4:  # at least IAP_WORTH_SHARE of the best one's first
+                    top = float(info.max()) if info.size else 0.0
+                    worth = (info >= IAP_WORTH_SHARE * top) & (info > 0.0)
+                    order = np.lexsort((cand, -near, ~worth))
+                else:  # worth observing first, then nearest first, then by index
+                    order = np.lexsort((cand, -near, ~(info > 0.0)))
+            memo = (self._one_per_group(cand[order]) if self.widening > 0
+                    else [int(k) for k in cand[order]])
+            self._wide_memo[key] = memo
+        return memo
 
     def _iap_place(self, state: TeamState, uav: int
                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
