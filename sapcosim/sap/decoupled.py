@@ -140,8 +140,8 @@ class PerUgvTrees:
         dec = tree.plan(sub, rng)
         return TreeResult(dec.ugv_routes[0], float(dec.info.get("value", 0.0)),
                           int(dec.info.get("tree_nodes", 0)),
-                          share_tree(tree.last_root.first_choice, len(sub.uav_xy))
-                          if sub.uav_xy and tree.drone_candidates is not None else None)
+                          share_tree(tree.last_root.first_choice, tree.uav_levels(sub))
+                          if tree.uav_levels(sub) else None)
 
 
 def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:

@@ -57,7 +57,9 @@ TEAM_MODES = ("decoupled", "joint")
 #: 0-7% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
 DEFAULT_HOLD_COST = 0.25
 
-#: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node.
+#: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node; at least
+#: one while an unknown hazard group is not ``taken`` (so with ``m`` such groups the first ``m``
+#: UAVs fly and the others have nothing to choose: :meth:`TeamMCTS.uav_levels`).
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
 
 
@@ -376,11 +378,23 @@ class TeamMCTS:
             node.ugv_acts[i] = acts
         return acts
 
+    def uav_levels(self, state: TeamState) -> int:
+        """How many UAVs choose at a node of ``state`` (the first levels of its joint action):
+        each UAV takes one unknown hazard group, so those past the number of unknown groups have
+        nothing left to fly to and are left out (a fleet larger than the unknown roads costs no
+        search; they hold where they are)."""
+        if self.drone_candidates is None or not state.uav_xy:
+            return 0
+        unknown = state.status == UNKNOWN
+        g = self.graph
+        groups = (int(np.unique(g.pbp_group[unknown]).size) if g.grouped
+                  else int(np.count_nonzero(unknown)))
+        return min(len(state.uav_xy), groups)
+
     def _robots(self, state: TeamState) -> list[tuple[str, int]]:
-        """Who chooses at a node, in order: every UAV, then every UGV not yet at its goal."""
-        robots: list[tuple[str, int]] = []
-        if self.drone_candidates is not None:
-            robots += [("uav", j) for j in range(len(state.uav_xy))]
+        """Who chooses at a node, in order: the UAVs that have something to fly to
+        (:meth:`uav_levels`), then every UGV not yet at its goal."""
+        robots: list[tuple[str, int]] = [("uav", j) for j in range(self.uav_levels(state))]
         robots += [("ugv", i) for i, d in enumerate(state.ugv_done) if not d]
         return robots
 
@@ -838,7 +852,7 @@ class TeamMCTS:
         self.c_ucb = cfg.exploration * max(self._ucb_scale(root), 1.0)
         root.visits = 1
         self.rollouts_run = cfg.rollouts
-        shared = len(state.uav_xy) if self.uav_shares_used and self.drone_candidates else 0
+        shared = self.uav_levels(state) if self.uav_shares_used else 0
         for sim in range(cfg.rollouts):
             if (cfg.settle and sim % SETTLE_EVERY == 0
                     and self._settled(root, cfg.rollouts - sim, shared)):
