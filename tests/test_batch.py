@@ -417,3 +417,35 @@ def test_shuffle_outcomes_is_recorded_and_kept(tmp_path: Path) -> None:
     assert run_batch(on, out, workers=1, progress=False)[0] == 2
     with pytest.raises(ConfigError, match="shuffle_outcomes"):
         run_batch(off, out, workers=1, progress=False)
+
+
+def test_a_ray_address_where_nothing_answers_is_refused_at_once(tmp_path: Path,
+                                                                capsys: pytest.CaptureFixture[str],
+                                                                monkeypatch) -> None:
+    """Ray itself retried such an address for minutes (warnings, no end)."""
+    import socket
+    import time
+
+    from sapcosim.cosim.ray_address import check_ray_address
+
+    cfg = write(tmp_path, GRID)
+    with socket.socket() as probe:  # a port nothing listens on: bound, then closed
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    t0 = time.perf_counter()
+    assert main(["batch", str(cfg), "--out", str(tmp_path / "b"), "--executor", "ray",
+                 "--address", f"127.0.0.1:{port}"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and f"127.0.0.1:{port}: no Ray cluster answers there" in err[0], err
+    assert time.perf_counter() - t0 < 30 and not (tmp_path / "b").exists()
+    assert main(["batch", str(cfg), "--out", str(tmp_path / "b"), "--executor", "ray",
+                 "--address", "head-node"]) == 2
+    assert "give the Ray cluster as host:port" in capsys.readouterr().err
+    monkeypatch.setenv("RAY_ADDRESS", f"ray://127.0.0.1:{port}")
+    with pytest.raises(ConfigError, match=r"RAY_ADDRESS ray://127\.0\.0\.1"):
+        check_ray_address(None)
+    with socket.socket() as server:  # something that answers passes the check
+        server.bind(("127.0.0.1", 0))
+        server.listen()
+        check_ray_address(f"127.0.0.1:{server.getsockname()[1]}")
+        check_ray_address("auto")

@@ -55,6 +55,7 @@ from sapcosim.cosim.mission import CosimConfig
 from sapcosim.cosim.mission.routing import COSIM_RULES
 from sapcosim.cosim.pipeline import execute, prepare_run
 from sapcosim.cosim.pool import run_pool
+from sapcosim.cosim.ray_address import check_ray_address
 from sapcosim.cosim.results import (
     COLUMNS,
     KEY,
@@ -533,6 +534,8 @@ def run_batch(cfg_path: str | Path, out: str | Path, workers: int | None = None,
     _check_subset("--only-envs", only_envs, [e.label for e in cfg.environments], "environments")
     if executor not in ("local", "ray"):
         raise ConfigError(f"unknown executor {executor!r} (local or ray)")
+    if executor == "ray":
+        check_ray_address(address)
     running = [p for p in cfg.planners if not only_planners or p in only_planners]
     fp = fingerprint(cfg, running, only_envs)  # (its inputs read before a folder is made: a broken file
     # leaves none)
@@ -646,8 +649,12 @@ def _run_ray(tasks: list[dict], emit: Any, address: str | None) -> None:
         raise ConfigError("--executor ray needs Ray: pip install 'sap-cosim[ray]'") from None
     started = not ray.is_initialized()
     if started:
-        ray.init(address=address, include_dashboard=False, log_to_driver=False,
-                 configure_logging=False)
+        try:
+            ray.init(address=address, include_dashboard=False, log_to_driver=False,
+                     configure_logging=False)
+        except ConnectionError as exc:  # (``auto`` with no cluster running, say)
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else "no cluster"
+            raise ConfigError(f"--executor ray: {first}") from None
     try:
         remote = ray.remote(num_cpus=1, max_retries=0)(run_one)
         task_of = {ref: t for t in tasks for ref in [remote.remote(t)]}
