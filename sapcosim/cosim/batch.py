@@ -257,6 +257,17 @@ def fingerprint(cfg: BatchConfig, planners: list[str] | None = None,
         out["hold_cost"] = cfg.hold_cost
     if cfg.shuffle_outcomes:  # (absent: off, or a folder from before the setting)
         out["shuffle_outcomes"] = True
+    return out | _planner_settings(cfg, running)
+
+
+#: the keys of a :func:`fingerprint` that are some planners' own (:func:`_planner_settings`)
+PLANNER_KEYS = ("uav_widening", "iap_widening_order", "liap_weights_sha256")
+
+
+def _planner_settings(cfg: BatchConfig, running: list[str]) -> dict[str, Any]:
+    """The settings of :func:`fingerprint` that are the ``running`` planners' own
+    (:data:`PLANNER_KEYS`): their widening, the IAP order, SAP-LIAP's weights."""
+    out: dict[str, Any] = {}
     widened = {p: planner_widening(p, cfg.uav_widening) for p in WIDENED if p in running}
     if any(widened.values()):  # (absent: 0 for every planner, as in every folder before it)
         out["uav_widening"] = {p: w for p, w in widened.items() if w}
@@ -443,8 +454,7 @@ def merged_settings(old: dict[str, Any], new: dict[str, Any],
     (widening, IAP order, SAP-LIAP's weights) as the last run of that planner had them.
     ``made``: the planners the folder already held results of; where its SAP-LIAP rows' weights
     were never recorded they stay unrecorded (today's are not theirs)."""
-    out = {k: v for k, v in new.items()
-           if k not in ("uav_widening", "iap_widening_order", "liap_weights_sha256")}
+    out = {k: v for k, v in new.items() if k not in PLANNER_KEYS}
     out["environments"] = {**old.get("environments", {}), **new["environments"]}
     was = search_settings(old)
     widen = {p: w for p, w in was["uav_widening"].items() if p not in planners}
@@ -480,8 +490,12 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
         settings = check_settings(cfg, out, planners=running)
     whole = not partial
     if partial:  # (its copy describes the folder where the whole config agrees with its rows)
+        # (the whole config's fingerprint is this run's with every planner's own settings: its
+        # environments' files were read once already)
+        everyone = ({k: v for k, v in settings.items() if k not in PLANNER_KEYS}
+                    | _planner_settings(cfg, list(cfg.planners)))
         try:
-            check_settings(cfg, out)
+            check_settings(cfg, out, new=everyone)
             whole = True
         except ConfigError:
             whole = False
