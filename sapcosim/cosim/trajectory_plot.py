@@ -9,6 +9,7 @@ from pathlib import Path
 import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
+from matplotlib.collections import LineCollection
 from matplotlib.lines import Line2D
 from mpl_toolkits.axes_grid1.anchored_artists import AnchoredSizeBar
 
@@ -117,25 +118,30 @@ def trajectory_png(ng: NetGraph, ugv_tracks: list, uav_tracks: list, pbp_status:
     aspect = min(max(height / max(width, 1.0), 0.35), 2.2)  # the map's own shape: no blank bands
     fig, ax = plt.subplots(figsize=(6.2 + 2.4, 6.2 * aspect + 1.1), dpi=110)
     pad = 0.03 * extent
-    for line in water or []:
-        ax.plot(line[:, 0], line[:, 1], color="#9cc3e6", lw=2.0, zorder=0)
-    for shape in ng.shapes.values():
-        xy = np.asarray(shape)
-        ax.plot(xy[:, 0], xy[:, 1], color="#c8c8c8", lw=1.2, zorder=1, solid_capstyle="round")
+    if water:  # (one collection per layer: a city's thousands of roads drawn as one artist)
+        ax.add_collection(LineCollection([np.asarray(line)[:, :2] for line in water],
+                                         colors="#9cc3e6", linewidths=2.0, zorder=0))
+    ax.add_collection(LineCollection([np.asarray(s)[:, :2] for s in ng.shapes.values()],
+                                     colors="#c8c8c8", linewidths=1.2, zorder=1,
+                                     capstyle="round"))
     ax.set_xlim(xs.min() - pad, xs.max() + pad)  # the network, not the whole river
     ax.set_ylim(ys.min() - pad, ys.max() + pad)
     spacing = extent / 25.0
     g = ng.graph
     labels: list[tuple[int, float, float, str]] = []
+    by_status: dict[str, list[tuple[float, float]]] = {}
     for k in range(g.n_pbps):
         name = ng.roads[g.road_of_pbp[k]].fwd
         status = pbp_status.get(name, "unknown")
-        color, marker = STATUS_STYLE[status]
         x, y = g.xy[g.n_vertices + k]
-        ax.scatter([x], [y], s=70 if marker == "X" else 40, c=color, marker=marker, zorder=4,
-                   edgecolors="black", linewidths=0.5)
+        by_status.setdefault(status, []).append((float(x), float(y)))
         if status != "unknown" or g.n_pbps <= MAX_UNSEEN_LABELS:
             labels.append(({"blocked": 0, "open": 1}.get(status, 2), float(x), float(y), name))
+    for status in sorted(by_status, key=lambda st: {"blocked": 2, "open": 1}.get(st, 0)):
+        color, marker = STATUS_STYLE[status]  # (one scatter per status, the blocked ones on top)
+        pts = np.asarray(by_status[status])
+        ax.scatter(pts[:, 0], pts[:, 1], s=70 if marker == "X" else 40, c=color, marker=marker,
+                   zorder=4, edgecolors="black", linewidths=0.5)
     handles: list[Line2D] = []
     for i, track in enumerate(ugv_tracks):
         color = UGV_COLORS[i % len(UGV_COLORS)]
