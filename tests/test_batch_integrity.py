@@ -122,7 +122,7 @@ def test_cosim_batch_marks_its_folder_complete_only_with_its_reports(tmp_path: P
                                                                    monkeypatch) -> None:
     """The marker said complete, listing the old reports, while the new ones were being built
     (a kill then left stale reports in a folder that looked complete)."""
-    import sapcosim.cosim.cli as cli
+    import sapcosim.cosim.report as report_module
 
     cfg, out = _config(tmp_path), tmp_path / "b"
     seen: list[str] = []
@@ -131,8 +131,8 @@ def test_cosim_batch_marks_its_folder_complete_only_with_its_reports(tmp_path: P
         seen.append((read_marker(folder) or {}).get("state", ""))
         return real(folder)
 
-    real = cli.build_report
-    monkeypatch.setattr(cli, "build_report", report)
+    real = report_module.build_report
+    monkeypatch.setattr(report_module, "build_report", report)  # (cosim batch imports it late)
     assert main(["batch", str(cfg), "--out", str(out), "--workers", "1"]) == 0
     assert seen == ["incomplete"]
     marker = read_marker(out) or {}

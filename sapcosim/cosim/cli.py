@@ -26,18 +26,9 @@ import click
 import numpy as np
 from tqdm import tqdm
 
-from sapcosim.cosim.batch import (
-    batch_outputs,
-    is_batch_folder,
-    mark_batch,
-    run_batch,
-)
 from sapcosim.cosim.batch_config import MAX_SEED, load_config
-from sapcosim.cosim.index_page import INDEX_PAGE
-from sapcosim.cosim.maps import hazard_maps
 from sapcosim.cosim.mission import CosimConfig
 from sapcosim.cosim.pipeline import execute, prepare_run
-from sapcosim.cosim.report import build_report
 from sapcosim.cosim.rows import RESULT_COLUMNS, csv_row, result_row
 from sapcosim.cosim.run_config import configuration_option
 from sapcosim.cosim.run_config import save_configuration as save_configuration_file
@@ -52,7 +43,6 @@ from sapcosim.cosim.runner import (
 from sapcosim.networks.generators import ENVIRONMENTS, generate
 from sapcosim.networks.scenario_net import scenario_to_net
 from sapcosim.networks.sumo_net import NetGraph, bundled_net
-from sapcosim.osm_import.importer import import_osm
 from sapcosim.sap.decision import Planner
 from sapcosim.sap.errors import InputError
 from sapcosim.sap.exact import exact_values
@@ -563,6 +553,8 @@ def _shared(ng: NetGraph) -> str:
 def import_osm_cmd(osm_file: str, out: str, hazard: str | None, max_uncertain: int | None,
                    force: bool) -> None:
     """Import an OSM extract (.osm, .osm.gz, .osm.pbf) as a SUMO network ready for `cosim run`."""
+    from sapcosim.osm_import.importer import import_osm
+
     meta = import_osm(osm_file, out, hazard, max_uncertain, force=force)
     click.echo(f"{Path(osm_file).name}: {meta['junctions']} junctions, {meta['roads']} roads "
                f"({meta['one_way_roads']} one-way), {meta['uncertain_roads']} uncertain "
@@ -605,6 +597,13 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
               only_planners: str | None, only_envs: str | None, no_retry_errors: bool,
               force: bool) -> None:
     """Run a seeded experiment grid into results.csv (resumable), then build the reports."""
+    # (the batch and report machinery, pandas and plots among it, imported by the commands that
+    # use them: `cosim run` and `cosim sim` start without them)
+    from sapcosim.cosim.batch import mark_batch, run_batch
+    from sapcosim.cosim.index_page import INDEX_PAGE
+    from sapcosim.cosim.maps import hazard_maps
+    from sapcosim.cosim.report import build_report
+
     cfg = load_config(config)
     out_dir = Path(out) if out else Path("runs") / f"batch-{cfg.name}"
     ran, skipped = run_batch(config, out_dir, workers, executor, address, max_seeds=max_seeds,
@@ -633,6 +632,10 @@ def batch_cmd(config: str, out: str | None, workers: int | None, executor: str,
                    "report's own files are written).")
 def report_cmd(batch_dir: str, force: bool) -> None:
     """Rebuild summary.csv, table.md and the plots of a batch folder from its results.csv."""
+    from sapcosim.cosim.batch import batch_outputs, is_batch_folder
+    from sapcosim.cosim.index_page import INDEX_PAGE
+    from sapcosim.cosim.report import build_report
+
     folder = Path(batch_dir)
     marker = read_marker(folder) if folder.is_dir() else None
     if (folder.is_dir() and not force and not is_batch_folder(folder)
