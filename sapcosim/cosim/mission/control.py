@@ -67,6 +67,7 @@ class UgvControl(SumoUgvs):
             vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                         departLane="best")
             u.inserted, u.depart_route, u.waited, u.depart_offset_m = True, rid, 0, 0.0
+            u.on_net = False  # (until SUMO inserts it)
             u.edge, u.lane, u.s = legs[0], r.lane(legs[0]), 0.0
             self.set_final(u, fe, fp)
             if u.vid not in self._departed:
@@ -118,7 +119,7 @@ class UgvControl(SumoUgvs):
             # added but still waiting for SUMO to insert it: taken back, it stays at its start
             with contextlib.suppress(self.traci.TraCIException):
                 self.traci.vehicle.remove(u.vid)
-            u.inserted = False
+            u.inserted = u.on_net = False
         if not u.held:
             x, y = (self.router.xy(u.start) if not u.inserted
                     else self.traci.vehicle.getPosition(u.vid))
@@ -246,7 +247,7 @@ class UgvControl(SumoUgvs):
         self.traci.route.add(rid, route_now)
         self.traci.vehicle.add(u.vid, rid, typeID=UGV_TYPE, departPos="0", departSpeed="0",
                                departLane="best")
-        u.depart_route, u.waited, u.depart_offset_m = rid, 0, 0.0
+        u.depart_route, u.waited, u.depart_offset_m, u.on_net = rid, 0, 0.0, False
         u.edge, u.lane, u.s, u.committed = route_now[0], self.router.lane(route_now[0]), 0.0, ""
         self.set_final(u, fe, fp)
         self.emit(u.vid, "turn", (u.track[-1][1], u.track[-1][2]) if u.track else (0.0, 0.0), -1, "")
@@ -269,7 +270,7 @@ class UgvControl(SumoUgvs):
                     departSpeed="0", departLane=str(r.lane_index(u.edge)))
         # until SUMO has inserted it the UGV stands at its start (u.s stays); then the metres it
         # was put along count as driven (the odometer starts at the new spot)
-        u.depart_offset_m = pos
+        u.depart_offset_m, u.on_net = pos, False
         self.set_final(u, u.stop.edge, u.stop.pos_m)
 
     def hop(self, u: Ugv, event: str = "turn", front: float = 0.5,

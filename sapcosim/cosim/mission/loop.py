@@ -313,12 +313,15 @@ class Mission:
             if u.vid in arrived:  # left the network at the end of its route
                 event |= self._arrived(u)
                 continue
-            if present is None:
-                present = set(traci.vehicle.getIDList())
-            if u.vid in present and u.depart_offset_m > 0.0:  # inserted along its first lane
-                u.jump_m -= u.depart_offset_m
-                u.depart_offset_m = 0.0
-            if u.vid not in present:  # still waiting for insertion
+            if not u.on_net:  # (the vehicle list only while one waits: a city's closed roads
+                # hold hundreds of barrier vehicles, and reading them every step cost 1 s)
+                if present is None:
+                    present = set(traci.vehicle.getIDList())
+                u.on_net = u.vid in present
+                if u.on_net and u.depart_offset_m > 0.0:  # inserted along its first lane
+                    u.jump_m -= u.depart_offset_m
+                    u.depart_offset_m = 0.0
+            if not u.on_net:  # still waiting for insertion
                 if self._start_at_barrier(u):
                     event = True
                 else:

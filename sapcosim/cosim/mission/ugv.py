@@ -84,6 +84,8 @@ class Ugv:
     for that insertion so far, ``depart_offset_m`` how far along its first lane a retried
     insertion puts it (counted as driven once SUMO has inserted it).
     ``held``: its last decision held it where it was (the planner's hold action) until the next.
+    ``on_net``: SUMO has inserted the vehicle it was last added as (it leaves the network only
+    at the end of its route or where the co-simulation removes it; teleports are off).
     """
 
     vid: str
@@ -109,6 +111,7 @@ class Ugv:
     waited: int = 0
     depart_offset_m: float = 0.0
     held: bool = False
+    on_net: bool = False
     track: list[tuple[float, float, float]] = field(default_factory=list)
 
     @property
