@@ -294,3 +294,77 @@ def test_train_gnn_refuses_a_foreign_data_dir(tmp_path):
     with pytest.raises(InputError, match=r"--data-dir .*not empty"):
         train_gnn(0, 10, tmp_path, tmp_path / "w.pt", 1, TrainConfig(epochs=1), log=False)
     assert not (tmp_path / MARKER).exists()
+
+
+def test_weights_of_no_heads_or_not_finite_numbers_are_refused(tmp_path):
+    """heads 0 was a ZeroDivisionError (a traceback), NaN weights planned on NaN value changes."""
+    model = ValueChangeGNN(GNNConfig(hidden=8, layers=1, heads=2))
+    cfg = {"hidden": 8, "layers": 1, "heads": 2}
+    for name, config, why in [("heads.pt", {**cfg, "heads": 0}, "heads must be an integer >= 1"),
+                              ("odd.pt", {**cfg, "heads": 3}, "a multiple of heads")]:
+        torch.save({"config": config, "state_dict": model.state_dict(), "meta": {}},
+                   tmp_path / name)
+        with pytest.raises(InputError, match=why):
+            LIAPPredictor(tmp_path / name)
+    state = {k: torch.full_like(v, float("nan")) if v.is_floating_point() else v
+             for k, v in model.state_dict().items()}
+    torch.save({"config": cfg, "state_dict": state, "meta": {}}, tmp_path / "nan.pt")
+    with pytest.raises(InputError, match=r"nan\.pt: weight .* not finite"):
+        LIAPPredictor(tmp_path / "nan.pt")
+
+
+def test_a_shard_of_nan_labels_is_refused_and_an_empty_data_set_too(tmp_path):
+    """NaN labels trained nothing, and the run saved untrained weights marked complete."""
+    data = make_shard(3, 2, samples=20)
+    for ex in data:
+        ex["y"] = torch.full_like(ex["y"], float("nan"))
+    save_shard(data, tmp_path / "shard-0000.pt")
+    with pytest.raises(InputError, match=r"shard-0000\.pt: example 0's y holds a number that is "
+                                         r"not finite"):
+        load_shard(tmp_path / "shard-0000.pt")
+    with pytest.raises(InputError, match="no training examples"):
+        train([], TrainConfig(epochs=1))
+
+
+def test_a_refused_train_gnn_leaves_its_data_folder_as_it_was(tmp_path, capsys):
+    """A run refused for a bad input once removed the folder's meta.json first; an --out that
+    cannot be written was found after the data and the training; an --out inside the data folder
+    replaced its shards.json with the weights' metadata."""
+    from sapcosim.cosim.cli import main
+    from sapcosim.sap.folders import read_marker
+
+    data = tmp_path / "data"
+    train_gnn(0, 10, data, tmp_path / "w.pt", 1, TrainConfig(epochs=1, seconds=5), log=False,
+              city_examples=0)
+    meta = (data / "meta.json").read_text()
+    shard = data / "shard-0000.pt"
+    shard.write_bytes(shard.read_bytes()[:200])  # truncated: reused, then refused on loading
+    with pytest.raises(InputError, match=r"shard-0000\.pt: not a readable torch tensor file"):
+        train_gnn(0, 10, data, tmp_path / "w2.pt", 1, TrainConfig(epochs=1), log=False,
+                  city_examples=0)
+    assert (data / "meta.json").read_text() == meta
+    assert (read_marker(data) or {})["state"] == "complete"
+    (tmp_path / "afile").write_text("")
+    for out, why in [(str(tmp_path / "afile" / "w.pt"), "is not a folder"),
+                     (str(data / "w.pt"), "inside --data-dir")]:
+        fresh = tmp_path / "fresh"
+        assert main(["train-gnn", "--examples", "10", "--epochs", "1", "--workers", "1",
+                     "--data-dir", str(fresh if "afile" in out else data), "--out", out]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and why in err[0], err
+        assert not fresh.exists()
+
+
+def test_a_plain_pickle_naming_code_is_refused_as_such_and_quietly(tmp_path):
+    """It was refused, but called corrupt, after two lines of torch's warning."""
+    import pickle
+    import warnings
+
+    target = tmp_path / "pwned"
+    planted = tmp_path / "shard-0000.pt"
+    planted.write_bytes(pickle.dumps([_Payload(target)], protocol=4))
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        with pytest.raises(InputError, match=r"not a plain tensor file \(refused to unpickle"):
+            load_shard(planted)
+    assert not target.exists() and not seen

@@ -56,6 +56,9 @@ def test_p_one_is_known_blocked():
     ({"nodes": [{"id": "a", "x": 0, "y": "north"}]}, "finite number"),
     ({"edges": [{"u": "a", "v": "b", "length": -1}, {"u": "b", "v": "c"}]}, "positive"),
     ({"ugvs": [{"start": "c", "goal": "c"}]}, "start and goal are the same vertex 'c'"),
+    # (finite, but `cosim net` wrote inf into the shapes, which `cosim run` then refused)
+    ({"nodes": [{"id": "a", "x": 1e308, "y": 0}]}, "coordinates beyond"),
+    ({"edges": [{"u": "a", "v": "b", "length": 1e300}, {"u": "b", "v": "c"}]}, "length beyond"),
 ])
 def test_validation_errors_are_one_line(change, message):
     with pytest.raises(ScenarioError) as err:

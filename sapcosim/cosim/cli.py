@@ -16,6 +16,7 @@ import math
 import shlex
 import signal
 import sys
+import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -79,6 +80,21 @@ def _new_file(path: Path, force: bool, scenario: str | None = None,
     if path.exists() and not force:
         raise InputError(f"{option} {path}: exists (choose a new file, or give --force to "
                          f"replace it)")
+
+
+def _writable_folder(folder: Path, option: str) -> None:
+    """Refuse (InputError) a folder a command will write into at its end where it cannot: a file
+    in its place, or one that exists but is not writable (a missing one is made then)."""
+    for f in (folder, *folder.parents):
+        if f.exists():
+            if not f.is_dir():
+                raise InputError(f"{option}: {f} is not a folder")
+            try:  # (the nearest folder there: a file made in it and gone at once)
+                with tempfile.TemporaryFile(dir=f):
+                    pass
+            except OSError as exc:
+                raise InputError(f"{option}: cannot write in {f} ({exc.strerror or exc})") from None
+            return
 
 
 class FiniteFloat(click.FloatRange):
@@ -364,6 +380,12 @@ def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers
                              f"name the weights file (e.g. .pt)")
         for path in (Path(out), Path(out).with_suffix(".json")):
             _new_file(path, force)
+        _writable_folder(Path(out).parent, "--out")  # (found after an hour of work before)
+        inside = Path(out).resolve().parent
+        if inside == Path(data_dir).resolve() or Path(data_dir).resolve() in inside.parents:
+            raise InputError(f"--out {out}: inside --data-dir {data_dir}, whose files (its "
+                             f"shards.json among them) are train-gnn's data; put the weights "
+                             f"elsewhere")
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
                      TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force,
                      osm_hazard=osm_hazard_cities)
@@ -392,7 +414,7 @@ def exact_cmd(scenario: str) -> None:
 @click.option("--env-seed", type=SEED, default=0, show_default=True)
 @click.option("--ugvs", type=click.IntRange(min=1), default=None,
               help="UGVs whose starts and goals are kept as junction parameters.")
-@click.option("--speed", type=FiniteFloat(min=0, min_open=True), default=13.89,
+@click.option("--speed", type=FiniteFloat(min=0, min_open=True, max=1000.0), default=13.89,
               show_default=True, help="Lane speed limit (m/s).")
 @click.option("--out", type=click.Path(dir_okay=False), required=True, help="Output .net.xml.")
 @FORCE_FILE

@@ -23,6 +23,7 @@ from __future__ import annotations
 import json
 import platform
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -153,31 +154,39 @@ def train_gnn(seed: int, examples: int, data_dir: Path, out: Path | None, worker
     """
     folder = claim(data_dir, COMMAND, force=force, recognise=is_data_dir, option="--data-dir")
     with FolderLock(folder, f"cosim {COMMAND}"), Staged(folder, COMMAND, META) as staged:
-        # shards are (re)written in place: until the new meta.json lands the folder is incomplete
-        mark_incomplete(folder, COMMAND)
-        (folder / META).unlink(missing_ok=True)
+        def rewriting() -> None:
+            # shards are (re)written in place: until the new meta.json lands the folder is
+            # incomplete (a run refused before it writes any, or that reuses them all, leaves
+            # the folder as it was)
+            mark_incomplete(folder, COMMAND)
+            (folder / META).unlink(missing_ok=True)
+
         cities = examples // CITY_SHARE if city_examples is None else city_examples
-        meta = _train(seed, examples, cities, folder, out, workers, cfg, log, osm_hazard)
+        meta = _train(seed, examples, cities, folder, out, workers, cfg, log, osm_hazard,
+                      rewriting)
         (staged.work / META).write_text(json.dumps(meta, indent=1) + "\n")
         staged.commit()
     return meta
 
 
 def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | None, workers: int,
-           cfg: TrainConfig, log: bool, osm_hazard: bool = False) -> dict:
+           cfg: TrainConfig, log: bool, osm_hazard: bool = False,
+           before_write: Callable[[], None] | None = None) -> dict:
     t0 = time.perf_counter()
-    shards = generate_dataset(data_dir, examples, seed, workers, sampler=mixed_sampler)
+    shards = generate_dataset(data_dir, examples, seed, workers, sampler=mixed_sampler,
+                              before_write=before_write)
     small_s = time.perf_counter() - t0
     if cities:
         shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
-                                   sampler=sample_streets, prefix="city", offset=CITY_OFFSET)
+                                   sampler=sample_streets, prefix="city", offset=CITY_OFFSET,
+                                   before_write=before_write)
         shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
                                    sampler=sample_streets_oneway, prefix="cityow",
-                                   offset=CITY_ONEWAY_OFFSET)
+                                   offset=CITY_ONEWAY_OFFSET, before_write=before_write)
         if osm_hazard:
             shards += generate_dataset(data_dir, cities, seed, workers, shard_size=100,
                                        sampler=sample_streets_osm, prefix="cityosm",
-                                       offset=CITY_OSM_OFFSET)
+                                       offset=CITY_OSM_OFFSET, before_write=before_write)
     gen_s = time.perf_counter() - t0
     data = load_dataset(shards)
     if log:

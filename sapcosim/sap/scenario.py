@@ -112,6 +112,9 @@ class Scenario:
                         list(self.uavs if uavs is None else uavs))
 
 
+#: the largest coordinate a scenario's node may have (metres; a projected map's are below 1e7)
+MAX_COORD_M = 1e9
+
 _TOP = {"name", "nodes", "edges", "ugvs", "uavs"}
 _NODE = {"id", "x", "y"}
 _EDGE = {"u", "v", "p", "length", "oneway", "hazard"}
@@ -147,6 +150,8 @@ def scenario_from_dict(data: Any) -> Scenario:
         ids.append(nid)
         known.add(nid)
         xy[i] = (_number(nd["x"], f"node {nid!r} x"), _number(nd["y"], f"node {nid!r} y"))
+        if max(abs(xy[i][0]), abs(xy[i][1])) > MAX_COORD_M:  # (lengths from them overflowed)
+            raise ScenarioError(f"node {nid!r}: coordinates beyond +-{MAX_COORD_M:g} m")
     pos = {nid: i for i, nid in enumerate(ids)}
 
     def ref(value: Any, what: str) -> int:
@@ -179,6 +184,8 @@ def scenario_from_dict(data: Any) -> Scenario:
             length = float(np.hypot(*(xy[u] - xy[v])))
         if length <= 0.0:
             raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: length must be positive")
+        if length > MAX_COORD_M:
+            raise ScenarioError(f"edge {ids[u]!r}-{ids[v]!r}: length beyond {MAX_COORD_M:g} m")
         oneway = ed.get("oneway", False)
         if not isinstance(oneway, bool):
             raise ScenarioError(f"edge #{i} oneway must be true or false")

@@ -348,6 +348,12 @@ def load_shard(path: Path | str) -> list[Example]:
         raise InputError(f"{path}: not a shard of GNN examples (a list of dicts of the tensors "
                          f"{', '.join(EXAMPLE_KEYS)}, and maybe {', '.join(OPTIONAL_KEYS)})"
                          f"{_REGENERATE}")
+    for i, ex in enumerate(data):  # (a NaN label trained nothing, and the run said complete)
+        for key, value in ex.items():  # (a penalty may be infinite: no cap on a city)
+            if value.is_floating_point() and bool(
+                    (torch.isnan(value) if key != "y" else ~torch.isfinite(value)).any()):
+                raise InputError(f"{path}: example {i}'s {key} holds a number that is not finite"
+                                 f"{_REGENERATE}")
     examples: list[Example] = data
     return examples
 
@@ -394,7 +400,8 @@ def _write_shard(args: _ShardJob) -> str:
 def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int = 2,
                      shard_size: int = 250, samples: int = 1000,
                      sampler: GraphSampler = sample_delaunay, prefix: str = "shard",
-                     offset: int = 0) -> list[Path]:
+                     offset: int = 0, before_write: Callable[[], None] | None = None
+                     ) -> list[Path]:
     """Write ``examples`` examples as shards ``<prefix>-XXXX.pt`` under ``out_dir``.
 
     Shard ``i`` is seeded ``seed * 100003 + offset + i`` (give each sampler of one data set its own
@@ -402,7 +409,7 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
     ``(seed, offset, index, size, samples)`` and :data:`LAYOUT`; shards already present under that
     name (listed in ``out_dir/shards.json`` with the same parameters) are reused, so an interrupted
     generation resumes.  Delete ``out_dir`` to regenerate everything.  A corrupt index is
-    InputError.
+    InputError.  ``before_write`` is called once before the first shard is (re)written.
     """
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -418,6 +425,9 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
         if path.exists() and index.get(path.name) == key:
             continue
         jobs.append((key[0], count, str(path), samples, sampler))
+    if jobs and before_write is not None:
+        before_write()
+
     def done(job: _ShardJob) -> None:
         index[Path(job[2]).name] = [job[0], job[1], job[3], LAYOUT]
         _write_index(index_file, index)

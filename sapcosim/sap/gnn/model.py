@@ -51,8 +51,10 @@ import hashlib
 import json
 import os
 import pickle
+import pickletools
 import sys
 import tempfile
+import warnings
 import zipfile
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
@@ -384,6 +386,17 @@ def start_vertex(graph: RoadGraph, pos: UgvPos, status: NDArray[np.int8]) -> int
     return min(ends)[1] if ends else (a if a < n else int(graph.pbp_ends[a - n][0]))
 
 
+def _pickle_names_code(path: Path | str) -> bool:
+    """Whether ``path`` is a plain pickle (not torch's archive) that names a class or function:
+    read opcode by opcode (:mod:`pickletools`), nothing is unpickled."""
+    try:
+        with open(path, "rb") as f:
+            return any(op.name in ("GLOBAL", "STACK_GLOBAL", "INST", "OBJ", "REDUCE")
+                       for op, _, _ in pickletools.genops(f))
+    except Exception:  # (not a pickle stream at all: corrupt or another format)
+        return False
+
+
 def load_tensor_file(path: Path | str, hint: str = "") -> Any:
     """``torch.load(path, weights_only=True)``; a file that is not plain tensors is InputError.
 
@@ -392,10 +405,13 @@ def load_tensor_file(path: Path | str, hint: str = "") -> Any:
     """
     reason = "not a readable torch tensor file (corrupt, truncated or another format)"
     try:
-        return torch.load(path, map_location="cpu", weights_only=True)
+        with warnings.catch_warnings():  # (torch warns of a plain pickle's protocol first)
+            warnings.simplefilter("ignore")
+            return torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
         # a torch.save archive, or a pickle naming a class or function: code that was refused
-        if "GLOBAL" in str(exc) or "allowlisted" in str(exc) or zipfile.is_zipfile(path):
+        if ("GLOBAL" in str(exc) or "allowlisted" in str(exc) or zipfile.is_zipfile(path)
+                or _pickle_names_code(path)):
             reason = "not a plain tensor file (refused to unpickle code)"
     except OSError as exc:
         reason = f"cannot read ({exc.strerror or exc})"
@@ -422,6 +438,16 @@ def _check_weights(path: Path,
     # weights saved before the feature option existed use the paper's inputs
     # (and before the Monte Carlo input, no residual)
     cfg = GNNConfig(**{"features": "paper", "gate": False, "residual": False, **blob["config"]})
+    for key in ("hidden", "layers", "heads"):
+        value = getattr(cfg, key)
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise InputError(f"{path}: GNN config {key} must be an integer >= 1, not {value!r}")
+    if cfg.hidden % cfg.heads:
+        raise InputError(f"{path}: GNN config hidden ({cfg.hidden}) must be a multiple of heads "
+                         f"({cfg.heads})")
+    for name, tensor in state.items():  # (NaN weights planned on NaN value changes)
+        if tensor.is_floating_point() and not bool(torch.isfinite(tensor).all()):
+            raise InputError(f"{path}: weight {name} holds a number that is not finite")
     return cfg, state, blob.get("meta", {})
 
 

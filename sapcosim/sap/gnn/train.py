@@ -7,6 +7,7 @@ uncertain roads and ``lambda`` on certain ones (labels in units of the mean road
 from __future__ import annotations
 
 import copy
+import math
 import time
 from dataclasses import dataclass, field
 from typing import NotRequired, TypedDict
@@ -124,6 +125,8 @@ def train(data: list[Example], cfg: TrainConfig | None = None,
           log: bool = False) -> tuple[ValueChangeGNN, TrainHistory]:
     """Fit a model; returns the best-on-validation model and its :class:`TrainHistory`."""
     cfg = cfg or TrainConfig()
+    if not data:
+        raise InputError("no training examples")
     data = with_model_inputs(data, cfg.model.features)
     torch.manual_seed(cfg.seed)
     torch.set_num_threads(1)
@@ -167,6 +170,10 @@ def train(data: list[Example], cfg: TrainConfig | None = None,
                 break
         if time.perf_counter() - t0 > cfg.seconds:
             break
+    if not math.isfinite(best):  # (no epoch gave a finite loss: the weights are untrained)
+        raise InputError(f"training diverged: no epoch gave a finite validation loss (the last "
+                         f"{hist['val'][-1] if hist['val'] else float('nan'):g}); check the data "
+                         f"or lower the learning rate ({cfg.lr:g})")
     model.load_state_dict(best_state)
     model.eval()
     hist["best_val"] = best
