@@ -368,3 +368,13 @@ def test_a_plain_pickle_naming_code_is_refused_as_such_and_quietly(tmp_path):
         with pytest.raises(InputError, match=r"not a plain tensor file \(refused to unpickle"):
             load_shard(planted)
     assert not target.exists() and not seen
+
+
+def test_weights_trained_with_settings_the_cli_lacks_record_the_call_that_makes_them(tmp_path):
+    """The record said `cosim train-gnn ...`, which trains other weights."""
+    cfg = TrainConfig(epochs=1, seconds=5, batch_size=4,
+                      model=GNNConfig(hidden=8, layers=1, heads=2))
+    meta = train_gnn(0, 10, tmp_path / "d", tmp_path / "w.pt", 1, cfg, log=False)
+    assert meta["command"].startswith("cosim.gnn_pipeline.train_gnn(seed=0, examples=10")
+    assert "batch_size=4" in meta["command"] and "GNNConfig(hidden=8, layers=1, heads=2" in \
+        meta["command"]

@@ -198,10 +198,16 @@ def _train(seed: int, examples: int, cities: int, data_dir: Path, out: Path | No
         command += f" --minutes {cfg.seconds / 60:g}"
     if osm_hazard:
         command += " --osm-hazard-cities"
-    if cities != examples // CITY_SHARE:  # not the CLI's mixture
+    default = TrainConfig()
+    other = {k: v for k, v in vars(cfg).items()  # (settings the CLI has no option for)
+             if k not in ("epochs", "seconds", "seed", "model") and v != getattr(default, k)}
+    if cities != examples // CITY_SHARE or other or cfg.model != default.model:
+        # not the CLI's mixture or settings: the Python call that makes these weights
+        settings = "".join(f", {k}={v!r}" for k, v in other.items())
+        arch = f", model={cfg.model!r}" if cfg.model != default.model else ""
         command = (f"cosim.gnn_pipeline.train_gnn(seed={seed}, examples={examples}, "
                    f"city_examples={cities}, cfg=TrainConfig(epochs={cfg.epochs}, "
-                   f"seconds={cfg.seconds:g}), osm_hazard={osm_hazard})")
+                   f"seconds={cfg.seconds:g}{settings}{arch}), osm_hazard={osm_hazard})")
     seeds = (f"small shard i: {seed} * 100003 + i; street-network shard i: "
              f"{seed} * 100003 + {CITY_OFFSET} + i; with uncertain one-way streets: "
              f"{seed} * 100003 + {CITY_ONEWAY_OFFSET} + i")
