@@ -477,3 +477,27 @@ def test_a_failed_command_leaves_the_users_empty_folder_empty(tmp_path: Path) ->
     with pytest.raises(RuntimeError), staged_output(created, "run", "summary.json"):
         raise RuntimeError("the mission failed")
     assert not created.exists()
+
+
+def test_ctrl_c_ends_a_command_in_one_line_even_while_it_starts(tmp_path: Path) -> None:
+    """While the command line was still being imported Ctrl-C gave a traceback, and later an
+    empty line (click's) came before the command's one line."""
+    env = {**os.environ, "OMP_NUM_THREADS": "1", "PYTHONUNBUFFERED": "1"}
+    args = [sys.executable, "-m", "sapcosim.cosim", "sim", "--env", "islands", "--planner",
+            "sap-dap", "--trials", "50", "--rollouts", "2000", "--out", str(tmp_path / "r.csv")]
+    early = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                             text=True)
+    maps = Path(f"/proc/{early.pid}/maps")  # (its imports have begun once numpy is loaded;
+    # they take 1-2 s more)
+    assert wait_for(lambda: "_multiarray_umath" in maps.read_text(), timeout=60)
+    early.send_signal(signal.SIGINT)
+    rc, _, err = finish(early)
+    assert rc == 130 and err.strip().splitlines() == [
+        "cosim: interrupted (SIGINT) while starting; nothing was done"], err
+    late = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True)
+    time.sleep(6.0)  # (searching by then, unless the machine is very slow)
+    late.send_signal(signal.SIGINT)
+    rc, _, err = finish(late)
+    assert rc == 130 and len(err.splitlines()) == 1, err
+    assert err.startswith("cosim: interrupted (SIGINT)"), err

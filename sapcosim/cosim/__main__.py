@@ -1,5 +1,5 @@
 import sys
 
-from sapcosim.cosim.cli import main
+from sapcosim.cosim.entry import main
 
 sys.exit(main())

@@ -174,6 +174,15 @@ def _on_sigterm(signum: int, frame: object) -> None:
     raise Terminated()
 
 
+class Interrupted(BaseException):
+    """Raised in the main thread by SIGINT (not a KeyboardInterrupt, which click answers with an
+    empty line on stderr before the command's one line)."""
+
+
+def _on_sigint(signum: int, frame: object) -> None:
+    raise Interrupted()
+
+
 class _EchoHandler(logging.Handler):
     """Log records of the ``cosim`` loggers as ``cosim: ...`` lines on the current stderr."""
 
@@ -695,12 +704,12 @@ def main(argv: list[str] | None = None) -> int:
     in_main = _is_main_thread()
     if in_main:  # (SIGINT too: a shell's background job would otherwise inherit it ignored)
         signal.signal(signal.SIGTERM, _on_sigterm)
-        signal.signal(signal.SIGINT, signal.default_int_handler)
+        signal.signal(signal.SIGINT, _on_sigint)
     try:
         rv = cli.main(args=argv, prog_name="cosim", standalone_mode=False)
     except click.exceptions.Exit as exc:
         return int(exc.exit_code)
-    except (click.exceptions.Abort, KeyboardInterrupt):
+    except (click.exceptions.Abort, KeyboardInterrupt, Interrupted):
         click.echo("cosim: interrupted (SIGINT); completed results were kept", err=True)
         return 130
     except Terminated:

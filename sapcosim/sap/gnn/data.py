@@ -30,9 +30,11 @@ cache: delete the file to regenerate it).
 
 from __future__ import annotations
 
+import contextlib
 import itertools
 import json
 import os
+import signal
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -437,11 +439,25 @@ def generate_dataset(out_dir: Path | str, examples: int, seed: int, workers: int
             _write_shard(j)
             done(j)
     else:
-        with ProcessPoolExecutor(workers, initializer=die_with_parent,
-                                 initargs=(os.getpid(),)) as pool:
+        pool = ProcessPoolExecutor(workers, initializer=_pool_worker, initargs=(os.getpid(),))
+        try:
             for j, _ in zip(jobs, pool.map(_write_shard, jobs), strict=True):
                 done(j)
+        except BaseException:  # (Ctrl-C, SIGTERM, a failed shard: the workers go at once; a
+            # shutdown that waits for them hung on an interrupt)
+            for proc in list(getattr(pool, "_processes", {}).values()):
+                with contextlib.suppress(OSError):
+                    proc.kill()
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown()
     return paths
+
+
+def _pool_worker(parent: int) -> None:
+    """A shard worker: it dies with its parent and leaves Ctrl-C to it."""
+    die_with_parent(parent)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def load_dataset(paths: list[Path]) -> list[Example]:
