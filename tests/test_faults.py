@@ -491,13 +491,13 @@ def test_ctrl_c_ends_a_command_in_one_line_even_while_it_starts(tmp_path: Path) 
     # they take 1-2 s more)
     assert wait_for(lambda: "_multiarray_umath" in maps.read_text(), timeout=60)
     early.send_signal(signal.SIGINT)
-    rc, _, err = finish(early)
+    rc, _, err = finish(early, timeout=60)
     assert rc == 130 and err.strip().splitlines() == [
         "cosim: interrupted (SIGINT) while starting; nothing was done"], err
     late = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                             text=True)
     time.sleep(6.0)  # (searching by then, unless the machine is very slow)
     late.send_signal(signal.SIGINT)
-    rc, _, err = finish(late)
+    rc, _, err = finish(late, timeout=60)
     assert rc == 130 and len(err.splitlines()) == 1, err
     assert err.startswith("cosim: interrupted (SIGINT)"), err

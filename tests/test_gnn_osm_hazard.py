@@ -120,7 +120,7 @@ def test_the_scaled_tables_are_drawn_from_the_generator():
 def test_the_osm_hazard_family_is_trained_on_only_when_asked(tmp_path):
     """``--osm-hazard-cities`` adds the cityosm shards and says so in the record; without it the
     mixture (and the command that regenerates the shipped weights) is the one they were made with."""
-    cfg = TrainConfig(epochs=1, batch_size=4)
+    cfg = TrainConfig(epochs=1)  # (the CLI's settings: its command reproduces them)
     plain = train_gnn(0, 4, tmp_path / "plain", tmp_path / "plain.pt", 1, cfg, log=False,
                       city_examples=1)
     assert not list((tmp_path / "plain").glob("cityosm-*.pt"))

@@ -3,11 +3,14 @@ numpy, scipy, matplotlib) ends it with exit code 130 and one line, as it does la
 
 from __future__ import annotations
 
+import signal
 import sys
 
 
 def main() -> int:
     """Import :mod:`sapcosim.cosim.cli` and run its :func:`~sapcosim.cosim.cli.main`."""
+    # (a shell's background job starts with SIGINT ignored; the command takes it, as cli.main does)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     try:
         from sapcosim.cosim.cli import main as cli_main
     except KeyboardInterrupt:
