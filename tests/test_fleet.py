@@ -58,3 +58,19 @@ def test_a_shared_hazard_is_one_target_for_the_fleet() -> None:
     assert pl.mcts.uav_levels(st) == 1  # type: ignore[attr-defined]
     targets = pl.decide(st, np.random.default_rng(0)).uav_targets
     assert sum(t is not None for t in targets) == 1 and targets[1:] == [None, None]
+
+
+def test_a_search_given_other_candidates_asks_every_uav() -> None:
+    """Only the pruned planners' candidates give each UAV a group while one is left: a search
+    given others (here UAV 0 has none, UAV 1 the one unknown PBP) keeps every UAV's choice."""
+    from sapcosim.sap.mcts import TeamMCTS
+
+    _, g, st = _state_with_unknown("bridges", 1, 2)
+    last = int(np.flatnonzero(st.status == UNKNOWN)[0])
+
+    def candidates(state, uav, taken):
+        return [] if uav == 0 else [k for k in [last] if state.status[k] == UNKNOWN]
+
+    tree = TeamMCTS(g, MCTSConfig(rollouts=100), candidates)
+    assert tree.uav_levels(st) == 2
+    assert tree.plan(st, np.random.default_rng(0)).uav_targets == [None, last]

@@ -495,6 +495,7 @@ def prepare_out(cfg_path: Path, cfg: BatchConfig, out: Path,
         everyone = ({k: v for k, v in settings.items() if k not in PLANNER_KEYS}
                     | _planner_settings(cfg, list(cfg.planners)))
         try:
+            _check_teams(cfg)  # (as the whole config's fingerprint checks every environment's)
             check_settings(cfg, out, new=everyone)
             whole = True
         except ConfigError:

@@ -389,12 +389,15 @@ def train_gnn_cmd(seed: int, examples: int, epochs: int, minutes: float, workers
                              f"name the weights file (e.g. .pt)")
         for path in (Path(out), Path(out).with_suffix(".json")):
             _new_file(path, force)
-        _writable_folder(Path(out).parent, "--out")  # (found after an hour of work before)
         inside = Path(out).resolve().parent
         if inside == Path(data_dir).resolve() or Path(data_dir).resolve() in inside.parents:
             raise InputError(f"--out {out}: inside --data-dir {data_dir}, whose files (its "
                              f"shards.json among them) are train-gnn's data; put the weights "
                              f"elsewhere")
+    from sapcosim.sap.gnn.model import WEIGHTS
+
+    # (a folder the weights cannot go to was found after an hour of work)
+    _writable_folder((Path(out) if out else WEIGHTS).parent, "--out")
     meta = train_gnn(seed, examples, Path(data_dir), Path(out) if out else None, workers,
                      TrainConfig(epochs=epochs, seconds=60.0 * minutes), force=force,
                      osm_hazard=osm_hazard_cities)

@@ -82,11 +82,13 @@ class PerUgvTrees:
     """One :class:`TeamMCTS` per UGV index, built on first use, sharing one :class:`BatchedPaths`."""
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig, paths: BatchedPaths,
-                 drone_candidates: DroneCandidates | None = None) -> None:
+                 drone_candidates: DroneCandidates | None = None,
+                 uavs_take_groups: bool = False) -> None:
         self.graph = graph
         self.cfg = config
         self.paths = paths
         self.drone_candidates = drone_candidates
+        self.uavs_take_groups = uavs_take_groups  # (TeamMCTS.uavs_take_groups of every tree)
         self.trees: dict[int, TeamMCTS] = {}
         #: the team belief :meth:`prepare` drew for, and its UGVs' sub-beliefs
         self._prepared: tuple[TeamState, dict[int, TeamState]] | None = None
@@ -94,7 +96,8 @@ class PerUgvTrees:
     def _tree(self, i: int) -> TeamMCTS:
         tree = self.trees.get(i)
         if tree is None:
-            tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths)
+            tree = TeamMCTS(self.graph, self.cfg, self.drone_candidates, self.paths,
+                            self.uavs_take_groups)
             tree.uav_shares_used = True
             self.trees[i] = tree
         return tree

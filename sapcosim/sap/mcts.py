@@ -57,9 +57,8 @@ TEAM_MODES = ("decoupled", "joint")
 #: 0-7% more, 1 about what never holding gets (``benchmarks/hold_sweep.py``)
 DEFAULT_HOLD_COST = 0.25
 
-#: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node; at least
-#: one while an unknown hazard group is not ``taken`` (so with ``m`` such groups the first ``m``
-#: UAVs fly and the others have nothing to choose: :meth:`TeamMCTS.uav_levels`).
+#: ``candidates(state, uav, taken) -> PBP indices`` a UAV may fly to in a tree node (see
+#: ``TeamMCTS.uavs_take_groups`` for what a search may assume of them).
 DroneCandidates = Callable[[TeamState, int, frozenset[int]], list[int]]
 
 
@@ -344,8 +343,12 @@ class TeamMCTS:
 
     def __init__(self, graph: RoadGraph, config: MCTSConfig | None = None,
                  drone_candidates: DroneCandidates | None = None,
-                 paths: BatchedPaths | None = None) -> None:
+                 paths: BatchedPaths | None = None, uavs_take_groups: bool = False) -> None:
         self.graph = graph
+        #: ``drone_candidates`` offers each UAV an unknown hazard group that no UAV before it
+        #: took while one is left (the pruned planners' do): the UAVs past their number are left
+        #: out of the joint action (:meth:`uav_levels`); False: every UAV chooses
+        self.uavs_take_groups = uavs_take_groups
         self.cfg = config or MCTSConfig()
         if self.cfg.ucb_scale not in UCB_SCALES:
             raise ValueError(f"unknown ucb_scale {self.cfg.ucb_scale!r} (choose from "
@@ -380,11 +383,13 @@ class TeamMCTS:
 
     def uav_levels(self, state: TeamState) -> int:
         """How many UAVs choose at a node of ``state`` (the first levels of its joint action):
-        each UAV takes one unknown hazard group, so those past the number of unknown groups have
-        nothing left to fly to and are left out (a fleet larger than the unknown roads costs no
-        search; they hold where they are)."""
+        every UAV, or with :attr:`uavs_take_groups` (each UAV takes one unknown hazard group)
+        those up to the number of unknown groups, the others having nothing left to fly to (a
+        fleet larger than the unknown roads costs no search; they hold where they are)."""
         if self.drone_candidates is None or not state.uav_xy:
             return 0
+        if not self.uavs_take_groups:
+            return len(state.uav_xy)
         unknown = state.status == UNKNOWN
         g = self.graph
         groups = (int(np.unique(g.pbp_group[unknown]).size) if g.grouped

@@ -266,8 +266,10 @@ class SAPPlanner(UsesJobs):
             from sapcosim.sap.gnn import LIAPPredictor
 
             self.predictor = LIAPPredictor(weights)
-        self.mcts = TeamMCTS(graph, self.cfg, self._candidates)
-        self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths, self._candidates)
+        # (its candidates give each UAV an untaken unknown group while one is left)
+        self.mcts = TeamMCTS(graph, self.cfg, self._candidates, uavs_take_groups=True)
+        self.team = PerUgvTrees(graph, self.mcts.cfg, self.mcts.paths, self._candidates,
+                                uavs_take_groups=True)
         self._ap = 0.0
         self._vc: NDArray[np.float64] | None = None
         #: the team's positions that DAP sums inside a decoupled UGV's tree, None in that UGV's
