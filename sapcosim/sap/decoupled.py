@@ -141,10 +141,10 @@ class PerUgvTrees:
         """Search UGV ``i``'s tree from its belief ``sub`` (:func:`sub_state`)."""
         tree = self._tree(i)
         dec = tree.plan(sub, rng)
+        levels = tree.uav_levels(sub)
         return TreeResult(dec.ugv_routes[0], float(dec.info.get("value", 0.0)),
                           int(dec.info.get("tree_nodes", 0)),
-                          share_tree(tree.last_root.first_choice, tree.uav_levels(sub))
-                          if tree.uav_levels(sub) else None)
+                          share_tree(tree.last_root.first_choice, levels) if levels else None)
 
 
 def vote_by_visits(candidates: list[int], shares: list[dict[int, float]]) -> int | None:
